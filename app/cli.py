@@ -1,0 +1,99 @@
+"""The `inclical` command line: argument parsing only; each command calls the layers.
+
+Exit status (formats.md): 0 done; 2 bad input or usage; 3 quality gates failed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from . import __version__
+from .core.errors import InclicalError
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="inclical", description="Inclinometer calibration workstation (hybrid method).")
+    p.add_argument("--version", action="version", version=f"inclical {__version__}")
+    sub = p.add_subparsers(dest="command")
+
+    g = sub.add_parser("gui", help="the workstation")
+    src = g.add_mutually_exclusive_group()
+    src.add_argument("--simulator", action="store_true", help="use the built-in simulated probe")
+    src.add_argument("--port", help="serial port or pyserial URL")
+    g.add_argument("--baud", type=int, default=115200)
+    g.add_argument("--lang", choices=["ru", "en"])
+    g.add_argument("--session", help="resume or start this session file")
+
+    s = sub.add_parser("simulate", help="write a session from the simulated probe and stand")
+    s.add_argument("-o", "--output", required=True)
+    s.add_argument("--seed", type=int, default=1)
+    s.add_argument("--verification", action="store_true", help="add verification positions")
+
+    v = sub.add_parser("solve", help="calibrate a session: calibration.json and certificate.pdf")
+    v.add_argument("session")
+    v.add_argument("-o", "--output", required=True)
+    v.add_argument("--lang", choices=["ru", "en"], default="en")
+    v.add_argument("--solver", choices=["hybrid", "gradient"], default="hybrid",
+                   help="hybrid (ours, default) or gradient (the paper's gradient descent)")
+
+    a = sub.add_parser("apply", help="angles for raw frames (CSV on stdout)")
+    a.add_argument("calibration")
+    a.add_argument("frames")
+
+    r = sub.add_parser("replay", help="drive the wizard from a recording")
+    r.add_argument("recording")
+    r.add_argument("--headless", action="store_true")
+    r.add_argument("-o", "--output", required=True)
+    r.add_argument("--lang", choices=["ru", "en"], default="en")
+
+    rec = sub.add_parser("record", help="capture a live stream to a recording")
+    rec.add_argument("--port", required=True)
+    rec.add_argument("--baud", type=int, default=115200)
+    rec.add_argument("-o", "--output", required=True)
+    rec.add_argument("--seconds", type=float)
+
+    ps = sub.add_parser("probe-sim", help="the simulated probe as a serial device")
+    where = ps.add_mutually_exclusive_group(required=True)
+    where.add_argument("--pty", action="store_true")
+    where.add_argument("--tcp", type=int, metavar="PORT")
+    ps.add_argument("--seed", type=int, default=1)
+    ps.add_argument("--rate", type=float, default=20.0, help="frames per second")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    cmd = args.command or "gui"
+    try:
+        if cmd == "gui":
+            from .gui.main import run_gui
+            return run_gui(args)
+        if cmd == "simulate":
+            from .commands import cmd_simulate
+            return cmd_simulate(args)
+        if cmd == "solve":
+            from .commands import cmd_solve
+            return cmd_solve(args)
+        if cmd == "apply":
+            from .commands import cmd_apply
+            return cmd_apply(args)
+        if cmd == "replay":
+            from .workflow.replay import cmd_replay
+            return cmd_replay(args)
+        if cmd == "record":
+            from .probe.commands import cmd_record
+            return cmd_record(args)
+        if cmd == "probe-sim":
+            from .probe.commands import cmd_probe_sim
+            return cmd_probe_sim(args)
+    except InclicalError as e:
+        print(f"inclical {cmd}: {e}", file=sys.stderr)
+        return e.exit_code
+    except KeyboardInterrupt:
+        return 130
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

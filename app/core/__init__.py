@@ -1,0 +1,1 @@
+"""Qt-free, serial-free core: angles, plan, session files, model, solver, simulator."""

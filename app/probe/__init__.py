@@ -1,0 +1,1 @@
+"""Probe layer: protocols, serial transport, recording/replay, stability detection. No Qt."""
