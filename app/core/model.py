@@ -1,0 +1,205 @@
+"""The calibration model of one triad: bias, scale, non-orthogonality, nonlinearity.
+
+Normalised projections (method.md eq. 2):
+    u = (raw − bias) / scale,   v = M u,  M = [[1, g0, g1], [g2, 1, g3], [g4, g5, 1]]
+then the nonlinearity correction (eq. 5) v' = v + N(v). N has one of these forms:
+
+- ``none``      no correction;
+- ``own-sign``  each axis corrected as a function of its own projection, a separate
+                polynomial for each sign: terms |v|, v^k·H(±v) for k = 2…n (the k = 0 and
+                the common k = 1 terms duplicate bias and scale and are left out);
+- ``printed``   the paper's switching: x on the sign of y, y and z on the sign of x;
+                terms sgn(w), v·sgn(w) (the identifiable k = 0, 1 jumps) and v^k·H(±w);
+- ``blend``     the printed switching with H smoothed over a band of ±BLEND_BAND;
+- ``paper``     the printed form exactly, every k = 0…n in both half-spaces (the
+                gradient-descent baseline, which starts from zero and is not identifiable).
+
+All evaluation is vectorised over a batch of parameter vectors (B, P) so that Jacobians
+and gradients cost one numpy call.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+FORMS = ("none", "own-sign", "printed", "blend", "paper")
+BLEND_BAND = 0.02
+#: the axis whose sign picks the half-space in the printed form: x←y, y←x, z←x
+PRINTED_SWITCH = (1, 0, 0)
+N_LINEAR = 12  # bias 3, scale 3, non-orthogonality 6
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Which nonlinearity terms a triad model carries."""
+
+    form: str = "none"
+    degree: int = 0
+
+    def __post_init__(self) -> None:
+        if self.form not in FORMS:
+            raise ValueError(f"unknown nonlinearity form {self.form!r}")
+
+    @property
+    def term_names(self) -> list[str]:
+        f, n = self.form, self.degree
+        if f == "none" or n < 1:
+            return []
+        if f == "own-sign":
+            return ["|v|"] + [f"v^{k}·H({s}v)" for k in range(2, n + 1) for s in ("+", "-")]
+        if f in ("printed", "blend"):
+            return ["sgn(w)", "v·sgn(w)"] + [f"v^{k}·H({s}w)" for k in range(2, n + 1) for s in ("+", "-")]
+        return [f"v^{k}·H({s}w)" for k in range(0, n + 1) for s in ("+", "-")]
+
+    @property
+    def n_terms(self) -> int:
+        return len(self.term_names)
+
+    @property
+    def n_params(self) -> int:
+        return N_LINEAR + 3 * self.n_terms
+
+    def describe(self) -> str:
+        return "linear" if self.n_terms == 0 else f"{self.form}, degree {self.degree}"
+
+
+def _heaviside(w: np.ndarray, smooth: bool) -> tuple[np.ndarray, np.ndarray]:
+    if smooth:
+        hp = 0.5 * (1.0 + np.tanh(w / BLEND_BAND))
+    else:
+        hp = np.where(w > 0, 1.0, np.where(w < 0, 0.0, 0.5))
+    return hp, 1.0 - hp
+
+
+def basis(v: np.ndarray, layout: Layout) -> np.ndarray:
+    """Nonlinearity basis (…, 3, T) for normalised projections v (…, 3)."""
+    f, n = layout.form, layout.degree
+    if layout.n_terms == 0:
+        return np.zeros(v.shape + (0,))
+    if f == "own-sign":
+        w = v
+    else:
+        w = v[..., list(PRINTED_SWITCH)]
+    hp, hn = _heaviside(w, f == "blend")
+    cols = []
+    if f == "own-sign":
+        cols.append(np.abs(v))
+    elif f in ("printed", "blend"):
+        sg = hp - hn
+        cols += [sg, v * sg]
+    k0 = 0 if f == "paper" else 2
+    for k in range(k0, n + 1):
+        vk = v**k
+        cols += [vk * hp, vk * hn]
+    return np.stack(cols, -1)
+
+
+def apply_batch(params: np.ndarray, raw: np.ndarray, layout: Layout) -> np.ndarray:
+    """Calibrated vectors (B, N, 3) for parameter vectors (B, P) and raw counts (N, 3)."""
+    p = np.atleast_2d(params)
+    bias, scale, g = p[:, None, 0:3], p[:, None, 3:6], p[:, 6:12]
+    u = (raw[None, :, :] - bias) / scale
+    u0, u1, u2 = u[..., 0], u[..., 1], u[..., 2]
+    gg = [g[:, k, None] for k in range(6)]
+    v = np.stack([u0 + gg[0] * u1 + gg[1] * u2,
+                  gg[2] * u0 + u1 + gg[3] * u2,
+                  gg[4] * u0 + gg[5] * u1 + u2], -1)
+    t = layout.n_terms
+    if t:
+        c = p[:, N_LINEAR:].reshape(-1, 1, 3, t)
+        v = v + np.sum(basis(v, layout) * c, -1)
+    return v
+
+
+@dataclass
+class TriadModel:
+    """A fitted triad: the parameter vector and its layout, with JSON I/O."""
+
+    layout: Layout
+    params: np.ndarray
+    covariance: np.ndarray | None = field(default=None, repr=False)
+
+    @classmethod
+    def nominal(cls, scale: float, layout: Layout = Layout()) -> "TriadModel":
+        p = np.zeros(layout.n_params)
+        p[3:6] = scale
+        return cls(layout, p)
+
+    @property
+    def bias(self) -> np.ndarray:
+        return self.params[0:3]
+
+    @property
+    def scale(self) -> np.ndarray:
+        return self.params[3:6]
+
+    @property
+    def nonorthogonality(self) -> np.ndarray:
+        return self.params[6:12]
+
+    @property
+    def nl_coefficients(self) -> np.ndarray:
+        return self.params[N_LINEAR:].reshape(3, self.layout.n_terms)
+
+    def apply(self, raw: np.ndarray) -> np.ndarray:
+        """Normalised projections (N, 3) of raw counts (N, 3)."""
+        raw = np.atleast_2d(np.asarray(raw, float))
+        return apply_batch(self.params, raw, self.layout)[0]
+
+    def with_layout(self, layout: Layout) -> "TriadModel":
+        """The same linear part under another nonlinearity layout (terms start at zero)."""
+        p = np.zeros(layout.n_params)
+        p[:N_LINEAR] = self.params[:N_LINEAR]
+        if layout == self.layout:
+            p = self.params.copy()
+        return TriadModel(layout, p)
+
+    def nonlinearity_curves(self, n: int = 101) -> dict:
+        """N(v) of each axis along its own projection, per half-space of the switching axis.
+
+        For the printed forms the switching axis is set to ±0.5 (a representative point in
+        each half-space); for own-sign the halves are v > 0 and v < 0.
+        """
+        out: dict = {}
+        s = np.linspace(-1, 1, n)
+        for ax, name in enumerate("xyz"):
+            curves = {}
+            for half, sgn in (("positive", 1.0), ("negative", -1.0)):
+                v = np.zeros((n, 3))
+                v[:, ax] = s
+                if self.layout.form == "own-sign":
+                    keep = s * sgn >= 0
+                else:
+                    v[:, PRINTED_SWITCH[ax]] = 0.5 * sgn if PRINTED_SWITCH[ax] != ax else v[:, ax]
+                    keep = np.ones(n, bool)
+                corr = (np.sum(basis(v, self.layout) * self.nl_coefficients[None], -1)[:, ax]
+                        if self.layout.n_terms else np.zeros(n))
+                curves[half] = (s[keep].tolist(), corr[keep].tolist())
+            out[name] = curves
+        return out
+
+    def to_json(self) -> dict:
+        return {
+            "bias": self.bias.tolist(),
+            "scale": self.scale.tolist(),
+            "nonorthogonality": self.nonorthogonality.tolist(),
+            "nonlinearity": {
+                "form": self.layout.form,
+                "degree": self.layout.degree,
+                "terms": self.layout.term_names,
+                "coefficients": self.nl_coefficients.tolist(),
+            },
+        }
+
+    @classmethod
+    def from_json(cls, d: dict) -> "TriadModel":
+        nl = d.get("nonlinearity", {}) or {}
+        layout = Layout(nl.get("form", "none"), int(nl.get("degree", 0)))
+        coef = np.asarray(nl.get("coefficients", []), float).reshape(3, layout.n_terms)
+        p = np.concatenate([np.asarray(d["bias"], float), np.asarray(d["scale"], float),
+                            np.asarray(d["nonorthogonality"], float), coef.ravel()])
+        if p.shape != (layout.n_params,):
+            raise ValueError("coefficient counts do not match the nonlinearity layout")
+        return cls(layout, p)

@@ -1,0 +1,48 @@
+"""The solvers: ours (hybrid.py) and the paper's gradient descent (gradient.py).
+
+`solve(session)` is the one entry point for the CLI, the workflow controller and tests;
+progress is reported through a callback and a cancel callable stops it between steps.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+from ..calibration import Calibration
+from ..session import Session
+from .data import prepare
+
+
+@dataclass
+class SolveOptions:
+    solver: str = "hybrid"          # "hybrid" (ours) or "gradient" (the paper's procedure)
+    coupled: bool | None = None     # None: keep the coupled refinement only if validation prefers it
+    nonlinearity: bool = True       # False: the linear model only (for comparisons)
+
+
+def solve(session: Session, options: SolveOptions | None = None,
+          progress: Callable[[float, str], None] | None = None,
+          cancel: Callable[[], bool] | None = None, file: str = "<session>") -> Calibration:
+    """Calibrate a session. Raises SessionError (unusable data), SolveError, SolveCancelled."""
+    opts = options or SolveOptions()
+    prog = progress or (lambda f, m: None)
+    d = prepare(session, file)
+    probe = dict(session.probe)
+    if opts.solver == "gradient":
+        from .gradient import solve_gradient
+        cal = solve_gradient(d, probe, prog, cancel)
+    elif opts.solver == "hybrid":
+        from . import select
+        from .hybrid import solve_hybrid
+        ac = select.ACCEL_CANDIDATES if opts.nonlinearity else select.ACCEL_CANDIDATES[:1]
+        mc = select.MAG_CANDIDATES if opts.nonlinearity else select.MAG_CANDIDATES[:1]
+        cal = solve_hybrid(d, probe, prog, cancel, opts.coupled, ac, mc)
+    else:
+        raise ValueError(f"unknown solver {opts.solver!r}")
+    cal.session = {"operator": session.operator, "site": session.site, "started_utc": session.started_utc,
+                   "positions": len(session.positions)}
+    return cal
+
+
+__all__ = ["solve", "SolveOptions", "Calibration"]

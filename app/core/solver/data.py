@@ -1,0 +1,122 @@
+"""The solver's view of a session: mean frames per position and what is known of each."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import angles as ang
+from ..errors import SessionError, SolveError
+from ..plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY
+from ..session import ADC_LIMIT, SENSOR_COLUMNS, Session
+
+#: stage-1 plane p: (in-plane axes, axis perpendicular to g)
+PLANE_AXES = {0: ((0, 1), 2), 1: ((0, 2), 1), 2: ((1, 2), 0)}
+
+
+@dataclass
+class SolveData:
+    """Arrays over the calibration positions (stage 1 then stage 2, session order)."""
+
+    ids: list[str]
+    stage: np.ndarray          # 'A' / 'M'
+    plane: np.ndarray          # 0, 1, 2 for stage 1, -1 otherwise
+    ra: np.ndarray             # (N, 3) mean accelerometer counts
+    rm: np.ndarray             # (N, 3) mean magnetometer counts
+    ref_az: np.ndarray         # (N,) limb reading, degrees
+    nominal: np.ndarray        # (N, 3) nominal zenith, azimuth, toolface
+    noise: np.ndarray          # (N, 6) sample standard deviation per channel (counts)
+    n_samples: np.ndarray      # (N,)
+    temp: np.ndarray           # (N,) mean board temperature (nan if absent)
+    dip_deg: float | None      # site dip when the session gives one
+    ver_ids: list[str]
+    ver_raw: np.ndarray        # (V, 6) verification mean frames
+    ver_ref: np.ndarray        # (V, 2) reference zenith (quadrant), limb azimuth
+
+    def subset(self, keep: np.ndarray) -> "SolveData":
+        k = np.asarray(keep)
+        return SolveData(
+            ids=[i for i, m in zip(self.ids, k) if m], stage=self.stage[k], plane=self.plane[k],
+            ra=self.ra[k], rm=self.rm[k], ref_az=self.ref_az[k], nominal=self.nominal[k], noise=self.noise[k],
+            n_samples=self.n_samples[k], temp=self.temp[k], dip_deg=self.dip_deg,
+            ver_ids=self.ver_ids, ver_raw=self.ver_raw, ver_ref=self.ver_ref)
+
+    @property
+    def is_a(self) -> np.ndarray:
+        return self.stage == "A"
+
+    @property
+    def n(self) -> int:
+        return len(self.ids)
+
+
+def prepare(session: Session, file: str = "<session>") -> SolveData:
+    """Check that a session can be calibrated and reduce it to the solver's arrays.
+
+    Raises SessionError for data that are unusable as given (a missing stage-1 plane,
+    saturated channels) and SolveError where the session is simply too thin.
+    """
+    cols = session.columns
+    idx = [cols.index(c) for c in SENSOR_COLUMNS]
+    ti = cols.index("temp_c") if "temp_c" in cols else None
+    rows = []
+    for i, p in enumerate(session.positions):
+        s = p.samples[:, idx]
+        sat = np.abs(s) >= ADC_LIMIT
+        if sat.any():
+            j, c = np.argwhere(sat)[0]
+            raise SessionError(file, f"positions[{i}].samples[{j}]",
+                               f"channel {SENSOR_COLUMNS[c]} of {p.id} is saturated ({s[j, c]:.0f} counts, "
+                               f"limit ±{ADC_LIMIT}): the probe or its range is not usable there")
+        rows.append((i, p, s))
+    cal = [(i, p, s) for i, p, s in rows if p.stage in (STAGE_ACCEL, STAGE_MAG)]
+    ver = [(i, p, s) for i, p, s in rows if p.stage == STAGE_VERIFY]
+    for plane in range(3):
+        have = sorted(p.step for _, p, _ in cal if p.stage == STAGE_ACCEL and p.plane == plane)
+        if len(have) < 6:
+            missing = [f"A{plane}-{j}" for j in range(8) if j not in have]
+            raise SessionError(file, "positions",
+                               f"stage-1 plane {plane} has {len(have)} of 8 positions (missing {', '.join(missing)}); "
+                               "at least 6 are needed")
+    n_mag = sum(1 for _, p, _ in cal if p.stage == STAGE_MAG)
+    if n_mag < 12:
+        raise SessionError(file, "positions", f"stage 2 has {n_mag} of 24 magnetometer positions; at least 12 are needed")
+
+    def temp_of(p) -> float:
+        if ti is None:
+            return float("nan")
+        t = p.samples[:, ti]
+        t = t[np.isfinite(t)]
+        return float(t.mean()) if t.size else float("nan")
+
+    site_dip = session.site.get("dip_deg") if isinstance(session.site, dict) else None
+    return SolveData(
+        ids=[p.id for _, p, _ in cal],
+        stage=np.array(["A" if p.stage == STAGE_ACCEL else "M" for _, p, _ in cal]),
+        plane=np.array([p.plane if p.stage == STAGE_ACCEL else -1 for _, p, _ in cal]),
+        ra=np.array([s[:, :3].mean(0) for _, _, s in cal]),
+        rm=np.array([s[:, 3:].mean(0) for _, _, s in cal]),
+        ref_az=np.array([float(p.reference.get("azimuth_deg") if p.reference.get("azimuth_deg") is not None
+                               else p.nominal["azimuth_deg"]) for _, p, _ in cal]),
+        nominal=np.array([[p.nominal["zenith_deg"], p.nominal["azimuth_deg"], p.nominal["toolface_deg"]]
+                          for _, p, _ in cal]),
+        noise=np.array([s.std(0, ddof=1) if len(s) > 1 else np.full(6, np.nan) for _, _, s in cal]),
+        n_samples=np.array([len(s) for _, _, s in cal]),
+        temp=np.array([temp_of(p) for _, p, _ in cal]),
+        dip_deg=float(site_dip) if site_dip is not None else None,
+        ver_ids=[p.id for _, p, _ in ver],
+        ver_raw=np.array([s.mean(0) for _, _, s in ver]).reshape(-1, 6),
+        ver_ref=np.array([[np.nan if p.reference.get("zenith_deg") is None else p.reference["zenith_deg"],
+                           p.reference.get("azimuth_deg", np.nan)] for _, p, _ in ver], float).reshape(-1, 2),
+    )
+
+
+def nominal_vectors(d: SolveData, dip_deg: float) -> tuple[np.ndarray, np.ndarray]:
+    """Gravity and field the plan says each position should show (Δα taken as 0)."""
+    return ang.vectors_from_angles(d.nominal[:, 0], d.ref_az, d.nominal[:, 2], dip_deg)
+
+
+def require(cond: bool, gate: str, message: str, positions: list[str] | None = None) -> None:
+    if not cond:
+        raise SolveError(gate, message, positions)

@@ -1,0 +1,167 @@
+"""Our solver: the hybrid method as well-posed least squares, validated at every choice.
+
+1. initial solution (eq. 1) from the extreme points;
+2. preliminary fits that find misplaced positions (quality gates) and set them aside;
+3. accelerometer model chosen by cross-validation (form, degree, ridge) on eq. 3–4;
+4. magnetometer model chosen the same way on eq. 6 plus total field and dip;
+5. coupled refinement of both triads, kept only if held-out positions say it helps;
+6. covariance, propagated angle uncertainty, per-position fit table, verification.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+from .. import angles as ang
+from ..calibration import Calibration
+from ..errors import SolveError
+from ..model import Layout, TriadModel, apply_batch
+from . import accel, gates, joint, lsq, mag, select
+from .data import PLANE_AXES, SolveData
+from .report import finish
+
+Progress = Callable[[float, str], None]
+
+
+def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[gates.GateFailure]]:
+    """Fit a modest model, set aside positions that stand far above the rest."""
+    cand = select.Candidate(Layout("own-sign", 2), 0.01)
+    failures: list[gates.GateFailure] = []
+    for _ in range(int(tol["max_outliers"]) + 1):
+        x0 = accel.initial_solution(d, cancel)
+        x, r, _ = select.fit_accel(d, cand, x0, cancel)
+        labels = accel.residual_labels(d)
+        worst = gates.worst_position(gates.per_position_max(labels, r[: len(labels)]),
+                                     tol["accel_outlier_floor_g"], tol["outlier_sigma"])
+        if worst is None:
+            return d, failures
+        pid, val = worst
+        failures.append(gates.GateFailure(
+            "misplaced position",
+            f"{pid} does not fit its plane: residual {val:.2e} g ({np.degrees(val):.2f}°) — "
+            "probably set at the wrong toolface mark or zenith; redo it", [pid]))
+        d = d.subset(np.array([i != pid for i in d.ids]))
+    raise SolveError("misplaced positions", "too many positions do not fit their planes: "
+                     + ", ".join(f.positions[0] for f in failures), [f.positions[0] for f in failures])
+
+
+def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict, cancel
+                ) -> tuple[np.ndarray, list[gates.GateFailure]]:
+    """Same for the magnetometer conditions; returns a keep-mask over d."""
+    cand = select.Candidate(Layout("own-sign", 2), 0.01)
+    keep = np.ones(d.n, bool)
+    failures: list[gates.GateFailure] = []
+    cd = np.cos(np.radians(dip0))
+    for _ in range(int(tol["max_outliers"]) + 1):
+        dk, gk = d.subset(keep), g[keep]
+        band = mag.band_mask(gk)
+        x0 = mag.initial(dk, gk, dip0)
+        x, r, _ = select.fit_mag(dk, gk, cand, x0, band, cd, cancel)
+        labels = mag.residual_labels(dk, band)
+        rr = r[: len(labels)]
+        az_deg = {pid: abs(float(v)) / cd * 57.29578 for (pid, k), v in zip(labels, rr) if k == "azimuth"}
+        field = gates.per_position_max(labels, rr, {"total", "dip"})
+        w_az = gates.worst_position(az_deg, tol["azimuth_outlier_floor_deg"], tol["outlier_sigma"])
+        w_f = gates.worst_position(field, tol["mag_outlier_floor"], tol["outlier_sigma"])
+        if w_az is None and w_f is None:
+            return keep, failures
+        if w_az is not None:
+            pid, val = w_az
+            msg = (f"{pid}: azimuth misfit {val:.2f}° against the limb — probably the azimuth limb was not "
+                   "at the asked setting; redo it")
+        else:
+            pid, val = w_f
+            msg = (f"{pid}: field magnitude or dip off by {val:.2e} — a magnetic object near the stand "
+                   "or a wrong position; redo it")
+        failures.append(gates.GateFailure("misplaced position", msg, [pid]))
+        keep &= np.array([i != pid for i in d.ids])
+    raise SolveError("misplaced positions", "too many positions disagree with the limb: "
+                     + ", ".join(f.positions[0] for f in failures), [f.positions[0] for f in failures])
+
+
+def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled: bool | None = None,
+                 accel_candidates=select.ACCEL_CANDIDATES, mag_candidates=select.MAG_CANDIDATES) -> Calibration:
+    tol = gates.tolerances()
+    dip0 = d.dip_deg if d.dip_deg is not None else 72.0
+    cd = np.cos(np.radians(dip0))
+    d_full = d
+    progress(0.02, "initial solution")
+    x_init = accel.initial_solution(d, cancel)
+    if not np.all(np.isfinite(x_init)) or np.any(np.abs(x_init[3:6]) < 1.0):
+        raise SolveError("initial solution", "the stage-1 positions do not span the accelerometer axes "
+                         "(did the probe move between positions?)")
+    d, failures = _prelim_accel(d, tol, cancel)
+
+    progress(0.08, "accelerometer model selection")
+    scores_a = []
+    x_init = accel.initial_solution(d, cancel)
+    for k, cand in enumerate(accel_candidates):
+        x, _, _ = select.fit_accel(d, cand, x_init, cancel)
+        scores_a.append((select.cv_accel(d, cand, x, cancel), k, x))
+        progress(0.08 + 0.35 * (k + 1) / len(accel_candidates), f"accelerometer model {cand.describe()}")
+    _, ka, xa = min(scores_a, key=lambda s: s[0])
+    ca = accel_candidates[ka]
+    g_all = apply_batch(xa, d.ra, ca.layout)[0]
+
+    keep, mfail = _prelim_mag(d, g_all, dip0, tol, cancel)
+    failures += mfail
+    if not keep.all():
+        d = d.subset(keep)
+        xa, _, _ = select.fit_accel(d, ca, xa, cancel)
+        g_all = apply_batch(xa, d.ra, ca.layout)[0]
+    band = mag.band_mask(g_all)
+    if band.sum() < 8:
+        raise SolveError("azimuth coverage", f"only {band.sum()} positions lie in the azimuth band "
+                         f"{ang.AZIMUTH_BAND_DEG[0]}°–{ang.AZIMUTH_BAND_DEG[1]}°; at least 8 are needed")
+
+    progress(0.45, "magnetometer model selection")
+    m_init = mag.initial(d, g_all, dip0)
+    scores_m = []
+    for k, cand in enumerate(mag_candidates):
+        x, _, _ = select.fit_mag(d, g_all, cand, m_init, band, cd, cancel)
+        scores_m.append((select.cv_mag(d, g_all, cand, x, band, cd, cancel), k, x))
+        progress(0.45 + 0.3 * (k + 1) / len(mag_candidates), f"magnetometer model {cand.describe()}")
+    _, km, xm = min(scores_m, key=lambda s: s[0])
+    cm = mag_candidates[km]
+
+    progress(0.78, "coupled refinement")
+    score_two = score_joint = None
+    use_joint = False
+    if coupled is not False:
+        score_two = joint.heldout_score(d, ca, cm, xa, xm, cd, False, cancel)
+        score_joint = joint.heldout_score(d, ca, cm, xa, xm, cd, True, cancel)
+        use_joint = coupled is True or score_joint < score_two
+    if use_joint:
+        xa, xm, r, jac = joint.fit(d, ca, cm, xa, xm, band, cd, cancel)
+        cov_full = lsq.covariance(jac, r)
+    else:
+        def fun(p):
+            return joint.residuals(p, d, ca, cm, band, cd)
+        x = np.concatenate([xa, xm])
+        step = np.concatenate([accel.steps(ca.layout, xa), mag.steps(cm.layout, xm)])
+        jac = lsq.jacobian(fun, x, step)
+        r = fun(x[None])[0]
+        cov_full = lsq.covariance(jac, r)
+
+    method = {
+        "name": "hybrid",
+        "solver": "Levenberg–Marquardt least squares on signed residuals, batched finite-difference Jacobian",
+        "accelerometer": {**ca.to_json(), "terms": ca.layout.term_names},
+        "magnetometer": {**cm.to_json(), "terms": cm.layout.term_names},
+        "coupled_refinement": bool(use_joint),
+        "selection": {
+            "criterion": f"{select.N_FOLDS}-fold cross-validation over positions (held-out residual RMS)",
+            "accelerometer": [{"model": c.describe(), "cv_rms": s} for (s, _, _), c in zip(scores_a, accel_candidates)],
+            "magnetometer": [{"model": c.describe(), "cv_rms": s} for (s, _, _), c in zip(scores_m, mag_candidates)],
+            "coupled": {"two_step_cv_rms": score_two, "joint_cv_rms": score_joint},
+        },
+        "azimuth_band_deg": list(ang.AZIMUTH_BAND_DEG),
+    }
+    progress(0.95, "fit report")
+    na = ca.layout.n_params
+    cal = finish(d_full, set(d.ids), probe, TriadModel(ca.layout, xa), TriadModel(cm.layout, xm[:-2]), float(xm[-2]),
+                 float(xm[-1]), method, cov_full, na, failures, tol, cd)
+    progress(1.0, "done")
+    return cal

@@ -1,0 +1,66 @@
+"""Coupled refinement (method.md note 7): both triads, Δα and δ in one least-squares fit.
+
+The two-step solution fixes gravity before the magnetometers see it; here the azimuth,
+dip and total-field conditions also pull on the accelerometer coefficients. It starts
+from the two-step solution with bounded steps (a few LM evaluations) and is kept only
+where cross-validation says it predicts held-out positions better.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+from ..model import N_LINEAR, apply_batch
+from . import accel, lsq, mag
+from .data import SolveData
+from .select import Candidate, folds
+
+
+def residuals(p: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float,
+              mag_weight: float = 1.0) -> np.ndarray:
+    p = np.atleast_2d(p)
+    na = ca.layout.n_params
+    pa, pm = p[:, :na], p[:, na:]
+    g = apply_batch(pa, d.ra, ca.layout)
+    ra = accel.residuals_from_vectors(g, d)
+    rm = mag.residuals(pm, g, d, cm.layout, band, cos_dip0) * mag_weight
+    parts = [ra, rm]
+    if ca.layout.n_terms:
+        parts.append(ca.ridge * pa[:, N_LINEAR:])
+    if cm.layout.n_terms:
+        parts.append(cm.ridge * pm[:, N_LINEAR:cm.layout.n_params])
+    return np.concatenate(parts, 1)
+
+
+def fit(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarray, band: np.ndarray,
+        cos_dip0: float, cancel: Callable[[], bool] | None = None, max_nfev: int = 60
+        ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    x0 = np.concatenate([xa, xm])
+    step = np.concatenate([accel.steps(ca.layout, xa), mag.steps(cm.layout, xm)])
+    x, r, j = lsq.fit(lambda p: residuals(p, d, ca, cm, band, cos_dip0), x0, step, cancel, max_nfev)
+    na = ca.layout.n_params
+    return x[:na], x[na:], r, j
+
+
+def heldout_score(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarray,
+                  cos_dip0: float, joint: bool, cancel: Callable[[], bool] | None = None) -> float:
+    """RMS of held-out accel + mag residuals with (joint) or without the coupled step."""
+    from .select import fit_accel, fit_mag
+
+    errs = []
+    for held in folds(d.n, seed=1):
+        tr, te = d.subset(~held), d.subset(held)
+        a, _, _ = fit_accel(tr, ca, xa, cancel, max_nfev=40)
+        g = apply_batch(a, tr.ra, ca.layout)[0]
+        band = mag.band_mask(g)
+        m, _, _ = fit_mag(tr, g, cm, xm, band, cos_dip0, cancel, max_nfev=40)
+        if joint:
+            a, m, _, _ = fit(tr, ca, cm, a, m, band, cos_dip0, cancel, max_nfev=30)
+        gt = apply_batch(a, te.ra, ca.layout)
+        ra = accel.residuals_from_vectors(gt, te)[0]
+        rm = mag.residuals(m[None], gt, te, cm.layout, mag.band_mask(gt[0]), cos_dip0)[0]
+        errs.append(np.concatenate([ra, rm]))
+    e = np.concatenate(errs)
+    return float(np.sqrt(np.mean(e**2)))

@@ -1,0 +1,48 @@
+"""Least squares with a batched forward-difference Jacobian (one numpy call per Jacobian)."""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from ..errors import SolveCancelled
+
+BatchFun = Callable[[np.ndarray], np.ndarray]  # (B, P) -> (B, M)
+
+
+def fit(fun: BatchFun, x0: np.ndarray, step: np.ndarray, cancel: Callable[[], bool] | None = None,
+        max_nfev: int = 200) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Minimise ‖fun(x)‖²; returns (x, residuals, Jacobian at x)."""
+    step = np.asarray(step, float)
+
+    def f(x: np.ndarray) -> np.ndarray:
+        if cancel is not None and cancel():
+            raise SolveCancelled()
+        return fun(x[None])[0]
+
+    def jac(x: np.ndarray) -> np.ndarray:
+        return jacobian(fun, x, step)
+
+    res = least_squares(f, np.asarray(x0, float), jac=jac, method="lm", max_nfev=max_nfev,
+                        xtol=1e-10, ftol=1e-12, gtol=1e-12)
+    return res.x, res.fun, res.jac
+
+
+def jacobian(fun: BatchFun, x: np.ndarray, step: np.ndarray) -> np.ndarray:
+    """Forward-difference Jacobian (M, P), all perturbations evaluated in one batch."""
+    xs = np.vstack([x[None], x[None] + np.diag(step)])
+    fx = fun(xs)
+    return ((fx[1:] - fx[0]) / step[:, None]).T
+
+
+def covariance(jac: np.ndarray, resid: np.ndarray) -> np.ndarray:
+    """Coefficient covariance σ²(JᵀJ)⁻¹ with σ² the residual variance (pseudo-inverse)."""
+    m, n = jac.shape
+    dof = max(m - n, 1)
+    s2 = float(resid @ resid) / dof
+    u, s, vt = np.linalg.svd(jac, full_matrices=False)
+    tol = s.max() * max(m, n) * np.finfo(float).eps * 1e3
+    inv = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0) ** 2, 0.0)
+    return s2 * (vt.T * inv) @ vt

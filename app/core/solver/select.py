@@ -1,0 +1,118 @@
+"""Model order and regularisation chosen by K-fold cross-validation over positions.
+
+method.md notes 2–4: the nonlinearity terms the data cannot tell apart are left out or
+regularised (a ridge on the coefficients), and which form, degree and ridge weight are
+used is decided on positions held out of the fit — never on the fit residual itself.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from ..model import N_LINEAR, Layout, apply_batch
+from . import accel, lsq, mag
+from .data import SolveData
+
+
+@dataclass(frozen=True)
+class Candidate:
+    layout: Layout
+    ridge: float = 0.0
+
+    def describe(self) -> str:
+        return self.layout.describe() + (f", ridge {self.ridge:g}" if self.layout.n_terms else "")
+
+    def to_json(self) -> dict:
+        return {"form": self.layout.form, "degree": self.layout.degree, "ridge": self.ridge}
+
+
+ACCEL_CANDIDATES = (
+    Candidate(Layout()),
+    Candidate(Layout("own-sign", 2), 0.01),
+    Candidate(Layout("own-sign", 3), 0.003),
+    Candidate(Layout("own-sign", 3), 0.01),
+    Candidate(Layout("own-sign", 3), 0.03),
+    Candidate(Layout("own-sign", 4), 0.01),
+    Candidate(Layout("own-sign", 4), 0.03),
+    Candidate(Layout("printed", 3), 0.01),
+    Candidate(Layout("blend", 3), 0.01),
+)
+MAG_CANDIDATES = (
+    Candidate(Layout()),
+    Candidate(Layout("own-sign", 2), 0.01),
+    Candidate(Layout("own-sign", 3), 0.01),
+    Candidate(Layout("own-sign", 3), 0.03),
+    Candidate(Layout("printed", 3), 0.01),
+)
+N_FOLDS = 6
+
+
+def folds(n: int, k: int = N_FOLDS, seed: int = 0) -> list[np.ndarray]:
+    """Boolean masks of held-out positions; a fixed shuffle so planes and steps mix."""
+    perm = np.random.default_rng(seed).permutation(n)
+    return [np.isin(np.arange(n), perm[i::k]) for i in range(k)]
+
+
+def _ridge_rows(p: np.ndarray, lo: int, hi: int, ridge: float) -> np.ndarray:
+    return ridge * p[:, lo:hi]
+
+
+def fit_accel(d: SolveData, cand: Candidate, x0: np.ndarray, cancel: Callable[[], bool] | None = None,
+              max_nfev: int = 200) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    lay = cand.layout
+    x = np.zeros(lay.n_params)
+    x[:N_LINEAR] = x0[:N_LINEAR]
+    if len(x0) == lay.n_params:
+        x = x0.copy()
+
+    def fun(p: np.ndarray) -> np.ndarray:
+        r = accel.residuals(p, d, lay)
+        return np.concatenate([r, _ridge_rows(p, N_LINEAR, lay.n_params, cand.ridge)], 1) if lay.n_terms else r
+
+    return lsq.fit(fun, x, accel.steps(lay, x), cancel, max_nfev)
+
+
+def fit_mag(d: SolveData, g: np.ndarray, cand: Candidate, x0: np.ndarray, band: np.ndarray, cos_dip0: float,
+            cancel: Callable[[], bool] | None = None, max_nfev: int = 200
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    lay = cand.layout
+    x = np.zeros(mag.n_params(lay))
+    x[:N_LINEAR] = x0[:N_LINEAR]
+    x[-2:] = x0[-2:]
+    if len(x0) == len(x):
+        x = x0.copy()
+    g1 = g[None]
+
+    def fun(p: np.ndarray) -> np.ndarray:
+        r = mag.residuals(p, g1, d, lay, band, cos_dip0)
+        return np.concatenate([r, _ridge_rows(p, N_LINEAR, lay.n_params, cand.ridge)], 1) if lay.n_terms else r
+
+    return lsq.fit(fun, x, mag.steps(lay, x), cancel, max_nfev)
+
+
+def cv_accel(d: SolveData, cand: Candidate, x_full: np.ndarray, cancel: Callable[[], bool] | None = None) -> float:
+    """RMS of held-out plane and norm residuals (units of g)."""
+    errs = []
+    for held in folds(d.n):
+        x, _, _ = fit_accel(d.subset(~held), cand, x_full, cancel, max_nfev=40)
+        errs.append(accel.residuals(x[None], d.subset(held), cand.layout)[0])
+    e = np.concatenate(errs)
+    return float(np.sqrt(np.mean(e**2)))
+
+
+def cv_mag(d: SolveData, g: np.ndarray, cand: Candidate, x_full: np.ndarray, band: np.ndarray, cos_dip0: float,
+           cancel: Callable[[], bool] | None = None) -> float:
+    """RMS of held-out azimuth (× cos δ), total-field and dip residuals (units of the field)."""
+    errs = []
+    for held in folds(d.n):
+        x, _, _ = fit_mag(d.subset(~held), g[~held], cand, x_full, band[~held], cos_dip0, cancel, max_nfev=40)
+        errs.append(mag.residuals(x[None], g[held][None], d.subset(held), cand.layout, band[held], cos_dip0)[0])
+    e = np.concatenate(errs)
+    return float(np.sqrt(np.mean(e**2)))
+
+
+def accel_vectors(x: np.ndarray, raw: np.ndarray, layout: Layout) -> np.ndarray:
+    return apply_batch(x, raw, layout)[0]
