@@ -1,0 +1,143 @@
+"""`inclical replay REC --headless -o OUT`: a recording drives the wizard controller.
+
+The recorded sentences go through the parser, the stability detector and the same
+controller as a live port, as fast as possible. Capture events replay the operator's
+choices (position, reference, override reason); a recording without them runs in auto
+mode: plan order, each position captured at the first still window after the probe has
+moved to it, with the plan's limb reading. The end is `solve_to_dir`, as `inclical solve`.
+A recording that ends before the 48 calibration positions are captured says where, and
+the command exits 3.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from ..core.errors import SessionError
+from ..core.plan import STAGE_ACCEL, STAGE_MAG
+from ..probe.frames import Frame, LinkState
+from .controller import CaptureRefused, SessionDetails, Step, WorkflowController
+from .recfile import Recording, read_recording
+
+#: frames fed to the controller at a time in auto mode (a quarter second at 20 frames/s)
+BATCH = 5
+
+
+class _ReplayLink:
+    """A FrameSource whose frames the replay pushes itself; always streaming."""
+
+    state = LinkState.STREAMING
+
+    def start(self) -> None:
+        pass
+
+    def stop(self) -> None:
+        pass
+
+    def poll(self, max_frames: int | None = None) -> list[Frame]:
+        return []
+
+
+def _details(rec: Recording, verification: bool) -> SessionDetails:
+    probe = rec.header.get("probe") or {}
+    site = rec.header.get("site") or {}
+    return SessionDetails(
+        probe_model=str(probe.get("model") or "unknown"), probe_serial=str(probe.get("serial") or "unknown"),
+        operator=str(rec.header.get("operator") or "replay"), stand=str(site.get("stand", "")),
+        site_name=str(site.get("name", "")), latitude_deg=site.get("latitude_deg"),
+        longitude_deg=site.get("longitude_deg"), total_field_nt=site.get("total_field_nt"),
+        dip_deg=site.get("dip_deg"), verification=verification,
+        date=str(rec.header.get("started_utc", ""))[:10] or SessionDetails().date)
+
+
+def replay_to_session(rec: Recording, session_path: Path, controller: WorkflowController | None = None
+                      ) -> tuple[WorkflowController, str | None]:
+    """Drive a controller through the recording; returns it and, if it ended early, where."""
+    c = controller or WorkflowController()
+    events = [it for it in rec.items if it.kind == "event" and it.event.get("event") == "capture"]
+    auto = not events
+    details = _details(rec, verification=not auto)
+    c.attach_source(_ReplayLink(), timer=False)
+    c.connection_done()
+    if session_path.exists():
+        session_path.unlink()  # the replay's own output: made afresh each run
+    c.new_session(details, session_path, started_utc=rec.header.get("started_utc") or None, t_offset=0.0)
+    c.auto_capture = auto
+    batch: list[Frame] = []
+    last_t = 0.0
+    for it in rec.items:
+        if c.step != Step.CAPTURE:
+            break
+        if it.kind == "frame":
+            batch.append(it.frame)
+            last_t = it.t
+            if len(batch) >= BATCH:
+                c.feed(batch)
+                batch = []
+            continue
+        if it.kind != "event":
+            continue
+        c.feed(batch)
+        batch = []
+        ev = it.event
+        if ev.get("event") == "note":
+            c.logMessage.emit(str(ev.get("text", "")))
+        elif ev.get("event") == "capture":
+            _replay_capture(c, rec, it.line, ev)
+    c.feed(batch)
+    missing = c.missing((STAGE_ACCEL, STAGE_MAG))
+    if missing:
+        n_done = 48 - len(missing)
+        where = (f"{rec.path}: the recording ends at t={last_t:.1f} s (line {rec.last_line}) with "
+                 f"{n_done} of 48 calibration positions captured; next missing: {missing[0]}")
+        return c, where
+    return c, None
+
+
+def _replay_capture(c: WorkflowController, rec: Recording, line: int, ev: dict) -> None:
+    pid = ev.get("position")
+    try:
+        c.planned(str(pid))
+    except KeyError:
+        raise SessionError(str(rec.path), f"line {line}", f"capture event names an unknown position {pid!r}") from None
+    ref = ev.get("reference")
+    if ref is not None and not isinstance(ref, dict):
+        raise SessionError(str(rec.path), f"line {line}.reference", "expected an object")
+    if c.current is None or c.current.id != pid or c.step != Step.CAPTURE:
+        c.goto(str(pid))
+    if ref and ref.get("zenith_deg") is not None:
+        c.set_quadrant(float(ref["zenith_deg"]))
+    try:
+        c.capture(override_reason=ev.get("override_reason"), reference=ref, replayed=True)
+    except CaptureRefused as e:
+        raise SessionError(str(rec.path), f"line {line}", f"capture of {pid} cannot be replayed: {e}") from None
+
+
+def cmd_replay(args: argparse.Namespace) -> int:
+    """The CLI entry: exit 0 accepted, 2 bad recording, 3 gates failed or recording short."""
+    if not args.headless:
+        print("inclical replay: only --headless is supported; open the GUI with `inclical gui` instead",
+              file=sys.stderr)
+        return 2
+    from PySide6.QtCore import QCoreApplication
+
+    _app: Any = QCoreApplication.instance() or QCoreApplication([])
+    rec = read_recording(args.recording)
+    out = Path(args.output)
+    out.mkdir(parents=True, exist_ok=True)
+    c = WorkflowController(lang=getattr(args, "lang", "en") or "en")
+    try:
+        c, where = replay_to_session(rec, out / "session.json", c)
+        if where:
+            print(f"inclical replay: {where}", file=sys.stderr)
+            return 3
+        code = c.export_blocking(out)
+    finally:
+        c.shutdown()
+    n = len(c.session.positions) if c.session else 0
+    print(f"replayed {rec.path}: {n} positions captured, session {out / 'session.json'}, "
+          f"calibration {out / 'calibration.json'} ({'accepted' if code == 0 else 'gates failed'})")
+    return code
