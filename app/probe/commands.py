@@ -1,0 +1,158 @@
+"""`inclical record` and `inclical probe-sim`: a few calls into the probe layer each."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import queue
+import signal
+import sys
+import time
+from types import FrameType
+
+from ..core.errors import InclicalError
+from .frames import LinkState
+from .link import SerialLink
+from .recording import RecordingWriter
+from .simport import SimPort
+from .simprobe import FAULT_KINDS, Fault, SimulatedProbe
+
+
+class UsageError(InclicalError):
+    """A command-line value that cannot be used."""
+
+
+def _sigterm_as_interrupt() -> None:
+    def handler(signum: int, frame: FrameType | None) -> None:
+        raise KeyboardInterrupt
+    try:
+        signal.signal(signal.SIGTERM, handler)
+    except ValueError:   # not the main thread (embedded use): Ctrl-C handling is the caller's
+        pass
+
+
+def cmd_record(args: argparse.Namespace) -> int:
+    """Capture a live stream to a recording until --seconds elapse or Ctrl-C / SIGTERM."""
+    seconds = args.seconds
+    if seconds is not None and not (math.isfinite(seconds) and seconds > 0):
+        raise UsageError(f"--seconds must be a positive number, not {seconds:g}")
+    out_dir = os.path.dirname(os.path.abspath(args.output))
+    if not os.path.isdir(out_dir):
+        raise UsageError(f"{args.output}: directory {out_dir} does not exist")
+    link = SerialLink(args.port, args.baud, stall_timeout=1.0)
+    link.open()   # a missing port is the user's mistake: say so now (PortError, exit 2)
+    lines: queue.SimpleQueue = queue.SimpleQueue()
+    link.protocol.sentence_sink = lambda t, s, f: lines.put((t, s))
+    trouble = {LinkState.DISCONNECTED, LinkState.STALLED}
+    seen_trouble = [False]
+
+    def on_state(state: LinkState, detail: str) -> None:
+        if state in trouble or (seen_trouble[0] and state is LinkState.STREAMING):
+            seen_trouble[0] = True
+            lines.put((time.monotonic(), {"event": "link", "state": state.value, "detail": detail}))
+    link.add_state_listener(on_state)
+    writer = RecordingWriter(args.output, probe={}, extra={"port": args.port, "baud": args.baud})
+    deadline = math.inf if seconds is None else writer.t0 + seconds
+    _sigterm_as_interrupt()
+
+    def drain() -> None:
+        while True:
+            try:
+                t, item = lines.get_nowait()
+            except queue.Empty:
+                return
+            if t >= deadline:
+                continue
+            if isinstance(item, dict):
+                writer.write_event(writer.clock(t), item)
+            else:
+                writer.write_sentence(writer.clock(t), item)
+
+    interrupted = False
+    try:
+        link.start()
+        while time.monotonic() < deadline:
+            link.poll(timeout=min(0.05, max(0.0, deadline - time.monotonic())))
+            drain()
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        link.stop()
+        drain()
+        writer.close()
+    st = link.stats()
+    rej = ", ".join(f"{k} {v}" for k, v in st["rejected"].items() if v) or "none"
+    print(f"inclical record: {writer.sentences} sentences ({st['frames']} frames; rejected: {rej}; "
+          f"lost {st['lost']}; disconnects {st['disconnects']}) to {args.output}"
+          + (" (interrupted)" if interrupted else ""), file=sys.stderr)
+    return 0
+
+
+_SIM_HELP = ("commands on stdin: goto ZENITH AZIMUTH TOOLFACE | fault KIND [SECONDS|COUNT] "
+             f"(KIND: {', '.join(FAULT_KINDS)}) | quit")
+
+
+def _sim_command(line: str, probe: SimulatedProbe) -> str | None:
+    """Run one stdin command; returns a reply line, or None to quit."""
+    words = line.split()
+    if not words:
+        return ""
+    cmd, rest = words[0].lower(), words[1:]
+    try:
+        if cmd in ("quit", "exit"):
+            return None
+        if cmd == "goto" and len(rest) == 3:
+            z, a, t = (float(w) for w in rest)
+            settled = probe.command_attitude(z, a, t)
+            return f"moving to {z:g}/{a:g}/{t:g}, settled in {settled - probe.t:.1f} s"
+        if cmd == "fault" and 1 <= len(rest) <= 2:
+            kind = rest[0]
+            if kind not in FAULT_KINDS:
+                return f"unknown fault {kind!r}; {_SIM_HELP}"
+            if len(rest) == 2:
+                v = float(rest[1])
+                f = Fault(kind, count=int(v)) if kind in ("bad_checksum", "drop") else Fault(kind, duration_s=v)
+            else:
+                f = Fault(kind)
+            probe.inject(f)
+            return f"injected {kind}"
+    except ValueError as e:
+        return f"bad command {line.strip()!r}: {e}"
+    return _SIM_HELP
+
+
+def cmd_probe_sim(args: argparse.Namespace) -> int:
+    """Serve the simulated probe on a pty (prints its path) or a loopback TCP port (prints the URL)."""
+    rate = float(args.rate)
+    if not (math.isfinite(rate) and 0 < rate <= 1000):
+        raise UsageError(f"--rate must be within (0, 1000] frames/s, not {rate:g}")
+    probe = SimulatedProbe(args.seed, rate)
+    if args.pty:
+        port = SimPort(probe, "pty")
+    else:
+        if not 0 <= args.tcp <= 65535:
+            raise UsageError(f"--tcp must be a TCP port number (0…65535), not {args.tcp}")
+        port = SimPort(probe, "tcp", tcp_port=args.tcp)
+    try:
+        port.start()
+    except OSError as e:
+        raise UsageError(f"cannot serve the simulated probe: {e.strerror or e}") from None
+    _sigterm_as_interrupt()
+    try:
+        print(port.url, flush=True)
+        where = f" ({port.device})" if port.kind == "pty" else ""
+        print(f"inclical probe-sim: probe {probe.truth.model} #{probe.truth.serial}, seed {args.seed}, "
+              f"{rate:g} frames/s on {port.url}{where}; {_SIM_HELP}", file=sys.stderr, flush=True)
+        for line in sys.stdin:
+            reply = _sim_command(line, probe)
+            if reply is None:
+                return 0
+            if reply:
+                print(reply, file=sys.stderr, flush=True)
+        while True:   # stdin closed (run in the background): serve until a signal
+            time.sleep(3600)
+    except KeyboardInterrupt:
+        return 0
+    finally:
+        port.stop()

@@ -1,0 +1,298 @@
+"""`*.inclrec` recordings (formats.md): write while streaming, read strictly, replay.
+
+A recording keeps each sentence exactly as received (so replay goes through the same
+parser and sees the same rejections) and the operator's events. The writer flushes every
+line, so a crash loses at most the line being written; the reader accepts such a torn last
+line (no line end) by ignoring it, and rejects anything else malformed with a SessionError
+naming the file, the line and what was expected.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import math
+import os
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from typing import IO, Any, NamedTuple
+
+from ..core.errors import SessionError
+from .frames import Frame, LinkState
+from .protocol import PROTOCOLS, IncAsciiV1, Protocol, make_protocol
+from .source import QueuedSource
+
+FORMAT = "inclical.recording"
+VERSION = 1
+
+
+@dataclass(frozen=True)
+class RecordedEvent:
+    """An operator event of a recording, e.g. {"event": "capture", "position": "A1-3", …}."""
+
+    t: float
+    data: dict
+
+    @property
+    def kind(self) -> str:
+        return str(self.data.get("event", ""))
+
+
+class Recording(NamedTuple):
+    """A parsed recording: `header` (dict) and `records`: (t, sentence str | event dict)."""
+
+    header: dict
+    records: list[tuple[float, str | dict]]
+
+    @property
+    def duration(self) -> float:
+        return self.records[-1][0] if self.records else 0.0
+
+    def sentences(self) -> list[tuple[float, str]]:
+        return [(t, r) for t, r in self.records if isinstance(r, str)]
+
+    def events(self) -> list[RecordedEvent]:
+        return [RecordedEvent(t, r) for t, r in self.records if isinstance(r, dict)]
+
+
+def utc_now() -> str:
+    return _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+class RecordingWriter:
+    """Append-only writer. `t` passed to the writes is seconds since the recording started.
+
+    Use `clock()` for that time from `time.monotonic()` stamps (Frame.t of a live link).
+    """
+
+    def __init__(self, path: str | os.PathLike, *, protocol: str = IncAsciiV1.name,
+                 probe: dict | None = None, started_utc: str | None = None,
+                 t0_monotonic: float | None = None, extra: dict | None = None) -> None:
+        self.path = os.fspath(path)
+        self.t0 = time.monotonic() if t0_monotonic is None else t0_monotonic
+        header = {"format": FORMAT, "version": VERSION, "protocol": protocol,
+                  "probe": dict(probe or {}), "started_utc": started_utc or utc_now()}
+        header.update(extra or {})
+        self.header = header
+        self.sentences = 0
+        self.events = 0
+        self._last_t = 0.0
+        try:
+            self._f: IO[str] | None = open(self.path, "w", encoding="utf-8", newline="\n")
+        except OSError as e:
+            raise SessionError(self.path, "", f"cannot write the recording: {e.strerror or e}") from None
+        self._f.write(json.dumps(header, ensure_ascii=False) + "\n")
+        self._f.flush()
+
+    def clock(self, t_monotonic: float) -> float:
+        """Recording time for a monotonic timestamp."""
+        return t_monotonic - self.t0
+
+    def _t(self, t: float) -> str:
+        t = max(t, self._last_t)   # never backwards, whatever the caller's clocks did
+        self._last_t = t
+        return f"{t:.4f}"
+
+    def write_sentence(self, t: float, sentence: bytes | str) -> None:
+        """A sentence as received, without its line end (non-UTF-8 bytes become U+FFFD)."""
+        s = sentence.decode("utf-8", "replace") if isinstance(sentence, bytes) else sentence
+        s = s.rstrip("\r\n")
+        if not s or s.startswith("#") or "\n" in s:
+            raise ValueError("a recorded sentence must be one non-empty line not starting with '#'")
+        assert self._f is not None, "recording is closed"
+        self._f.write(f"{self._t(t)}\t{s}\n")
+        self._f.flush()
+        self.sentences += 1
+
+    def write_event(self, t: float, event: dict) -> None:
+        """An operator event: a JSON object with an "event" key."""
+        if not isinstance(event, dict) or not isinstance(event.get("event"), str):
+            raise ValueError('an event is a dict with a string "event" key')
+        assert self._f is not None, "recording is closed"
+        self._f.write(f"{self._t(t)}\t#{json.dumps(event, ensure_ascii=False)}\n")
+        self._f.flush()
+        self.events += 1
+
+    def close(self) -> None:
+        if self._f is not None:
+            self._f.close()
+            self._f = None
+
+    def __enter__(self) -> "RecordingWriter":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _bad(file: str, where: str, problem: str) -> SessionError:
+    return SessionError(file, where, problem)
+
+
+def _check_header(h: Any, file: str) -> dict:
+    if not isinstance(h, dict):
+        raise _bad(file, "line 1", "the header must be a JSON object")
+    if h.get("format") != FORMAT:
+        raise _bad(file, "line 1: format", f'expected "{FORMAT}", got {json.dumps(h.get("format"))}')
+    v = h.get("version")
+    if not isinstance(v, int) or isinstance(v, bool) or v < 1:
+        raise _bad(file, "line 1: version", f"expected a positive integer, got {json.dumps(v)}")
+    if v > VERSION:
+        raise _bad(file, "line 1: version", f"version {v} is newer than this reader ({VERSION})")
+    p = h.get("protocol")
+    if not isinstance(p, str):
+        raise _bad(file, "line 1: protocol", f"expected a protocol name, got {json.dumps(p)}")
+    if p not in PROTOCOLS:
+        raise _bad(file, "line 1: protocol", f"unknown protocol {p!r} (known: {', '.join(PROTOCOLS)})")
+    if "probe" in h and not isinstance(h["probe"], dict):
+        raise _bad(file, "line 1: probe", "expected a JSON object")
+    if "started_utc" in h and not isinstance(h["started_utc"], str):
+        raise _bad(file, "line 1: started_utc", "expected a UTC time string")
+    return h
+
+
+def parse_recording(text: str, file: str = "<recording>") -> Recording:
+    """Parse recording text (see read_recording)."""
+    lines = text.split("\n")
+    torn = not text.endswith("\n")   # the writer died mid-line: its last line is incomplete
+    if text.endswith("\n"):
+        lines.pop()
+    if not lines or not lines[0].strip():
+        raise _bad(file, "line 1", "empty file: expected a JSON header")
+    try:
+        header = json.loads(lines[0])
+    except json.JSONDecodeError as e:
+        raise _bad(file, "line 1", f"the header is not valid JSON ({e.msg})") from None
+    _check_header(header, file)
+    records: list[tuple[float, str | dict]] = []
+    last_t = 0.0
+    for i, line in enumerate(lines[1:], start=2):
+        last = i == len(lines)
+        line = line.rstrip("\r")
+        try:
+            rec = _parse_line(line, file, i, last_t)
+        except SessionError:
+            if last and torn:
+                break
+            raise
+        last_t = rec[0]
+        records.append(rec)
+    return Recording(header, records)
+
+
+def _parse_line(line: str, file: str, i: int, last_t: float) -> tuple[float, str | dict]:
+    where = f"line {i}"
+    ts, tab, rest = line.partition("\t")
+    if not tab:
+        raise _bad(file, where, "expected '<t><TAB><sentence>' or '<t><TAB>#<json>'")
+    try:
+        t = float(ts)
+    except ValueError:
+        raise _bad(file, where, f"time {ts!r} is not a decimal number") from None
+    if not math.isfinite(t) or t < 0 or ts.strip() != ts or not ts:
+        raise _bad(file, where, f"time {ts!r} is not a non-negative decimal number")
+    if t < last_t:
+        raise _bad(file, where, f"time goes backwards ({ts} after {last_t:g})")
+    if rest.startswith("#"):
+        try:
+            ev = json.loads(rest[1:])
+        except json.JSONDecodeError as e:
+            raise _bad(file, where, f"event is not valid JSON ({e.msg})") from None
+        if not isinstance(ev, dict) or not isinstance(ev.get("event"), str):
+            raise _bad(file, where, 'an event must be a JSON object with a string "event"')
+        return t, ev
+    if not rest:
+        raise _bad(file, where, "empty sentence")
+    return t, rest
+
+
+def read_recording(path: str | os.PathLike) -> Recording:
+    """Read and validate a recording: header, and records (t, sentence str | event dict).
+
+    Raises SessionError(file, "line N…", problem) for anything malformed.
+    """
+    file = os.fspath(path)
+    try:
+        with open(file, "rb") as f:
+            raw = f.read()
+    except OSError as e:
+        raise SessionError(file, "", f"cannot read: {e.strerror or e}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = raw[:e.start].count(b"\n") + 1
+        raise SessionError(file, f"line {line}", "not UTF-8 text") from None
+    return parse_recording(text, file)
+
+
+def replay_items(recording: Recording, protocol: Protocol | None = None) -> Iterator[Frame | RecordedEvent]:
+    """Frames and events of a recording in order, as fast as possible, no threads.
+
+    Sentences go through `protocol` (default: the header's), each stamped with its recorded
+    time; the parser's counters then tell what the recording held.
+    """
+    proto = protocol or make_protocol(recording.header["protocol"])
+    for t, r in recording.records:
+        if isinstance(r, dict):
+            yield RecordedEvent(t, r)
+        else:
+            yield from proto.feed(r.encode("utf-8", "replace") + b"\r\n", t)
+
+
+class ReplaySource(QueuedSource):
+    """A recording as a FrameSource, at recorded speed (`speed`=1.0, 2.0 = twice as fast) or
+    as fast as the consumer drains (`speed`=None; never drops: the thread waits instead).
+
+    `poll()` returns frames; `poll_items()` returns frames and RecordedEvents in order —
+    use one or the other. `finished` is True once everything was queued; the state then
+    becomes DISCONNECTED (the stream has ended).
+    """
+
+    thread_name = "probe-replay"
+
+    def __init__(self, recording: Recording | str | os.PathLike, *, speed: float | None = 1.0,
+                 protocol: Protocol | None = None, queue_max: int = 10_000,
+                 notify: Callable[[], None] | None = None) -> None:
+        super().__init__(queue_max=queue_max, notify=notify, block_when_full=True)
+        self.recording = recording if isinstance(recording, Recording) else read_recording(recording)
+        self.protocol = protocol or make_protocol(self.recording.header["protocol"])
+        self.speed = speed
+        self.finished = False
+        self.events: list[RecordedEvent] = []
+
+    @property
+    def header(self) -> dict:
+        return self.recording.header
+
+    def poll(self, max_frames: int | None = None, timeout: float = 0.0) -> list[Frame]:
+        """Frames only; events met on the way are kept in `self.events`."""
+        out: list[Frame] = []
+        for x in self._take(max_frames, timeout):
+            if isinstance(x, Frame):
+                out.append(x)
+            else:
+                self.events.append(x)
+        return out
+
+    def poll_items(self, max_items: int | None = None, timeout: float = 0.0) -> list[Frame | RecordedEvent]:
+        return self._take(max_items, timeout)
+
+    def stats(self) -> dict:
+        s = self.protocol.counters.snapshot()
+        s.update(state=self.state.value, finished=self.finished, queued=self.pending())
+        return s
+
+    def _run(self) -> None:
+        start = time.monotonic()
+        self._set_state(LinkState.STREAMING)
+        for item in replay_items(self.recording, self.protocol):
+            if self._stop.is_set():
+                return
+            if self.speed:
+                delay = start + item.t / self.speed - time.monotonic()
+                if delay > 0 and self._stop.wait(delay):
+                    return
+            self._put([item])
+        self.finished = True
+        self._set_state(LinkState.DISCONNECTED, "end of recording")
