@@ -73,26 +73,43 @@ def _heaviside(w: np.ndarray, smooth: bool) -> tuple[np.ndarray, np.ndarray]:
     return hp, 1.0 - hp
 
 
-def basis(v: np.ndarray, layout: Layout) -> np.ndarray:
-    """Nonlinearity basis (…, 3, T) for normalised projections v (…, 3)."""
+def _columns(v: np.ndarray, layout: Layout) -> list[np.ndarray]:
+    """The basis terms, each shaped like v (…, 3), in term_names order."""
     f, n = layout.form, layout.degree
     if layout.n_terms == 0:
-        return np.zeros(v.shape + (0,))
+        return []
     if f == "own-sign":
-        w = v
-    else:
-        w = v[..., list(PRINTED_SWITCH)]
+        # v^k·H(v) = max(v, 0)^k and v^k·H(−v) = min(v, 0)^k (both vanish at v = 0)
+        vp, vn = np.maximum(v, 0.0), np.minimum(v, 0.0)
+        cols = [vp - vn]
+        pp, pn = vp, vn
+        for _ in range(2, n + 1):
+            pp, pn = pp * vp, pn * vn
+            cols += [pp, pn]
+        return cols
+    w = v[..., list(PRINTED_SWITCH)]
     hp, hn = _heaviside(w, f == "blend")
     cols = []
-    if f == "own-sign":
-        cols.append(np.abs(v))
-    elif f in ("printed", "blend"):
+    if f in ("printed", "blend"):
         sg = hp - hn
         cols += [sg, v * sg]
-    k0 = 0 if f == "paper" else 2
-    for k in range(k0, n + 1):
-        vk = v**k
+        vk = v
+        k0 = 2
+    else:
+        vk = np.ones_like(v)
+        cols += [hp, hn]
+        k0 = 1
+    for _ in range(k0, n + 1):
+        vk = vk * v
         cols += [vk * hp, vk * hn]
+    return cols
+
+
+def basis(v: np.ndarray, layout: Layout) -> np.ndarray:
+    """Nonlinearity basis (…, 3, T) for normalised projections v (…, 3)."""
+    cols = _columns(v, layout)
+    if not cols:
+        return np.zeros(v.shape + (0,))
     return np.stack(cols, -1)
 
 
@@ -102,14 +119,17 @@ def apply_batch(params: np.ndarray, raw: np.ndarray, layout: Layout) -> np.ndarr
     bias, scale, g = p[:, None, 0:3], p[:, None, 3:6], p[:, 6:12]
     u = (raw[None, :, :] - bias) / scale
     u0, u1, u2 = u[..., 0], u[..., 1], u[..., 2]
-    gg = [g[:, k, None] for k in range(6)]
-    v = np.stack([u0 + gg[0] * u1 + gg[1] * u2,
-                  gg[2] * u0 + u1 + gg[3] * u2,
-                  gg[4] * u0 + gg[5] * u1 + u2], -1)
+    v = np.empty_like(u)
+    v[..., 0] = u0 + g[:, 0, None] * u1 + g[:, 1, None] * u2
+    v[..., 1] = g[:, 2, None] * u0 + u1 + g[:, 3, None] * u2
+    v[..., 2] = g[:, 4, None] * u0 + g[:, 5, None] * u1 + u2
     t = layout.n_terms
     if t:
         c = p[:, N_LINEAR:].reshape(-1, 1, 3, t)
-        v = v + np.sum(basis(v, layout) * c, -1)
+        out = v.copy()
+        for k, col in enumerate(_columns(v, layout)):
+            out += col * c[..., k]
+        v = out
     return v
 
 

@@ -1,0 +1,176 @@
+"""The headless commands `simulate`, `solve` and `apply`: a few calls into the core each.
+
+`solve_to_dir` is shared by the CLI, the workstation's export and the headless replay, so
+all three write the same calibration.json and certificate for the same session.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import sys
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from . import SOFTWARE_NAME, __version__
+from .core.calibration import FORMAT as CAL_FORMAT
+from .core.calibration import VERSION as CAL_VERSION
+from .core.calibration import Calibration
+from .core.errors import InclicalError, SessionError, SolveError
+from .core.session import atomic_write_text, file_sha256, load_json, read_session, write_session
+from .core.simulate import simulate_session
+from .core.solver import SolveOptions, solve
+
+APPLY_COLUMNS = ["ax", "ay", "az", "fx", "fy", "fz", "temp_c"]
+
+
+def cmd_simulate(args) -> int:
+    session, _ = simulate_session(args.seed, verification=args.verification)
+    try:
+        write_session(session, args.output)
+    except OSError as e:
+        raise SessionError(args.output, "", f"cannot write: {e.strerror}") from None
+    print(f"{args.output}: {len(session.positions)} positions, probe {session.probe['model']} "
+          f"#{session.probe['serial']} (seed {args.seed})")
+    return 0
+
+
+def _writable_dir(outdir: Path) -> None:
+    try:
+        outdir.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise SessionError(str(outdir), "", f"cannot create the output folder: {e.strerror}") from None
+    if not os.access(outdir, os.W_OK):
+        raise SessionError(str(outdir), "", "the output folder is not writable")
+
+
+def solve_to_dir(session_path: str | os.PathLike, outdir: str | os.PathLike, lang: str = "en",
+                 progress: Callable[[float, str], None] | None = None, cancel: Callable[[], bool] | None = None,
+                 solver: str = "hybrid") -> tuple[dict, int]:
+    """Solve a session file into OUT/calibration.json (+ certificate.pdf when accepted).
+
+    Returns (calibration document, exit code 0 or 3). Unreadable input raises SessionError
+    before anything is written.
+    """
+    session = read_session(session_path)
+    sha = file_sha256(session_path)
+    outdir = Path(outdir)
+    try:
+        cal = solve(session, SolveOptions(solver=solver), progress, cancel, file=str(session_path))
+        doc = cal.to_json()
+    except SolveError as e:
+        doc = {"format": CAL_FORMAT, "version": CAL_VERSION, "accepted": False,
+               "gate_failures": [{"gate": e.gate, "message": e.message, "positions": e.positions}],
+               "probe": session.probe, "software": {"name": SOFTWARE_NAME, "version": __version__}}
+    doc["session_sha256"] = sha
+    doc.setdefault("session", {})["file"] = Path(session_path).name
+    _writable_dir(outdir)
+    atomic_write_text(outdir / "calibration.json", json.dumps(doc, ensure_ascii=False, indent=1))
+    cert = outdir / "certificate.pdf"
+    if not doc["accepted"]:
+        if cert.exists():
+            cert.unlink()  # a certificate must never sit beside a calibration it does not certify
+        return doc, 3
+    from .report.certificate import write_certificate
+
+    write_certificate(doc, cert, lang)
+    return doc, 0
+
+
+def cmd_solve(args) -> int:
+    def progress(f: float, msg: str) -> None:
+        if os.environ.get("INCLICAL_PROGRESS"):
+            print(f"{f * 100:5.1f}% {msg}", file=sys.stderr)
+
+    doc, code = solve_to_dir(args.session, args.output, args.lang, progress, solver=getattr(args, "solver", "hybrid"))
+    if code:
+        for f in doc.get("gate_failures", []):
+            where = f" [{', '.join(f['positions'])}]" if f.get("positions") else ""
+            print(f"inclical solve: {args.session}: {f['gate']}: {f['message']}{where}", file=sys.stderr)
+        print(f"inclical solve: calibration not accepted; see {Path(args.output) / 'calibration.json'}",
+              file=sys.stderr)
+        return code
+    ver = doc.get("verification", [])
+    ez = [abs(v["error"]["zenith_deg"]) for v in ver if v["error"]["zenith_deg"] is not None]
+    ea = [abs(v["error"]["azimuth_deg"]) for v in ver if v["error"]["azimuth_deg"] is not None]
+    m = doc["method"]
+    print(f"{args.output}: calibration accepted — accelerometers {m['accelerometer']['form']} "
+          f"degree {m['accelerometer']['degree']}, magnetometers {m['magnetometer']['form']} "
+          f"degree {m['magnetometer']['degree']}, Δα = {doc['azimuth_offset_deg']:+.3f}°"
+          + (f"; verification max |error| zenith {max(ez):.3f}°, azimuth {max(ea):.3f}°" if ez and ea else ""))
+    for w in doc.get("warnings", []):
+        print(f"warning: {w}", file=sys.stderr)
+    return 0
+
+
+def read_calibration(path: str | os.PathLike) -> Calibration:
+    return Calibration.from_json(load_json(path), str(path))
+
+
+def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
+    """Raw frames (N, 6) from an `apply` CSV; SessionError names the line and column."""
+    p = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8-sig")
+    except FileNotFoundError:
+        raise SessionError(p, "", "no such file") from None
+    except UnicodeDecodeError:
+        raise SessionError(p, "", "not UTF-8 text") from None
+    except OSError as e:
+        raise SessionError(p, "", f"cannot read: {e.strerror}") from None
+    rows = list(csv.reader(io.StringIO(text)))
+    if not rows:
+        raise SessionError(p, "line 1", f"empty file; expected the header {','.join(APPLY_COLUMNS)}")
+    header = [h.strip() for h in rows[0]]
+    if header[:6] != APPLY_COLUMNS[:6] or header[6:] not in ([], ["temp_c"]):
+        raise SessionError(p, "line 1", f"expected the header {','.join(APPLY_COLUMNS)}, got {','.join(header)}")
+    out = []
+    for n, row in enumerate(rows[1:], start=2):
+        if not row or all(not c.strip() for c in row):
+            continue
+        if len(row) != len(header):
+            raise SessionError(p, f"line {n}", f"expected {len(header)} fields, got {len(row)}")
+        vals = []
+        for col, cell in zip(header[:6], row[:6]):
+            try:
+                v = float(cell)
+            except ValueError:
+                raise SessionError(p, f"line {n} column {col}", f"expected a number, got {cell.strip()!r}") from None
+            if not math.isfinite(v):
+                raise SessionError(p, f"line {n} column {col}", f"expected a finite number, got {cell.strip()!r}")
+            vals.append(v)
+        if len(row) > 6 and row[6].strip():
+            try:
+                float(row[6])
+            except ValueError:
+                raise SessionError(p, f"line {n} column temp_c", f"expected a number or empty, got {row[6]!r}") from None
+        out.append(vals)
+    return np.array(out, float).reshape(-1, 6)
+
+
+def _fmt(x: float) -> str:
+    return "" if not np.isfinite(x) else f"{x:.4f}"
+
+
+def cmd_apply(args) -> int:
+    cal = read_calibration(args.calibration)
+    raw = read_frames_csv(args.frames)
+    out = sys.stdout
+    out.write("zenith_deg,azimuth_deg,toolface_deg\n")
+    if len(raw):
+        inc, az, tf = cal.angles(raw)
+        for i, a, t in zip(inc, az, tf):
+            out.write(f"{_fmt(i)},{_fmt(a)},{_fmt(t)}\n")
+    if not cal.accepted:
+        print(f"warning: {args.calibration}: this calibration was not accepted by its quality gates",
+              file=sys.stderr)
+    return 0
+
+
+__all__ = ["cmd_simulate", "cmd_solve", "cmd_apply", "solve_to_dir", "read_calibration", "read_frames_csv",
+           "InclicalError"]

@@ -1,0 +1,166 @@
+"""Solver benchmark: accuracy at held-out attitudes and solve time, all methods side by side.
+
+For each simulated probe (seeded, varied errors) a full 48-position session is simulated
+and solved; then the same probe is measured at held-out attitudes (6.5° < I < 173.5°,
+uniform over the sphere) that no solver has seen, and the calibrated angles are compared
+with the truth. Methods: uncalibrated nominal coefficients, the paper's gradient descent,
+ours without and with nonlinearity, and an oracle fitted to the exact attitudes of the
+same 48 positions (the floor of the model class).
+
+    python tests/bench/bench_solver.py            # 20 probes × 200 attitudes
+    python tests/bench/bench_solver.py --quick    # 5 probes, a smoke run
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # "on one core"
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+import statistics  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+
+from app.core import angles as ang  # noqa: E402
+from app.core.model import Layout, TriadModel, apply_batch  # noqa: E402
+from app.core.simulate import Bench, random_attitudes, simulate_session  # noqa: E402
+from app.core.solver import SolveOptions, accel, lsq, solve  # noqa: E402
+from app.core.solver.data import prepare  # noqa: E402
+
+TARGETS = {"zenith": 0.03, "azimuth": 0.15, "toolface": 0.1}
+RIDGE = 0.01
+PAPER = "paper (10 real BI-33): max zenith 0.053–0.151°, max azimuth 0.57–0.96°"
+
+
+def held_out(bench: Bench, n: int, seed: int, t0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(10_000 + seed)
+    att = random_attitudes(rng, n)
+    raw, gt, bt = [], [], []
+    for k, c in enumerate(att):
+        t = t0 + 15.0 * k
+        raw.append(bench.measure(c, t))
+        g, b = bench.true_vectors(c, t)
+        gt.append(g)
+        bt.append(b)
+    return np.array(raw), np.array(gt), np.array(bt)
+
+
+def errors(g: np.ndarray, b: np.ndarray, gt: np.ndarray, bt: np.ndarray) -> dict:
+    i, a, t = ang.angles(g, b)
+    i0, a0, t0 = ang.angles(gt, bt)
+    e = {"zenith": np.abs(i - i0), "azimuth": np.abs(ang.wrap180(a - a0)), "toolface": np.abs(ang.wrap180(t - t0))}
+    return {k: (float(np.nanmax(v)), float(np.sqrt(np.nanmean(v**2)))) for k, v in e.items()}
+
+
+def oracle(session, truth, bench) -> tuple[TriadModel, TriadModel]:
+    """Fit each triad to the exact vectors of the 48 positions (what perfect dials would give)."""
+    d = prepare(session)
+    gt = np.array([truth.attitudes[i][0].T @ [0.0, 0.0, 1.0] for i in d.ids])
+    bt = np.array([truth.attitudes[i][0].T @ bench.field.b_ned(truth.attitudes[i][1]) for i in d.ids])
+    lay = Layout("own-sign", 3)
+    out = []
+    for raw, vec in ((d.ra, gt), (d.rm, bt)):
+        b0, s = accel.map_fit(raw, vec)
+        x0 = np.zeros(lay.n_params)
+        x0[:12] = accel.linear_from_map(b0, s)
+        def fun(p: np.ndarray, raw=raw, vec=vec) -> np.ndarray:
+            r = (apply_batch(p, raw, lay) - vec[None]).reshape(len(p), -1)
+            return np.concatenate([r, RIDGE * p[:, 12:]], 1)  # the same ridge as our candidates
+
+        x, _, _ = lsq.fit(fun, x0, accel.steps(lay, x0))
+        out.append(TriadModel(lay, x))
+    return out[0], out[1]
+
+
+def run(n_probes: int, n_held: int, gradient: bool) -> int:
+    methods = ["uncalibrated (nominal)"] + (["paper gradient descent"] if gradient else []) + \
+              ["ours, linear", "ours, with nonlinearity", "oracle (exact attitudes)"]
+    res: dict[str, list[dict]] = {m: [] for m in methods}
+    times: dict[str, list[float]] = {"ours": [], "gradient": []}
+    for k in range(n_probes):
+        seed = 101 + k
+        bench = Bench.random(seed)
+        session, truth = simulate_session(seed, bench=bench)
+        raw, gt, bt = held_out(bench, n_held, seed, t0=48 * 60.0 + 600.0)
+        nominal = (TriadModel.nominal(16000.0), TriadModel.nominal(20000.0))
+        res["uncalibrated (nominal)"].append(errors(nominal[0].apply(raw[:, :3]), nominal[1].apply(raw[:, 3:]), gt, bt))
+        t = time.perf_counter()
+        cal = solve(session)
+        times["ours"].append(time.perf_counter() - t)
+        res["ours, with nonlinearity"].append(errors(*cal.vectors(raw), gt, bt))
+        lin = solve(session, SolveOptions(nonlinearity=False))
+        res["ours, linear"].append(errors(*lin.vectors(raw), gt, bt))
+        if gradient:
+            t = time.perf_counter()
+            gd = solve(session, SolveOptions(solver="gradient"))
+            times["gradient"].append(time.perf_counter() - t)
+            res["paper gradient descent"].append(errors(*gd.vectors(raw), gt, bt))
+        oa, om = oracle(session, truth, bench)
+        res["oracle (exact attitudes)"].append(errors(oa.apply(raw[:, :3]), om.apply(raw[:, 3:]), gt, bt))
+        e = res["ours, with nonlinearity"][-1]
+        print(f"  probe {seed}: ours max zenith {e['zenith'][0]:.3f}° azimuth {e['azimuth'][0]:.3f}° "
+              f"toolface {e['toolface'][0]:.3f}°  ({times['ours'][-1]:.2f} s"
+              + (f", gradient {times['gradient'][-1]:.1f} s)" if gradient else ")"), flush=True)
+
+    print()
+    print(f"Accuracy at {n_held} held-out attitudes per probe, {n_probes} simulated probes "
+          f"(6.5° < I < 173.5°); degrees")
+    print(f"  {PAPER}")
+    hdr = f"{'method':<28}" + "".join(f"{a + ' ' + s:>17}" for a in ("zenith", "azimuth", "toolface")
+                                      for s in ("med-max",)) + \
+          "".join(f"{a + ' worst':>16}" for a in ("zenith", "azimuth", "toolface")) + f"{'az RMS med':>12}"
+    print(hdr)
+    print("-" * len(hdr))
+    for m in methods:
+        rows = res[m]
+        med = [statistics.median(r[a][0] for r in rows) for a in ("zenith", "azimuth", "toolface")]
+        worst = [max(r[a][0] for r in rows) for a in ("zenith", "azimuth", "toolface")]
+        rms = statistics.median(r["azimuth"][1] for r in rows)
+        print(f"{m:<28}" + "".join(f"{v:>17.4f}" for v in med) + "".join(f"{v:>16.4f}" for v in worst)
+              + f"{rms:>12.4f}")
+    print()
+    ours = res["ours, with nonlinearity"]
+    ok = True
+    print("Targets (median of per-probe max; worst probe within twice that):")
+    for a, lim in TARGETS.items():
+        med = statistics.median(r[a][0] for r in ours)
+        worst = max(r[a][0] for r in ours)
+        good = med <= lim and worst <= 2 * lim
+        ok &= good
+        print(f"  {a:<9} median {med:.4f}° (≤ {lim}°)  worst {worst:.4f}° (≤ {2 * lim}°)  {'MET' if good else 'MISSED'}")
+    print()
+    t_ours = statistics.median(times["ours"])
+    print(f"Solve time per 48-position session (one thread): ours median {t_ours:.3f} s, "
+          f"max {max(times['ours']):.3f} s  {'MET' if max(times['ours']) < 1.0 else 'MISSED'} (< 1 s)")
+    if gradient:
+        t_gd = statistics.median(times["gradient"])
+        ratio = t_gd / t_ours
+        acc_ok = all(statistics.median(r[a][0] for r in ours)
+                     <= statistics.median(r[a][0] for r in res["paper gradient descent"]) for a in TARGETS)
+        print(f"  paper gradient descent median {t_gd:.2f} s → ours is {ratio:.0f}× faster "
+              f"{'MET' if ratio >= 20 and acc_ok else 'MISSED'} (≥ 20× at equal or better accuracy)")
+        ok &= ratio >= 20 and acc_ok
+    return 0 if ok else 1
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--probes", type=int, default=20)
+    ap.add_argument("--heldout", type=int, default=200)
+    ap.add_argument("--quick", action="store_true", help="5 probes, 100 attitudes")
+    ap.add_argument("--no-gradient", action="store_true", help="skip the (slow) gradient-descent baseline")
+    a = ap.parse_args()
+    if a.quick:
+        a.probes, a.heldout = 5, 100
+    return run(a.probes, a.heldout, not a.no_gradient)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
