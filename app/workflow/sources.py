@@ -138,3 +138,13 @@ def open_simulator(seed: int = 1, rate_hz: float = 50.0) -> Any:
     except ImportError:
         return BenchSource(seed=seed, rate_hz=rate_hz)
     return SimulatedProbeSource(seed=seed, rate_hz=rate_hz)
+
+
+def open_serial(port: str, baud: int) -> Any:
+    """A probe on a serial port (the probe layer's SerialLink), opened now so a wrong port is
+    reported at once rather than retried silently."""
+    from ..probe.link import SerialLink
+
+    link = SerialLink(port, baud)
+    link.open()
+    return link

@@ -26,7 +26,7 @@ ROW_WIDTH = 8
 class StillConfig:
     window_s: float = 2.0
     #: channel standard deviation over the window, relative to the triad's magnitude
-    rel_std: float = 1.5e-3
+    rel_std: float = 6e-4
     min_frames: int = 8
     capacity: int = 1024
 

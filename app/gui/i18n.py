@@ -1,0 +1,41 @@
+"""Languages: our translations (resources/translations) plus Qt's own for standard buttons.
+
+The language is --lang when given, else the system locale (Russian for ru_*, English
+otherwise). English is the source language, so it needs no catalogue of ours.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
+
+LANGUAGES = ("en", "ru")
+TRANSLATIONS_DIR = Path(__file__).resolve().parents[2] / "resources" / "translations"
+
+
+def pick_language(requested: str | None, system: QLocale | None = None) -> str:
+    if requested:
+        if requested not in LANGUAGES:
+            raise ValueError(f"unknown language {requested!r}; expected one of {', '.join(LANGUAGES)}")
+        return requested
+    name = (system or QLocale.system()).name()
+    return "ru" if name.startswith("ru") else "en"
+
+
+def install_translators(app: QCoreApplication, lang: str) -> list[QTranslator]:
+    """Load and install the catalogues for `lang`; returns them (keep them alive)."""
+    out: list[QTranslator] = []
+    if lang == "en":
+        return out
+    ours = QTranslator(app)
+    if not ours.load(str(TRANSLATIONS_DIR / f"inclical_{lang}.qm")):
+        raise FileNotFoundError(f"missing translation {TRANSLATIONS_DIR / f'inclical_{lang}.qm'}")
+    qt = QTranslator(app)
+    if qt.load(f"qtbase_{lang}", QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)):
+        app.installTranslator(qt)
+        out.append(qt)
+    app.installTranslator(ours)
+    out.append(ours)
+    QLocale.setDefault(QLocale(QLocale.Language.Russian if lang == "ru" else QLocale.Language.English))
+    return out

@@ -1,0 +1,699 @@
+"""The wizard's pages. Each is a thin view: it reads the controller and calls its methods.
+
+Pages refresh from the controller on its signals and on one UI timer (80 ms) while
+visible; they never look at frames, files or threads themselves.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from typing import Callable
+
+from PySide6.QtCore import QCoreApplication, QTimer
+from PySide6.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFileDialog, QFormLayout, QGridLayout,
+                               QGroupBox, QHBoxLayout, QInputDialog, QLabel, QLineEdit, QMessageBox,
+                               QPlainTextEdit, QProgressBar, QPushButton, QRadioButton,
+                               QVBoxLayout, QWidget)
+
+from ..core.errors import InclicalError
+from ..core.plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY, PlannedPosition
+from ..workflow.controller import CaptureRefused, SessionDetails, Step, WorkflowController
+from .plots import LivePlots
+from .probe_view import ProbeView
+from .progress_grid import ProgressGrid
+
+UI_REFRESH_MS = 80
+
+
+def _fmt_angle(v: float, undefined: str) -> str:
+    return undefined if not math.isfinite(v) else f"{v:.1f}°"
+
+
+class Page(QWidget):
+    """Base: a title, a body, and the controller."""
+
+    step: Step
+
+    def __init__(self, ctl: WorkflowController, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.ctl = ctl
+        self.outer = QVBoxLayout(self)
+        self.title = QLabel()
+        f = self.title.font()
+        f.setPointSize(f.pointSize() + 4)
+        f.setBold(True)
+        self.title.setFont(f)
+        self.outer.addWidget(self.title)
+        self.message = QLabel()
+        self.message.setWordWrap(True)
+        self.message.setStyleSheet("color:#b00000;")
+        self.message.hide()
+
+    def show_error(self, text: str) -> None:
+        self.message.setText(text)
+        self.message.setVisible(bool(text))
+
+    def entered(self) -> None:
+        """Called when the page becomes the current one."""
+
+    def left(self) -> None:
+        """Called when another page becomes current."""
+
+
+# ----------------------------------------------------------------------------- connect
+class ConnectPage(Page):
+    step = Step.CONNECT
+
+    def __init__(self, ctl: WorkflowController, open_source: Callable[[str, str | None, int], None],
+                 parent: QWidget | None = None) -> None:
+        super().__init__(ctl, parent)
+        self._open_source = open_source
+        self.title.setText(self.tr("Connect the probe"))
+        intro = QLabel(self.tr("Connect the probe's cable to the workstation, choose its port and press "
+                               "Connect. Without a probe, use the built-in simulator."))
+        intro.setWordWrap(True)
+        self.outer.addWidget(intro)
+        box = QGroupBox(self.tr("Probe link"))
+        form = QFormLayout(box)
+        self.sim = QRadioButton(self.tr("Simulated probe (in this program)"))
+        self.serial = QRadioButton(self.tr("Serial port"))
+        self.serial.setChecked(True)
+        self.port = QLineEdit()
+        self.port.setPlaceholderText(self.tr("e.g. /dev/ttyUSB0, COM3 or socket://127.0.0.1:7000"))
+        self.baud = QComboBox()
+        for b in (9600, 19200, 38400, 57600, 115200, 230400):
+            self.baud.addItem(str(b), b)
+        self.baud.setCurrentText("115200")
+        form.addRow(self.sim)
+        form.addRow(self.serial)
+        form.addRow(self.tr("Port:"), self.port)
+        form.addRow(self.tr("Baud rate:"), self.baud)
+        self.outer.addWidget(box)
+        row = QHBoxLayout()
+        self.connect_btn = QPushButton(self.tr("Connect"))
+        self.disconnect_btn = QPushButton(self.tr("Disconnect"))
+        self.next_btn = QPushButton(self.tr("Next: session details"))
+        for b in (self.connect_btn, self.disconnect_btn, self.next_btn):
+            row.addWidget(b)
+        row.addStretch(1)
+        self.outer.addLayout(row)
+        self.state = QLabel()
+        self.outer.addWidget(self.state)
+        self.outer.addWidget(self.message)
+        self.outer.addStretch(1)
+        self.connect_btn.clicked.connect(self._connect)
+        self.disconnect_btn.clicked.connect(self.ctl.detach_source)
+        self.next_btn.clicked.connect(self._next)
+        ctl.linkStateChanged.connect(lambda _s: self.refresh())
+        self.refresh()
+
+    def _connect(self) -> None:
+        self.show_error("")
+        kind = "simulator" if self.sim.isChecked() else "serial"
+        port = self.port.text().strip() or None
+        if kind == "serial" and not port:
+            self.show_error(self.tr("Enter the serial port (or choose the simulator)."))
+            return
+        try:
+            self._open_source(kind, port, int(self.baud.currentData()))
+        except (InclicalError, OSError, ValueError) as e:
+            self.show_error(self.tr("Cannot open the probe link: {0}").format(str(e)))
+        self.refresh()
+
+    def _next(self) -> None:
+        try:
+            self.ctl.connection_done()
+        except CaptureRefused as e:
+            self.show_error(str(e))
+
+    def refresh(self) -> None:
+        st = self.ctl.link_state.value
+        self.state.setText(self.tr("Link state: {0}").format(_link_text(st)))
+        self.next_btn.setEnabled(self.ctl.source is not None)
+        self.disconnect_btn.setEnabled(self.ctl.source is not None)
+
+
+def _link_text(state: str) -> str:
+    names = {
+        "connecting": QCoreApplication.translate("Link", "connecting"),
+        "streaming": QCoreApplication.translate("Link", "streaming"),
+        "stalled": QCoreApplication.translate("Link", "stalled (no frames)"),
+        "disconnected": QCoreApplication.translate("Link", "disconnected"),
+        "reconnecting": QCoreApplication.translate("Link", "reconnecting"),
+        "closed": QCoreApplication.translate("Link", "closed"),
+    }
+    return names.get(state, state)
+
+
+# ----------------------------------------------------------------------------- details
+class DetailsPage(Page):
+    step = Step.DETAILS
+
+    def __init__(self, ctl: WorkflowController, default_dir: str, parent: QWidget | None = None) -> None:
+        super().__init__(ctl, parent)
+        self.title.setText(self.tr("Session details"))
+        grid = QHBoxLayout()
+        probe = QGroupBox(self.tr("Probe and operator"))
+        pf = QFormLayout(probe)
+        self.model = QLineEdit()
+        self.serial = QLineEdit()
+        self.operator = QLineEdit()
+        self.stand = QLineEdit()
+        pf.addRow(self.tr("Probe model:"), self.model)
+        pf.addRow(self.tr("Serial number:"), self.serial)
+        pf.addRow(self.tr("Operator:"), self.operator)
+        pf.addRow(self.tr("Stand:"), self.stand)
+        self.limb = _spin(0, 359.9, 1, 45.0, "°")
+        pf.addRow(self.tr("Stage 1 azimuth limb:"), self.limb)
+        self.verify = QCheckBox(self.tr("Verification positions after stage 2"))
+        self.verify.setChecked(True)
+        pf.addRow(self.verify)
+        site = QGroupBox(self.tr("Site and geomagnetic field"))
+        sf = QFormLayout(site)
+        self.site = QLineEdit()
+        self.lat = _spin(-90, 90, 4, 56.86, "°")
+        self.lon = _spin(-180, 180, 4, 35.90, "°")
+        self.date = QLineEdit(SessionDetails().date)
+        self.total = _spin(0, 100000, 1, 0.0, " nT")
+        self.dip = _spin(-90, 90, 3, 0.0, "°")
+        self.decl = _spin(-180, 180, 3, 0.0, "°")
+        for w in (self.total, self.dip, self.decl):
+            w.setSpecialValueText(self.tr("not set"))
+            w.setMinimum(w.minimum() - 1 if w is not self.total else 0)
+        self.total.setMinimum(0)
+        self.dip.setMinimum(-91)
+        self.decl.setMinimum(-181)
+        self.dip.setValue(-91)
+        self.decl.setValue(-181)
+        self.lookup_btn = QPushButton(self.tr("From the geomagnetic model"))
+        self.lookup_note = QLabel()
+        self.lookup_note.setWordWrap(True)
+        sf.addRow(self.tr("Site:"), self.site)
+        sf.addRow(self.tr("Latitude:"), self.lat)
+        sf.addRow(self.tr("Longitude:"), self.lon)
+        sf.addRow(self.tr("Date (YYYY-MM-DD):"), self.date)
+        sf.addRow(self.tr("Total field:"), self.total)
+        sf.addRow(self.tr("Dip:"), self.dip)
+        sf.addRow(self.tr("Declination:"), self.decl)
+        sf.addRow(self.lookup_btn)
+        sf.addRow(self.lookup_note)
+        grid.addWidget(probe)
+        grid.addWidget(site)
+        self.outer.addLayout(grid)
+        frow = QHBoxLayout()
+        self.path = QLineEdit(os.path.join(default_dir, "calibration.session.json"))
+        browse = QPushButton(self.tr("Browse…"))
+        frow.addWidget(QLabel(self.tr("Session file:")))
+        frow.addWidget(self.path, 1)
+        frow.addWidget(browse)
+        self.outer.addLayout(frow)
+        row = QHBoxLayout()
+        self.back_btn = QPushButton(self.tr("Back"))
+        self.resume_btn = QPushButton(self.tr("Open and resume…"))
+        self.start_btn = QPushButton(self.tr("Start the calibration"))
+        row.addWidget(self.back_btn)
+        row.addStretch(1)
+        row.addWidget(self.resume_btn)
+        row.addWidget(self.start_btn)
+        self.outer.addLayout(row)
+        self.outer.addWidget(self.message)
+        self.outer.addStretch(1)
+        browse.clicked.connect(self._browse)
+        self.lookup_btn.clicked.connect(self.lookup)
+        self.back_btn.clicked.connect(ctl.back)
+        self.start_btn.clicked.connect(self.start)
+        self.resume_btn.clicked.connect(self._resume_dialog)
+
+    def details(self) -> SessionDetails:
+        def opt(w: QDoubleSpinBox) -> float | None:
+            return None if w.value() == w.minimum() else float(w.value())
+        return SessionDetails(probe_model=self.model.text(), probe_serial=self.serial.text(),
+                              operator=self.operator.text(), stand=self.stand.text(), site_name=self.site.text(),
+                              latitude_deg=self.lat.value(), longitude_deg=self.lon.value(),
+                              date=self.date.text().strip(), total_field_nt=opt(self.total), dip_deg=opt(self.dip),
+                              declination_deg=opt(self.decl), stage1_limb_deg=self.limb.value(),
+                              verification=self.verify.isChecked())
+
+    def lookup(self) -> None:
+        try:
+            f = self.ctl.lookup_field(self.lat.value(), self.lon.value(), self.date.text().strip())
+        except ValueError as e:
+            self.lookup_note.setText(self.tr("Cannot look up the field: {0}").format(str(e)))
+            return
+        if f is None:
+            self.lookup_note.setText(self.tr("No geomagnetic model is installed; enter the lab's values."))
+            return
+        self.total.setValue(round(f.total_field_nt, 1))
+        self.dip.setValue(round(f.dip_deg, 3))
+        self.decl.setValue(round(f.declination_deg, 3))
+        self.lookup_note.setText(self.tr("Values from {0} for {1}; edit them if the lab has better ones.")
+                                 .format(f.model, self.date.text().strip()))
+
+    def _browse(self) -> None:
+        fn, _ = QFileDialog.getSaveFileName(self, self.tr("Session file"), self.path.text(),
+                                            self.tr("Sessions (*.session.json *.json)"))
+        if fn:
+            self.path.setText(fn)
+
+    def start(self) -> None:
+        self.show_error("")
+        d = self.details()
+        problems = d.problems()
+        if problems:
+            self.show_error("\n".join(problems))
+            return
+        try:
+            self.ctl.new_session(d, self.path.text().strip())
+        except InclicalError as e:
+            self.show_error(str(e))
+
+    def resume(self, path: str) -> None:
+        self.show_error("")
+        try:
+            self.ctl.open_session(path)
+        except InclicalError as e:
+            self.show_error(self.tr("Cannot resume: {0}").format(str(e)))
+
+    def _resume_dialog(self) -> None:
+        fn, _ = QFileDialog.getOpenFileName(self, self.tr("Open a session"), os.path.dirname(self.path.text()),
+                                            self.tr("Sessions (*.session.json *.json)"))
+        if fn:
+            self.resume(fn)
+
+    def entered(self) -> None:
+        d = self.ctl.details
+        if self.dip.value() == self.dip.minimum() and self.total.value() == self.total.minimum():
+            self.lookup()   # prefill from the model; every value stays editable
+        if self.ctl.session is not None:
+            self.model.setText(d.probe_model)
+            self.serial.setText(d.probe_serial)
+            self.operator.setText(d.operator)
+
+
+def _spin(lo: float, hi: float, decimals: int, value: float, suffix: str) -> QDoubleSpinBox:
+    s = QDoubleSpinBox()
+    s.setRange(lo, hi)
+    s.setDecimals(decimals)
+    s.setValue(value)
+    s.setSuffix(suffix)
+    return s
+
+
+# ----------------------------------------------------------------------------- capture
+class CapturePage(Page):
+    step = Step.CAPTURE
+
+    def __init__(self, ctl: WorkflowController, parent: QWidget | None = None) -> None:
+        super().__init__(ctl, parent)
+        top = QHBoxLayout()
+        left = QVBoxLayout()
+        self.setup = QLabel()
+        self.setup.setWordWrap(True)
+        dials = QGroupBox(self.tr("Set the stand"))
+        df = QFormLayout(dials)
+        self.dial_zenith = QLabel()
+        self.dial_limb = QLabel()
+        self.dial_mark = QLabel()
+        for w in (self.dial_zenith, self.dial_limb, self.dial_mark):
+            f = w.font()
+            f.setPointSize(f.pointSize() + 3)
+            f.setBold(True)
+            w.setFont(f)
+        df.addRow(self.setup)
+        df.addRow(self.tr("Zenith / sweep dial:"), self.dial_zenith)
+        df.addRow(self.tr("Azimuth limb:"), self.dial_limb)
+        df.addRow(self.tr("Toolface mark:"), self.dial_mark)
+        left.addWidget(dials)
+        readout = QGroupBox(self.tr("Live readout"))
+        rf = QGridLayout(readout)
+        self.live_zenith = QLabel()
+        self.live_azimuth = QLabel()
+        self.live_toolface = QLabel()
+        self.live_temp = QLabel()
+        self.live_note = QLabel()
+        self.live_note.setWordWrap(True)
+        for r, (name, w) in enumerate(((self.tr("Zenith:"), self.live_zenith), (self.tr("Azimuth:"), self.live_azimuth),
+                                       (self.tr("Toolface:"), self.live_toolface),
+                                       (self.tr("Temperature:"), self.live_temp))):
+            rf.addWidget(QLabel(name), r, 0)
+            rf.addWidget(w, r, 1)
+        rf.addWidget(self.live_note, 4, 0, 1, 2)
+        left.addWidget(readout)
+        top.addLayout(left, 2)
+        right = QVBoxLayout()
+        self.view = ProbeView()
+        legend = QLabel(self.tr("dashed grey: asked · blue: live"))
+        legend.setStyleSheet("color:#555;")
+        right.addWidget(self.view, 1)
+        right.addWidget(legend)
+        top.addLayout(right, 3)
+        self.outer.addLayout(top)
+        self.stability = QLabel()
+        f = self.stability.font()
+        f.setBold(True)
+        self.stability.setFont(f)
+        self.warning = QLabel()
+        self.warning.setWordWrap(True)
+        self.warning.setStyleSheet("color:#a05000;")
+        self.outer.addWidget(self.stability)
+        self.outer.addWidget(self.warning)
+        qrow = QHBoxLayout()
+        self.quadrant_label = QLabel(self.tr("Zenith on the quadrant:"))
+        self.quadrant = _spin(-1, 180, 2, -1, "°")
+        self.quadrant.setSpecialValueText(self.tr("enter"))
+        qrow.addWidget(self.quadrant_label)
+        qrow.addWidget(self.quadrant)
+        qrow.addStretch(1)
+        self.outer.addLayout(qrow)
+        buttons = QHBoxLayout()
+        self.back_btn = QPushButton(self.tr("Back"))
+        self.move_btn = QPushButton(self.tr("Move the stand (simulator)"))
+        self.capture_btn = QPushButton(self.tr("Capture"))
+        self.capture_btn.setDefault(True)
+        self.override_btn = QPushButton(self.tr("Capture anyway…"))
+        self.redo_btn = QPushButton(self.tr("Redo the last capture"))
+        self.skip_btn = QPushButton(self.tr("Skip"))
+        self.finish_btn = QPushButton(self.tr("Finish: go to solve"))
+        self.auto = QCheckBox(self.tr("Capture automatically when still"))
+        for b in (self.back_btn, self.move_btn, self.capture_btn, self.override_btn, self.redo_btn,
+                  self.skip_btn, self.finish_btn):
+            buttons.addWidget(b)
+        buttons.addWidget(self.auto)
+        buttons.addStretch(1)
+        self.outer.addLayout(buttons)
+        self.outer.addWidget(self.message)
+        bottom = QHBoxLayout()
+        self.grid = ProgressGrid()
+        bottom.addWidget(self.grid)
+        self.plots = LivePlots()
+        bottom.addWidget(self.plots, 1)
+        self.outer.addLayout(bottom, 1)
+        self._last_captured: str | None = None
+        self.timer = QTimer(self)
+        self.timer.setInterval(UI_REFRESH_MS)
+        self.timer.timeout.connect(self.refresh_live)
+        self.back_btn.clicked.connect(self._back)
+        self.move_btn.clicked.connect(ctl.move_stand)
+        self.capture_btn.clicked.connect(self.capture)
+        self.override_btn.clicked.connect(self.capture_override)
+        self.redo_btn.clicked.connect(self._redo_last)
+        self.skip_btn.clicked.connect(ctl.next_position)
+        self.finish_btn.clicked.connect(self._finish)
+        self.auto.toggled.connect(lambda on: setattr(ctl, "auto_capture", bool(on)))
+        self.quadrant.valueChanged.connect(self._quadrant)
+        self.grid.positionClicked.connect(self._cell)
+        ctl.positionChanged.connect(lambda _p: self.refresh_position())
+        ctl.sessionChanged.connect(self.refresh_position)
+        ctl.stillChanged.connect(lambda _s: self.refresh_live())
+        ctl.linkStateChanged.connect(lambda _s: self.refresh_live())
+        ctl.captured.connect(self._on_captured)
+
+    # reading the controller ----------------------------------------------------
+    def refresh_position(self) -> None:
+        ctl = self.ctl
+        p = ctl.current
+        self.grid.set_plan([q.id for q in ctl.plan])
+        self.grid.set_status({q.id: ctl.status(q.id) for q in ctl.plan}, p.id if p else None)
+        if p is None:
+            return
+        same = [q for q in ctl.plan if q.stage == p.stage]
+        n = same.index(p) + 1
+        stage = {STAGE_ACCEL: self.tr("Stage 1 — accelerometers"), STAGE_MAG: self.tr("Stage 2 — magnetometers"),
+                 STAGE_VERIFY: self.tr("Verification")}[p.stage]
+        self.title.setText(self.tr("{0}: position {1} ({2} of {3})").format(stage, p.id, n, len(same)))
+        self.setup.setText(self._setup_text(p))
+        d = p.dials
+        if p.stage == STAGE_ACCEL and p.plane == 0:
+            self.dial_zenith.setText(self.tr("90° (horizontal, by the quadrant)"))
+        else:
+            self.dial_zenith.setText(f"{d.get('sweep_deg', p.zenith_deg):.0f}°")
+        limb = d.get("azimuth_limb_deg", p.azimuth_deg)
+        self.dial_limb.setText(self.tr("{0:.0f}° (precisely)").format(limb))
+        mark = d.get("toolface_mark_deg")
+        if p.stage == STAGE_ACCEL and p.plane == 0:
+            self.dial_mark.setText(self.tr("rotate to ≈ {0:.0f}°").format(p.toolface_deg))
+        else:
+            self.dial_mark.setText(f"{mark:.0f}°" if mark is not None else "—")
+        verify = p.stage == STAGE_VERIFY
+        self.quadrant_label.setVisible(verify)
+        self.quadrant.setVisible(verify)
+        self.quadrant.blockSignals(True)
+        self.quadrant.setValue(ctl.quadrant_zenith if ctl.quadrant_zenith is not None else -1)
+        self.quadrant.blockSignals(False)
+        self.move_btn.setVisible(ctl.stand_operator is not None)
+        self.redo_btn.setEnabled(self._last_captured is not None)
+        self.finish_btn.setEnabled(ctl.calibration_complete())
+        self.refresh_live()
+
+    def _setup_text(self, p: PlannedPosition) -> str:
+        if p.stage == STAGE_ACCEL and p.plane == 0:
+            return self.tr("Tool horizontal (set it with the quadrant). Rotate the tool about its axis "
+                           "to the toolface below.")
+        if p.stage == STAGE_ACCEL:
+            return self.tr("Toolface mark {0:.0f}°; sweep the zenith dial in the zenith plane to the value below."
+                           ).format(p.dials.get("toolface_mark_deg") or 0.0)
+        if p.stage == STAGE_MAG:
+            return self.tr("Set the zenith, then the azimuth limb precisely, then the toolface mark.")
+        return self.tr("A position not used for calibration: set it, then read the zenith on the quadrant "
+                       "and enter it below.")
+
+    def refresh_live(self) -> None:
+        ctl = self.ctl
+        lv = ctl.live
+        undefined = self.tr("undefined (vertical)")
+        self.live_zenith.setText(_fmt_angle(lv.zenith_deg, "—"))
+        self.live_azimuth.setText(undefined if lv.vertical and math.isfinite(lv.zenith_deg)
+                                  else _fmt_angle(lv.azimuth_deg, "—"))
+        self.live_toolface.setText(undefined if lv.vertical and math.isfinite(lv.zenith_deg)
+                                   else _fmt_angle(lv.toolface_deg, "—"))
+        self.live_temp.setText("—" if lv.temp_c is None else f"{lv.temp_c:.2f} °C")
+        self.live_note.setText(self.tr("Calibrated readout.") if lv.calibrated else
+                               self.tr("Rough readout (not yet calibrated): a few degrees off is normal."))
+        p = ctl.current
+        asked = (p.zenith_deg, p.azimuth_deg, p.toolface_deg) if p else None
+        live = (lv.zenith_deg, lv.azimuth_deg, lv.toolface_deg) if math.isfinite(lv.zenith_deg) else None
+        self.view.set_attitudes(asked, live)
+        if not ctl.link_ok:
+            self.stability.setText(self.tr("Probe link {0} — capture waits; everything captured is saved.")
+                                   .format(_link_text(ctl.link_state.value)))
+            self.stability.setStyleSheet("color:#b00000;")
+        elif ctl.detector.still:
+            self.stability.setText(self.tr("Still — ready to capture"))
+            self.stability.setStyleSheet("color:#107010;")
+        else:
+            self.stability.setText(self.tr("Moving — wait until the probe is still"))
+            self.stability.setStyleSheet("color:#a05000;")
+        self.warning.setText(ctl.check_warning())
+        can = ctl.can_capture()
+        check_ok = ctl.check is None or ctl.check.ok
+        self.capture_btn.setEnabled(can and check_ok)
+        self.override_btn.setEnabled(can and not check_ok)
+        self.plots.refresh(ctl.ring.view())
+
+    # acting on it ----------------------------------------------------------------
+    def capture(self) -> None:
+        self.show_error("")
+        try:
+            self.ctl.capture()
+        except CaptureRefused as e:
+            self.show_error(str(e))
+
+    def capture_override(self, reason: str | None = None) -> None:
+        if not reason:
+            reason, ok = QInputDialog.getText(self, self.tr("Capture anyway"),
+                                              self.tr("The position check failed. Why capture anyway? "
+                                                      "(stored with the position)"))
+            if not ok:
+                return
+        if not (reason or "").strip():
+            self.show_error(self.tr("A reason is needed to override the position check."))
+            return
+        try:
+            self.ctl.capture(override_reason=reason)
+            self.show_error("")
+        except CaptureRefused as e:
+            self.show_error(str(e))
+
+    def _on_captured(self, pid: str) -> None:
+        self._last_captured = pid
+        self.refresh_position()
+
+    def _redo_last(self) -> None:
+        if self._last_captured:
+            self.ctl.redo(self._last_captured)
+
+    def _cell(self, pid: str) -> None:
+        self.show_error("")
+        self.ctl.redo(pid) if self.ctl.status(pid) != "missing" else self.ctl.goto(pid)
+
+    def _back(self) -> None:
+        self.show_error("")
+        self.ctl.back()
+
+    def _finish(self) -> None:
+        try:
+            self.ctl.finish_capture()
+        except CaptureRefused as e:
+            self.show_error(str(e))
+
+    def _quadrant(self, v: float) -> None:
+        self.ctl.set_quadrant(None if v < 0 else float(v))
+        self.refresh_live()
+
+    def entered(self) -> None:
+        self.refresh_position()
+        self.timer.start()
+
+    def left(self) -> None:
+        self.timer.stop()
+
+
+# ----------------------------------------------------------------------------- solve
+class SolvePage(Page):
+    step = Step.SOLVE
+
+    def __init__(self, ctl: WorkflowController, parent: QWidget | None = None) -> None:
+        super().__init__(ctl, parent)
+        self.title.setText(self.tr("Solve"))
+        self.summary = QLabel()
+        self.summary.setWordWrap(True)
+        self.outer.addWidget(self.summary)
+        self.progress = QProgressBar()
+        self.progress.setRange(0, 1000)
+        self.status = QLabel()
+        self.outer.addWidget(self.progress)
+        self.outer.addWidget(self.status)
+        row = QHBoxLayout()
+        self.back_btn = QPushButton(self.tr("Back"))
+        self.solve_btn = QPushButton(self.tr("Solve"))
+        self.cancel_btn = QPushButton(self.tr("Cancel"))
+        self.results_btn = QPushButton(self.tr("Results"))
+        for b in (self.back_btn, self.solve_btn, self.cancel_btn, self.results_btn):
+            row.addWidget(b)
+        row.addStretch(1)
+        self.outer.addLayout(row)
+        self.outer.addWidget(self.message)
+        self.outer.addStretch(1)
+        self.back_btn.clicked.connect(ctl.back)
+        self.solve_btn.clicked.connect(self.solve)
+        self.cancel_btn.clicked.connect(ctl.cancel_solve)
+        self.results_btn.clicked.connect(lambda: ctl._set_step(Step.RESULTS))
+        ctl.solveStarted.connect(self.refresh)
+        ctl.solveProgress.connect(self._progress)
+        ctl.solveCancelled.connect(self._cancelled)
+        ctl.solveFailed.connect(self._failed)
+        ctl.solveFinished.connect(lambda _c: self.refresh())
+
+    def solve(self) -> None:
+        self.show_error("")
+        self.progress.setValue(0)
+        try:
+            self.ctl.start_solve()
+        except CaptureRefused as e:
+            self.show_error(str(e))
+        self.refresh()
+
+    def _progress(self, fraction: float, message: str) -> None:
+        self.progress.setValue(int(round(1000 * max(0.0, min(1.0, fraction)))))
+        self.status.setText(message)
+
+    def _cancelled(self) -> None:
+        self.status.setText(self.tr("Cancelled. Nothing was changed; you can solve again."))
+        self.refresh()
+
+    def _failed(self, msg: str) -> None:
+        self.show_error(self.tr("The solve failed: {0}").format(msg))
+        self.refresh()
+
+    def refresh(self) -> None:
+        ctl = self.ctl
+        s = ctl.session
+        n = len(s.positions) if s else 0
+        nv = len(s.by_stage(STAGE_VERIFY)) if s else 0
+        self.summary.setText(self.tr("{0} positions captured ({1} for verification). The solver fits the "
+                                     "accelerometers, the magnetometers and the stand's azimuth offset Δα; it "
+                                     "runs in the background and can be cancelled.").format(n, nv))
+        running = ctl.solve_running
+        self.solve_btn.setEnabled(not running and ctl.calibration_complete())
+        self.cancel_btn.setEnabled(running)
+        self.back_btn.setEnabled(not running)
+        self.results_btn.setEnabled(not running and ctl.calibration is not None)
+
+    def entered(self) -> None:
+        self.refresh()
+
+
+# ----------------------------------------------------------------------------- export
+class ExportPage(Page):
+    step = Step.EXPORT
+
+    def __init__(self, ctl: WorkflowController, default_dir: str, parent: QWidget | None = None) -> None:
+        super().__init__(ctl, parent)
+        self.title.setText(self.tr("Export"))
+        intro = QLabel(self.tr("Writes calibration.json and, when the calibration is accepted, the certificate "
+                               "(certificate.pdf) into the folder below."))
+        intro.setWordWrap(True)
+        self.outer.addWidget(intro)
+        row = QHBoxLayout()
+        self.outdir = QLineEdit(os.path.join(default_dir, "calibration"))
+        browse = QPushButton(self.tr("Browse…"))
+        row.addWidget(QLabel(self.tr("Folder:")))
+        row.addWidget(self.outdir, 1)
+        row.addWidget(browse)
+        self.outer.addLayout(row)
+        brow = QHBoxLayout()
+        self.back_btn = QPushButton(self.tr("Back"))
+        self.export_btn = QPushButton(self.tr("Export"))
+        brow.addWidget(self.back_btn)
+        brow.addWidget(self.export_btn)
+        brow.addStretch(1)
+        self.outer.addLayout(brow)
+        self.status = QLabel()
+        self.status.setWordWrap(True)
+        self.outer.addWidget(self.status)
+        self.files = QPlainTextEdit()
+        self.files.setReadOnly(True)
+        self.files.setMaximumHeight(120)
+        self.outer.addWidget(self.files)
+        self.outer.addWidget(self.message)
+        self.outer.addStretch(1)
+        browse.clicked.connect(self._browse)
+        self.back_btn.clicked.connect(ctl.back)
+        self.export_btn.clicked.connect(self.export)
+        ctl.exportFinished.connect(self._done)
+        ctl.exportFailed.connect(self._failed)
+
+    def _browse(self) -> None:
+        d = QFileDialog.getExistingDirectory(self, self.tr("Export folder"), self.outdir.text())
+        if d:
+            self.outdir.setText(d)
+
+    def export(self) -> None:
+        self.show_error("")
+        self.status.setText(self.tr("Exporting…"))
+        self.export_btn.setEnabled(False)
+        self.ctl.start_export(self.outdir.text().strip())
+
+    def _done(self, outdir: str, code: int) -> None:
+        self.export_btn.setEnabled(True)
+        if code == 0:
+            self.status.setText(self.tr("Done: the calibration and its certificate are in {0}.").format(outdir))
+        else:
+            self.status.setText(self.tr("calibration.json is in {0}, marked not accepted; no certificate was "
+                                        "issued (the quality gates failed).").format(outdir))
+        try:
+            self.files.setPlainText("\n".join(sorted(os.listdir(outdir))))
+        except OSError:
+            pass
+
+    def _failed(self, msg: str) -> None:
+        self.export_btn.setEnabled(True)
+        self.status.setText("")
+        self.show_error(self.tr("Export failed: {0}").format(msg))
+
+
+def confirm(parent: QWidget, title: str, text: str) -> bool:
+    return QMessageBox.question(parent, title, text) == QMessageBox.StandardButton.Yes
+
+

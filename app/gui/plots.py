@@ -1,0 +1,47 @@
+"""Live plots of the six channels and of |g| and |b|, repainted on a timer from the ring buffer.
+
+The page's timer calls `refresh(rows)`; nothing here runs per frame, so a 50 frames/s
+stream costs one repaint every 80 ms whatever the rate.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtWidgets import QVBoxLayout, QWidget
+
+CHANNEL_COLOURS = ("#d62728", "#2ca02c", "#1f77b4", "#ff7f0e", "#9467bd", "#17becf")
+
+
+class LivePlots(QWidget):
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        lay = QVBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        self.channels = pg.PlotWidget(background="w")
+        self.channels.setTitle(self.tr("Raw channels (counts)"), color="k", size="9pt")
+        self.channels.addLegend(offset=(5, 5))
+        self.curves = [self.channels.plot(pen=pg.mkPen(c, width=1.5), name=n)
+                       for c, n in zip(CHANNEL_COLOURS, ("ax", "ay", "az", "fx", "fy", "fz"))]
+        self.magnitudes = pg.PlotWidget(background="w")
+        self.magnitudes.setTitle(self.tr("|g| and |b| (counts)"), color="k", size="9pt")
+        self.magnitudes.addLegend(offset=(5, 5))
+        self.g_curve = self.magnitudes.plot(pen=pg.mkPen("#444444", width=1.5), name="|g|")
+        self.b_curve = self.magnitudes.plot(pen=pg.mkPen("#9467bd", width=1.5), name="|b|")
+        for w in (self.channels, self.magnitudes):
+            w.setLabel("bottom", self.tr("time, s"))
+            w.showGrid(x=True, y=True, alpha=0.3)
+            w.setMinimumHeight(120)
+            lay.addWidget(w)
+        self.repaints = 0
+
+    def refresh(self, rows: np.ndarray) -> None:
+        """rows: (n, 9) t, ax … fz, |a|, |f| (oldest first)."""
+        if len(rows) < 2:
+            return
+        t = rows[:, 0] - rows[-1, 0]
+        for k, curve in enumerate(self.curves):
+            curve.setData(t, rows[:, 1 + k])
+        self.g_curve.setData(t, rows[:, 7])
+        self.b_curve.setData(t, rows[:, 8])
+        self.repaints += 1

@@ -1,0 +1,192 @@
+"""Results: acceptance and the reasons per position, nonlinearity curves per axis and
+half-space (the paper's Fig. 2 and 3), residuals per position, verification errors, Δα.
+
+Everything is read from the Calibration the controller holds; a failed gate names its
+positions and offers to redo them.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtWidgets import (QGridLayout, QHBoxLayout, QLabel, QPushButton, QTableWidget, QTableWidgetItem,
+                               QTabWidget, QVBoxLayout, QWidget)
+
+from ..workflow.controller import Step, WorkflowController
+from .pages import Page
+
+HALF_COLOURS = {"positive": "#1f77b4", "negative": "#d62728"}
+
+
+def _plot(title: str, xlabel: str, ylabel: str) -> pg.PlotWidget:
+    w = pg.PlotWidget(background="w")
+    w.setTitle(title, color="k", size="9pt")
+    w.setLabel("bottom", xlabel)
+    w.setLabel("left", ylabel)
+    w.showGrid(x=True, y=True, alpha=0.3)
+    w.setMinimumHeight(160)
+    return w
+
+
+class ResultsPage(Page):
+    step = Step.RESULTS
+
+    def __init__(self, ctl: WorkflowController, parent: QWidget | None = None) -> None:
+        super().__init__(ctl, parent)
+        self.title.setText(self.tr("Results"))
+        self.verdict = QLabel()
+        f = self.verdict.font()
+        f.setPointSize(f.pointSize() + 2)
+        f.setBold(True)
+        self.verdict.setFont(f)
+        self.outer.addWidget(self.verdict)
+        self.tabs = QTabWidget()
+        self.outer.addWidget(self.tabs, 1)
+        # summary
+        summary = QWidget()
+        sl = QVBoxLayout(summary)
+        self.figures = QLabel()
+        self.figures.setWordWrap(True)
+        sl.addWidget(self.figures)
+        self.reasons = QTableWidget(0, 2)
+        self.reasons.setHorizontalHeaderLabels([self.tr("Position"), self.tr("Reason")])
+        self.reasons.horizontalHeader().setStretchLastSection(True)
+        sl.addWidget(self.reasons, 1)
+        self.redo_btn = QPushButton(self.tr("Redo these positions"))
+        sl.addWidget(self.redo_btn)
+        self.tabs.addTab(summary, self.tr("Summary"))
+        # nonlinearity
+        self.nl_plots: dict[str, dict[str, pg.PlotWidget]] = {}
+        for triad, name in (("accelerometer", self.tr("Accelerometer nonlinearity")),
+                            ("magnetometer", self.tr("Magnetometer nonlinearity"))):
+            tab = QWidget()
+            grid = QGridLayout(tab)
+            self.nl_plots[triad] = {}
+            for k, axis in enumerate("xyz"):
+                w = _plot(self.tr("{0} axis").format(axis), self.tr("projection"), self.tr("deviation, % of range"))
+                w.addLegend(offset=(5, 5))
+                grid.addWidget(w, 0, k)
+                self.nl_plots[triad][axis] = w
+            self.tabs.addTab(tab, name)
+        # residuals
+        self.res_plot = _plot(self.tr("Residual per position"), self.tr("position (plan order)"),
+                              self.tr("residual"))
+        self.tabs.addTab(self.res_plot, self.tr("Residuals"))
+        # verification
+        ver = QWidget()
+        vl = QHBoxLayout(ver)
+        self.ver_plot = _plot(self.tr("Verification errors"), self.tr("verification position"), self.tr("error, °"))
+        self.ver_plot.addLegend(offset=(5, 5))
+        self.ver_table = QTableWidget(0, 3)
+        self.ver_table.setHorizontalHeaderLabels([self.tr("Position"), self.tr("Zenith error, °"),
+                                                  self.tr("Azimuth error, °")])
+        vl.addWidget(self.ver_plot, 2)
+        vl.addWidget(self.ver_table, 1)
+        self.tabs.addTab(ver, self.tr("Verification"))
+        row = QHBoxLayout()
+        self.back_btn = QPushButton(self.tr("Back"))
+        self.export_btn = QPushButton(self.tr("Next: export"))
+        row.addWidget(self.back_btn)
+        row.addStretch(1)
+        row.addWidget(self.export_btn)
+        self.outer.addLayout(row)
+        self.back_btn.clicked.connect(ctl.back)
+        self.export_btn.clicked.connect(ctl.go_export)
+        self.redo_btn.clicked.connect(self.redo_suspects)
+        ctl.solveFinished.connect(lambda _c: self.show_calibration())
+
+    def redo_suspects(self) -> None:
+        ids = [p.id for p in self.ctl.plan if p.id in self.ctl.suspects]
+        if ids:
+            self.ctl.redo_positions(ids)
+
+    def entered(self) -> None:
+        self.show_calibration()
+
+    def show_calibration(self) -> None:
+        cal = self.ctl.calibration
+        if cal is None:
+            return
+        j: dict[str, Any] = cal.to_json()
+        accepted = bool(getattr(cal, "accepted", j.get("accepted", True)))
+        self.verdict.setText(self.tr("Calibration accepted") if accepted else
+                             self.tr("The calibration failed its quality gates"))
+        self.verdict.setStyleSheet("color:#107010;" if accepted else "color:#b00000;")
+        self._summary(j)
+        self._nonlinearity(cal)
+        self._residuals(j)
+        self._verification(j)
+
+    def _summary(self, j: dict) -> None:
+        unc = j.get("uncertainty", {}) or {}
+        lines = [self.tr("Stand azimuth offset Δα: {0:+.3f}°").format(float(j.get("azimuth_offset_deg", 0.0)))]
+        if "dip_deg" in j:
+            lines.append(self.tr("Fitted dip: {0:.3f}°").format(float(j["dip_deg"])))
+        for key, name in (("zenith_deg", self.tr("zenith")), ("azimuth_deg", self.tr("azimuth")),
+                          ("toolface_deg", self.tr("toolface"))):
+            u = unc.get(key)
+            if isinstance(u, dict) and "rms" in u:
+                lines.append(self.tr("Uncertainty of the {0} (1σ, rms): {1:.3f}°").format(name, float(u["rms"])))
+        ver = j.get("verification") or []
+        if ver:
+            ez = max(abs(float((v.get("error") or {}).get("zenith_deg") or 0.0)) for v in ver)
+            ea = max(abs(float((v.get("error") or {}).get("azimuth_deg") or 0.0)) for v in ver)
+            lines.append(self.tr("Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° "
+                                 "({2} positions)").format(ez, ea, len(ver)))
+        for w in j.get("warnings") or []:
+            lines.append(self.tr("Warning: {0}").format(w if isinstance(w, str) else w.get("message", str(w))))
+        self.figures.setText("\n".join(lines))
+        sus = self.ctl.suspects
+        rows = [(pid, r) for pid in [p.id for p in self.ctl.plan] if pid in sus for r in sus[pid]]
+        general = [g for g in j.get("gate_failures") or [] if not (g.get("positions") if isinstance(g, dict) else None)]
+        for g in general:
+            rows.append(("—", f"{g.get('gate', '')}: {g.get('message', '')}" if isinstance(g, dict) else str(g)))
+        self.reasons.setRowCount(len(rows))
+        for r, (pid, text) in enumerate(rows):
+            self.reasons.setItem(r, 0, QTableWidgetItem(pid))
+            self.reasons.setItem(r, 1, QTableWidgetItem(text))
+        self.redo_btn.setEnabled(bool(sus))
+
+    def _nonlinearity(self, cal: Any) -> None:
+        try:
+            curves = cal.nonlinearity_curves()
+        except Exception:  # noqa: BLE001 - a linear model has no curves to draw
+            curves = {}
+        names = {"positive": self.tr("positive half-space"), "negative": self.tr("negative half-space")}
+        for triad, plots in self.nl_plots.items():
+            for axis, w in plots.items():
+                w.clear()
+                for half, (xs, ys) in (curves.get(triad, {}).get(axis, {}) or {}).items():
+                    w.plot(np.asarray(xs, float), 100.0 * np.asarray(ys, float),
+                           pen=pg.mkPen(HALF_COLOURS.get(half, "k"), width=2), name=names.get(half, half))
+
+    def _residuals(self, j: dict) -> None:
+        self.res_plot.clear()
+        pos = (j.get("fit") or {}).get("positions") or []
+        if not pos:
+            return
+        vals = np.array([abs(float(p.get("residual") or 0.0)) for p in pos])
+        colours = [pg.mkBrush("#f6b26b" if p.get("suspect") else "#6fa8dc") for p in pos]
+        self.res_plot.addItem(pg.BarGraphItem(x=np.arange(len(vals)), height=vals, width=0.8, brushes=colours))
+        ax = self.res_plot.getAxis("bottom")
+        ax.setTicks([[(k, p["id"]) for k, p in enumerate(pos) if k % 4 == 0]])
+
+    def _verification(self, j: dict) -> None:
+        ver = j.get("verification") or []
+        self.ver_plot.clear()
+        self.ver_table.setRowCount(len(ver))
+        if not ver:
+            return
+        ez = np.array([float((v.get("error") or {}).get("zenith_deg") or 0.0) for v in ver])
+        ea = np.array([float((v.get("error") or {}).get("azimuth_deg") or np.nan) for v in ver])
+        x = np.arange(len(ver))
+        self.ver_plot.addItem(pg.BarGraphItem(x=x - 0.2, height=ez, width=0.4, brush="#1f77b4", name=self.tr("zenith")))
+        self.ver_plot.addItem(pg.BarGraphItem(x=x + 0.2, height=np.nan_to_num(ea), width=0.4, brush="#ff7f0e",
+                                              name=self.tr("azimuth")))
+        self.ver_plot.getAxis("bottom").setTicks([[(k, v.get("id", "")) for k, v in enumerate(ver)]])
+        for r, v in enumerate(ver):
+            self.ver_table.setItem(r, 0, QTableWidgetItem(str(v.get("id", ""))))
+            self.ver_table.setItem(r, 1, QTableWidgetItem(f"{ez[r]:+.3f}"))
+            self.ver_table.setItem(r, 2, QTableWidgetItem("—" if not np.isfinite(ea[r]) else f"{ea[r]:+.3f}"))

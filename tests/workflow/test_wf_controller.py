@@ -1,0 +1,263 @@
+"""The wizard controller: capture rules, saving, redo, back, resume, faults, solve, cancel."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from types import SimpleNamespace
+
+import pytest
+
+from app.core.errors import SessionError, SolveCancelled
+from app.core.session import read_session
+from app.probe.frames import LinkState
+from app.workflow.controller import CaptureRefused, Step, WorkflowController
+from conftest import details
+
+
+def _file(b) -> dict:
+    return json.loads(b.ctl.session_path.read_text())
+
+
+def test_capture_waits_for_still_then_saves_the_window(bench):
+    c = bench.ctl
+    assert c.step == Step.CAPTURE and c.current.id == "A0-0"
+    bench.operator.move_to(c.current)
+    bench.run(0.5)                       # mid-move
+    assert not c.detector.still
+    assert not c.can_capture()
+    with pytest.raises(CaptureRefused, match="still"):
+        c.capture()
+    bench.run(bench.src.move_s + c.detector.config.window_s)
+    assert c.detector.still and c.can_capture() and c.check.ok
+    pos = c.capture()
+    saved = _file(bench)["positions"]
+    assert [p["id"] for p in saved] == ["A0-0"]
+    assert len(saved[0]["samples"]) == len(pos.samples) >= 0.9 * 2.0 * 20
+    assert saved[0]["reference"] == {"azimuth_deg": 45.0, "zenith_deg": None}
+    assert c.current.id == "A0-1"        # on to the next position
+
+
+def test_cable_pulled_mid_position_waits_and_loses_nothing(bench):
+    c = bench.ctl
+    bench.set_and_settle()
+    c.capture()
+    bench.set_and_settle()
+    assert c.can_capture()
+    bench.src.pull_cable()
+    bench.run(0.5)
+    assert c.link_state == LinkState.DISCONNECTED
+    assert not c.can_capture()
+    assert any("link is down" in m for m in c.capture_blockers())
+    with pytest.raises(CaptureRefused):
+        c.capture()
+    assert [p.id for p in read_session(c.session_path).positions] == ["A0-0"]
+    bench.src.plug_cable()
+    bench.run(0.3)
+    assert c.link_ok and not c.detector.still     # the window starts again after the gap
+    bench.run(c.detector.config.window_s)
+    c.capture()
+    assert [p.id for p in read_session(c.session_path).positions] == ["A0-0", "A0-1"]
+
+
+def test_wrong_attitude_is_refused_unless_overridden_with_a_reason(bench):
+    c = bench.ctl
+    bench.operator.move_to(c.planned("A0-4"))   # toolface 180° instead of 0°
+    bench.run(bench.src.move_s + 2.5)
+    assert c.detector.still and c.check is not None and not c.check.ok
+    assert "not at the asked attitude" in c.check_warning()
+    with pytest.raises(CaptureRefused, match="override"):
+        c.capture()
+    with pytest.raises(CaptureRefused):
+        c.capture(override_reason="   ")
+    assert read_session(c.session_path).positions == []
+    c.capture(override_reason="dial slipped, checked by hand")
+    p = _file(bench)["positions"][0]
+    assert p["id"] == "A0-0" and p["override_reason"] == "dial slipped, checked by hand"
+    assert p["check"]["ok"] is False
+
+
+def test_redo_keeps_the_superseded_capture_and_marks_the_position(bench):
+    c = bench.ctl
+    for _ in range(2):
+        bench.set_and_settle()
+        c.capture()
+    first = read_session(c.session_path).position("A0-0").samples.copy()
+    c.redo("A0-0")
+    assert c.current.id == "A0-0"
+    bench.set_and_settle()
+    c.capture()
+    doc = _file(bench)
+    assert c.status("A0-0") == "redone" and c.status("A0-1") == "done"
+    assert [p["id"] for p in doc["superseded"]] == ["A0-0"]
+    assert doc["superseded"][0]["samples"] == first.tolist()
+    assert c.current.id == "A0-2"        # back to the first missing one
+
+
+def test_back_walks_positions_then_pages(bench):
+    c = bench.ctl
+    bench.set_and_settle()
+    c.capture()
+    assert c.current.id == "A0-1"
+    c.back()
+    assert c.current.id == "A0-0" and c.step == Step.CAPTURE
+    c.back()
+    assert c.step == Step.DETAILS
+    c.back()
+    assert c.step == Step.CONNECT
+
+
+def test_killed_application_resumes_at_the_first_missing_position(bench, qapp):
+    c = bench.ctl
+    for _ in range(3):
+        bench.set_and_settle()
+        c.capture()
+    c.goto("A0-5")              # the operator had wandered on, then the program died
+    path = c.session_path
+    again = WorkflowController()
+    again.open_session(path)
+    assert again.step == Step.CAPTURE and again.current.id == "A0-3"
+    assert [p.id for p in again.session.positions] == ["A0-0", "A0-1", "A0-2"]
+    assert again.details.probe_model == "SIM-33"
+    again.shutdown()
+
+
+def test_new_session_refuses_to_overwrite_captures(bench, qapp):
+    other = WorkflowController()
+    bench.set_and_settle()
+    bench.ctl.capture()
+    with pytest.raises(SessionError, match="open it to resume"):
+        other.new_session(details(), bench.ctl.session_path)
+    other.shutdown()
+
+
+def test_details_problems_name_the_field(qapp):
+    d = details(probe_serial=" ", latitude_deg=123.0, date="13.12.2026")
+    text = " ".join(d.problems())
+    assert "serial" in text and "Latitude" in text and "YYYY-MM-DD" in text
+    assert details().problems() == []
+
+
+def test_verification_needs_the_quadrant_reading(bench):
+    c = bench.ctl
+    c.goto("V-2")
+    bench.operator.move_to(c.current)
+    bench.run(bench.src.move_s + 2.5)
+    assert c.detector.still
+    assert any("quadrant" in m for m in c.capture_blockers())
+    with pytest.raises(CaptureRefused):
+        c.set_quadrant(190.0)
+    c.set_quadrant(35.12)
+    c.capture()
+    p = read_session(c.session_path).position("V-2")
+    assert p.reference == {"azimuth_deg": 90.0, "zenith_deg": 35.12}
+
+
+def test_auto_capture_takes_each_position_once_per_move(bench):
+    c = bench.ctl
+    c.auto_capture = True
+    bench.set_and_settle()
+    assert [p.id for p in c.session.positions] == ["A0-0"]
+    bench.run(5.0)                       # still, but not moved to A0-1: nothing more
+    assert [p.id for p in c.session.positions] == ["A0-0"]
+    bench.set_and_settle()
+    assert [p.id for p in c.session.positions] == ["A0-0", "A0-1"]
+    assert c.session.position("A0-1").extra["auto_capture"] is True
+
+
+def _complete(b) -> None:
+    """Fill the 48 calibration positions quickly (auto-capture)."""
+    c = b.ctl
+    c.auto_capture = True
+    while c.missing(("accelerometer", "magnetometer")):
+        b.set_and_settle()
+    c.auto_capture = False
+
+
+def test_solve_in_a_worker_reports_progress_and_result(bench, qtbot):
+    seen_threads = []
+
+    def fake(session, progress, cancel):
+        seen_threads.append(threading.current_thread())
+        progress(0.5, "half")
+        progress(1.0, "done")
+        return SimpleNamespace(accepted=True, gate_failures=[], to_json=lambda: {"fit": {"positions": []}},
+                               angles=lambda raw: ([45.0], [10.0], [20.0]))
+    c = bench.ctl
+    c._solve_fn = fake
+    with pytest.raises(CaptureRefused, match="missing"):
+        c.start_solve()
+    _complete(bench)
+    assert c.step == Step.SOLVE or c.current.stage == "verification"
+    progress = []
+    c.solveProgress.connect(lambda f, m: progress.append((f, m)))
+    with qtbot.waitSignal(c.solveFinished, timeout=10000):
+        c.start_solve()
+    assert seen_threads and seen_threads[0] is not threading.main_thread()
+    assert (1.0, "done") in progress
+    assert c.step == Step.RESULTS and c.calibration is not None
+    bench.run(0.2)
+    assert c.live.calibrated and c.live.zenith_deg == 45.0
+
+
+def test_cancel_a_running_solve(bench, qtbot):
+    started = threading.Event()
+
+    def slow(session, progress, cancel):
+        started.set()
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 20:
+            if cancel():
+                raise SolveCancelled()
+            time.sleep(0.01)
+        raise AssertionError("cancel was never seen")
+    c = bench.ctl
+    c._solve_fn = slow
+    _complete(bench)
+    c.start_solve()
+    assert started.wait(5) and c.solve_running
+    with qtbot.waitSignal(c.solveCancelled, timeout=5000):
+        c.cancel_solve()
+    qtbot.waitUntil(lambda: not c.solve_running, timeout=5000)
+    assert c.calibration is None and c.step == Step.SOLVE
+
+
+def test_failed_gates_name_positions_and_offer_their_redo(bench, qtbot):
+    gf = SimpleNamespace(gate="residual", message="A1-3 far above the rest", positions=["A1-3", "M-7"])
+    cal = SimpleNamespace(accepted=False, gate_failures=[gf], to_json=lambda: {"fit": {"positions": []}},
+                          angles=lambda raw: ([0.0], [0.0], [0.0]))
+    c = bench.ctl
+    c._solve_fn = lambda s, p, k: cal
+    _complete(bench)
+    with qtbot.waitSignal(c.solveFinished, timeout=10000):
+        c.start_solve()
+    assert set(c.suspects) == {"A1-3", "M-7"}
+    assert c.status("A1-3") == "suspect"
+    c.redo_positions(["A1-3", "M-7"])
+    assert c.current.id == "A1-3"
+    bench.set_and_settle()
+    c.capture()
+    assert c.current.id == "M-7"
+    bench.set_and_settle()
+    c.capture()
+    assert c.step == Step.SOLVE
+    assert c.status("A1-3") == "redone" and "A1-3" not in c.suspects
+
+
+def test_site_field_from_the_geomagnetic_model_or_none(monkeypatch, qapp):
+    import builtins
+    import datetime as dt
+
+    from app.workflow.geomag import site_field
+    f = site_field(56.86, 35.90, dt.date(2026, 12, 12))
+    if f is not None:   # pygeomag installed: central Russia
+        assert 70 < f.dip_deg < 75 and 50000 < f.total_field_nt < 56000 and 8 < f.declination_deg < 16
+    real_import = builtins.__import__
+
+    def no_pygeomag(name, *a, **k):
+        if name.startswith("pygeomag"):
+            raise ImportError("absent")
+        return real_import(name, *a, **k)
+    monkeypatch.setattr(builtins, "__import__", no_pygeomag)
+    assert site_field(56.86, 35.90, dt.date(2026, 12, 12)) is None
