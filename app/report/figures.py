@@ -1,0 +1,132 @@
+"""The certificate's figures: nonlinearity curves per triad (the paper's Fig. 2 and 3) and
+residuals per position.
+
+They take the precomputed `curves` and `fit.positions` of calibration.json, so the report
+needs no model code and draws exactly what the solver found.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtGui import QColor, QImage
+
+from .plot import INK, Axes, canvas, font, legend, nice_ticks, padded_range, pen, rotated_text, tick_text
+from .values import get, number
+
+WIDTH_PT = 510.0  # the A4 text width at 15 mm margins, less a little air
+NL_HEIGHT_PT = 150.0
+RES_HEIGHT_PT = 175.0
+POS_COLOR = "#1f5fa8"
+NEG_COLOR = "#d0661b"
+ACC_COLOR = "#5b86b8"
+MAG_COLOR = "#4f9a6a"
+SUSPECT_COLOR = "#c62828"
+
+
+def _curve(half: Any) -> tuple[list[float], list[float]]:
+    """[[xs], [ys]] as two equal-length float lists (ys in % of the unit field), or empty."""
+    xs, ys = get(half, 0), get(half, 1)
+    if not isinstance(xs, list) or not isinstance(ys, list):
+        return [], []
+    out_x, out_y = [], []
+    for x, y in zip(xs, ys):
+        fx, fy = number(x), number(y)
+        if fx is not None and fy is not None:
+            out_x.append(fx)
+            out_y.append(100.0 * fy)
+    return out_x, out_y
+
+
+def nonlinearity_figure(triad_curves: Any, s: dict[str, str]) -> QImage:
+    """Three panels (x, y, z) sharing one correction scale so the axes compare at a glance."""
+    img, p = canvas(WIDTH_PT, NL_HEIGHT_PT)
+    curves = {ax: {h: _curve(get(triad_curves, ax, h)) for h in ("positive", "negative")} for ax in "xyz"}
+    all_y = [y for ax in curves.values() for _, ys in ax.values() for y in ys]
+    yr = padded_range(all_y, symmetric=True, floor=0.01)
+    yticks = nice_ticks(*yr, target=4)
+    left, gap, top, bottom = 44.0, 20.0, 14.0, 34.0
+    w = (WIDTH_PT - left - 2 * gap - 4) / 3
+    xticks = [-1.0, -0.5, 0.0, 0.5, 1.0]
+    for i, ax in enumerate("xyz"):
+        r = QRectF(left + i * (w + gap), top, w, NL_HEIGHT_PT - top - bottom)
+        a = Axes(p, r, (-1.05, 1.05), yr)
+        a.grid_and_frame(xticks, yticks, size=6.0, ylabels=i == 0)  # shared scale: label it once
+        p.setFont(font(7.5, bold=True))
+        p.setPen(INK)
+        p.drawText(QRectF(r.left(), 1, r.width(), 12), int(Qt.AlignmentFlag.AlignCenter), ax)
+        pos, neg = curves[ax]["positive"], curves[ax]["negative"]
+        if not pos[0] and not neg[0]:
+            p.setFont(font(7))
+            p.drawText(r, int(Qt.AlignmentFlag.AlignCenter), s["no_curve"])
+        a.polyline(*pos, POS_COLOR, 1.3)
+        a.polyline(*neg, NEG_COLOR, 1.3, Qt.PenStyle.DashLine)
+        p.setFont(font(6.0))
+        p.drawText(QRectF(r.left(), r.bottom() + 10, r.width(), 9), int(Qt.AlignmentFlag.AlignCenter), s["x_proj"])
+    rotated_text(p, QPointF(9, top + (NL_HEIGHT_PT - top - bottom) / 2), s["y_corr"], 6.5)
+    legend(p, left, NL_HEIGHT_PT - 6,
+           [(s["half_pos"], pen(POS_COLOR, 1.3)), (s["half_neg"], pen(NEG_COLOR, 1.3, Qt.PenStyle.DashLine))])
+    p.end()
+    return img
+
+
+def _positions(fit_positions: Any) -> list[dict]:
+    return [q for q in fit_positions if isinstance(q, dict)] if isinstance(fit_positions, list) else []
+
+
+def residuals_figure(fit_positions: Any, s: dict[str, str]) -> QImage:
+    """Bars of the combined residual (×10⁻³ of the unit field) and dots of the azimuth
+    residual per position, in plan order; a misplaced position shows as the odd one out."""
+    img, p = canvas(WIDTH_PT, RES_HEIGHT_PT)
+    rows = _positions(fit_positions)
+    n = max(len(rows), 1)
+    res = [(number(q.get("residual")) or 0.0) * 1e3 for q in rows]
+    az = [number(q.get("azimuth_residual_deg")) for q in rows]
+    left, right, top, bottom = 44.0, 40.0, 16.0, 30.0
+    r = QRectF(left, top, WIDTH_PT - left - right, RES_HEIGHT_PT - top - bottom)
+    yr = padded_range([abs(v) for v in res] or [1.0], floor=1e-3)
+    yr = (0.0, yr[1])
+    a = Axes(p, r, (0.0, float(n)), yr)
+    a.grid_and_frame(None, nice_ticks(*yr, target=4))
+    bw = r.width() / n
+    for i, (q, v) in enumerate(zip(rows, res)):
+        color = SUSPECT_COLOR if q.get("suspect") else (MAG_COLOR if q.get("stage") == "magnetometer" else ACC_COLOR)
+        top_y = a.Y(abs(v))
+        p.fillRect(QRectF(r.left() + i * bw + 0.18 * bw, top_y, 0.64 * bw, r.bottom() - top_y), QColor(color))
+    az_f = [v for v in az if v is not None]
+    if az_f:
+        m = max(max(abs(v) for v in az_f), 1e-3) * 1.15
+        ayr = (-m, m)
+        aticks = nice_ticks(-m, m, target=4)
+        p.setFont(font(6.0))
+        for t in aticks:
+            p.setPen(pen(INK, 0.5))
+            yy = a.Y(t, ayr)
+            p.drawLine(QPointF(r.right(), yy), QPointF(r.right() + 3, yy))
+            p.drawText(QRectF(r.right() + 4, yy - 5, 34, 10), int(Qt.AlignmentFlag.AlignVCenter), tick_text(t, aticks))
+        p.setPen(pen(INK, 0.5, Qt.PenStyle.DotLine))
+        p.drawLine(QPointF(r.left(), a.Y(0, ayr)), QPointF(r.right(), a.Y(0, ayr)))
+        for i, (q, v) in enumerate(zip(rows, az)):
+            if v is None:
+                continue
+            c = QPointF(r.left() + (i + 0.5) * bw, a.Y(v, ayr))
+            p.setPen(pen("white", 0.5))
+            p.setBrush(QColor(SUSPECT_COLOR if q.get("suspect") else INK))
+            p.drawEllipse(c, 2.0, 2.0)
+        rotated_text(p, QPointF(WIDTH_PT - 5, r.center().y()), s["az_axis"], 6.5, 90.0)
+    p.setFont(font(4.8))
+    p.setPen(INK)
+    for i, q in enumerate(rows):  # position ids under the bars, rotated to fit 48+ of them
+        p.save()
+        p.translate(r.left() + (i + 0.5) * bw + 1.7, r.bottom() + 2)
+        p.rotate(-90)
+        p.drawText(QRectF(-26, -4, 26, 8), int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter),
+                   str(q.get("id", "")))
+        p.restore()
+    rotated_text(p, QPointF(9, r.center().y()), s["res_axis"], 6.5)
+    legend(p, left, 7, [(s["stage_acc"], QColor(ACC_COLOR)), (s["stage_mag"], QColor(MAG_COLOR)),
+                        (s["suspect_short"], QColor(SUSPECT_COLOR))])
+    p.end()
+    return img
+
