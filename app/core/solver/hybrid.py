@@ -23,6 +23,10 @@ from .data import PLANE_AXES, SolveData
 from .report import finish
 
 Progress = Callable[[float, str], None]
+#: residual sizes beyond which the preliminary fits stop listening (Cauchy loss): a
+#: misplaced position must not drag the others along, or it could not be singled out
+ROBUST_ACCEL = 3e-4
+ROBUST_MAG = 1e-3
 
 
 def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[gates.GateFailure]]:
@@ -31,7 +35,7 @@ def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[gate
     failures: list[gates.GateFailure] = []
     for _ in range(int(tol["max_outliers"]) + 1):
         x0 = accel.initial_solution(d, cancel)
-        x, r, _ = select.fit_accel(d, cand, x0, cancel)
+        x, r, _ = select.fit_accel(d, cand, x0, cancel, robust_scale=ROBUST_ACCEL)
         labels = accel.residual_labels(d)
         worst = gates.worst_position(gates.per_position_max(labels, r[: len(labels)]),
                                      tol["accel_outlier_floor_g"], tol["outlier_sigma"])
@@ -58,7 +62,7 @@ def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict, cancel
         dk, gk = d.subset(keep), g[keep]
         band = mag.band_mask(gk)
         x0 = mag.initial(dk, gk, dip0)
-        x, r, _ = select.fit_mag(dk, gk, cand, x0, band, cd, cancel)
+        x, r, _ = select.fit_mag(dk, gk, cand, x0, band, cd, cancel, robust_scale=ROBUST_MAG)
         labels = mag.residual_labels(dk, band)
         rr = r[: len(labels)]
         az_deg = {pid: abs(float(v)) / cd * 57.29578 for (pid, k), v in zip(labels, rr) if k == "azimuth"}

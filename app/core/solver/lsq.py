@@ -7,14 +7,18 @@ from typing import Callable
 import numpy as np
 from scipy.optimize import least_squares
 
-from ..errors import SolveCancelled
+from ..errors import SolveCancelled, SolveError
 
 BatchFun = Callable[[np.ndarray], np.ndarray]  # (B, P) -> (B, M)
 
 
 def fit(fun: BatchFun, x0: np.ndarray, step: np.ndarray, cancel: Callable[[], bool] | None = None,
-        max_nfev: int = 200) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Minimise ‖fun(x)‖²; returns (x, residuals, Jacobian at x)."""
+        max_nfev: int = 200, robust_scale: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Minimise ‖fun(x)‖² (or a Cauchy loss beyond robust_scale); returns (x, residuals, Jacobian).
+
+    A non-finite start (e.g. a zero scale from data that do not span the axes) is a
+    SolveError rather than a numerical exception.
+    """
     step = np.asarray(step, float)
 
     def f(x: np.ndarray) -> np.ndarray:
@@ -25,8 +29,14 @@ def fit(fun: BatchFun, x0: np.ndarray, step: np.ndarray, cancel: Callable[[], bo
     def jac(x: np.ndarray) -> np.ndarray:
         return jacobian(fun, x, step)
 
-    res = least_squares(f, np.asarray(x0, float), jac=jac, method="lm", max_nfev=max_nfev,
-                        xtol=1e-10, ftol=1e-12, gtol=1e-12)
+    x0 = np.asarray(x0, float)
+    if not np.all(np.isfinite(x0)) or not np.all(np.isfinite(fun(x0[None])[0])):
+        raise SolveError("fit", "the data give no finite starting point (do the positions span the sensor axes?)")
+    if robust_scale is None:
+        res = least_squares(f, x0, jac=jac, method="lm", max_nfev=max_nfev, xtol=1e-10, ftol=1e-12, gtol=1e-12)
+    else:
+        res = least_squares(f, x0, jac=jac, method="trf", loss="cauchy", f_scale=robust_scale,
+                            max_nfev=max_nfev, x_scale="jac")
     return res.x, res.fun, res.jac
 
 

@@ -61,7 +61,7 @@ def _ridge_rows(p: np.ndarray, lo: int, hi: int, ridge: float) -> np.ndarray:
 
 
 def fit_accel(d: SolveData, cand: Candidate, x0: np.ndarray, cancel: Callable[[], bool] | None = None,
-              max_nfev: int = 200) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+              max_nfev: int = 200, robust_scale: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     lay = cand.layout
     x = np.zeros(lay.n_params)
     x[:N_LINEAR] = x0[:N_LINEAR]
@@ -72,11 +72,11 @@ def fit_accel(d: SolveData, cand: Candidate, x0: np.ndarray, cancel: Callable[[]
         r = accel.residuals(p, d, lay)
         return np.concatenate([r, _ridge_rows(p, N_LINEAR, lay.n_params, cand.ridge)], 1) if lay.n_terms else r
 
-    return lsq.fit(fun, x, accel.steps(lay, x), cancel, max_nfev)
+    return lsq.fit(fun, x, accel.steps(lay, x), cancel, max_nfev, robust_scale)
 
 
 def fit_mag(d: SolveData, g: np.ndarray, cand: Candidate, x0: np.ndarray, band: np.ndarray, cos_dip0: float,
-            cancel: Callable[[], bool] | None = None, max_nfev: int = 200
+            cancel: Callable[[], bool] | None = None, max_nfev: int = 200, robust_scale: float | None = None
             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     lay = cand.layout
     x = np.zeros(mag.n_params(lay))
@@ -90,7 +90,7 @@ def fit_mag(d: SolveData, g: np.ndarray, cand: Candidate, x0: np.ndarray, band: 
         r = mag.residuals(p, g1, d, lay, band, cos_dip0)
         return np.concatenate([r, _ridge_rows(p, N_LINEAR, lay.n_params, cand.ridge)], 1) if lay.n_terms else r
 
-    return lsq.fit(fun, x, mag.steps(lay, x), cancel, max_nfev)
+    return lsq.fit(fun, x, mag.steps(lay, x), cancel, max_nfev, robust_scale)
 
 
 def cv_accel(d: SolveData, cand: Candidate, x_full: np.ndarray, cancel: Callable[[], bool] | None = None) -> float:
