@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from PySide6.QtCore import QMarginsF, QPointF, QRectF, QSizeF, Qt, QUrl
-from PySide6.QtGui import QFont, QImage, QPageLayout, QPageSize, QPainter, QPdfWriter, QTextDocument
+from PySide6.QtGui import QColor, QFont, QImage, QPageLayout, QPageSize, QPainter, QPdfWriter, QTextDocument
 
 from app.core.errors import InclicalError
 
@@ -47,7 +47,9 @@ def write_certificate(calibration: dict, path: str | Path, lang: str = "en") -> 
                                          MARGINS_MM, QPageLayout.Unit.Millimeter))
         writer.setTitle(f'{s["title"]} {sections.certificate_id(calibration)}')
         writer.setCreator(_software(calibration))
-        _paint(doc, writer, f'{s["cert_no"]} {sections.certificate_id(calibration)} · {_software(calibration)}', s)
+        footer = f'{s["cert_no"]} {sections.certificate_id(calibration)} · {_software(calibration)}'
+        mark = "" if get(calibration, "accepted") is True else s["not_accepted"]
+        _paint(doc, writer, footer, mark, s)
         del writer  # closes the file
         if out.stat().st_size == 0:
             raise InclicalError(f"{out}: the certificate could not be written")
@@ -110,8 +112,12 @@ def _software(cal: dict) -> str:
     return f"{get(cal, 'software', 'name') or 'inclical'} {get(cal, 'software', 'version') or ''}".strip()
 
 
-def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, s: dict[str, str]) -> None:
-    """Lay the document out on the writer's pages and paint each with its footer."""
+def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, mark: str, s: dict[str, str]) -> None:
+    """Lay the document out on the writer's pages and paint each with its footer.
+
+    `mark` (the NOT ACCEPTED status, or empty) is repeated in red on every page, so no
+    single page of a rejected calibration can pass for a valid certificate.
+    """
     body = writer.pageLayout().paintRect(QPageLayout.Unit.Point)
     page = QSizeF(body.width(), body.height() - FOOTER_PT)
     doc.setPageSize(page)
@@ -138,6 +144,14 @@ def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, s: dict[str, str
             painter.drawText(r, int(Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter), footer)
             painter.drawText(r, int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter),
                              s["page"].format(n=n + 1, total=total))
+            if mark:
+                painter.save()
+                painter.setPen(QColor("#b71c1c"))
+                bold = _text_font(8)
+                bold.setBold(True)
+                painter.setFont(bold)
+                painter.drawText(r, int(Qt.AlignmentFlag.AlignHCenter | Qt.AlignmentFlag.AlignVCenter), mark)
+                painter.restore()
     finally:
         painter.end()
 

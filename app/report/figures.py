@@ -12,12 +12,12 @@ from typing import Any
 from PySide6.QtCore import QPointF, QRectF, Qt
 from PySide6.QtGui import QColor, QImage
 
-from .plot import INK, Axes, canvas, font, legend, nice_ticks, padded_range, pen, rotated_text, tick_text
+from .plot import INK, Axes, canvas, font, legend, nice_ticks, padded_range, pen, rotated_text
 from .values import get, number
 
 WIDTH_PT = 510.0  # the A4 text width at 15 mm margins, less a little air
-NL_HEIGHT_PT = 150.0
-RES_HEIGHT_PT = 175.0
+NL_HEIGHT_PT = 140.0
+RES_HEIGHT_PT = 190.0
 POS_COLOR = "#1f5fa8"
 NEG_COLOR = "#d0661b"
 ACC_COLOR = "#5b86b8"
@@ -76,57 +76,54 @@ def _positions(fit_positions: Any) -> list[dict]:
 
 
 def residuals_figure(fit_positions: Any, s: dict[str, str]) -> QImage:
-    """Bars of the combined residual (×10⁻³ of the unit field) and dots of the azimuth
-    residual per position, in plan order; a misplaced position shows as the odd one out."""
+    """Per position in plan order: bars of the combined residual (×10⁻³ of the unit field)
+    above, dots of the azimuth residual below; a misplaced position is the odd one out."""
     img, p = canvas(WIDTH_PT, RES_HEIGHT_PT)
     rows = _positions(fit_positions)
     n = max(len(rows), 1)
-    res = [(number(q.get("residual")) or 0.0) * 1e3 for q in rows]
+    res = [abs(number(q.get("residual")) or 0.0) * 1e3 for q in rows]
     az = [number(q.get("azimuth_residual_deg")) for q in rows]
-    left, right, top, bottom = 44.0, 40.0, 16.0, 30.0
-    r = QRectF(left, top, WIDTH_PT - left - right, RES_HEIGHT_PT - top - bottom)
-    yr = padded_range([abs(v) for v in res] or [1.0], floor=1e-3)
-    yr = (0.0, yr[1])
-    a = Axes(p, r, (0.0, float(n)), yr)
-    a.grid_and_frame(None, nice_ticks(*yr, target=4))
-    bw = r.width() / n
-    for i, (q, v) in enumerate(zip(rows, res)):
-        color = SUSPECT_COLOR if q.get("suspect") else (MAG_COLOR if q.get("stage") == "magnetometer" else ACC_COLOR)
-        top_y = a.Y(abs(v))
-        p.fillRect(QRectF(r.left() + i * bw + 0.18 * bw, top_y, 0.64 * bw, r.bottom() - top_y), QColor(color))
-    az_f = [v for v in az if v is not None]
-    if az_f:
-        m = max(max(abs(v) for v in az_f), 1e-3) * 1.15
-        ayr = (-m, m)
-        aticks = nice_ticks(-m, m, target=4)
-        p.setFont(font(6.0))
-        for t in aticks:
-            p.setPen(pen(INK, 0.5))
-            yy = a.Y(t, ayr)
-            p.drawLine(QPointF(r.right(), yy), QPointF(r.right() + 3, yy))
-            p.drawText(QRectF(r.right() + 4, yy - 5, 34, 10), int(Qt.AlignmentFlag.AlignVCenter), tick_text(t, aticks))
-        p.setPen(pen(INK, 0.5, Qt.PenStyle.DotLine))
-        p.drawLine(QPointF(r.left(), a.Y(0, ayr)), QPointF(r.right(), a.Y(0, ayr)))
-        for i, (q, v) in enumerate(zip(rows, az)):
-            if v is None:
-                continue
-            c = QPointF(r.left() + (i + 0.5) * bw, a.Y(v, ayr))
-            p.setPen(pen("white", 0.5))
-            p.setBrush(QColor(SUSPECT_COLOR if q.get("suspect") else INK))
-            p.drawEllipse(c, 2.0, 2.0)
-        rotated_text(p, QPointF(WIDTH_PT - 5, r.center().y()), s["az_axis"], 6.5, 90.0)
+    left, right, top, bottom, gap = 44.0, 6.0, 16.0, 30.0, 6.0
+    plot_h = RES_HEIGHT_PT - top - bottom - gap
+    r_bar = QRectF(left, top, WIDTH_PT - left - right, plot_h * 0.58)
+    r_az = QRectF(left, r_bar.bottom() + gap, r_bar.width(), plot_h * 0.42)
+    bw = r_bar.width() / n
+    colors = [SUSPECT_COLOR if q.get("suspect") else (MAG_COLOR if q.get("stage") == "magnetometer" else ACC_COLOR)
+              for q in rows]
+
+    yr = (0.0, padded_range(res or [1.0], floor=1e-3)[1])
+    bars = Axes(p, r_bar, (0.0, float(n)), yr)
+    bars.grid_and_frame(None, nice_ticks(*yr, target=4))
+    for i, (v, color) in enumerate(zip(res, colors)):
+        y = bars.Y(v)
+        p.fillRect(QRectF(r_bar.left() + (i + 0.18) * bw, y, 0.64 * bw, r_bar.bottom() - y), QColor(color))
+    rotated_text(p, QPointF(9, r_bar.center().y()), s["res_axis"], 6.0)
+
+    finite = [abs(v) for v in az if v is not None]
+    m = max(max(finite, default=0.0), 1e-3) * 1.15
+    dots = Axes(p, r_az, (0.0, float(n)), (-m, m))
+    dots.grid_and_frame(None, nice_ticks(-m, m, target=4))
+    for i, (v, color) in enumerate(zip(az, colors)):
+        if v is None:  # near vertical: no azimuth, nothing to plot
+            continue
+        x = r_az.left() + (i + 0.5) * bw
+        p.setPen(pen(color, 0.7))
+        p.drawLine(QPointF(x, dots.Y(0)), QPointF(x, dots.Y(v)))
+        p.setPen(Qt.PenStyle.NoPen)
+        p.setBrush(QColor(color))
+        p.drawEllipse(QPointF(x, dots.Y(v)), 1.8, 1.8)
+    rotated_text(p, QPointF(9, r_az.center().y()), s["az_axis"], 6.0)
+
     p.setFont(font(4.8))
     p.setPen(INK)
-    for i, q in enumerate(rows):  # position ids under the bars, rotated to fit 48+ of them
+    for i, q in enumerate(rows):  # position ids under the plots, rotated to fit 48+ of them
         p.save()
-        p.translate(r.left() + (i + 0.5) * bw + 1.7, r.bottom() + 2)
+        p.translate(r_az.left() + (i + 0.5) * bw + 1.7, r_az.bottom() + 2)
         p.rotate(-90)
         p.drawText(QRectF(-26, -4, 26, 8), int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter),
                    str(q.get("id", "")))
         p.restore()
-    rotated_text(p, QPointF(9, r.center().y()), s["res_axis"], 6.5)
     legend(p, left, 7, [(s["stage_acc"], QColor(ACC_COLOR)), (s["stage_mag"], QColor(MAG_COLOR)),
                         (s["suspect_short"], QColor(SUSPECT_COLOR))])
     p.end()
     return img
-

@@ -207,7 +207,9 @@ def uncertainty(cal: dict, s: dict[str, str]) -> str:
     rows = "".join(
         f'<tr>{_td(s[q], "left")}{_td(fnum(get(u, key, "rms"), ".3f", "°"))}{_td(fnum(get(u, key, "max"), ".3f", "°"))}</tr>'
         for q, key in (("zenith", "zenith_deg"), ("azimuth", "azimuth_deg"), ("toolface", "toolface_deg")))
-    rows += f'<tr>{_td(s["unc_delta_alpha"], "left")}{_td(fnum(get(u, "azimuth_offset_deg"), ".3f", "°"))}{_td(DASH)}</tr>'
+    for label, key in (("unc_delta_alpha", "azimuth_offset_deg"), ("unc_dip", "dip_deg")):
+        if key in u or key == "azimuth_offset_deg":
+            rows += f'<tr>{_td(s[label], "left")}{_td(fnum(get(u, key), ".3f", "°"))}{_td(DASH)}</tr>'
     cov = get(u, "coverage")
     cov_text = s["sigma"] if cov in (None, "1 sigma") else esc(cov)
     return (_h(s["sec_unc"]) + TABLE + head + rows + "</table>"
@@ -259,9 +261,9 @@ def closing(cal: dict, s: dict[str, str]) -> str:
     sha_text = esc(sha) if isinstance(sha, str) else DASH
     line = "_" * 26
     operator = esc(get(cal, "session", "operator"))
-    sig = (f'<table width="100%" cellspacing="0" cellpadding="3" style="margin-top: 18px;">'
-           f'<tr><td width="22%">{s["calibrated_by"]}</td><td width="30%">{line}<br/><span style="font-size: 7px;">'
-           f'{s["signature"]}</span></td><td width="28%">{operator}<br/><span style="font-size: 7px;">{s["name"]}</span></td>'
+    sig = (f'<table width="100%" cellspacing="0" cellpadding="3" style="margin-top: 10px;">'
+           f'<tr><td width="25%">{s["calibrated_by"]}</td><td width="28%">{line}<br/><span style="font-size: 7px;">'
+           f'{s["signature"]}</span></td><td width="27%">{operator}<br/><span style="font-size: 7px;">{s["name"]}</span></td>'
            f'<td>{"_" * 14}<br/><span style="font-size: 7px;">{s["date"]}</span></td></tr>'
            f'<tr><td style="padding-top: 14px;">{s["checked_by"]}</td><td>{line}<br/><span style="font-size: 7px;">'
            f'{s["signature"]}</span></td><td>{"_" * 22}<br/><span style="font-size: 7px;">{s["name"]}</span></td>'

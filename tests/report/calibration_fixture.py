@@ -98,7 +98,8 @@ def calibration() -> dict:
                 "magnetometer": {"rms_azimuth_deg": 0.118, "rms_total_field": 4.2e-4, "rms_dip_deg": 0.031},
                 "positions": _positions()},
         "uncertainty": {"zenith_deg": {"rms": 0.021, "max": 0.047}, "azimuth_deg": {"rms": 0.173, "max": 0.392},
-                        "toolface_deg": {"rms": 0.064, "max": 0.212}, "azimuth_offset_deg": 0.038, "coverage": "1 sigma"},
+                        "toolface_deg": {"rms": 0.064, "max": 0.212}, "azimuth_offset_deg": 0.038, "dip_deg": 0.012,
+                        "coverage": "1 sigma"},
         "verification": [
             {"id": i, "reference": {"zenith_deg": rz, "azimuth_deg": ra},
              "computed": {"zenith_deg": cz, "azimuth_deg": ca, "toolface_deg": ct},

@@ -54,7 +54,8 @@ def test_offset_dip_fit_and_uncertainty_are_printed(pdfs: dict[str, Path]) -> No
     assert "71.962°" in text
     assert "2.13e-04" in text and "2.88e-04" in text  # overall and plane-1 RMS
     assert "0.118°" in text  # magnetometer azimuth RMS
-    assert "0.392°" in text and "0.038°" in text  # max azimuth uncertainty, Δα uncertainty
+    assert "0.392°" in text and "Uncertainty of Δα 0.038°" in text
+    assert "Uncertainty of the fitted dip δ 0.012°" in text
 
 
 def test_verification_table_and_max_errors(pdfs: dict[str, Path]) -> None:
@@ -88,6 +89,7 @@ def test_rejected_calibration_shows_the_failed_gate_and_positions(pdfs: dict[str
     text = pdf_text(pdfs["rejected"])
     assert "Result: NOT ACCEPTED" in text
     assert "misplaced-position: residual 9.8 times the median of plane 1 (positions: A1-3)" in text
+    assert text.count("NOT ACCEPTED") >= 1 + page_count(pdfs["rejected"])  # status box + every footer
     ru = pdf_text(pdfs["rejected_ru"])
     assert "КАЛИБРОВКА НЕ ПРИНЯТА" in ru and "(положения: A1-3)" in ru
 
