@@ -81,7 +81,8 @@ class SimulatedProbe:
     """A seeded simulated probe on a stand. Thread-safe: command it while another thread ticks.
 
     Times are simulation seconds (tick k is at k / rate_hz). Defaults give a human-like move
-    (peak 45°/s, at least 1 s), a 0.8° sway on arrival decaying to nothing within `settle_s`.
+    (peak 45°/s, at least 1 s), then a 0.8° pendulum sway that decays (viscous damping plus
+    friction) and stops exactly `settle_s` later: from `settled_at` on the probe is still.
     """
 
     def __init__(self, seed: int = 1, rate_hz: float = 20.0, *,
@@ -153,8 +154,9 @@ class SimulatedProbe:
             rv = Rotation.from_matrix(c1 @ c0.T).as_rotvec()
             theta = float(np.degrees(np.linalg.norm(rv)))
             duration = max(self.min_move_s, 1.875 * theta / self.max_rate_dps)
-            axis = self._rng.normal(size=3)
-            axis /= np.linalg.norm(axis)
+            # a tool on a stand sways like a pendulum: about a horizontal axis
+            az = self._rng.uniform(0, 2 * np.pi)
+            axis = np.array([np.cos(az), np.sin(az), 0.0])
             self._move = _Move(t0, c0, rv, duration, c1, axis, self._rng.uniform(0, 2 * np.pi, 6))
             self._rest = c1
             self._commanded = (float(zenith_deg), float(azimuth_deg), float(toolface_deg))
@@ -206,8 +208,10 @@ class SimulatedProbe:
                 extra += 0.01 * np.sin(2 * np.pi * np.array([3.1, 4.7, 2.3]) * dt + ph[3:])
             elif m.duration <= dt < m.duration + self.settle_s:   # sway on arrival, decaying
                 u = dt - m.duration
-                tau = self.settle_s / np.log(max(self.settle_amp_deg, 1e-6) / 0.002)
-                amp = np.radians(self.settle_amp_deg) * np.exp(-u / tau) * np.sin(2 * np.pi * self.settle_hz * u)
+                # viscous decay plus friction that stops it exactly at settle_s
+                k = np.exp(-3.0 * u / self.settle_s) - np.exp(-3.0)
+                env = np.radians(self.settle_amp_deg) * k / (1 - np.exp(-3.0))
+                amp = env * np.sin(2 * np.pi * self.settle_hz * u)
                 jitter += amp * m.settle_axis
         if t < self._vib_until:
             w = self._rng.normal(size=3)
