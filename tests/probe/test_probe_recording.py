@@ -1,0 +1,187 @@
+"""*.inclrec: write, read strictly, replay through the parser; the record/probe-sim commands."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+
+from app.cli import main
+from app.core.errors import SessionError
+from app.probe.frames import Frame, LinkState
+from app.probe.protocol import IncAsciiV1
+from app.probe.recording import (RecordedEvent, RecordingWriter, ReplaySource, parse_recording,
+                                 read_recording, replay_items)
+from probe_helpers import wait_for
+
+HEADER = '{"format": "inclical.recording", "version": 1, "protocol": "INC ASCII v1", "probe": {}, "started_utc": "2026-12-13T00:00:00Z"}'
+
+
+def s(seq: int) -> str:
+    return IncAsciiV1().encode(seq, (1, 2, 3, 4, 5, 6), 20.0).decode().rstrip("\r\n")
+
+
+def write_sample(path, n: int = 50, rate: float = 50.0) -> None:
+    with RecordingWriter(path, probe={"model": "SIM-33", "serial": "0001"}) as w:
+        for k in range(n):
+            w.write_sentence(k / rate, s(k) + "\r\n")
+            if k == 10:
+                w.write_event(k / rate, {"event": "capture", "position": "A0-0",
+                                         "reference": {"azimuth_deg": 45.0}})
+        w.write_sentence(n / rate, b"$INC,1,2,3*00")   # a rejected sentence is kept as received
+
+
+def test_round_trip(tmp_path):
+    f = tmp_path / "a.inclrec"
+    write_sample(f)
+    rec = read_recording(f)
+    assert rec.header["format"] == "inclical.recording" and rec.header["version"] == 1
+    assert rec.header["protocol"] == "INC ASCII v1" and rec.header["probe"]["serial"] == "0001"
+    sentences = rec.sentences()
+    assert len(sentences) == 51 and sentences[3] == (pytest.approx(0.06), s(3))
+    (ev,) = rec.events()
+    assert ev.kind == "capture" and ev.data["position"] == "A0-0"
+    header, records = rec   # unpacks as (header, records)
+    assert records[11][1]["event"] == "capture"
+    lines = f.read_text(encoding="utf-8").splitlines()
+    assert json.loads(lines[0])["format"] == "inclical.recording"
+    assert lines[1] == "0.0000\t" + s(0)
+
+
+def test_replay_items_go_through_the_parser_in_order(tmp_path):
+    f = tmp_path / "a.inclrec"
+    write_sample(f)
+    proto = IncAsciiV1()
+    items = list(replay_items(read_recording(f), proto))
+    frames = [x for x in items if isinstance(x, Frame)]
+    assert [x.seq for x in frames] == list(range(50))
+    assert frames[5].t == pytest.approx(0.1)        # recorded time, not replay time
+    assert isinstance(items[11], RecordedEvent)
+    assert proto.counters.rejected["checksum"] + proto.counters.rejected["format"] == 1
+
+
+@pytest.mark.parametrize("text, where, what", [
+    ("", "line 1", "empty"),
+    ("{nope\n", "line 1", "not valid JSON"),
+    ('{"format": "x", "version": 1, "protocol": "INC ASCII v1"}\n', "line 1: format", "inclical.recording"),
+    ('{"format": "inclical.recording", "version": 2, "protocol": "INC ASCII v1"}\n', "line 1: version", "newer"),
+    ('{"format": "inclical.recording", "version": "1", "protocol": "INC ASCII v1"}\n', "line 1: version", "integer"),
+    ('{"format": "inclical.recording", "version": 1, "protocol": "BIN v9"}\n', "line 1: protocol", "unknown protocol"),
+    (HEADER + "\n0.1 $INC,1\n", "line 2", "<TAB>"),
+    (HEADER + "\nabc\t$INC\n", "line 2", "not a decimal"),
+    (HEADER + "\n-1\t$INC\n", "line 2", "non-negative"),
+    (HEADER + "\nnan\t$INC\n", "line 2", "non-negative"),
+    (HEADER + "\n0.5\t" + s(1) + "\n0.2\t" + s(2) + "\n", "line 3", "backwards"),
+    (HEADER + "\n0.1\t#{bad json}\n", "line 2", "not valid JSON"),
+    (HEADER + '\n0.1\t#{"text": "no event key"}\n', "line 2", '"event"'),
+    (HEADER + "\n0.1\t\n", "line 2", "empty sentence"),
+])
+def test_malformed_recordings_name_the_line_and_the_problem(text, where, what):
+    with pytest.raises(SessionError) as e:
+        parse_recording(text, "bad.inclrec")
+    assert e.value.file == "bad.inclrec"
+    assert e.value.path == where
+    assert what in e.value.problem
+    assert "\n" not in str(e.value)
+
+
+def test_a_torn_last_line_is_ignored_but_not_a_torn_middle_one():
+    rec = parse_recording(HEADER + "\n0.1\t" + s(1) + "\n0.2", "x")
+    assert len(rec.records) == 1
+    with pytest.raises(SessionError, match="line 3"):
+        parse_recording(HEADER + "\n0.1\t" + s(1) + "\n0.2\n0.3\t" + s(2) + "\n", "x")
+
+
+def test_unreadable_and_non_utf8_files(tmp_path):
+    with pytest.raises(SessionError, match="cannot read"):
+        read_recording(tmp_path / "missing.inclrec")
+    f = tmp_path / "b.inclrec"
+    f.write_bytes(HEADER.encode() + b"\n0.1\t$INC\xff\n")
+    with pytest.raises(SessionError, match="line 2: not UTF-8"):
+        read_recording(f)
+
+
+def test_replay_source_as_fast_as_possible_keeps_everything(tmp_path):
+    f = tmp_path / "a.inclrec"
+    write_sample(f, n=3000)
+    src = ReplaySource(f, speed=None, queue_max=100)   # a small queue: the replay must wait, not drop
+    src.start()
+    items = []
+    try:
+        assert wait_for(lambda: src.finished and not src.pending(), timeout=30,
+                        poll=lambda: items.extend(src.poll_items(timeout=0.02)))
+    finally:
+        src.stop()
+    assert [x.seq for x in items if isinstance(x, Frame)] == [k % 65536 for k in range(3000)]
+    assert sum(isinstance(x, RecordedEvent) for x in items) == 1
+    assert src.state is LinkState.CLOSED
+
+
+def test_replay_source_at_recorded_speed_paces_frames(tmp_path):
+    f = tmp_path / "a.inclrec"
+    write_sample(f, n=50, rate=50.0)   # 1 s of recording
+    src = ReplaySource(f, speed=4.0)
+    frames = []
+    t0 = time.monotonic()
+    src.start()
+    try:
+        assert wait_for(lambda: src.finished, timeout=10, poll=lambda: frames.extend(src.poll(timeout=0.02)))
+    finally:
+        src.stop()
+    frames.extend(src.poll())
+    assert time.monotonic() - t0 >= 0.2          # 1 s at 4× cannot be instantaneous
+    assert len(frames) == 50
+    assert len(src.events) == 1 and src.events[0].kind == "capture"
+
+
+def test_record_refuses_a_missing_port_in_one_line(tmp_path, capsys):
+    rc = main(["record", "--port", str(tmp_path / "ttyNONE"), "-o", str(tmp_path / "r.inclrec"), "--seconds", "1"])
+    err = capsys.readouterr().err.strip()
+    assert rc == 2
+    assert "ttyNONE" in err and len(err.splitlines()) == 1 and "Traceback" not in err
+    assert not (tmp_path / "r.inclrec").exists()
+
+
+def test_record_refuses_bad_arguments(tmp_path, capsys):
+    assert main(["record", "--port", "loop://", "-o", str(tmp_path / "no" / "r.inclrec")]) == 2
+    assert "does not exist" in capsys.readouterr().err
+    assert main(["record", "--port", "loop://", "-o", str(tmp_path / "r.inclrec"), "--seconds", "-1"]) == 2
+
+
+def test_probe_sim_pty_and_record_make_the_recording_formats_md_describes(tmp_path):
+    """The acceptance path: two real processes, a pty between them."""
+    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    sim = subprocess.Popen([sys.executable, "-m", "app.cli", "probe-sim", "--pty", "--rate", "20", "--seed", "3"],
+                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        path = sim.stdout.readline().strip()
+        assert path and os.path.exists(path), sim.stderr.read()
+        out = tmp_path / "five.inclrec"
+        r = subprocess.run([sys.executable, "-m", "app.cli", "record", "--port", path, "-o", str(out),
+                            "--seconds", "5"], capture_output=True, text=True, timeout=60, env=env)
+        assert r.returncode == 0, r.stderr
+        sim.stdin.write("quit\n")
+        sim.stdin.flush()
+        assert sim.wait(10) == 0
+    finally:
+        if sim.poll() is None:
+            sim.kill()
+            sim.wait()
+        sim.stdout.close()
+        sim.stderr.close()
+        sim.stdin.close()
+    assert not os.path.exists(path)            # the simulator cleaned up its device link
+    rec = read_recording(out)
+    assert rec.header["protocol"] == "INC ASCII v1" and rec.header["started_utc"].endswith("Z")
+    proto = IncAsciiV1()
+    frames = [x for x in replay_items(rec, proto) if isinstance(x, Frame)]
+    assert 98 <= len(frames) <= 101            # 5 s at 20 frames/s
+    seqs = [f.seq for f in frames]
+    assert seqs == list(range(seqs[0], seqs[0] + len(seqs)))
+    assert proto.counters.rejected_total == 0
+    assert all(0 <= f.t < 5.0 for f in frames)
+    assert "100 sentences" in r.stderr or f"{len(frames)} sentences" in r.stderr
