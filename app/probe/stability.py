@@ -377,9 +377,10 @@ def _asked(asked: Any) -> tuple[float, float, float]:
 
 
 def _looks_like(deg: float) -> str:
-    """An operator-sized reading: the nearest 45° step if close to one, else whole degrees."""
+    """An operator-sized reading: the nearest 45° step if close to one, else the nearest 5°
+    (raw, uncalibrated angles are good to a few degrees; more digits would be noise)."""
     step = 45.0 * round(deg / 45.0)
-    v = step if abs(deg - step) <= 7.5 else round(deg)
+    v = step if abs(deg - step) <= 7.5 else 5.0 * round(deg / 5.0)
     return f"{v % 360:g}°" if v >= 360 else f"{v:g}°"
 
 
