@@ -25,8 +25,8 @@ from .simprobe import Emission, SimulatedProbe, Ticker
 class SimPort:
     """Serve a SimulatedProbe on `kind` "pty" (see `path`) or "tcp" (see `url`).
 
-    `on_write(emission, t_monotonic)` is called after each emission's bytes were written
-    (the latency benchmark's clock). `start()` returns once the device exists.
+    `on_write(emission, t_monotonic)` is called after each emission's bytes were written,
+    with the time just before the write (the latency benchmark's clock: an upper bound). `start()` returns once the device exists.
     """
 
     def __init__(self, probe: SimulatedProbe, kind: str = "pty", *, tcp_port: int = 0,
@@ -159,13 +159,14 @@ class SimPort:
                 self._open_device()
             if not e.data:
                 return
+            t_write = time.monotonic()
             ok = self._write_pty(e.data) if self.kind == "pty" else self._write_tcp(e.data)
             if ok:
                 self.frames_written += 1
             else:
                 self.frames_dropped += 1
         if ok and self.on_write is not None:
-            self.on_write(e, time.monotonic())
+            self.on_write(e, t_write)
 
     def _write_pty(self, data: bytes) -> bool:
         assert self._master is not None
