@@ -52,7 +52,11 @@ def cmd_record(args: argparse.Namespace) -> int:
             seen_trouble[0] = True
             lines.put((time.monotonic(), {"event": "link", "state": state.value, "detail": detail}))
     link.add_state_listener(on_state)
-    writer = RecordingWriter(args.output, probe={}, extra={"port": args.port, "baud": args.baud})
+    try:
+        writer = RecordingWriter(args.output, probe={}, extra={"port": args.port, "baud": args.baud})
+    except InclicalError:
+        link.stop()   # closes the port opened above
+        raise
     deadline = math.inf if seconds is None else writer.t0 + seconds
     _sigterm_as_interrupt()
 

@@ -185,3 +185,40 @@ def test_probe_sim_pty_and_record_make_the_recording_formats_md_describes(tmp_pa
     assert proto.counters.rejected_total == 0
     assert all(0 <= f.t < 5.0 for f in frames)
     assert "100 sentences" in r.stderr or f"{len(frames)} sentences" in r.stderr
+
+
+def test_probe_sim_tcp_serves_and_takes_commands_on_stdin():
+    from app.probe.link import SerialLink
+    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    sim = subprocess.Popen([sys.executable, "-m", "app.cli", "probe-sim", "--tcp", "0", "--rate", "50"],
+                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        url = sim.stdout.readline().strip()
+        assert url.startswith("socket://127.0.0.1:")
+        link = SerialLink(url)
+        link.open()
+        link.start()
+        frames = []
+        try:
+            assert wait_for(lambda: len(frames) >= 10, poll=lambda: frames.extend(link.poll(timeout=0.02)))
+            sim.stdin.write("fault drop 5\n")
+            sim.stdin.flush()
+            assert wait_for(lambda: link.stats()["lost"] == 5, poll=lambda: frames.extend(link.poll(timeout=0.02)))
+        finally:
+            link.stop()
+        sim.stdin.write("goto 10 20 30\nnonsense\nquit\n")
+        sim.stdin.flush()
+        assert sim.wait(10) == 0
+        err = sim.stderr.read()
+        assert "injected drop" in err and "moving to 10/20/30" in err and "commands on stdin" in err
+    finally:
+        if sim.poll() is None:
+            sim.kill()
+            sim.wait()
+        for f in (sim.stdout, sim.stderr, sim.stdin):
+            f.close()
+
+
+def test_probe_sim_refuses_a_bad_rate(capsys):
+    assert main(["probe-sim", "--pty", "--rate", "0"]) == 2
+    assert "--rate" in capsys.readouterr().err
