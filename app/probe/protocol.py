@@ -86,7 +86,7 @@ class ProtocolCounters:
     seq_backwards: int = 0   # sequence went back (probe restart or duplicate): not counted as lost
     bytes: int = 0
     rate: RateMeter = field(default_factory=RateMeter)
-    _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+    _lock: threading.RLock = field(default_factory=threading.RLock, repr=False)
 
     @property
     def rejected_total(self) -> int:

@@ -133,6 +133,7 @@ class StabilityDetector:
         self.quiet_ratio = quiet_ratio
         self.block_frames = block_frames
         self._history: deque[tuple[np.ndarray, int]] = deque(maxlen=noise_blocks)
+        self._noise: np.ndarray | None = None
         self._armed = False
         self._need_motion = False
         self._cap: list[Frame] = []
@@ -177,6 +178,11 @@ class StabilityDetector:
             return self.fixed_noise
         if len(self._history) < 2:
             return None
+        if self._noise is None:
+            self._noise = self._estimate()
+        return self._noise
+
+    def _estimate(self) -> np.ndarray:
         v = np.array([h[0] for h in self._history])
         n = np.mean([h[1] for h in self._history])
         nu = max((n - 1) / 1.5, 1.0)   # differences of white noise are correlated (ρ = −½)
@@ -279,6 +285,7 @@ class StabilityDetector:
         sane = np.all(np.sqrt(v) <= self.max_noise_rel * np.maximum(mag, 1.0))
         if quiet and sane:
             self._history.append((v, n))
+            self._noise = None   # recomputed on the next use
 
     def _spread_lim(self, n: int) -> float:
         """Spread threshold (σ) for n frames: a χ² quantile, so short windows are not jumpy."""
