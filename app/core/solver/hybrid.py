@@ -134,8 +134,7 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
     score_two = score_joint = None
     use_joint = False
     if coupled is not False:
-        score_two = joint.heldout_score(d, ca, cm, xa, xm, cd, False, cancel)
-        score_joint = joint.heldout_score(d, ca, cm, xa, xm, cd, True, cancel)
+        score_two, score_joint = joint.heldout_scores(d, ca, cm, xa, xm, cd, cancel)
         use_joint = coupled is True or score_joint < score_two
     if use_joint:
         xa, xm, r, jac = joint.fit(d, ca, cm, xa, xm, band, cd, cancel)

@@ -44,23 +44,27 @@ def fit(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarr
     return x[:na], x[na:], r, j
 
 
-def heldout_score(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarray,
-                  cos_dip0: float, joint: bool, cancel: Callable[[], bool] | None = None) -> float:
-    """RMS of held-out accel + mag residuals with (joint) or without the coupled step."""
+def heldout_scores(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarray,
+                   cos_dip0: float, cancel: Callable[[], bool] | None = None) -> tuple[float, float]:
+    """RMS of held-out accel + mag residuals without and with the coupled step.
+
+    Both are scored on the same folds; the coupled fit of a fold starts from that fold's
+    two-step fit, so the comparison isolates what the coupling adds.
+    """
     from .select import fit_accel, fit_mag
 
-    errs = []
+    two, coupled = [], []
     for held in folds(d.n, seed=1):
         tr, te = d.subset(~held), d.subset(held)
         a, _, _ = fit_accel(tr, ca, xa, cancel, max_nfev=40)
         g = apply_batch(a, tr.ra, ca.layout)[0]
         band = mag.band_mask(g)
         m, _, _ = fit_mag(tr, g, cm, xm, band, cos_dip0, cancel, max_nfev=40)
-        if joint:
-            a, m, _, _ = fit(tr, ca, cm, a, m, band, cos_dip0, cancel, max_nfev=30)
-        gt = apply_batch(a, te.ra, ca.layout)
-        ra = accel.residuals_from_vectors(gt, te)[0]
-        rm = mag.residuals(m[None], gt, te, cm.layout, mag.band_mask(gt[0]), cos_dip0)[0]
-        errs.append(np.concatenate([ra, rm]))
-    e = np.concatenate(errs)
-    return float(np.sqrt(np.mean(e**2)))
+        ja, jm, _, _ = fit(tr, ca, cm, a, m, band, cos_dip0, cancel, max_nfev=30)
+        for (pa, pm), out in (((a, m), two), ((ja, jm), coupled)):
+            gt = apply_batch(pa, te.ra, ca.layout)
+            ra = accel.residuals_from_vectors(gt, te)[0]
+            rm = mag.residuals(pm[None], gt, te, cm.layout, mag.band_mask(gt[0]), cos_dip0)[0]
+            out.append(np.concatenate([ra, rm]))
+    rms = lambda e: float(np.sqrt(np.mean(np.concatenate(e) ** 2)))  # noqa: E731
+    return rms(two), rms(coupled)

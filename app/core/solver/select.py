@@ -32,7 +32,6 @@ class Candidate:
 ACCEL_CANDIDATES = (
     Candidate(Layout()),
     Candidate(Layout("own-sign", 2), 0.01),
-    Candidate(Layout("own-sign", 3), 0.003),
     Candidate(Layout("own-sign", 3), 0.01),
     Candidate(Layout("own-sign", 3), 0.03),
     Candidate(Layout("own-sign", 4), 0.01),
