@@ -83,7 +83,9 @@ def run(n_probes: int, n_held: int, gradient: bool) -> int:
     methods = ["uncalibrated (nominal)"] + (["paper gradient descent"] if gradient else []) + \
               ["ours, linear", "ours, with nonlinearity", "oracle (exact attitudes)"]
     res: dict[str, list[dict]] = {m: [] for m in methods}
-    times: dict[str, list[float]] = {"ours": [], "gradient": []}
+    # CPU seconds of this single-threaded process: "on one core", and not inflated by
+    # whatever else the machine runs; wall time is printed beside it
+    times: dict[str, list[float]] = {"ours": [], "gradient": [], "ours_wall": []}
     for k in range(n_probes):
         seed = 101 + k
         bench = Bench.random(seed)
@@ -91,16 +93,17 @@ def run(n_probes: int, n_held: int, gradient: bool) -> int:
         raw, gt, bt = held_out(bench, n_held, seed, t0=48 * 60.0 + 600.0)
         nominal = (TriadModel.nominal(16000.0), TriadModel.nominal(20000.0))
         res["uncalibrated (nominal)"].append(errors(nominal[0].apply(raw[:, :3]), nominal[1].apply(raw[:, 3:]), gt, bt))
-        t = time.perf_counter()
+        t, w = time.process_time(), time.perf_counter()
         cal = solve(session)
-        times["ours"].append(time.perf_counter() - t)
+        times["ours"].append(time.process_time() - t)
+        times["ours_wall"].append(time.perf_counter() - w)
         res["ours, with nonlinearity"].append(errors(*cal.vectors(raw), gt, bt))
         lin = solve(session, SolveOptions(nonlinearity=False))
         res["ours, linear"].append(errors(*lin.vectors(raw), gt, bt))
         if gradient:
-            t = time.perf_counter()
+            t = time.process_time()
             gd = solve(session, SolveOptions(solver="gradient"))
-            times["gradient"].append(time.perf_counter() - t)
+            times["gradient"].append(time.process_time() - t)
             res["paper gradient descent"].append(errors(*gd.vectors(raw), gt, bt))
         oa, om = oracle(session, truth, bench)
         res["oracle (exact attitudes)"].append(errors(oa.apply(raw[:, :3]), om.apply(raw[:, 3:]), gt, bt))
@@ -137,14 +140,15 @@ def run(n_probes: int, n_held: int, gradient: bool) -> int:
         print(f"  {a:<9} median {med:.4f}° (≤ {lim}°)  worst {worst:.4f}° (≤ {2 * lim}°)  {'MET' if good else 'MISSED'}")
     print()
     t_ours = statistics.median(times["ours"])
-    print(f"Solve time per 48-position session (one thread): ours median {t_ours:.3f} s, "
-          f"max {max(times['ours']):.3f} s  {'MET' if max(times['ours']) < 1.0 else 'MISSED'} (< 1 s)")
+    print(f"Solve time per 48-position session (CPU s, one thread): ours median {t_ours:.3f} s, "
+          f"max {max(times['ours']):.3f} s  {'MET' if max(times['ours']) < 1.0 else 'MISSED'} (< 1 s); "
+          f"wall median {statistics.median(times['ours_wall']):.3f} s")
     if gradient:
         t_gd = statistics.median(times["gradient"])
         ratio = t_gd / t_ours
         acc_ok = all(statistics.median(r[a][0] for r in ours)
                      <= statistics.median(r[a][0] for r in res["paper gradient descent"]) for a in TARGETS)
-        print(f"  paper gradient descent median {t_gd:.2f} s → ours is {ratio:.0f}× faster "
+        print(f"  paper gradient descent median {t_gd:.2f} CPU s → ours is {ratio:.0f}× faster "
               f"{'MET' if ratio >= 20 and acc_ok else 'MISSED'} (≥ 20× at equal or better accuracy)")
         ok &= ratio >= 20 and acc_ok
     return 0 if ok else 1
