@@ -1,7 +1,8 @@
 """Languages: our translations (resources/translations) plus Qt's own for standard buttons.
 
 The language is --lang when given, else the system locale (Russian for ru_*, English
-otherwise). English is the source language, so it needs no catalogue of ours.
+otherwise). English is the source language; its catalogue is an identity one, shipped so
+both languages load the same way.
 """
 
 from __future__ import annotations
@@ -26,8 +27,6 @@ def pick_language(requested: str | None, system: QLocale | None = None) -> str:
 def install_translators(app: QCoreApplication, lang: str) -> list[QTranslator]:
     """Load and install the catalogues for `lang`; returns them (keep them alive)."""
     out: list[QTranslator] = []
-    if lang == "en":
-        return out
     ours = QTranslator(app)
     if not ours.load(str(TRANSLATIONS_DIR / f"inclical_{lang}.qm")):
         raise FileNotFoundError(f"missing translation {TRANSLATIONS_DIR / f'inclical_{lang}.qm'}")

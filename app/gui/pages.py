@@ -10,7 +10,7 @@ import math
 import os
 from typing import Callable
 
-from PySide6.QtCore import QCoreApplication, QTimer
+from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFileDialog, QFormLayout, QGridLayout,
                                QGroupBox, QHBoxLayout, QInputDialog, QLabel, QLineEdit, QMessageBox,
                                QPlainTextEdit, QProgressBar, QPushButton, QRadioButton,
@@ -19,6 +19,7 @@ from PySide6.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFileDialog
 from ..core.errors import InclicalError
 from ..core.plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY, PlannedPosition
 from ..workflow.controller import CaptureRefused, SessionDetails, Step, WorkflowController
+from ..workflow.controller import link_state_text as _link_text
 from .plots import LivePlots
 from .probe_view import ProbeView
 from .progress_grid import ProgressGrid
@@ -132,18 +133,6 @@ class ConnectPage(Page):
         self.state.setText(self.tr("Link state: {0}").format(_link_text(st)))
         self.next_btn.setEnabled(self.ctl.source is not None)
         self.disconnect_btn.setEnabled(self.ctl.source is not None)
-
-
-def _link_text(state: str) -> str:
-    names = {
-        "connecting": QCoreApplication.translate("Link", "connecting"),
-        "streaming": QCoreApplication.translate("Link", "streaming"),
-        "stalled": QCoreApplication.translate("Link", "stalled (no frames)"),
-        "disconnected": QCoreApplication.translate("Link", "disconnected"),
-        "reconnecting": QCoreApplication.translate("Link", "reconnecting"),
-        "closed": QCoreApplication.translate("Link", "closed"),
-    }
-    return names.get(state, state)
 
 
 # ----------------------------------------------------------------------------- details
@@ -485,10 +474,9 @@ class CapturePage(Page):
             self.stability.setText(self.tr("Moving — wait until the probe is still"))
             self.stability.setStyleSheet("color:#a05000;")
         self.warning.setText(ctl.check_warning())
-        can = ctl.can_capture()
-        check_ok = ctl.check is None or ctl.check.ok
-        self.capture_btn.setEnabled(can and check_ok)
-        self.override_btn.setEnabled(can and not check_ok)
+        can = ctl.can_capture() and ctl.check is not None   # no check yet: nothing to judge by
+        self.capture_btn.setEnabled(can and ctl.check.ok)
+        self.override_btn.setEnabled(can and not ctl.check.ok)
         self.plots.refresh(ctl.ring.view())
 
     # acting on it ----------------------------------------------------------------

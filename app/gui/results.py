@@ -26,6 +26,7 @@ def _plot(title: str, xlabel: str, ylabel: str) -> pg.PlotWidget:
     w.setLabel("bottom", xlabel)
     w.setLabel("left", ylabel)
     w.showGrid(x=True, y=True, alpha=0.3)
+    w.getAxis("left").enableAutoSIPrefix(False)   # "0.2 %" reads better than "200 (x0.001)"
     w.setMinimumHeight(160)
     return w
 
@@ -54,8 +55,11 @@ class ResultsPage(Page):
         self.reasons.setHorizontalHeaderLabels([self.tr("Position"), self.tr("Reason")])
         self.reasons.horizontalHeader().setStretchLastSection(True)
         sl.addWidget(self.reasons, 1)
+        self.no_reasons = QLabel(self.tr("No position was flagged by the quality gates."))
+        sl.addWidget(self.no_reasons)
         self.redo_btn = QPushButton(self.tr("Redo these positions"))
         sl.addWidget(self.redo_btn)
+        sl.addStretch(1)
         self.tabs.addTab(summary, self.tr("Summary"))
         # nonlinearity
         self.nl_plots: dict[str, dict[str, pg.PlotWidget]] = {}
@@ -72,7 +76,7 @@ class ResultsPage(Page):
             self.tabs.addTab(tab, name)
         # residuals
         self.res_plot = _plot(self.tr("Residual per position"), self.tr("position (plan order)"),
-                              self.tr("residual"))
+                              self.tr("residual, normalised units"))
         self.tabs.addTab(self.res_plot, self.tr("Residuals"))
         # verification
         ver = QWidget()
@@ -148,6 +152,9 @@ class ResultsPage(Page):
             self.reasons.setItem(r, 0, QTableWidgetItem(pid))
             self.reasons.setItem(r, 1, QTableWidgetItem(text))
         self.redo_btn.setEnabled(bool(sus))
+        self.reasons.setVisible(bool(rows))
+        self.redo_btn.setVisible(bool(rows))
+        self.no_reasons.setVisible(not rows)
 
     def _nonlinearity(self, cal: Any) -> None:
         try:

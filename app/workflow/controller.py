@@ -26,7 +26,7 @@ from ..core.session import COLUMNS, Position, Session, SessionWriter, read_sessi
 from ..probe.frames import Frame, LinkState
 from .geomag import SiteField, site_field
 from .live import RingBuffer, rough_attitude
-from .stillness import CheckConfig, CheckResult, StillConfig, StillnessDetector, check_position
+from .stillness import CheckResult, StillConfig, StillnessDetector, check_position
 from .worker import Worker
 
 #: ring buffer row: t, ax … fz, |a|, |f|
@@ -45,12 +45,21 @@ class Step(str, enum.Enum):
 STEP_ORDER = [Step.CONNECT, Step.DETAILS, Step.CAPTURE, Step.SOLVE, Step.RESULTS, Step.EXPORT]
 
 
+def link_state_text(state: str) -> str:
+    """A link state in the operator's words (and language)."""
+    names = {
+        "connecting": QCoreApplication.translate("Link", "connecting"),
+        "streaming": QCoreApplication.translate("Link", "streaming"),
+        "stalled": QCoreApplication.translate("Link", "stalled (no frames)"),
+        "disconnected": QCoreApplication.translate("Link", "disconnected"),
+        "reconnecting": QCoreApplication.translate("Link", "reconnecting"),
+        "closed": QCoreApplication.translate("Link", "closed"),
+    }
+    return names.get(state, state)
+
+
 class CaptureRefused(Exception):
     """Capture is not possible now; the message says why (translated)."""
-
-
-def _tr(text: str) -> str:
-    return QCoreApplication.translate("Workflow", text)
 
 
 @dataclass
@@ -75,25 +84,25 @@ class SessionDetails:
         """Missing or impossible entries, one translated line each (empty when fine)."""
         out = []
         if not self.probe_model.strip():
-            out.append(_tr("Enter the probe model."))
+            out.append(QCoreApplication.translate("Workflow", "Enter the probe model."))
         if not self.probe_serial.strip():
-            out.append(_tr("Enter the probe serial number."))
+            out.append(QCoreApplication.translate("Workflow", "Enter the probe serial number."))
         if not self.operator.strip():
-            out.append(_tr("Enter the operator's name."))
+            out.append(QCoreApplication.translate("Workflow", "Enter the operator's name."))
         if self.latitude_deg is not None and not -90 <= self.latitude_deg <= 90:
-            out.append(_tr("Latitude must be between -90° and 90°."))
+            out.append(QCoreApplication.translate("Workflow", "Latitude must be between -90° and 90°."))
         if self.longitude_deg is not None and not -180 <= self.longitude_deg <= 360:
-            out.append(_tr("Longitude must be between -180° and 180°."))
+            out.append(QCoreApplication.translate("Workflow", "Longitude must be between -180° and 180°."))
         if self.dip_deg is not None and not -90 <= self.dip_deg <= 90:
-            out.append(_tr("Dip must be between -90° and 90°."))
+            out.append(QCoreApplication.translate("Workflow", "Dip must be between -90° and 90°."))
         if self.total_field_nt is not None and not 1000 <= self.total_field_nt <= 100000:
-            out.append(_tr("Total field must be between 1000 and 100000 nT."))
+            out.append(QCoreApplication.translate("Workflow", "Total field must be between 1000 and 100000 nT."))
         if not 0 <= self.stage1_limb_deg < 360:
-            out.append(_tr("The stage 1 azimuth limb setting must be in 0…360°."))
+            out.append(QCoreApplication.translate("Workflow", "The stage 1 azimuth limb setting must be in 0…360°."))
         try:
             _dt.date.fromisoformat(self.date)
         except ValueError:
-            out.append(_tr("The date must be YYYY-MM-DD."))
+            out.append(QCoreApplication.translate("Workflow", "The date must be YYYY-MM-DD."))
         return out
 
     def site(self) -> dict:
@@ -173,12 +182,11 @@ class WorkflowController(QObject):
 
     def __init__(self, parent: QObject | None = None, *, solve_fn: Callable | None = None,
                  export_fn: Callable | None = None, still: StillConfig | None = None,
-                 check: CheckConfig | None = None, drain_ms: int = 20, lang: str = "en",
+                 drain_ms: int = 20, lang: str = "en",
                  plot_capacity: int = 1500) -> None:
         super().__init__(parent)
         self._solve_fn = solve_fn or _default_solve
         self._export_fn = export_fn or _default_export
-        self.check_config = check or CheckConfig()
         self.detector = StillnessDetector(still)
         self.lang = lang
         self.step = Step.CONNECT
@@ -241,7 +249,7 @@ class WorkflowController(QObject):
         self.source = source
         self.stand_operator = stand_operator
         source.start()
-        self.logMessage.emit(_tr("Probe link opened."))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Probe link opened."))
         self._update_link_state()
         if timer:
             self._timer.start()
@@ -250,7 +258,7 @@ class WorkflowController(QObject):
         self._timer.stop()
         if self.source is not None:
             self.source.stop()
-            self.logMessage.emit(_tr("Probe link closed."))
+            self.logMessage.emit(QCoreApplication.translate("Workflow", "Probe link closed."))
         self.source = None
         self.stand_operator = None
         self._update_link_state()
@@ -258,7 +266,7 @@ class WorkflowController(QObject):
     def connection_done(self) -> None:
         """The connect page's Next: go on to the session details."""
         if self.source is None:
-            raise CaptureRefused(_tr("Connect a probe or the simulator first."))
+            raise CaptureRefused(QCoreApplication.translate("Workflow", "Connect a probe or the simulator first."))
         self._set_step(Step.DETAILS)
 
     @property
@@ -273,7 +281,8 @@ class WorkflowController(QObject):
             if st != LinkState.STREAMING:
                 self.detector.reset()
                 self.stillChanged.emit(False)
-            self.logMessage.emit(_tr("Probe link: {0} → {1}").format(old.value, st.value))
+            self.logMessage.emit(QCoreApplication.translate("Workflow", "Probe link: {0} → {1}").format(
+                link_state_text(old.value), link_state_text(st.value)))
             self.linkStateChanged.emit(st.value)
 
     def drain(self) -> int:
@@ -314,7 +323,7 @@ class WorkflowController(QObject):
                 gap = (f.seq - self._last_seq - 1) % 65536
                 if 0 < gap < 30000:
                     self.dropped_frames += gap
-                    self.logMessage.emit(_tr("{0} frame(s) dropped before #{1}.").format(gap, f.seq))
+                    self.logMessage.emit(QCoreApplication.translate("Workflow", "{0} frame(s) dropped before #{1}.").format(gap, f.seq))
             self._last_seq = f.seq
 
     def _update_live(self, mean_raw: np.ndarray, last: Frame) -> None:
@@ -335,7 +344,7 @@ class WorkflowController(QObject):
         if self.step == Step.CAPTURE and p is not None:
             win = self.detector.window()
             m = win[:, :6].mean(axis=0) if len(win) else mean_raw
-            self.check = check_position(m, p, self.details.dip_deg, self.check_config)
+            self.check = check_position(m, p)
         else:
             self.check = None
 
@@ -361,7 +370,7 @@ class WorkflowController(QObject):
             except SessionError:
                 old = None
             if old is not None and old.positions:
-                raise SessionError(str(path), "", _tr("already holds {0} captured positions; open it to resume "
+                raise SessionError(str(path), "", QCoreApplication.translate("Workflow", "already holds {0} captured positions; open it to resume "
                                                       "or choose another file").format(len(old.positions)))
         session = Session(probe={"model": details.probe_model.strip(), "serial": details.probe_serial.strip()},
                           operator=details.operator.strip(), site=details.site(),
@@ -371,14 +380,14 @@ class WorkflowController(QObject):
                                           "verification": details.verification}})
         self._use_session(session, path, details)
         self._t_offset = t_offset
-        self.logMessage.emit(_tr("New session {0}.").format(str(path)))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "New session {0}.").format(str(path)))
 
     def open_session(self, path: str | os.PathLike) -> None:
         """Reopen a session file and resume at its first missing position."""
         session = read_session(path)
         self._use_session(session, Path(path), SessionDetails.from_session(session))
         n = sum(1 for p in self.plan if session.position(p.id) is not None)
-        self.logMessage.emit(_tr("Resumed {0}: {1} of {2} positions captured.").format(str(path), n, len(self.plan)))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Resumed {0}: {1} of {2} positions captured.").format(str(path), n, len(self.plan)))
 
     def _use_session(self, session: Session, path: Path, details: SessionDetails) -> None:
         self.details = details
@@ -428,7 +437,7 @@ class WorkflowController(QObject):
     def goto(self, pid: str) -> None:
         """Show a position (to capture it, or to redo it)."""
         if self.session is None:
-            raise CaptureRefused(_tr("Enter the session details first."))
+            raise CaptureRefused(QCoreApplication.translate("Workflow", "Enter the session details first."))
         self.index = [p.id for p in self.plan].index(pid)
         self.quadrant_zenith = None
         self.check = None
@@ -453,13 +462,13 @@ class WorkflowController(QObject):
     def finish_capture(self) -> None:
         """Go to the solve page (all calibration positions must be there; verification may be short)."""
         if not self.calibration_complete():
-            raise CaptureRefused(_tr("Positions still missing: {0}.").format(
+            raise CaptureRefused(QCoreApplication.translate("Workflow", "Positions still missing: {0}.").format(
                 ", ".join(self.missing((STAGE_ACCEL, STAGE_MAG)))))
         self._set_step(Step.SOLVE)
 
     def set_quadrant(self, zenith_deg: float | None) -> None:
         if zenith_deg is not None and not 0.0 <= zenith_deg <= 180.0:
-            raise CaptureRefused(_tr("The quadrant zenith must be between 0° and 180°."))
+            raise CaptureRefused(QCoreApplication.translate("Workflow", "The quadrant zenith must be between 0° and 180°."))
         self.quadrant_zenith = zenith_deg
 
     def move_stand(self) -> None:
@@ -470,21 +479,22 @@ class WorkflowController(QObject):
         q = self.stand_operator.move_to(p)
         if q is not None:
             self.quadrant_zenith = q
-        self.logMessage.emit(_tr("Simulator: stand moved to {0}.").format(p.id))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Simulator: stand moved to {0}.").format(p.id))
 
     def capture_blockers(self) -> list[str]:
         """Why capture is not possible now (empty when it is)."""
         out = []
         p = self.current
         if self.step != Step.CAPTURE or p is None or self.session is None:
-            out.append(_tr("No position to capture."))
+            out.append(QCoreApplication.translate("Workflow", "No position to capture."))
             return out
         if not self.link_ok:
-            out.append(_tr("The probe link is down ({0}); capture waits for it.").format(self.link_state.value))
+            out.append(QCoreApplication.translate("Workflow", "The probe link is down ({0}); capture waits for it.").format(
+                link_state_text(self.link_state.value)))
         elif not self.detector.still:
-            out.append(_tr("Waiting for the probe to be still."))
+            out.append(QCoreApplication.translate("Workflow", "Waiting for the probe to be still."))
         if p.stage == STAGE_VERIFY and self.quadrant_zenith is None:
-            out.append(_tr("Enter the zenith read on the quadrant."))
+            out.append(QCoreApplication.translate("Workflow", "Enter the zenith read on the quadrant."))
         return out
 
     def can_capture(self) -> bool:
@@ -492,14 +502,7 @@ class WorkflowController(QObject):
 
     def check_warning(self) -> str:
         """The position check's warning, or '' when the probe is where it was asked to be."""
-        c = self.check
-        if c is None or c.ok:
-            return ""
-        if c.g_angle_deg > c.g_limit_deg:
-            return _tr("The probe is not at the asked attitude: gravity is {0:.1f}° off (limit {1:.0f}°); "
-                       "measured zenith ≈ {2:.1f}°.").format(c.g_angle_deg, c.g_limit_deg, c.zenith_deg)
-        return _tr("The azimuth looks wrong: the field direction is {0:.1f}° off (limit {1:.0f}°); "
-                   "check the azimuth limb.").format(c.b_angle_deg or 0.0, c.b_limit_deg)
+        return "" if self.check is None else self.check.warning()
 
     def capture(self, override_reason: str | None = None, *, reference: dict | None = None,
                 auto: bool = False, replayed: bool = False) -> Position:
@@ -517,11 +520,11 @@ class WorkflowController(QObject):
         p = self.current
         assert p is not None and self.session is not None and self._writer is not None
         rows = self.detector.window()
-        check = check_position(rows[:, :6].mean(axis=0), p, self.details.dip_deg, self.check_config)
+        check = check_position(rows[:, :6].mean(axis=0), p)
         reason = (override_reason or "").strip()
         if not check.ok and not reason and not replayed:
             self.check = check
-            raise CaptureRefused(self.check_warning() + " " + _tr("Capture refused; override with a reason."))
+            raise CaptureRefused(self.check_warning() + " " + QCoreApplication.translate("Workflow", "Capture refused; override with a reason."))
         samples = rows.copy()
         samples[:, 7] = np.round(samples[:, 7] + (self._t_offset or 0.0), 3)
         ref: dict[str, Any] = {"azimuth_deg": reference_azimuth(p), "zenith_deg": None}
@@ -546,7 +549,7 @@ class WorkflowController(QObject):
         self._writer.put(pos)           # the file is current before anything else happens
         self.suspects.pop(p.id, None)
         self.detector.mark_captured()
-        self.logMessage.emit(_tr("Captured {0} ({1} frames).").format(p.id, len(samples)))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Captured {0} ({1} frames).").format(p.id, len(samples)))
         self.captured.emit(p.id)
         self.sessionChanged.emit()
         self._advance()
@@ -589,7 +592,7 @@ class WorkflowController(QObject):
         if self.solve_running:
             return
         if not self.calibration_complete():
-            raise CaptureRefused(_tr("Positions still missing: {0}.").format(
+            raise CaptureRefused(QCoreApplication.translate("Workflow", "Positions still missing: {0}.").format(
                 ", ".join(self.missing((STAGE_ACCEL, STAGE_MAG)))))
         self._set_step(Step.SOLVE)
         self._join(self._worker)
@@ -599,7 +602,7 @@ class WorkflowController(QObject):
         w.failed.connect(self._on_solve_failed)
         w.cancelled.connect(self._on_solve_cancelled)
         self._worker = w
-        self.logMessage.emit(_tr("Solving…"))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Solving…"))
         self.solveStarted.emit()
         w.start()
 
@@ -621,8 +624,8 @@ class WorkflowController(QObject):
         self.calibration = cal
         self.suspects = self._suspects_of(cal)
         ok = bool(getattr(cal, "accepted", True))
-        self.logMessage.emit(_tr("Solved: calibration accepted.") if ok else
-                             _tr("Solved, but the calibration failed its quality gates."))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Solved: calibration accepted.") if ok else
+                             QCoreApplication.translate("Workflow", "Solved, but the calibration failed its quality gates."))
         self.sessionChanged.emit()
         self._set_step(Step.RESULTS)
         self.solveFinished.emit(cal)
@@ -636,7 +639,7 @@ class WorkflowController(QObject):
             fit = cal.to_json().get("fit", {})
             for fp in fit.get("positions", []) or []:
                 if fp.get("suspect"):
-                    out.setdefault(fp["id"], []).append(_tr("residual far above the rest (probably misplaced)"))
+                    out.setdefault(fp["id"], []).append(QCoreApplication.translate("Workflow", "residual far above the rest (probably misplaced)"))
         except Exception:  # noqa: BLE001 - a result without a fit section has no suspects
             pass
         return out
@@ -647,18 +650,18 @@ class WorkflowController(QObject):
             self.suspects = {pid: [f"{err.gate}: {err.message}"] for pid in err.positions}
             self.sessionChanged.emit()
         msg = str(err) or type(err).__name__
-        self.logMessage.emit(_tr("Solve failed: {0}").format(msg))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Solve failed: {0}").format(msg))
         self.solveFailed.emit(msg)
 
     def _on_solve_cancelled(self) -> None:
         self._join(self._worker)
-        self.logMessage.emit(_tr("Solve cancelled."))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Solve cancelled."))
         self.solveCancelled.emit()
 
     # ----------------------------------------------------------------- export
     def go_export(self) -> None:
         if self.calibration is None:
-            raise CaptureRefused(_tr("Solve first."))
+            raise CaptureRefused(QCoreApplication.translate("Workflow", "Solve first."))
         self._set_step(Step.EXPORT)
 
     def _export_job(self, outdir: str) -> Callable:
@@ -682,22 +685,22 @@ class WorkflowController(QObject):
 
     def export_blocking(self, outdir: str | os.PathLike) -> int:
         _cal, code = self._export_job(str(outdir))(lambda f, m: None, lambda: False)
-        self.logMessage.emit(_tr("Exported to {0} (exit status {1}).").format(str(outdir), code))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Exported to {0} (exit status {1}).").format(str(outdir), code))
         return int(code)
 
     def _on_exported(self, result: tuple[dict, int]) -> None:
         self._join(self._export_worker)
         outdir = self.export_dir or ""
         code = int(result[1])
-        self.logMessage.emit(_tr("Exported to {0} (exit status {1}).").format(outdir, code))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Exported to {0} (exit status {1}).").format(outdir, code))
         self.exportFinished.emit(outdir, code)
 
     def _on_export_cancelled(self) -> None:
-        self._on_export_failed(_tr("cancelled"))
+        self._on_export_failed(QCoreApplication.translate("Workflow", "cancelled"))
 
     def _on_export_failed(self, err: object) -> None:
         self._join(self._export_worker)
-        self.logMessage.emit(_tr("Export failed: {0}").format(str(err)))
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Export failed: {0}").format(str(err)))
         self.exportFailed.emit(str(err))
 
     # --------------------------------------------------------------- shutdown

@@ -1,145 +1,147 @@
-"""Still detection and the position check, as the wizard uses them.
+"""Still detection and the position check for the wizard, over the probe layer's.
 
-The probe is still when, over the last `window_s` seconds of frames, every channel's
-spread is small against the size of its triad. The captured window is exactly those
-frames. The position check compares the rough (uncalibrated) gravity and field directions
-with what the planned attitude should give: gravity tightly (the operator lands a few
-degrees off), the field loosely (Δα and the uncalibrated magnetometers are unknown).
+app.probe.stability judges stillness per channel against that channel's own noise. The
+wizard needs one thing more: "capture now" must take a window that is already complete.
+So this adapter follows the detector frame by frame and keeps the frames since the probe
+last became still; once they span `capture_s` the window is ready, and capture takes
+the last `capture_s` of them — every one of them a frame whose whole preceding window was
+still, exactly the probe layer's capture rule. The position check is the probe layer's;
+the warning is worded here so that it can be translated.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections import deque
+from dataclasses import dataclass, field
 
 import numpy as np
+from PySide6.QtCore import QCoreApplication
 
-from ..core import angles as ang
 from ..core.plan import PlannedPosition
 from ..probe.frames import Frame
-from .live import angle_between, expected_vectors, rough_vectors
+from ..probe.stability import PositionCheck, StabilityDetector, position_check
 
-#: raw, temp_c, t — the session's column order
+#: ax … fz, temp_c, t — the session's column order
 ROW_WIDTH = 8
 
 
 @dataclass
 class StillConfig:
-    window_s: float = 2.0
-    #: channel standard deviation over the window, relative to the triad's magnitude
-    rel_std: float = 6e-4
-    min_frames: int = 8
-    capacity: int = 1024
+    #: sliding window over which the probe layer judges stillness
+    window_s: float = 1.0
+    #: still seconds a capture holds
+    capture_s: float = 2.0
+    #: longest stretch of recent frames kept for the live readout
+    keep_s: float = 10.0
+    detector_options: dict = field(default_factory=dict)
+
+    @property
+    def settle_s(self) -> float:
+        """From the end of a move until a capture window is ready."""
+        return self.window_s + self.capture_s
 
 
 class StillnessDetector:
-    """Keeps the recent frames and says whether the last window is still."""
+    """Feeds the probe layer's detector; knows whether a complete still window is ready."""
 
     def __init__(self, config: StillConfig | None = None) -> None:
         self.config = config or StillConfig()
-        self._rows = np.zeros((self.config.capacity, ROW_WIDTH))
-        self._n = 0
-        self.still = False
-        #: True once the probe has been seen moving since the last mark_captured()
-        self.moved_since_capture = True
+        self.reset(full=True)
 
-    def reset(self) -> None:
-        """Forget the frames (after a link interruption the window starts again)."""
-        self._n = 0
+    def reset(self, full: bool = False) -> None:
+        """Forget the window (after a link interruption the window starts again)."""
+        if full or not hasattr(self, "_det"):
+            self._det = StabilityDetector(window_s=self.config.window_s, capture_s=self.config.capture_s,
+                                          **self.config.detector_options)
+            self.moved_since_capture = True
+        else:
+            self._det.reset()
+        self._still_frames: list[Frame] = []
+        self._recent: deque[Frame] = deque()
         self.still = False
+        self.reason = ""
 
     def mark_captured(self) -> None:
         self.moved_since_capture = False
 
+    @property
+    def noise(self) -> np.ndarray | None:
+        return self._det.noise
+
     def feed(self, frames: list[Frame]) -> bool:
-        """Add frames and re-evaluate; returns the new still flag."""
-        if not frames:
-            return self.still
-        new = np.array([[*f.raw, np.nan if f.temp_c is None else f.temp_c, f.t] for f in frames], float)
-        cap = self.config.capacity
-        if len(new) >= cap:
-            self._rows[:] = new[-cap:]
-            self._n = cap
-        else:
-            if self._n + len(new) > cap:
-                keep = cap - len(new)
-                self._rows[:keep] = self._rows[self._n - keep:self._n]
-                self._n = keep
-            self._rows[self._n:self._n + len(new)] = new
-            self._n += len(new)
-        self.still = self._evaluate()
-        if not self.still and self._n >= self.config.min_frames and self._moving():
-            self.moved_since_capture = True
+        """Add frames in time order; returns whether a complete still window is ready."""
+        for f in frames:
+            st = self._det.feed(f)
+            self._recent.append(f)
+            if st.ready and st.still:
+                self._still_frames.append(f)
+            else:
+                self._still_frames = []
+                if st.ready:
+                    self.moved_since_capture = True
+            self.reason = st.reason
+        while self._recent and self._recent[0].t < self._recent[-1].t - self.config.keep_s:
+            self._recent.popleft()
+        sf = self._still_frames
+        cutoff = sf[-1].t - self.config.capture_s if sf else 0.0
+        while len(sf) > 2 and sf[1].t <= cutoff:   # keep just one window's worth
+            sf.pop(0)
+        n = len(sf)
+        self.still = n >= 2 and (sf[-1].t - sf[0].t) * n / (n - 1) >= self.config.capture_s - 1e-9
         return self.still
 
-    def _window_rows(self) -> np.ndarray:
-        rows = self._rows[:self._n]
-        if not len(rows):
-            return rows
-        t_end = rows[-1, 7]
-        first = int(np.searchsorted(rows[:, 7], t_end - self.config.window_s, side="left"))
-        return rows[first:]
-
-    def _spread_ok(self, rows: np.ndarray) -> bool:
-        raw = rows[:, :6]
-        mean = raw.mean(axis=0)
-        sd = raw.std(axis=0)
-        size = np.array([np.linalg.norm(mean[:3])] * 3 + [np.linalg.norm(mean[3:])] * 3)
-        return bool(np.all(sd <= self.config.rel_std * np.maximum(size, 1.0)))
-
-    def _evaluate(self) -> bool:
-        rows = self._window_rows()
-        if len(rows) < self.config.min_frames or rows[-1, 7] - rows[0, 7] < 0.9 * self.config.window_s:
-            return False
-        return self._spread_ok(rows)
-
-    def _moving(self) -> bool:
-        """The latest short stretch (a quarter window) is itself unsteady: real motion."""
-        rows = self._rows[:self._n]
-        t_end = rows[-1, 7]
-        first = int(np.searchsorted(rows[:, 7], t_end - self.config.window_s / 4, side="left"))
-        part = rows[first:]
-        return len(part) >= 3 and not self._spread_ok(part)
+    @staticmethod
+    def _rows(frames: list[Frame] | deque[Frame]) -> np.ndarray:
+        if not frames:
+            return np.zeros((0, ROW_WIDTH))
+        return np.array([[*f.raw, np.nan if f.temp_c is None else f.temp_c, f.t] for f in frames], float)
 
     def window(self) -> np.ndarray:
-        """The frames of the last window, (n, 8) in session column order."""
-        return self._window_rows().copy()
+        """The capture window (still frames, last capture_s), or the latest frames when not still;
+        (n, 8) in session column order."""
+        if self._still_frames:
+            return self._rows(self._still_frames)
+        return self._rows(list(self._recent)[-20:])
 
     def latest(self, n: int = 5) -> np.ndarray:
-        return self._rows[max(0, self._n - n):self._n].copy()
+        return self._rows(list(self._recent)[-n:])
 
 
 @dataclass
 class CheckResult:
+    """The probe layer's verdict plus what the wizard stores and shows."""
+
     ok: bool
-    g_angle_deg: float
-    b_angle_deg: float | None
-    zenith_deg: float
-    g_limit_deg: float
-    b_limit_deg: float
+    measured: tuple[float, float | None, float | None]
+    expected: tuple[float, float, float]
+    errors: dict
+    problems: tuple[str, ...]
 
     def to_json(self) -> dict:
-        return {"gravity_angle_deg": round(self.g_angle_deg, 2),
-                "field_angle_deg": None if self.b_angle_deg is None else round(self.b_angle_deg, 2),
-                "ok": self.ok}
+        def r(v: float | None) -> float | None:
+            return None if v is None else round(float(v), 2)
+        return {"ok": self.ok,
+                "measured": {"zenith_deg": r(self.measured[0]), "azimuth_deg": r(self.measured[1]),
+                             "toolface_deg": r(self.measured[2])},
+                "errors_deg": {k: r(v) for k, v in self.errors.items()}}
+
+    def warning(self) -> str:
+        """A translated sentence saying what looks wrong ('' when nothing does)."""
+        if self.ok:
+            return ""
+        translate = QCoreApplication.translate
+        names = {"zenith": translate("Check", "zenith"), "toolface": translate("Check", "toolface"),
+                 "azimuth": translate("Check", "azimuth")}
+        parts = []
+        for k, idx in (("zenith", 0), ("toolface", 2), ("azimuth", 1)):
+            if any(p.startswith(k) for p in self.problems):
+                parts.append(translate("Check", "{0} reads ≈ {1:.0f}°, asked {2:.0f}°").format(
+                    names[k], float(self.measured[idx] or 0.0) % 360.0, self.expected[idx] % 360.0))
+        return translate("Check", "The probe is not at the asked attitude: {0}.").format("; ".join(parts))
 
 
-@dataclass
-class CheckConfig:
-    #: gravity direction: operator imprecision (a few degrees) plus uncalibrated accelerometers
-    g_limit_deg: float = 12.0
-    #: field direction: also the unknown Δα and uncalibrated magnetometers; catches a wrong limb
-    b_limit_deg: float = 30.0
-    check_field: bool = True
-
-
-def check_position(mean_raw: np.ndarray, p: PlannedPosition, dip_deg: float | None,
-                   config: CheckConfig | None = None) -> CheckResult:
-    """Is the probe at (roughly) the planned attitude? Angles of g and b from the expected."""
-    cfg = config or CheckConfig()
-    g, b = rough_vectors(np.asarray(mean_raw, float).reshape(6))
-    eg, eb = expected_vectors(p.zenith_deg, p.azimuth_deg, p.toolface_deg, 72.0 if dip_deg is None else dip_deg)
-    ga = angle_between(g, eg)
-    ba = angle_between(b, eb) if cfg.check_field and dip_deg is not None else None
-    ok = ga <= cfg.g_limit_deg and (ba is None or ba <= cfg.b_limit_deg)
-    return CheckResult(ok=ok, g_angle_deg=ga, b_angle_deg=ba, zenith_deg=float(ang.inclination(g)),
-                       g_limit_deg=cfg.g_limit_deg, b_limit_deg=cfg.b_limit_deg)
+def check_position(mean_raw: np.ndarray, p: PlannedPosition) -> CheckResult:
+    """Is the probe (roughly, uncalibrated) where the plan asked? The probe layer decides."""
+    pc: PositionCheck = position_check(np.asarray(mean_raw, float).reshape(6), p)
+    return CheckResult(ok=pc.ok, measured=pc.measured, expected=pc.expected, errors=dict(pc.errors),
+                       problems=tuple(pc.problems))

@@ -13,7 +13,7 @@ from app.core.errors import SessionError, SolveCancelled
 from app.core.session import read_session
 from app.probe.frames import LinkState
 from app.workflow.controller import CaptureRefused, Step, WorkflowController
-from conftest import details
+from wf_bench import details
 
 
 def _file(b) -> dict:
@@ -29,7 +29,7 @@ def test_capture_waits_for_still_then_saves_the_window(bench):
     assert not c.can_capture()
     with pytest.raises(CaptureRefused, match="still"):
         c.capture()
-    bench.run(bench.src.move_s + c.detector.config.window_s)
+    bench.run(bench.src.move_s + c.detector.config.settle_s)
     assert c.detector.still and c.can_capture() and c.check.ok
     pos = c.capture()
     saved = _file(bench)["positions"]
@@ -56,7 +56,7 @@ def test_cable_pulled_mid_position_waits_and_loses_nothing(bench):
     bench.src.plug_cable()
     bench.run(0.3)
     assert c.link_ok and not c.detector.still     # the window starts again after the gap
-    bench.run(c.detector.config.window_s)
+    bench.run(c.detector.config.settle_s)
     c.capture()
     assert [p.id for p in read_session(c.session_path).positions] == ["A0-0", "A0-1"]
 
@@ -64,7 +64,7 @@ def test_cable_pulled_mid_position_waits_and_loses_nothing(bench):
 def test_wrong_attitude_is_refused_unless_overridden_with_a_reason(bench):
     c = bench.ctl
     bench.operator.move_to(c.planned("A0-4"))   # toolface 180° instead of 0°
-    bench.run(bench.src.move_s + 2.5)
+    bench.run(bench.src.move_s + c.detector.config.settle_s + 0.3)
     assert c.detector.still and c.check is not None and not c.check.ok
     assert "not at the asked attitude" in c.check_warning()
     with pytest.raises(CaptureRefused, match="override"):
@@ -143,7 +143,7 @@ def test_verification_needs_the_quadrant_reading(bench):
     c = bench.ctl
     c.goto("V-2")
     bench.operator.move_to(c.current)
-    bench.run(bench.src.move_s + 2.5)
+    bench.run(bench.src.move_s + c.detector.config.settle_s + 0.3)
     assert c.detector.still
     assert any("quadrant" in m for m in c.capture_blockers())
     with pytest.raises(CaptureRefused):

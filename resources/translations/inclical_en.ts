@@ -1,0 +1,874 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en" sourcelanguage="en">
+<context>
+    <name>CapturePage</name>
+    <message>
+        <source>Set the stand</source>
+        <translation>Set the stand</translation>
+    </message>
+    <message>
+        <source>Zenith / sweep dial:</source>
+        <translation>Zenith / sweep dial:</translation>
+    </message>
+    <message>
+        <source>Azimuth limb:</source>
+        <translation>Azimuth limb:</translation>
+    </message>
+    <message>
+        <source>Toolface mark:</source>
+        <translation>Toolface mark:</translation>
+    </message>
+    <message>
+        <source>Live readout</source>
+        <translation>Live readout</translation>
+    </message>
+    <message>
+        <source>Zenith:</source>
+        <translation>Zenith:</translation>
+    </message>
+    <message>
+        <source>Azimuth:</source>
+        <translation>Azimuth:</translation>
+    </message>
+    <message>
+        <source>Toolface:</source>
+        <translation>Toolface:</translation>
+    </message>
+    <message>
+        <source>Temperature:</source>
+        <translation>Temperature:</translation>
+    </message>
+    <message>
+        <source>dashed grey: asked · blue: live</source>
+        <translation>dashed grey: asked · blue: live</translation>
+    </message>
+    <message>
+        <source>Zenith on the quadrant:</source>
+        <translation>Zenith on the quadrant:</translation>
+    </message>
+    <message>
+        <source>enter</source>
+        <translation>enter</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Back</translation>
+    </message>
+    <message>
+        <source>Move the stand (simulator)</source>
+        <translation>Move the stand (simulator)</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>Capture</translation>
+    </message>
+    <message>
+        <source>Capture anyway…</source>
+        <translation>Capture anyway…</translation>
+    </message>
+    <message>
+        <source>Redo the last capture</source>
+        <translation>Redo the last capture</translation>
+    </message>
+    <message>
+        <source>Skip</source>
+        <translation>Skip</translation>
+    </message>
+    <message>
+        <source>Finish: go to solve</source>
+        <translation>Finish: go to solve</translation>
+    </message>
+    <message>
+        <source>Capture automatically when still</source>
+        <translation>Capture automatically when still</translation>
+    </message>
+    <message>
+        <source>Stage 1 — accelerometers</source>
+        <translation>Stage 1 — accelerometers</translation>
+    </message>
+    <message>
+        <source>Stage 2 — magnetometers</source>
+        <translation>Stage 2 — magnetometers</translation>
+    </message>
+    <message>
+        <source>Verification</source>
+        <translation>Verification</translation>
+    </message>
+    <message>
+        <source>{0}: position {1} ({2} of {3})</source>
+        <translation>{0}: position {1} ({2} of {3})</translation>
+    </message>
+    <message>
+        <source>90° (horizontal, by the quadrant)</source>
+        <translation>90° (horizontal, by the quadrant)</translation>
+    </message>
+    <message>
+        <source>{0:.0f}° (precisely)</source>
+        <translation>{0:.0f}° (precisely)</translation>
+    </message>
+    <message>
+        <source>rotate to ≈ {0:.0f}°</source>
+        <translation>rotate to ≈ {0:.0f}°</translation>
+    </message>
+    <message>
+        <source>Tool horizontal (set it with the quadrant). Rotate the tool about its axis to the toolface below.</source>
+        <translation>Tool horizontal (set it with the quadrant). Rotate the tool about its axis to the toolface below.</translation>
+    </message>
+    <message>
+        <source>Toolface mark {0:.0f}°; sweep the zenith dial in the zenith plane to the value below.</source>
+        <translation>Toolface mark {0:.0f}°; sweep the zenith dial in the zenith plane to the value below.</translation>
+    </message>
+    <message>
+        <source>Set the zenith, then the azimuth limb precisely, then the toolface mark.</source>
+        <translation>Set the zenith, then the azimuth limb precisely, then the toolface mark.</translation>
+    </message>
+    <message>
+        <source>A position not used for calibration: set it, then read the zenith on the quadrant and enter it below.</source>
+        <translation>A position not used for calibration: set it, then read the zenith on the quadrant and enter it below.</translation>
+    </message>
+    <message>
+        <source>undefined (vertical)</source>
+        <translation>undefined (vertical)</translation>
+    </message>
+    <message>
+        <source>Calibrated readout.</source>
+        <translation>Calibrated readout.</translation>
+    </message>
+    <message>
+        <source>Rough readout (not yet calibrated): a few degrees off is normal.</source>
+        <translation>Rough readout (not yet calibrated): a few degrees off is normal.</translation>
+    </message>
+    <message>
+        <source>Probe link {0} — capture waits; everything captured is saved.</source>
+        <translation>Probe link {0} — capture waits; everything captured is saved.</translation>
+    </message>
+    <message>
+        <source>Still — ready to capture</source>
+        <translation>Still — ready to capture</translation>
+    </message>
+    <message>
+        <source>Moving — wait until the probe is still</source>
+        <translation>Moving — wait until the probe is still</translation>
+    </message>
+    <message>
+        <source>Capture anyway</source>
+        <translation>Capture anyway</translation>
+    </message>
+    <message>
+        <source>The position check failed. Why capture anyway? (stored with the position)</source>
+        <translation>The position check failed. Why capture anyway? (stored with the position)</translation>
+    </message>
+    <message>
+        <source>A reason is needed to override the position check.</source>
+        <translation>A reason is needed to override the position check.</translation>
+    </message>
+</context>
+<context>
+    <name>Check</name>
+    <message>
+        <source>zenith</source>
+        <extracomment>ax … fz, temp_c, t — the session&apos;s column order sliding window over which the probe layer judges stillness still seconds a capture holds longest stretch of recent frames kept for the live readout</extracomment>
+        <translation>zenith</translation>
+    </message>
+    <message>
+        <source>toolface</source>
+        <translation>toolface</translation>
+    </message>
+    <message>
+        <source>azimuth</source>
+        <translation>azimuth</translation>
+    </message>
+    <message>
+        <source>{0} reads ≈ {1:.0f}°, asked {2:.0f}°</source>
+        <translation>{0} reads ≈ {1:.0f}°, asked {2:.0f}°</translation>
+    </message>
+    <message>
+        <source>The probe is not at the asked attitude: {0}.</source>
+        <translation>The probe is not at the asked attitude: {0}.</translation>
+    </message>
+</context>
+<context>
+    <name>ConnectPage</name>
+    <message>
+        <source>Connect the probe</source>
+        <translation>Connect the probe</translation>
+    </message>
+    <message>
+        <source>Connect the probe&apos;s cable to the workstation, choose its port and press Connect. Without a probe, use the built-in simulator.</source>
+        <translation>Connect the probe&apos;s cable to the workstation, choose its port and press Connect. Without a probe, use the built-in simulator.</translation>
+    </message>
+    <message>
+        <source>Probe link</source>
+        <translation>Probe link</translation>
+    </message>
+    <message>
+        <source>Simulated probe (in this program)</source>
+        <translation>Simulated probe (in this program)</translation>
+    </message>
+    <message>
+        <source>Serial port</source>
+        <translation>Serial port</translation>
+    </message>
+    <message>
+        <source>e.g. /dev/ttyUSB0, COM3 or socket://127.0.0.1:7000</source>
+        <translation>e.g. /dev/ttyUSB0, COM3 or socket://127.0.0.1:7000</translation>
+    </message>
+    <message>
+        <source>Port:</source>
+        <translation>Port:</translation>
+    </message>
+    <message>
+        <source>Baud rate:</source>
+        <translation>Baud rate:</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Connect</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Disconnect</translation>
+    </message>
+    <message>
+        <source>Next: session details</source>
+        <translation>Next: session details</translation>
+    </message>
+    <message>
+        <source>Enter the serial port (or choose the simulator).</source>
+        <translation>Enter the serial port (or choose the simulator).</translation>
+    </message>
+    <message>
+        <source>Cannot open the probe link: {0}</source>
+        <translation>Cannot open the probe link: {0}</translation>
+    </message>
+    <message>
+        <source>Link state: {0}</source>
+        <translation>Link state: {0}</translation>
+    </message>
+</context>
+<context>
+    <name>DetailsPage</name>
+    <message>
+        <source>Session details</source>
+        <translation>Session details</translation>
+    </message>
+    <message>
+        <source>Probe and operator</source>
+        <translation>Probe and operator</translation>
+    </message>
+    <message>
+        <source>Probe model:</source>
+        <translation>Probe model:</translation>
+    </message>
+    <message>
+        <source>Serial number:</source>
+        <translation>Serial number:</translation>
+    </message>
+    <message>
+        <source>Operator:</source>
+        <translation>Operator:</translation>
+    </message>
+    <message>
+        <source>Stand:</source>
+        <translation>Stand:</translation>
+    </message>
+    <message>
+        <source>Stage 1 azimuth limb:</source>
+        <translation>Stage 1 azimuth limb:</translation>
+    </message>
+    <message>
+        <source>Verification positions after stage 2</source>
+        <translation>Verification positions after stage 2</translation>
+    </message>
+    <message>
+        <source>Site and geomagnetic field</source>
+        <translation>Site and geomagnetic field</translation>
+    </message>
+    <message>
+        <source>not set</source>
+        <translation>not set</translation>
+    </message>
+    <message>
+        <source>From the geomagnetic model</source>
+        <translation>From the geomagnetic model</translation>
+    </message>
+    <message>
+        <source>Site:</source>
+        <translation>Site:</translation>
+    </message>
+    <message>
+        <source>Latitude:</source>
+        <translation>Latitude:</translation>
+    </message>
+    <message>
+        <source>Longitude:</source>
+        <translation>Longitude:</translation>
+    </message>
+    <message>
+        <source>Date (YYYY-MM-DD):</source>
+        <translation>Date (YYYY-MM-DD):</translation>
+    </message>
+    <message>
+        <source>Total field:</source>
+        <translation>Total field:</translation>
+    </message>
+    <message>
+        <source>Dip:</source>
+        <translation>Dip:</translation>
+    </message>
+    <message>
+        <source>Declination:</source>
+        <translation>Declination:</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <source>Session file:</source>
+        <translation>Session file:</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Back</translation>
+    </message>
+    <message>
+        <source>Open and resume…</source>
+        <translation>Open and resume…</translation>
+    </message>
+    <message>
+        <source>Start the calibration</source>
+        <translation>Start the calibration</translation>
+    </message>
+    <message>
+        <source>Cannot look up the field: {0}</source>
+        <translation>Cannot look up the field: {0}</translation>
+    </message>
+    <message>
+        <source>No geomagnetic model is installed; enter the lab&apos;s values.</source>
+        <translation>No geomagnetic model is installed; enter the lab&apos;s values.</translation>
+    </message>
+    <message>
+        <source>Values from {0} for {1}; edit them if the lab has better ones.</source>
+        <translation>Values from {0} for {1}; edit them if the lab has better ones.</translation>
+    </message>
+    <message>
+        <source>Session file</source>
+        <translation>Session file</translation>
+    </message>
+    <message>
+        <source>Sessions (*.session.json *.json)</source>
+        <translation>Sessions (*.session.json *.json)</translation>
+    </message>
+    <message>
+        <source>Cannot resume: {0}</source>
+        <translation>Cannot resume: {0}</translation>
+    </message>
+    <message>
+        <source>Open a session</source>
+        <translation>Open a session</translation>
+    </message>
+</context>
+<context>
+    <name>ExportPage</name>
+    <message>
+        <source>Export</source>
+        <translation>Export</translation>
+    </message>
+    <message>
+        <source>Writes calibration.json and, when the calibration is accepted, the certificate (certificate.pdf) into the folder below.</source>
+        <translation>Writes calibration.json and, when the calibration is accepted, the certificate (certificate.pdf) into the folder below.</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <source>Folder:</source>
+        <translation>Folder:</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Back</translation>
+    </message>
+    <message>
+        <source>Export folder</source>
+        <translation>Export folder</translation>
+    </message>
+    <message>
+        <source>Exporting…</source>
+        <translation>Exporting…</translation>
+    </message>
+    <message>
+        <source>Done: the calibration and its certificate are in {0}.</source>
+        <translation>Done: the calibration and its certificate are in {0}.</translation>
+    </message>
+    <message>
+        <source>calibration.json is in {0}, marked not accepted; no certificate was issued (the quality gates failed).</source>
+        <translation>calibration.json is in {0}, marked not accepted; no certificate was issued (the quality gates failed).</translation>
+    </message>
+    <message>
+        <source>Export failed: {0}</source>
+        <translation>Export failed: {0}</translation>
+    </message>
+</context>
+<context>
+    <name>Link</name>
+    <message>
+        <source>connecting</source>
+        <extracomment>ring buffer row: t, ax … fz, |a|, |f|</extracomment>
+        <translation>connecting</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>streaming</translation>
+    </message>
+    <message>
+        <source>stalled (no frames)</source>
+        <translation>stalled (no frames)</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>disconnected</translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation>reconnecting</translation>
+    </message>
+    <message>
+        <source>closed</source>
+        <translation>closed</translation>
+    </message>
+</context>
+<context>
+    <name>LivePlots</name>
+    <message>
+        <source>Raw channels (counts)</source>
+        <translation>Raw channels (counts)</translation>
+    </message>
+    <message>
+        <source>|g| and |b| (counts)</source>
+        <translation>|g| and |b| (counts)</translation>
+    </message>
+    <message>
+        <source>time, s</source>
+        <translation>time, s</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>inclical — inclinometer calibration</source>
+        <extracomment>(source, stand operator or None) for a connect-page choice: kind, port, baud</extracomment>
+        <translation>inclical — inclinometer calibration</translation>
+    </message>
+    <message>
+        <source>1. Probe connection</source>
+        <translation>1. Probe connection</translation>
+    </message>
+    <message>
+        <source>2. Session details</source>
+        <translation>2. Session details</translation>
+    </message>
+    <message>
+        <source>3. Positions</source>
+        <translation>3. Positions</translation>
+    </message>
+    <message>
+        <source>4. Solve</source>
+        <translation>4. Solve</translation>
+    </message>
+    <message>
+        <source>5. Results</source>
+        <translation>5. Results</translation>
+    </message>
+    <message>
+        <source>6. Export</source>
+        <translation>6. Export</translation>
+    </message>
+    <message>
+        <source>Probe link log</source>
+        <translation>Probe link log</translation>
+    </message>
+    <message>
+        <source>Simulator operator</source>
+        <translation>Simulator operator</translation>
+    </message>
+    <message>
+        <source>Probe: {0}</source>
+        <translation>Probe: {0}</translation>
+    </message>
+</context>
+<context>
+    <name>ProbeView</name>
+    <message>
+        <source>Zenith (side view)</source>
+        <translation>Zenith (side view)</translation>
+    </message>
+    <message>
+        <source>Azimuth (top view)</source>
+        <translation>Azimuth (top view)</translation>
+    </message>
+    <message>
+        <source>Toolface (looking downhole)</source>
+        <translation>Toolface (looking downhole)</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>high side</source>
+        <translation>high side</translation>
+    </message>
+</context>
+<context>
+    <name>ProgressGrid</name>
+    <message>
+        <source>A plane 0</source>
+        <translation>A plane 0</translation>
+    </message>
+    <message>
+        <source>A plane 1</source>
+        <translation>A plane 1</translation>
+    </message>
+    <message>
+        <source>A plane 2</source>
+        <translation>A plane 2</translation>
+    </message>
+    <message>
+        <source>Magnetometers</source>
+        <translation>Magnetometers</translation>
+    </message>
+    <message>
+        <source>Verification</source>
+        <translation>Verification</translation>
+    </message>
+</context>
+<context>
+    <name>ResultsPage</name>
+    <message>
+        <source>Results</source>
+        <translation>Results</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation>Reason</translation>
+    </message>
+    <message>
+        <source>No position was flagged by the quality gates.</source>
+        <translation>No position was flagged by the quality gates.</translation>
+    </message>
+    <message>
+        <source>Redo these positions</source>
+        <translation>Redo these positions</translation>
+    </message>
+    <message>
+        <source>Summary</source>
+        <translation>Summary</translation>
+    </message>
+    <message>
+        <source>Accelerometer nonlinearity</source>
+        <translation>Accelerometer nonlinearity</translation>
+    </message>
+    <message>
+        <source>Magnetometer nonlinearity</source>
+        <translation>Magnetometer nonlinearity</translation>
+    </message>
+    <message>
+        <source>{0} axis</source>
+        <translation>{0} axis</translation>
+    </message>
+    <message>
+        <source>projection</source>
+        <translation>projection</translation>
+    </message>
+    <message>
+        <source>deviation, % of range</source>
+        <translation>deviation, % of range</translation>
+    </message>
+    <message>
+        <source>Residual per position</source>
+        <translation>Residual per position</translation>
+    </message>
+    <message>
+        <source>position (plan order)</source>
+        <translation>position (plan order)</translation>
+    </message>
+    <message>
+        <source>residual, normalised units</source>
+        <translation>residual, normalised units</translation>
+    </message>
+    <message>
+        <source>Residuals</source>
+        <translation>Residuals</translation>
+    </message>
+    <message>
+        <source>Verification errors</source>
+        <translation>Verification errors</translation>
+    </message>
+    <message>
+        <source>verification position</source>
+        <translation>verification position</translation>
+    </message>
+    <message>
+        <source>error, °</source>
+        <translation>error, °</translation>
+    </message>
+    <message>
+        <source>Zenith error, °</source>
+        <translation>Zenith error, °</translation>
+    </message>
+    <message>
+        <source>Azimuth error, °</source>
+        <translation>Azimuth error, °</translation>
+    </message>
+    <message>
+        <source>Verification</source>
+        <translation>Verification</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Back</translation>
+    </message>
+    <message>
+        <source>Next: export</source>
+        <translation>Next: export</translation>
+    </message>
+    <message>
+        <source>Calibration accepted</source>
+        <translation>Calibration accepted</translation>
+    </message>
+    <message>
+        <source>The calibration failed its quality gates</source>
+        <translation>The calibration failed its quality gates</translation>
+    </message>
+    <message>
+        <source>Stand azimuth offset Δα: {0:+.3f}°</source>
+        <translation>Stand azimuth offset Δα: {0:+.3f}°</translation>
+    </message>
+    <message>
+        <source>Fitted dip: {0:.3f}°</source>
+        <translation>Fitted dip: {0:.3f}°</translation>
+    </message>
+    <message>
+        <source>zenith</source>
+        <translation>zenith</translation>
+    </message>
+    <message>
+        <source>azimuth</source>
+        <translation>azimuth</translation>
+    </message>
+    <message>
+        <source>toolface</source>
+        <translation>toolface</translation>
+    </message>
+    <message>
+        <source>Uncertainty of the {0} (1σ, rms): {1:.3f}°</source>
+        <translation>Uncertainty of the {0} (1σ, rms): {1:.3f}°</translation>
+    </message>
+    <message>
+        <source>Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° ({2} positions)</source>
+        <translation>Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° ({2} positions)</translation>
+    </message>
+    <message>
+        <source>Warning: {0}</source>
+        <translation>Warning: {0}</translation>
+    </message>
+    <message>
+        <source>positive half-space</source>
+        <translation>positive half-space</translation>
+    </message>
+    <message>
+        <source>negative half-space</source>
+        <translation>negative half-space</translation>
+    </message>
+</context>
+<context>
+    <name>SolvePage</name>
+    <message>
+        <source>Solve</source>
+        <translation>Solve</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Back</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancel</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Results</translation>
+    </message>
+    <message>
+        <source>Cancelled. Nothing was changed; you can solve again.</source>
+        <translation>Cancelled. Nothing was changed; you can solve again.</translation>
+    </message>
+    <message>
+        <source>The solve failed: {0}</source>
+        <translation>The solve failed: {0}</translation>
+    </message>
+    <message>
+        <source>{0} positions captured ({1} for verification). The solver fits the accelerometers, the magnetometers and the stand&apos;s azimuth offset Δα; it runs in the background and can be cancelled.</source>
+        <translation>{0} positions captured ({1} for verification). The solver fits the accelerometers, the magnetometers and the stand&apos;s azimuth offset Δα; it runs in the background and can be cancelled.</translation>
+    </message>
+</context>
+<context>
+    <name>Workflow</name>
+    <message>
+        <source>Enter the probe model.</source>
+        <translation>Enter the probe model.</translation>
+    </message>
+    <message>
+        <source>Enter the probe serial number.</source>
+        <translation>Enter the probe serial number.</translation>
+    </message>
+    <message>
+        <source>Enter the operator&apos;s name.</source>
+        <translation>Enter the operator&apos;s name.</translation>
+    </message>
+    <message>
+        <source>Latitude must be between -90° and 90°.</source>
+        <translation>Latitude must be between -90° and 90°.</translation>
+    </message>
+    <message>
+        <source>Longitude must be between -180° and 180°.</source>
+        <translation>Longitude must be between -180° and 180°.</translation>
+    </message>
+    <message>
+        <source>Dip must be between -90° and 90°.</source>
+        <translation>Dip must be between -90° and 90°.</translation>
+    </message>
+    <message>
+        <source>Total field must be between 1000 and 100000 nT.</source>
+        <translation>Total field must be between 1000 and 100000 nT.</translation>
+    </message>
+    <message>
+        <source>The stage 1 azimuth limb setting must be in 0…360°.</source>
+        <translation>The stage 1 azimuth limb setting must be in 0…360°.</translation>
+    </message>
+    <message>
+        <source>The date must be YYYY-MM-DD.</source>
+        <translation>The date must be YYYY-MM-DD.</translation>
+    </message>
+    <message>
+        <source>Probe link opened.</source>
+        <translation>Probe link opened.</translation>
+    </message>
+    <message>
+        <source>Probe link closed.</source>
+        <translation>Probe link closed.</translation>
+    </message>
+    <message>
+        <source>Connect a probe or the simulator first.</source>
+        <translation>Connect a probe or the simulator first.</translation>
+    </message>
+    <message>
+        <source>Probe link: {0} → {1}</source>
+        <translation>Probe link: {0} → {1}</translation>
+    </message>
+    <message>
+        <source>{0} frame(s) dropped before #{1}.</source>
+        <translation>{0} frame(s) dropped before #{1}.</translation>
+    </message>
+    <message>
+        <source>already holds {0} captured positions; open it to resume or choose another file</source>
+        <translation>already holds {0} captured positions; open it to resume or choose another file</translation>
+    </message>
+    <message>
+        <source>New session {0}.</source>
+        <translation>New session {0}.</translation>
+    </message>
+    <message>
+        <source>Resumed {0}: {1} of {2} positions captured.</source>
+        <translation>Resumed {0}: {1} of {2} positions captured.</translation>
+    </message>
+    <message>
+        <source>Enter the session details first.</source>
+        <translation>Enter the session details first.</translation>
+    </message>
+    <message>
+        <source>Positions still missing: {0}.</source>
+        <translation>Positions still missing: {0}.</translation>
+    </message>
+    <message>
+        <source>The quadrant zenith must be between 0° and 180°.</source>
+        <translation>The quadrant zenith must be between 0° and 180°.</translation>
+    </message>
+    <message>
+        <source>Simulator: stand moved to {0}.</source>
+        <translation>Simulator: stand moved to {0}.</translation>
+    </message>
+    <message>
+        <source>No position to capture.</source>
+        <translation>No position to capture.</translation>
+    </message>
+    <message>
+        <source>The probe link is down ({0}); capture waits for it.</source>
+        <translation>The probe link is down ({0}); capture waits for it.</translation>
+    </message>
+    <message>
+        <source>Waiting for the probe to be still.</source>
+        <translation>Waiting for the probe to be still.</translation>
+    </message>
+    <message>
+        <source>Enter the zenith read on the quadrant.</source>
+        <translation>Enter the zenith read on the quadrant.</translation>
+    </message>
+    <message>
+        <source>Capture refused; override with a reason.</source>
+        <translation>Capture refused; override with a reason.</translation>
+    </message>
+    <message>
+        <source>Captured {0} ({1} frames).</source>
+        <translation>Captured {0} ({1} frames).</translation>
+    </message>
+    <message>
+        <source>Solving…</source>
+        <translation>Solving…</translation>
+    </message>
+    <message>
+        <source>Solved: calibration accepted.</source>
+        <translation>Solved: calibration accepted.</translation>
+    </message>
+    <message>
+        <source>Solved, but the calibration failed its quality gates.</source>
+        <translation>Solved, but the calibration failed its quality gates.</translation>
+    </message>
+    <message>
+        <source>residual far above the rest (probably misplaced)</source>
+        <translation>residual far above the rest (probably misplaced)</translation>
+    </message>
+    <message>
+        <source>Solve failed: {0}</source>
+        <translation>Solve failed: {0}</translation>
+    </message>
+    <message>
+        <source>Solve cancelled.</source>
+        <translation>Solve cancelled.</translation>
+    </message>
+    <message>
+        <source>Solve first.</source>
+        <translation>Solve first.</translation>
+    </message>
+    <message>
+        <source>Exported to {0} (exit status {1}).</source>
+        <translation>Exported to {0} (exit status {1}).</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelled</translation>
+    </message>
+    <message>
+        <source>Export failed: {0}</source>
+        <translation>Export failed: {0}</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,874 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ru_RU">
+<context>
+    <name>CapturePage</name>
+    <message>
+        <source>Set the stand</source>
+        <translation>Установите стенд</translation>
+    </message>
+    <message>
+        <source>Zenith / sweep dial:</source>
+        <translation>Зенитный лимб (угол поворота):</translation>
+    </message>
+    <message>
+        <source>Azimuth limb:</source>
+        <translation>Азимутальный лимб:</translation>
+    </message>
+    <message>
+        <source>Toolface mark:</source>
+        <translation>Метка отклонителя:</translation>
+    </message>
+    <message>
+        <source>Live readout</source>
+        <translation>Текущие показания</translation>
+    </message>
+    <message>
+        <source>Zenith:</source>
+        <translation>Зенит:</translation>
+    </message>
+    <message>
+        <source>Azimuth:</source>
+        <translation>Азимут:</translation>
+    </message>
+    <message>
+        <source>Toolface:</source>
+        <translation>Отклонитель:</translation>
+    </message>
+    <message>
+        <source>Temperature:</source>
+        <translation>Температура:</translation>
+    </message>
+    <message>
+        <source>dashed grey: asked · blue: live</source>
+        <translation>серый пунктир: задано · синий: текущее</translation>
+    </message>
+    <message>
+        <source>Zenith on the quadrant:</source>
+        <translation>Зенит по квадранту:</translation>
+    </message>
+    <message>
+        <source>enter</source>
+        <translation>введите</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Назад</translation>
+    </message>
+    <message>
+        <source>Move the stand (simulator)</source>
+        <translation>Повернуть стенд (симулятор)</translation>
+    </message>
+    <message>
+        <source>Capture</source>
+        <translation>Записать</translation>
+    </message>
+    <message>
+        <source>Capture anyway…</source>
+        <translation>Записать всё равно…</translation>
+    </message>
+    <message>
+        <source>Redo the last capture</source>
+        <translation>Переснять последнее</translation>
+    </message>
+    <message>
+        <source>Skip</source>
+        <translation>Пропустить</translation>
+    </message>
+    <message>
+        <source>Finish: go to solve</source>
+        <translation>Завершить: к расчёту</translation>
+    </message>
+    <message>
+        <source>Capture automatically when still</source>
+        <translation>Записывать автоматически при неподвижности</translation>
+    </message>
+    <message>
+        <source>Stage 1 — accelerometers</source>
+        <translation>Этап 1 — акселерометры</translation>
+    </message>
+    <message>
+        <source>Stage 2 — magnetometers</source>
+        <translation>Этап 2 — магнитометры</translation>
+    </message>
+    <message>
+        <source>Verification</source>
+        <translation>Проверка</translation>
+    </message>
+    <message>
+        <source>{0}: position {1} ({2} of {3})</source>
+        <translation>{0}: положение {1} ({2} из {3})</translation>
+    </message>
+    <message>
+        <source>90° (horizontal, by the quadrant)</source>
+        <translation>90° (горизонтально, по квадранту)</translation>
+    </message>
+    <message>
+        <source>{0:.0f}° (precisely)</source>
+        <translation>{0:.0f}° (точно)</translation>
+    </message>
+    <message>
+        <source>rotate to ≈ {0:.0f}°</source>
+        <translation>повернуть до ≈ {0:.0f}°</translation>
+    </message>
+    <message>
+        <source>Tool horizontal (set it with the quadrant). Rotate the tool about its axis to the toolface below.</source>
+        <translation>Прибор горизонтально (выставить по квадранту). Поверните прибор вокруг оси до указанного угла отклонителя.</translation>
+    </message>
+    <message>
+        <source>Toolface mark {0:.0f}°; sweep the zenith dial in the zenith plane to the value below.</source>
+        <translation>Метка отклонителя {0:.0f}°; поверните зенитный лимб в зенитной плоскости до указанного значения.</translation>
+    </message>
+    <message>
+        <source>Set the zenith, then the azimuth limb precisely, then the toolface mark.</source>
+        <translation>Установите зенит, затем точно азимутальный лимб, затем метку отклонителя.</translation>
+    </message>
+    <message>
+        <source>A position not used for calibration: set it, then read the zenith on the quadrant and enter it below.</source>
+        <translation>Положение, не участвующее в калибровке: установите его, снимите зенит по квадранту и введите ниже.</translation>
+    </message>
+    <message>
+        <source>undefined (vertical)</source>
+        <translation>не определён (вертикаль)</translation>
+    </message>
+    <message>
+        <source>Calibrated readout.</source>
+        <translation>Показания по калибровке.</translation>
+    </message>
+    <message>
+        <source>Rough readout (not yet calibrated): a few degrees off is normal.</source>
+        <translation>Грубые показания (калибровки ещё нет): расхождение в несколько градусов нормально.</translation>
+    </message>
+    <message>
+        <source>Probe link {0} — capture waits; everything captured is saved.</source>
+        <translation>Связь с прибором: {0} — запись ждёт; всё записанное сохранено.</translation>
+    </message>
+    <message>
+        <source>Still — ready to capture</source>
+        <translation>Неподвижен — можно записывать</translation>
+    </message>
+    <message>
+        <source>Moving — wait until the probe is still</source>
+        <translation>Движется — дождитесь неподвижности</translation>
+    </message>
+    <message>
+        <source>Capture anyway</source>
+        <translation>Записать всё равно</translation>
+    </message>
+    <message>
+        <source>The position check failed. Why capture anyway? (stored with the position)</source>
+        <translation>Проверка положения не пройдена. Почему записать всё равно? (сохраняется с положением)</translation>
+    </message>
+    <message>
+        <source>A reason is needed to override the position check.</source>
+        <translation>Чтобы обойти проверку положения, укажите причину.</translation>
+    </message>
+</context>
+<context>
+    <name>Check</name>
+    <message>
+        <source>zenith</source>
+        <extracomment>ax … fz, temp_c, t — the session&apos;s column order sliding window over which the probe layer judges stillness still seconds a capture holds longest stretch of recent frames kept for the live readout</extracomment>
+        <translation>зенит</translation>
+    </message>
+    <message>
+        <source>toolface</source>
+        <translation>отклонитель</translation>
+    </message>
+    <message>
+        <source>azimuth</source>
+        <translation>азимут</translation>
+    </message>
+    <message>
+        <source>{0} reads ≈ {1:.0f}°, asked {2:.0f}°</source>
+        <translation>{0} ≈ {1:.0f}°, задано {2:.0f}°</translation>
+    </message>
+    <message>
+        <source>The probe is not at the asked attitude: {0}.</source>
+        <translation>Прибор не в заданном положении: {0}.</translation>
+    </message>
+</context>
+<context>
+    <name>ConnectPage</name>
+    <message>
+        <source>Connect the probe</source>
+        <translation>Подключение прибора</translation>
+    </message>
+    <message>
+        <source>Connect the probe&apos;s cable to the workstation, choose its port and press Connect. Without a probe, use the built-in simulator.</source>
+        <translation>Подключите кабель прибора к рабочей станции, выберите порт и нажмите «Подключить». Без прибора используйте встроенный симулятор.</translation>
+    </message>
+    <message>
+        <source>Probe link</source>
+        <translation>Связь с прибором</translation>
+    </message>
+    <message>
+        <source>Simulated probe (in this program)</source>
+        <translation>Симулятор прибора (в этой программе)</translation>
+    </message>
+    <message>
+        <source>Serial port</source>
+        <translation>Последовательный порт</translation>
+    </message>
+    <message>
+        <source>e.g. /dev/ttyUSB0, COM3 or socket://127.0.0.1:7000</source>
+        <translation>например /dev/ttyUSB0, COM3 или socket://127.0.0.1:7000</translation>
+    </message>
+    <message>
+        <source>Port:</source>
+        <translation>Порт:</translation>
+    </message>
+    <message>
+        <source>Baud rate:</source>
+        <translation>Скорость, бод:</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Подключить</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Отключить</translation>
+    </message>
+    <message>
+        <source>Next: session details</source>
+        <translation>Далее: данные сеанса</translation>
+    </message>
+    <message>
+        <source>Enter the serial port (or choose the simulator).</source>
+        <translation>Укажите последовательный порт (или выберите симулятор).</translation>
+    </message>
+    <message>
+        <source>Cannot open the probe link: {0}</source>
+        <translation>Не удаётся открыть связь с прибором: {0}</translation>
+    </message>
+    <message>
+        <source>Link state: {0}</source>
+        <translation>Состояние связи: {0}</translation>
+    </message>
+</context>
+<context>
+    <name>DetailsPage</name>
+    <message>
+        <source>Session details</source>
+        <translation>Данные сеанса</translation>
+    </message>
+    <message>
+        <source>Probe and operator</source>
+        <translation>Прибор и оператор</translation>
+    </message>
+    <message>
+        <source>Probe model:</source>
+        <translation>Модель прибора:</translation>
+    </message>
+    <message>
+        <source>Serial number:</source>
+        <translation>Заводской номер:</translation>
+    </message>
+    <message>
+        <source>Operator:</source>
+        <translation>Оператор:</translation>
+    </message>
+    <message>
+        <source>Stand:</source>
+        <translation>Стенд:</translation>
+    </message>
+    <message>
+        <source>Stage 1 azimuth limb:</source>
+        <translation>Азимутальный лимб этапа 1:</translation>
+    </message>
+    <message>
+        <source>Verification positions after stage 2</source>
+        <translation>Проверочные положения после этапа 2</translation>
+    </message>
+    <message>
+        <source>Site and geomagnetic field</source>
+        <translation>Место и геомагнитное поле</translation>
+    </message>
+    <message>
+        <source>not set</source>
+        <translation>не задано</translation>
+    </message>
+    <message>
+        <source>From the geomagnetic model</source>
+        <translation>По геомагнитной модели</translation>
+    </message>
+    <message>
+        <source>Site:</source>
+        <translation>Место:</translation>
+    </message>
+    <message>
+        <source>Latitude:</source>
+        <translation>Широта:</translation>
+    </message>
+    <message>
+        <source>Longitude:</source>
+        <translation>Долгота:</translation>
+    </message>
+    <message>
+        <source>Date (YYYY-MM-DD):</source>
+        <translation>Дата (ГГГГ-ММ-ДД):</translation>
+    </message>
+    <message>
+        <source>Total field:</source>
+        <translation>Полное поле:</translation>
+    </message>
+    <message>
+        <source>Dip:</source>
+        <translation>Наклонение:</translation>
+    </message>
+    <message>
+        <source>Declination:</source>
+        <translation>Склонение:</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
+    </message>
+    <message>
+        <source>Session file:</source>
+        <translation>Файл сеанса:</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Назад</translation>
+    </message>
+    <message>
+        <source>Open and resume…</source>
+        <translation>Открыть и продолжить…</translation>
+    </message>
+    <message>
+        <source>Start the calibration</source>
+        <translation>Начать калибровку</translation>
+    </message>
+    <message>
+        <source>Cannot look up the field: {0}</source>
+        <translation>Не удаётся получить поле: {0}</translation>
+    </message>
+    <message>
+        <source>No geomagnetic model is installed; enter the lab&apos;s values.</source>
+        <translation>Геомагнитная модель не установлена; введите значения лаборатории.</translation>
+    </message>
+    <message>
+        <source>Values from {0} for {1}; edit them if the lab has better ones.</source>
+        <translation>Значения по {0} на {1}; исправьте, если у лаборатории есть точнее.</translation>
+    </message>
+    <message>
+        <source>Session file</source>
+        <translation>Файл сеанса</translation>
+    </message>
+    <message>
+        <source>Sessions (*.session.json *.json)</source>
+        <translation>Сеансы (*.session.json *.json)</translation>
+    </message>
+    <message>
+        <source>Cannot resume: {0}</source>
+        <translation>Не удаётся продолжить: {0}</translation>
+    </message>
+    <message>
+        <source>Open a session</source>
+        <translation>Открыть сеанс</translation>
+    </message>
+</context>
+<context>
+    <name>ExportPage</name>
+    <message>
+        <source>Export</source>
+        <translation>Экспорт</translation>
+    </message>
+    <message>
+        <source>Writes calibration.json and, when the calibration is accepted, the certificate (certificate.pdf) into the folder below.</source>
+        <translation>Записывает calibration.json и, если калибровка принята, сертификат (certificate.pdf) в указанную папку.</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
+    </message>
+    <message>
+        <source>Folder:</source>
+        <translation>Папка:</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Назад</translation>
+    </message>
+    <message>
+        <source>Export folder</source>
+        <translation>Папка экспорта</translation>
+    </message>
+    <message>
+        <source>Exporting…</source>
+        <translation>Экспорт…</translation>
+    </message>
+    <message>
+        <source>Done: the calibration and its certificate are in {0}.</source>
+        <translation>Готово: калибровка и сертификат в {0}.</translation>
+    </message>
+    <message>
+        <source>calibration.json is in {0}, marked not accepted; no certificate was issued (the quality gates failed).</source>
+        <translation>calibration.json записан в {0} с отметкой «не принята»; сертификат не выдан (не пройдены критерии качества).</translation>
+    </message>
+    <message>
+        <source>Export failed: {0}</source>
+        <translation>Ошибка экспорта: {0}</translation>
+    </message>
+</context>
+<context>
+    <name>Link</name>
+    <message>
+        <source>connecting</source>
+        <extracomment>ring buffer row: t, ax … fz, |a|, |f|</extracomment>
+        <translation>подключение</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>данные идут</translation>
+    </message>
+    <message>
+        <source>stalled (no frames)</source>
+        <translation>нет кадров</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>отключён</translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation>переподключение</translation>
+    </message>
+    <message>
+        <source>closed</source>
+        <translation>закрыт</translation>
+    </message>
+</context>
+<context>
+    <name>LivePlots</name>
+    <message>
+        <source>Raw channels (counts)</source>
+        <translation>Каналы, отсчёты АЦП</translation>
+    </message>
+    <message>
+        <source>|g| and |b| (counts)</source>
+        <translation>|g| и |b|, отсчёты АЦП</translation>
+    </message>
+    <message>
+        <source>time, s</source>
+        <translation>время, с</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>inclical — inclinometer calibration</source>
+        <extracomment>(source, stand operator or None) for a connect-page choice: kind, port, baud</extracomment>
+        <translation>inclical — калибровка инклинометров</translation>
+    </message>
+    <message>
+        <source>1. Probe connection</source>
+        <translation>1. Подключение прибора</translation>
+    </message>
+    <message>
+        <source>2. Session details</source>
+        <translation>2. Данные сеанса</translation>
+    </message>
+    <message>
+        <source>3. Positions</source>
+        <translation>3. Положения</translation>
+    </message>
+    <message>
+        <source>4. Solve</source>
+        <translation>4. Расчёт</translation>
+    </message>
+    <message>
+        <source>5. Results</source>
+        <translation>5. Результаты</translation>
+    </message>
+    <message>
+        <source>6. Export</source>
+        <translation>6. Экспорт</translation>
+    </message>
+    <message>
+        <source>Probe link log</source>
+        <translation>Журнал связи с прибором</translation>
+    </message>
+    <message>
+        <source>Simulator operator</source>
+        <translation>Оператор симулятора</translation>
+    </message>
+    <message>
+        <source>Probe: {0}</source>
+        <translation>Прибор: {0}</translation>
+    </message>
+</context>
+<context>
+    <name>ProbeView</name>
+    <message>
+        <source>Zenith (side view)</source>
+        <translation>Зенит (вид сбоку)</translation>
+    </message>
+    <message>
+        <source>Azimuth (top view)</source>
+        <translation>Азимут (вид сверху)</translation>
+    </message>
+    <message>
+        <source>Toolface (looking downhole)</source>
+        <translation>Отклонитель (вид по оси вниз)</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>С</translation>
+    </message>
+    <message>
+        <source>high side</source>
+        <translation>верх</translation>
+    </message>
+</context>
+<context>
+    <name>ProgressGrid</name>
+    <message>
+        <source>A plane 0</source>
+        <translation>А, плоскость 0</translation>
+    </message>
+    <message>
+        <source>A plane 1</source>
+        <translation>А, плоскость 1</translation>
+    </message>
+    <message>
+        <source>A plane 2</source>
+        <translation>А, плоскость 2</translation>
+    </message>
+    <message>
+        <source>Magnetometers</source>
+        <translation>Магнитометры</translation>
+    </message>
+    <message>
+        <source>Verification</source>
+        <translation>Проверка</translation>
+    </message>
+</context>
+<context>
+    <name>ResultsPage</name>
+    <message>
+        <source>Results</source>
+        <translation>Результаты</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Положение</translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation>Причина</translation>
+    </message>
+    <message>
+        <source>No position was flagged by the quality gates.</source>
+        <translation>Критерии качества не отметили ни одного положения.</translation>
+    </message>
+    <message>
+        <source>Redo these positions</source>
+        <translation>Переснять эти положения</translation>
+    </message>
+    <message>
+        <source>Summary</source>
+        <translation>Сводка</translation>
+    </message>
+    <message>
+        <source>Accelerometer nonlinearity</source>
+        <translation>Нелинейность акселерометров</translation>
+    </message>
+    <message>
+        <source>Magnetometer nonlinearity</source>
+        <translation>Нелинейность магнитометров</translation>
+    </message>
+    <message>
+        <source>{0} axis</source>
+        <translation>ось {0}</translation>
+    </message>
+    <message>
+        <source>projection</source>
+        <translation>проекция</translation>
+    </message>
+    <message>
+        <source>deviation, % of range</source>
+        <translation>отклонение, % диапазона</translation>
+    </message>
+    <message>
+        <source>Residual per position</source>
+        <translation>Невязка по положениям</translation>
+    </message>
+    <message>
+        <source>position (plan order)</source>
+        <translation>положение (по плану)</translation>
+    </message>
+    <message>
+        <source>residual, normalised units</source>
+        <translation>невязка, нормированные единицы</translation>
+    </message>
+    <message>
+        <source>Residuals</source>
+        <translation>Невязки</translation>
+    </message>
+    <message>
+        <source>Verification errors</source>
+        <translation>Погрешности на проверке</translation>
+    </message>
+    <message>
+        <source>verification position</source>
+        <translation>проверочное положение</translation>
+    </message>
+    <message>
+        <source>error, °</source>
+        <translation>погрешность, °</translation>
+    </message>
+    <message>
+        <source>Zenith error, °</source>
+        <translation>Погрешность зенита, °</translation>
+    </message>
+    <message>
+        <source>Azimuth error, °</source>
+        <translation>Погрешность азимута, °</translation>
+    </message>
+    <message>
+        <source>Verification</source>
+        <translation>Проверка</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Назад</translation>
+    </message>
+    <message>
+        <source>Next: export</source>
+        <translation>Далее: экспорт</translation>
+    </message>
+    <message>
+        <source>Calibration accepted</source>
+        <translation>Калибровка принята</translation>
+    </message>
+    <message>
+        <source>The calibration failed its quality gates</source>
+        <translation>Калибровка не прошла критерии качества</translation>
+    </message>
+    <message>
+        <source>Stand azimuth offset Δα: {0:+.3f}°</source>
+        <translation>Смещение нуля азимута стенда Δα: {0:+.3f}°</translation>
+    </message>
+    <message>
+        <source>Fitted dip: {0:.3f}°</source>
+        <translation>Найденное наклонение: {0:.3f}°</translation>
+    </message>
+    <message>
+        <source>zenith</source>
+        <translation>зенита</translation>
+    </message>
+    <message>
+        <source>azimuth</source>
+        <translation>азимута</translation>
+    </message>
+    <message>
+        <source>toolface</source>
+        <translation>отклонителя</translation>
+    </message>
+    <message>
+        <source>Uncertainty of the {0} (1σ, rms): {1:.3f}°</source>
+        <translation>Неопределённость {0} (1σ, СКЗ): {1:.3f}°</translation>
+    </message>
+    <message>
+        <source>Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° ({2} positions)</source>
+        <translation>Проверка: макс. |погрешность зенита| {0:.3f}°, макс. |погрешность азимута| {1:.3f}° ({2} положений)</translation>
+    </message>
+    <message>
+        <source>Warning: {0}</source>
+        <translation>Предупреждение: {0}</translation>
+    </message>
+    <message>
+        <source>positive half-space</source>
+        <translation>положительное полупространство</translation>
+    </message>
+    <message>
+        <source>negative half-space</source>
+        <translation>отрицательное полупространство</translation>
+    </message>
+</context>
+<context>
+    <name>SolvePage</name>
+    <message>
+        <source>Solve</source>
+        <translation>Расчёт</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Назад</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Отмена</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Результаты</translation>
+    </message>
+    <message>
+        <source>Cancelled. Nothing was changed; you can solve again.</source>
+        <translation>Отменено. Ничего не изменено; расчёт можно повторить.</translation>
+    </message>
+    <message>
+        <source>The solve failed: {0}</source>
+        <translation>Расчёт не удался: {0}</translation>
+    </message>
+    <message>
+        <source>{0} positions captured ({1} for verification). The solver fits the accelerometers, the magnetometers and the stand&apos;s azimuth offset Δα; it runs in the background and can be cancelled.</source>
+        <translation>Записано положений: {0} (из них проверочных: {1}). Расчёт находит параметры акселерометров, магнитометров и смещение нуля азимута стенда Δα; он идёт в фоне и может быть отменён.</translation>
+    </message>
+</context>
+<context>
+    <name>Workflow</name>
+    <message>
+        <source>Enter the probe model.</source>
+        <translation>Укажите модель прибора.</translation>
+    </message>
+    <message>
+        <source>Enter the probe serial number.</source>
+        <translation>Укажите заводской номер прибора.</translation>
+    </message>
+    <message>
+        <source>Enter the operator&apos;s name.</source>
+        <translation>Укажите имя оператора.</translation>
+    </message>
+    <message>
+        <source>Latitude must be between -90° and 90°.</source>
+        <translation>Широта должна быть от -90° до 90°.</translation>
+    </message>
+    <message>
+        <source>Longitude must be between -180° and 180°.</source>
+        <translation>Долгота должна быть от -180° до 180°.</translation>
+    </message>
+    <message>
+        <source>Dip must be between -90° and 90°.</source>
+        <translation>Наклонение должно быть от -90° до 90°.</translation>
+    </message>
+    <message>
+        <source>Total field must be between 1000 and 100000 nT.</source>
+        <translation>Полное поле должно быть от 1000 до 100000 нТл.</translation>
+    </message>
+    <message>
+        <source>The stage 1 azimuth limb setting must be in 0…360°.</source>
+        <translation>Азимутальный лимб этапа 1 должен быть в пределах 0…360°.</translation>
+    </message>
+    <message>
+        <source>The date must be YYYY-MM-DD.</source>
+        <translation>Дата должна быть в виде ГГГГ-ММ-ДД.</translation>
+    </message>
+    <message>
+        <source>Probe link opened.</source>
+        <translation>Связь с прибором открыта.</translation>
+    </message>
+    <message>
+        <source>Probe link closed.</source>
+        <translation>Связь с прибором закрыта.</translation>
+    </message>
+    <message>
+        <source>Connect a probe or the simulator first.</source>
+        <translation>Сначала подключите прибор или симулятор.</translation>
+    </message>
+    <message>
+        <source>Probe link: {0} → {1}</source>
+        <translation>Связь с прибором: {0} → {1}</translation>
+    </message>
+    <message>
+        <source>{0} frame(s) dropped before #{1}.</source>
+        <translation>Потеряно кадров перед №{1}: {0}.</translation>
+    </message>
+    <message>
+        <source>already holds {0} captured positions; open it to resume or choose another file</source>
+        <translation>уже содержит записанных положений: {0}; откройте его, чтобы продолжить, или выберите другой файл</translation>
+    </message>
+    <message>
+        <source>New session {0}.</source>
+        <translation>Новый сеанс {0}.</translation>
+    </message>
+    <message>
+        <source>Resumed {0}: {1} of {2} positions captured.</source>
+        <translation>Продолжен {0}: записано {1} из {2} положений.</translation>
+    </message>
+    <message>
+        <source>Enter the session details first.</source>
+        <translation>Сначала заполните данные сеанса.</translation>
+    </message>
+    <message>
+        <source>Positions still missing: {0}.</source>
+        <translation>Не записаны положения: {0}.</translation>
+    </message>
+    <message>
+        <source>The quadrant zenith must be between 0° and 180°.</source>
+        <translation>Зенит по квадранту должен быть от 0° до 180°.</translation>
+    </message>
+    <message>
+        <source>Simulator: stand moved to {0}.</source>
+        <translation>Симулятор: стенд установлен в {0}.</translation>
+    </message>
+    <message>
+        <source>No position to capture.</source>
+        <translation>Нет положения для записи.</translation>
+    </message>
+    <message>
+        <source>The probe link is down ({0}); capture waits for it.</source>
+        <translation>Нет связи с прибором ({0}); запись ждёт её.</translation>
+    </message>
+    <message>
+        <source>Waiting for the probe to be still.</source>
+        <translation>Ожидание неподвижности прибора.</translation>
+    </message>
+    <message>
+        <source>Enter the zenith read on the quadrant.</source>
+        <translation>Введите зенит, снятый по квадранту.</translation>
+    </message>
+    <message>
+        <source>Capture refused; override with a reason.</source>
+        <translation>Запись отклонена; можно записать с указанием причины.</translation>
+    </message>
+    <message>
+        <source>Captured {0} ({1} frames).</source>
+        <translation>Записано {0} ({1} кадров).</translation>
+    </message>
+    <message>
+        <source>Solving…</source>
+        <translation>Расчёт…</translation>
+    </message>
+    <message>
+        <source>Solved: calibration accepted.</source>
+        <translation>Расчёт выполнен: калибровка принята.</translation>
+    </message>
+    <message>
+        <source>Solved, but the calibration failed its quality gates.</source>
+        <translation>Расчёт выполнен, но калибровка не прошла критерии качества.</translation>
+    </message>
+    <message>
+        <source>residual far above the rest (probably misplaced)</source>
+        <translation>невязка намного больше остальных (вероятно, неверная установка)</translation>
+    </message>
+    <message>
+        <source>Solve failed: {0}</source>
+        <translation>Расчёт не удался: {0}</translation>
+    </message>
+    <message>
+        <source>Solve cancelled.</source>
+        <translation>Расчёт отменён.</translation>
+    </message>
+    <message>
+        <source>Solve first.</source>
+        <translation>Сначала выполните расчёт.</translation>
+    </message>
+    <message>
+        <source>Exported to {0} (exit status {1}).</source>
+        <translation>Экспортировано в {0} (код завершения {1}).</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>отменено</translation>
+    </message>
+    <message>
+        <source>Export failed: {0}</source>
+        <translation>Ошибка экспорта: {0}</translation>
+    </message>
+</context>
+</TS>

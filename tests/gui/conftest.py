@@ -1,0 +1,73 @@
+"""GUI tests run offscreen; no thread may outlive a test; a window on a hand-turned simulator."""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+import threading  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import pytest  # noqa: E402
+from PySide6.QtCore import QThreadPool  # noqa: E402
+
+from app.gui.main_window import MainWindow  # noqa: E402
+from app.workflow.controller import WorkflowController  # noqa: E402
+from app.workflow.sources import BenchSource, StandOperator  # noqa: E402
+from app.workflow.worker import live_workers  # noqa: E402
+
+
+@pytest.fixture(autouse=True)
+def no_thread_left():
+    """Fail a test that leaves a thread running (Python threads, QThread workers, the pool)."""
+    before = set(threading.enumerate())
+    yield
+    deadline = time.monotonic() + 3.0
+    while time.monotonic() < deadline:
+        extra = [t for t in threading.enumerate() if t not in before and t.is_alive()
+                 and not isinstance(t, threading._DummyThread)]
+        if not extra and not live_workers() and QThreadPool.globalInstance().activeThreadCount() == 0:
+            return
+        time.sleep(0.02)
+    pytest.fail(f"threads left running: {[t.name for t in extra]} workers: {live_workers()}")
+
+
+class Gui:
+    """The main window on a simulated probe whose clock the test turns."""
+
+    def __init__(self, qtbot, tmp_path: Path) -> None:
+        self.clock = [0.0]
+        self.src = BenchSource(seed=3, rate_hz=20.0, clock=lambda: self.clock[0])
+        self.operator = StandOperator(self.src, seed=11)
+        self.ctl = WorkflowController()
+        self.win = MainWindow(self.ctl, source_factory=lambda k, p, b: (self.src, self.operator),
+                              work_dir=str(tmp_path))
+        qtbot.addWidget(self.win)
+        self.win.show()
+
+    def run(self, seconds: float, dt: float = 0.05) -> None:
+        for _ in range(int(round(seconds / dt))):
+            self.clock[0] += dt
+            self.ctl.drain()
+        self.win.capture_page.refresh_live()
+
+    def settle(self) -> None:
+        self.run(self.src.move_s + self.ctl.detector.config.settle_s + 0.3)
+
+    def start_session(self) -> None:
+        w = self.win
+        w.connect_page.sim.setChecked(True)
+        w.connect_page.connect_btn.click()
+        self.run(3.0)  # the probe rests on the stand while the operator fills in the details
+        w.connect_page.next_btn.click()
+        w.details_page.start_btn.click()
+        assert w.stack.currentWidget() is w.capture_page, w.details_page.message.text()
+
+
+@pytest.fixture
+def gui(qtbot, tmp_path):
+    g = Gui(qtbot, tmp_path)
+    yield g
+    g.ctl.shutdown()

@@ -1,0 +1,94 @@
+"""Languages: the committed catalogues match their sources and the code, Russian is complete,
+and both our strings and Qt's own (standard buttons) switch to Russian."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+from PySide6.QtCore import QCoreApplication, QLocale
+
+from app.gui.i18n import TRANSLATIONS_DIR, install_translators, pick_language
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _tool(name: str) -> str:
+    exe = shutil.which(f"pyside6-{name}")
+    if exe is None:
+        pytest.fail(f"pyside6-{name} is not on PATH (it comes with PySide6-Essentials)")
+    return exe
+
+
+def _messages(ts: Path) -> dict[tuple[str, str], ET.Element]:
+    out = {}
+    for ctx in ET.parse(ts).getroot().findall("context"):
+        name = ctx.find("name").text
+        for m in ctx.findall("message"):
+            out[(name, m.find("source").text)] = m.find("translation")
+    return out
+
+
+@pytest.mark.parametrize("lang", ["en", "ru"])
+def test_committed_qm_is_what_lrelease_makes_of_the_ts(lang, tmp_path):
+    ts = TRANSLATIONS_DIR / f"inclical_{lang}.ts"
+    out = tmp_path / f"{lang}.qm"
+    subprocess.run([_tool("lrelease"), str(ts), "-qm", str(out)], check=True, capture_output=True)
+    assert out.read_bytes() == (TRANSLATIONS_DIR / f"inclical_{lang}.qm").read_bytes(), \
+        f"inclical_{lang}.qm is stale: run pyside6-lrelease (resources/translations/README.md)"
+
+
+def test_the_ts_sources_hold_every_string_of_the_code(tmp_path):
+    fresh = tmp_path / "fresh.ts"
+    sources = sorted(str(p) for d in ("app/gui", "app/workflow") for p in (ROOT / d).glob("*.py"))
+    subprocess.run([_tool("lupdate"), "-no-obsolete", "-locations", "none", *sources, "-ts", str(fresh)],
+                   check=True, capture_output=True, cwd=ROOT)
+    in_code = set(_messages(fresh))
+    assert len(in_code) > 150
+    for lang in ("en", "ru"):
+        committed = set(_messages(TRANSLATIONS_DIR / f"inclical_{lang}.ts"))
+        assert in_code - committed == set(), f"strings missing from inclical_{lang}.ts (run lupdate)"
+        assert committed - in_code == set(), f"obsolete strings in inclical_{lang}.ts (run lupdate -no-obsolete)"
+
+
+def test_every_russian_message_is_translated():
+    untranslated = [src for (ctx, src), tr in _messages(TRANSLATIONS_DIR / "inclical_ru.ts").items()
+                    if not (tr.text or "").strip() or tr.get("type") == "unfinished"]
+    assert untranslated == []
+    # the placeholders survive translation
+    for (ctx, src), tr in _messages(TRANSLATIONS_DIR / "inclical_ru.ts").items():
+        for k in range(4):
+            if "{%d" % k in src:
+                assert "{%d" % k in tr.text, (ctx, src, tr.text)
+
+
+def test_russian_for_our_strings_and_qts_standard_buttons(qapp, qtbot):
+    from app.gui.main_window import MainWindow
+    from app.workflow.controller import WorkflowController
+    translators = install_translators(qapp, "ru")
+    try:
+        ctl = WorkflowController()
+        win = MainWindow(ctl)
+        qtbot.addWidget(win)
+        assert win.windowTitle() == "inclical — калибровка инклинометров"
+        assert win.connect_page.connect_btn.text() == "Подключить"
+        assert QCoreApplication.translate("Workflow", "Enter the zenith read on the quadrant.") == \
+            "Введите зенит, снятый по квадранту."
+        assert QCoreApplication.translate("QPlatformTheme", "Cancel") == "Отмена"
+        ctl.shutdown()
+    finally:
+        for t in translators:
+            qapp.removeTranslator(t)
+        QLocale.setDefault(QLocale(QLocale.Language.English))
+    assert QCoreApplication.translate("QPlatformTheme", "Cancel") == "Cancel"
+
+
+def test_language_from_the_flag_or_else_the_system_locale():
+    assert pick_language("en", QLocale("ru_RU")) == "en"
+    assert pick_language(None, QLocale("ru_RU")) == "ru"
+    assert pick_language(None, QLocale("de_DE")) == "en"
+    with pytest.raises(ValueError, match="unknown language"):
+        pick_language("fr")

@@ -1,0 +1,183 @@
+"""Each page's behaviour: capture only when still, redo, back, resume, faults, solve/cancel, gates."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from types import SimpleNamespace
+
+from app.core.errors import SolveCancelled
+from app.core.session import read_session
+from app.workflow.controller import WorkflowController
+
+
+def test_connect_page_needs_a_port_or_the_simulator(gui):
+    cp = gui.win.connect_page
+    assert not cp.next_btn.isEnabled()
+    cp.serial.setChecked(True)
+    cp.connect_btn.click()
+    assert "serial port" in cp.message.text()
+    cp.sim.setChecked(True)
+    cp.connect_btn.click()
+    assert cp.next_btn.isEnabled() and cp.message.isHidden()
+
+
+def test_details_page_checks_entries_and_prefills_the_field(gui):
+    w = gui.win
+    w.connect_page.sim.setChecked(True)
+    w.connect_page.connect_btn.click()
+    w.connect_page.next_btn.click()
+    d = w.details_page
+    assert w.stack.currentWidget() is d
+    if d.lookup_note.text().startswith("Values from"):      # pygeomag present
+        assert 70 < d.dip.value() < 75 and d.total.value() > 40000
+        d.dip.setValue(71.5)                                # and the value stays editable
+        assert d.details().dip_deg == 71.5
+    d.operator.setText("")
+    d.start_btn.click()
+    assert "operator" in d.message.text() and gui.ctl.session is None
+
+
+def test_capture_is_enabled_only_when_still(gui):
+    gui.start_session()
+    cp = gui.win.capture_page
+    gui.ctl.move_stand()
+    gui.run(0.5)
+    assert not cp.capture_btn.isEnabled()
+    assert "Moving" in cp.stability.text()
+    gui.settle()
+    assert cp.capture_btn.isEnabled() and "Still" in cp.stability.text()
+    cp.capture_btn.click()
+    assert cp.grid.cells["A0-0"].property("status") == "done"
+    assert "A0-1" in cp.title.text()
+    assert [p.id for p in read_session(gui.ctl.session_path).positions] == ["A0-0"]
+
+
+def test_redo_from_the_grid_and_back(gui):
+    gui.start_session()
+    cp = gui.win.capture_page
+    for _ in range(2):
+        gui.ctl.move_stand()
+        gui.settle()
+        cp.capture_btn.click()
+    cp.grid.cells["A0-0"].click()
+    assert gui.ctl.current.id == "A0-0" and "A0-0" in cp.title.text()
+    gui.ctl.move_stand()
+    gui.settle()
+    cp.capture_btn.click()
+    assert cp.grid.cells["A0-0"].property("status") == "redone"
+    assert gui.ctl.current.id == "A0-2"
+    cp.back_btn.click()
+    assert gui.ctl.current.id == "A0-1"
+    cp.back_btn.click()
+    cp.back_btn.click()
+    assert gui.win.stack.currentWidget() is gui.win.details_page
+
+
+def test_resume_opens_at_the_first_missing_position(gui, tmp_path, qtbot):
+    gui.start_session()
+    cp = gui.win.capture_page
+    for _ in range(3):
+        gui.ctl.move_stand()
+        gui.settle()
+        cp.capture_btn.click()
+    path = gui.ctl.session_path
+    other = WorkflowController()
+    from app.gui.main_window import MainWindow
+    win2 = MainWindow(other, source_factory=lambda k, p, b: (gui.src, gui.operator), work_dir=str(tmp_path))
+    qtbot.addWidget(win2)
+    win2.details_page.resume(str(path))
+    assert win2.stack.currentWidget() is win2.capture_page
+    assert other.current.id == "A0-3" and "A0-3" in win2.capture_page.title.text()
+    assert [k for k, b in win2.capture_page.grid.cells.items() if b.property("status") == "done"] == \
+        ["A0-0", "A0-1", "A0-2"]
+    other.shutdown()
+
+
+def test_cable_pulled_the_page_says_so_and_capture_waits(gui):
+    gui.start_session()
+    cp = gui.win.capture_page
+    gui.ctl.move_stand()
+    gui.settle()
+    assert cp.capture_btn.isEnabled()
+    gui.src.pull_cable()
+    gui.run(0.2)
+    assert not cp.capture_btn.isEnabled() and not cp.override_btn.isEnabled()
+    assert "disconnected" in cp.stability.text() and "saved" in cp.stability.text()
+    gui.src.plug_cable()
+    gui.settle()
+    assert cp.capture_btn.isEnabled()
+
+
+def test_wrong_attitude_warns_and_needs_an_override_reason(gui):
+    gui.start_session()
+    cp = gui.win.capture_page
+    gui.operator.move_to(gui.ctl.planned("A1-4"))       # vertical up instead of horizontal
+    gui.settle()
+    assert "not at the asked attitude" in cp.warning.text()
+    assert not cp.capture_btn.isEnabled() and cp.override_btn.isEnabled()
+    cp.capture_override("   ")
+    assert "reason" in cp.message.text()
+    cp.capture_override("quadrant re-checked, stand is right")
+    doc = json.loads(gui.ctl.session_path.read_text())
+    assert doc["positions"][0]["override_reason"] == "quadrant re-checked, stand is right"
+
+
+def _fill_calibration_positions(gui) -> None:
+    gui.ctl.auto_capture = True
+    while gui.ctl.missing(("accelerometer", "magnetometer")):
+        gui.ctl.move_stand()
+        gui.settle()
+    gui.ctl.auto_capture = False
+
+
+def test_cancel_a_running_solve(gui, qtbot):
+    started = threading.Event()
+
+    def slow(session, progress, cancel):
+        started.set()
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 20:
+            progress(0.1, "working")
+            if cancel():
+                raise SolveCancelled()
+            time.sleep(0.01)
+        raise AssertionError("never cancelled")
+    gui.ctl._solve_fn = slow
+    gui.start_session()
+    _fill_calibration_positions(gui)
+    gui.win.capture_page.finish_btn.click()
+    sp = gui.win.solve_page
+    assert gui.win.stack.currentWidget() is sp
+    sp.solve_btn.click()
+    assert started.wait(5)
+    assert sp.cancel_btn.isEnabled() and not sp.solve_btn.isEnabled() and not sp.back_btn.isEnabled()
+    with qtbot.waitSignal(gui.ctl.solveCancelled, timeout=5000):
+        sp.cancel_btn.click()
+    qtbot.waitUntil(lambda: sp.solve_btn.isEnabled(), timeout=5000)
+    assert "Cancelled" in sp.status.text() and not sp.cancel_btn.isEnabled()
+
+
+def test_failed_gates_show_reasons_per_position_and_offer_redo(gui, qtbot):
+    gf = SimpleNamespace(gate="outlier", message="residual 9σ above the rest", positions=["A2-5"])
+    cal = SimpleNamespace(accepted=False, gate_failures=[gf], angles=lambda raw: ([0.0], [0.0], [0.0]),
+                          nonlinearity_curves=lambda: {},
+                          to_json=lambda: {"accepted": False, "azimuth_offset_deg": 0.4,
+                                           "gate_failures": [{"gate": "outlier", "message": "x",
+                                                              "positions": ["A2-5"]}],
+                                           "fit": {"positions": []}, "verification": []})
+    gui.ctl._solve_fn = lambda s, p, c: cal
+    gui.start_session()
+    _fill_calibration_positions(gui)
+    gui.win.capture_page.finish_btn.click()
+    with qtbot.waitSignal(gui.ctl.solveFinished, timeout=10000):
+        gui.win.solve_page.solve_btn.click()
+    rp = gui.win.results_page
+    assert gui.win.stack.currentWidget() is rp
+    assert "failed" in rp.verdict.text()
+    assert rp.reasons.rowCount() == 1 and rp.reasons.item(0, 0).text() == "A2-5"
+    assert "9σ" in rp.reasons.item(0, 1).text()
+    rp.redo_btn.click()
+    assert gui.win.stack.currentWidget() is gui.win.capture_page and gui.ctl.current.id == "A2-5"
+    assert gui.win.capture_page.grid.cells["A2-5"].property("status") == "suspect"
