@@ -66,7 +66,7 @@ def header(cal: dict, s: dict[str, str]) -> str:
 
 
 def identity(cal: dict, s: dict[str, str]) -> str:
-    site = get(cal, "site") or get(cal, "session", "site") or {}
+    site = get(cal, "session", "site") or {}
     lat, lon = number(get(site, "latitude_deg")), number(get(site, "longitude_deg"))
     coords = (DASH if lat is None or lon is None else
               f"{abs(lat):.4f}° {s['lat_n'] if lat >= 0 else s['lat_s']}, {abs(lon):.4f}° {s['lon_e'] if lon >= 0 else s['lon_w']}")
