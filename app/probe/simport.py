@@ -22,6 +22,10 @@ from collections.abc import Callable
 from .simprobe import Emission, SimulatedProbe, Ticker
 
 
+#: SimPorts started and not yet stopped (tests check that their owners stop them).
+LIVE: set["SimPort"] = set()
+
+
 class SimPort:
     """Serve a SimulatedProbe on `kind` "pty" (see `path`) or "tcp" (see `url`).
 
@@ -70,6 +74,7 @@ class SimPort:
     def start(self) -> None:
         self._stop.clear()
         self._open_device()
+        LIVE.add(self)
         self._thread = threading.Thread(target=self._run, name="probe-simport", daemon=False)
         self._thread.start()
 
@@ -83,6 +88,7 @@ class SimPort:
         if self._tmpdir:
             shutil.rmtree(self._tmpdir, ignore_errors=True)
             self._tmpdir = None
+        LIVE.discard(self)
 
     def __enter__(self) -> "SimPort":
         self.start()

@@ -45,6 +45,7 @@ def test_frames_arrive_from_a_pty_without_loss(sim_pty):
         assert link.state is LinkState.STREAMING
         seqs = d.seqs
         assert seqs == list(range(seqs[0], seqs[0] + len(seqs)))   # contiguous: nothing lost
+        port.stop()   # joins the writer, so `written` is complete
         assert set(seqs) <= set(written)
         st = link.stats()
         assert st["lost"] == 0 and st["rejected_total"] == 0
@@ -107,6 +108,7 @@ def test_a_noisy_line_keeps_every_good_frame_and_counts_the_rest(sim_pty):
         assert wait_for(lambda: len(d.frames) >= 120, poll=d)
     finally:
         link.stop()
+    port.stop()   # joins the writer: every on_write has run before we compare
     d()
     got = set(d.seqs)
     first = d.seqs[0]

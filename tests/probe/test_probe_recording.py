@@ -222,3 +222,27 @@ def test_probe_sim_tcp_serves_and_takes_commands_on_stdin():
 def test_probe_sim_refuses_a_bad_rate(capsys):
     assert main(["probe-sim", "--pty", "--rate", "0"]) == 2
     assert "--rate" in capsys.readouterr().err
+
+
+def test_record_rides_through_a_pulled_cable_and_notes_it(tmp_path):
+    import threading
+
+    from app.probe.simport import SimPort
+    from app.probe.simprobe import SimulatedProbe
+    port = SimPort(SimulatedProbe(seed=8, rate_hz=50.0), "pty")
+    port.start()
+    pull = threading.Timer(1.0, port.unplug, args=(0.5,))
+    out = tmp_path / "pulled.inclrec"
+    try:
+        pull.start()
+        assert main(["record", "--port", port.path, "-o", str(out), "--seconds", "3"]) == 0
+    finally:
+        pull.cancel()
+        pull.join()
+        port.stop()
+    rec = read_recording(out)
+    states = [r["state"] for _, r in rec.records if isinstance(r, dict) and r["event"] == "link"]
+    assert states[0] == "disconnected" and states[-1] == "streaming"
+    t_pull = next(t for t, r in rec.records if isinstance(r, dict))
+    frames = [x for x in replay_items(rec) if isinstance(x, Frame)]
+    assert any(f.t < t_pull for f in frames) and any(f.t > t_pull + 0.5 for f in frames)
