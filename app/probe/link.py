@@ -135,8 +135,7 @@ class SerialLink(QueuedSource):
             self._set_state(LinkState.CONNECTING, self.port)
             try:
                 self._stream(ser)
-            except (serial.SerialException, OSError, TypeError, AttributeError) as e:
-                # TypeError/AttributeError: pyserial internals after the fd vanished under it
+            except (serial.SerialException, OSError) as e:
                 self.last_error = f"{self.port}: {e}"
                 self.disconnects += 1
                 self._set_state(LinkState.DISCONNECTED, self.last_error)
