@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import shutil
+import subprocess
 
 import pytest
 import serial
@@ -236,3 +238,27 @@ def test_pyserial_read_errors_become_disconnects(monkeypatch, sim_pty):
         assert wait_for(lambda: len(d.frames) > n + 5, poll=d)   # reopened: a fresh Serial
     finally:
         link.stop()
+
+
+@pytest.mark.skipif(shutil.which("socat") is None, reason="socat not installed")
+def test_a_pty_made_by_socat_from_the_tcp_simulator(tmp_path):
+    """An external pty producer (socat bridging the TCP simulator) reads the same."""
+    port = SimPort(SimulatedProbe(seed=9, rate_hz=50.0), "tcp")
+    port.start()
+    link_path = str(tmp_path / "ttySOCAT")
+    socat = subprocess.Popen(["socat", f"pty,link={link_path},raw,echo=0", f"tcp:127.0.0.1:{port.tcp_port}"],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        assert wait_for(lambda: os.path.exists(link_path))
+        link = open_link(link_path)
+        try:
+            d = Drain(link)
+            assert wait_for(lambda: len(d.frames) >= 20, poll=d)
+            assert d.seqs == list(range(d.seqs[0], d.seqs[0] + len(d.seqs)))
+            assert link.stats()["rejected_total"] == 0
+        finally:
+            link.stop()
+    finally:
+        socat.terminate()
+        socat.wait(5)
+        port.stop()
