@@ -1,6 +1,6 @@
 """The wizard's pages. Each is a thin view: it reads the controller and calls its methods.
 
-Pages refresh from the controller on its signals and on one UI timer (80 ms) while
+Pages refresh from the controller on its signals and on one UI timer (100 ms) while
 visible; they never look at frames, files or threads themselves.
 """
 
@@ -24,7 +24,7 @@ from .plots import LivePlots
 from .probe_view import ProbeView
 from .progress_grid import ProgressGrid
 
-UI_REFRESH_MS = 80
+UI_REFRESH_MS = 100
 
 
 def _fmt_angle(v: float, undefined: str) -> str:

@@ -99,7 +99,9 @@ class ResultsPage(Page):
         self.back_btn.clicked.connect(ctl.back)
         self.export_btn.clicked.connect(ctl.go_export)
         self.redo_btn.clicked.connect(self.redo_suspects)
-        ctl.solveFinished.connect(lambda _c: self.show_calibration())
+        self.tabs.currentChanged.connect(self._render_tab)
+        self._dirty: set[int] = set()
+        self._doc: dict[str, Any] = {}
 
     def redo_suspects(self) -> None:
         ids = [p.id for p in self.ctl.plan if p.id in self.ctl.suspects]
@@ -110,18 +112,30 @@ class ResultsPage(Page):
         self.show_calibration()
 
     def show_calibration(self) -> None:
+        """Verdict and summary now; each plot tab when it is first shown (keeps the loop free)."""
         cal = self.ctl.calibration
         if cal is None:
             return
         j: dict[str, Any] = cal.to_json()
+        self._doc = j
         accepted = bool(getattr(cal, "accepted", j.get("accepted", True)))
         self.verdict.setText(self.tr("Calibration accepted") if accepted else
                              self.tr("The calibration failed its quality gates"))
         self.verdict.setStyleSheet("color:#107010;" if accepted else "color:#b00000;")
         self._summary(j)
-        self._nonlinearity(cal)
-        self._residuals(j)
-        self._verification(j)
+        self._dirty = set(range(1, self.tabs.count()))
+        self._render_tab(self.tabs.currentIndex())
+
+    def _render_tab(self, index: int) -> None:
+        if index not in self._dirty or self.ctl.calibration is None:
+            return
+        self._dirty.discard(index)
+        if index in (1, 2):
+            self._nonlinearity(self.ctl.calibration, "accelerometer" if index == 1 else "magnetometer")
+        elif index == 3:
+            self._residuals(self._doc)
+        elif index == 4:
+            self._verification(self._doc)
 
     def _summary(self, j: dict) -> None:
         unc = j.get("uncertainty", {}) or {}
@@ -156,18 +170,17 @@ class ResultsPage(Page):
         self.redo_btn.setVisible(bool(rows))
         self.no_reasons.setVisible(not rows)
 
-    def _nonlinearity(self, cal: Any) -> None:
+    def _nonlinearity(self, cal: Any, triad: str) -> None:
         try:
             curves = cal.nonlinearity_curves()
         except Exception:  # noqa: BLE001 - a linear model has no curves to draw
             curves = {}
         names = {"positive": self.tr("positive half-space"), "negative": self.tr("negative half-space")}
-        for triad, plots in self.nl_plots.items():
-            for axis, w in plots.items():
-                w.clear()
-                for half, (xs, ys) in (curves.get(triad, {}).get(axis, {}) or {}).items():
-                    w.plot(np.asarray(xs, float), 100.0 * np.asarray(ys, float),
-                           pen=pg.mkPen(HALF_COLOURS.get(half, "k"), width=2), name=names.get(half, half))
+        for axis, w in self.nl_plots[triad].items():
+            w.clear()
+            for half, (xs, ys) in (curves.get(triad, {}).get(axis, {}) or {}).items():
+                w.plot(np.asarray(xs, float), 100.0 * np.asarray(ys, float),
+                       pen=pg.mkPen(HALF_COLOURS.get(half, "k"), width=2), name=names.get(half, half))
 
     def _residuals(self, j: dict) -> None:
         self.res_plot.clear()

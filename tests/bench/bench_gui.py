@@ -1,0 +1,264 @@
+"""Benchmark of the workstation's responsiveness and of the headless replay.
+
+    python tests/bench/bench_gui.py [--quick] [--seconds S]
+
+1. streaming: the main window on the in-process simulated probe at 50 frames/s, the
+   positions page with its live plots showing, the stand moved every few seconds;
+2. solving: the same, while the real solver runs in its worker on a complete session;
+3. replay: `inclical replay --headless` of a full recorded calibration in auto mode
+   (recording made from the probe layer's simulated probe), wall time through export;
+4. with --probe-sim (about 7 minutes, real time): `inclical probe-sim --tcp` driven through
+   the plan by a simulated operator over its stdin, `inclical record` capturing it, then
+   `inclical replay` of that recording against `inclical solve` on the equivalent
+   `inclical simulate` session, both judged on 300 attitudes neither has seen.
+
+The event loop is measured by a timer probe in the same process: a 5 ms QTimer whose
+callback records the time since its previous call; a stall is that gap minus the 5 ms.
+Targets (issue 4): no stall over 50 ms in 1 and 2; replay under 10 s.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tests" / "workflow"))
+
+import numpy as np  # noqa: E402
+from PySide6.QtCore import QTimer  # noqa: E402
+from PySide6.QtWidgets import QApplication  # noqa: E402
+
+PROBE_MS = 5
+
+
+class TimerProbe:
+    """Records the gaps between the callbacks of a short timer on the GUI thread."""
+
+    def __init__(self) -> None:
+        self.gaps: list[float] = []
+        self._last = 0.0
+        self.timer = QTimer()
+        self.timer.setInterval(PROBE_MS)
+        self.timer.timeout.connect(self._tick)
+
+    def start(self) -> None:
+        self.gaps = []
+        self._last = time.perf_counter()
+        self.timer.start()
+
+    def stop(self) -> None:
+        self.timer.stop()
+
+    def _tick(self) -> None:
+        now = time.perf_counter()
+        self.gaps.append(now - self._last)
+        self._last = now
+
+    def stalls_ms(self) -> np.ndarray:
+        return np.maximum(0.0, np.array(self.gaps) * 1000.0 - PROBE_MS)
+
+
+def pump(app: QApplication, seconds: float, until=None) -> None:
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        app.processEvents()
+        if until is not None and until():
+            return
+        time.sleep(0.001)
+
+
+def streaming_window(app: QApplication, tmp: Path):
+    from app.gui.main_window import MainWindow
+    from app.probe.simprobe import SimulatedProbeSource
+    from app.workflow.controller import SessionDetails, WorkflowController
+    from app.workflow.sources import StandOperator
+
+    src = SimulatedProbeSource(seed=2, rate_hz=50.0)
+    ctl = WorkflowController()
+    win = MainWindow(ctl, source_factory=lambda k, p, b: (src, StandOperator(src)), work_dir=str(tmp))
+    win.resize(1280, 900)
+    win.show()
+    win.open_source("simulator", None, 115200)
+    ctl.connection_done()
+    ctl.new_session(SessionDetails(probe_model="SIM-33", probe_serial="0002", operator="bench"),
+                    tmp / "bench.session.json")
+    return win, ctl, src
+
+
+def bench_streaming(app: QApplication, seconds: float, tmp: Path) -> dict:
+    win, ctl, src = streaming_window(app, tmp)
+    probe = TimerProbe()
+    pump(app, 1.0)
+    n0 = ctl.live.frames
+    r0 = win.capture_page.plots.repaints
+    f0 = len(ctl.ring)
+    probe.start()
+    t0 = time.monotonic()
+    next_move = t0
+    frames_seen = 0
+    while time.monotonic() - t0 < seconds:
+        if time.monotonic() >= next_move:
+            ctl.move_stand()
+            next_move += 4.0
+        pump(app, 0.1)
+    probe.stop()
+    el = time.monotonic() - t0
+    frames_seen = src.probe.seq
+    repaints = win.capture_page.plots.repaints - r0
+    ctl.shutdown()
+    win.close()
+    s = probe.stalls_ms()
+    return {"case": "streaming 50 frames/s + live plots", "seconds": el, "max_stall_ms": float(s.max()),
+            "p99_stall_ms": float(np.percentile(s, 99)), "ticks": len(s),
+            "note": f"{frames_seen / el if el else 0:.0f} frames/s sent, {repaints / el:.1f} plot repaints/s, "
+                    f"drains {ctl.live.frames - n0}, ring {f0}→{len(ctl.ring)}"}
+
+
+def bench_solving(app: QApplication, tmp: Path) -> dict:
+    from app.core.session import write_session
+    from app.core.simulate import simulate_session
+
+    win, ctl, src = streaming_window(app, tmp)
+    session, _ = simulate_session(3, verification=True)
+    path = tmp / "complete.session.json"
+    write_session(session, path)
+    ctl.open_session(path)            # complete: the wizard is on the solve page
+    pump(app, 1.0)
+    probe = TimerProbe()
+    probe.start()
+    t0 = time.monotonic()
+    ctl.start_solve()
+    pump(app, 300.0, until=lambda: not ctl.solve_running and ctl.calibration is not None)
+    el = time.monotonic() - t0
+    probe.stop()
+    ok = ctl.calibration is not None
+    ctl.shutdown()
+    win.close()
+    s = probe.stalls_ms()
+    return {"case": "streaming 50 frames/s while the solver runs", "seconds": el, "max_stall_ms": float(s.max()),
+            "p99_stall_ms": float(np.percentile(s, 99)), "ticks": len(s),
+            "note": f"solve {'finished' if ok else 'did not finish'} in {el:.1f} s (worker thread)"}
+
+
+def bench_replay(tmp: Path) -> dict:
+    from app import cli
+    from simrec import make_recording
+
+    rec = make_recording(tmp / "full.inclrec", seed=4)
+    t0 = time.perf_counter()
+    code = cli.main(["replay", str(rec), "--headless", "-o", str(tmp / "replay-out")])
+    el = time.perf_counter() - t0
+    lines = sum(1 for _ in rec.open())
+    return {"case": "replay --headless, auto mode, full calibration", "seconds": el, "max_stall_ms": float("nan"),
+            "p99_stall_ms": float("nan"), "ticks": 0,
+            "note": f"exit {code}; {lines} recorded lines; through solve and certificate"}
+
+
+class _GotoOverStdin:
+    """The StandOperator's target: `goto Z A T` on probe-sim's stdin; returns the settle wait."""
+
+    def __init__(self, proc) -> None:
+        self.proc = proc
+        self.wait_s = 0.0
+
+    def command_attitude(self, z: float, a: float, t: float) -> None:
+        self.proc.stdin.write(f"goto {z:.3f} {a:.3f} {t:.3f}\n")
+        self.proc.stdin.flush()
+        reply = self.proc.stderr.readline()           # "moving to …, settled in X s"
+        self.wait_s = float(reply.rsplit("settled in", 1)[1].split()[0])
+
+
+def bench_probe_sim(tmp: Path, seed: int = 4) -> dict:
+    import signal
+    import subprocess
+
+    from app import cli
+    from app.core.plan import calibration_plan
+    from app.core.session import read_session
+    from app.core.simulate import Bench, simulate_session
+    from app.core.solver import solve
+    from app.workflow.sources import StandOperator
+    from test_wf_replay import _held_out_errors
+
+    py = [sys.executable, "-m", "app.cli"]
+    sim = subprocess.Popen(py + ["probe-sim", "--tcp", "0", "--seed", str(seed)], cwd=ROOT, text=True,
+                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    url = sim.stdout.readline().strip()
+    sim.stderr.readline()                              # its banner
+    rec_path = tmp / "probe-sim.inclrec"
+    rec = subprocess.Popen(py + ["record", "--port", url, "-o", str(rec_path)], cwd=ROOT, text=True,
+                           stderr=subprocess.PIPE)
+    t0 = time.monotonic()
+    try:
+        time.sleep(3.0)
+        target = _GotoOverStdin(sim)
+        op = StandOperator(target, seed=104)
+        for p in calibration_plan():
+            op.move_to(p)
+            time.sleep(target.wait_s + 3.5)
+    finally:
+        rec.send_signal(signal.SIGINT)
+        rec.wait(30)
+        sim.stdin.write("quit\n")
+        sim.stdin.close()
+        sim.wait(30)
+    recorded = time.monotonic() - t0
+    t1 = time.perf_counter()
+    code = cli.main(["replay", str(rec_path), "--headless", "-o", str(tmp / "ps-out")])
+    el = time.perf_counter() - t1
+    note = f"exit {code}; recorded {recorded:.0f} s"
+    if code == 0:
+        cal_r = solve(read_session(tmp / "ps-out" / "session.json"))
+        session, _ = simulate_session(seed)
+        cal_s = solve(session)
+        bench = Bench.random(seed)
+        ez_r, ea_r = _held_out_errors(cal_r, bench.probe, bench.field)
+        ez_s, ea_s = _held_out_errors(cal_s, bench.probe, bench.field)
+        note += (f"; held-out max error zenith/azimuth: replay {ez_r:.3f}°/{ea_r:.3f}°, "
+                 f"solve {ez_s:.3f}°/{ea_s:.3f}°")
+    return {"case": "probe-sim → record → replay --headless", "seconds": el, "max_stall_ms": float("nan"),
+            "p99_stall_ms": float("nan"), "ticks": 0, "note": note}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="5 s of streaming instead of 20")
+    ap.add_argument("--seconds", type=float, help="streaming duration")
+    ap.add_argument("--probe-sim", action="store_true", help="also the real probe-sim → record → replay path")
+    args = ap.parse_args(argv)
+    secs = args.seconds or (5.0 if args.quick else 20.0)
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        tmp = Path(d)
+        rows.append(bench_streaming(app, secs, tmp))
+        rows.append(bench_solving(app, tmp))
+        rows.append(bench_replay(tmp))
+        if args.probe_sim:
+            rows.append(bench_probe_sim(tmp))
+    print()
+    print(f"{'case':48} {'wall s':>7} {'max stall ms':>13} {'p99 ms':>7}  target   result  note")
+    ok_all = True
+    for r in rows:
+        if r["ticks"]:
+            ok = r["max_stall_ms"] <= 50.0
+            target = "≤50 ms"
+        else:
+            ok = r["seconds"] < 10.0 and "exit 0" in r["note"]
+            target = "<10 s "
+        ok_all &= ok
+        print(f"{r['case']:48} {r['seconds']:7.1f} {r['max_stall_ms']:13.1f} {r['p99_stall_ms']:7.1f}  {target}  "
+              f"{'PASS' if ok else 'FAIL'}    {r['note']}")
+    print(f"\n(timer probe: {PROBE_MS} ms QTimer on the GUI thread; stall = gap − {PROBE_MS} ms; "
+          f"{os.cpu_count()} cores)")
+    return 0 if ok_all else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
