@@ -220,7 +220,7 @@ def verification(cal: dict, s: dict[str, str]) -> str:
     rows = [v for v in (get(cal, "verification") or []) if isinstance(v, dict)]
     if not rows:
         return _h(s["sec_ver"]) + f'<p style="font-size: 8.5px;">{s["ver_none"]}</p>'
-    z, a, t = s["zenith"], s["azimuth"], s["toolface"].split(" (")[0]
+    z, a, t = s["zenith"], s["azimuth"], s["toolface_short"]
     head = (f'<thead><tr>{_th(s["ver_id"], "rowspan=2 align=left")}{_th(s["reference"], "colspan=2")}'
             f'{_th(s["computed"], "colspan=3")}{_th(s["error"], "colspan=2")}</tr>'
             f'<tr>{_th(z)}{_th(a)}{_th(z)}{_th(a)}{_th(t)}{_th(z)}{_th(a)}</tr></thead>')

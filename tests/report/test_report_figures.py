@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from calibration_fixture import calibration
+from PySide6.QtGui import QImage
 
 from app.report import figures
 from app.report.plot import SCALE, nice_ticks
@@ -17,9 +18,7 @@ def _app() -> None:
     ensure_gui_app()
 
 
-def _rgb(img) -> np.ndarray:
-    from PySide6.QtGui import QImage
-
+def _rgb(img: QImage) -> np.ndarray:
     img = img.convertToFormat(QImage.Format.Format_RGB888)
     buf = np.frombuffer(img.constBits(), np.uint8, count=img.sizeInBytes())
     rows = buf.reshape(img.height(), img.bytesPerLine())[:, : img.width() * 3]
@@ -42,7 +41,7 @@ def test_nonlinearity_curve_follows_its_data() -> None:
     flat = {"x": {"positive": [[0.0, 0.5, 1.0], [0.0, 0.0, 0.0]], "negative": [[-1.0, 0.0], [0.0, 0.0]]}}
     rows_ramp = np.nonzero(_mask(_panel_x(_rgb(figures.nonlinearity_figure(ramp, EN))), figures.POS_COLOR).any(1))[0]
     rows_flat = np.nonzero(_mask(_panel_x(_rgb(figures.nonlinearity_figure(flat, EN))), figures.POS_COLOR).any(1))[0]
-    plot_h = (figures.NL_HEIGHT_PT - 48) * SCALE
+    plot_h = (figures.NL_HEIGHT_PT - 48) * SCALE  # 48 pt: the panel's top and bottom margins
     assert rows_ramp.size and rows_flat.size
     assert np.ptp(rows_flat) < 0.05 * plot_h  # a flat line stays on one row band
     assert np.ptp(rows_ramp) > 0.3 * plot_h  # a ramp to the scale's top spans the panel
