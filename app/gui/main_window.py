@@ -19,7 +19,7 @@ from ..workflow.sources import StandOperator, open_serial, open_simulator
 from .pages import CapturePage, ConnectPage, DetailsPage, ExportPage, Page, SolvePage
 from .results import ResultsPage
 
-#: (source, stand operator or None) for a connect-page choice: kind, port, baud
+# (source, stand operator or None) for a connect-page choice: kind, port, baud
 SourceFactory = Callable[[str, str | None, int], tuple[Any, Any]]
 
 
@@ -40,7 +40,8 @@ class MainWindow(QMainWindow):
         work_dir = work_dir or os.getcwd()
         self.setWindowTitle(self.tr("inclical — inclinometer calibration"))
         self.steps = QListWidget()
-        self.steps.setMaximumWidth(190)
+        self.steps.setMinimumWidth(170)
+        self.steps.setMaximumWidth(220)
         self.steps.setFocusPolicy(Qt.FocusPolicy.NoFocus)
         names = {Step.CONNECT: self.tr("1. Probe connection"), Step.DETAILS: self.tr("2. Session details"),
                  Step.CAPTURE: self.tr("3. Positions"), Step.SOLVE: self.tr("4. Solve"),

@@ -365,12 +365,16 @@ class CapturePage(Page):
         self.skip_btn = QPushButton(self.tr("Skip"))
         self.finish_btn = QPushButton(self.tr("Finish: go to solve"))
         self.auto = QCheckBox(self.tr("Capture automatically when still"))
-        for b in (self.back_btn, self.move_btn, self.capture_btn, self.override_btn, self.redo_btn,
-                  self.skip_btn, self.finish_btn):
+        for b in (self.move_btn, self.capture_btn, self.override_btn):
             buttons.addWidget(b)
         buttons.addWidget(self.auto)
         buttons.addStretch(1)
         self.outer.addLayout(buttons)
+        nav = QHBoxLayout()
+        for b in (self.back_btn, self.redo_btn, self.skip_btn, self.finish_btn):
+            nav.addWidget(b)
+        nav.addStretch(1)
+        self.outer.addLayout(nav)
         self.outer.addWidget(self.message)
         bottom = QHBoxLayout()
         self.grid = ProgressGrid()

@@ -11,7 +11,7 @@ import pyqtgraph as pg
 from PySide6.QtWidgets import QVBoxLayout, QWidget
 
 CHANNEL_COLOURS = ("#d62728", "#2ca02c", "#1f77b4", "#ff7f0e", "#9467bd", "#17becf")
-#: seconds of history shown (the ring buffer may hold more)
+# seconds of history shown (the ring buffer may hold more)
 SPAN_S = 10.0
 
 

@@ -29,7 +29,7 @@ from .live import RingBuffer, rough_attitude
 from .stillness import CheckResult, StillConfig, StillnessDetector, check_position
 from .worker import Worker
 
-#: ring buffer row: t, ax … fz, |a|, |f|
+# ring buffer row: t, ax … fz, |a|, |f|
 PLOT_WIDTH = 9
 
 

@@ -22,7 +22,7 @@ from ..probe.frames import Frame, LinkState
 from .controller import CaptureRefused, SessionDetails, Step, WorkflowController
 from .recfile import Recording, read_recording
 
-#: frames fed to the controller at a time in auto mode (a quarter second at 20 frames/s)
+# frames fed to the controller at a time in auto mode (a quarter second at 20 frames/s)
 BATCH = 5
 
 

@@ -21,17 +21,17 @@ from ..core.plan import PlannedPosition
 from ..probe.frames import Frame
 from ..probe.stability import PositionCheck, StabilityDetector, position_check
 
-#: ax … fz, temp_c, t — the session's column order
+# ax … fz, temp_c, t — the session's column order
 ROW_WIDTH = 8
 
 
 @dataclass
 class StillConfig:
-    #: sliding window over which the probe layer judges stillness
+    # sliding window over which the probe layer judges stillness
     window_s: float = 1.0
-    #: still seconds a capture holds
+    # still seconds a capture holds
     capture_s: float = 2.0
-    #: longest stretch of recent frames kept for the live readout
+    # longest stretch of recent frames kept for the live readout
     keep_s: float = 10.0
     detector_options: dict = field(default_factory=dict)
 

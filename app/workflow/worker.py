@@ -32,7 +32,7 @@ class Worker(QThread):
     failed = Signal(object)
     cancelled = Signal()
 
-    #: at most this often a progress signal is emitted (the solver may report far more)
+    # at most this often a progress signal is emitted (the solver may report far more)
     PROGRESS_INTERVAL_S = 0.05
 
     def __init__(self, fn: JobFn, parent: Any = None) -> None:

@@ -168,7 +168,6 @@
     <name>Check</name>
     <message>
         <source>zenith</source>
-        <extracomment>ax … fz, temp_c, t — the session&apos;s column order sliding window over which the probe layer judges stillness still seconds a capture holds longest stretch of recent frames kept for the live readout</extracomment>
         <translation>зенит</translation>
     </message>
     <message>
@@ -417,7 +416,6 @@
     <name>Link</name>
     <message>
         <source>connecting</source>
-        <extracomment>ring buffer row: t, ax … fz, |a|, |f|</extracomment>
         <translation>подключение</translation>
     </message>
     <message>
@@ -460,7 +458,6 @@
     <name>MainWindow</name>
     <message>
         <source>inclical — inclinometer calibration</source>
-        <extracomment>(source, stand operator or None) for a connect-page choice: kind, port, baud</extracomment>
         <translation>inclical — калибровка инклинометров</translation>
     </message>
     <message>
@@ -512,7 +509,7 @@
     </message>
     <message>
         <source>Toolface (looking downhole)</source>
-        <translation>Отклонитель (вид по оси вниз)</translation>
+        <translation>Отклонитель (вдоль оси)</translation>
     </message>
     <message>
         <source>N</source>
