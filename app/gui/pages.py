@@ -478,6 +478,11 @@ class CapturePage(Page):
             self.stability.setText(self.tr("Moving — wait until the probe is still"))
             self.stability.setStyleSheet("color:#a05000;")
         self.warning.setText(ctl.check_warning())
+        q = -1.0 if ctl.quadrant_zenith is None else ctl.quadrant_zenith   # the simulator may have read it
+        if self.quadrant.isVisible() and abs(self.quadrant.value() - q) > 1e-9 and not self.quadrant.hasFocus():
+            self.quadrant.blockSignals(True)
+            self.quadrant.setValue(q)
+            self.quadrant.blockSignals(False)
         can = ctl.can_capture() and ctl.check is not None   # no check yet: nothing to judge by
         self.capture_btn.setEnabled(can and ctl.check.ok)
         self.override_btn.setEnabled(can and not ctl.check.ok)

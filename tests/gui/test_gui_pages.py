@@ -181,3 +181,23 @@ def test_failed_gates_show_reasons_per_position_and_offer_redo(gui, qtbot):
     rp.redo_btn.click()
     assert gui.win.stack.currentWidget() is gui.win.capture_page and gui.ctl.current.id == "A2-5"
     assert gui.win.capture_page.grid.cells["A2-5"].property("status") == "suspect"
+
+
+def test_verification_page_asks_for_the_quadrant_reading(gui):
+    gui.start_session()
+    cp = gui.win.capture_page
+    gui.ctl.goto("V-3")
+    assert cp.quadrant.isVisible() and "Verification" in cp.title.text()
+    gui.operator.move_to(gui.ctl.current)        # by hand: no simulated quadrant reading
+    gui.settle()
+    assert gui.ctl.detector.still and not cp.capture_btn.isEnabled()
+    cp.quadrant.setValue(35.4)
+    cp.refresh_live()
+    assert cp.capture_btn.isEnabled()
+    cp.capture_btn.click()
+    assert read_session(gui.ctl.session_path).position("V-3").reference["zenith_deg"] == 35.4
+    gui.ctl.goto("V-4")
+    assert cp.quadrant.value() == cp.quadrant.minimum()     # a fresh position starts empty
+    gui.ctl.move_stand()                                   # the simulator reads the quadrant itself
+    cp.refresh_live()
+    assert abs(cp.quadrant.value() - gui.ctl.quadrant_zenith) < 1e-9 and gui.ctl.quadrant_zenith > 0
