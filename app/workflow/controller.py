@@ -12,6 +12,7 @@ from __future__ import annotations
 import datetime as _dt
 import enum
 import os
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -212,6 +213,8 @@ class WorkflowController(QObject):
         self._export_worker: Worker | None = None
         self.export_dir: str | None = None
         self._last_seq: int | None = None
+        self._last_stats_t = 0.0
+        self._rejected: dict[str, int] = {}
         self.dropped_frames = 0
         self._timer = QTimer(self)
         self._timer.setInterval(drain_ms)
@@ -293,7 +296,26 @@ class WorkflowController(QObject):
         self._update_link_state()
         if frames:
             self.feed(frames)
+        self._log_rejections()
         return len(frames)
+
+    def _log_rejections(self) -> None:
+        """Once a second at most: sentences the link's parser rejected since the last look."""
+        now = time.monotonic()
+        stats = getattr(self.source, "stats", None)
+        if stats is None or now - self._last_stats_t < 1.0:
+            return
+        self._last_stats_t = now
+        try:
+            rej = dict(stats().get("rejected", {}))
+        except Exception:  # noqa: BLE001 - counters are a courtesy of the link
+            return
+        new = {k: v - self._rejected.get(k, 0) for k, v in rej.items() if v > self._rejected.get(k, 0)}
+        self._rejected = rej
+        if new:
+            detail = ", ".join(f"{k} {v}" for k, v in sorted(new.items()))
+            self.logMessage.emit(QCoreApplication.translate("Workflow", "{0} sentence(s) rejected ({1}).")
+                                 .format(sum(new.values()), detail))
 
     def feed(self, frames: list[Frame]) -> None:
         """Process frames: stability, live readout, position check, auto-capture."""

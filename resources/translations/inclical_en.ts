@@ -772,6 +772,10 @@
         <translation>Probe link: {0} → {1}</translation>
     </message>
     <message>
+        <source>{0} sentence(s) rejected ({1}).</source>
+        <translation>{0} sentence(s) rejected ({1}).</translation>
+    </message>
+    <message>
         <source>{0} frame(s) dropped before #{1}.</source>
         <translation>{0} frame(s) dropped before #{1}.</translation>
     </message>

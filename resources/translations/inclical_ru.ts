@@ -772,6 +772,10 @@
         <translation>Связь с прибором: {0} → {1}</translation>
     </message>
     <message>
+        <source>{0} sentence(s) rejected ({1}).</source>
+        <translation>Отброшено посылок: {0} ({1}).</translation>
+    </message>
+    <message>
         <source>{0} frame(s) dropped before #{1}.</source>
         <translation>Потеряно кадров перед №{1}: {0}.</translation>
     </message>

@@ -261,3 +261,64 @@ def test_site_field_from_the_geomagnetic_model_or_none(monkeypatch, qapp):
         return real_import(name, *a, **k)
     monkeypatch.setattr(builtins, "__import__", no_pygeomag)
     assert site_field(56.86, 35.90, dt.date(2026, 12, 12)) is None
+
+
+KILLED = r'''
+import os, signal, sys
+os.environ["QT_QPA_PLATFORM"] = "offscreen"
+sys.path.insert(0, sys.argv[2])
+from PySide6.QtCore import QCoreApplication
+app = QCoreApplication([])
+from app.workflow.controller import WorkflowController
+from app.workflow.sources import BenchSource
+from wf_bench import Bench, details
+clock = [0.0]
+src = BenchSource(seed=3, rate_hz=20.0, clock=lambda: clock[0])
+ctl = WorkflowController()
+ctl.attach_source(src, timer=False)
+ctl.connection_done()
+ctl.new_session(details(), sys.argv[1])
+b = Bench(ctl, src, clock)
+b.run(3.0)
+for _ in range(3):
+    b.set_and_settle()
+    ctl.capture()
+b.operator.move_to(ctl.current)
+b.run(2.0)                      # mid-move on the fourth position, then the program dies
+os.kill(os.getpid(), signal.SIGKILL)
+'''
+
+
+def test_a_killed_application_resumes_where_it_stopped(tmp_path, qapp):
+    import subprocess
+    import sys
+    from pathlib import Path
+    path = tmp_path / "killed.session.json"
+    r = subprocess.run([sys.executable, "-c", KILLED, str(path), str(Path(__file__).parent)],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == -9, r.stderr
+    ctl = WorkflowController()
+    ctl.open_session(path)
+    assert [p.id for p in ctl.session.positions] == ["A0-0", "A0-1", "A0-2"]
+    assert ctl.current.id == "A0-3" and ctl.step == Step.CAPTURE
+    assert not list(tmp_path.glob(".*.tmp"))          # no torn temporary left behind
+    ctl.shutdown()
+
+
+def test_link_log_reports_rejected_sentences_and_state_changes(qapp, qtbot, tmp_path):
+    from app.probe.simprobe import SimulatedProbeSource
+    src = SimulatedProbeSource(seed=2, rate_hz=50.0, speed=5.0)
+    ctl = WorkflowController(drain_ms=10)
+    log = []
+    ctl.logMessage.connect(log.append)
+    try:
+        ctl.attach_source(src)
+        qtbot.waitUntil(lambda: ctl.link_ok, timeout=5000)
+        src.inject("bad_checksum", count=4)
+        qtbot.waitUntil(lambda: any("rejected" in m and "checksum" in m for m in log), timeout=5000)
+        src.inject("disconnect", duration_s=2.0)
+        qtbot.waitUntil(lambda: not ctl.link_ok, timeout=5000)
+        qtbot.waitUntil(lambda: ctl.link_ok, timeout=10000)
+    finally:
+        ctl.shutdown()
+    assert any("streaming → " in m for m in log) and any("→ streaming" in m for m in log)
