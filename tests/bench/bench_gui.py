@@ -98,10 +98,10 @@ def bench_streaming(app: QApplication, seconds: float, tmp: Path) -> dict:
     n0 = ctl.live.frames
     r0 = win.capture_page.plots.repaints
     f0 = len(ctl.ring)
+    seq0 = src.probe.seq
     probe.start()
     t0 = time.monotonic()
     next_move = t0
-    frames_seen = 0
     while time.monotonic() - t0 < seconds:
         if time.monotonic() >= next_move:
             ctl.move_stand()
@@ -109,7 +109,7 @@ def bench_streaming(app: QApplication, seconds: float, tmp: Path) -> dict:
         pump(app, 0.1)
     probe.stop()
     el = time.monotonic() - t0
-    frames_seen = src.probe.seq
+    frames_seen = (src.probe.seq - seq0) % 65536
     repaints = win.capture_page.plots.repaints - r0
     ctl.shutdown()
     win.close()
@@ -120,7 +120,7 @@ def bench_streaming(app: QApplication, seconds: float, tmp: Path) -> dict:
                     f"drains {ctl.live.frames - n0}, ring {f0}→{len(ctl.ring)}"}
 
 
-def bench_solving(app: QApplication, tmp: Path) -> dict:
+def bench_solving(app: QApplication, tmp: Path, solves: int = 5) -> dict:
     from app.core.session import write_session
     from app.core.simulate import simulate_session
 
@@ -133,17 +133,21 @@ def bench_solving(app: QApplication, tmp: Path) -> dict:
     probe = TimerProbe()
     probe.start()
     t0 = time.monotonic()
-    ctl.start_solve()
-    pump(app, 300.0, until=lambda: not ctl.solve_running and ctl.calibration is not None)
+    done = 0
+    for _ in range(solves):          # back to back, streaming all along, results page shown each time
+        ctl.calibration = None
+        ctl.start_solve()
+        pump(app, 300.0, until=lambda: not ctl.solve_running and ctl.calibration is not None)
+        done += ctl.calibration is not None
     el = time.monotonic() - t0
     probe.stop()
-    ok = ctl.calibration is not None
+    ok = done == solves
     ctl.shutdown()
     win.close()
     s = probe.stalls_ms()
     return {"case": "streaming 50 frames/s while the solver runs", "seconds": el, "max_stall_ms": float(s.max()),
             "p99_stall_ms": float(np.percentile(s, 99)), "ticks": len(s),
-            "note": f"solve {'finished' if ok else 'did not finish'} in {el:.1f} s (worker thread)"}
+            "note": f"{done} of {solves} solves finished, {el / solves:.1f} s each (worker thread)"}
 
 
 def bench_replay(tmp: Path) -> dict:
