@@ -4,14 +4,28 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 
+from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QApplication
 
 from ..core.errors import InclicalError
 from ..workflow.controller import WorkflowController
 from .i18n import install_translators, pick_language
 from .main_window import MainWindow
+
+
+def _quit_on_signals(app: QApplication) -> tuple[QTimer, dict]:
+    """Ctrl-C / SIGTERM close the window in order (the session is already on disk).
+
+    Python runs signal handlers only between bytecodes, so a slow no-op timer gives it the
+    chance while Qt's loop waits. Returns the timer and the handlers to restore."""
+    old = {sig: signal.signal(sig, lambda *_: app.closeAllWindows()) for sig in (signal.SIGINT, signal.SIGTERM)}
+    tick = QTimer(app)
+    tick.timeout.connect(lambda: None)
+    tick.start(200)
+    return tick, old
 
 
 def run_gui(args: argparse.Namespace) -> int:
@@ -39,7 +53,13 @@ def run_gui(args: argparse.Namespace) -> int:
         ctl.shutdown()
         raise
     app.aboutToQuit.connect(ctl.shutdown)
+    tick, old = _quit_on_signals(app)
     win.show()
-    code = app.exec()
-    ctl.shutdown()
+    try:
+        code = app.exec()
+    finally:
+        tick.stop()
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
+        ctl.shutdown()
     return int(code)
