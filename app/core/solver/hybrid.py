@@ -30,8 +30,13 @@ ROBUST_MAG = 1e-3
 
 
 def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[gates.GateFailure]]:
-    """Fit a modest model, set aside positions that stand far above the rest."""
-    cand = select.Candidate(Layout("own-sign", 2), 0.01)
+    """Fit a flexible model robustly, set aside positions that stand far above the rest.
+
+    The model must be flexible enough that a strongly nonlinear probe's extreme points are
+    not mistaken for misplaced ones (0.5 % nonlinearity of high order leaves ~1.5e-3 g at
+    ±1 under a degree-2 model).
+    """
+    cand = select.Candidate(Layout("own-sign", 4), 0.01)
     failures: list[gates.GateFailure] = []
     for _ in range(int(tol["max_outliers"]) + 1):
         x0 = accel.initial_solution(d, cancel)
@@ -54,7 +59,7 @@ def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[gate
 def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict, cancel
                 ) -> tuple[np.ndarray, list[gates.GateFailure]]:
     """Same for the magnetometer conditions; returns a keep-mask over d."""
-    cand = select.Candidate(Layout("own-sign", 2), 0.01)
+    cand = select.Candidate(Layout("own-sign", 3), 0.01)
     keep = np.ones(d.n, bool)
     failures: list[gates.GateFailure] = []
     cd = np.cos(np.radians(dip0))
