@@ -122,9 +122,10 @@ def cmd_replay(args: argparse.Namespace) -> int:
         print("inclical replay: only --headless is supported; open the GUI with `inclical gui` instead",
               file=sys.stderr)
         return 2
-    from PySide6.QtCore import QCoreApplication
+    # the export renders the certificate, which needs a QGuiApplication (offscreen headless)
+    from ..report.qtapp import ensure_gui_app
 
-    _app: Any = QCoreApplication.instance() or QCoreApplication([])
+    _app: Any = ensure_gui_app()
     rec = read_recording(args.recording)
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
