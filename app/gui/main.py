@@ -28,7 +28,18 @@ def _quit_on_signals(app: QApplication) -> tuple[QTimer, dict]:
     return tick, old
 
 
+def _no_display() -> bool:
+    """True where Qt would abort for want of a screen (Linux without X/Wayland, no platform set)."""
+    return (sys.platform.startswith("linux") and not os.environ.get("QT_QPA_PLATFORM")
+            and not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"))
+
+
 def run_gui(args: argparse.Namespace) -> int:
+    if QApplication.instance() is None and _no_display():
+        print("inclical gui: no display (DISPLAY and WAYLAND_DISPLAY are unset): start it on a desktop or "
+              "under Xvfb, or use the headless commands (inclical solve, inclical replay --headless)",
+              file=sys.stderr)
+        return 2
     app = QApplication.instance() or QApplication(sys.argv[:1])
     lang = pick_language(getattr(args, "lang", None))
     _keep = install_translators(app, lang)

@@ -52,3 +52,16 @@ def test_gui_with_a_missing_port_is_exit_2(capsys, qapp):
     code = cli.main(["gui", "--port", "/dev/does-not-exist-inclical", "--lang", "en"])
     err = capsys.readouterr().err
     assert code == 2 and "does-not-exist-inclical" in err and "Traceback" not in err
+
+
+def test_gui_without_a_display_says_so_instead_of_aborting():
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
+    r = subprocess.run([sys.executable, "-m", "app.cli", "gui", "--simulator"], capture_output=True, text=True,
+                       env=env, cwd=Path(__file__).resolve().parents[2], timeout=120)
+    assert r.returncode == 2
+    assert "no display" in r.stderr and "headless" in r.stderr
