@@ -5,7 +5,9 @@ eq. 1 (Fs) for the start, eq. 3–4 (F0, weight q) for bias/scale/non-orthogonal
 the printed nonlinearity (eq. 5, every k = 0…n in both half-spaces, from zero) on F0;
 magnetometers by eq. 6 (Fα) over the positions inside the azimuth band, with Δα. The
 accelerometer iteration limits are chosen, as the paper did, by the azimuth misfit Fα.
-Gradients are central differences evaluated in one batch.
+Gradients are central differences evaluated in one batch. Δα takes the sign of
+conventions.md (true magnetic azimuth = limb + Δα), so the residual of eq. 6 is written
+α′ − α − Δα here; the printed α − α′ − Δα would return −Δα.
 """
 
 from __future__ import annotations
