@@ -18,22 +18,24 @@ apt_install() {
     if command -v sudo >/dev/null 2>&1; then sudo="sudo"; else log "not root and no sudo: install $* yourself"; return 0; fi
   fi
   local missing=()
-  for p in "$@"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+  for p in "$@"; do
+    dpkg -s "$p" >/dev/null 2>&1 || dpkg -s "${p}t64" >/dev/null 2>&1 || missing+=("$p")
+  done
   [ ${#missing[@]} -eq 0 ] && return 0
-  log "apt-get install ${missing[*]}"
   $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  # Debian 13 renamed some libraries with a t64 suffix: take whichever name this release has
+  local names=()
+  for p in "${missing[@]}"; do
+    if apt-cache show "${p}t64" >/dev/null 2>&1; then names+=("${p}t64"); else names+=("$p"); fi
+  done
+  log "apt-get install ${names[*]}"
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${names[@]}" >/dev/null
 }
 
 system_packages() {
   command -v apt-get >/dev/null 2>&1 || { log "no apt-get: skipping system packages"; return 0; }
-  # Debian 13 renamed some libraries (t64); pick whichever name this release knows
-  local glib=libglib2.0-0
-  if ! apt-cache show "$glib" >/dev/null 2>&1 || apt-cache show libglib2.0-0t64 >/dev/null 2>&1; then
-    apt-cache show libglib2.0-0t64 >/dev/null 2>&1 && glib=libglib2.0-0t64
-  fi
   apt_install fonts-dejavu-core poppler-utils socat xvfb xauth \
-    libgl1 libegl1 libopengl0 libfontconfig1 libdbus-1-3 "$glib" \
+    libgl1 libegl1 libopengl0 libfontconfig1 libdbus-1-3 libglib2.0-0 \
     libxkbcommon0 libxkbcommon-x11-0 libxcb-cursor0 libxcb-icccm4 libxcb-keysyms1 libxcb-image0 \
     libxcb-render-util0 libxcb-shape0 libxcb-randr0 libxcb-xinerama0 libxcb-xkb1 libxcb-xfixes0
   python3 -m venv --help >/dev/null 2>&1 || apt_install python3-venv
