@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import sys
 import threading
 import time
 
@@ -11,16 +12,30 @@ import pytest
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 
+def _qt_busy() -> list[str]:
+    """QThreads the workflow started and the global pool's threads (invisible to threading).
+
+    Looked up only where the test already loaded Qt, so core tests stay Qt-free."""
+    busy: list[str] = []
+    worker = sys.modules.get("app.workflow.worker")
+    if worker is not None:
+        busy += [f"worker {w}" for w in worker.live_workers()]
+    qtcore = sys.modules.get("PySide6.QtCore")
+    if qtcore is not None and qtcore.QThreadPool.globalInstance().activeThreadCount():
+        busy.append("QThreadPool")
+    return busy
+
+
 @pytest.fixture(autouse=True)
 def no_thread_left_running():
     """Fail a test that leaves a thread of its own running (the owner must stop and join it)."""
     before = set(threading.enumerate())
     yield
-    deadline = time.monotonic() + 2.0
+    deadline = time.monotonic() + 3.0
     while True:
-        extra = [t for t in threading.enumerate() if t not in before and t.is_alive()
-                 and not t.name.startswith(("QDBus", "Dummy-", "pydevd", "asyncio_"))]
+        extra = [t.name for t in threading.enumerate() if t not in before and t.is_alive()
+                 and not isinstance(t, threading._DummyThread)] + _qt_busy()
         if not extra or time.monotonic() > deadline:
             break
         time.sleep(0.02)
-    assert not extra, f"threads left running: {[t.name for t in extra]}"
+    assert not extra, f"threads left running: {extra}"

@@ -1,4 +1,4 @@
-"""GUI tests run offscreen; no thread may outlive a test; a window on a hand-turned simulator."""
+"""GUI tests run offscreen; the root conftest fails a test that leaves a thread; a window on a hand-turned simulator."""
 
 from __future__ import annotations
 
@@ -6,32 +6,13 @@ import os
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
-import threading  # noqa: E402
-import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import pytest  # noqa: E402
-from PySide6.QtCore import QThreadPool  # noqa: E402
 
 from app.gui.main_window import MainWindow  # noqa: E402
 from app.workflow.controller import WorkflowController  # noqa: E402
 from app.workflow.sources import BenchSource, StandOperator  # noqa: E402
-from app.workflow.worker import live_workers  # noqa: E402
-
-
-@pytest.fixture(autouse=True)
-def no_thread_left():
-    """Fail a test that leaves a thread running (Python threads, QThread workers, the pool)."""
-    before = set(threading.enumerate())
-    yield
-    deadline = time.monotonic() + 3.0
-    while time.monotonic() < deadline:
-        extra = [t for t in threading.enumerate() if t not in before and t.is_alive()
-                 and not isinstance(t, threading._DummyThread)]
-        if not extra and not live_workers() and QThreadPool.globalInstance().activeThreadCount() == 0:
-            return
-        time.sleep(0.02)
-    pytest.fail(f"threads left running: {[t.name for t in extra]} workers: {live_workers()}")
 
 
 class Gui:
