@@ -52,6 +52,8 @@ def _parser() -> argparse.ArgumentParser:
     rec.add_argument("--baud", type=int, default=115200)
     rec.add_argument("-o", "--output", required=True)
     rec.add_argument("--seconds", type=float)
+    rec.add_argument("--model", help="probe model, written to the recording's header")
+    rec.add_argument("--serial", help="probe serial number, written to the recording's header")
 
     ps = sub.add_parser("probe-sim", help="the simulated probe as a serial device")
     where = ps.add_mutually_exclusive_group(required=True)

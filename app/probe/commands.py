@@ -32,6 +32,12 @@ def _sigterm_as_interrupt() -> None:
         pass
 
 
+def _probe_of(args) -> dict:
+    """The header's probe object from --model/--serial (what replay names the session after)."""
+    return {k: v for k, v in (("model", getattr(args, "model", None)), ("serial", getattr(args, "serial", None)))
+            if v}
+
+
 def cmd_record(args: argparse.Namespace) -> int:
     """Capture a live stream to a recording until --seconds elapse or Ctrl-C / SIGTERM."""
     seconds = args.seconds
@@ -53,7 +59,7 @@ def cmd_record(args: argparse.Namespace) -> int:
             lines.put((time.monotonic(), {"event": "link", "state": state.value, "detail": detail}))
     link.add_state_listener(on_state)
     try:
-        writer = RecordingWriter(args.output, probe={}, extra={"port": args.port, "baud": args.baud})
+        writer = RecordingWriter(args.output, probe=_probe_of(args), extra={"port": args.port, "baud": args.baud})
     except InclicalError:
         link.stop()   # closes the port opened above
         raise

@@ -246,3 +246,18 @@ def test_record_rides_through_a_pulled_cable_and_notes_it(tmp_path):
     t_pull = next(t for t, r in rec.records if isinstance(r, dict))
     frames = [x for x in replay_items(rec) if isinstance(x, Frame)]
     assert any(f.t < t_pull for f in frames) and any(f.t > t_pull + 0.5 for f in frames)
+
+
+def test_record_writes_the_probe_named_on_the_command_line_into_the_header(tmp_path):
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    out = tmp_path / "r.inclrec"
+    r = subprocess.run([sys.executable, "-m", "app.cli", "record", "--port", "loop://", "-o", str(out),
+                        "--seconds", "0.3", "--model", "BI-33", "--serial", "0421"],
+                       capture_output=True, text=True, cwd=Path(__file__).resolve().parents[2], timeout=60)
+    assert r.returncode == 0, r.stderr
+    header = json.loads(out.read_text().splitlines()[0])
+    assert header["probe"] == {"model": "BI-33", "serial": "0421"}
