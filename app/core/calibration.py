@@ -14,7 +14,7 @@ import numpy as np
 
 from .. import SOFTWARE_NAME, __version__
 from . import angles as ang
-from .errors import SessionError
+from .errors import SessionError, check_format
 from .model import TriadModel
 
 FORMAT = "inclical.calibration"
@@ -87,13 +87,7 @@ class Calibration:
         """Read a calibration document; SessionError names the file and field on anything wrong."""
         if not isinstance(d, dict):
             raise SessionError(file, "$", "expected a JSON object")
-        if d.get("format") != FORMAT:
-            raise SessionError(file, "format", f"expected \"{FORMAT}\", got {d.get('format')!r}")
-        ver = d.get("version")
-        if not isinstance(ver, int) or isinstance(ver, bool) or ver < 1:
-            raise SessionError(file, "version", f"expected an integer ≥ 1, got {ver!r}")
-        if ver > VERSION:
-            raise SessionError(file, "version", f"version {ver} is newer than this program reads ({VERSION})")
+        check_format(d, FORMAT, VERSION, file)
         triads = {}
         for key in ("accelerometer", "magnetometer"):
             t = d.get(key)

@@ -34,3 +34,19 @@ class SolveError(InclicalError):
 
 class SolveCancelled(Exception):
     """Raised inside the solver when its cancel flag is set."""
+
+
+def check_format(doc: dict, fmt: str, version: int, file: str, prefix: str = "") -> int:
+    """The `format` / `version` rule of formats.md for any of our documents; returns the version.
+
+    A wrong format, a non-integer version or one newer than this reader is a SessionError
+    naming the file and the field (prefix, e.g. "line 1: ", places it in a line-based file).
+    """
+    if doc.get("format") != fmt:
+        raise SessionError(file, f"{prefix}format", f"expected \"{fmt}\", got {doc.get('format')!r}")
+    ver = doc.get("version")
+    if not isinstance(ver, int) or isinstance(ver, bool) or ver < 1:
+        raise SessionError(file, f"{prefix}version", f"expected a positive integer, got {ver!r}")
+    if ver > version:
+        raise SessionError(file, f"{prefix}version", f"version {ver} is newer than this program reads ({version})")
+    return ver

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import SessionError
+from .errors import SessionError, check_format
 from .plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY
 
 FORMAT = "inclical.session"
@@ -220,12 +220,7 @@ def _reject_constant(file: str, c: str) -> None:
 def parse_session(data: Any, file: str = "<session>") -> Session:
     """Validate a decoded session document and build a Session."""
     _expect(isinstance(data, dict), file, "$", "expected a JSON object")
-    fmt = data.get("format")
-    _expect(fmt == FORMAT, file, "format", f"expected \"{FORMAT}\", got {fmt!r}")
-    ver = data.get("version")
-    _expect(isinstance(ver, int) and not isinstance(ver, bool), file, "version", f"expected an integer, got {ver!r}")
-    _expect(ver <= VERSION, file, "version", f"version {ver} is newer than this program reads ({VERSION})")
-    _expect(ver >= 1, file, "version", f"expected 1, got {ver}")
+    check_format(data, FORMAT, VERSION, file)
     probe = data.get("probe")
     _expect(isinstance(probe, dict), file, "probe", "expected an object with model and serial")
     site = data.get("site", {}) or {}

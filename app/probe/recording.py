@@ -18,7 +18,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import IO, Any, NamedTuple
 
-from ..core.errors import SessionError
+from ..core.errors import SessionError, check_format
 from .frames import Frame, LinkState
 from .protocol import PROTOCOLS, IncAsciiV1, Protocol, make_protocol
 from .source import QueuedSource
@@ -133,13 +133,7 @@ def _bad(file: str, where: str, problem: str) -> SessionError:
 def _check_header(h: Any, file: str) -> dict:
     if not isinstance(h, dict):
         raise _bad(file, "line 1", "the header must be a JSON object")
-    if h.get("format") != FORMAT:
-        raise _bad(file, "line 1: format", f'expected "{FORMAT}", got {json.dumps(h.get("format"))}')
-    v = h.get("version")
-    if not isinstance(v, int) or isinstance(v, bool) or v < 1:
-        raise _bad(file, "line 1: version", f"expected a positive integer, got {json.dumps(v)}")
-    if v > VERSION:
-        raise _bad(file, "line 1: version", f"version {v} is newer than this reader ({VERSION})")
+    check_format(h, FORMAT, VERSION, file, "line 1: ")
     p = h.get("protocol")
     if not isinstance(p, str):
         raise _bad(file, "line 1: protocol", f"expected a protocol name, got {json.dumps(p)}")

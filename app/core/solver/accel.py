@@ -11,7 +11,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..model import N_LINEAR, Layout, apply_batch
+from ..model import Layout, apply_batch
 from . import lsq
 from .data import PLANE_AXES, SolveData, nominal_vectors
 
@@ -101,13 +101,3 @@ def initial_solution(d: SolveData, cancel: Callable[[], bool] | None = None) -> 
 
     x, _, _ = lsq.fit(fun, x0, steps(lay, x0), cancel)
     return x
-
-
-def fit(d: SolveData, layout: Layout, x0: np.ndarray, cancel: Callable[[], bool] | None = None,
-        max_nfev: int = 200) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Fit one accelerometer model; x0 may be a linear start (12,) or a full vector."""
-    x = np.zeros(layout.n_params)
-    x[: min(len(x0), layout.n_params)] = x0[: layout.n_params]
-    if len(x0) != layout.n_params:
-        x[N_LINEAR:] = 0.0
-    return lsq.fit(lambda p: residuals(p, d, layout), x, steps(layout, x), cancel, max_nfev)

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import angles as ang
-from ..errors import SessionError, SolveError
+from ..errors import SessionError
 from ..plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY
 from ..session import ADC_LIMIT, SENSOR_COLUMNS, Session
 
@@ -115,8 +115,3 @@ def prepare(session: Session, file: str = "<session>") -> SolveData:
 def nominal_vectors(d: SolveData, dip_deg: float) -> tuple[np.ndarray, np.ndarray]:
     """Gravity and field the plan says each position should show (Δα taken as 0)."""
     return ang.vectors_from_angles(d.nominal[:, 0], d.ref_az, d.nominal[:, 2], dip_deg)
-
-
-def require(cond: bool, gate: str, message: str, positions: list[str] | None = None) -> None:
-    if not cond:
-        raise SolveError(gate, message, positions)

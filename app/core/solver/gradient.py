@@ -17,6 +17,7 @@ from typing import Callable
 import numpy as np
 
 from .. import angles as ang
+from ..calibration import Calibration
 from ..errors import SolveCancelled
 from ..model import N_LINEAR, Layout, TriadModel, apply_batch
 from . import accel, gates, mag
@@ -128,7 +129,7 @@ def _mag_fit(d: SolveData, g: np.ndarray, cancel) -> tuple[np.ndarray, float, np
     return x, float(f(x[None])[0]), band
 
 
-def solve_gradient(d: SolveData, probe: dict, progress, cancel) -> "Calibration":  # noqa: F821
+def solve_gradient(d: SolveData, probe: dict, progress, cancel) -> Calibration:
     tol = gates.tolerances()
     lin = Layout()
     lay = Layout("paper", NL_DEGREE)

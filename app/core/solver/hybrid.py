@@ -19,7 +19,7 @@ from ..calibration import Calibration
 from ..errors import SolveError
 from ..model import Layout, TriadModel, apply_batch
 from . import accel, gates, joint, lsq, mag, select
-from .data import PLANE_AXES, SolveData
+from .data import SolveData
 from .report import finish
 
 Progress = Callable[[float, str], None]

@@ -9,13 +9,10 @@ Parameters: the triad model, then Δα and δ in degrees.
 
 from __future__ import annotations
 
-from typing import Callable
-
 import numpy as np
 
 from .. import angles as ang
-from ..model import N_LINEAR, Layout, apply_batch
-from . import lsq
+from ..model import Layout, apply_batch
 from .accel import linear_from_map, map_fit
 from .data import SolveData, nominal_vectors
 
@@ -71,17 +68,3 @@ def initial(d: SolveData, g: np.ndarray, dip0: float) -> np.ndarray:
     bias, s = map_fit(d.rm, b_att)
     x = linear_from_map(bias, s)
     return np.concatenate([x, [0.0, dip0]])
-
-
-def fit(d: SolveData, g: np.ndarray, layout: Layout, x0: np.ndarray, band: np.ndarray, cos_dip0: float,
-        cancel: Callable[[], bool] | None = None, max_nfev: int = 200
-        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Fit the magnetometer model given calibrated gravity g (N, 3)."""
-    x = np.zeros(n_params(layout))
-    k = min(len(x0) - 2, layout.n_params)
-    x[:k] = x0[:k]
-    if len(x0) - 2 != layout.n_params:
-        x[N_LINEAR:layout.n_params] = 0.0
-    x[-2:] = x0[-2:]
-    g1 = g[None]
-    return lsq.fit(lambda p: residuals(p, g1, d, layout, band, cos_dip0), x, steps(layout, x), cancel, max_nfev)

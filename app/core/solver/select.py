@@ -12,7 +12,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..model import N_LINEAR, Layout, apply_batch
+from ..model import N_LINEAR, Layout
 from . import accel, lsq, mag
 from .data import SolveData
 
@@ -111,7 +111,3 @@ def cv_mag(d: SolveData, g: np.ndarray, cand: Candidate, x_full: np.ndarray, ban
         errs.append(mag.residuals(x[None], g[held][None], d.subset(held), cand.layout, band[held], cos_dip0)[0])
     e = np.concatenate(errs)
     return float(np.sqrt(np.mean(e**2)))
-
-
-def accel_vectors(x: np.ndarray, raw: np.ndarray, layout: Layout) -> np.ndarray:
-    return apply_batch(x, raw, layout)[0]
