@@ -10,6 +10,7 @@ import sys
 
 from . import __version__
 from .core.errors import InclicalError
+from .core.families import DEFAULT_FAMILY, FAMILIES
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -29,6 +30,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("-o", "--output", required=True)
     s.add_argument("--seed", type=int, default=1)
     s.add_argument("--verification", action="store_true", help="add verification positions")
+    s.add_argument("--family", choices=FAMILIES, default=DEFAULT_FAMILY,
+                   help="simulated probe and stand family (see app/core/simulate.py; default standard)")
 
     v = sub.add_parser("solve", help="calibrate a session: calibration.json and certificate.pdf")
     v.add_argument("session")

@@ -30,13 +30,14 @@ APPLY_COLUMNS = ["ax", "ay", "az", "fx", "fy", "fz", "temp_c"]
 
 
 def cmd_simulate(args) -> int:
-    session, _ = simulate_session(args.seed, verification=args.verification)
+    family = getattr(args, "family", "standard")
+    session, _ = simulate_session(args.seed, verification=args.verification, family=family)
     try:
         write_session(session, args.output)
     except OSError as e:
         raise SessionError(args.output, "", f"cannot write: {e.strerror}") from None
     print(f"{args.output}: {len(session.positions)} positions, probe {session.probe['model']} "
-          f"#{session.probe['serial']} (seed {args.seed})")
+          f"#{session.probe['serial']} (seed {args.seed}, family {family})")
     return 0
 
 

@@ -7,8 +7,13 @@ with the truth. Methods: uncalibrated nominal coefficients, the paper's gradient
 ours without and with nonlinearity, and an oracle fitted to the exact attitudes of the
 same 48 positions (the floor of the model class).
 
-    python tests/bench/bench_solver.py            # 20 probes × 200 attitudes
-    python tests/bench/bench_solver.py --quick    # 5 probes, a smoke run
+Every simulator family (app/core/simulate.py FAMILIES) is run; each family's table puts
+ours beside that family's oracle, and the targets hold per family: the absolute ones and
+ours within ORACLE_RATIO of the oracle (median of per-probe max errors).
+
+    python tests/bench/bench_solver.py            # 20 probes × 200 attitudes per family
+    python tests/bench/bench_solver.py --quick    # 4 probes × 100 per family, a smoke run
+    python tests/bench/bench_solver.py --family large-offset --no-gradient
 """
 
 from __future__ import annotations
@@ -30,11 +35,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from app.core import angles as ang  # noqa: E402
 from app.core.model import Layout, TriadModel, apply_batch  # noqa: E402
-from app.core.simulate import Bench, random_attitudes, simulate_session  # noqa: E402
+from app.core.simulate import FAMILIES, Bench, random_attitudes, simulate_session  # noqa: E402
 from app.core.solver import SolveOptions, accel, lsq, solve  # noqa: E402
 from app.core.solver.data import prepare  # noqa: E402
 
 TARGETS = {"zenith": 0.03, "azimuth": 0.15, "toolface": 0.1}
+ORACLE_RATIO = 1.6
+AXES = ("zenith", "azimuth", "toolface")
 RIDGE = 0.01
 PAPER = "paper (10 real BI-33): max zenith 0.053–0.151°, max azimuth 0.57–0.96°"
 
@@ -79,16 +86,18 @@ def oracle(session, truth, bench) -> tuple[TriadModel, TriadModel]:
     return out[0], out[1]
 
 
-def run(n_probes: int, n_held: int, gradient: bool) -> int:
+def run_family(family: str, n_probes: int, n_held: int, gradient: bool) -> tuple[bool, dict]:
+    """One family's table; returns (all targets met, summary row)."""
     methods = ["uncalibrated (nominal)"] + (["paper gradient descent"] if gradient else []) + \
               ["ours, linear", "ours, with nonlinearity", "oracle (exact attitudes)"]
     res: dict[str, list[dict]] = {m: [] for m in methods}
     # CPU seconds of this single-threaded process: "on one core", and not inflated by
     # whatever else the machine runs; wall time is printed beside it
     times: dict[str, list[float]] = {"ours": [], "gradient": [], "ours_wall": []}
+    print(f"family {family}:")
     for k in range(n_probes):
         seed = 101 + k
-        bench = Bench.random(seed)
+        bench = Bench.random(seed, family)
         session, truth = simulate_session(seed, bench=bench)
         raw, gt, bt = held_out(bench, n_held, seed, t0=48 * 60.0 + 600.0)
         nominal = (TriadModel.nominal(16000.0), TriadModel.nominal(20000.0))
@@ -108,41 +117,50 @@ def run(n_probes: int, n_held: int, gradient: bool) -> int:
         oa, om = oracle(session, truth, bench)
         res["oracle (exact attitudes)"].append(errors(oa.apply(raw[:, :3]), om.apply(raw[:, 3:]), gt, bt))
         e = res["ours, with nonlinearity"][-1]
+        flags = "" if cal.accepted else "  NOT ACCEPTED: " + "; ".join(f.message for f in cal.gate_failures)
         print(f"  probe {seed}: ours max zenith {e['zenith'][0]:.3f}° azimuth {e['azimuth'][0]:.3f}° "
               f"toolface {e['toolface'][0]:.3f}°  ({times['ours'][-1]:.2f} s"
-              + (f", gradient {times['gradient'][-1]:.1f} s)" if gradient else ")"), flush=True)
+              + (f", gradient {times['gradient'][-1]:.1f} s)" if gradient else ")") + flags, flush=True)
 
     print()
-    print(f"Accuracy at {n_held} held-out attitudes per probe, {n_probes} simulated probes "
+    print(f"Family {family}: accuracy at {n_held} held-out attitudes per probe, {n_probes} simulated probes "
           f"(6.5° < I < 173.5°); degrees")
     print(f"  {PAPER}")
-    hdr = f"{'method':<28}" + "".join(f"{a + ' ' + s:>17}" for a in ("zenith", "azimuth", "toolface")
-                                      for s in ("med-max",)) + \
-          "".join(f"{a + ' worst':>16}" for a in ("zenith", "azimuth", "toolface")) + f"{'az RMS med':>12}"
+    hdr = f"{'method':<28}" + "".join(f"{a + ' med-max':>17}" for a in AXES) + \
+          "".join(f"{a + ' worst':>16}" for a in AXES) + f"{'az RMS med':>12}"
     print(hdr)
     print("-" * len(hdr))
     for m in methods:
         rows = res[m]
-        med = [statistics.median(r[a][0] for r in rows) for a in ("zenith", "azimuth", "toolface")]
-        worst = [max(r[a][0] for r in rows) for a in ("zenith", "azimuth", "toolface")]
+        med = [statistics.median(r[a][0] for r in rows) for a in AXES]
+        worst = [max(r[a][0] for r in rows) for a in AXES]
         rms = statistics.median(r["azimuth"][1] for r in rows)
         print(f"{m:<28}" + "".join(f"{v:>17.4f}" for v in med) + "".join(f"{v:>16.4f}" for v in worst)
               + f"{rms:>12.4f}")
     print()
     ours = res["ours, with nonlinearity"]
+    orc = res["oracle (exact attitudes)"]
     ok = True
-    print("Targets (median of per-probe max; worst probe within twice that):")
+    summary = {}
+    print(f"Targets, family {family} (median of per-probe max; worst probe within twice that; "
+          f"median within {ORACLE_RATIO}× the oracle's):")
     for a, lim in TARGETS.items():
         med = statistics.median(r[a][0] for r in ours)
         worst = max(r[a][0] for r in ours)
-        good = med <= lim and worst <= 2 * lim
+        med_o = statistics.median(r[a][0] for r in orc)
+        ratio = med / med_o if med_o > 0 else float("inf")
+        good = med <= lim and worst <= 2 * lim and ratio <= ORACLE_RATIO
         ok &= good
-        print(f"  {a:<9} median {med:.4f}° (≤ {lim}°)  worst {worst:.4f}° (≤ {2 * lim}°)  {'MET' if good else 'MISSED'}")
+        summary[a] = (med, med_o, ratio, good)
+        print(f"  {a:<9} median {med:.4f}° (≤ {lim}°)  worst {worst:.4f}° (≤ {2 * lim}°)  "
+              f"oracle {med_o:.4f}° → {ratio:.2f}× (≤ {ORACLE_RATIO})  {'MET' if good else 'MISSED'}")
     print()
     t_ours = statistics.median(times["ours"])
+    t_ok = max(times["ours"]) < 1.0
     print(f"Solve time per 48-position session (CPU s, one thread): ours median {t_ours:.3f} s, "
-          f"max {max(times['ours']):.3f} s  {'MET' if max(times['ours']) < 1.0 else 'MISSED'} (< 1 s); "
+          f"max {max(times['ours']):.3f} s  {'MET' if t_ok else 'MISSED'} (< 1 s); "
           f"wall median {statistics.median(times['ours_wall']):.3f} s")
+    ok &= t_ok
     if gradient:
         t_gd = statistics.median(times["gradient"])
         ratio = t_gd / t_ours
@@ -151,6 +169,24 @@ def run(n_probes: int, n_held: int, gradient: bool) -> int:
         print(f"  paper gradient descent median {t_gd:.2f} CPU s → ours is {ratio:.0f}× faster "
               f"{'MET' if ratio >= 20 and acc_ok else 'MISSED'} (≥ 20× at equal or better accuracy)")
         ok &= ratio >= 20 and acc_ok
+    print()
+    return ok, summary
+
+
+def run(families: list[str], n_probes: int, n_held: int, gradient: bool) -> int:
+    ok = True
+    summaries = {}
+    for k, fam in enumerate(families):
+        # the paper's (slow) gradient descent is the baseline on the standard family only
+        good, summaries[fam] = run_family(fam, n_probes, n_held, gradient and fam == "standard")
+        ok &= good
+    print("Summary per family: median of per-probe max error, ours / oracle (degrees)")
+    hdr = f"{'family':<14}" + "".join(f"{a:>26}" for a in AXES) + "  targets"
+    print(hdr)
+    print("-" * len(hdr))
+    for fam, sm in summaries.items():
+        cells = "".join(f"{f'{m:.4f} / {o:.4f} ({r:.2f}×)':>26}" for m, o, r, _ in (sm[a] for a in AXES))
+        print(f"{fam:<14}" + cells + ("  MET" if all(sm[a][3] for a in AXES) else "  MISSED"))
     return 0 if ok else 1
 
 
@@ -158,12 +194,14 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--probes", type=int, default=20)
     ap.add_argument("--heldout", type=int, default=200)
-    ap.add_argument("--quick", action="store_true", help="5 probes, 100 attitudes")
+    ap.add_argument("--quick", action="store_true", help="4 probes, 100 attitudes per family")
     ap.add_argument("--no-gradient", action="store_true", help="skip the (slow) gradient-descent baseline")
+    ap.add_argument("--family", action="append", choices=FAMILIES,
+                    help="run only this simulator family (repeatable; default: all)")
     a = ap.parse_args()
     if a.quick:
-        a.probes, a.heldout = 5, 100
-    return run(a.probes, a.heldout, not a.no_gradient)
+        a.probes, a.heldout = 4, 100
+    return run(a.family or list(FAMILIES), a.probes, a.heldout, not a.no_gradient)
 
 
 if __name__ == "__main__":
