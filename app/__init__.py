@@ -8,5 +8,17 @@ import os as _os
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     _os.environ.setdefault(_var, "1")
 
-__version__ = "0.1.0"
 SOFTWARE_NAME = "inclical"
+
+
+def _version() -> str:
+    """The installed distribution's version: pyproject.toml is its one source."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version(SOFTWARE_NAME)
+    except PackageNotFoundError:  # run from a source tree that was never installed (pip install -e .)
+        return "0+unknown"
+
+
+__version__ = _version()

@@ -6,11 +6,15 @@ Exit status (formats.md): 0 done; 2 bad input or usage; 3 quality gates failed.
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
 
 from . import __version__
 from .core.errors import InclicalError
 from .core.families import DEFAULT_FAMILY, FAMILIES
+from .logs import setup_logging
+
+log = logging.getLogger(__name__)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -70,6 +74,8 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     cmd = args.command or "gui"
+    setup_logging()
+    log.info("inclical %s: %s", __version__, " ".join(sys.argv[1:] if argv is None else argv) or cmd)
     try:
         if cmd == "gui":
             from .gui.main import run_gui
@@ -93,12 +99,17 @@ def main(argv: list[str] | None = None) -> int:
             from .probe.commands import cmd_probe_sim
             return cmd_probe_sim(args)
     except InclicalError as e:
+        log.warning("%s: %s (exit status %d)", cmd, e, e.exit_code)
         print(f"inclical {cmd}: {e}", file=sys.stderr)
         return e.exit_code
     except KeyboardInterrupt:
+        log.info("%s: interrupted", cmd)
         return 130
     return 2
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # `python -m app.cli`: run the module under its package name, so its logger is app.cli
+    from app.cli import main as _main
+
+    sys.exit(_main())

@@ -9,11 +9,12 @@ from __future__ import annotations
 import csv
 import io
 import json
+import logging
 import math
 import os
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -25,6 +26,8 @@ from .core.errors import InclicalError, SessionError, SolveError
 from .core.session import atomic_write_text, file_sha256, load_json, read_session, write_session
 from .core.simulate import simulate_session
 from .core.solver import SolveOptions, solve
+
+log = logging.getLogger(__name__)
 
 APPLY_COLUMNS = ["ax", "ay", "az", "fx", "fy", "fz", "temp_c"]
 
@@ -65,6 +68,7 @@ def solve_to_dir(session_path: str | os.PathLike, outdir: str | os.PathLike, lan
         cal = solve(session, SolveOptions(solver=solver), progress, cancel, file=str(session_path))
         doc = cal.to_json()
     except SolveError as e:
+        log.warning("%s: not accepted: %s: %s", session_path, e.gate, e.message)
         doc = {"format": CAL_FORMAT, "version": CAL_VERSION, "accepted": False,
                "gate_failures": [{"gate": e.gate, "message": e.message, "positions": e.positions}],
                "probe": session.probe, "software": {"name": SOFTWARE_NAME, "version": __version__}}
@@ -137,7 +141,7 @@ def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
         if len(row) != len(header):
             raise SessionError(p, f"line {n}", f"expected {len(header)} fields, got {len(row)}")
         vals = []
-        for col, cell in zip(header[:6], row[:6]):
+        for col, cell in zip(header[:6], row[:6], strict=True):
             try:
                 v = float(cell)
             except ValueError:
@@ -165,7 +169,7 @@ def cmd_apply(args) -> int:
     out.write("zenith_deg,azimuth_deg,toolface_deg\n")
     if len(raw):
         inc, az, tf = cal.angles(raw)
-        for i, a, t in zip(inc, az, tf):
+        for i, a, t in zip(inc, az, tf, strict=True):
             out.write(f"{_fmt(i)},{_fmt(a)},{_fmt(t)}\n")
     if not cal.accepted:
         print(f"warning: {args.calibration}: this calibration was not accepted by its quality gates",

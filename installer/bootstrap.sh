@@ -2,6 +2,7 @@
 # One-step set-up for a fresh Debian 12/13 machine with Python ≥ 3.11, then a job:
 #   bash installer/bootstrap.sh run    the workstation on the simulated probe (headless demo without a display)
 #   bash installer/bootstrap.sh test   the test suite
+#   bash installer/bootstrap.sh lint   ruff check and mypy (configured in pyproject.toml)
 #   bash installer/bootstrap.sh bench  the benchmarks (tables on stdout)
 #   bash installer/bootstrap.sh setup  only the set-up
 # System packages come from apt (as root, or through sudo); Python packages go into .venv.
@@ -46,7 +47,7 @@ python_env() {
     log "creating .venv"
     python3 -m venv .venv || { apt_install python3-venv; python3 -m venv .venv; }
   fi
-  if ! .venv/bin/python -c "import app, PySide6, pyqtgraph, serial, pytestqt, hypothesis" >/dev/null 2>&1 \
+  if ! .venv/bin/python -c "import app, PySide6, pyqtgraph, serial, platformdirs, pytestqt, hypothesis, mypy" >/dev/null 2>&1 \
      || [ pyproject.toml -nt .venv/.installed ]; then
     log "installing the project and its test tools into .venv"
     .venv/bin/python -m pip install -q --upgrade pip
@@ -74,9 +75,13 @@ case "$job" in
     export QT_QPA_PLATFORM="${QT_QPA_PLATFORM:-offscreen}"
     exec python -m pytest -q "$@"
     ;;
+  lint)
+    ruff check app tests
+    mypy
+    ;;
   bench)
     python tests/bench/bench_solver.py "$@"
     for b in tests/bench/bench_probe.py tests/bench/bench_gui.py; do [ -f "$b" ] && python "$b"; done
     ;;
-  *) log "unknown job '$job' (run | test | bench | setup)"; exit 2 ;;
+  *) log "unknown job '$job' (run | test | lint | bench | setup)"; exit 2 ;;
 esac

@@ -1,15 +1,24 @@
-"""Shared test set-up: headless Qt, and no thread may outlive the test that started it."""
+"""Shared test set-up: headless Qt, a log folder of the session's own, and no thread may outlive the test that started it."""
 
 from __future__ import annotations
 
 import os
+import shutil
 import sys
+import tempfile
 import threading
 import time
 
 import pytest
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+# Never the user's real log folder, also not for the programs the tests start (they inherit it).
+_LOG_DIR = tempfile.mkdtemp(prefix="inclical-test-logs-")
+os.environ["INCLICAL_LOG_DIR"] = _LOG_DIR
+
+
+def pytest_sessionfinish(session, exitstatus):
+    shutil.rmtree(_LOG_DIR, ignore_errors=True)
 
 
 def _qt_busy() -> list[str]:
@@ -39,3 +48,12 @@ def no_thread_left_running():
             break
         time.sleep(0.02)
     assert not extra, f"threads left running: {extra}"
+
+
+def pytest_collection_modifyitems(config, items):
+    """`gui` on every test that needs a Qt application: those under tests/gui and any using qtbot/qapp."""
+    for item in items:
+        parts = item.path.parts
+        if ("tests" in parts and "gui" in parts[parts.index("tests"):]) or \
+                {"qtbot", "qapp"} & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.gui)

@@ -38,7 +38,7 @@ class Calibration:
     noise: dict = field(default_factory=dict)
     session: dict = field(default_factory=dict)
     session_sha256: str = ""
-    created_utc: str = field(default_factory=lambda: _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"))
+    created_utc: str = field(default_factory=lambda: _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ"))
 
     @property
     def accepted(self) -> bool:
@@ -83,7 +83,7 @@ class Calibration:
         }
 
     @classmethod
-    def from_json(cls, d: Any, file: str = "<calibration>") -> "Calibration":
+    def from_json(cls, d: Any, file: str = "<calibration>") -> Calibration:
         """Read a calibration document; SessionError names the file and field on anything wrong."""
         if not isinstance(d, dict):
             raise SessionError(file, "$", "expected a JSON object")

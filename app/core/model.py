@@ -142,7 +142,7 @@ class TriadModel:
     covariance: np.ndarray | None = field(default=None, repr=False)
 
     @classmethod
-    def nominal(cls, scale: float, layout: Layout = Layout()) -> "TriadModel":
+    def nominal(cls, scale: float, layout: Layout = Layout()) -> TriadModel:
         p = np.zeros(layout.n_params)
         p[3:6] = scale
         return cls(layout, p)
@@ -168,7 +168,7 @@ class TriadModel:
         raw = np.atleast_2d(np.asarray(raw, float))
         return apply_batch(self.params, raw, self.layout)[0]
 
-    def with_layout(self, layout: Layout) -> "TriadModel":
+    def with_layout(self, layout: Layout) -> TriadModel:
         """The same linear part under another nonlinearity layout (terms start at zero)."""
         p = np.zeros(layout.n_params)
         p[:N_LINEAR] = self.params[:N_LINEAR]
@@ -214,7 +214,7 @@ class TriadModel:
         }
 
     @classmethod
-    def from_json(cls, d: dict) -> "TriadModel":
+    def from_json(cls, d: dict) -> TriadModel:
         nl = d.get("nonlinearity", {}) or {}
         layout = Layout(nl.get("form", "none"), int(nl.get("degree", 0)))
         coef = np.asarray(nl.get("coefficients", []), float).reshape(3, layout.n_terms)

@@ -8,6 +8,7 @@ at any moment leaves either the previous or the new complete file, never a torn 
 from __future__ import annotations
 
 import json
+import logging
 import math
 import os
 import re
@@ -20,6 +21,8 @@ import numpy as np
 
 from .errors import SessionError, check_format
 from .plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY
+
+log = logging.getLogger(__name__)
 
 FORMAT = "inclical.session"
 VERSION = 1
@@ -134,8 +137,8 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     except BaseException:
         try:
             os.unlink(tmp)
-        except OSError:
-            pass
+        except OSError as e:
+            log.warning("cannot remove the temporary file %s: %s", tmp, e.strerror or e)
         raise
     try:  # make the rename itself durable
         dfd = os.open(path.parent, os.O_RDONLY)
@@ -143,8 +146,8 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> None:
             os.fsync(dfd)
         finally:
             os.close(dfd)
-    except OSError:
-        pass
+    except OSError:  # some file systems cannot sync a folder; the file itself is synced
+        log.debug("folder sync unsupported for %s", path, exc_info=True)
 
 
 def _umask() -> int:

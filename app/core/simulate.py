@@ -116,7 +116,7 @@ class TriadTruth:
     @classmethod
     def random(cls, rng: np.random.Generator, *, scale: float, scale_spread: float, bias: float,
                misalign_deg: float, nl_range: tuple[float, float], asymmetry: float,
-               noise: float, tempco: float) -> "TriadTruth":
+               noise: float, tempco: float) -> TriadTruth:
         rot = _rot(rng.normal(size=3), np.radians(rng.normal(0, misalign_deg)))
         axes = np.eye(3) + np.radians(misalign_deg) * rng.normal(size=(3, 3)) * (1 - np.eye(3))
         axes = (axes / np.linalg.norm(axes, axis=1, keepdims=True)) @ rot.T
@@ -162,7 +162,7 @@ def _half_space_nl(rng: np.random.Generator, nl_range: tuple[float, float]) -> t
     for ax in range(3):
         low, high = int(rng.integers(2, 4)), int(rng.integers(4, 6))
         orders = (low, high) if rng.uniform() < 0.5 else (high, low)
-        for half, order in zip((pos, neg), orders):
+        for half, order in zip((pos, neg), orders, strict=True):
             c = rng.normal(size=len(NL_POWERS)) * np.array([1.0, 0.8, 0.5, 0.3])
             c[[k > order for k in NL_POWERS]] = 0.0
             c[NL_POWERS.index(order)] = np.sign(c[NL_POWERS.index(order)]) * max(
@@ -186,7 +186,7 @@ class ProbeTruth:
     serial: str = "0001"
 
     @classmethod
-    def random(cls, rng: np.random.Generator, serial: str = "0001") -> "ProbeTruth":
+    def random(cls, rng: np.random.Generator, serial: str = "0001") -> ProbeTruth:
         accel = TriadTruth.random(rng, scale=16000.0, scale_spread=0.04, bias=300.0, misalign_deg=0.4,
                                   nl_range=(0.002, 0.005), asymmetry=0.5, noise=3.0, tempco=0.3)
         mag = TriadTruth.random(rng, scale=20000.0, scale_spread=0.06, bias=800.0, misalign_deg=0.5,
@@ -194,7 +194,7 @@ class ProbeTruth:
         return cls(accel=accel, mag=mag, serial=serial)
 
     @classmethod
-    def large_offset(cls, rng: np.random.Generator, serial: str = "0001") -> "ProbeTruth":
+    def large_offset(cls, rng: np.random.Generator, serial: str = "0001") -> ProbeTruth:
         """Offsets up to 5 % g / 25 % of the field per axis, scales ±5 %, axes 0.5–2° off."""
         probe = cls.random(rng, serial)
         for triad, full, frac in ((probe.accel, 16000.0, 0.05), (probe.mag, 20000.0, 0.25)):
@@ -205,7 +205,7 @@ class ProbeTruth:
         return probe
 
     @classmethod
-    def nonlinear(cls, rng: np.random.Generator, serial: str = "0001") -> "ProbeTruth":
+    def nonlinear(cls, rng: np.random.Generator, serial: str = "0001") -> ProbeTruth:
         """Nonlinearity before and after the axes mix, different orders per half; coupling."""
         probe = cls.random(rng, serial)
         for triad, post, pre in ((probe.accel, (0.002, 0.005), (0.001, 0.003)),
@@ -216,7 +216,7 @@ class ProbeTruth:
         return probe
 
     @classmethod
-    def warming(cls, rng: np.random.Generator, serial: str = "0001") -> "ProbeTruth":
+    def warming(cls, rng: np.random.Generator, serial: str = "0001") -> ProbeTruth:
         """Temperature coefficients of bias (≈30 µg/°C, ≈0.01 % of the field/°C) and of scale."""
         probe = cls.random(rng, serial)
         probe.accel.tempco = rng.uniform(-0.5, 0.5, 3)          # counts/°C; 16000 counts = 1 g
@@ -260,13 +260,13 @@ class FieldTruth:
         return ang.field_ned(dip, dec, tot)
 
     @classmethod
-    def random(cls, rng: np.random.Generator) -> "FieldTruth":
+    def random(cls, rng: np.random.Generator) -> FieldTruth:
         return cls(dip_deg=rng.uniform(65, 78), total_nt=rng.uniform(48000, 58000),
                    dec_var_deg=rng.uniform(0.01, 0.05), dip_var_deg=rng.uniform(0.003, 0.015),
                    total_var_nt=rng.uniform(5, 25), phase=rng.uniform(0, 2 * np.pi))
 
     @classmethod
-    def drifting(cls, rng: np.random.Generator) -> "FieldTruth":
+    def drifting(cls, rng: np.random.Generator) -> FieldTruth:
         f = cls.random(rng)
         sign = rng.choice([-1.0, 1.0], 3)
         f.dec_drift_deg_h = float(sign[0] * rng.uniform(0.1, 0.3))
@@ -289,14 +289,14 @@ class StandTruth:
     quadrant_noise_deg: float = 0.01
 
     @classmethod
-    def random(cls, rng: np.random.Generator) -> "StandTruth":
+    def random(cls, rng: np.random.Generator) -> StandTruth:
         m90 = rng.normal(0, 0.005)
         return cls(delta_alpha_deg=rng.uniform(-3, 3), level_horizontal_deg=rng.normal(0, 0.003),
                    level_sweep_deg=rng.normal(0, 0.003), mark90_deg=m90,
                    mark180_deg=m90 + rng.normal(0, 0.005))
 
     @classmethod
-    def rough(cls, rng: np.random.Generator) -> "StandTruth":
+    def rough(cls, rng: np.random.Generator) -> StandTruth:
         """A worn stand: levelling σ 0.03°, toolface marks σ 0.05° (their 90° σ 0.03°)."""
         m90 = rng.normal(0, 0.05)
         return cls(delta_alpha_deg=rng.uniform(-3, 3), level_horizontal_deg=rng.normal(0, 0.03),
@@ -351,7 +351,7 @@ class Bench:
     family: str = "standard"
 
     @classmethod
-    def random(cls, seed: int, family: str = "standard") -> "Bench":
+    def random(cls, seed: int, family: str = "standard") -> Bench:
         """A seeded probe of a family (FAMILIES) on a stand in a field."""
         if family not in FAMILIES:
             raise ValueError(f"unknown simulator family {family!r} (known: {', '.join(FAMILIES)})")
@@ -400,7 +400,7 @@ def simulate_session(seed: int = 1, verification: bool = False, *, step_s: float
     """A complete session (48 positions, plus verification ones) and the truth behind it."""
     bench = bench or Bench.random(seed, family)
     truth = SimTruth(probe=bench.probe, field=bench.field, stand=bench.stand)
-    started = _dt.datetime(2026, 12, 12, 8, 0, 0, tzinfo=_dt.timezone.utc)
+    started = _dt.datetime(2026, 12, 12, 8, 0, 0, tzinfo=_dt.UTC)
     session = Session(
         probe={"model": bench.probe.model, "serial": bench.probe.serial},
         operator="Simulated operator",

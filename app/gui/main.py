@@ -7,7 +7,7 @@ import os
 import signal
 import sys
 
-from PySide6.QtCore import QTimer
+from PySide6.QtCore import QCoreApplication, QTimer
 from PySide6.QtWidgets import QApplication
 
 from ..core.errors import InclicalError
@@ -16,12 +16,12 @@ from .i18n import install_translators, pick_language
 from .main_window import MainWindow
 
 
-def _quit_on_signals(app: QApplication) -> tuple[QTimer, dict]:
+def _quit_on_signals(app: QCoreApplication) -> tuple[QTimer, dict]:
     """Ctrl-C / SIGTERM close the window in order (the session is already on disk).
 
     Python runs signal handlers only between bytecodes, so a slow no-op timer gives it the
     chance while Qt's loop waits. Returns the timer and the handlers to restore."""
-    old = {sig: signal.signal(sig, lambda *_: app.closeAllWindows()) for sig in (signal.SIGINT, signal.SIGTERM)}
+    old = {sig: signal.signal(sig, lambda *_: QApplication.closeAllWindows()) for sig in (signal.SIGINT, signal.SIGTERM)}
     tick = QTimer(app)
     tick.timeout.connect(lambda: None)
     tick.start(200)

@@ -7,15 +7,25 @@ choice into a FrameSource; everything else is the pages' and the controller's.
 from __future__ import annotations
 
 import os
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QCloseEvent
-from PySide6.QtWidgets import (QDockWidget, QLabel, QListWidget, QListWidgetItem, QMainWindow, QPlainTextEdit,
-                               QSplitter, QStackedWidget)
+from PySide6.QtWidgets import (
+    QDockWidget,
+    QLabel,
+    QListWidget,
+    QListWidgetItem,
+    QMainWindow,
+    QPlainTextEdit,
+    QSplitter,
+    QStackedWidget,
+)
 
 from ..workflow.controller import STEP_ORDER, Step, WorkflowController
 from ..workflow.sources import StandOperator, open_serial, open_simulator
+from .logdock import detach, feed_widget
 from .pages import CapturePage, ConnectPage, DetailsPage, ExportPage, Page, SolvePage
 from .results import ResultsPage
 
@@ -80,6 +90,7 @@ class MainWindow(QMainWindow):
         self.link_label = QLabel()
         self.statusBar().addPermanentWidget(self.link_label)
         ctl.logMessage.connect(self.log.appendPlainText)
+        self._log_handler = feed_widget(self.log)  # warnings and errors of every thread, the traceback in the file
         ctl.stepChanged.connect(self._on_step)
         ctl.linkStateChanged.connect(self._on_link)
         self._current: Page | None = None
@@ -124,6 +135,7 @@ class MainWindow(QMainWindow):
 
     def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 - Qt override
         self.ctl.shutdown()
+        detach(self._log_handler)
         super().closeEvent(event)
 
 

@@ -6,15 +6,32 @@ visible; they never look at frames, files or threads themselves.
 
 from __future__ import annotations
 
+import logging
 import math
 import os
-from typing import Callable
+from collections.abc import Callable
 
 from PySide6.QtCore import QTimer
-from PySide6.QtWidgets import (QCheckBox, QComboBox, QDoubleSpinBox, QFileDialog, QFormLayout, QGridLayout,
-                               QGroupBox, QHBoxLayout, QInputDialog, QLabel, QLineEdit, QMessageBox,
-                               QPlainTextEdit, QProgressBar, QPushButton, QRadioButton,
-                               QVBoxLayout, QWidget)
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QDoubleSpinBox,
+    QFileDialog,
+    QFormLayout,
+    QGridLayout,
+    QGroupBox,
+    QHBoxLayout,
+    QInputDialog,
+    QLabel,
+    QLineEdit,
+    QMessageBox,
+    QPlainTextEdit,
+    QProgressBar,
+    QPushButton,
+    QRadioButton,
+    QVBoxLayout,
+    QWidget,
+)
 
 from ..core.errors import InclicalError
 from ..core.plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY, PlannedPosition
@@ -23,6 +40,8 @@ from ..workflow.controller import link_state_text as _link_text
 from .plots import LivePlots
 from .probe_view import ProbeView
 from .progress_grid import ProgressGrid
+
+log = logging.getLogger(__name__)
 
 UI_REFRESH_MS = 100
 
@@ -52,6 +71,8 @@ class Page(QWidget):
         self.message.hide()
 
     def show_error(self, text: str) -> None:
+        if text:
+            log.info("%s: %s", type(self).__name__, text)  # what the operator was told, for the log file
         self.message.setText(text)
         self.message.setVisible(bool(text))
 
@@ -83,8 +104,8 @@ class ConnectPage(Page):
         self.port = QLineEdit()
         self.port.setPlaceholderText(self.tr("e.g. /dev/ttyUSB0, COM3 or socket://127.0.0.1:7000"))
         self.baud = QComboBox()
-        for b in (9600, 19200, 38400, 57600, 115200, 230400):
-            self.baud.addItem(str(b), b)
+        for rate in (9600, 19200, 38400, 57600, 115200, 230400):
+            self.baud.addItem(str(rate), rate)
         self.baud.setCurrentText("115200")
         form.addRow(self.sim)
         form.addRow(self.serial)
@@ -483,9 +504,11 @@ class CapturePage(Page):
             self.quadrant.blockSignals(True)
             self.quadrant.setValue(q)
             self.quadrant.blockSignals(False)
-        can = ctl.can_capture() and ctl.check is not None   # no check yet: nothing to judge by
-        self.capture_btn.setEnabled(can and ctl.check.ok)
-        self.override_btn.setEnabled(can and not ctl.check.ok)
+        check = ctl.check
+        can = ctl.can_capture() and check is not None   # no check yet: nothing to judge by
+        ok = check is not None and check.ok
+        self.capture_btn.setEnabled(can and ok)
+        self.override_btn.setEnabled(can and not ok)
         self.plots.refresh(ctl.ring.view())
 
     # acting on it ----------------------------------------------------------------
@@ -681,8 +704,8 @@ class ExportPage(Page):
                                         "issued (the quality gates failed).").format(outdir))
         try:
             self.files.setPlainText("\n".join(sorted(os.listdir(outdir))))
-        except OSError:
-            pass
+        except OSError as e:
+            log.warning("cannot list %s: %s", outdir, e.strerror or e)
 
     def _failed(self, msg: str) -> None:
         self.export_btn.setEnabled(True)

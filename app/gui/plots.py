@@ -24,7 +24,7 @@ class LivePlots(QWidget):
         self.channels.setTitle(self.tr("Raw channels (counts)"), color="k", size="9pt")
         self.channels.addLegend(offset=(5, 5))
         self.curves = [self.channels.plot(pen=pg.mkPen(c, width=1), name=n)
-                       for c, n in zip(CHANNEL_COLOURS, ("ax", "ay", "az", "fx", "fy", "fz"))]
+                       for c, n in zip(CHANNEL_COLOURS, ("ax", "ay", "az", "fx", "fy", "fz"), strict=True)]
         self.magnitudes = pg.PlotWidget(background="w")
         self.magnitudes.setTitle(self.tr("|g| and |b| (counts)"), color="k", size="9pt")
         self.magnitudes.addLegend(offset=(5, 5))

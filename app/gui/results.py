@@ -7,15 +7,27 @@ positions and offers to redo them.
 
 from __future__ import annotations
 
+import logging
 from typing import Any
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtWidgets import (QGridLayout, QHBoxLayout, QLabel, QPushButton, QTableWidget, QTableWidgetItem,
-                               QTabWidget, QVBoxLayout, QWidget)
+from PySide6.QtWidgets import (
+    QGridLayout,
+    QHBoxLayout,
+    QLabel,
+    QPushButton,
+    QTableWidget,
+    QTableWidgetItem,
+    QTabWidget,
+    QVBoxLayout,
+    QWidget,
+)
 
 from ..workflow.controller import Step, WorkflowController
 from .pages import Page
+
+log = logging.getLogger(__name__)
 
 HALF_COLOURS = {"positive": "#1f77b4", "negative": "#d62728"}
 
@@ -173,7 +185,8 @@ class ResultsPage(Page):
     def _nonlinearity(self, cal: Any, triad: str) -> None:
         try:
             curves = cal.nonlinearity_curves()
-        except Exception:  # noqa: BLE001 - a linear model has no curves to draw
+        except Exception:  # noqa: BLE001 - a drawing bug must not take the results page down
+            log.exception("nonlinearity curves of the %s cannot be drawn", triad)
             curves = {}
         names = {"positive": self.tr("positive half-space"), "negative": self.tr("negative half-space")}
         for axis, w in self.nl_plots[triad].items():

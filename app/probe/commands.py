@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import math
 import os
 import queue
@@ -18,6 +19,8 @@ from .recording import RecordingWriter
 from .simport import SimPort
 from .simprobe import FAULT_KINDS, Fault, SimulatedProbe
 
+log = logging.getLogger(__name__)
+
 
 class UsageError(InclicalError):
     """A command-line value that cannot be used."""
@@ -29,7 +32,7 @@ def _sigterm_as_interrupt() -> None:
     try:
         signal.signal(signal.SIGTERM, handler)
     except ValueError:   # not the main thread (embedded use): Ctrl-C handling is the caller's
-        pass
+        log.debug("SIGTERM not handled here: not the main thread")
 
 
 def _probe_of(args) -> dict:
@@ -128,6 +131,7 @@ def _sim_command(line: str, probe: SimulatedProbe) -> str | None:
             probe.inject(f)
             return f"injected {kind}"
     except ValueError as e:
+        log.info("simulated probe: bad command %r: %s", line.strip(), e)
         return f"bad command {line.strip()!r}: {e}"
     return _SIM_HELP
 

@@ -10,6 +10,7 @@ reopen it with a growing back-off (RECONNECTING) until it returns or the owner s
 from __future__ import annotations
 
 import errno
+import logging
 import os
 import time
 from collections.abc import Callable
@@ -22,6 +23,8 @@ from ..core.errors import InclicalError
 from .frames import LinkState
 from .protocol import IncAsciiV1, Protocol
 from .source import QueuedSource
+
+log = logging.getLogger(__name__)
 
 
 class PortError(InclicalError):
@@ -137,6 +140,7 @@ class SerialLink(QueuedSource):
                 self._stream(ser)
             except (serial.SerialException, OSError) as e:
                 self.last_error = f"{self.port}: {e}"
+                log.warning("probe link lost: %s", self.last_error)
                 self.disconnects += 1
                 self._set_state(LinkState.DISCONNECTED, self.last_error)
             finally:
@@ -144,8 +148,8 @@ class SerialLink(QueuedSource):
                 self.protocol.reset()
                 try:
                     ser.close()
-                except Exception:  # closing a vanished device may fail; it is gone either way
-                    pass
+                except Exception:  # noqa: BLE001 - closing a vanished device may fail; it is gone either way
+                    log.debug("%s: closing the lost port failed", self.port, exc_info=True)
             if not self.reconnect:
                 return
             if not self._stop.is_set():
@@ -161,7 +165,7 @@ class SerialLink(QueuedSource):
         while not stop.is_set():
             data = ser.read(1)
             if data:
-                n = ser.in_waiting
+                n = ser.in_waiting  # type: ignore[attr-defined]  # every port serial_for_url opens has it
                 if n:
                     data += ser.read(n)
                 now = time.monotonic()
@@ -190,6 +194,6 @@ class SerialLink(QueuedSource):
         if ser is not None and hasattr(ser, "cancel_read"):
             try:
                 ser.cancel_read()
-            except Exception:  # not every URL handler supports it; the read timeout is short
-                pass
+            except Exception:  # noqa: BLE001 - not every URL handler supports it; the read timeout is short
+                log.debug("%s: cancel_read unsupported", self.port, exc_info=True)
 

@@ -9,6 +9,7 @@ the pty buffer fills and further frames are dropped (counted), as on a real cabl
 from __future__ import annotations
 
 import errno
+import logging
 import os
 import select
 import shutil
@@ -21,9 +22,10 @@ from collections.abc import Callable
 
 from .simprobe import Emission, SimulatedProbe, Ticker
 
+log = logging.getLogger(__name__)
 
 #: SimPorts started and not yet stopped (tests check that their owners stop them).
-LIVE: set["SimPort"] = set()
+LIVE: set[SimPort] = set()
 
 
 class SimPort:
@@ -90,7 +92,7 @@ class SimPort:
             self._tmpdir = None
         LIVE.discard(self)
 
-    def __enter__(self) -> "SimPort":
+    def __enter__(self) -> SimPort:
         self.start()
         return self
 
@@ -202,7 +204,8 @@ class SimPort:
                 ok = c.send(data) == len(data) or ok
             except BlockingIOError:
                 pass
-            except OSError:
+            except OSError as e:
+                log.info("simulated probe: client dropped (%s)", e.strerror or e)
                 c.close()
                 self._clients.remove(c)
         return ok

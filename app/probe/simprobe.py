@@ -17,6 +17,7 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 from scipy.spatial.transform import Rotation
@@ -113,7 +114,8 @@ class SimulatedProbe:
         self._k = 0
         self.seq = 0
         self._rest = ang.tool_to_ned(*attitude)
-        self._commanded = tuple(float(a) for a in attitude)
+        z0, a0, t0 = attitude
+        self._commanded = (float(z0), float(a0), float(t0))
         self._move: _Move | None = None
         self._settled_at = 0.0
         self._noise_until = -1.0
@@ -163,7 +165,7 @@ class SimulatedProbe:
             self._settled_at = t0 + duration + self.settle_s
             return self._settled_at
 
-    def inject(self, fault: Fault | str, **params: float) -> None:
+    def inject(self, fault: Fault | str, **params: Any) -> None:
         """Inject a fault from the next tick on: a Fault, or a kind name with Fault's fields."""
         f = Fault(fault, **params) if isinstance(fault, str) else (replace(fault, **params) if params else fault)
         with self._lock:

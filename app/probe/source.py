@@ -9,6 +9,7 @@ waiting up to `timeout` seconds for the first frame, for consumers without an ev
 
 from __future__ import annotations
 
+import logging
 import threading
 import time
 from collections import deque
@@ -16,6 +17,8 @@ from collections.abc import Callable
 from typing import Any
 
 from .frames import Frame, LinkState
+
+log = logging.getLogger(__name__)
 
 
 class QueuedSource:
@@ -63,7 +66,7 @@ class QueuedSource:
         self._thread = None
         self._set_state(LinkState.CLOSED)
 
-    def __enter__(self) -> "QueuedSource":
+    def __enter__(self) -> QueuedSource:
         self.start()
         return self
 
@@ -125,6 +128,7 @@ class QueuedSource:
         if state is self._state:
             return
         self._state = state
+        log.info("%s: %s%s", type(self).__name__, state.value, f" ({detail})" if detail else "")
         self.state_changes.append((time.monotonic(), state))
         for fn in list(self._state_listeners):
             fn(state, detail)
@@ -132,7 +136,8 @@ class QueuedSource:
     def _thread_main(self) -> None:
         try:
             self._run()
-        except Exception as e:  # a bug must not leave the owner waiting on a dead thread
+        except Exception as e:  # noqa: BLE001 - a bug must not leave the owner waiting on a dead thread
+            log.exception("%s: the source thread failed", type(self).__name__)
             self.last_error = f"{type(e).__name__}: {e}"
             self._set_state(LinkState.DISCONNECTED, self.last_error)
             raise

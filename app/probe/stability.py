@@ -184,7 +184,7 @@ class StabilityDetector:
 
     def _estimate(self) -> np.ndarray:
         v = np.array([h[0] for h in self._history])
-        n = np.mean([h[1] for h in self._history])
+        n = float(np.mean([h[1] for h in self._history]))
         nu = max((n - 1) / 1.5, 1.0)   # differences of white noise are correlated (ρ = −½)
         med = np.median(v, axis=0) / (1 - 2 / (9 * nu)) ** 3
         return np.maximum(np.sqrt(med), self.min_noise)
@@ -346,7 +346,7 @@ def _with_capture(st: StabilityStatus, cap: Capture) -> StabilityStatus:
 Angles = tuple[float, "float | None", "float | None"]
 
 
-def nominal_angles(raw: Sequence[float]) -> Angles:
+def nominal_angles(raw: Sequence[float] | np.ndarray) -> Angles:
     """(zenith, azimuth, toolface) from raw counts with no calibration: each triad normalised.
 
     Good to a few degrees (bias and scale errors are a few % of full scale): enough to tell a
@@ -391,8 +391,8 @@ def _looks_like(deg: float) -> str:
     return f"{v % 360:g}°" if v >= 360 else f"{v:g}°"
 
 
-def position_check(measured: Capture | Sequence[float], asked: Any, *,
-                   to_angles: Callable[[Sequence[float]], Angles] = nominal_angles,
+def position_check(measured: Capture | Sequence[float] | np.ndarray, asked: Any, *,
+                   to_angles: Callable[[Sequence[float] | np.ndarray], Angles] = nominal_angles,
                    zenith_tol_deg: float = 10.0, toolface_tol_deg: float = 15.0,
                    azimuth_tol_deg: float = 25.0, vertical_deg: float = 5.0) -> PositionCheck:
     """Compare a capture (or 6 raw counts, or 3 angles) with the asked attitude.
@@ -403,9 +403,10 @@ def position_check(measured: Capture | Sequence[float], asked: Any, *,
     undefined; their tolerances widen as the tool nears vertical, where raw angles get rough.
     """
     if isinstance(measured, Capture):
-        vals: Sequence[float] = measured.mean_raw
+        vals: Sequence[float] | np.ndarray = measured.mean_raw
     else:
         vals = measured
+    m: tuple[float, float | None, float | None]
     if len(vals) == 3:
         m = (float(vals[0]), None if vals[1] is None else float(vals[1]), None if vals[2] is None else float(vals[2]))
     else:

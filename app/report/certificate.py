@@ -49,7 +49,7 @@ def write_certificate(calibration: dict, path: str | Path, lang: str = "en") -> 
         writer.setCreator(_software(calibration))
         footer = f'{s["cert_no"]} {sections.certificate_id(calibration)} · {_software(calibration)}'
         mark = "" if get(calibration, "accepted") is True else s["not_accepted"]
-        _paint(doc, writer, footer, mark, s)
+        _paint(doc, writer, footer, mark, s, str(out))
         del writer  # closes the file
         if out.stat().st_size == 0:
             raise InclicalError(f"{out}: the certificate could not be written")
@@ -112,7 +112,7 @@ def _software(cal: dict) -> str:
     return f"{get(cal, 'software', 'name') or 'inclical'} {get(cal, 'software', 'version') or ''}".strip()
 
 
-def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, mark: str, s: dict[str, str]) -> None:
+def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, mark: str, s: dict[str, str], where: str) -> None:
     """Lay the document out on the writer's pages and paint each with its footer.
 
     `mark` (the NOT ACCEPTED status, or empty) is repeated in red on every page, so no
@@ -124,7 +124,7 @@ def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, mark: str, s: di
     total = doc.pageCount()
     painter = QPainter()
     if not painter.begin(writer):
-        raise InclicalError(f"{writer.fileName()}: cannot open the certificate for writing")
+        raise InclicalError(f"{where}: cannot open the certificate for writing")
     try:
         k = writer.width() / body.width()  # device pixels per point
         painter.scale(k, k)

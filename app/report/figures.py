@@ -31,7 +31,7 @@ def _curve(half: Any) -> tuple[list[float], list[float]]:
     if not isinstance(xs, list) or not isinstance(ys, list):
         return [], []
     out_x, out_y = [], []
-    for x, y in zip(xs, ys):
+    for x, y in zip(xs, ys, strict=False):  # a file's curve: pairs as far as both go
         fx, fy = number(x), number(y)
         if fx is not None and fy is not None:
             out_x.append(fx)
@@ -94,7 +94,7 @@ def residuals_figure(fit_positions: Any, s: dict[str, str]) -> QImage:
     yr = (0.0, padded_range(res or [1.0], floor=1e-3)[1])
     bars = Axes(p, r_bar, (0.0, float(n)), yr)
     bars.grid_and_frame(None, nice_ticks(*yr, target=4))
-    for i, (v, color) in enumerate(zip(res, colors)):
+    for i, (v, color) in enumerate(zip(res, colors, strict=True)):
         y = bars.Y(v)
         p.fillRect(QRectF(r_bar.left() + (i + 0.18) * bw, y, 0.64 * bw, r_bar.bottom() - y), QColor(color))
     rotated_text(p, QPointF(9, r_bar.center().y()), s["res_axis"], 6.0)
@@ -103,15 +103,15 @@ def residuals_figure(fit_positions: Any, s: dict[str, str]) -> QImage:
     m = max(max(finite, default=0.0), 1e-3) * 1.15
     dots = Axes(p, r_az, (0.0, float(n)), (-m, m))
     dots.grid_and_frame(None, nice_ticks(-m, m, target=4))
-    for i, (v, color) in enumerate(zip(az, colors)):
-        if v is None:  # near vertical: no azimuth, nothing to plot
+    for i, (a, color) in enumerate(zip(az, colors, strict=True)):
+        if a is None:  # near vertical: no azimuth, nothing to plot
             continue
         x = r_az.left() + (i + 0.5) * bw
         p.setPen(pen(color, 0.7))
-        p.drawLine(QPointF(x, dots.Y(0)), QPointF(x, dots.Y(v)))
+        p.drawLine(QPointF(x, dots.Y(0)), QPointF(x, dots.Y(a)))
         p.setPen(Qt.PenStyle.NoPen)
         p.setBrush(QColor(color))
-        p.drawEllipse(QPointF(x, dots.Y(v)), 1.8, 1.8)
+        p.drawEllipse(QPointF(x, dots.Y(a)), 1.8, 1.8)
     rotated_text(p, QPointF(9, r_az.center().y()), s["az_axis"], 6.0)
 
     p.setFont(font(4.8))

@@ -107,12 +107,12 @@ class Axes:
             if ylabels:
                 p.drawText(QRectF(r.left() - 40, yy - 5, 37, 10),
                            int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter), tick_text(y, yticks))
-        for x in xticks or []:
+        for x in xticks or ():
             xx = self.X(x)
             p.setPen(pen(INK if x == 0 else GRID, 0.6 if x == 0 else 0.4))
             p.drawLine(QPointF(xx, r.top()), QPointF(xx, r.bottom()))
             p.setPen(INK)
-            p.drawText(QRectF(xx - 20, r.bottom() + 2, 40, 9), int(Qt.AlignmentFlag.AlignHCenter), tick_text(x, xticks))
+            p.drawText(QRectF(xx - 20, r.bottom() + 2, 40, 9), int(Qt.AlignmentFlag.AlignHCenter), tick_text(x, xticks or ()))
         p.setPen(pen(INK, 0.7))
         p.setBrush(Qt.BrushStyle.NoBrush)
         p.drawRect(r)
@@ -122,7 +122,7 @@ class Axes:
         """A curve through the finite points, clipped to the plot area."""
         path = QPainterPath()
         started = False
-        for x, y in zip(xs, ys):
+        for x, y in zip(xs, ys, strict=True):
             if not (math.isfinite(x) and math.isfinite(y)):
                 started = False
                 continue

@@ -94,8 +94,8 @@ def status(cal: dict, s: dict[str, str]) -> str:
     color, bg = ("#1b5e20", "#e8f5e9") if ok else ("#b71c1c", "#fdecea")
     word = s["accepted"] if ok else s["not_accepted"]
     note = s["accepted_note"] if ok else s["not_accepted_note"]
-    body = [f'<p style="font-size: 8.5px;"><span style="font-size: 13px; font-weight: bold; color: {color};">'
-            f'{s["status"]}: {word}</span>&nbsp;&nbsp; {note}</p>']
+    body = [(f'<p style="font-size: 8.5px;"><span style="font-size: 13px; font-weight: bold; color: {color};">'
+             f'{s["status"]}: {word}</span>&nbsp;&nbsp; {note}</p>')]
     failures = [f for f in (get(cal, "gate_failures") or []) if isinstance(f, dict)]
     if failures:
         items = []

@@ -11,24 +11,35 @@ from __future__ import annotations
 
 import datetime as _dt
 import enum
+import logging
 import os
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 from PySide6.QtCore import QCoreApplication, QObject, QTimer, Signal
 
 from ..core.errors import SessionError, SolveError
-from ..core.plan import (DEFAULT_STAGE1_AZIMUTH_DEG, STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY, PlannedPosition,
-                         full_plan, reference_azimuth)
+from ..core.plan import (
+    DEFAULT_STAGE1_AZIMUTH_DEG,
+    STAGE_ACCEL,
+    STAGE_MAG,
+    STAGE_VERIFY,
+    PlannedPosition,
+    full_plan,
+    reference_azimuth,
+)
 from ..core.session import COLUMNS, Position, Session, SessionWriter, read_session
 from ..probe.frames import Frame, LinkState
 from .geomag import SiteField, site_field
 from .live import RingBuffer, rough_attitude
 from .stillness import CheckResult, StillConfig, StillnessDetector, check_position
 from .worker import Worker
+
+log = logging.getLogger(__name__)
 
 # ring buffer row: t, ax … fz, |a|, |f|
 PLOT_WIDTH = 9
@@ -116,7 +127,7 @@ class SessionDetails:
         return d
 
     @classmethod
-    def from_session(cls, s: Session) -> "SessionDetails":
+    def from_session(cls, s: Session) -> SessionDetails:
         site = s.site or {}
         plan = s.extra.get("plan", {}) if isinstance(s.extra.get("plan"), dict) else {}
         return cls(probe_model=str(s.probe.get("model", "")), probe_serial=str(s.probe.get("serial", "")),
@@ -144,7 +155,7 @@ class LiveReadout:
 
 
 def _utc_now() -> _dt.datetime:
-    return _dt.datetime.now(_dt.timezone.utc)
+    return _dt.datetime.now(_dt.UTC)
 
 
 def _iso(t: _dt.datetime) -> str:
@@ -309,6 +320,7 @@ class WorkflowController(QObject):
         try:
             rej = dict(stats().get("rejected", {}))
         except Exception:  # noqa: BLE001 - counters are a courtesy of the link
+            log.exception("reading the link's counters failed")
             return
         new = {k: v - self._rejected.get(k, 0) for k, v in rej.items() if v > self._rejected.get(k, 0)}
         self._rejected = rej
@@ -356,6 +368,7 @@ class WorkflowController(QObject):
                 lv.zenith_deg, lv.azimuth_deg, lv.toolface_deg = float(inc[0]), float(az[0]), float(tf[0])
                 lv.calibrated = True
             except Exception:  # noqa: BLE001 - a readout must never stop the stream
+                log.exception("calibrated live readout failed")
                 lv.calibrated = False
         if self.calibration is None or not lv.calibrated:
             lv.zenith_deg, lv.azimuth_deg, lv.toolface_deg = rough_attitude(mean_raw)
@@ -389,7 +402,8 @@ class WorkflowController(QObject):
         if path.exists():
             try:
                 old = read_session(path)
-            except SessionError:
+            except SessionError as e:
+                log.info("not resuming %s: %s", path, e)
                 old = None
             if old is not None and old.positions:
                 raise SessionError(str(path), "", QCoreApplication.translate("Workflow", "already holds {0} captured positions; open it to resume "
@@ -663,7 +677,7 @@ class WorkflowController(QObject):
                 if fp.get("suspect"):
                     out.setdefault(fp["id"], []).append(QCoreApplication.translate("Workflow", "residual far above the rest (probably misplaced)"))
         except Exception:  # noqa: BLE001 - a result without a fit section has no suspects
-            pass
+            log.exception("reading the fit's suspects failed")
         return out
 
     def _on_solve_failed(self, err: object) -> None:
@@ -741,6 +755,6 @@ class WorkflowController(QObject):
 
 def _parse_utc(text: str) -> _dt.datetime | None:
     try:
-        return _dt.datetime.strptime(text, "%Y-%m-%dT%H:%M:%SZ").replace(tzinfo=_dt.timezone.utc)
+        return _dt.datetime.strptime(text, "%Y-%m-%dT%H:%M:%SZ").replace(tzinfo=_dt.UTC)
     except (TypeError, ValueError):
         return None

@@ -8,7 +8,10 @@ form simply starts empty.
 from __future__ import annotations
 
 import datetime as _dt
+import logging
 from dataclasses import dataclass
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -31,6 +34,7 @@ def site_field(latitude_deg: float, longitude_deg: float, date: _dt.date,
     try:
         from pygeomag import GeoMag
     except ImportError:
+        log.warning("pygeomag is not installed: no field look-up")
         return None
     if not (-90.0 <= latitude_deg <= 90.0 and -180.0 <= longitude_deg <= 360.0):
         raise ValueError(f"latitude must be within ±90° and longitude within ±180°, "
@@ -38,6 +42,7 @@ def site_field(latitude_deg: float, longitude_deg: float, date: _dt.date,
     try:
         r = GeoMag().calculate(glat=latitude_deg, glon=longitude_deg, alt=altitude_km,
                                time=decimal_year(date), allow_date_outside_lifespan=True)
-    except Exception:  # the package's own zone warnings and errors: no value, not a crash
+    except Exception:  # noqa: BLE001 - the package's own zone warnings and errors: no value, not a crash
+        log.exception("geomagnetic model failed at %s, %s", latitude_deg, longitude_deg)
         return None
     return SiteField(total_field_nt=float(r.f), dip_deg=float(r.i), declination_deg=float(r.d), model="WMM")

@@ -71,7 +71,7 @@ def replay_to_session(rec: Recording, session_path: Path, controller: WorkflowCo
     for it in rec.items:
         if c.step != Step.CAPTURE:
             break
-        if it.kind == "frame":
+        if it.kind == "frame" and it.frame is not None:
             batch.append(it.frame)
             last_t = it.t
             if len(batch) >= BATCH:

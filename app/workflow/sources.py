@@ -10,7 +10,8 @@ a simulated probe to the planned attitude with the operator's usual imprecision.
 from __future__ import annotations
 
 import time
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 

@@ -8,20 +8,24 @@ and been joined, which is what the tests' no-thread-left fixture checks.
 
 from __future__ import annotations
 
+import logging
 import time
 import weakref
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from PySide6.QtCore import QThread, Signal
 
 from ..core.errors import SolveCancelled
 
+log = logging.getLogger(__name__)
+
 JobFn = Callable[[Callable[[float, str], None], Callable[[], bool]], Any]
 
-_LIVE: "weakref.WeakSet[Worker]" = weakref.WeakSet()
+_LIVE: weakref.WeakSet[Worker] = weakref.WeakSet()
 
 
-def live_workers() -> list["Worker"]:
+def live_workers() -> list[Worker]:
     """Workers started and not yet finished (should be empty between tests)."""
     return [w for w in list(_LIVE) if w.isRunning()]
 
@@ -62,7 +66,8 @@ class Worker(QThread):
             result = self._fn(self._progress, self.is_cancelled)
         except SolveCancelled:
             self.cancelled.emit()
-        except Exception as e:  # noqa: BLE001 - the owner decides what to show
+        except Exception as e:  # noqa: BLE001 - the owner decides what to show; the traceback goes to the log
+            log.exception("background job %s failed", getattr(self._fn, "__name__", self._fn))
             if self._cancel:
                 self.cancelled.emit()
             else:

@@ -141,18 +141,18 @@ def bench_solving(app: QApplication, tmp: Path, solves: int = 5) -> dict:
         done += ctl.calibration is not None
     el = time.monotonic() - t0
     probe.stop()
-    ok = done == solves
     ctl.shutdown()
     win.close()
     s = probe.stalls_ms()
     return {"case": "streaming 50 frames/s while the solver runs", "seconds": el, "max_stall_ms": float(s.max()),
-            "p99_stall_ms": float(np.percentile(s, 99)), "ticks": len(s),
+            "p99_stall_ms": float(np.percentile(s, 99)), "ticks": len(s), "complete": done == solves,
             "note": f"{done} of {solves} solves finished, {el / solves:.1f} s each (worker thread)"}
 
 
 def bench_replay(tmp: Path) -> dict:
-    from app import cli
     from simrec import make_recording
+
+    from app import cli
 
     rec = make_recording(tmp / "full.inclrec", seed=4)
     t0 = time.perf_counter()
@@ -182,13 +182,14 @@ def bench_probe_sim(tmp: Path, seed: int = 4) -> dict:
     import signal
     import subprocess
 
+    from test_wf_replay import _held_out_errors
+
     from app import cli
     from app.core.plan import calibration_plan
     from app.core.session import read_session
     from app.core.simulate import Bench, simulate_session
     from app.core.solver import solve
     from app.workflow.sources import StandOperator
-    from test_wf_replay import _held_out_errors
 
     py = [sys.executable, "-m", "app.cli"]
     sim = subprocess.Popen(py + ["probe-sim", "--tcp", "0", "--seed", str(seed)], cwd=ROOT, text=True,
@@ -251,7 +252,7 @@ def main(argv: list[str] | None = None) -> int:
     ok_all = True
     for r in rows:
         if r["ticks"]:
-            ok = r["max_stall_ms"] <= 50.0
+            ok = r["max_stall_ms"] <= 50.0 and r.get("complete", True)
             target = "≤50 ms"
         else:
             ok = r["seconds"] < 10.0 and "exit 0" in r["note"]

@@ -176,7 +176,7 @@ def run_family(family: str, n_probes: int, n_held: int, gradient: bool) -> tuple
 def run(families: list[str], n_probes: int, n_held: int, gradient: bool) -> int:
     ok = True
     summaries = {}
-    for k, fam in enumerate(families):
+    for fam in families:
         # the paper's (slow) gradient descent is the baseline on the standard family only
         good, summaries[fam] = run_family(fam, n_probes, n_held, gradient and fam == "standard")
         ok &= good

@@ -75,7 +75,7 @@ def test_apply_prints_angles_for_raw_frames(solved, tmp_path):
     assert r.returncode == 0, r.stderr
     got = list(csv.DictReader(io.StringIO(r.stdout)))
     assert list(got[0]) == ["zenith_deg", "azimuth_deg", "toolface_deg"] and len(got) == len(ver)
-    for row, p in zip(got, ver):
+    for row, p in zip(got, ver, strict=True):
         assert float(row["zenith_deg"]) == pytest.approx(p["reference"]["zenith_deg"], abs=0.08)
 
 

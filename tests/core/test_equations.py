@@ -57,7 +57,7 @@ class _D:
 def _circle_points():
     t = np.radians(np.arange(0, 360, 45))
     pts = []
-    for plane, ((ia, ib), ic) in PLANE_AXES.items():
+    for (ia, ib), _ic in PLANE_AXES.values():
         for a in t:
             v = np.zeros(3)
             v[ia], v[ib] = np.cos(a), np.sin(a)

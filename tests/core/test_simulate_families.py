@@ -50,9 +50,9 @@ def test_nonlinear_family_bends_before_and_after_the_axes_mix_with_coupling():
     t = Bench.random(4, "nonlinear").probe.accel
     assert t.pre_nl_pos is not None and t.coupling is not None and np.abs(t.coupling).max() <= 3e-4
     # different highest order in the two half-spaces of every axis
-    top = lambda c: [max([k for k, v in zip((2, 3, 4, 5), row) if v != 0], default=0) for row in c]  # noqa: E731
-    assert all(a != b for a, b in zip(top(t.nl_pos), top(t.nl_neg)))
-    assert all(a != b for a, b in zip(top(t.pre_nl_pos), top(t.pre_nl_neg)))
+    top = lambda c: [max([k for k, v in zip((2, 3, 4, 5), row, strict=True) if v != 0], default=0) for row in c]  # noqa: E731
+    assert all(a != b for a, b in zip(top(t.nl_pos), top(t.nl_neg), strict=True))
+    assert all(a != b for a, b in zip(top(t.pre_nl_pos), top(t.pre_nl_neg), strict=True))
     assert 0.001 < t.nonlinearity_max() < 0.01
 
 

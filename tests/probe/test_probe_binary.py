@@ -9,10 +9,11 @@ from __future__ import annotations
 import struct
 from functools import reduce
 
+from probe_helpers import Drain, wait_for
+
 from app.probe.frames import Frame, LinkState
 from app.probe.link import SerialLink
 from app.probe.protocol import Protocol, SequenceTracker
-from probe_helpers import Drain, wait_for
 
 SYNC = b"\xa5\x5a"
 BODY = struct.Struct("<H6hh")

@@ -8,6 +8,7 @@ import subprocess
 
 import pytest
 import serial
+from probe_helpers import Drain, wait_for
 
 from app.core.errors import InclicalError
 from app.probe.frames import LinkState
@@ -15,7 +16,6 @@ from app.probe.link import PortError, PortInfo, SerialLink, list_ports, open_por
 from app.probe.protocol import IncAsciiV1
 from app.probe.simport import SimPort
 from app.probe.simprobe import SimulatedProbe
-from probe_helpers import Drain, wait_for
 
 
 @pytest.fixture

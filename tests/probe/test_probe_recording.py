@@ -9,14 +9,20 @@ import sys
 import time
 
 import pytest
+from probe_helpers import wait_for
 
 from app.cli import main
 from app.core.errors import SessionError
 from app.probe.frames import Frame, LinkState
 from app.probe.protocol import IncAsciiV1
-from app.probe.recording import (RecordedEvent, RecordingWriter, ReplaySource, parse_recording,
-                                 read_recording, replay_items)
-from probe_helpers import wait_for
+from app.probe.recording import (
+    RecordedEvent,
+    RecordingWriter,
+    ReplaySource,
+    parse_recording,
+    read_recording,
+    replay_items,
+)
 
 HEADER = '{"format": "inclical.recording", "version": 1, "protocol": "INC ASCII v1", "probe": {}, "started_utc": "2026-12-13T00:00:00Z"}'
 

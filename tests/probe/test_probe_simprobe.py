@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from probe_helpers import Drain, wait_for
 
 from app.core import angles as ang
 from app.probe.frames import Frame, LinkState
 from app.probe.simprobe import Fault, SimulatedProbe, SimulatedProbeSource
 from app.probe.stability import nominal_angles
-from probe_helpers import Drain, wait_for
 
 
 def mean_angles(frames: list[Frame]) -> tuple:

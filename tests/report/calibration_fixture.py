@@ -15,7 +15,7 @@ OWN_SIGN_3 = ["|v|", "v^2·H(+v)", "v^2·H(-v)", "v^3·H(+v)", "v^3·H(-v)"]
 def _own_sign_curves(coef: list[list[float]]) -> dict:
     """N(v) along each axis for v ≥ 0 and v ≤ 0, from the own-sign degree-3 terms."""
     out = {}
-    for ax, c in zip("xyz", coef):
+    for ax, c in zip("xyz", coef, strict=True):
         halves = {}
         for half, v in (("positive", np.linspace(0, 1, 51)), ("negative", np.linspace(-1, 0, 51))):
             pos = v >= 0

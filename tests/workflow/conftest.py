@@ -9,10 +9,10 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 from pathlib import Path  # noqa: E402
 
 import pytest  # noqa: E402
+from wf_bench import Bench, details  # noqa: E402
 
 from app.workflow.controller import WorkflowController  # noqa: E402
 from app.workflow.sources import BenchSource  # noqa: E402
-from wf_bench import Bench, details  # noqa: E402
 
 
 @pytest.fixture

@@ -8,12 +8,12 @@ import time
 from types import SimpleNamespace
 
 import pytest
+from wf_bench import details
 
 from app.core.errors import SessionError, SolveCancelled
 from app.core.session import read_session
 from app.probe.frames import LinkState
 from app.workflow.controller import CaptureRefused, Step, WorkflowController
-from wf_bench import details
 
 
 def _file(b) -> dict:

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from simrec import make_recording
 
 from app import cli
 from app.core import angles as ang
@@ -16,7 +17,6 @@ from app.core.session import read_session
 from app.core.simulate import Bench, simulate_session
 from app.core.solver import solve
 from app.probe.simprobe import SimulatedProbe
-from simrec import make_recording
 
 
 @pytest.fixture(scope="module")

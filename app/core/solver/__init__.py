@@ -6,8 +6,8 @@ progress is reported through a callback and a cancel callable stops it between s
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from ..calibration import Calibration
 from ..session import Session

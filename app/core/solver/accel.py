@@ -7,7 +7,7 @@ Residuals are in units of g, so a perpendicular residual of 1e-4 is a 0.0057° t
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 

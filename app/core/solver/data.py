@@ -34,10 +34,10 @@ class SolveData:
     ver_raw: np.ndarray        # (V, 6) verification mean frames
     ver_ref: np.ndarray        # (V, 2) reference zenith (quadrant), limb azimuth
 
-    def subset(self, keep: np.ndarray) -> "SolveData":
+    def subset(self, keep: np.ndarray) -> SolveData:
         k = np.asarray(keep)
         return SolveData(
-            ids=[i for i, m in zip(self.ids, k) if m], stage=self.stage[k], plane=self.plane[k],
+            ids=[i for i, m in zip(self.ids, k, strict=True) if m], stage=self.stage[k], plane=self.plane[k],
             ra=self.ra[k], rm=self.rm[k], ref_az=self.ref_az[k], nominal=self.nominal[k], noise=self.noise[k],
             n_samples=self.n_samples[k], temp=self.temp[k], dip_deg=self.dip_deg,
             ver_ids=self.ver_ids, ver_raw=self.ver_raw, ver_ref=self.ver_ref)

@@ -71,7 +71,7 @@ def worst_position(per_position: dict[str, float], floor: float, sigma_mult: flo
 def per_position_max(labels: list[tuple[str, str]], resid: np.ndarray, kinds: set[str] | None = None
                      ) -> dict[str, float]:
     out: dict[str, float] = {}
-    for (pid, kind), r in zip(labels, resid):
+    for (pid, kind), r in zip(labels, resid, strict=True):
         if kinds is None or kind in kinds:
             out[pid] = max(out.get(pid, 0.0), abs(float(r)))
     return out

@@ -12,7 +12,7 @@ conventions.md (true magnetic azimuth = limb + Δα), so the residual of eq. 6 i
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 
@@ -141,12 +141,12 @@ def solve_gradient(d: SolveData, probe: dict, progress, cancel) -> Calibration:
     n_runs = len(Q_CHOICES) * len(NL_LIMITS)
     for qi, q in enumerate(Q_CHOICES):
         progress(0.05 + 0.9 * qi / len(Q_CHOICES), f"accelerometers (eq. 3–4), q = {q:g}")
-        xl, _ = descend(lambda p: _f0(p, d, lin, q), x0, _param_scale(lin, x0), LINEAR_ITER, cancel)
+        xl, _ = descend(lambda p, q=q: _f0(p, d, lin, q), x0, _param_scale(lin, x0), LINEAR_ITER, cancel)
         xa = np.zeros(lay.n_params)
         xa[:N_LINEAR] = xl
         free = np.zeros(lay.n_params, bool)
         free[N_LINEAR:] = True
-        _, snaps = descend(lambda p: _f0(p, d, lay, q), xa, _param_scale(lay, xa), max(NL_LIMITS), cancel, free,
+        _, snaps = descend(lambda p, q=q: _f0(p, d, lay, q), xa, _param_scale(lay, xa), max(NL_LIMITS), cancel, free,
                            checkpoints=NL_LIMITS)
         for li, xa_k in enumerate(snaps):
             progress(0.05 + 0.9 * (qi * len(NL_LIMITS) + li + 1) / n_runs, f"magnetometers (eq. 6), q = {q:g}")

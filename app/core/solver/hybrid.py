@@ -10,7 +10,7 @@
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 
@@ -70,7 +70,7 @@ def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict, cancel
         x, r, _ = select.fit_mag(dk, gk, cand, x0, band, cd, cancel, robust_scale=ROBUST_MAG)
         labels = mag.residual_labels(dk, band)
         rr = r[: len(labels)]
-        az_deg = {pid: abs(float(v)) / cd * 57.29578 for (pid, k), v in zip(labels, rr) if k == "azimuth"}
+        az_deg = {pid: abs(float(v)) / cd * 57.29578 for (pid, k), v in zip(labels, rr, strict=True) if k == "azimuth"}
         field = gates.per_position_max(labels, rr, {"total", "dip"})
         w_az = gates.worst_position(az_deg, tol["azimuth_outlier_floor_deg"], tol["outlier_sigma"])
         w_f = gates.worst_position(field, tol["mag_outlier_floor"], tol["outlier_sigma"])
@@ -161,8 +161,8 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
         "coupled_refinement": bool(use_joint),
         "selection": {
             "criterion": f"{select.N_FOLDS}-fold cross-validation over positions (held-out residual RMS)",
-            "accelerometer": [{"model": c.describe(), "cv_rms": s} for (s, _, _), c in zip(scores_a, accel_candidates)],
-            "magnetometer": [{"model": c.describe(), "cv_rms": s} for (s, _, _), c in zip(scores_m, mag_candidates)],
+            "accelerometer": [{"model": c.describe(), "cv_rms": s} for (s, _, _), c in zip(scores_a, accel_candidates, strict=True)],
+            "magnetometer": [{"model": c.describe(), "cv_rms": s} for (s, _, _), c in zip(scores_m, mag_candidates, strict=True)],
             "coupled": {"two_step_cv_rms": score_two, "joint_cv_rms": score_joint},
         },
         "azimuth_band_deg": list(ang.AZIMUTH_BAND_DEG),

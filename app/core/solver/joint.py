@@ -8,7 +8,7 @@ where cross-validation says it predicts held-out positions better.
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 
 from .. import angles as ang
@@ -9,6 +11,8 @@ from ..calibration import Calibration
 from ..model import TriadModel
 from . import gates, uncertainty
 from .data import PLANE_AXES, SolveData
+
+log = logging.getLogger(__name__)
 
 
 def _r(x: float | None, n: int = 6) -> float | None:
@@ -85,7 +89,8 @@ def finish(d: SolveData, used: set[str], probe: dict, am: TriadModel, mm: TriadM
                                         cov_full[np.ix_(idx, idx)], dip)
             unc["azimuth_offset_deg"] = float(np.sqrt(max(cov_full[na + nm, na + nm], 0.0)))
             unc["dip_deg"] = float(np.sqrt(max(cov_full[na + nm + 1, na + nm + 1], 0.0)))
-        except (np.linalg.LinAlgError, ValueError):
+        except (np.linalg.LinAlgError, ValueError) as e:
+            log.warning("no uncertainty: the covariance cannot be propagated (%s)", e)
             unc = {}
 
     ver = []

@@ -7,8 +7,8 @@ used is decided on positions held out of the fit — never on the fit residual i
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 

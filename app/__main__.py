@@ -1,0 +1,7 @@
+"""`python -m app`: the same program as the `inclical` console script."""
+
+import sys
+
+from app.cli import main
+
+sys.exit(main())
