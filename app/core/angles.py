@@ -15,6 +15,12 @@ VERTICAL_LIMIT_DEG = 0.05
 AZIMUTH_BAND_DEG = (6.5, 173.5)
 
 
+def in_azimuth_band(inclination_deg: ArrayLike) -> NDArray:
+    """True where the inclination lies strictly inside AZIMUTH_BAND_DEG (NaN: False)."""
+    i = np.asarray(inclination_deg, float)
+    return (i > AZIMUTH_BAND_DEG[0]) & (i < AZIMUTH_BAND_DEG[1])
+
+
 def tool_to_ned(inclination_deg: ArrayLike, azimuth_deg: ArrayLike, toolface_deg: ArrayLike) -> NDArray:
     """Rotation matrix C (…, 3, 3) with v_ned = C @ v_tool; columns are the tool axes in NED."""
     i = np.radians(np.asarray(inclination_deg, float))

@@ -16,29 +16,38 @@ from .. import SOFTWARE_NAME, __version__
 from . import angles as ang
 from .errors import SessionError, check_format
 from .model import TriadModel
+from .results import (Fit, GateFailure, Method, Noise, Reader, Temperature, Uncertainty,
+                      VerificationPoint)
 
 FORMAT = "inclical.calibration"
 VERSION = 1
 
 
+def utc_now() -> str:
+    """The current time as calibration.json writes it (ISO 8601, seconds, Z)."""
+    return _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
 @dataclass
 class Calibration:
-    probe: dict
+    """A solved calibration; the sections besides the coefficients are typed (results.py)."""
+
+    probe: dict[str, Any]
     accel: TriadModel
     mag: TriadModel
     azimuth_offset_deg: float
     dip_deg: float
-    method: dict = field(default_factory=dict)
-    fit: dict = field(default_factory=dict)
-    uncertainty: dict = field(default_factory=dict)
-    verification: list = field(default_factory=list)
-    gate_failures: list = field(default_factory=list)   # GateFailure
-    warnings: list = field(default_factory=list)
-    temperature: dict = field(default_factory=dict)
-    noise: dict = field(default_factory=dict)
-    session: dict = field(default_factory=dict)
+    method: Method
+    fit: Fit
+    noise: Noise
+    uncertainty: Uncertainty | None = None      # None: no covariance (the paper's baseline)
+    verification: tuple[VerificationPoint, ...] = ()
+    gate_failures: tuple[GateFailure, ...] = ()
+    warnings: tuple[str, ...] = ()
+    temperature: Temperature | None = None      # None: the session has no temperature readings
+    session: dict[str, Any] = field(default_factory=dict)
     session_sha256: str = ""
-    created_utc: str = field(default_factory=lambda: _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ"))
+    created_utc: str = field(default_factory=utc_now)
 
     @property
     def accepted(self) -> bool:
@@ -54,29 +63,29 @@ class Calibration:
         g, b = self.vectors(raw)
         return ang.angles(g, b)
 
-    def nonlinearity_curves(self) -> dict:
+    def nonlinearity_curves(self) -> dict[str, Any]:
         return {"accelerometer": self.accel.nonlinearity_curves(), "magnetometer": self.mag.nonlinearity_curves()}
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         return {
             "format": FORMAT,
             "version": VERSION,
             "accepted": self.accepted,
-            "gate_failures": [f.to_json() if hasattr(f, "to_json") else f for f in self.gate_failures],
+            "gate_failures": [f.to_json() for f in self.gate_failures],
             "warnings": list(self.warnings),
             "probe": self.probe,
             "session": self.session,
             "created_utc": self.created_utc,
-            "method": self.method,
+            "method": self.method.to_json(),
             "accelerometer": self.accel.to_json(),
             "magnetometer": self.mag.to_json(),
             "azimuth_offset_deg": self.azimuth_offset_deg,
             "dip_deg": self.dip_deg,
-            "fit": self.fit,
-            "uncertainty": self.uncertainty,
-            "verification": self.verification,
-            "temperature": self.temperature,
-            "noise": self.noise,
+            "fit": self.fit.to_json(),
+            "uncertainty": self.uncertainty.to_json() if self.uncertainty is not None else {},
+            "verification": [v.to_json() for v in self.verification],
+            "temperature": self.temperature.to_json() if self.temperature is not None else {},
+            "noise": self.noise.to_json(),
             "curves": self.nonlinearity_curves(),
             "session_sha256": self.session_sha256,
             "software": {"name": SOFTWARE_NAME, "version": __version__},
@@ -104,11 +113,14 @@ class Calibration:
                 triads[key] = TriadModel.from_json(t)
             except (ValueError, KeyError, TypeError) as e:
                 raise SessionError(file, f"{key}.nonlinearity", f"malformed ({e})") from None
-        off = d.get("azimuth_offset_deg", 0.0)
+        r = Reader(d, "", file)
         return cls(probe=d.get("probe", {}), accel=triads["accelerometer"], mag=triads["magnetometer"],
-                   azimuth_offset_deg=float(off or 0.0), dip_deg=float(d.get("dip_deg") or 0.0),
-                   method=d.get("method", {}), fit=d.get("fit", {}), uncertainty=d.get("uncertainty", {}),
-                   verification=d.get("verification", []),
-                   gate_failures=list(d.get("gate_failures", [])), warnings=d.get("warnings", []),
-                   temperature=d.get("temperature", {}), noise=d.get("noise", {}), session=d.get("session", {}),
-                   session_sha256=d.get("session_sha256", ""), created_utc=d.get("created_utc", ""))
+                   azimuth_offset_deg=r.number("azimuth_offset_deg"), dip_deg=r.number("dip_deg"),
+                   method=Method.from_json(r.sub("method")), fit=Fit.from_json(r.sub("fit")),
+                   noise=Noise.from_json(r.sub("noise")),
+                   uncertainty=Uncertainty.from_json(r.sub("uncertainty")),
+                   verification=tuple(VerificationPoint.from_json(v) for v in r.items("verification")),
+                   gate_failures=tuple(GateFailure.from_json(g) for g in r.items("gate_failures")),
+                   warnings=r.texts("warnings"), temperature=Temperature.from_json(r.sub("temperature")),
+                   session=d.get("session", {}), session_sha256=d.get("session_sha256", ""),
+                   created_utc=d.get("created_utc", ""))

@@ -168,14 +168,6 @@ class TriadModel:
         raw = np.atleast_2d(np.asarray(raw, float))
         return apply_batch(self.params, raw, self.layout)[0]
 
-    def with_layout(self, layout: Layout) -> TriadModel:
-        """The same linear part under another nonlinearity layout (terms start at zero)."""
-        p = np.zeros(layout.n_params)
-        p[:N_LINEAR] = self.params[:N_LINEAR]
-        if layout == self.layout:
-            p = self.params.copy()
-        return TriadModel(layout, p)
-
     def nonlinearity_curves(self, n: int = 101) -> dict:
         """N(v) of each axis along its own projection, per half-space of the switching axis.
 

@@ -99,6 +99,10 @@ def calibration_plan(stage1_limb_deg: float = DEFAULT_STAGE1_AZIMUTH_DEG) -> lis
     return s1 + [stage2_position(k) for k in range(24)]
 
 
+#: how many positions the calibration itself takes (stage 1 and stage 2)
+N_CALIBRATION_POSITIONS = len(calibration_plan())
+
+
 def verification_plan(count: int | None = None) -> list[PlannedPosition]:
     n = len(VERIFICATION_ATTITUDES) if count is None else min(count, len(VERIFICATION_ATTITUDES))
     return [verification_position(k) for k in range(n)]

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 from PySide6.QtCore import QCoreApplication, QObject, QTimer, Signal
 
+from ..core import angles as ang
 from ..core.errors import SessionError, SolveError
 from ..core.plan import (
     DEFAULT_STAGE1_AZIMUTH_DEG,
@@ -151,7 +152,7 @@ class LiveReadout:
 
     @property
     def vertical(self) -> bool:
-        return not (6.5 < self.zenith_deg < 173.5) if np.isfinite(self.zenith_deg) else True
+        return not bool(ang.in_azimuth_band(self.zenith_deg))
 
 
 def _utc_now() -> _dt.datetime:

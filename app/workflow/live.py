@@ -68,18 +68,3 @@ def rough_attitude(raw: np.ndarray) -> tuple[float, float, float]:
     """(zenith, magnetic azimuth, toolface) in degrees from one raw frame, uncalibrated."""
     g, b = rough_vectors(np.asarray(raw, float).reshape(6))
     return float(ang.inclination(g)), float(ang.azimuth(g, b)), float(ang.toolface(g))
-
-
-def expected_vectors(zenith_deg: float, azimuth_deg: float, toolface_deg: float,
-                     dip_deg: float) -> tuple[np.ndarray, np.ndarray]:
-    """Unit g and b the probe should see at an attitude (magnetic azimuth)."""
-    g, b = ang.vectors_from_angles(zenith_deg, azimuth_deg, toolface_deg, dip_deg)
-    return np.asarray(g), np.asarray(b)
-
-
-def angle_between(u: np.ndarray, v: np.ndarray) -> float:
-    """Angle in degrees between two vectors."""
-    u = np.asarray(u, float)
-    v = np.asarray(v, float)
-    c = float(np.dot(u, v) / (np.linalg.norm(u) * np.linalg.norm(v)))
-    return float(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))

@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from ..core.errors import SessionError
-from ..core.plan import STAGE_ACCEL, STAGE_MAG
+from ..core.plan import N_CALIBRATION_POSITIONS, STAGE_ACCEL, STAGE_MAG
 from ..probe.frames import Frame, LinkState
 from .controller import CaptureRefused, SessionDetails, Step, WorkflowController
 from .recfile import Recording, read_recording
@@ -90,9 +90,9 @@ def replay_to_session(rec: Recording, session_path: Path, controller: WorkflowCo
     c.feed(batch)
     missing = c.missing((STAGE_ACCEL, STAGE_MAG))
     if missing:
-        n_done = 48 - len(missing)
+        n_done = N_CALIBRATION_POSITIONS - len(missing)
         where = (f"{rec.path}: the recording ends at t={last_t:.1f} s (line {rec.last_line}) with "
-                 f"{n_done} of 48 calibration positions captured; next missing: {missing[0]}")
+                 f"{n_done} of {N_CALIBRATION_POSITIONS} calibration positions captured; next missing: {missing[0]}")
         return c, where
     return c, None
 

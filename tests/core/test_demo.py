@@ -18,4 +18,6 @@ def test_demo_session_matches_the_simulator():
 def test_demo_session_calibrates():
     cal = solve(read_session(DEMO))
     assert cal.accepted
-    assert max(abs(v["error"]["zenith_deg"]) for v in cal.verification) < 0.05
+    errors = [v.zenith_error_deg for v in cal.verification]
+    assert errors and None not in errors  # every demo verification position has a zenith reference
+    assert max(abs(e) for e in errors if e is not None) < 0.05

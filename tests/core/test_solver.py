@@ -65,11 +65,11 @@ def test_recovered_coefficients_map_the_truth(solved):
 
 def test_verification_and_uncertainty_are_reported(solved):
     _, session, _, cal, progress = solved
-    assert [v["id"] for v in cal.verification] == [p.id for p in session.by_stage("verification")]
-    ez = [abs(v["error"]["zenith_deg"]) for v in cal.verification]
-    assert max(ez) < 0.08
+    assert [v.id for v in cal.verification] == [p.id for p in session.by_stage("verification")]
+    ez = [abs(v.zenith_error_deg) for v in cal.verification if v.zenith_error_deg is not None]
+    assert len(ez) == len(cal.verification) and max(ez) < 0.08
     u = cal.uncertainty
-    assert 0 < u["zenith_deg"]["max"] < 0.05 and 0 < u["azimuth_deg"]["max"] < 0.2
+    assert u is not None and 0 < u.zenith_deg.max < 0.05 and 0 < u.azimuth_deg.max < 0.2
     fr = [f for f, _ in progress]
     assert fr == sorted(fr) and fr[-1] == 1.0
 
@@ -81,6 +81,10 @@ def test_json_round_trip_gives_the_same_angles(solved):
     raw = session.means()
     back = Calibration.from_json(cal.to_json())
     np.testing.assert_allclose(np.nan_to_num(back.angles(raw)), np.nan_to_num(cal.angles(raw)), atol=1e-9)
+    # the typed sections read back as they were written: one codec each way
+    assert back.to_json() == cal.to_json()
+    assert (back.fit, back.method, back.uncertainty, back.verification) == (
+        cal.fit, cal.method, cal.uncertainty, cal.verification)
 
 
 def test_nonlinearity_improves_on_the_linear_model():
@@ -105,7 +109,7 @@ def test_a_position_at_the_wrong_toolface_mark_is_named():
     cal = solve(session)
     assert not cal.accepted
     assert any("A1-3" in f.positions and "A1-3" in f.message for f in cal.gate_failures)
-    assert [r for r in cal.fit["positions"] if r["id"] == "A1-3"][0]["suspect"]
+    assert [r for r in cal.fit.positions if r.id == "A1-3"][0].suspect
 
 
 def test_a_position_at_the_wrong_limb_azimuth_is_named():
@@ -115,7 +119,7 @@ def test_a_position_at_the_wrong_limb_azimuth_is_named():
     _misplace(session, "M-13", reference={**p.reference, "azimuth_deg": p.reference["azimuth_deg"] + 90.0})
     cal = solve(session)
     assert not cal.accepted
-    assert [f.positions for f in cal.gate_failures] == [["M-13"]]
+    assert [f.positions for f in cal.gate_failures] == [("M-13",)]
     assert "azimuth" in cal.gate_failures[0].message
 
 
@@ -149,6 +153,7 @@ def test_paper_gradient_baseline_runs_and_calibrates(monkeypatch):
     bench = Bench.random(28)
     session, _ = simulate_session(28, bench=bench)
     cal = solve(session, SolveOptions(solver="gradient"))
-    assert cal.method["name"] == "paper-gradient" and cal.method["accelerometer"]["form"] == "paper"
+    assert cal.method.name == "paper-gradient" and cal.method.accelerometer.form == "paper"
+    assert cal.uncertainty is None  # the baseline has no covariance: no uncertainty, deliberately
     ez, ea, _ = _max_errors(cal, *_held_out(bench, 60, 2))
     assert ez < 0.5 and ea < 10  # far from ours, but a calibration (uncalibrated is ~2° / ~20°)

@@ -14,6 +14,7 @@ import numpy as np
 from ..model import Layout, apply_batch
 from . import lsq
 from .data import PLANE_AXES, SolveData, nominal_vectors
+from .params import TriadSlices
 
 
 def _plane_index(d: SolveData) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -47,9 +48,10 @@ def residuals(params: np.ndarray, d: SolveData, layout: Layout) -> np.ndarray:
 
 
 def steps(layout: Layout, x: np.ndarray) -> np.ndarray:
-    s = np.full(layout.n_params, 1e-7)
-    s[0:3] = 1e-3
-    s[3:6] = np.maximum(np.abs(x[3:6]), 1.0) * 1e-7
+    sl = TriadSlices(layout)
+    s = np.full(sl.size, 1e-7)
+    s[sl.bias] = 1e-3
+    s[sl.scale] = np.maximum(np.abs(x[sl.scale]), 1.0) * 1e-7
     return s
 
 

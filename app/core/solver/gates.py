@@ -8,10 +8,11 @@ the fit, and the search repeated. Limits live in resources/tolerances.json.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+from ..results import GateFailure
 
 _TOL_FILE = Path(__file__).resolve().parents[3] / "resources" / "tolerances.json"
 
@@ -29,6 +30,9 @@ DEFAULT_TOLERANCES = {
 }
 
 
+__all__ = ["GateFailure", "tolerances", "robust_sigma", "worst_position", "per_position_max"]
+
+
 def tolerances() -> dict:
     tol = dict(DEFAULT_TOLERANCES)
     try:
@@ -36,16 +40,6 @@ def tolerances() -> dict:
     except (OSError, ValueError):
         pass
     return tol
-
-
-@dataclass
-class GateFailure:
-    gate: str
-    message: str
-    positions: list[str] = field(default_factory=list)
-
-    def to_json(self) -> dict:
-        return {"gate": self.gate, "message": self.message, "positions": list(self.positions)}
 
 
 def robust_sigma(r: np.ndarray) -> float:

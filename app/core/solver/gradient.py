@@ -19,10 +19,12 @@ import numpy as np
 from .. import angles as ang
 from ..calibration import Calibration
 from ..errors import SolveCancelled
-from ..model import N_LINEAR, Layout, TriadModel, apply_batch
+from ..model import Layout, TriadModel, apply_batch
+from ..results import GradientTrial, Method, Selection, TriadMethod
 from . import accel, gates, mag
 from .data import PLANE_AXES, SolveData
-from .report import finish
+from .params import MagSlices, TriadSlices
+from .report import Solution, finish
 
 #: the paper leaves q open; it is chosen here, like the iteration limits, by the azimuth misfit.
 #: (With q near 0.5 the squared perpendicular term is negligible beside the absolute norm term
@@ -98,32 +100,40 @@ def _fs(p: np.ndarray, d: SolveData) -> np.ndarray:
     return np.sum(np.abs(np.sum(v**2, -1) - 1), 1)
 
 
+def _mag_slices(layout: Layout) -> MagSlices:
+    """The paper fits Δα beside the magnetometer coefficients, not the dip."""
+    return MagSlices.of(layout, fits_dip=False)
+
+
 def _falpha(p: np.ndarray, g: np.ndarray, d: SolveData, layout: Layout, band: np.ndarray) -> np.ndarray:
     """Fα = Σ (α − α′ − Δα)² in degrees² over the positions inside the azimuth band (eq. 6)."""
-    b = apply_batch(p[:, :-1], d.rm[band], layout)
+    sl = _mag_slices(layout)
+    b = apply_batch(p[:, sl.triad.all], d.rm[band], layout)
     az = ang.azimuth(np.broadcast_to(g[band], b.shape), b)
-    return np.sum(ang.wrap180(d.ref_az[band][None] - az + p[:, -1:]) ** 2, 1)
+    return np.sum(ang.wrap180(d.ref_az[band][None] - az + p[:, sl.dalpha, None]) ** 2, 1)
 
 
 def _param_scale(layout: Layout, x: np.ndarray) -> np.ndarray:
-    s = np.full(layout.n_params, 1e-3)
-    s[0:3] = np.abs(x[3:6])
-    s[3:6] = np.abs(x[3:6])
-    s[6:12] = 1.0
+    sl = TriadSlices(layout)
+    s = np.full(sl.size, 1e-3)
+    s[sl.bias] = np.abs(x[sl.scale])
+    s[sl.scale] = np.abs(x[sl.scale])
+    s[sl.nonorthogonality] = 1.0
     return s
 
 
 def _mag_fit(d: SolveData, g: np.ndarray, cancel) -> tuple[np.ndarray, float, np.ndarray]:
     lay = Layout("paper", NL_DEGREE)
+    sl = _mag_slices(lay)
     band = mag.band_mask(g)
     lo, hi = d.rm.min(0), d.rm.max(0)
-    x = np.zeros(lay.n_params + 1)
-    x[0:3] = (lo + hi) / 2
-    x[3:6] = (hi - lo) / 2
-    sc = np.concatenate([_param_scale(lay, x[:-1]), [1.0]])
+    x = np.zeros(sl.size)
+    x[sl.triad.bias] = (lo + hi) / 2
+    x[sl.triad.scale] = (hi - lo) / 2
+    sc = sl.pack(_param_scale(lay, x[sl.triad.all]), 1.0)
     f = lambda p: _falpha(p, g, d, lay, band)  # noqa: E731
     free = np.ones_like(x, bool)
-    free[N_LINEAR:-1] = False
+    free[sl.triad.nonlinearity] = False
     x, _ = descend(f, x, sc, MAG_ITER[0], cancel, free)                  # linear terms and Δα
     x, _ = descend(f, x, sc, MAG_ITER[1], cancel)                        # then everything
     return x, float(f(x[None])[0]), band
@@ -142,35 +152,37 @@ def solve_gradient(d: SolveData, probe: dict, progress, cancel) -> Calibration:
     for qi, q in enumerate(Q_CHOICES):
         progress(0.05 + 0.9 * qi / len(Q_CHOICES), f"accelerometers (eq. 3–4), q = {q:g}")
         xl, _ = descend(lambda p, q=q: _f0(p, d, lin, q), x0, _param_scale(lin, x0), LINEAR_ITER, cancel)
-        xa = np.zeros(lay.n_params)
-        xa[:N_LINEAR] = xl
-        free = np.zeros(lay.n_params, bool)
-        free[N_LINEAR:] = True
+        sa = TriadSlices(lay)
+        xa = np.zeros(sa.size)
+        xa[sa.linear] = xl
+        free = np.zeros(sa.size, bool)
+        free[sa.nonlinearity] = True
         _, snaps = descend(lambda p, q=q: _f0(p, d, lay, q), xa, _param_scale(lay, xa), max(NL_LIMITS), cancel, free,
                            checkpoints=NL_LIMITS)
         for li, xa_k in enumerate(snaps):
             progress(0.05 + 0.9 * (qi * len(NL_LIMITS) + li + 1) / n_runs, f"magnetometers (eq. 6), q = {q:g}")
             g = apply_batch(xa_k, d.ra, lay)[0]
             xm, fa, _ = _mag_fit(d, g, cancel)
-            trials.append({"q": q, "nonlinearity_iterations": NL_LIMITS[li], "F_alpha_deg2": fa})
+            trials.append(GradientTrial(q, NL_LIMITS[li], fa))
             if best is None or fa < best[0]:
                 best = (fa, xa_k, xm, q, NL_LIMITS[li])
     fa, xa, xm, q, limit = best
-    method = {
-        "name": "paper-gradient",
-        "solver": "steepest descent with backtracking line search on the absolute criteria (eq. 1, 3-4, 6)",
-        "accelerometer": {"form": "paper", "degree": NL_DEGREE, "ridge": 0.0, "terms": lay.term_names, "q": q,
-                          "nonlinearity_iterations": limit},
-        "magnetometer": {"form": "paper", "degree": NL_DEGREE, "ridge": 0.0, "terms": lay.term_names},
-        "coupled_refinement": False,
-        "selection": {"criterion": "q and the nonlinearity iteration limit by the azimuth misfit Fα",
-                      "trials": trials},
-        "azimuth_band_deg": list(ang.AZIMUTH_BAND_DEG),
-    }
+    terms = tuple(lay.term_names)
+    method = Method(
+        name="paper-gradient",
+        solver="steepest descent with backtracking line search on the absolute criteria (eq. 1, 3-4, 6)",
+        accelerometer=TriadMethod("paper", NL_DEGREE, 0.0, terms, q=q, nonlinearity_iterations=limit),
+        magnetometer=TriadMethod("paper", NL_DEGREE, 0.0, terms),
+        coupled_refinement=False,
+        selection=Selection("q and the nonlinearity iteration limit by the azimuth misfit Fα", trials=tuple(trials)),
+        azimuth_band_deg=ang.AZIMUTH_BAND_DEG,
+    )
+    sm = _mag_slices(lay)
     g = apply_batch(xa, d.ra, lay)[0]
-    b = apply_batch(xm[:-1], d.rm, lay)[0]
+    b = apply_batch(xm[sm.triad.all], d.rm, lay)[0]
     dip = float(np.median(ang.dip(g, b)))
-    cal = finish(d, set(d.ids), probe, TriadModel(lay, xa), TriadModel(lay, xm[:-1]), float(xm[-1]), dip,
-                 method, None, lay.n_params, [], tol, np.cos(np.radians(dip)))
+    sol = Solution(accel=TriadModel(lay, xa), mag=TriadModel(lay, xm[sm.triad.all]), dalpha_deg=float(xm[sm.dalpha]),
+                   dip_deg=dip, method=method, used=frozenset(d.ids), cos_dip0=float(np.cos(np.radians(dip))))
+    cal = finish(d, sol, probe, tol)
     progress(1.0, "done")
     return cal

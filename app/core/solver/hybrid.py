@@ -17,10 +17,12 @@ import numpy as np
 from .. import angles as ang
 from ..calibration import Calibration
 from ..errors import SolveError
+from ..results import CandidateScore, CoupledScores, GateFailure, Method, Selection
 from ..model import Layout, TriadModel, apply_batch
 from . import accel, gates, joint, lsq, mag, select
 from .data import SolveData
-from .report import finish
+from .params import JointSlices, MagSlices, TriadSlices
+from .report import Solution, finish
 
 Progress = Callable[[float, str], None]
 #: residual sizes beyond which the preliminary fits stop listening (Cauchy loss): a
@@ -47,10 +49,10 @@ def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[gate
         if worst is None:
             return d, failures
         pid, val = worst
-        failures.append(gates.GateFailure(
+        failures.append(GateFailure(
             "misplaced position",
             f"{pid} does not fit its plane: residual {val:.2e} g ({np.degrees(val):.2f}°) — "
-            "probably set at the wrong toolface mark or zenith; redo it", [pid]))
+            "probably set at the wrong toolface mark or zenith; redo it", (pid,)))
         d = d.subset(np.array([i != pid for i in d.ids]))
     raise SolveError("misplaced positions", "too many positions do not fit their planes: "
                      + ", ".join(f.positions[0] for f in failures), [f.positions[0] for f in failures])
@@ -70,7 +72,7 @@ def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict, cancel
         x, r, _ = select.fit_mag(dk, gk, cand, x0, band, cd, cancel, robust_scale=ROBUST_MAG)
         labels = mag.residual_labels(dk, band)
         rr = r[: len(labels)]
-        az_deg = {pid: abs(float(v)) / cd * 57.29578 for (pid, k), v in zip(labels, rr, strict=True) if k == "azimuth"}
+        az_deg = {pid: float(np.degrees(abs(float(v)) / cd)) for (pid, k), v in zip(labels, rr, strict=True) if k == "azimuth"}
         field = gates.per_position_max(labels, rr, {"total", "dip"})
         w_az = gates.worst_position(az_deg, tol["azimuth_outlier_floor_deg"], tol["outlier_sigma"])
         w_f = gates.worst_position(field, tol["mag_outlier_floor"], tol["outlier_sigma"])
@@ -84,7 +86,7 @@ def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict, cancel
             pid, val = w_f
             msg = (f"{pid}: field magnitude or dip off by {val:.2e} — a magnetic object near the stand "
                    "or a wrong position; redo it")
-        failures.append(gates.GateFailure("misplaced position", msg, [pid]))
+        failures.append(GateFailure("misplaced position", msg, (pid,)))
         keep &= np.array([i != pid for i in d.ids])
     raise SolveError("misplaced positions", "too many positions disagree with the limb: "
                      + ", ".join(f.positions[0] for f in failures), [f.positions[0] for f in failures])
@@ -98,7 +100,7 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
     d_full = d
     progress(0.02, "initial solution")
     x_init = accel.initial_solution(d, cancel)
-    if not np.all(np.isfinite(x_init)) or np.any(np.abs(x_init[3:6]) < 1.0):
+    if not np.all(np.isfinite(x_init)) or np.any(np.abs(x_init[TriadSlices(Layout()).scale]) < 1.0):
         raise SolveError("initial solution", "the stage-1 positions do not span the accelerometer axes "
                          "(did the probe move between positions?)")
     d, failures = _prelim_accel(d, tol, cancel)
@@ -145,31 +147,31 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
         xa, xm, r, jac = joint.fit(d, ca, cm, xa, xm, band, cd, cancel)
         cov_full = lsq.covariance(jac, r)
     else:
-        def fun(p):
+        def fun(p: np.ndarray) -> np.ndarray:
             return joint.residuals(p, d, ca, cm, band, cd)
-        x = np.concatenate([xa, xm])
-        step = np.concatenate([accel.steps(ca.layout, xa), mag.steps(cm.layout, xm)])
+        js = JointSlices.of(ca.layout, cm.layout)
+        x = js.pack(xa, xm)
+        step = js.pack(accel.steps(ca.layout, xa), mag.steps(cm.layout, xm))
         jac = lsq.jacobian(fun, x, step)
         r = fun(x[None])[0]
         cov_full = lsq.covariance(jac, r)
 
-    method = {
-        "name": "hybrid",
-        "solver": "Levenberg–Marquardt least squares on signed residuals, batched finite-difference Jacobian",
-        "accelerometer": {**ca.to_json(), "terms": ca.layout.term_names},
-        "magnetometer": {**cm.to_json(), "terms": cm.layout.term_names},
-        "coupled_refinement": bool(use_joint),
-        "selection": {
-            "criterion": f"{select.N_FOLDS}-fold cross-validation over positions (held-out residual RMS)",
-            "accelerometer": [{"model": c.describe(), "cv_rms": s} for (s, _, _), c in zip(scores_a, accel_candidates, strict=True)],
-            "magnetometer": [{"model": c.describe(), "cv_rms": s} for (s, _, _), c in zip(scores_m, mag_candidates, strict=True)],
-            "coupled": {"two_step_cv_rms": score_two, "joint_cv_rms": score_joint},
-        },
-        "azimuth_band_deg": list(ang.AZIMUTH_BAND_DEG),
-    }
+    method = Method(
+        name="hybrid",
+        solver="Levenberg–Marquardt least squares on signed residuals, batched finite-difference Jacobian",
+        accelerometer=ca.method(), magnetometer=cm.method(), coupled_refinement=bool(use_joint),
+        selection=Selection(
+            criterion=f"{select.N_FOLDS}-fold cross-validation over positions (held-out residual RMS)",
+            accelerometer=tuple(CandidateScore(c.describe(), s) for (s, _, _), c in zip(scores_a, accel_candidates, strict=True)),
+            magnetometer=tuple(CandidateScore(c.describe(), s) for (s, _, _), c in zip(scores_m, mag_candidates, strict=True)),
+            coupled=CoupledScores(score_two, score_joint)),
+        azimuth_band_deg=ang.AZIMUTH_BAND_DEG,
+    )
     progress(0.95, "fit report")
-    na = ca.layout.n_params
-    cal = finish(d_full, set(d.ids), probe, TriadModel(ca.layout, xa), TriadModel(cm.layout, xm[:-2]), float(xm[-2]),
-                 float(xm[-1]), method, cov_full, na, failures, tol, cd)
+    ms = MagSlices.of(cm.layout)
+    sol = Solution(accel=TriadModel(ca.layout, xa), mag=TriadModel(cm.layout, xm[ms.triad.all]),
+                   dalpha_deg=float(xm[ms.dalpha]), dip_deg=float(xm[ms.dip]), method=method,
+                   used=frozenset(d.ids), failures=tuple(failures), cos_dip0=cd, covariance=cov_full)
+    cal = finish(d_full, sol, probe, tol)
     progress(1.0, "done")
     return cal

@@ -12,36 +12,36 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ..model import N_LINEAR, apply_batch
+from ..model import apply_batch
 from . import accel, lsq, mag
 from .data import SolveData
+from .params import JointSlices
 from .select import Candidate, folds
 
 
 def residuals(p: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float,
               mag_weight: float = 1.0) -> np.ndarray:
     p = np.atleast_2d(p)
-    na = ca.layout.n_params
-    pa, pm = p[:, :na], p[:, na:]
-    g = apply_batch(pa, d.ra, ca.layout)
+    js = JointSlices.of(ca.layout, cm.layout)
+    g = apply_batch(p[:, js.accel.all], d.ra, ca.layout)
     ra = accel.residuals_from_vectors(g, d)
-    rm = mag.residuals(pm, g, d, cm.layout, band, cos_dip0) * mag_weight
+    rm = mag.residuals(p[:, js.mag_vector], g, d, cm.layout, band, cos_dip0) * mag_weight
     parts = [ra, rm]
     if ca.layout.n_terms:
-        parts.append(ca.ridge * pa[:, N_LINEAR:])
+        parts.append(ca.ridge * p[:, js.accel.nonlinearity])
     if cm.layout.n_terms:
-        parts.append(cm.ridge * pm[:, N_LINEAR:cm.layout.n_params])
+        parts.append(cm.ridge * p[:, js.mag.triad.nonlinearity])
     return np.concatenate(parts, 1)
 
 
 def fit(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarray, band: np.ndarray,
         cos_dip0: float, cancel: Callable[[], bool] | None = None, max_nfev: int = 60
         ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    x0 = np.concatenate([xa, xm])
-    step = np.concatenate([accel.steps(ca.layout, xa), mag.steps(cm.layout, xm)])
+    js = JointSlices.of(ca.layout, cm.layout)
+    x0 = js.pack(xa, xm)
+    step = js.pack(accel.steps(ca.layout, xa), mag.steps(cm.layout, xm))
     x, r, j = lsq.fit(lambda p: residuals(p, d, ca, cm, band, cos_dip0), x0, step, cancel, max_nfev)
-    na = ca.layout.n_params
-    return x[:na], x[na:], r, j
+    return x[js.accel.all], x[js.mag_vector], r, j
 
 
 def heldout_scores(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarray,

@@ -15,12 +15,11 @@ from .. import angles as ang
 from ..model import Layout, apply_batch
 from .accel import linear_from_map, map_fit
 from .data import SolveData, nominal_vectors
+from .params import MagSlices, TriadSlices
 
 
 def band_mask(g: np.ndarray) -> np.ndarray:
-    inc = ang.inclination(g)
-    lo, hi = ang.AZIMUTH_BAND_DEG
-    return (inc > lo) & (inc < hi)
+    return ang.in_azimuth_band(ang.inclination(g))
 
 
 def residuals_from_vectors(b: np.ndarray, g: np.ndarray, d: SolveData, dalpha: np.ndarray, dip: np.ndarray,
@@ -41,21 +40,23 @@ def residual_labels(d: SolveData, band: np.ndarray) -> list[tuple[str, str]]:
 
 
 def n_params(layout: Layout) -> int:
-    return layout.n_params + 2
+    return MagSlices.of(layout).size
 
 
 def residuals(params: np.ndarray, g: np.ndarray, d: SolveData, layout: Layout, band: np.ndarray,
               cos_dip0: float) -> np.ndarray:
     p = np.atleast_2d(params)
-    b = apply_batch(p[:, : layout.n_params], d.rm, layout)
-    return residuals_from_vectors(b, g, d, p[:, -2], p[:, -1], band, cos_dip0)
+    sl = MagSlices.of(layout)
+    b = apply_batch(p[:, sl.triad.all], d.rm, layout)
+    return residuals_from_vectors(b, g, d, p[:, sl.dalpha], p[:, sl.dip], band, cos_dip0)
 
 
 def steps(layout: Layout, x: np.ndarray) -> np.ndarray:
-    s = np.full(n_params(layout), 1e-7)
-    s[0:3] = 1e-3
-    s[3:6] = np.maximum(np.abs(x[3:6]), 1.0) * 1e-7
-    s[-2:] = 1e-5
+    sl = MagSlices.of(layout)
+    s = np.full(sl.size, 1e-7)
+    s[sl.triad.bias] = 1e-3
+    s[sl.triad.scale] = np.maximum(np.abs(x[sl.triad.scale]), 1.0) * 1e-7
+    s[sl.angles] = 1e-5
     return s
 
 
@@ -66,5 +67,4 @@ def initial(d: SolveData, g: np.ndarray, dip0: float) -> np.ndarray:
     inc, tf = ang.inclination(g), ang.toolface(g)
     _, b_att = ang.vectors_from_angles(inc, d.ref_az, tf, dip0)
     bias, s = map_fit(d.rm, b_att)
-    x = linear_from_map(bias, s)
-    return np.concatenate([x, [0.0, dip0]])
+    return MagSlices(TriadSlices(Layout())).pack(linear_from_map(bias, s), 0.0, dip0)

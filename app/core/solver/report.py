@@ -3,14 +3,19 @@
 from __future__ import annotations
 
 import logging
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from .. import angles as ang
 from ..calibration import Calibration
 from ..model import TriadModel
-from . import gates, uncertainty
+from ..results import (AccelFit, Fit, FitPosition, GateFailure, MagFit, Method, Noise, Spread, Temperature,
+                       Uncertainty, VerificationPoint)
+from . import uncertainty
 from .data import PLANE_AXES, SolveData
+from .params import JointSlices
 
 log = logging.getLogger(__name__)
 
@@ -19,9 +24,34 @@ def _r(x: float | None, n: int = 6) -> float | None:
     return None if x is None or not np.isfinite(x) else round(float(x), n)
 
 
-def finish(d: SolveData, used: set[str], probe: dict, am: TriadModel, mm: TriadModel, dalpha: float, dip: float,
-           method: dict, cov_full: np.ndarray | None, na: int, failures: list, tol: dict, cos_dip0: float
-           ) -> Calibration:
+def _rms(v: list[float]) -> float:
+    """Root mean square; NaN for no values (a plane or band with no used position)."""
+    return float(np.sqrt(np.mean(np.square(v)))) if len(v) else float("nan")
+
+
+@dataclass(frozen=True)
+class Solution:
+    """What a solver found, before the fit report: the models, Δα, δ and how it got there."""
+
+    accel: TriadModel
+    mag: TriadModel
+    dalpha_deg: float
+    dip_deg: float
+    method: Method
+    used: frozenset[str]                    # positions kept in the final fit
+    failures: tuple[GateFailure, ...] = ()  # gates that already failed (misplaced positions)
+    cos_dip0: float = 1.0                   # cos δ₀ that weighted the azimuth residuals
+    covariance: np.ndarray | None = None    # over JointSlices.of(accel.layout, mag.layout)
+
+    @property
+    def slices(self) -> JointSlices:
+        return JointSlices.of(self.accel.layout, self.mag.layout)
+
+
+def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, Any]) -> Calibration:
+    """The Calibration of a solution: fit table, remaining gates, uncertainty, verification."""
+    am, mm, dalpha, dip, used = sol.accel, sol.mag, sol.dalpha_deg, sol.dip_deg, sol.used
+    failures, cos_dip0, cov_full = sol.failures, sol.cos_dip0, sol.covariance
     g = am.apply(d.ra)
     b = mm.apply(d.rm)
     inc, az, tf = ang.angles(g, b)
@@ -29,7 +59,7 @@ def finish(d: SolveData, used: set[str], probe: dict, am: TriadModel, mm: TriadM
     rows = []
     plane_res: dict[int, list[float]] = {0: [], 1: [], 2: []}
     az_res, tot_res, dip_res = [], [], []
-    suspects = {p for f in failures for p in getattr(f, "positions", [])}
+    suspects = {p for f in failures for p in f.positions}
     for i, pid in enumerate(d.ids):
         gi, bi = g[i], b[i]
         if d.stage[i] == "A":
@@ -50,48 +80,46 @@ def finish(d: SolveData, used: set[str], probe: dict, am: TriadModel, mm: TriadM
                 az_res.append(r_az)
             tot_res.append(r_tot)
             dip_res.append(r_dip)
-        rows.append({
-            "id": pid, "stage": "accelerometer" if d.stage[i] == "A" else "magnetometer",
-            "residual": _r(abs(res_a) + abs(r_tot)), "accelerometer_residual": _r(res_a),
-            "azimuth_residual_deg": _r(r_az, 4), "total_field_residual": _r(r_tot),
-            "dip_residual_deg": _r(r_dip, 4),
-            "zenith_deg": _r(inc[i], 4), "azimuth_deg": _r(az[i], 4) if in_band else None,
-            "toolface_deg": _r(tf[i], 4), "limb_deg": _r(d.ref_az[i], 4),
-            "suspect": pid in suspects, "used": pid in used,
-            "noise_counts": [_r(x, 3) for x in d.noise[i]], "temp_c": _r(d.temp[i], 2),
-        })
-    rms = lambda v: float(np.sqrt(np.mean(np.square(v)))) if len(v) else float("nan")  # noqa: E731
-    by_plane = {str(k): rms(v) for k, v in plane_res.items()}
+        rows.append(FitPosition(
+            id=pid, stage="accelerometer" if d.stage[i] == "A" else "magnetometer",
+            residual=_r(abs(res_a) + abs(r_tot)), accelerometer_residual=_r(res_a),
+            azimuth_residual_deg=_r(r_az, 4), total_field_residual=_r(r_tot),
+            dip_residual_deg=_r(r_dip, 4),
+            zenith_deg=_r(inc[i], 4), azimuth_deg=_r(az[i], 4) if in_band else None,
+            toolface_deg=_r(tf[i], 4), limb_deg=_r(d.ref_az[i], 4),
+            suspect=pid in suspects, used=pid in used,
+            noise_counts=tuple(_r(x, 3) for x in d.noise[i]), temp_c=_r(d.temp[i], 2),
+        ))
+    by_plane = (_rms(plane_res[0]), _rms(plane_res[1]), _rms(plane_res[2]))
     all_plane = [x for v in plane_res.values() for x in v]
-    fit = {
-        "accelerometer": {"rms": rms(all_plane), "by_plane": by_plane, "units": "g"},
-        "magnetometer": {"rms_azimuth_deg": rms(az_res), "rms_total_field": rms(tot_res), "rms_dip_deg": rms(dip_res)},
-        "positions": rows,
-        "excluded": sorted(set(d.ids) - used),
-    }
+    fit = Fit(accelerometer=AccelFit(_rms(all_plane), by_plane, "g"),
+              magnetometer=MagFit(_rms(az_res), _rms(tot_res), _rms(dip_res)),
+              positions=tuple(rows), excluded=tuple(sorted(set(d.ids) - used)))
     failures = list(failures)
-    for k, v in by_plane.items():
+    for k, v in enumerate(by_plane):
         if v > tol["plane_rms_limit_g"]:
-            failures.append(gates.GateFailure(
+            failures.append(GateFailure(
                 "plane residual", f"stage-1 plane {k} residual RMS {v:.2e} g exceeds {tol['plane_rms_limit_g']:.1e} g",
-                [p for p in d.ids if p.startswith(f"A{k}-")]))
+                tuple(p for p in d.ids if p.startswith(f"A{k}-"))))
     mag_rms = float(np.sqrt(np.mean(np.square(np.radians(az_res) * cos_dip0)))) if az_res else float("inf")
     if not mag_rms <= tol["mag_rms_limit"]:
-        failures.append(gates.GateFailure("magnetometer residual",
-                                          f"azimuth residual RMS {rms(az_res):.3f}° is beyond the limit", []))
+        failures.append(GateFailure("magnetometer residual",
+                                    f"azimuth residual RMS {_rms(az_res):.3f}° is beyond the limit"))
 
-    unc: dict = {}
+    unc: Uncertainty | None = None
     if cov_full is not None:
-        nm = len(mm.params)
-        idx = np.r_[0:na, na:na + nm]
+        js = sol.slices
+        idx = js.triads
         try:
-            unc = uncertainty.propagate(am.params, am.layout, mm.params, mm.layout,
-                                        cov_full[np.ix_(idx, idx)], dip)
-            unc["azimuth_offset_deg"] = float(np.sqrt(max(cov_full[na + nm, na + nm], 0.0)))
-            unc["dip_deg"] = float(np.sqrt(max(cov_full[na + nm + 1, na + nm + 1], 0.0)))
+            spread = uncertainty.propagate(am.params, am.layout, mm.params, mm.layout,
+                                           cov_full[np.ix_(idx, idx)], dip)
+            unc = Uncertainty(Spread(**spread["zenith_deg"]), Spread(**spread["azimuth_deg"]),
+                              Spread(**spread["toolface_deg"]), spread["coverage"],
+                              azimuth_offset_deg=float(np.sqrt(max(cov_full[js.mag.dalpha, js.mag.dalpha], 0.0))),
+                              dip_deg=float(np.sqrt(max(cov_full[js.mag.dip, js.mag.dip], 0.0))))
         except (np.linalg.LinAlgError, ValueError) as e:
             log.warning("no uncertainty: the covariance cannot be propagated (%s)", e)
-            unc = {}
+            unc = None
 
     ver = []
     if len(d.ver_ids):
@@ -101,27 +129,26 @@ def finish(d: SolveData, used: set[str], probe: dict, am: TriadModel, mm: TriadM
             ez = float(vi[k] - rz) if np.isfinite(rz) else None
             in_band = lo < vi[k] < hi
             ea = float(ang.wrap180(va[k] - ra - dalpha)) if in_band and np.isfinite(ra) else None
-            ver.append({"id": pid,
-                        "reference": {"zenith_deg": _r(rz, 4), "azimuth_deg": _r(ra, 4)},
-                        "computed": {"zenith_deg": _r(vi[k], 4), "azimuth_deg": _r(va[k], 4),
-                                     "toolface_deg": _r(vt[k], 4)},
-                        "error": {"zenith_deg": _r(ez, 4), "azimuth_deg": _r(ea, 4)}})
+            ver.append(VerificationPoint(
+                id=pid, reference_zenith_deg=_r(rz, 4), reference_azimuth_deg=_r(ra, 4),
+                zenith_deg=_r(vi[k], 4), azimuth_deg=_r(va[k], 4), toolface_deg=_r(vt[k], 4),
+                zenith_error_deg=_r(ez, 4), azimuth_error_deg=_r(ea, 4)))
     warnings = []
     t = d.temp[np.isfinite(d.temp)]
-    temp = {}
+    temp: Temperature | None = None
     if t.size:
-        temp = {"min_c": float(t.min()), "max_c": float(t.max()), "range_c": float(t.max() - t.min())}
-        if temp["range_c"] > tol["temperature_range_warn_c"]:
-            warnings.append(f"board temperature changed by {temp['range_c']:.1f} °C during the session "
+        temp = Temperature(float(t.min()), float(t.max()), float(t.max() - t.min()))
+        if temp.range_c > tol["temperature_range_warn_c"]:
+            warnings.append(f"board temperature changed by {temp.range_c:.1f} °C during the session "
                             f"(limit {tol['temperature_range_warn_c']:.1f} °C): coefficients may carry a drift")
     for v in ver:
-        ez, ea = v["error"]["zenith_deg"], v["error"]["azimuth_deg"]
+        ez, ea = v.zenith_error_deg, v.azimuth_error_deg
         if ez is not None and abs(ez) > tol["verification_zenith_deg"]:
-            warnings.append(f"verification {v['id']}: zenith error {ez:+.3f}° beyond ±{tol['verification_zenith_deg']}°")
+            warnings.append(f"verification {v.id}: zenith error {ez:+.3f}° beyond ±{tol['verification_zenith_deg']}°")
         if ea is not None and abs(ea) > tol["verification_azimuth_deg"]:
-            warnings.append(f"verification {v['id']}: azimuth error {ea:+.3f}° beyond ±{tol['verification_azimuth_deg']}°")
-    noise = {"accelerometer_counts": [float(x) for x in np.nanmedian(d.noise[:, :3], 0)],
-             "magnetometer_counts": [float(x) for x in np.nanmedian(d.noise[:, 3:], 0)]}
-    return Calibration(probe=probe, accel=am, mag=mm, azimuth_offset_deg=dalpha, dip_deg=dip, method=method,
-                       fit=fit, uncertainty=unc, verification=ver, gate_failures=failures, warnings=warnings,
-                       temperature=temp, noise=noise)
+            warnings.append(f"verification {v.id}: azimuth error {ea:+.3f}° beyond ±{tol['verification_azimuth_deg']}°")
+    na_, nm_ = np.nanmedian(d.noise[:, :3], 0), np.nanmedian(d.noise[:, 3:], 0)
+    noise = Noise((float(na_[0]), float(na_[1]), float(na_[2])), (float(nm_[0]), float(nm_[1]), float(nm_[2])))
+    return Calibration(probe=probe, accel=am, mag=mm, azimuth_offset_deg=dalpha, dip_deg=dip, method=sol.method,
+                       fit=fit, uncertainty=unc, verification=tuple(ver), gate_failures=tuple(failures),
+                       warnings=tuple(warnings), temperature=temp, noise=noise)

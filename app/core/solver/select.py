@@ -12,9 +12,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..model import N_LINEAR, Layout
+from ..model import Layout
+from ..results import TriadMethod
 from . import accel, lsq, mag
 from .data import SolveData
+from .params import MagSlices, TriadSlices
 
 
 @dataclass(frozen=True)
@@ -25,8 +27,9 @@ class Candidate:
     def describe(self) -> str:
         return self.layout.describe() + (f", ridge {self.ridge:g}" if self.layout.n_terms else "")
 
-    def to_json(self) -> dict:
-        return {"form": self.layout.form, "degree": self.layout.degree, "ridge": self.ridge}
+    def method(self) -> TriadMethod:
+        """How calibration.json's `method` records this choice."""
+        return TriadMethod(self.layout.form, self.layout.degree, self.ridge, tuple(self.layout.term_names))
 
 
 ACCEL_CANDIDATES = (
@@ -55,21 +58,23 @@ def folds(n: int, k: int = N_FOLDS, seed: int = 0) -> list[np.ndarray]:
     return [np.isin(np.arange(n), perm[i::k]) for i in range(k)]
 
 
-def _ridge_rows(p: np.ndarray, lo: int, hi: int, ridge: float) -> np.ndarray:
-    return ridge * p[:, lo:hi]
+def _ridge_rows(p: np.ndarray, terms: slice, ridge: float) -> np.ndarray:
+    """The ridge on the nonlinearity coefficients, as extra residual rows."""
+    return ridge * p[:, terms]
 
 
 def fit_accel(d: SolveData, cand: Candidate, x0: np.ndarray, cancel: Callable[[], bool] | None = None,
               max_nfev: int = 200, robust_scale: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     lay = cand.layout
-    x = np.zeros(lay.n_params)
-    x[:N_LINEAR] = x0[:N_LINEAR]
-    if len(x0) == lay.n_params:
+    sl = TriadSlices(lay)
+    x = np.zeros(sl.size)
+    x[sl.linear] = x0[sl.linear]
+    if len(x0) == sl.size:
         x = x0.copy()
 
     def fun(p: np.ndarray) -> np.ndarray:
         r = accel.residuals(p, d, lay)
-        return np.concatenate([r, _ridge_rows(p, N_LINEAR, lay.n_params, cand.ridge)], 1) if lay.n_terms else r
+        return np.concatenate([r, _ridge_rows(p, sl.nonlinearity, cand.ridge)], 1) if lay.n_terms else r
 
     return lsq.fit(fun, x, accel.steps(lay, x), cancel, max_nfev, robust_scale)
 
@@ -78,16 +83,17 @@ def fit_mag(d: SolveData, g: np.ndarray, cand: Candidate, x0: np.ndarray, band: 
             cancel: Callable[[], bool] | None = None, max_nfev: int = 200, robust_scale: float | None = None
             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     lay = cand.layout
-    x = np.zeros(mag.n_params(lay))
-    x[:N_LINEAR] = x0[:N_LINEAR]
-    x[-2:] = x0[-2:]
+    sl = MagSlices.of(lay)
+    x = np.zeros(sl.size)
+    x[sl.triad.linear] = x0[sl.triad.linear]
+    x[sl.angles] = x0[MagSlices.angles_in(x0)]
     if len(x0) == len(x):
         x = x0.copy()
     g1 = g[None]
 
     def fun(p: np.ndarray) -> np.ndarray:
         r = mag.residuals(p, g1, d, lay, band, cos_dip0)
-        return np.concatenate([r, _ridge_rows(p, N_LINEAR, lay.n_params, cand.ridge)], 1) if lay.n_terms else r
+        return np.concatenate([r, _ridge_rows(p, sl.triad.nonlinearity, cand.ridge)], 1) if lay.n_terms else r
 
     return lsq.fit(fun, x, mag.steps(lay, x), cancel, max_nfev, robust_scale)
 
