@@ -16,8 +16,7 @@ from .. import SOFTWARE_NAME, __version__
 from . import angles as ang
 from .errors import SessionError, check_format
 from .model import TriadModel
-from .results import (Fit, GateFailure, Method, Noise, Reader, Temperature, Uncertainty,
-                      VerificationPoint)
+from .results import Fit, GateFailure, Method, Noise, Reader, Temperature, Uncertainty, VerificationPoint
 
 FORMAT = "inclical.calibration"
 VERSION = 1
@@ -25,7 +24,7 @@ VERSION = 1
 
 def utc_now() -> str:
     """The current time as calibration.json writes it (ISO 8601, seconds, Z)."""
-    return _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    return _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
 @dataclass

@@ -42,10 +42,10 @@ class Reader:
             raise self.fail(key, "missing")
         return self.d[key]
 
-    def sub(self, key: str) -> "Reader":
+    def sub(self, key: str) -> Reader:
         return Reader(self.raw(key), self.where(key), self.file)
 
-    def items(self, key: str) -> list["Reader"]:
+    def items(self, key: str) -> list[Reader]:
         v = self.raw(key)
         if not isinstance(v, list):
             raise self.fail(key, "expected a list")
@@ -113,7 +113,7 @@ class GateFailure:
         return {"gate": self.gate, "message": self.message, "positions": list(self.positions)}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "GateFailure":
+    def from_json(cls, r: Reader) -> GateFailure:
         return cls(r.text("gate"), r.text("message"), r.texts("positions"))
 
 
@@ -144,7 +144,7 @@ class VerificationPoint:
                 "error": {"zenith_deg": self.zenith_error_deg, "azimuth_deg": self.azimuth_error_deg}}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "VerificationPoint":
+    def from_json(cls, r: Reader) -> VerificationPoint:
         ref, comp, err = r.sub("reference"), r.sub("computed"), r.sub("error")
         return cls(r.text("id"), ref.opt_number("zenith_deg"), ref.opt_number("azimuth_deg"),
                    comp.opt_number("zenith_deg"), comp.opt_number("azimuth_deg"), comp.opt_number("toolface_deg"),
@@ -191,7 +191,7 @@ class FitPosition:
         }
 
     @classmethod
-    def from_json(cls, r: Reader) -> "FitPosition":
+    def from_json(cls, r: Reader) -> FitPosition:
         noise = tuple(_opt_json(x) for x in r.numbers("noise_counts", optional=True))
         return cls(r.text("id"), r.text("stage"), r.opt_number("residual"), r.opt_number("accelerometer_residual"),
                    r.opt_number("azimuth_residual_deg"), r.opt_number("total_field_residual"),
@@ -212,7 +212,7 @@ class AccelFit:
         return {"rms": self.rms, "by_plane": {str(k): v for k, v in enumerate(self.by_plane)}, "units": self.units}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "AccelFit":
+    def from_json(cls, r: Reader) -> AccelFit:
         bp = r.sub("by_plane")
         return cls(r.number("rms"), (bp.number("0"), bp.number("1"), bp.number("2")), r.text("units"))
 
@@ -230,7 +230,7 @@ class MagFit:
                 "rms_dip_deg": self.rms_dip_deg}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "MagFit":
+    def from_json(cls, r: Reader) -> MagFit:
         return cls(r.number("rms_azimuth_deg"), r.number("rms_total_field"), r.number("rms_dip_deg"))
 
 
@@ -252,7 +252,7 @@ class Fit:
                 "positions": [p.to_json() for p in self.positions], "excluded": list(self.excluded)}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "Fit":
+    def from_json(cls, r: Reader) -> Fit:
         return cls(AccelFit.from_json(r.sub("accelerometer")), MagFit.from_json(r.sub("magnetometer")),
                    tuple(FitPosition.from_json(p) for p in r.items("positions")), r.texts("excluded"))
 
@@ -279,7 +279,7 @@ class TriadMethod:
         return d
 
     @classmethod
-    def from_json(cls, r: Reader) -> "TriadMethod":
+    def from_json(cls, r: Reader) -> TriadMethod:
         q = r.number("q") if "q" in r.d else None
         it = r.integer("nonlinearity_iterations") if "nonlinearity_iterations" in r.d else None
         return cls(r.text("form"), r.integer("degree"), r.number("ridge"), r.texts("terms"), q, it)
@@ -296,7 +296,7 @@ class CandidateScore:
         return {"model": self.model, "cv_rms": self.cv_rms}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "CandidateScore":
+    def from_json(cls, r: Reader) -> CandidateScore:
         return cls(r.text("model"), r.number("cv_rms"))
 
 
@@ -311,7 +311,7 @@ class CoupledScores:
         return {"two_step_cv_rms": self.two_step_cv_rms, "joint_cv_rms": self.joint_cv_rms}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "CoupledScores":
+    def from_json(cls, r: Reader) -> CoupledScores:
         return cls(r.opt_number("two_step_cv_rms"), r.opt_number("joint_cv_rms"))
 
 
@@ -328,7 +328,7 @@ class GradientTrial:
                 "F_alpha_deg2": self.f_alpha_deg2}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "GradientTrial":
+    def from_json(cls, r: Reader) -> GradientTrial:
         return cls(r.number("q"), r.integer("nonlinearity_iterations"), r.number("F_alpha_deg2"))
 
 
@@ -354,7 +354,7 @@ class Selection:
         return d
 
     @classmethod
-    def from_json(cls, r: Reader) -> "Selection":
+    def from_json(cls, r: Reader) -> Selection:
         def scores(key: str) -> tuple[CandidateScore, ...]:
             return tuple(CandidateScore.from_json(x) for x in r.items(key)) if key in r.d else ()
 
@@ -381,7 +381,7 @@ class Method:
                 "selection": self.selection.to_json(), "azimuth_band_deg": list(self.azimuth_band_deg)}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "Method":
+    def from_json(cls, r: Reader) -> Method:
         lo, hi = r.numbers("azimuth_band_deg", 2)
         return cls(r.text("name"), r.text("solver"), TriadMethod.from_json(r.sub("accelerometer")),
                    TriadMethod.from_json(r.sub("magnetometer")), r.flag("coupled_refinement"),
@@ -401,7 +401,7 @@ class Spread:
         return {"rms": self.rms, "max": self.max}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "Spread":
+    def from_json(cls, r: Reader) -> Spread:
         return cls(r.number("rms"), r.number("max"))
 
 
@@ -426,7 +426,7 @@ class Uncertainty:
         return d
 
     @classmethod
-    def from_json(cls, r: Reader) -> "Uncertainty | None":
+    def from_json(cls, r: Reader) -> Uncertainty | None:
         """None for the empty object a solve without covariance writes (the paper's baseline)."""
         if not r.d:
             return None
@@ -450,7 +450,7 @@ class Temperature:
         return {"min_c": self.min_c, "max_c": self.max_c, "range_c": self.range_c}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "Temperature | None":
+    def from_json(cls, r: Reader) -> Temperature | None:
         """None for the empty object of a session without temperature readings."""
         if not r.d:
             return None
@@ -469,7 +469,7 @@ class Noise:
                 "magnetometer_counts": list(self.magnetometer_counts)}
 
     @classmethod
-    def from_json(cls, r: Reader) -> "Noise":
+    def from_json(cls, r: Reader) -> Noise:
         a = r.numbers("accelerometer_counts", 3, optional=True)
         m = r.numbers("magnetometer_counts", 3, optional=True)
         return cls((a[0], a[1], a[2]), (m[0], m[1], m[2]))

@@ -17,8 +17,8 @@ import numpy as np
 from .. import angles as ang
 from ..calibration import Calibration
 from ..errors import SolveError
-from ..results import CandidateScore, CoupledScores, GateFailure, Method, Selection
 from ..model import Layout, TriadModel, apply_batch
+from ..results import CandidateScore, CoupledScores, GateFailure, Method, Selection
 from . import accel, gates, joint, lsq, mag, select
 from .data import SolveData
 from .params import JointSlices, MagSlices, TriadSlices

@@ -64,7 +64,7 @@ class MagSlices:
     fits_dip: bool = True
 
     @classmethod
-    def of(cls, layout: Layout, start: int = 0, fits_dip: bool = True) -> "MagSlices":
+    def of(cls, layout: Layout, start: int = 0, fits_dip: bool = True) -> MagSlices:
         return cls(TriadSlices(layout, start), fits_dip)
 
     @property
@@ -108,7 +108,7 @@ class JointSlices:
     mag: MagSlices
 
     @classmethod
-    def of(cls, accel: Layout, mag: Layout) -> "JointSlices":
+    def of(cls, accel: Layout, mag: Layout) -> JointSlices:
         return cls(TriadSlices(accel), MagSlices.of(mag, accel.n_params))
 
     @property

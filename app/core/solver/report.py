@@ -11,8 +11,19 @@ import numpy as np
 from .. import angles as ang
 from ..calibration import Calibration
 from ..model import TriadModel
-from ..results import (AccelFit, Fit, FitPosition, GateFailure, MagFit, Method, Noise, Spread, Temperature,
-                       Uncertainty, VerificationPoint)
+from ..results import (
+    AccelFit,
+    Fit,
+    FitPosition,
+    GateFailure,
+    MagFit,
+    Method,
+    Noise,
+    Spread,
+    Temperature,
+    Uncertainty,
+    VerificationPoint,
+)
 from . import uncertainty
 from .data import PLANE_AXES, SolveData
 from .params import JointSlices
