@@ -1,14 +1,13 @@
 """The headless commands `simulate`, `solve` and `apply`: a few calls into the core each.
 
-`solve_to_dir` is shared by the CLI, the workstation's export and the headless replay, so
-all three write the same calibration.json and certificate for the same session.
+`solve` goes through app.export, as the workstation and the headless replay do, so all
+three write the same calibration.json and certificate for the same session.
 """
 
 from __future__ import annotations
 
 import csv
 import io
-import json
 import logging
 import math
 import os
@@ -18,14 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from . import SOFTWARE_NAME, __version__
-from .core.calibration import FORMAT as CAL_FORMAT
-from .core.calibration import VERSION as CAL_VERSION
 from .core.calibration import Calibration
-from .core.errors import InclicalError, SessionError, SolveError
-from .core.session import atomic_write_text, file_sha256, load_json, read_session, write_session
+from .core.errors import InclicalError, SessionError
+from .core.session import load_json, write_session
 from .core.simulate import simulate_session
-from .core.solver import SolveOptions, solve
+from .export import core_solve, export, solve_file
 
 log = logging.getLogger(__name__)
 
@@ -44,15 +40,6 @@ def cmd_simulate(args) -> int:
     return 0
 
 
-def _writable_dir(outdir: Path) -> None:
-    try:
-        outdir.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise SessionError(str(outdir), "", f"cannot create the output folder: {e.strerror}") from None
-    if not os.access(outdir, os.W_OK):
-        raise SessionError(str(outdir), "", "the output folder is not writable")
-
-
 def solve_to_dir(session_path: str | os.PathLike, outdir: str | os.PathLike, lang: str = "en",
                  progress: Callable[[float, str], None] | None = None, cancel: Callable[[], bool] | None = None,
                  solver: str = "hybrid") -> tuple[dict, int]:
@@ -61,30 +48,9 @@ def solve_to_dir(session_path: str | os.PathLike, outdir: str | os.PathLike, lan
     Returns (calibration document, exit code 0 or 3). Unreadable input raises SessionError
     before anything is written.
     """
-    session = read_session(session_path)
-    sha = file_sha256(session_path)
-    outdir = Path(outdir)
-    try:
-        cal = solve(session, SolveOptions(solver=solver), progress, cancel, file=str(session_path))
-        doc = cal.to_json()
-    except SolveError as e:
-        log.warning("%s: not accepted: %s: %s", session_path, e.gate, e.message)
-        doc = {"format": CAL_FORMAT, "version": CAL_VERSION, "accepted": False,
-               "gate_failures": [{"gate": e.gate, "message": e.message, "positions": e.positions}],
-               "probe": session.probe, "software": {"name": SOFTWARE_NAME, "version": __version__}}
-    doc["session_sha256"] = sha
-    doc.setdefault("session", {})["file"] = Path(session_path).name
-    _writable_dir(outdir)
-    atomic_write_text(outdir / "calibration.json", json.dumps(doc, ensure_ascii=False, indent=1))
-    cert = outdir / "certificate.pdf"
-    if not doc["accepted"]:
-        if cert.exists():
-            cert.unlink()  # a certificate must never sit beside a calibration it does not certify
-        return doc, 3
-    from .report.certificate import write_certificate
-
-    write_certificate(doc, cert, lang)
-    return doc, 0
+    solved = solve_file(session_path, core_solve(solver, os.fspath(session_path)), progress, cancel)
+    code = export(solved, outdir, lang)
+    return solved.document(), code
 
 
 def cmd_solve(args) -> int:

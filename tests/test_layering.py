@@ -70,3 +70,23 @@ def test_the_checker_sees_imports():
     # a check that could never fail is no check: make sure relative and absolute imports are seen
     got = imports(APP / "core" / "solver" / "hybrid.py")
     assert "app.core.calibration" in got and "numpy" in got
+
+
+def test_the_workflow_does_not_import_the_command_line():
+    bad = [f"{f.relative_to(APP.parent)} imports {m}" for f in files("workflow") for m in imports(f)
+           if m.split(".")[:2] in (["app", "commands"], ["app", "cli"])]
+    assert not bad, "\n".join(bad)
+
+
+def test_no_private_name_is_imported_from_another_package():
+    bad = []
+    for f in APP.rglob("*.py"):
+        pkg = ".".join(f.relative_to(APP.parent).parts[:2])
+        tree = ast.parse(f.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom):
+                names = [a.name for a in node.names if a.name.startswith("_") and not a.name.startswith("__")]
+                same = node.level == 1 or (node.module or "").startswith(pkg)
+                if names and not same:
+                    bad.append(f"{f.relative_to(APP.parent)} imports {', '.join(names)} from {node.module}")
+    assert not bad, "\n".join(bad)

@@ -198,15 +198,27 @@ def _opt_number(d: dict, key: str, file: str, path: str) -> None:
 
 def load_json(path: str | os.PathLike) -> Any:
     """Parse a JSON file; any failure is a SessionError naming the file."""
+    return parse_json_bytes(read_bytes(path), str(path))
+
+
+def read_bytes(path: str | os.PathLike) -> bytes:
+    """A file's bytes; any failure is a SessionError naming the file."""
     p = str(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        return Path(path).read_bytes()
     except FileNotFoundError:
         raise SessionError(p, "", "no such file") from None
-    except UnicodeDecodeError as e:
-        raise SessionError(p, "", f"not UTF-8 text (byte {e.start})") from None
     except OSError as e:
         raise SessionError(p, "", f"cannot read: {e.strerror}") from None
+
+
+def parse_json_bytes(raw: bytes, file: str) -> Any:
+    """Decode a JSON document read from `file`; any failure is a SessionError naming it."""
+    p = file
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise SessionError(p, "", f"not UTF-8 text (byte {e.start})") from None
     if not text.strip():
         raise SessionError(p, "", "the file is empty")
     try:
@@ -307,11 +319,9 @@ def read_session(path: str | os.PathLike) -> Session:
     return parse_session(load_json(path), str(path))
 
 
-def file_sha256(path: str | os.PathLike) -> str:
+def read_session_and_sha256(path: str | os.PathLike) -> tuple[Session, str]:
+    """A session and the SHA-256 of the very bytes it was parsed from (the file is read once)."""
     import hashlib
 
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 16), b""):
-            h.update(chunk)
-    return h.hexdigest()
+    raw = read_bytes(path)
+    return parse_session(parse_json_bytes(raw, str(path)), str(path)), hashlib.sha256(raw).hexdigest()

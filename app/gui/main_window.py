@@ -24,6 +24,7 @@ from PySide6.QtWidgets import (
 )
 
 from ..workflow.controller import STEP_ORDER, Step, WorkflowController
+from ..workflow.link import link_state_text
 from ..workflow.sources import StandOperator, open_serial, open_simulator
 from .logdock import detach, feed_widget
 from .pages import CapturePage, ConnectPage, DetailsPage, ExportPage, Page, SolvePage
@@ -130,8 +131,7 @@ class MainWindow(QMainWindow):
         self.steps.setCurrentRow(STEP_ORDER.index(step))
 
     def _on_link(self, state: str) -> None:
-        from .pages import _link_text
-        self.link_label.setText(self.tr("Probe: {0}").format(_link_text(state)))
+        self.link_label.setText(self.tr("Probe: {0}").format(link_state_text(state)))
 
     def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 - Qt override
         self.ctl.shutdown()

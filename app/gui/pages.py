@@ -24,7 +24,6 @@ from PySide6.QtWidgets import (
     QInputDialog,
     QLabel,
     QLineEdit,
-    QMessageBox,
     QPlainTextEdit,
     QProgressBar,
     QPushButton,
@@ -35,8 +34,10 @@ from PySide6.QtWidgets import (
 
 from ..core.errors import InclicalError
 from ..core.plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY, PlannedPosition
-from ..workflow.controller import CaptureRefused, SessionDetails, Step, WorkflowController
-from ..workflow.controller import link_state_text as _link_text
+from ..workflow.capture import CaptureRefused
+from ..workflow.controller import Step, WorkflowController
+from ..workflow.details import SessionDetails
+from ..workflow.link import link_state_text
 from .plots import LivePlots
 from .probe_view import ProbeView
 from .progress_grid import ProgressGrid
@@ -151,7 +152,7 @@ class ConnectPage(Page):
 
     def refresh(self) -> None:
         st = self.ctl.link_state.value
-        self.state.setText(self.tr("Link state: {0}").format(_link_text(st)))
+        self.state.setText(self.tr("Link state: {0}").format(link_state_text(st)))
         self.next_btn.setEnabled(self.ctl.source is not None)
         self.disconnect_btn.setEnabled(self.ctl.source is not None)
 
@@ -490,7 +491,7 @@ class CapturePage(Page):
         self.view.set_attitudes(asked, live)
         if not ctl.link_ok:
             self.stability.setText(self.tr("Probe link {0} — capture waits; everything captured is saved.")
-                                   .format(_link_text(ctl.link_state.value)))
+                                   .format(link_state_text(ctl.link_state.value)))
             self.stability.setStyleSheet("color:#b00000;")
         elif ctl.detector.still:
             self.stability.setText(self.tr("Still — ready to capture"))
@@ -598,7 +599,7 @@ class SolvePage(Page):
         self.back_btn.clicked.connect(ctl.back)
         self.solve_btn.clicked.connect(self.solve)
         self.cancel_btn.clicked.connect(ctl.cancel_solve)
-        self.results_btn.clicked.connect(lambda: ctl._set_step(Step.RESULTS))
+        self.results_btn.clicked.connect(ctl.show_results)
         ctl.solveStarted.connect(self.refresh)
         ctl.solveProgress.connect(self._progress)
         ctl.solveCancelled.connect(self._cancelled)
@@ -693,7 +694,10 @@ class ExportPage(Page):
         self.show_error("")
         self.status.setText(self.tr("Exporting…"))
         self.export_btn.setEnabled(False)
-        self.ctl.start_export(self.outdir.text().strip())
+        try:
+            self.ctl.start_export(self.outdir.text().strip())
+        except CaptureRefused as e:
+            self._failed(str(e))
 
     def _done(self, outdir: str, code: int) -> None:
         self.export_btn.setEnabled(True)
@@ -711,9 +715,3 @@ class ExportPage(Page):
         self.export_btn.setEnabled(True)
         self.status.setText("")
         self.show_error(self.tr("Export failed: {0}").format(msg))
-
-
-def confirm(parent: QWidget, title: str, text: str) -> bool:
-    return QMessageBox.question(parent, title, text) == QMessageBox.StandardButton.Yes
-
-

@@ -24,6 +24,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..workflow.capture import CaptureRefused
 from ..workflow.controller import Step, WorkflowController
 from .pages import Page
 
@@ -55,6 +56,12 @@ class ResultsPage(Page):
         f.setBold(True)
         self.verdict.setFont(f)
         self.outer.addWidget(self.verdict)
+        self.stale = QLabel(self.tr("Stale: positions were captured after this solve. These results do not "
+                                    "include them; solve again before the export."))
+        self.stale.setWordWrap(True)
+        self.stale.setStyleSheet("color:#b00000; font-weight:bold;")
+        self.stale.hide()
+        self.outer.addWidget(self.stale)
         self.tabs = QTabWidget()
         self.outer.addWidget(self.tabs, 1)
         # summary
@@ -109,8 +116,10 @@ class ResultsPage(Page):
         row.addWidget(self.export_btn)
         self.outer.addLayout(row)
         self.back_btn.clicked.connect(ctl.back)
-        self.export_btn.clicked.connect(ctl.go_export)
+        self.export_btn.clicked.connect(self.go_export)
+        self.outer.addWidget(self.message)
         self.redo_btn.clicked.connect(self.redo_suspects)
+        ctl.sessionChanged.connect(self.show_stale)
         self.tabs.currentChanged.connect(self._render_tab)
         self._dirty: set[int] = set()
         self._doc: dict[str, Any] = {}
@@ -121,7 +130,20 @@ class ResultsPage(Page):
             self.ctl.redo_positions(ids)
 
     def entered(self) -> None:
+        self.show_error("")
         self.show_calibration()
+
+    def show_stale(self) -> None:
+        """Say so when the session changed after the solve; the export waits for a new one."""
+        stale = self.ctl.results_stale
+        self.stale.setVisible(stale)
+        self.export_btn.setEnabled(self.ctl.calibration is not None and not stale)
+
+    def go_export(self) -> None:
+        try:
+            self.ctl.go_export()
+        except CaptureRefused as e:
+            self.show_error(str(e))
 
     def show_calibration(self) -> None:
         """Verdict and summary now; each plot tab when it is first shown (keeps the loop free)."""
@@ -135,6 +157,7 @@ class ResultsPage(Page):
                              self.tr("The calibration failed its quality gates"))
         self.verdict.setStyleSheet("color:#107010;" if accepted else "color:#b00000;")
         self._summary(j)
+        self.show_stale()
         self._dirty = set(range(1, self.tabs.count()))
         self._render_tab(self.tabs.currentIndex())
 

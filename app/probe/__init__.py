@@ -7,11 +7,14 @@ state, stats()):
   `link.list_ports()` for the port list; `link.PortError` for a port that cannot be opened.
 - `simprobe.SimulatedProbeSource(seed=…, rate_hz=…)` — the simulated probe in-process, with
   `command_attitude(zenith, azimuth, toolface)` and `inject(fault)`; `simprobe.SimulatedProbe`
-  is the deterministic model behind it (`read(seconds)` for threadless tests).
+  is the deterministic model behind it (`read(seconds)` for threadless tests), and
+  `simprobe.SteppedProbeSource(clock=…)` the same model polled on the caller's clock, no thread.
 - `simport.SimPort(probe, "pty" | "tcp")` — the same model as a real device.
-- `recording.read_recording(path)`, `recording.ReplaySource(path, speed=1.0 | None)`,
+- `recording.read_recording(path)` (header now, records streamed line by line on each
+  `records()`), `recording.ReplaySource(path, speed=1.0 | None)`,
   `recording.replay_items(recording)`, `recording.RecordingWriter(path)`.
-- `stability.StabilityDetector()` — feed(frames) → StabilityStatus; start_capture() → a
-  `Capture` on the status once still long enough; `stability.position_check(capture, asked)`.
+- `stability.StabilityDetector()` — feed(frames) → StabilityStatus; `still_window()` the latest
+  still `Capture`; start_capture() → a `Capture` on the status once still long enough;
+  `stability.position_check(capture, asked)`; `stability.nominal_angles(raw)` the rough attitude.
 - `protocol.IncAsciiV1` behind `protocol.Protocol`; `protocol.make_protocol(name)`.
 """

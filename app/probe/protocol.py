@@ -113,18 +113,20 @@ class SequenceTracker:
         self.modulo = modulo
         self.last: int | None = None
 
-    def update(self, seq: int, counters: ProtocolCounters) -> None:
+    def update(self, seq: int, counters: ProtocolCounters) -> int:
+        """Count the frame in; returns how many frames were lost just before it."""
         last = self.last
         self.last = seq
         if last is None:
-            return
+            return 0
         gap = (seq - last - 1) % self.modulo
         if gap == 0:
-            return
+            return 0
         if gap < self.modulo // 2:
             counters.lost += gap
-        else:  # a step back: a restarted probe or a repeated frame, not a loss
-            counters.seq_backwards += 1
+            return gap
+        counters.seq_backwards += 1   # a step back: a restarted probe or a repeated frame, not a loss
+        return 0
 
     def reset(self) -> None:
         self.last = None

@@ -33,27 +33,63 @@ class RecordedEvent:
 
     t: float
     data: dict
+    line: int = 0                 # where it stands in the file (1 is the header)
 
     @property
     def kind(self) -> str:
         return str(self.data.get("event", ""))
 
 
-class Recording(NamedTuple):
-    """A parsed recording: `header` (dict) and `records`: (t, sentence str | event dict)."""
+class Record(NamedTuple):
+    """One line after the header: its time, the sentence (str) or event (dict), its line number."""
 
-    header: dict
-    records: list[tuple[float, str | dict]]
+    t: float
+    data: str | dict
+    line: int
 
-    @property
-    def duration(self) -> float:
-        return self.records[-1][0] if self.records else 0.0
 
-    def sentences(self) -> list[tuple[float, str]]:
-        return [(t, r) for t, r in self.records if isinstance(r, str)]
+class Recording:
+    """A recording: the header, read and checked when opened, and its records, streamed.
 
-    def events(self) -> list[RecordedEvent]:
-        return [RecordedEvent(t, r) for t, r in self.records if isinstance(r, dict)]
+    Every `records()` reads the file again line by line, so a replay holds one line at a
+    time whatever the length of the recording; a malformed line raises SessionError when
+    the reading reaches it. `lines_read` is the number of the last line read so far.
+    """
+
+    def __init__(self, file: str, header: dict, lines: Callable[[], Iterator[bytes]]) -> None:
+        self.path = file
+        self.header = header
+        self._lines = lines
+        self.lines_read = 1
+
+    def records(self) -> Iterator[Record]:
+        file = self.path
+        last_t = 0.0
+        it = self._lines()
+        next(it, None)                       # the header, checked on opening
+        for i, raw in enumerate(it, start=2):
+            self.lines_read = i
+            torn = not raw.endswith(b"\n")   # the writer died mid-line: only the last line can be
+            try:
+                line = raw.decode("utf-8").rstrip("\r\n")
+            except UnicodeDecodeError:
+                if torn:
+                    return
+                raise SessionError(file, f"line {i}", "not UTF-8 text") from None
+            try:
+                t, data = _parse_line(line, file, i, last_t)
+            except SessionError:
+                if torn:
+                    return
+                raise
+            last_t = t
+            yield Record(t, data, i)
+
+    def sentences(self) -> Iterator[tuple[float, str]]:
+        return ((r.t, r.data) for r in self.records() if isinstance(r.data, str))
+
+    def events(self) -> Iterator[RecordedEvent]:
+        return (RecordedEvent(r.t, r.data, r.line) for r in self.records() if isinstance(r.data, dict))
 
 
 def utc_now() -> str:
@@ -146,33 +182,25 @@ def _check_header(h: Any, file: str) -> dict:
     return h
 
 
-def parse_recording(text: str, file: str = "<recording>") -> Recording:
-    """Parse recording text (see read_recording)."""
-    lines = text.split("\n")
-    torn = not text.endswith("\n")   # the writer died mid-line: its last line is incomplete
-    if text.endswith("\n"):
-        lines.pop()
-    if not lines or not lines[0].strip():
+def _open(file: str, header_line: bytes, lines: Callable[[], Iterator[bytes]]) -> Recording:
+    if not header_line.strip():
         raise _bad(file, "line 1", "empty file: expected a JSON header")
     try:
-        header = json.loads(lines[0])
+        header = json.loads(header_line.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise _bad(file, "line 1", "not UTF-8 text") from None
     except json.JSONDecodeError as e:
         raise _bad(file, "line 1", f"the header is not valid JSON ({e.msg})") from None
-    _check_header(header, file)
-    records: list[tuple[float, str | dict]] = []
-    last_t = 0.0
-    for i, line in enumerate(lines[1:], start=2):
-        last = i == len(lines)
-        line = line.rstrip("\r")
-        try:
-            rec = _parse_line(line, file, i, last_t)
-        except SessionError:
-            if last and torn:
-                break
-            raise
-        last_t = rec[0]
-        records.append(rec)
-    return Recording(header, records)
+    return Recording(file, _check_header(header, file), lines)
+
+
+def parse_recording(text: str, file: str = "<recording>") -> Recording:
+    """A recording held in a string (see read_recording)."""
+    data = text.encode("utf-8")
+
+    def lines() -> Iterator[bytes]:
+        return iter(data.splitlines(keepends=True))
+    return _open(file, next(lines(), b""), lines)
 
 
 def _parse_line(line: str, file: str, i: int, last_t: float) -> tuple[float, str | dict]:
@@ -202,22 +230,20 @@ def _parse_line(line: str, file: str, i: int, last_t: float) -> tuple[float, str
 
 
 def read_recording(path: str | os.PathLike) -> Recording:
-    """Read and validate a recording: header, and records (t, sentence str | event dict).
+    """Open a recording: the header is read and validated now, the records as they are read.
 
     Raises SessionError(file, "line N…", problem) for anything malformed.
     """
     file = os.fspath(path)
-    try:
-        with open(file, "rb") as f:
-            raw = f.read()
-    except OSError as e:
-        raise SessionError(file, "", f"cannot read: {e.strerror or e}") from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as e:
-        line = raw[:e.start].count(b"\n") + 1
-        raise SessionError(file, f"line {line}", "not UTF-8 text") from None
-    return parse_recording(text, file)
+
+    def lines() -> Iterator[bytes]:
+        try:
+            f = open(file, "rb")
+        except OSError as e:
+            raise SessionError(file, "", f"cannot read: {e.strerror or e}") from None
+        with f:
+            yield from f
+    return _open(file, next(lines(), b""), lines)
 
 
 def replay_items(recording: Recording, protocol: Protocol | None = None) -> Iterator[Frame | RecordedEvent]:
@@ -227,9 +253,9 @@ def replay_items(recording: Recording, protocol: Protocol | None = None) -> Iter
     time; the parser's counters then tell what the recording held.
     """
     proto = protocol or make_protocol(recording.header["protocol"])
-    for t, r in recording.records:
+    for t, r, line in recording.records():
         if isinstance(r, dict):
-            yield RecordedEvent(t, r)
+            yield RecordedEvent(t, r, line)
         else:
             yield from proto.feed(r.encode("utf-8", "replace") + b"\r\n", t)
 

@@ -383,3 +383,64 @@ class SimulatedProbeSource(QueuedSource):
             self._set_state(LinkState.STREAMING)
         elif now - self._last_frame > self.stall_timeout and self._state in (LinkState.STREAMING, LinkState.CONNECTING):
             self._set_state(LinkState.STALLED, f"no frame for {self.stall_timeout:g} s")
+
+
+class SteppedProbeSource:
+    """The simulated probe as a FrameSource without a thread, on the caller's clock.
+
+    Each `poll()` ticks the model up to `clock()` and parses its bytes with the real
+    protocol; frames carry simulation time. For tests that turn the clock by hand (and run
+    simulated minutes in a second). `pull_cable`/`plug_cable` take the link down and up:
+    what the probe sends meanwhile is lost, as on a real cable.
+    """
+
+    def __init__(self, probe: SimulatedProbe | None = None, *, seed: int = 1, rate_hz: float = 20.0,
+                 clock: Callable[[], float] = time.monotonic, protocol: Protocol | None = None) -> None:
+        self.probe = probe or SimulatedProbe(seed, rate_hz)
+        self.protocol = protocol or IncAsciiV1()
+        self._clock = clock
+        self._t0 = 0.0
+        self._cable = True
+        self._state = LinkState.CLOSED
+
+    def start(self) -> None:
+        self._t0 = self._clock() - self.probe.t
+        self._state = LinkState.STREAMING if self._cable else LinkState.DISCONNECTED
+
+    def stop(self) -> None:
+        self._state = LinkState.CLOSED
+
+    @property
+    def state(self) -> LinkState:
+        return self._state
+
+    def poll(self, max_frames: int | None = None) -> list[Frame]:
+        if self._state is LinkState.CLOSED:
+            return []
+        due = self._clock() - self._t0
+        out: list[Frame] = []
+        while self.probe.t < due and (max_frames is None or len(out) < max_frames):
+            e = self.probe.tick()
+            if self._cable and e.data:
+                out.extend(self.protocol.feed(e.data, e.t))
+        return out
+
+    def stats(self) -> dict:
+        s = self.protocol.counters.snapshot()
+        s.update(state=self._state.value)
+        return s
+
+    def command_attitude(self, zenith_deg: float, azimuth_deg: float, toolface_deg: float) -> float:
+        """Move the probe (see SimulatedProbe.command_attitude); returns the settle sim time."""
+        return self.probe.command_attitude(zenith_deg, azimuth_deg, toolface_deg)
+
+    def pull_cable(self) -> None:
+        self._cable = False
+        if self._state is not LinkState.CLOSED:
+            self._state = LinkState.DISCONNECTED
+
+    def plug_cable(self) -> None:
+        self._cable = True
+        self.protocol.reset()
+        if self._state is not LinkState.CLOSED:
+            self._state = LinkState.STREAMING

@@ -14,9 +14,11 @@ window (`window_s`) every channel must show
 * drift — the change along that line over the window — within `drift_limit` standard
   errors of such a change for pure noise, σ·√(12/N) (catches slow motion).
 
-A capture collects frames whose windows are all still until it spans `capture_s`; any
-unsteady window, or a gap in the stream, restarts it. Because a frame only joins once the
-whole window before it was still, a capture never starts inside the settling of a move.
+The detector keeps the latest run of frames whose windows were all still, one capture's
+worth (`capture_s`); any unsteady window, or a gap in the stream, ends the run. Because a
+frame only joins once the whole window before it was still, a run never starts inside the
+settling of a move. `still_window()` is that run once it spans `capture_s` (what a "capture
+now" takes); an armed capture (`start_capture`) is the part of the run since it was armed.
 """
 
 from __future__ import annotations
@@ -136,7 +138,9 @@ class StabilityDetector:
         self._noise: np.ndarray | None = None
         self._armed = False
         self._need_motion = False
-        self._cap: list[Frame] = []
+        self._run: list[Frame] = []          # the latest still frames, one capture's worth
+        self._cap_from: float | None = None  # where the armed capture's part of the run starts
+        self.last_unsteady_t = float("-inf")  # the latest frame judged not still
         self.restarts = 0
         self.last_restart_reason = ""
         self.status = StabilityStatus(0.0, False, False, _EMPTY, _EMPTY, 0.0, _EMPTY,
@@ -149,13 +153,13 @@ class StabilityDetector:
         seen unsteady since arming (so the previous position is not captured again)."""
         self._armed = True
         self._need_motion = require_motion
-        self._cap = []
+        self._cap_from = None
         self.restarts = 0
         self.last_restart_reason = ""
 
     def cancel_capture(self) -> None:
         self._armed = False
-        self._cap = []
+        self._cap_from = None
 
     @property
     def capturing(self) -> bool:
@@ -165,7 +169,15 @@ class StabilityDetector:
         """Forget the window (e.g. after a reconnect); the noise estimate is kept."""
         self._win.clear()
         self._block = []
-        self._cap = []
+        self._run = []
+        self._cap_from = None
+
+    def still_window(self) -> Capture | None:
+        """The latest `capture_s` of still frames, or None while there is no such run."""
+        run = self._run
+        if not _spans(run, self.capture_s):
+            return None
+        return Capture(tuple(run), self.status.noise, 0)
 
     @property
     def noise(self) -> np.ndarray | None:
@@ -214,7 +226,7 @@ class StabilityDetector:
             gap = f.t - win[-1].t
             win.clear()
             self._block = []
-            if self._cap:
+            if self._cap_from is not None:
                 self._restart(f"gap of {gap:.2f} s in the stream")
         win.append(f)
         while win and win[0].t < f.t - self.window_s:
@@ -224,8 +236,24 @@ class StabilityDetector:
         if self._block[-1].t - self._block[0].t >= self.window_s and len(self._block) >= self.block_frames:
             self._end_block(st)
             self._block = []
+        self._extend_run(f, st)
         self.status = st = self._capture_step(f, st)
         return st
+
+    def _extend_run(self, f: Frame, st: StabilityStatus) -> None:
+        run = self._run
+        if not st.still:
+            run.clear()
+            if st.ready:
+                self.last_unsteady_t = f.t
+            return
+        run.append(f)
+        cutoff = f.t - self.capture_s
+        k = 0
+        while len(run) - k > 2 and run[k + 1].t <= cutoff:   # keep just one capture's worth
+            k += 1
+        if k:
+            del run[:k]
 
     def _judge(self, t: float) -> StabilityStatus:
         win = self._win
@@ -304,30 +332,40 @@ class StabilityDetector:
                 self._need_motion = False
             return st
         if not st.still:
-            if self._cap:
+            if self._cap_from is not None:
                 self._restart(st.reason or "not still")
             return _replace_progress(st, self._progress(), self.restarts)
-        self._cap.append(f)
-        cap = self._cap
-        n = len(cap)
-        if n >= 2 and (cap[-1].t - cap[0].t) * n / (n - 1) >= self.capture_s - 1e-9:
+        if self._cap_from is None:
+            self._cap_from = f.t
+        cap = self._armed_frames()
+        if _spans(cap, self.capture_s):
             result = Capture(tuple(cap), st.noise, self.restarts)
             self._armed = False
-            self._cap = []
+            self._cap_from = None
             return _with_capture(_replace_progress(st, 1.0, self.restarts, capturing=False), result)
         return _replace_progress(st, self._progress(), self.restarts)
 
+    def _armed_frames(self) -> list[Frame]:
+        t0 = self._cap_from
+        return [] if t0 is None else [x for x in self._run if x.t >= t0]
+
     def _restart(self, why: str) -> None:
-        self._cap = []
+        self._cap_from = None
         self.restarts += 1
         self.last_restart_reason = why
 
     def _progress(self) -> float:
-        cap = self._cap
+        cap = self._armed_frames()
         n = len(cap)
         if n < 2:
             return 0.0
         return min(1.0, (cap[-1].t - cap[0].t) * n / (n - 1) / self.capture_s)
+
+
+def _spans(frames: Sequence[Frame], seconds: float) -> bool:
+    """Do these frames cover `seconds`, counting each frame's own period?"""
+    n = len(frames)
+    return n >= 2 and (frames[-1].t - frames[0].t) * n / (n - 1) >= seconds - 1e-9
 
 
 def _replace_progress(st: StabilityStatus, progress: float, restarts: int,
@@ -372,6 +410,15 @@ class PositionCheck:
     errors: dict[str, float | None]
     problems: tuple[str, ...]
     message: str
+
+    def to_json(self) -> dict:
+        """What a session stores of the check (formats.md addition: position `check`)."""
+        def r(v: float | None) -> float | None:
+            return None if v is None else round(float(v), 2)
+        return {"ok": self.ok,
+                "measured": {"zenith_deg": r(self.measured[0]), "azimuth_deg": r(self.measured[1]),
+                             "toolface_deg": r(self.measured[2])},
+                "errors_deg": {k: r(v) for k, v in self.errors.items()}}
 
 
 def _asked(asked: Any) -> tuple[float, float, float]:

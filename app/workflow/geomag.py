@@ -37,7 +37,7 @@ def site_field(latitude_deg: float, longitude_deg: float, date: _dt.date,
         log.warning("pygeomag is not installed: no field look-up")
         return None
     if not (-90.0 <= latitude_deg <= 90.0 and -180.0 <= longitude_deg <= 360.0):
-        raise ValueError(f"latitude must be within ±90° and longitude within ±180°, "
+        raise ValueError(f"latitude must be within ±90° and longitude between -180° and 360°, "
                          f"got {latitude_deg}, {longitude_deg}")
     try:
         r = GeoMag().calculate(glat=latitude_deg, glon=longitude_deg, alt=altitude_km,

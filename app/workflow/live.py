@@ -1,15 +1,22 @@
-"""Live readout helpers: a ring buffer for the plots and a rough attitude before calibration.
+"""The live readout: a ring buffer for the plots and the attitude the capture page shows.
 
-Before a calibration exists the raw triads are only normalised (counts are taken as
-proportional to the projections). That is a few degrees off — enough to tell the operator
-where the probe points and to check a position, never used for results.
+Before a calibration exists the attitude is the probe layer's rough one (each raw triad
+normalised): a few degrees off — enough to tell the operator where the probe points,
+never used for results.
 """
 
 from __future__ import annotations
 
+import logging
+from dataclasses import dataclass
+from typing import Any
+
 import numpy as np
 
-from ..core import angles as ang
+from ..core.angles import in_azimuth_band
+from ..probe.stability import nominal_angles
+
+log = logging.getLogger(__name__)
 
 
 class RingBuffer:
@@ -55,16 +62,37 @@ class RingBuffer:
         self._next = self._count = 0
 
 
-def rough_vectors(raw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Unit gravity and field directions (…, 3) from raw counts (…, 6), uncalibrated."""
-    raw = np.asarray(raw, float)
-    a, f = raw[..., :3], raw[..., 3:6]
-    na = np.linalg.norm(a, axis=-1, keepdims=True)
-    nf = np.linalg.norm(f, axis=-1, keepdims=True)
-    return a / np.where(na > 0, na, 1.0), f / np.where(nf > 0, nf, 1.0)
+@dataclass
+class LiveReadout:
+    """What the capture page shows of the stream: attitude (rough until calibrated), temperature."""
 
+    zenith_deg: float = float("nan")
+    azimuth_deg: float = float("nan")
+    toolface_deg: float = float("nan")
+    calibrated: bool = False
+    temp_c: float | None = None
+    frames: int = 0
+    failed_once: bool = False
 
-def rough_attitude(raw: np.ndarray) -> tuple[float, float, float]:
-    """(zenith, magnetic azimuth, toolface) in degrees from one raw frame, uncalibrated."""
-    g, b = rough_vectors(np.asarray(raw, float).reshape(6))
-    return float(ang.inclination(g)), float(ang.azimuth(g, b)), float(ang.toolface(g))
+    @property
+    def vertical(self) -> bool:
+        """Azimuth and toolface mean nothing here (outside the band the solver uses them in)."""
+        return not bool(in_azimuth_band(self.zenith_deg))
+
+    def show(self, mean_raw: np.ndarray, calibration: Any = None) -> None:
+        """Angles from the mean of the latest raw frames: calibrated when a calibration can,
+        otherwise the probe layer's rough (normalised, uncalibrated) attitude."""
+        if calibration is not None:
+            try:
+                inc, az, tf = calibration.angles(np.asarray(mean_raw, float).reshape(1, 6))
+                self.zenith_deg, self.azimuth_deg, self.toolface_deg = float(inc[0]), float(az[0]), float(tf[0])
+                self.calibrated = True
+                return
+            except Exception:  # a readout must never stop the stream; the log says why, once
+                if not self.failed_once:
+                    log.exception("the calibration could not turn the live frames into angles")
+                self.failed_once = True
+        z, a, t = nominal_angles(mean_raw)
+        nan = float("nan")
+        self.zenith_deg, self.azimuth_deg, self.toolface_deg = z, nan if a is None else a, nan if t is None else t
+        self.calibrated = False

@@ -4,9 +4,13 @@ The recorded sentences go through the parser, the stability detector and the sam
 controller as a live port, as fast as possible. Capture events replay the operator's
 choices (position, reference, override reason); a recording without them runs in auto
 mode: plan order, each position captured at the first still window after the probe has
-moved to it, with the plan's limb reading. The end is `solve_to_dir`, as `inclical solve`.
-A recording that ends before the 48 calibration positions are captured says where, and
-the command exits 3.
+moved to it, with the plan's limb reading. The end is the solve and the export of
+app.export, as `inclical solve`. A recording that ends before the calibration positions are
+captured says where, and the command exits 3.
+
+The recording is streamed (app.probe.recording): one pass checks it whole and looks for
+capture events, the second drives the controller, a few frames at a time; what is held is
+the controller's windows, never the file.
 """
 
 from __future__ import annotations
@@ -17,10 +21,11 @@ from pathlib import Path
 from typing import Any
 
 from ..core.errors import SessionError
-from ..core.plan import N_CALIBRATION_POSITIONS, STAGE_ACCEL, STAGE_MAG
+from ..export import export
 from ..probe.frames import Frame, LinkState
+from ..probe.recording import RecordedEvent, Recording, read_recording, replay_items
+from .capture import CALIBRATION_STAGES
 from .controller import CaptureRefused, SessionDetails, Step, WorkflowController
-from .recfile import Recording, read_recording
 
 # frames fed to the controller at a time in auto mode (a quarter second at 20 frames/s)
 BATCH = 5
@@ -57,8 +62,7 @@ def replay_to_session(rec: Recording, session_path: Path, controller: WorkflowCo
                       ) -> tuple[WorkflowController, str | None]:
     """Drive a controller through the recording; returns it and, if it ended early, where."""
     c = controller or WorkflowController()
-    events = [it for it in rec.items if it.kind == "event" and it.event.get("event") == "capture"]
-    auto = not events
+    auto = sum(ev.kind == "capture" for ev in rec.events()) == 0   # reads (and checks) every line
     details = _details(rec, verification=not auto)
     c.attach_source(_ReplayLink(), timer=False)
     c.connection_done()
@@ -68,42 +72,40 @@ def replay_to_session(rec: Recording, session_path: Path, controller: WorkflowCo
     c.auto_capture = auto
     batch: list[Frame] = []
     last_t = 0.0
-    for it in rec.items:
+    for item in replay_items(rec):
         if c.step != Step.CAPTURE:
             break
-        if it.kind == "frame" and it.frame is not None:
-            batch.append(it.frame)
-            last_t = it.t
+        if isinstance(item, Frame):
+            batch.append(item)
+            last_t = item.t
             if len(batch) >= BATCH:
                 c.feed(batch)
                 batch = []
             continue
-        if it.kind != "event":
-            continue
         c.feed(batch)
         batch = []
-        ev = it.event
-        if ev.get("event") == "note":
-            c.logMessage.emit(str(ev.get("text", "")))
-        elif ev.get("event") == "capture":
-            _replay_capture(c, rec, it.line, ev)
+        if item.kind == "note":
+            c.logMessage.emit(str(item.data.get("text", "")))
+        elif item.kind == "capture":
+            _replay_capture(c, rec, item)
     c.feed(batch)
-    missing = c.missing((STAGE_ACCEL, STAGE_MAG))
+    missing = c.missing(CALIBRATION_STAGES)
     if missing:
-        n_done = N_CALIBRATION_POSITIONS - len(missing)
-        where = (f"{rec.path}: the recording ends at t={last_t:.1f} s (line {rec.last_line}) with "
-                 f"{n_done} of {N_CALIBRATION_POSITIONS} calibration positions captured; next missing: {missing[0]}")
+        total = len([p for p in c.plan if p.stage in CALIBRATION_STAGES])
+        where = (f"{rec.path}: the recording ends at t={last_t:.1f} s (line {rec.lines_read}) with "
+                 f"{total - len(missing)} of {total} calibration positions captured; next missing: {missing[0]}")
         return c, where
     return c, None
 
 
-def _replay_capture(c: WorkflowController, rec: Recording, line: int, ev: dict) -> None:
-    pid = ev.get("position")
+def _replay_capture(c: WorkflowController, rec: Recording, ev: RecordedEvent) -> None:
+    pid = ev.data.get("position")
+    line = ev.line
     try:
         c.planned(str(pid))
     except KeyError:
         raise SessionError(str(rec.path), f"line {line}", f"capture event names an unknown position {pid!r}") from None
-    ref = ev.get("reference")
+    ref = ev.data.get("reference")
     if ref is not None and not isinstance(ref, dict):
         raise SessionError(str(rec.path), f"line {line}.reference", "expected an object")
     if c.current is None or c.current.id != pid or c.step != Step.CAPTURE:
@@ -111,7 +113,7 @@ def _replay_capture(c: WorkflowController, rec: Recording, line: int, ev: dict) 
     if ref and ref.get("zenith_deg") is not None:
         c.set_quadrant(float(ref["zenith_deg"]))
     try:
-        c.capture(override_reason=ev.get("override_reason"), reference=ref, replayed=True)
+        c.capture(override_reason=ev.data.get("override_reason"), reference=ref, replayed=True)
     except CaptureRefused as e:
         raise SessionError(str(rec.path), f"line {line}", f"capture of {pid} cannot be replayed: {e}") from None
 
@@ -135,10 +137,13 @@ def cmd_replay(args: argparse.Namespace) -> int:
         if where:
             print(f"inclical replay: {where}", file=sys.stderr)
             return 3
-        code = c.export_blocking(out)
+        solved = c.solve_blocking()
+        # a gate that stopped the solve still gets its calibration.json, as `inclical solve` writes it
+        code = c.export_blocking(out) if c.solved is not None else export(solved, out, c.lang)
     finally:
         c.shutdown()
     n = len(c.session.positions) if c.session else 0
     print(f"replayed {rec.path}: {n} positions captured, session {out / 'session.json'}, "
           f"calibration {out / 'calibration.json'} ({'accepted' if code == 0 else 'gates failed'})")
     return code
+

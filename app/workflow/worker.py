@@ -20,6 +20,9 @@ from ..core.errors import SolveCancelled
 
 log = logging.getLogger(__name__)
 
+# how long stopping a worker may hold its caller (the GUI thread at window close)
+STOP_WAIT_S = 2.0
+
 JobFn = Callable[[Callable[[float, str], None], Callable[[], bool]], Any]
 
 _LIVE: weakref.WeakSet[Worker] = weakref.WeakSet()
@@ -67,10 +70,10 @@ class Worker(QThread):
         except SolveCancelled:
             self.cancelled.emit()
         except Exception as e:  # noqa: BLE001 - the owner decides what to show; the traceback goes to the log
-            log.exception("background job %s failed", getattr(self._fn, "__name__", self._fn))
             if self._cancel:
                 self.cancelled.emit()
             else:
+                log.error("background job %s failed", getattr(self._fn, "__name__", self._fn), exc_info=e)
                 self.failed.emit(e)
         else:
             if self._cancel:
@@ -78,7 +81,11 @@ class Worker(QThread):
             else:
                 self.succeeded.emit(result)
 
-    def stop(self, timeout_ms: int = 60000) -> bool:
-        """Cancel and join; True when the thread has ended."""
+    def stop(self, timeout_s: float = STOP_WAIT_S) -> bool:
+        """Cancel and wait at most `timeout_s`; True when the thread has ended. A job that does
+        not look at its cancel flag in time keeps running to its end (and is logged)."""
         self.cancel()
-        return self.wait(timeout_ms)
+        done = self.wait(max(0, int(timeout_s * 1000)))
+        if not done:
+            log.warning("a background job did not stop within %.1f s; it finishes on its own", timeout_s)
+        return bool(done)

@@ -550,6 +550,10 @@
         <translation>Results</translation>
     </message>
     <message>
+        <source>Stale: positions were captured after this solve. These results do not include them; solve again before the export.</source>
+        <translation>Stale: positions were captured after this solve. These results do not include them; solve again before the export.</translation>
+    </message>
+    <message>
         <source>Position</source>
         <translation>Position</translation>
     </message>
@@ -736,8 +740,8 @@
         <translation>Latitude must be between -90° and 90°.</translation>
     </message>
     <message>
-        <source>Longitude must be between -180° and 180°.</source>
-        <translation>Longitude must be between -180° and 180°.</translation>
+        <source>Longitude must be between -180° and 360°.</source>
+        <translation>Longitude must be between -180° and 360°.</translation>
     </message>
     <message>
         <source>Dip must be between -90° and 90°.</source>
@@ -832,6 +836,10 @@
         <translation>Captured {0} ({1} frames).</translation>
     </message>
     <message>
+        <source>The results are stale now: solve again before the export.</source>
+        <translation>The results are stale now: solve again before the export.</translation>
+    </message>
+    <message>
         <source>Solving…</source>
         <translation>Solving…</translation>
     </message>
@@ -850,6 +858,10 @@
     <message>
         <source>Solve failed: {0}</source>
         <translation>Solve failed: {0}</translation>
+    </message>
+    <message>
+        <source>The session changed after the solve; solve again before the export.</source>
+        <translation>The session changed after the solve; solve again before the export.</translation>
     </message>
     <message>
         <source>Solve cancelled.</source>

@@ -550,6 +550,10 @@
         <translation>Результаты</translation>
     </message>
     <message>
+        <source>Stale: positions were captured after this solve. These results do not include them; solve again before the export.</source>
+        <translation>Устарело: после этого расчёта записаны новые положения. Эти результаты их не учитывают; перед экспортом выполните расчёт заново.</translation>
+    </message>
+    <message>
         <source>Position</source>
         <translation>Положение</translation>
     </message>
@@ -736,8 +740,8 @@
         <translation>Широта должна быть от -90° до 90°.</translation>
     </message>
     <message>
-        <source>Longitude must be between -180° and 180°.</source>
-        <translation>Долгота должна быть от -180° до 180°.</translation>
+        <source>Longitude must be between -180° and 360°.</source>
+        <translation>Долгота должна быть от -180° до 360°.</translation>
     </message>
     <message>
         <source>Dip must be between -90° and 90°.</source>
@@ -832,6 +836,10 @@
         <translation>Записано {0} ({1} кадров).</translation>
     </message>
     <message>
+        <source>The results are stale now: solve again before the export.</source>
+        <translation>Результаты устарели: перед экспортом выполните расчёт заново.</translation>
+    </message>
+    <message>
         <source>Solving…</source>
         <translation>Расчёт…</translation>
     </message>
@@ -850,6 +858,10 @@
     <message>
         <source>Solve failed: {0}</source>
         <translation>Расчёт не удался: {0}</translation>
+    </message>
+    <message>
+        <source>The session changed after the solve; solve again before the export.</source>
+        <translation>Сеанс изменился после расчёта; перед экспортом выполните расчёт заново.</translation>
     </message>
     <message>
         <source>Solve cancelled.</source>

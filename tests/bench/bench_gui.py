@@ -135,7 +135,7 @@ def bench_solving(app: QApplication, tmp: Path, solves: int = 5) -> dict:
     t0 = time.monotonic()
     done = 0
     for _ in range(solves):          # back to back, streaming all along, results page shown each time
-        ctl.calibration = None
+        ctl.solved = None
         ctl.start_solve()
         pump(app, 300.0, until=lambda: not ctl.solve_running and ctl.calibration is not None)
         done += ctl.calibration is not None

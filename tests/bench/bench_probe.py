@@ -8,7 +8,9 @@ sentence written to a pty to its frame at the consumer: median < 5 ms, p99 < 20 
 50 frames/s, with no frame lost. The simulator writes on the pty's master side in its own
 thread, the SerialLink reads the slave through pyserial in another, and the consumer waits
 on `poll(timeout=…)` in the main thread — all in one process, so they also contend for the
-interpreter, which is the harder case. Exit status 1 if a target is missed.
+interpreter, which is the harder case. The replay streams its recording (issue 12 point
+5): its peak memory (tracemalloc) stays the same for a file twice as long, under 256 kB.
+Exit status 1 if a target is missed.
 """
 
 from __future__ import annotations
@@ -111,6 +113,26 @@ def bench_latency(seconds: float, rate_hz: float = 50.0) -> dict:
     }
 
 
+def bench_replay_memory(n: int, tmp: str) -> dict:
+    """Peak Python memory while replaying recordings of n and 2n sentences through the parser."""
+    import tracemalloc
+
+    from app.probe.recording import RecordingWriter, read_recording, replay_items
+    enc = IncAsciiV1()
+    out = {}
+    for k in (n, 2 * n):
+        path = os.path.join(tmp, f"r{k}.inclrec")
+        with RecordingWriter(path) as w:
+            for i in range(k):
+                w.write_sentence(i / 50.0, enc.encode(i, (1, -2, 3, -4, 5, -6), 22.0))
+        tracemalloc.start()
+        frames = sum(1 for _ in replay_items(read_recording(path)))
+        _cur, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        out[k] = (peak, os.path.getsize(path), frames)
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="short run (10 s latency, 50k sentences)")
@@ -124,6 +146,12 @@ def main(argv: list[str] | None = None) -> int:
     assert frames == n, f"parser lost sentences: {frames} of {n}"
     mixed, _ = bench_parser(n, garbage_every=10)
     lat = bench_latency(seconds, a.rate)
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        mem = bench_replay_memory(20_000 if a.quick else 100_000, tmp)
+    (n1, (p1, s1, f1)), (n2, (p2, s2, f2)) = sorted(mem.items())
+    # one position is a few seconds of frames (≈ 150 at 50 frames/s, ≈ 30 kB of Frames):
+    # the replay may hold a small multiple of that, never the file
 
     rows = [
         ("parser, clean stream", f"{rate:,.0f} sentences/s", "≥ 100,000", rate >= 100_000),
@@ -135,6 +163,10 @@ def main(argv: list[str] | None = None) -> int:
         ("frames written / received", f"{lat['frames_written']} / {lat['frames_received']}", "(info)", None),
         ("frames lost", f"{lat['lost']}", "0", lat["lost"] == 0),
         ("rejected sentences", f"{lat['rejected']}", "0", lat["rejected"] == 0),
+        (f"replay peak memory, {n1:,} lines ({s1 / 1e6:.1f} MB file)", f"{p1 / 1e3:,.0f} kB", "< 256 kB",
+         p1 < 256e3 and f1 == n1),
+        (f"replay peak memory, {n2:,} lines ({s2 / 1e6:.1f} MB file)", f"{p2 / 1e3:,.0f} kB", "< 256 kB",
+         p2 < 256e3 and f2 == n2),
     ]
     w0 = max(len(r[0]) for r in rows)
     w1 = max(len(r[1]) for r in rows)

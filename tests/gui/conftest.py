@@ -10,9 +10,12 @@ from pathlib import Path  # noqa: E402
 
 import pytest  # noqa: E402
 
+from app.core.session import write_session  # noqa: E402
+from app.core.simulate import simulate_session  # noqa: E402
 from app.gui.main_window import MainWindow  # noqa: E402
+from app.probe.simprobe import SteppedProbeSource  # noqa: E402
 from app.workflow.controller import WorkflowController  # noqa: E402
-from app.workflow.sources import BenchSource, StandOperator  # noqa: E402
+from app.workflow.sources import StandOperator  # noqa: E402
 
 
 class Gui:
@@ -20,7 +23,7 @@ class Gui:
 
     def __init__(self, qtbot, tmp_path: Path) -> None:
         self.clock = [0.0]
-        self.src = BenchSource(seed=3, rate_hz=20.0, clock=lambda: self.clock[0])
+        self.src = SteppedProbeSource(seed=3, rate_hz=20.0, clock=lambda: self.clock[0])
         self.operator = StandOperator(self.src, seed=11)
         self.ctl = WorkflowController()
         self.win = MainWindow(self.ctl, source_factory=lambda k, p, b: (self.src, self.operator),
@@ -35,7 +38,8 @@ class Gui:
         self.win.capture_page.refresh_live()
 
     def settle(self) -> None:
-        self.run(self.src.move_s + self.ctl.detector.config.settle_s + 0.3)
+        rest = max(0.0, self.src.probe.settled_at - self.src.probe.t)
+        self.run(rest + self.ctl.detector.config.settle_s + 0.3)
 
     def start_session(self) -> None:
         w = self.win
@@ -45,6 +49,26 @@ class Gui:
         w.connect_page.next_btn.click()
         w.details_page.start_btn.click()
         assert w.stack.currentWidget() is w.capture_page, w.details_page.message.text()
+
+    def resume_captured_session(self, path: Path) -> None:
+        """Open a session with every position captured, as the details page's Resume does."""
+        w = self.win
+        w.connect_page.sim.setChecked(True)
+        w.connect_page.connect_btn.click()
+        self.run(3.0)  # the probe rests on the stand
+        w.connect_page.next_btn.click()
+        w.details_page.resume(str(path))
+        assert w.stack.currentWidget() is w.solve_page, w.details_page.message.text()
+
+
+@pytest.fixture
+def captured_session(tmp_path) -> Path:
+    """A session file with every position captured (simulated probe and stand, verification
+    included): where a test about solving, results or export starts, instead of the plan."""
+    path = tmp_path / "full.session.json"
+    session, _truth = simulate_session(2, verification=True)
+    write_session(session, path)
+    return path
 
 
 @pytest.fixture

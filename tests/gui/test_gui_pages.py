@@ -124,15 +124,7 @@ def test_wrong_attitude_warns_and_needs_an_override_reason(gui):
     assert doc["positions"][0]["override_reason"] == "quadrant re-checked, stand is right"
 
 
-def _fill_calibration_positions(gui) -> None:
-    gui.ctl.auto_capture = True
-    while gui.ctl.missing(("accelerometer", "magnetometer")):
-        gui.ctl.move_stand()
-        gui.settle()
-    gui.ctl.auto_capture = False
-
-
-def test_cancel_a_running_solve(gui, qtbot):
+def test_cancel_a_running_solve(gui, qtbot, captured_session):
     started = threading.Event()
 
     def slow(session, progress, cancel):
@@ -144,10 +136,8 @@ def test_cancel_a_running_solve(gui, qtbot):
                 raise SolveCancelled()
             time.sleep(0.01)
         raise AssertionError("never cancelled")
-    gui.ctl._solve_fn = slow
-    gui.start_session()
-    _fill_calibration_positions(gui)
-    gui.win.capture_page.finish_btn.click()
+    gui.ctl.solve_fn = slow
+    gui.resume_captured_session(captured_session)
     sp = gui.win.solve_page
     assert gui.win.stack.currentWidget() is sp
     sp.solve_btn.click()
@@ -159,20 +149,25 @@ def test_cancel_a_running_solve(gui, qtbot):
     assert "Cancelled" in sp.status.text() and not sp.cancel_btn.isEnabled()
 
 
-def test_failed_gates_show_reasons_per_position_and_offer_redo(gui, qtbot):
-    gf = SimpleNamespace(gate="outlier", message="residual 9σ above the rest", positions=["A2-5"])
-    cal = SimpleNamespace(accepted=False, gate_failures=[gf], angles=lambda raw: ([0.0], [0.0], [0.0]),
-                          nonlinearity_curves=lambda: {},
-                          to_json=lambda: {"accepted": False, "azimuth_offset_deg": 0.4,
-                                           "gate_failures": [{"gate": "outlier", "message": "x",
-                                                              "positions": ["A2-5"]}],
-                                           "fit": {"positions": []}, "verification": []})
-    gui.ctl._solve_fn = lambda s, p, c: cal
-    gui.start_session()
-    _fill_calibration_positions(gui)
-    gui.win.capture_page.finish_btn.click()
+def _calibration(accepted: bool, gate_failures: list) -> SimpleNamespace:
+    """A solver's result as the results page reads it (no solver run: the page is under test)."""
+    doc = {"accepted": accepted, "azimuth_offset_deg": 0.4, "fit": {"positions": []}, "verification": [],
+           "gate_failures": [{"gate": g.gate, "message": g.message, "positions": g.positions} for g in gate_failures]}
+    return SimpleNamespace(accepted=accepted, gate_failures=gate_failures, angles=lambda raw: ([0.0], [0.0], [0.0]),
+                           nonlinearity_curves=lambda: {}, to_json=lambda: dict(doc))
+
+
+def _solve_with(gui, qtbot, session_path, cal) -> None:
+    """Resume a captured session and solve it with `cal` as the solver's answer."""
+    gui.ctl.solve_fn = lambda s, p, c: cal
+    gui.resume_captured_session(session_path)
     with qtbot.waitSignal(gui.ctl.solveFinished, timeout=10000):
         gui.win.solve_page.solve_btn.click()
+
+
+def test_failed_gates_show_reasons_per_position_and_offer_redo(gui, qtbot, captured_session):
+    gf = SimpleNamespace(gate="outlier", message="residual 9σ above the rest", positions=["A2-5"])
+    _solve_with(gui, qtbot, captured_session, _calibration(False, [gf]))
     rp = gui.win.results_page
     assert gui.win.stack.currentWidget() is rp
     assert "failed" in rp.verdict.text()
@@ -201,3 +196,27 @@ def test_verification_page_asks_for_the_quadrant_reading(gui):
     gui.ctl.move_stand()                                   # the simulator reads the quadrant itself
     cp.refresh_live()
     assert abs(cp.quadrant.value() - gui.ctl.quadrant_zenith) < 1e-9 and gui.ctl.quadrant_zenith > 0
+
+
+def test_results_say_stale_after_a_redo_and_the_export_waits_for_a_new_solve(gui, qtbot, captured_session):
+    _solve_with(gui, qtbot, captured_session, _calibration(True, []))
+    rp = gui.win.results_page
+    assert gui.win.stack.currentWidget() is rp
+    assert rp.stale.isHidden() and rp.export_btn.isEnabled()
+    gui.ctl.redo("A0-3")
+    gui.ctl.move_stand()
+    gui.settle()
+    assert gui.win.capture_page.capture_btn.isEnabled(), gui.win.capture_page.stability.text()
+    gui.win.capture_page.capture_btn.click()
+    sp = gui.win.solve_page
+    assert gui.win.stack.currentWidget() is sp and sp.results_btn.isEnabled()
+    sp.results_btn.click()
+    assert gui.win.stack.currentWidget() is rp
+    assert not rp.stale.isHidden() and "solve again" in rp.stale.text()
+    assert not rp.export_btn.isEnabled()
+    rp.go_export()
+    assert gui.win.stack.currentWidget() is rp and "solve again" in rp.message.text()
+    rp.back_btn.click()
+    with qtbot.waitSignal(gui.ctl.solveFinished, timeout=10000):
+        sp.solve_btn.click()
+    assert rp.stale.isHidden() and rp.export_btn.isEnabled()

@@ -47,12 +47,13 @@ def test_round_trip(tmp_path):
     rec = read_recording(f)
     assert rec.header["format"] == "inclical.recording" and rec.header["version"] == 1
     assert rec.header["protocol"] == "INC ASCII v1" and rec.header["probe"]["serial"] == "0001"
-    sentences = rec.sentences()
+    sentences = list(rec.sentences())
     assert len(sentences) == 51 and sentences[3] == (pytest.approx(0.06), s(3))
     (ev,) = rec.events()
-    assert ev.kind == "capture" and ev.data["position"] == "A0-0"
-    header, records = rec   # unpacks as (header, records)
-    assert records[11][1]["event"] == "capture"
+    assert ev.kind == "capture" and ev.data["position"] == "A0-0" and ev.line == 13
+    records = list(rec.records())
+    assert records[11].data["event"] == "capture" and records[11].line == 13
+    assert rec.lines_read == 53
     lines = f.read_text(encoding="utf-8").splitlines()
     assert json.loads(lines[0])["format"] == "inclical.recording"
     assert lines[1] == "0.0000\t" + s(0)
@@ -88,7 +89,7 @@ def test_replay_items_go_through_the_parser_in_order(tmp_path):
 ])
 def test_malformed_recordings_name_the_line_and_the_problem(text, where, what):
     with pytest.raises(SessionError) as e:
-        parse_recording(text, "bad.inclrec")
+        list(parse_recording(text, "bad.inclrec").records())
     assert e.value.file == "bad.inclrec"
     assert e.value.path == where
     assert what in e.value.problem
@@ -97,9 +98,9 @@ def test_malformed_recordings_name_the_line_and_the_problem(text, where, what):
 
 def test_a_torn_last_line_is_ignored_but_not_a_torn_middle_one():
     rec = parse_recording(HEADER + "\n0.1\t" + s(1) + "\n0.2", "x")
-    assert len(rec.records) == 1
+    assert len(list(rec.records())) == 1
     with pytest.raises(SessionError, match="line 3"):
-        parse_recording(HEADER + "\n0.1\t" + s(1) + "\n0.2\n0.3\t" + s(2) + "\n", "x")
+        list(parse_recording(HEADER + "\n0.1\t" + s(1) + "\n0.2\n0.3\t" + s(2) + "\n", "x").records())
 
 
 def test_unreadable_and_non_utf8_files(tmp_path):
@@ -108,7 +109,7 @@ def test_unreadable_and_non_utf8_files(tmp_path):
     f = tmp_path / "b.inclrec"
     f.write_bytes(HEADER.encode() + b"\n0.1\t$INC\xff\n")
     with pytest.raises(SessionError, match="line 2: not UTF-8"):
-        read_recording(f)
+        list(read_recording(f).records())
 
 
 def test_replay_source_as_fast_as_possible_keeps_everything(tmp_path):
@@ -247,9 +248,9 @@ def test_record_rides_through_a_pulled_cable_and_notes_it(tmp_path):
         pull.join()
         port.stop()
     rec = read_recording(out)
-    states = [r["state"] for _, r in rec.records if isinstance(r, dict) and r["event"] == "link"]
+    states = [e.data["state"] for e in rec.events() if e.kind == "link"]
     assert states[0] == "disconnected" and states[-1] == "streaming"
-    t_pull = next(t for t, r in rec.records if isinstance(r, dict))
+    t_pull = next(e.t for e in rec.events())
     frames = [x for x in replay_items(rec) if isinstance(x, Frame)]
     assert any(f.t < t_pull for f in frames) and any(f.t > t_pull + 0.5 for f in frames)
 
@@ -267,3 +268,22 @@ def test_record_writes_the_probe_named_on_the_command_line_into_the_header(tmp_p
     assert r.returncode == 0, r.stderr
     header = json.loads(out.read_text().splitlines()[0])
     assert header["probe"] == {"model": "BI-33", "serial": "0421"}
+
+
+def test_the_reader_streams_a_long_recording_line_by_line(tmp_path):
+    # a bad line far down the file is met when the reading gets there, not on opening:
+    # nothing reads the whole file ahead of the replay
+    f = tmp_path / "long.inclrec"
+    write_sample(f, n=20000)
+    with open(f, "a", encoding="utf-8") as out:
+        out.write("999.0\tno tab problem but\tthen\n0.1\t" + s(1) + "\n")
+    rec = read_recording(f)
+    first = []
+    for r in rec.records():
+        first.append(r)
+        if len(first) == 10:
+            break
+    assert [r.line for r in first] == list(range(2, 12)) and rec.lines_read == 11
+    with pytest.raises(SessionError, match="line 20005.*backwards"):
+        for _ in rec.records():
+            pass

@@ -11,19 +11,19 @@ from pathlib import Path  # noqa: E402
 import pytest  # noqa: E402
 from wf_bench import Bench, details  # noqa: E402
 
+from app.probe.simprobe import SteppedProbeSource  # noqa: E402
 from app.workflow.controller import WorkflowController  # noqa: E402
-from app.workflow.sources import BenchSource  # noqa: E402
 
 
 @pytest.fixture
 def bench(qapp, tmp_path: Path):
     clock = [0.0]
-    src = BenchSource(seed=3, rate_hz=20.0, clock=lambda: clock[0])
+    src = SteppedProbeSource(seed=3, rate_hz=20.0, clock=lambda: clock[0])
     ctl = WorkflowController()
     ctl.attach_source(src, timer=False)
     ctl.connection_done()
     b = Bench(ctl, src, clock)
-    ctl.new_session(details(dip_deg=src.bench.field.dip_deg), tmp_path / "s.session.json")
+    ctl.new_session(details(dip_deg=src.probe.field.dip_deg), tmp_path / "s.session.json")
     b.run(3.0)     # the probe rests on the stand while the operator reads the first prompt
     yield b
     ctl.shutdown()

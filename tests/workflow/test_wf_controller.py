@@ -8,7 +8,7 @@ import time
 from types import SimpleNamespace
 
 import pytest
-from wf_bench import details
+from wf_bench import captured_session, details
 
 from app.core.errors import SessionError, SolveCancelled
 from app.core.session import read_session
@@ -29,7 +29,7 @@ def test_capture_waits_for_still_then_saves_the_window(bench):
     assert not c.can_capture()
     with pytest.raises(CaptureRefused, match="still"):
         c.capture()
-    bench.run(bench.src.move_s + c.detector.config.settle_s)
+    bench.settle()
     assert c.detector.still and c.can_capture() and c.check.ok
     pos = c.capture()
     saved = _file(bench)["positions"]
@@ -64,7 +64,7 @@ def test_cable_pulled_mid_position_waits_and_loses_nothing(bench):
 def test_wrong_attitude_is_refused_unless_overridden_with_a_reason(bench):
     c = bench.ctl
     bench.operator.move_to(c.planned("A0-4"))   # toolface 180° instead of 0°
-    bench.run(bench.src.move_s + c.detector.config.settle_s + 0.3)
+    bench.settle()
     assert c.detector.still and c.check is not None and not c.check.ok
     assert "not at the asked attitude" in c.check_warning()
     with pytest.raises(CaptureRefused, match="override"):
@@ -143,7 +143,7 @@ def test_verification_needs_the_quadrant_reading(bench):
     c = bench.ctl
     c.goto("V-2")
     bench.operator.move_to(c.current)
-    bench.run(bench.src.move_s + c.detector.config.settle_s + 0.3)
+    bench.settle()
     assert c.detector.still
     assert any("quadrant" in m for m in c.capture_blockers())
     with pytest.raises(CaptureRefused):
@@ -167,12 +167,9 @@ def test_auto_capture_takes_each_position_once_per_move(bench):
 
 
 def _complete(b) -> None:
-    """Fill the 48 calibration positions quickly (auto-capture)."""
-    c = b.ctl
-    c.auto_capture = True
-    while c.missing(("accelerometer", "magnetometer")):
-        b.set_and_settle()
-    c.auto_capture = False
+    """Every position captured: a simulated session opened in place of the one being walked."""
+    b.ctl.open_session(captured_session(b.ctl.session_path.with_name("full.session.json")))
+    assert b.ctl.step == Step.SOLVE and b.ctl.calibration_complete()
 
 
 def test_solve_in_a_worker_reports_progress_and_result(bench, qtbot):
@@ -185,11 +182,10 @@ def test_solve_in_a_worker_reports_progress_and_result(bench, qtbot):
         return SimpleNamespace(accepted=True, gate_failures=[], to_json=lambda: {"fit": {"positions": []}},
                                angles=lambda raw: ([45.0], [10.0], [20.0]))
     c = bench.ctl
-    c._solve_fn = fake
+    c.solve_fn = fake
     with pytest.raises(CaptureRefused, match="missing"):
         c.start_solve()
     _complete(bench)
-    assert c.step == Step.SOLVE or c.current.stage == "verification"
     progress = []
     c.solveProgress.connect(lambda f, m: progress.append((f, m)))
     with qtbot.waitSignal(c.solveFinished, timeout=10000):
@@ -213,7 +209,7 @@ def test_cancel_a_running_solve(bench, qtbot):
             time.sleep(0.01)
         raise AssertionError("cancel was never seen")
     c = bench.ctl
-    c._solve_fn = slow
+    c.solve_fn = slow
     _complete(bench)
     c.start_solve()
     assert started.wait(5) and c.solve_running
@@ -228,7 +224,7 @@ def test_failed_gates_name_positions_and_offer_their_redo(bench, qtbot):
     cal = SimpleNamespace(accepted=False, gate_failures=[gf], to_json=lambda: {"fit": {"positions": []}},
                           angles=lambda raw: ([0.0], [0.0], [0.0]))
     c = bench.ctl
-    c._solve_fn = lambda s, p, k: cal
+    c.solve_fn = lambda s, p, k: cal
     _complete(bench)
     with qtbot.waitSignal(c.solveFinished, timeout=10000):
         c.start_solve()
@@ -270,10 +266,10 @@ sys.path.insert(0, sys.argv[2])
 from PySide6.QtCore import QCoreApplication
 app = QCoreApplication([])
 from app.workflow.controller import WorkflowController
-from app.workflow.sources import BenchSource
+from app.probe.simprobe import SteppedProbeSource
 from wf_bench import Bench, details
 clock = [0.0]
-src = BenchSource(seed=3, rate_hz=20.0, clock=lambda: clock[0])
+src = SteppedProbeSource(seed=3, rate_hz=20.0, clock=lambda: clock[0])
 ctl = WorkflowController()
 ctl.attach_source(src, timer=False)
 ctl.connection_done()
