@@ -34,6 +34,10 @@ def _no_display() -> bool:
             and not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"))
 
 
+# at exit, after the event loop: how long a background job may still take to end
+EXIT_WAIT_S = 60.0
+
+
 def run_gui(args: argparse.Namespace) -> int:
     if QApplication.instance() is None and _no_display():
         print("inclical gui: no display (DISPLAY and WAYLAND_DISPLAY are unset): start it on a desktop or "
@@ -72,5 +76,7 @@ def run_gui(args: argparse.Namespace) -> int:
         tick.stop()
         for sig, handler in old.items():
             signal.signal(sig, handler)
-        ctl.shutdown()
+        # the window is gone: a job that ignored its cancel may finish now (a QThread must not
+        # outlive the application), without holding any visible window
+        ctl.shutdown(wait_s=EXIT_WAIT_S)
     return int(code)

@@ -37,6 +37,7 @@ from .jobs import JobRunner
 from .link import LinkMonitor, link_state_text
 from .live import LiveReadout, RingBuffer
 from .stillness import StillConfig, StillnessDetector, check_warning
+from .worker import STOP_WAIT_S
 
 log = logging.getLogger(__name__)
 
@@ -526,8 +527,8 @@ class WorkflowController(QObject):
             self._on_job_failed(kind, QCoreApplication.translate("Workflow", "cancelled"))
 
     # --------------------------------------------------------------- shutdown
-    def shutdown(self) -> None:
-        """Stop everything this controller started: the background job (waiting at most a
-        few seconds), the timer, the source."""
-        self.jobs.shutdown()
+    def shutdown(self, wait_s: float = STOP_WAIT_S) -> None:
+        """Stop everything this controller started: the background job (cancelled, and waited
+        for at most `wait_s`), the timer, the source."""
+        self.jobs.shutdown(wait_s)
         self.detach_source()
