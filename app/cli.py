@@ -17,6 +17,10 @@ from .logs import setup_logging
 log = logging.getLogger(__name__)
 
 
+REGISTRY_HELP = ("registry database URL (sqlite:///PATH or postgresql://USER@HOST:PORT/DB); "
+                 "default: $INCLICAL_REGISTRY, the settings, or an SQLite file in the user's data folder")
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="inclical", description="Inclinometer calibration workstation (hybrid method).")
     p.add_argument("--version", action="version", version=f"inclical {__version__}")
@@ -43,6 +47,7 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("--lang", choices=["ru", "en"], default="en")
     v.add_argument("--solver", choices=["hybrid", "gradient"], default="hybrid",
                    help="hybrid (ours, default) or gradient (the paper's gradient descent)")
+    v.add_argument("--registry", metavar="URL", help=REGISTRY_HELP)
 
     a = sub.add_parser("apply", help="angles for raw frames (CSV on stdout)")
     a.add_argument("calibration")
@@ -61,6 +66,32 @@ def _parser() -> argparse.ArgumentParser:
     rec.add_argument("--seconds", type=float)
     rec.add_argument("--model", help="probe model, written to the recording's header")
     rec.add_argument("--serial", help="probe serial number, written to the recording's header")
+
+    rv = sub.add_parser("review", help="the supervisor's decision on a solved calibration folder")
+    rv.add_argument("outdir", metavar="OUTDIR")
+    what = rv.add_mutually_exclusive_group(required=True)
+    what.add_argument("--approve", action="store_true", help="number the certificate and render it final")
+    what.add_argument("--reject", action="store_true", help="record a rejection (needs --comment)")
+    what.add_argument("--reissue", action="store_true", help="a new number for an approved one (needs --reason)")
+    rv.add_argument("--by", required=True, metavar="NAME", help="who decides")
+    rv.add_argument("--comment", metavar="TEXT")
+    rv.add_argument("--reason", metavar="TEXT", help="why a certificate is re-issued")
+    rv.add_argument("--lang", choices=["ru", "en"], default="en", help="language of the re-rendered certificate")
+    rv.add_argument("--registry", metavar="URL", help=REGISTRY_HELP)
+
+    rg = sub.add_parser("registry", help="the lab registry: list, show, sync")
+    rsub = rg.add_subparsers(dest="registry_command", required=True)
+    rl = rsub.add_parser("list", help="calibrations and certificates")
+    rl.add_argument("--serial")
+    rl.add_argument("--status", choices=["pending", "approved", "rejected", "superseded"])
+    rl.add_argument("--json", action="store_true")
+    rs = rsub.add_parser("show", help="one probe's calibrations, coefficients and drift")
+    rs.add_argument("serial", metavar="SERIAL")
+    rs.add_argument("--json", action="store_true")
+    ry = rsub.add_parser("sync", help="register solved folders whose registration is pending")
+    ry.add_argument("outdirs", nargs="+", metavar="OUTDIR")
+    for x in (rl, rs, ry):
+        x.add_argument("--registry", metavar="URL", help=REGISTRY_HELP)
 
     ps = sub.add_parser("probe-sim", help="the simulated probe as a serial device")
     where = ps.add_mutually_exclusive_group(required=True)
@@ -86,6 +117,12 @@ def main(argv: list[str] | None = None) -> int:
         if cmd == "solve":
             from .commands import cmd_solve
             return cmd_solve(args)
+        if cmd == "review":
+            from .desk import cmd_review
+            return cmd_review(args)
+        if cmd == "registry":
+            from .desk import cmd_registry
+            return cmd_registry(args)
         if cmd == "apply":
             from .commands import cmd_apply
             return cmd_apply(args)

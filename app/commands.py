@@ -76,6 +76,10 @@ def cmd_solve(args) -> int:
           + (f"; verification max |error| zenith {max(ez):.3f}°, azimuth {max(ea):.3f}°" if ez and ea else ""))
     for w in doc.get("warnings", []):
         print(f"warning: {w}", file=sys.stderr)
+    from .desk import register_after_solve
+
+    line = register_after_solve(args.output, args.session, getattr(args, "registry", None), args.lang)
+    print(line, file=sys.stderr if line.startswith("warning") else sys.stdout)
     return 0
 
 

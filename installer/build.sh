@@ -6,5 +6,8 @@ py="${PYTHON:-.venv/bin/python}"
 "$py" -m pip install -q "pyinstaller>=6"
 "$py" -m PyInstaller --noconfirm --clean --distpath dist --workpath build/pyinstaller installer/inclical.spec
 out=$(mktemp -d)
-QT_QPA_PLATFORM=offscreen dist/inclical/inclical solve dist/inclical/_internal/resources/demo/demo.session.json -o "$out"
-test -s "$out/certificate.pdf" && echo "bundle OK: dist/inclical/inclical"
+export INCLICAL_REGISTRY="sqlite:///$out/registry.sqlite"  # the smoke test's own registry, never the user's
+QT_QPA_PLATFORM=offscreen dist/inclical/inclical solve dist/inclical/_internal/resources/demo/demo.session.json -o "$out/demo"
+# the bundled Alembic scripts create the registry; review numbers and re-renders the certificate
+QT_QPA_PLATFORM=offscreen dist/inclical/inclical review "$out/demo" --approve --by "build smoke test" | grep -q '^IC-000001$'
+test -s "$out/demo/certificate.pdf" && echo "bundle OK: dist/inclical/inclical"

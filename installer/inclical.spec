@@ -6,9 +6,14 @@ root = Path(SPECPATH).parent
 a = Analysis(
     [str(root / "installer" / "entry.py")],
     pathex=[str(root)],
-    datas=[(str(root / "resources"), "resources")],
+    # the registry's Alembic scripts are loaded from files by path, so they ship as data
+    datas=[(str(root / "resources"), "resources"),
+           (str(root / "app" / "registry" / "migrations"), "app/registry/migrations"),
+           (str(root / "app" / "registry" / "drift_limits.json"), "app/registry")],
     hiddenimports=["app.gui.main", "app.workflow.replay", "app.probe.commands", "app.commands",
-                   "app.report.certificate", "serial.tools.list_ports"],
+                   "app.report.certificate", "serial.tools.list_ports", "app.desk", "app.registry.schema",
+                   "sqlalchemy.dialects.sqlite", "sqlalchemy.dialects.postgresql.psycopg", "psycopg",
+                   "alembic.runtime.migration", "alembic.ddl.sqlite", "alembic.ddl.postgresql"],
     excludes=["tkinter", "PySide6.QtWebEngineCore", "PySide6.Qt3DCore"],
 )
 pyz = PYZ(a.pure)

@@ -57,3 +57,16 @@ def pytest_collection_modifyitems(config, items):
         if ("tests" in parts and "gui" in parts[parts.index("tests"):]) or \
                 {"qtbot", "qapp"} & set(getattr(item, "fixturenames", ())):
             item.add_marker(pytest.mark.gui)
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _registry_of_the_test_run(tmp_path_factory):
+    """Every solve in the suite registers into a throwaway SQLite registry, never the user's
+    (nor a lab's named by INCLICAL_REGISTRY in the developer's shell)."""
+    old = os.environ.get("INCLICAL_REGISTRY")
+    os.environ["INCLICAL_REGISTRY"] = f"sqlite:///{tmp_path_factory.mktemp('registry') / 'suite.sqlite'}"
+    yield
+    if old is None:
+        os.environ.pop("INCLICAL_REGISTRY", None)
+    else:
+        os.environ["INCLICAL_REGISTRY"] = old

@@ -41,6 +41,7 @@ FORBIDDEN = {
     "core": ("PySide6", "pyqtgraph", "serial", "app.probe", "app.workflow", "app.gui", "app.report"),
     "probe": ("PySide6", "pyqtgraph", "app.workflow", "app.gui", "app.report"),
     "workflow": ("PySide6.QtWidgets", "pyqtgraph", "app.gui"),
+    "registry": ("PySide6", "pyqtgraph", "serial", "app.probe", "app.workflow", "app.gui", "app.report"),
     "report": ("PySide6.QtWidgets", "pyqtgraph", "app.gui", "app.workflow", "app.probe"),
 }
 

@@ -15,7 +15,8 @@ from PySide6.QtGui import QColor, QFont, QImage, QPageLayout, QPageSize, QPainte
 
 from app.core.errors import InclicalError
 
-from . import figures, sections
+from . import desk_sections, figures, sections
+from .issue import DRAFT, Issue
 from .plot import FONT, SCALE
 from .qtapp import ensure_gui_app
 from .strings import strings_for
@@ -26,8 +27,11 @@ FOOTER_PT = 16.0
 RESOLUTION_DPI = 600  # the writer's device resolution; layout does not depend on it
 
 
-def write_certificate(calibration: dict, path: str | Path, lang: str = "en") -> None:
+def write_certificate(calibration: dict, path: str | Path, lang: str = "en", issue: Issue = DRAFT) -> None:
     """Write `calibration` (decoded calibration.json) as a PDF certificate at `path`.
+
+    `issue` is its approval state: the default, a draft, has no number and "DRAFT — not
+    approved" on every page; a final one (from `inclical review --approve`) its number.
 
     Raises InclicalError for an unknown language or a path that cannot be written, so the
     CLI exits 2 with one line instead of Qt silently producing nothing.
@@ -40,15 +44,16 @@ def write_certificate(calibration: dict, path: str | Path, lang: str = "en") -> 
     _check_writable(out)
     try:
         ensure_gui_app()
-        doc = build_document(calibration, s)
+        doc = build_document(calibration, s, issue)
         writer = QPdfWriter(str(out))
         writer.setResolution(RESOLUTION_DPI)
         writer.setPageLayout(QPageLayout(QPageSize(QPageSize.PageSizeId.A4), QPageLayout.Orientation.Portrait,
                                          MARGINS_MM, QPageLayout.Unit.Millimeter))
-        writer.setTitle(f'{s["title"]} {sections.certificate_id(calibration)}')
+        number = issue.number or s["draft_mark"]
+        writer.setTitle(f'{s["title"]} {number}')
         writer.setCreator(_software(calibration))
-        footer = f'{s["cert_no"]} {sections.certificate_id(calibration)} · {_software(calibration)}'
-        mark = "" if get(calibration, "accepted") is True else s["not_accepted"]
+        footer = f'{s["cert_no"]} {issue.number or s["draft_number"]} · {_software(calibration)}'
+        mark = s["not_accepted"] if get(calibration, "accepted") is not True else s["draft_mark"] if issue.draft else ""
         _paint(doc, writer, footer, mark, s, str(out))
         del writer  # closes the file
         if out.stat().st_size == 0:
@@ -73,7 +78,7 @@ def _check_writable(out: Path) -> None:
         raise InclicalError(f"{out}: cannot write the certificate ({e.strerror or e})") from None
 
 
-def build_document(cal: dict, s: dict[str, str]) -> QTextDocument:
+def build_document(cal: dict, s: dict[str, str], issue: Issue = DRAFT) -> QTextDocument:
     """The whole certificate as one QTextDocument, figures attached as image resources."""
     doc = QTextDocument()
     doc.setDefaultFont(_text_font(9))
@@ -89,9 +94,12 @@ def build_document(cal: dict, s: dict[str, str]) -> QTextDocument:
     for k, img in images.items():
         doc.addResource(QTextDocument.ResourceType.ImageResource, QUrl(urls[k]), img)
     html = "".join([
-        sections.header(cal, s), sections.status(cal, s), sections.identity(cal, s), sections.method(cal, s),
+        sections.header(cal, s, issue.number), sections.status(cal, s, desk_sections.approval(issue, s) if get(cal, "accepted") is True else ""),
+        sections.identity(cal, s), sections.method(cal, s),
         sections.coefficients(cal, s), sections.fit_quality(cal, s), sections.uncertainty(cal, s),
-        sections.verification(cal, s), sections.warnings(cal, s), sections.figures(s, urls, sizes),
+        sections.verification(cal, s), desk_sections.as_found(issue, s),
+        desk_sections.drift(issue, str(get(cal, "probe", "model")), s), sections.warnings(cal, s),
+        sections.figures(s, urls, sizes),
         sections.closing(cal, s),
     ])
     doc.setHtml(f'<html><body style="font-size: 9px;">{html}</body></html>')
@@ -115,8 +123,8 @@ def _software(cal: dict) -> str:
 def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, mark: str, s: dict[str, str], where: str) -> None:
     """Lay the document out on the writer's pages and paint each with its footer.
 
-    `mark` (the NOT ACCEPTED status, or empty) is repeated in red on every page, so no
-    single page of a rejected calibration can pass for a valid certificate.
+    `mark` (NOT ACCEPTED, DRAFT — not approved, or empty) is repeated in red on every page,
+    so no single page of a rejected or unapproved calibration can pass for a certificate.
     """
     body = writer.pageLayout().paintRect(QPageLayout.Unit.Point)
     page = QSizeF(body.width(), body.height() - FOOTER_PT)

@@ -52,15 +52,18 @@ def certificate_id(cal: dict) -> str:
     return f"{serial if serial not in (None, '') else DASH}-{day if day != DASH else DASH}"
 
 
-def header(cal: dict, s: dict[str, str]) -> str:
+def header(cal: dict, s: dict[str, str], number: str | None = None) -> str:
+    """Title and the certificate number; a draft (number None) shows DRAFT in its place."""
     sw = f"{esc(get(cal, 'software', 'name'))} {esc(get(cal, 'software', 'version'))}"
+    shown = (f'<span style="color: #b71c1c;">{s["draft_number"]}</span>' if number is None else esc(number))
     return (
         '<table width="100%" cellspacing="0" cellpadding="0" style="border-width: 0;"><tr>'
         f'<td valign="bottom"><p style="font-size: 17px; font-weight: bold; color: #1d3557;">{s["title"]}</p>'
         f'<p style="font-size: 8.5px; color: #404040;">{s["subtitle"]}</p></td>'
         f'<td align="right" valign="bottom"><p style="font-size: 8px; color: #404040;">{s["cert_no"]}</p>'
-        f'<p style="font-size: 13px; font-weight: bold;">{esc(certificate_id(cal))}</p>'
-        f'<p style="font-size: 7.5px; color: #404040;">{s["issued"]}: {utc_text(get(cal, "created_utc"))} · {sw}</p>'
+        f'<p style="font-size: 13px; font-weight: bold;">{shown}</p>'
+        f'<p style="font-size: 7.5px; color: #404040;">{s["calibration_id"]} {esc(certificate_id(cal))} · '
+        f'{s["issued"]}: {utc_text(get(cal, "created_utc"))} · {sw}</p>'
         '</td></tr></table><hr/>'
     )
 
@@ -89,7 +92,8 @@ def identity(cal: dict, s: dict[str, str]) -> str:
     return _h(s["sec_identity"]) + TABLE + "".join(rows) + "</table>"
 
 
-def status(cal: dict, s: dict[str, str]) -> str:
+def status(cal: dict, s: dict[str, str], approval: str = "") -> str:
+    """The quality-gate result; `approval` (desk_sections.approval) is printed in the same box."""
     ok = get(cal, "accepted") is True
     color, bg = ("#1b5e20", "#e8f5e9") if ok else ("#b71c1c", "#fdecea")
     word = s["accepted"] if ok else s["not_accepted"]
@@ -107,7 +111,7 @@ def status(cal: dict, s: dict[str, str]) -> str:
                     f'<ul style="font-size: 8.5px; margin-top: 1px; margin-bottom: 0px; -qt-list-indent: 1;">{"".join(items)}</ul>')
     return (f'<table width="100%" cellspacing="0" cellpadding="5" border="1" style="margin-top: 8px; '
             f'border-collapse: collapse; border-color: {color}; border-style: solid;">'
-            f'<tr><td style="background-color: {bg};">{"".join(body)}</td></tr></table>')
+            f'<tr><td style="background-color: {bg};">{"".join(body)}{approval}</td></tr></table>')
 
 
 def _model_row(title: str, m: Any, s: dict[str, str]) -> str:

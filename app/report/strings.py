@@ -139,6 +139,25 @@ EN: dict[str, str] = {
     "lon_e": "E",
     "lon_w": "W",
     "suspect_short": "suspect position",
+    "draft_mark": "DRAFT — not approved",
+    "draft_number": "DRAFT",
+    "draft_note": "Not a certificate until the laboratory approves it; the number is given then.",
+    "calibration_id": "Calibration ID",
+    "approved_by": "Approved by",
+    "approved_on": "approved",
+    "reissue_note": "This certificate replaces certificate {old}, which is withdrawn. Reason: {reason}",
+    "sec_as_found": "Verification as found and as left",
+    "as_found_note": "As found: this session's verification positions computed with the coefficients of the "
+                     "earlier calibration {ref}; as left: with the coefficients of this certificate.",
+    "as_found": "as found",
+    "as_left": "as left",
+    "sec_drift": "Drift since the previous calibration",
+    "drift_since": "Compared with {ref}; limits of the probe model {model}.",
+    "drift_none": "No coefficient and no verification error changed beyond the limits.",
+    "drift_quantity": "quantity",
+    "drift_change": "change",
+    "drift_limit": "limit",
+    "drift_flagged": "beyond the limit",
 }
 
 RU: dict[str, str] = {
@@ -272,6 +291,25 @@ RU: dict[str, str] = {
     "lon_e": "в. д.",
     "lon_w": "з. д.",
     "suspect_short": "подозрительное положение",
+    "draft_mark": "ПРОЕКТ — не утверждён",
+    "draft_number": "ПРОЕКТ",
+    "draft_note": "Не является сертификатом до утверждения лабораторией; номер присваивается тогда.",
+    "calibration_id": "Идентификатор калибровки",
+    "approved_by": "Утвердил",
+    "approved_on": "утверждён",
+    "reissue_note": "Настоящий сертификат заменяет сертификат {old}, который отозван. Причина: {reason}",
+    "sec_as_found": "Поверка до и после калибровки",
+    "as_found_note": "До калибровки: положения поверки этого сеанса, рассчитанные с коэффициентами "
+                     "предыдущей калибровки {ref}; после: с коэффициентами настоящего сертификата.",
+    "as_found": "до калибровки",
+    "as_left": "после калибровки",
+    "sec_drift": "Дрейф с предыдущей калибровки",
+    "drift_since": "Сравнение с {ref}; пределы модели зонда {model}.",
+    "drift_none": "Ни один коэффициент и ни одна погрешность поверки не изменились сверх пределов.",
+    "drift_quantity": "величина",
+    "drift_change": "изменение",
+    "drift_limit": "предел",
+    "drift_flagged": "сверх предела",
 }
 
 STRINGS: dict[str, dict[str, str]] = {"en": EN, "ru": RU}

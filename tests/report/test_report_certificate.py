@@ -45,7 +45,9 @@ def test_coefficients_of_both_triads_are_printed(pdfs: dict[str, Path]) -> None:
     magnetometer = ["312.80", "11876.61", "-2.2101e-03", "-1.7765e-03", "+1.8000e-03", "-1.5000e-03"]
     for value in accelerometer + magnetometer:
         assert value in text, value
-    assert "v2·H(+v)" in text  # the term name, its power set as a superscript
+    # the term name, its power set as a superscript (pdftotext puts a raised "2" either in
+    # place or just before the word, depending on where the row falls on the page)
+    assert "v2·H(+v)" in text or "2 v ·H(+v)" in text
 
 
 def test_offset_dip_fit_and_uncertainty_are_printed(pdfs: dict[str, Path]) -> None:

@@ -1,0 +1,280 @@
+"""The supervisor's commands: registration after solve, `review`, `registry list/show/sync`.
+
+Registry logic is in app.registry (no Qt); this module adds the certificate rendering
+(app.report) and the command-line output. The GUI's review page calls the same
+`approve` / `reject` / `reissue` functions.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import sys
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from .registry import Registry, RegistryError, RegistryTooNew, RegistryUnavailable, drift
+from .registry.folder import CERTIFICATE, SESSION, CalibrationFolder
+from .registry.records import CalibrationRecord, CertificateRecord, sha256_bytes
+from .registry.review import Assessment, assess, integrity, locate, register_folder, sync
+
+log = logging.getLogger(__name__)
+
+
+def _issue(cert: CertificateRecord | None, a: Assessment, comment: str | None = None):
+    from .report.issue import Issue
+
+    draft = Issue(as_found=list(a.as_found or []), as_found_from=a.earlier_label, drift_flags=list(a.flags),
+                  drift_since=a.earlier_label)
+    if cert is None:
+        return draft
+    return replace(draft, number=cert.label, approved_by=cert.approved_by, approved_utc=cert.issued_utc,
+                   comment=comment, supersedes=cert.supersedes, reason=cert.reason)
+
+
+def _stored(rec: CalibrationRecord) -> Assessment:
+    """The assessment kept in the registry for a record (as of its registration or approval)."""
+    return Assessment(None, rec.as_found, list(rec.drift_flags or []))
+
+
+def render(folder: CalibrationFolder, doc: dict, lang: str, issue, target: str = CERTIFICATE) -> str:
+    """Write the certificate to a temporary file beside `target` and return its path (the
+    caller renames it over `target` once the registry has committed)."""
+    from .report.certificate import write_certificate
+
+    tmp = folder.file(f".{target}.tmp")
+    tmp.unlink(missing_ok=True)
+    write_certificate(doc, tmp, lang, issue)
+    return str(tmp)
+
+
+def _sha_file(path: str | os.PathLike) -> str:
+    return sha256_bytes(Path(path).read_bytes())
+
+
+# -- after solve ---------------------------------------------------------------------------
+
+def register_after_solve(outdir: str | os.PathLike, session_path: str | os.PathLike, url: str | None,
+                         lang: str) -> str:
+    """Register a just-solved folder as pending and redo its draft with as found / drift.
+
+    Never raises for a registry problem: the outputs stay, a marker file says the
+    registration is pending. Returns the line to print."""
+    folder = CalibrationFolder(outdir)
+    folder.adopt_session(session_path)
+    try:
+        with Registry(url) as registry:
+            rec, new, a = register_folder(registry, folder)
+            where = registry.where
+    except (RegistryUnavailable, RegistryTooNew) as e:
+        log.warning("%s: registration pending: %s", outdir, e)
+        marker = folder.write_pending(folder.registration(), getattr(e, "where", url or ""), str(e))
+        return (f"warning: {e}\nwarning: {outdir}: the calibration and its draft certificate are written; the "
+                f"registration is pending ({marker.name}). When the registry is back run "
+                f"`inclical registry sync {outdir}` (review of the folder also registers it first).")
+    if a.earlier is not None or a.flags:
+        tmp = render(folder, folder.document(), lang, _issue(None, a))
+        os.replace(tmp, folder.file(CERTIFICATE))
+    state = "registered as pending" if new else "already registered"
+    extra = f"; as found against {a.earlier_label}" if a.earlier is not None else ""
+    flags = f"; {len(a.flags)} drift flag(s)" if a.flags else ""
+    return f"{outdir}: {state} in {where} (calibration {rec.sha256[:12]}…){extra}{flags}"
+
+
+# -- review ----------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Outcome:
+    record: CalibrationRecord
+    certificate: CertificateRecord | None
+    changed: bool
+    message: str
+
+
+def _open_for_review(registry: Registry, folder: CalibrationFolder) -> CalibrationRecord:
+    if folder.pending() is not None:
+        sync(registry, folder)
+    return locate(registry, folder)
+
+
+def approve(registry: Registry, outdir: str | os.PathLike, by: str, comment: str | None, lang: str = "en") -> Outcome:
+    folder = CalibrationFolder(outdir)
+    rec = _open_for_review(registry, folder)
+    doc = folder.document()
+    final = folder.file(CERTIFICATE)
+    if rec.status == "approved" and rec.certificate is not None:
+        cert = rec.certificate
+        if final.exists() and cert.pdf_sha256 == _sha_file(final):
+            return Outcome(rec, cert, False, f"{cert.label} (already approved by {cert.approved_by} "
+                                             f"on {cert.issued_utc}; nothing changed)")
+        tmp = render(folder, doc, lang, _issue(cert, _assessment_of(registry, rec, doc, folder)))
+        os.replace(tmp, final)
+        registry.record_pdf(cert.label, _sha_file(final))
+        return Outcome(rec, cert, True, f"{cert.label} (already approved; {final} rendered again as final)")
+    a = assess(registry, doc, folder.read_bytes(SESSION), rec.sha256)
+    tmp_path: list[str] = []
+
+    def _render(cert: CertificateRecord, _rec: CalibrationRecord) -> str:
+        tmp_path.append(render(folder, doc, lang, _issue(cert, a, comment)))
+        return _sha_file(tmp_path[-1])
+
+    try:
+        cert, issued = registry.approve(rec.sha256, by, comment, _render, (a.as_found, a.flags))
+    except BaseException:
+        for t in tmp_path:
+            Path(t).unlink(missing_ok=True)
+        raise
+    if tmp_path:
+        os.replace(tmp_path[-1], final)
+    return Outcome(registry.calibration(rec.sha256) or rec, cert, issued, cert.label)
+
+
+def _assessment_of(registry: Registry, rec: CalibrationRecord, doc: dict, folder: CalibrationFolder) -> Assessment:
+    a = assess(registry, doc, folder.read_bytes(SESSION), rec.sha256)
+    return Assessment(a.earlier, rec.as_found, list(rec.drift_flags or []))
+
+
+def reject(registry: Registry, outdir: str | os.PathLike, by: str, comment: str) -> Outcome:
+    folder = CalibrationFolder(outdir)
+    rec = _open_for_review(registry, folder)
+    rec = registry.reject(rec.sha256, by, comment)
+    return Outcome(rec, None, True, f"{outdir}: calibration {rec.sha256[:12]}… rejected by {by}")
+
+
+def reissue(registry: Registry, outdir: str | os.PathLike, by: str, reason: str, lang: str = "en") -> Outcome:
+    folder = CalibrationFolder(outdir)
+    rec = _open_for_review(registry, folder)
+    doc = folder.document()
+    a = _assessment_of(registry, rec, doc, folder)
+    tmp_path: list[str] = []
+
+    def _render(cert: CertificateRecord, _rec: CalibrationRecord) -> str:
+        tmp_path.append(render(folder, doc, lang, _issue(cert, a)))
+        return _sha_file(tmp_path[-1])
+
+    try:
+        cert = registry.reissue(rec.sha256, by, reason, _render)
+    except BaseException:
+        for t in tmp_path:
+            Path(t).unlink(missing_ok=True)
+        raise
+    final = folder.file(CERTIFICATE)
+    if final.exists() and cert.supersedes:
+        kept = folder.file(f"certificate-{cert.supersedes}-superseded.pdf")
+        if not kept.exists():
+            os.replace(final, kept)  # the withdrawn certificate is kept, never overwritten
+    os.replace(tmp_path[-1], final)
+    return Outcome(registry.calibration(rec.sha256) or rec, cert, True,
+                   f"{cert.label} (replaces {cert.supersedes}: {reason})")
+
+
+def cmd_review(args) -> int:
+    actions = [n for n in ("approve", "reject", "reissue") if getattr(args, n)]
+    if len(actions) != 1:
+        raise RegistryError("review: give exactly one of --approve, --reject, --reissue")
+    with Registry(args.registry) as registry:
+        if args.approve:
+            out = approve(registry, args.outdir, args.by, args.comment, args.lang)
+            print(out.certificate.label if out.certificate else "")
+            if out.message != (out.certificate.label if out.certificate else ""):
+                print(f"inclical review: {out.message}", file=sys.stderr)
+        elif args.reject:
+            if not args.comment:
+                raise RegistryError("review --reject: --comment TEXT is required (say why)")
+            out = reject(registry, args.outdir, args.by, args.comment)
+            print(out.message)
+        else:
+            if not args.reason:
+                raise RegistryError("review --reissue: --reason TEXT is required (ISO/IEC 17025 §7.8.8)")
+            out = reissue(registry, args.outdir, args.by, args.reason, args.lang)
+            print(out.certificate.label if out.certificate else "")
+            print(f"inclical review: {out.message}", file=sys.stderr)
+    return 0
+
+
+# -- registry list / show / sync -------------------------------------------------------------
+
+def show_json(registry: Registry, serial: str) -> dict:
+    """`registry show SERIAL --json`: the probe's calibrations oldest first, with coefficients,
+    verification errors, changes since the previous one and drift flags."""
+    cals = [c for c in registry.calibrations(serial=serial)]
+    if not cals:
+        raise RegistryError(f"registry {registry.where}: no calibration of a probe with serial {serial!r}")
+    out = []
+    by_model: dict[str, list[CalibrationRecord]] = {}
+    for c in cals:
+        by_model.setdefault(c.model, []).append(c)
+    hist: dict[str, dict] = {}
+    for model, recs in by_model.items():
+        kept = [r for r in recs if r.status != "rejected"]
+        for r, h in zip(kept, drift.history([r.doc() for r in kept], model), strict=True):
+            hist[r.sha256] = h
+    for c in cals:
+        h = hist.get(c.sha256, {})
+        doc = c.doc()
+        state, where = integrity(c)
+        out.append({**c.row_json(),
+                    "coefficients": drift.coefficients(doc),
+                    "verification": drift.max_abs_errors(doc.get("verification")),
+                    "changes": h.get("changes", {}),
+                    "drift_flags": _merge_flags(h.get("flags", []), c.drift_flags or []),
+                    "as_found": c.as_found,
+                    "certificates": [x.to_json() for x in c.certificates],
+                    "decisions": [d.to_json() for d in registry.decisions(c.sha256)],
+                    "files": {"state": state, "file": where}})
+    return {"serial": serial, "models": sorted(by_model), "calibrations": out}
+
+
+def _merge_flags(a: list, b: list) -> list:
+    seen, out = set(), []
+    for f in list(a) + list(b):
+        if f["quantity"] not in seen:
+            seen.add(f["quantity"])
+            out.append(f)
+    return out
+
+
+def cmd_registry(args) -> int:
+    if args.registry_command == "sync":
+        with Registry(args.registry) as registry:
+            for outdir in args.outdirs:
+                folder = CalibrationFolder(outdir)
+                done = sync(registry, folder)
+                if done is None:
+                    rec, new, _ = register_folder(registry, folder)
+                else:
+                    rec, new, _ = done
+                print(f"{outdir}: {'registered as pending' if new else 'already registered'} in {registry.where} "
+                      f"(calibration {rec.sha256[:12]}…, {rec.status})")
+        return 0
+    with Registry(args.registry) as registry:
+        if args.registry_command == "list":
+            rows = registry.list_rows(serial=args.serial, status=args.status)
+            if args.json:
+                print(json.dumps(rows, ensure_ascii=False, indent=1))
+            else:
+                print(f"{'serial':<10} {'model':<8} {'status':<10} {'certificate':<11} {'created (UTC)':<20} "
+                      f"{'operator':<20} sha256")
+                for r in rows:
+                    print(f"{r['serial']:<10} {r['model']:<8} {r['status']:<10} {r['certificate'] or '—':<11} "
+                          f"{r['created_utc']:<20} {r['operator'][:20]:<20} {r['calibration_sha256'][:12]}")
+            return 0
+        doc = show_json(registry, args.serial)
+    if args.json:
+        print(json.dumps(doc, ensure_ascii=False, indent=1))
+        return 0
+    print(f"probe #{doc['serial']} ({', '.join(doc['models'])}): {len(doc['calibrations'])} calibration(s)")
+    for c in doc["calibrations"]:
+        flags = ", ".join(f["quantity"] for f in c["drift_flags"]) or "none"
+        print(f"  {c['created_utc']}  {c['status']:<10} {c['certificate'] or '—':<11} "
+              f"ver. max |err| zenith {_f(c['verification']['zenith_deg'])}°, azimuth "
+              f"{_f(c['verification']['azimuth_deg'])}°  drift flags: {flags}  files: {c['files']['state']}")
+    return 0
+
+
+def _f(x) -> str:
+    return "—" if x is None else f"{x:.3f}"
+
+
+__all__ = ["register_after_solve", "approve", "reject", "reissue", "cmd_review", "cmd_registry", "show_json"]

@@ -1,0 +1,148 @@
+"""Drift of one probe across its calibrations: every coefficient, the verification errors,
+and the changes beyond the probe model's limits (drift_limits.json, package data).
+
+Changes are taken between consecutive calibrations (the certificate's question: what
+moved since the probe was last calibrated) and kept in the units the limits use: bias as
+a fraction of full scale, scale relative, non-orthogonality in radians, errors in degrees.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib import resources
+from typing import Any
+
+from .errors import RegistryError
+
+log = logging.getLogger(__name__)
+
+TRIADS = ("accelerometer", "magnetometer")
+AXES = ("x", "y", "z")
+LIMITS_FILE = "drift_limits.json"
+GROUPS = tuple(f"{t}.{k}" for t in TRIADS for k in ("bias", "scale", "nonorthogonality")) + (
+    "verification.zenith_deg", "verification.azimuth_deg")
+
+
+@lru_cache(maxsize=1)
+def _limits_doc() -> dict:
+    src = resources.files("app.registry") / LIMITS_FILE
+    try:
+        doc = json.loads(src.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError) as e:
+        raise RegistryError(f"{src}: cannot read the drift limits ({e})") from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("default"), dict):
+        raise RegistryError(f"{src}: default: expected an object of limits")
+    for where, table in [("default", doc["default"])] + [(f"models.{m}", t) for m, t in (doc.get("models") or {}).items()]:
+        for k, v in (table or {}).items():
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not v > 0:
+                raise RegistryError(f"{src}: {where}.{k}: expected a positive number, got {v!r}")
+    return doc
+
+
+def limits_for(model: str) -> dict[str, float]:
+    """The limits of a probe model: its own entries over the default ones."""
+    doc = _limits_doc()
+    return {**doc["default"], **((doc.get("models") or {}).get(model) or {})}
+
+
+def coefficients(doc: dict) -> dict[str, float]:
+    """The named coefficients of a calibration document (bias/scale per axis, g0…g5, Δα)."""
+    out: dict[str, float] = {}
+    for t in TRIADS:
+        tri = doc.get(t) or {}
+        for k in ("bias", "scale"):
+            for a, v in zip(AXES, tri.get(k) or [], strict=False):
+                out[f"{t}.{k}.{a}"] = float(v)
+        for i, v in enumerate(tri.get("nonorthogonality") or []):
+            out[f"{t}.nonorthogonality.g{i}"] = float(v)
+    if doc.get("azimuth_offset_deg") is not None:
+        out["azimuth_offset_deg"] = float(doc["azimuth_offset_deg"])
+    return out
+
+
+def max_abs_errors(rows: list[dict] | None, key: str = "error") -> dict[str, float | None]:
+    """Largest |zenith| and |azimuth| error of verification rows (None where there are none)."""
+    out: dict[str, float | None] = {}
+    for q in ("zenith_deg", "azimuth_deg"):
+        vals = [abs(float(r[key][q])) for r in rows or [] if isinstance(r.get(key), dict) and r[key].get(q) is not None]
+        out[q] = max(vals) if vals else None
+    return out
+
+
+def changes(prev: dict, doc: dict) -> dict[str, float]:
+    """Change of every coefficient and of the verification errors, in the limits' units."""
+    a, b = coefficients(prev), coefficients(doc)
+    out: dict[str, float] = {}
+    for name, v in b.items():
+        if name not in a:
+            continue
+        if ".bias." in name:
+            scale = a[name.replace(".bias.", ".scale.")]
+            out[name] = (v - a[name]) / abs(scale) if scale else math.inf
+        elif ".scale." in name:
+            out[name] = (v - a[name]) / abs(a[name]) if a[name] else math.inf
+        else:
+            out[name] = v - a[name]
+    ea, eb = max_abs_errors(prev.get("verification")), max_abs_errors(doc.get("verification"))
+    for q in ("zenith_deg", "azimuth_deg"):
+        before, after = ea[q], eb[q]
+        if before is not None and after is not None:
+            out[f"verification.{q}"] = after - before
+    return out
+
+
+def group_of(name: str) -> str:
+    """`accelerometer.bias.x` → `accelerometer.bias`: the key of its limit."""
+    parts = name.split(".")
+    return ".".join(parts[:2]) if parts[0] in TRIADS else name
+
+
+@dataclass(frozen=True)
+class Flag:
+    quantity: str
+    change: float
+    limit: float
+
+    def to_json(self) -> dict[str, Any]:
+        return {"quantity": self.quantity, "change": self.change, "limit": self.limit}
+
+
+def flags(prev: dict | None, doc: dict, model: str, as_found: list[dict] | None = None) -> list[Flag]:
+    """What changed beyond the model's limits since `prev` (and an as-found beyond tolerance)."""
+    lim = limits_for(model)
+    out: list[Flag] = []
+    if prev is not None:
+        for name, ch in changes(prev, doc).items():
+            limit = lim.get(group_of(name))
+            if limit is not None and not abs(ch) <= limit:
+                out.append(Flag(name, ch, limit))
+    found = max_abs_errors(as_found, "as_found")
+    for q in ("zenith_deg", "azimuth_deg"):
+        limit, worst = lim.get(f"as_found.{q}"), found[q]
+        if limit is not None and worst is not None and worst > limit:
+            out.append(Flag(f"as_found.{q}", worst, limit))
+    return out
+
+
+def history(docs: list[dict], model: str) -> list[dict[str, Any]]:
+    """One row per calibration, oldest first: its coefficients, its verification errors, the
+    changes since the one before and the flags among them (the drift table)."""
+    lim = limits_for(model)
+    rows = []
+    for i, doc in enumerate(docs):
+        ch = changes(docs[i - 1], doc) if i else {}
+        rows.append({
+            "created_utc": doc.get("created_utc"),
+            "coefficients": coefficients(doc),
+            "verification": max_abs_errors(doc.get("verification")),
+            "changes": ch,
+            "flags": [f.to_json() for f in flags(docs[i - 1] if i else None, doc, model)],
+            # per limit group, the largest |change| as a fraction of its limit: the plot's y
+            "ratio": {g: max((abs(v) / lim[g] for n, v in ch.items() if group_of(n) == g), default=0.0)
+                      for g in GROUPS if g in lim} if i else {g: 0.0 for g in GROUPS if g in lim},
+        })
+    return rows

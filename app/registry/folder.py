@@ -1,0 +1,116 @@
+"""A calibration folder on disk (OUT of `inclical solve`): its files, their SHA-256, and the
+marker of a registration still pending because the registry could not be reached.
+
+The folder holds calibration.json, the session it was solved from (copied in as
+session.json so the supervisor checks the same bytes), certificate.pdf and, while the
+registry is out of reach, registration-pending.json. `inclical registry sync OUT` (or the
+next `review` of the folder) registers it and removes the marker.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+from pathlib import Path
+
+from app.core.errors import SessionError
+from app.core.session import atomic_write_text
+
+from .errors import TamperedError
+from .records import Registration, sha256_bytes, utc_now
+
+log = logging.getLogger(__name__)
+
+CALIBRATION = "calibration.json"
+SESSION = "session.json"
+CERTIFICATE = "certificate.pdf"
+PENDING = "registration-pending.json"
+PENDING_FORMAT = "inclical.registration-pending"
+
+
+class CalibrationFolder:
+    def __init__(self, path: str | os.PathLike) -> None:
+        self.path = Path(path)
+
+    def file(self, name: str) -> Path:
+        return self.path / name
+
+    def read_bytes(self, name: str) -> bytes:
+        p = self.file(name)
+        try:
+            return p.read_bytes()
+        except FileNotFoundError:
+            raise SessionError(str(p), "", "no such file (is this a calibration folder written by inclical solve?)"
+                               ) from None
+        except OSError as e:
+            raise SessionError(str(p), "", f"cannot read: {e.strerror}") from None
+
+    def sha256(self, name: str) -> str:
+        return sha256_bytes(self.read_bytes(name))
+
+    def document(self) -> dict:
+        data = self.read_bytes(CALIBRATION)
+        try:
+            doc = json.loads(data.decode("utf-8"))
+        except (UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise SessionError(str(self.file(CALIBRATION)), "", f"not a JSON document ({e})") from None
+        if not isinstance(doc, dict):
+            raise SessionError(str(self.file(CALIBRATION)), "$", "expected a JSON object")
+        return doc
+
+    def adopt_session(self, session_path: str | os.PathLike) -> None:
+        """Put the exact bytes of the solved session into the folder as session.json."""
+        src = Path(session_path)
+        dst = self.file(SESSION)
+        if dst.exists() and src.resolve() == dst.resolve():
+            return
+        data = src.read_bytes()
+        if dst.exists() and dst.read_bytes() != data:
+            log.warning("%s: replaced by the session this folder was solved from (%s)", dst, src)
+        tmp = dst.with_name(f".{dst.name}.tmp")
+        with open(tmp, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, dst)
+
+    def registration(self) -> Registration:
+        cal = self.read_bytes(CALIBRATION)
+        ses = self.read_bytes(SESSION)
+        try:
+            session_doc = json.loads(ses.decode("utf-8"))
+        except (UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise SessionError(str(self.file(SESSION)), "", f"not a JSON document ({e})") from None
+        return Registration.from_bytes(cal, ses, session_doc, self.path, SESSION)
+
+    # -- pending registration -----------------------------------------------------------
+
+    def write_pending(self, reg: Registration, registry: str, reason: str) -> Path:
+        marker = {"format": PENDING_FORMAT, "version": 1, "registry": registry, "reason": reason,
+                  "calibration_sha256": reg.calibration_sha256, "session_sha256": reg.session_sha256,
+                  "written_utc": utc_now()}
+        atomic_write_text(self.file(PENDING), json.dumps(marker, indent=1))
+        return self.file(PENDING)
+
+    def pending(self) -> dict | None:
+        p = self.file(PENDING)
+        if not p.exists():
+            return None
+        try:
+            doc = json.loads(p.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise SessionError(str(p), "", f"cannot read the pending registration ({e})") from None
+        if not isinstance(doc, dict) or doc.get("format") != PENDING_FORMAT:
+            raise SessionError(str(p), "format", f'expected "{PENDING_FORMAT}"')
+        return doc
+
+    def clear_pending(self) -> None:
+        self.file(PENDING).unlink(missing_ok=True)
+
+    def check(self, calibration_sha256: str, session_sha256: str) -> None:
+        """TamperedError naming the file whose bytes are no longer those registered."""
+        for name, registered in ((CALIBRATION, calibration_sha256), (SESSION, session_sha256)):
+            now = self.sha256(name)
+            if now != registered:
+                raise TamperedError(str(self.file(name)), registered, now)

@@ -1,0 +1,91 @@
+"""Which registry to use: --registry URL, else INCLICAL_REGISTRY, else the settings file,
+else an SQLite file in the user's data directory (formats.md, "Registry").
+
+URLs are SQLAlchemy's. `postgresql://` (as formats.md writes them) is mapped to the
+psycopg 3 driver, the one this program ships with.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+from pathlib import Path
+
+from sqlalchemy.engine import URL, make_url
+from sqlalchemy.exc import ArgumentError
+
+from .errors import RegistryError
+
+log = logging.getLogger(__name__)
+
+ENV_VAR = "INCLICAL_REGISTRY"
+SETTINGS_KEY = "registry_url"
+
+
+def config_dir() -> Path:
+    import platformdirs
+
+    return Path(platformdirs.user_config_dir("inclical", appauthor=False))
+
+
+def data_dir() -> Path:
+    import platformdirs
+
+    return Path(platformdirs.user_data_dir("inclical", appauthor=False))
+
+
+def settings_file() -> Path:
+    return config_dir() / "settings.json"
+
+
+def default_url() -> str:
+    return f"sqlite:///{(data_dir() / 'registry.sqlite').as_posix()}"
+
+
+def _from_settings() -> str | None:
+    path = settings_file()
+    if not path.exists():
+        return None
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise RegistryError(f"{path}: cannot read the settings ({e})") from None
+    if not isinstance(doc, dict):
+        raise RegistryError(f"{path}: $: expected a JSON object")
+    value = doc.get(SETTINGS_KEY)
+    if value is None:
+        return None
+    if not isinstance(value, str) or not value.strip():
+        raise RegistryError(f"{path}: {SETTINGS_KEY}: expected a database URL string")
+    return value
+
+
+def resolve(cli_url: str | None = None) -> str:
+    """The registry URL in the order of formats.md (not yet normalised)."""
+    for value in (cli_url, os.environ.get(ENV_VAR)):
+        if value:
+            return value
+    return _from_settings() or default_url()
+
+
+def normalise(url: str) -> URL:
+    """An SQLAlchemy URL with our drivers: postgresql → postgresql+psycopg, sqlite → pysqlite."""
+    try:
+        u = make_url(url)
+    except ArgumentError:
+        raise RegistryError(f"registry URL {url!r}: not a database URL (expected sqlite:///PATH or "
+                            f"postgresql://USER@HOST:PORT/DB)") from None
+    backend = u.get_backend_name()
+    if backend in ("postgresql", "postgres"):
+        if u.drivername in ("postgresql", "postgres", "postgresql+psycopg2"):
+            u = u.set(drivername="postgresql+psycopg")
+    elif backend != "sqlite":
+        raise RegistryError(f"registry URL {redact(u)}: unsupported database {backend!r} (sqlite or postgresql)")
+    return u
+
+
+def redact(url: URL | str) -> str:
+    """The URL without its password, for messages and logs."""
+    u = url if isinstance(url, URL) else make_url(url)
+    return u.render_as_string(hide_password=True)
