@@ -52,6 +52,8 @@ def _parser() -> argparse.ArgumentParser:
     a = sub.add_parser("apply", help="angles for raw frames (CSV on stdout)")
     a.add_argument("calibration")
     a.add_argument("frames")
+    a.add_argument("--uncertainty", action="store_true",
+                   help="add u_zenith_deg,u_azimuth_deg,u_toolface_deg: expanded uncertainty (k = 2) of each angle")
 
     r = sub.add_parser("replay", help="drive the wizard from a recording")
     r.add_argument("recording")

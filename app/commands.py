@@ -134,13 +134,23 @@ def _fmt(x: float) -> str:
 
 def cmd_apply(args) -> int:
     cal = read_calibration(args.calibration)
+    with_u = bool(getattr(args, "uncertainty", False))
+    if with_u and cal.uncertainty is None:
+        raise SessionError(str(args.calibration), "uncertainty",
+                           "this calibration carries no uncertainty budget (solved by an older version or by the "
+                           "paper's gradient procedure); solve it again to use --uncertainty")
     raw = read_frames_csv(args.frames)
     out = sys.stdout
-    out.write("zenith_deg,azimuth_deg,toolface_deg\n")
+    out.write("zenith_deg,azimuth_deg,toolface_deg" + (",u_zenith_deg,u_azimuth_deg,u_toolface_deg" if with_u else "")
+              + "\n")
     if len(raw):
         inc, az, tf = cal.angles(raw)
-        for i, a, t in zip(inc, az, tf, strict=True):
-            out.write(f"{_fmt(i)},{_fmt(a)},{_fmt(t)}\n")
+        u = cal.angle_uncertainty(raw) if with_u else None
+        for k, (i, a, t) in enumerate(zip(inc, az, tf, strict=True)):
+            cells = [i, a, t] + ([] if u is None else [u[k, 0] if np.isfinite(i) else np.nan,
+                                                       u[k, 1] if np.isfinite(a) else np.nan,
+                                                       u[k, 2] if np.isfinite(t) else np.nan])
+            out.write(",".join(_fmt(c) for c in cells) + "\n")
     if not cal.accepted:
         print(f"warning: {args.calibration}: this calibration was not accepted by its quality gates",
               file=sys.stderr)

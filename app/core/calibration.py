@@ -14,9 +14,10 @@ import numpy as np
 
 from .. import SOFTWARE_NAME, __version__
 from . import angles as ang
+from .budget import Budget
 from .errors import SessionError, check_format
 from .model import TriadModel
-from .results import Fit, GateFailure, Method, Noise, Reader, Temperature, Uncertainty, VerificationPoint
+from .results import Fit, GateFailure, Method, Noise, Reader, Temperature, VerificationPoint
 
 FORMAT = "inclical.calibration"
 VERSION = 1
@@ -39,7 +40,7 @@ class Calibration:
     method: Method
     fit: Fit
     noise: Noise
-    uncertainty: Uncertainty | None = None      # None: no covariance (the paper's baseline)
+    uncertainty: Budget | None = None           # None: no budget (the paper's baseline)
     verification: tuple[VerificationPoint, ...] = ()
     gate_failures: tuple[GateFailure, ...] = ()
     warnings: tuple[str, ...] = ()
@@ -61,6 +62,17 @@ class Calibration:
         """Zenith, magnetic azimuth, toolface (degrees; NaN where vertical) for raw frames."""
         g, b = self.vectors(raw)
         return ang.angles(g, b)
+
+    def angle_uncertainty(self, raw: np.ndarray) -> np.ndarray:
+        """Expanded uncertainty U (k = 2), degrees (N, 3) of zenith, azimuth, toolface for raw
+        frames (N, 6); NaN where the angle is undefined. SessionError if there is no budget."""
+        from .solver.uncertainty import for_calibration
+
+        if self.uncertainty is None:
+            raise SessionError("<calibration>", "uncertainty",
+                               "this calibration carries no uncertainty budget (solved by an older version "
+                               "or by the paper's gradient procedure)")
+        return for_calibration(self.uncertainty, self.accel, self.mag, np.atleast_2d(np.asarray(raw, float)))
 
     def nonlinearity_curves(self) -> dict[str, Any]:
         return {"accelerometer": self.accel.nonlinearity_curves(), "magnetometer": self.mag.nonlinearity_curves()}
@@ -113,11 +125,17 @@ class Calibration:
             except (ValueError, KeyError, TypeError) as e:
                 raise SessionError(file, f"{key}.nonlinearity", f"malformed ({e})") from None
         r = Reader(d, "", file)
+        budget = Budget.from_json(r.sub("uncertainty"))
+        if budget is not None:
+            want = len(triads["accelerometer"].params) + len(triads["magnetometer"].params) + 2
+            if len(budget.parameters) != want:
+                raise SessionError(file, "uncertainty.parameters",
+                                   f"{len(budget.parameters)} parameters, but the coefficients have {want}")
         return cls(probe=d.get("probe", {}), accel=triads["accelerometer"], mag=triads["magnetometer"],
                    azimuth_offset_deg=r.number("azimuth_offset_deg"), dip_deg=r.number("dip_deg"),
                    method=Method.from_json(r.sub("method")), fit=Fit.from_json(r.sub("fit")),
                    noise=Noise.from_json(r.sub("noise")),
-                   uncertainty=Uncertainty.from_json(r.sub("uncertainty")),
+                   uncertainty=budget,
                    verification=tuple(VerificationPoint.from_json(v) for v in r.items("verification")),
                    gate_failures=tuple(GateFailure.from_json(g) for g in r.items("gate_failures")),
                    warnings=r.texts("warnings"), temperature=Temperature.from_json(r.sub("temperature")),

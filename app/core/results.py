@@ -121,10 +121,11 @@ class GateFailure:
 
 @dataclass(frozen=True)
 class VerificationPoint:
-    """One verification position: the stand's reference, the computed angles, the errors.
+    """One verification position: the stand's reference, the computed angles, the errors,
+    and their expanded uncertainties U (k = 2) from the calibration's budget.
 
     None means "not defined there": no zenith reading at the stand, an azimuth or toolface
-    of a vertical attitude, the error of an undefined angle.
+    of a vertical attitude, the error of an undefined angle, a calibration without a budget.
     """
 
     id: str
@@ -135,20 +136,33 @@ class VerificationPoint:
     toolface_deg: float | None
     zenith_error_deg: float | None
     azimuth_error_deg: float | None
+    u_zenith_deg: float | None = None          # U of the reading
+    u_azimuth_deg: float | None = None
+    u_toolface_deg: float | None = None
+    u_zenith_error_deg: float | None = None    # U of the error: the reading's and the reference's
+    u_azimuth_error_deg: float | None = None
 
     def to_json(self) -> JSON:
         return {"id": self.id,
                 "reference": {"zenith_deg": self.reference_zenith_deg, "azimuth_deg": self.reference_azimuth_deg},
                 "computed": {"zenith_deg": self.zenith_deg, "azimuth_deg": self.azimuth_deg,
                              "toolface_deg": self.toolface_deg},
-                "error": {"zenith_deg": self.zenith_error_deg, "azimuth_deg": self.azimuth_error_deg}}
+                "error": {"zenith_deg": self.zenith_error_deg, "azimuth_deg": self.azimuth_error_deg},
+                "uncertainty": {"zenith_deg": self.u_zenith_deg, "azimuth_deg": self.u_azimuth_deg,
+                                "toolface_deg": self.u_toolface_deg},
+                "error_uncertainty": {"zenith_deg": self.u_zenith_error_deg, "azimuth_deg": self.u_azimuth_error_deg}}
 
     @classmethod
     def from_json(cls, r: Reader) -> VerificationPoint:
         ref, comp, err = r.sub("reference"), r.sub("computed"), r.sub("error")
+        u = r.sub("uncertainty") if "uncertainty" in r.d else None
+        ue = r.sub("error_uncertainty") if "error_uncertainty" in r.d else None
         return cls(r.text("id"), ref.opt_number("zenith_deg"), ref.opt_number("azimuth_deg"),
                    comp.opt_number("zenith_deg"), comp.opt_number("azimuth_deg"), comp.opt_number("toolface_deg"),
-                   err.opt_number("zenith_deg"), err.opt_number("azimuth_deg"))
+                   err.opt_number("zenith_deg"), err.opt_number("azimuth_deg"),
+                   *((u.opt_number("zenith_deg"), u.opt_number("azimuth_deg"), u.opt_number("toolface_deg"))
+                     if u is not None else (None, None, None)),
+                   *((ue.opt_number("zenith_deg"), ue.opt_number("azimuth_deg")) if ue is not None else (None, None)))
 
 
 def max_abs(values: list[float | None]) -> float | None:
@@ -386,54 +400,6 @@ class Method:
         return cls(r.text("name"), r.text("solver"), TriadMethod.from_json(r.sub("accelerometer")),
                    TriadMethod.from_json(r.sub("magnetometer")), r.flag("coupled_refinement"),
                    Selection.from_json(r.sub("selection")), (lo, hi))
-
-
-# ------------------------------------------------------------------ uncertainty
-
-@dataclass(frozen=True)
-class Spread:
-    """1σ uncertainty of one angle over the attitude grid: RMS and maximum, degrees."""
-
-    rms: float
-    max: float
-
-    def to_json(self) -> JSON:
-        return {"rms": self.rms, "max": self.max}
-
-    @classmethod
-    def from_json(cls, r: Reader) -> Spread:
-        return cls(r.number("rms"), r.number("max"))
-
-
-@dataclass(frozen=True)
-class Uncertainty:
-    """Coefficient covariance propagated to the angles (method.md note 8), and to Δα and δ."""
-
-    zenith_deg: Spread
-    azimuth_deg: Spread
-    toolface_deg: Spread
-    coverage: str = "1 sigma"
-    azimuth_offset_deg: float | None = None
-    dip_deg: float | None = None
-
-    def to_json(self) -> JSON:
-        d: JSON = {"zenith_deg": self.zenith_deg.to_json(), "azimuth_deg": self.azimuth_deg.to_json(),
-                   "toolface_deg": self.toolface_deg.to_json(), "coverage": self.coverage}
-        if self.azimuth_offset_deg is not None:
-            d["azimuth_offset_deg"] = self.azimuth_offset_deg
-        if self.dip_deg is not None:
-            d["dip_deg"] = self.dip_deg
-        return d
-
-    @classmethod
-    def from_json(cls, r: Reader) -> Uncertainty | None:
-        """None for the empty object a solve without covariance writes (the paper's baseline)."""
-        if not r.d:
-            return None
-        return cls(Spread.from_json(r.sub("zenith_deg")), Spread.from_json(r.sub("azimuth_deg")),
-                   Spread.from_json(r.sub("toolface_deg")), r.text("coverage"),
-                   r.number("azimuth_offset_deg") if "azimuth_offset_deg" in r.d else None,
-                   r.number("dip_deg") if "dip_deg" in r.d else None)
 
 
 # ------------------------------------------------------------------ temperature and noise

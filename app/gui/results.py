@@ -180,8 +180,9 @@ class ResultsPage(Page):
         for key, name in (("zenith_deg", self.tr("zenith")), ("azimuth_deg", self.tr("azimuth")),
                           ("toolface_deg", self.tr("toolface"))):
             u = unc.get(key)
-            if isinstance(u, dict) and "rms" in u:
-                lines.append(self.tr("Uncertainty of the {0} (1σ, rms): {1:.3f}°").format(name, float(u["rms"])))
+            if isinstance(u, dict) and "U_rms" in u:
+                lines.append(self.tr("Expanded uncertainty of the {0} (k = 2, rms over attitudes): {1:.3f}°")
+                             .format(name, float(u["U_rms"])))
         ver = j.get("verification") or []
         if ver:
             ez = max(abs(float((v.get("error") or {}).get("zenith_deg") or 0.0)) for v in ver)

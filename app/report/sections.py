@@ -208,14 +208,16 @@ def fit_quality(cal: dict, s: dict[str, str]) -> str:
 def uncertainty(cal: dict, s: dict[str, str]) -> str:
     u = get(cal, "uncertainty") or {}
     head = f'<tr>{_th(s["quantity"], "align=left")}{_th(s["rms"])}{_th(s["max"])}</tr>'
+    expanded = get(u, "coverage_factor") is not None
+    rms_key, max_key = ("U_rms", "U_max") if expanded else ("rms", "max")
     rows = "".join(
-        f'<tr>{_td(s[q], "left")}{_td(fnum(get(u, key, "rms"), ".3f", "°"))}{_td(fnum(get(u, key, "max"), ".3f", "°"))}</tr>'
+        f'<tr>{_td(s[q], "left")}{_td(fnum(get(u, key, rms_key), ".3f", "°"))}{_td(fnum(get(u, key, max_key), ".3f", "°"))}</tr>'
         for q, key in (("zenith", "zenith_deg"), ("azimuth", "azimuth_deg"), ("toolface", "toolface_deg")))
     for label, key in (("unc_delta_alpha", "azimuth_offset_deg"), ("unc_dip", "dip_deg")):
         if key in u or key == "azimuth_offset_deg":
             rows += f'<tr>{_td(s[label], "left")}{_td(fnum(get(u, key), ".3f", "°"))}{_td(DASH)}</tr>'
     cov = get(u, "coverage")
-    cov_text = s["sigma"] if cov in (None, "1 sigma") else esc(cov)
+    cov_text = s["expanded_k2"] if expanded else (s["sigma"] if cov in (None, "1 sigma") else esc(cov))
     return (_h(s["sec_unc"]) + TABLE + head + rows + "</table>"
             + f'<p style="font-size: 7.5px; color: #404040;">{s["coverage"]}: {cov_text}</p>')
 

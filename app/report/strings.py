@@ -97,6 +97,8 @@ EN: dict[str, str] = {
     "toolface_short": "toolface",
     "coverage": "Type of uncertainty",
     "sigma": "standard uncertainty (1σ), from the covariance of the fit",
+    "expanded_k2": "expanded uncertainty U (k = 2, about 95 %): the fit (Type A) and the stand profile (Type B), "
+                   "propagated per attitude; RMS and maximum over attitudes with 10° ≤ zenith ≤ 170°",
     "unc_delta_alpha": "Uncertainty of Δα",
     "unc_dip": "Uncertainty of the fitted dip δ",
     "sec_ver": "5. Verification at positions not used in the calibration",
@@ -248,6 +250,9 @@ RU: dict[str, str] = {
     "toolface_short": "угол установки отклонителя",
     "coverage": "Вид неопределённости",
     "sigma": "стандартная (1σ), по ковариации параметров подгонки",
+    "expanded_k2": "расширенная неопределённость U (k = 2, около 95 %): подгонка (тип A) и профиль стенда "
+                   "(тип B), пересчитанные для каждого положения; СКО и максимум по положениям с зенитным углом "
+                   "от 10° до 170°",
     "unc_delta_alpha": "Неопределённость Δα",
     "unc_dip": "Неопределённость подобранного наклонения δ",
     "sec_ver": "5. Проверка в положениях, не использованных при калибровке",

@@ -670,8 +670,8 @@
         <translation>toolface</translation>
     </message>
     <message>
-        <source>Uncertainty of the {0} (1σ, rms): {1:.3f}°</source>
-        <translation>Uncertainty of the {0} (1σ, rms): {1:.3f}°</translation>
+        <source>Expanded uncertainty of the {0} (k = 2, rms over attitudes): {1:.3f}°</source>
+        <translation>Expanded uncertainty of the {0} (k = 2, rms over attitudes): {1:.3f}°</translation>
     </message>
     <message>
         <source>Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° ({2} positions)</source>

@@ -39,6 +39,9 @@ from app.core.simulate import FAMILIES, Bench, random_attitudes, simulate_sessio
 from app.core.solver import SolveOptions, accel, lsq, solve  # noqa: E402
 from app.core.solver.data import prepare  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import uncertainty_check as uc  # noqa: E402
+
 TARGETS = {"zenith": 0.03, "azimuth": 0.15, "toolface": 0.1}
 ORACLE_RATIO = 1.6
 AXES = ("zenith", "azimuth", "toolface")
@@ -95,6 +98,12 @@ def run_family(family: str, n_probes: int, n_held: int, gradient: bool) -> tuple
     # whatever else the machine runs; wall time is printed beside it
     times: dict[str, list[float]] = {"ours": [], "gradient": [], "ours_wall": []}
     print(f"family {family}:")
+    # the stated uncertainty against the real error: this family on the profile of its stand,
+    # and (standard family) the same probes on a stand WORSE times as bad whose profile says so
+    profile = uc.profile_for(family)
+    unc: dict[str, list] = {f"{family} ({profile.name})": []}
+    if family == "standard":
+        unc[f"standard ({uc.worse_profile().name})"] = []
     for k in range(n_probes):
         seed = 101 + k
         bench = Bench.random(seed, family)
@@ -103,10 +112,17 @@ def run_family(family: str, n_probes: int, n_held: int, gradient: bool) -> tuple
         nominal = (TriadModel.nominal(16000.0), TriadModel.nominal(20000.0))
         res["uncalibrated (nominal)"].append(errors(nominal[0].apply(raw[:, :3]), nominal[1].apply(raw[:, 3:]), gt, bt))
         t, w = time.process_time(), time.perf_counter()
-        cal = solve(session)
+        cal = solve(session, SolveOptions(stand_profile=profile))
         times["ours"].append(time.process_time() - t)
         times["ours_wall"].append(time.perf_counter() - w)
         res["ours, with nonlinearity"].append(errors(*cal.vectors(raw), gt, bt))
+        unc[f"{family} ({profile.name})"].append(uc.errors_and_u(cal, raw, gt, bt))
+        if family == "standard":
+            worse = uc.worse_bench(seed)
+            w_session, _ = simulate_session(seed, bench=worse)
+            w_raw, w_gt, w_bt = held_out(worse, n_held, seed, t0=48 * 60.0 + 600.0)
+            w_cal = solve(w_session, SolveOptions(stand_profile=uc.worse_profile()))
+            unc[f"standard ({uc.worse_profile().name})"].append(uc.errors_and_u(w_cal, w_raw, w_gt, w_bt))
         lin = solve(session, SolveOptions(nonlinearity=False))
         res["ours, linear"].append(errors(*lin.vectors(raw), gt, bt))
         if gradient:
@@ -170,15 +186,17 @@ def run_family(family: str, n_probes: int, n_held: int, gradient: bool) -> tuple
               f"{'MET' if ratio >= 20 and acc_ok else 'MISSED'} (≥ 20× at equal or better accuracy)")
         ok &= ratio >= 20 and acc_ok
     print()
-    return ok, summary
+    return ok, summary, unc
 
 
 def run(families: list[str], n_probes: int, n_held: int, gradient: bool) -> int:
     ok = True
     summaries = {}
+    coverage: dict[str, list] = {}
     for fam in families:
         # the paper's (slow) gradient descent is the baseline on the standard family only
-        good, summaries[fam] = run_family(fam, n_probes, n_held, gradient and fam == "standard")
+        good, summaries[fam], cov = run_family(fam, n_probes, n_held, gradient and fam == "standard")
+        coverage.update(cov)
         ok &= good
     print("Summary per family: median of per-probe max error, ours / oracle (degrees)")
     hdr = f"{'family':<14}" + "".join(f"{a:>26}" for a in AXES) + "  targets"
@@ -187,6 +205,8 @@ def run(families: list[str], n_probes: int, n_held: int, gradient: bool) -> int:
     for fam, sm in summaries.items():
         cells = "".join(f"{f'{m:.4f} / {o:.4f} ({r:.2f}×)':>26}" for m, o, r, _ in (sm[a] for a in AXES))
         print(f"{fam:<14}" + cells + ("  MET" if all(sm[a][3] for a in AXES) else "  MISSED"))
+    print()
+    ok &= uc.print_table({k: uc.summary(v) for k, v in coverage.items()}, n_probes, n_held)
     return 0 if ok else 1
 
 

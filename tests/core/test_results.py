@@ -31,7 +31,8 @@ def test_reading_back_writes_the_same_document(doc: dict) -> None:
     ("fit", "positions", 3, "suspect"),
     ("method", "magnetometer", "terms"),
     ("verification", 2, "error"),
-    ("uncertainty", "zenith_deg", "max"),
+    ("uncertainty", "bias_variance", "magnetometer"),
+    ("uncertainty", "covariance"),
     ("noise", "magnetometer_counts"),
     ("gate_failures",),
 ])

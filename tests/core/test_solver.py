@@ -69,7 +69,10 @@ def test_verification_and_uncertainty_are_reported(solved):
     ez = [abs(v.zenith_error_deg) for v in cal.verification if v.zenith_error_deg is not None]
     assert len(ez) == len(cal.verification) and max(ez) < 0.08
     u = cal.uncertainty
-    assert u is not None and 0 < u.zenith_deg.max < 0.05 and 0 < u.azimuth_deg.max < 0.2
+    # expanded (k = 2) over the attitude grid; the azimuth's worst is near vertical
+    assert u is not None
+    (_, z_max), (_, a_max) = u.spread("zenith"), u.spread("azimuth")
+    assert z_max is not None and a_max is not None and 0 < z_max < 0.05 and 0 < a_max < 0.5
     fr = [f for f, _ in progress]
     assert fr == sorted(fr) and fr[-1] == 1.0
 

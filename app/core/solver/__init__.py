@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 from ..calibration import Calibration
 from ..session import Session
+from ..stand import StandProfile
 from .data import prepare
 
 
@@ -19,6 +20,8 @@ class SolveOptions:
     solver: str = "hybrid"          # "hybrid" (ours) or "gradient" (the paper's procedure)
     coupled: bool | None = None     # None: keep the coupled refinement only if validation prefers it
     nonlinearity: bool = True       # False: the linear model only (for comparisons)
+    #: the stand's Type B uncertainties; None: the default profile overridden by the lab's copy
+    stand_profile: StandProfile | None = None
 
 
 def solve(session: Session, options: SolveOptions | None = None,
@@ -37,7 +40,7 @@ def solve(session: Session, options: SolveOptions | None = None,
         from .hybrid import solve_hybrid
         ac = select.ACCEL_CANDIDATES if opts.nonlinearity else select.ACCEL_CANDIDATES[:1]
         mc = select.MAG_CANDIDATES if opts.nonlinearity else select.MAG_CANDIDATES[:1]
-        cal = solve_hybrid(d, probe, prog, cancel, opts.coupled, ac, mc)
+        cal = solve_hybrid(d, probe, prog, cancel, opts.coupled, ac, mc, opts.stand_profile)
     else:
         raise ValueError(f"unknown solver {opts.solver!r}")
     cal.session = {"operator": session.operator, "site": session.site, "started_utc": session.started_utc,

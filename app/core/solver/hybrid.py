@@ -19,7 +19,8 @@ from ..calibration import Calibration
 from ..errors import SolveError
 from ..model import Layout, TriadModel, apply_batch
 from ..results import CandidateScore, CoupledScores, GateFailure, Method, Selection
-from . import accel, gates, joint, lsq, mag, select
+from ..stand import StandProfile, load_profile
+from . import accel, gates, joint, mag, select, uncertainty
 from .data import SolveData
 from .params import JointSlices, MagSlices, TriadSlices
 from .report import Solution, finish
@@ -93,7 +94,8 @@ def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict, cancel
 
 
 def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled: bool | None = None,
-                 accel_candidates=select.ACCEL_CANDIDATES, mag_candidates=select.MAG_CANDIDATES) -> Calibration:
+                 accel_candidates=select.ACCEL_CANDIDATES, mag_candidates=select.MAG_CANDIDATES,
+                 profile: StandProfile | None = None) -> Calibration:
     tol = gates.tolerances()
     dip0 = d.dip_deg if d.dip_deg is not None else 72.0
     cd = np.cos(np.radians(dip0))
@@ -137,6 +139,7 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
     _, km, xm = min(scores_m, key=lambda s: s[0])
     cm = mag_candidates[km]
 
+    xa_two, xm_two, g_two = xa, xm, g_all
     progress(0.78, "coupled refinement")
     score_two = score_joint = None
     use_joint = False
@@ -144,21 +147,12 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
         score_two, score_joint = joint.heldout_scores(d, ca, cm, xa, xm, cd, cancel)
         use_joint = coupled is True or score_joint < score_two
     if use_joint:
-        xa, xm, r, jac = joint.fit(d, ca, cm, xa, xm, band, cd, cancel)
-        cov_full = lsq.covariance(jac, r)
-    else:
-        def fun(p: np.ndarray) -> np.ndarray:
-            return joint.residuals(p, d, ca, cm, band, cd)
-        js = JointSlices.of(ca.layout, cm.layout)
-        x = js.pack(xa, xm)
-        step = js.pack(accel.steps(ca.layout, xa), mag.steps(cm.layout, xm))
-        jac = lsq.jacobian(fun, x, step)
-        r = fun(x[None])[0]
-        cov_full = lsq.covariance(jac, r)
+        xa, xm, _, _ = joint.fit(d, ca, cm, xa, xm, band, cd, cancel)
 
     method = Method(
         name="hybrid",
-        solver="Levenberg–Marquardt least squares on signed residuals, batched finite-difference Jacobian",
+        solver="Levenberg–Marquardt least squares on signed residuals, batched finite-difference Jacobian; "
+               "analytic Jacobian for the uncertainty budget",
         accelerometer=ca.method(), magnetometer=cm.method(), coupled_refinement=bool(use_joint),
         selection=Selection(
             criterion=f"{select.N_FOLDS}-fold cross-validation over positions (held-out residual RMS)",
@@ -169,9 +163,18 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
     )
     progress(0.95, "fit report")
     ms = MagSlices.of(cm.layout)
+    t = d_full.temp[np.isfinite(d_full.temp)]
+    # the fit's residuals understate how the model predicts positions it has not seen: the
+    # Type A scatter of each triad is taken from its cross-validated residual RMS where larger
+    fit_a = float(np.sqrt(np.mean(accel.residuals(xa_two[None], d, ca.layout)[0] ** 2)))
+    fit_m = float(np.sqrt(np.mean(mag.residuals(xm_two[None], g_two[None], d, cm.layout, band, cd)[0] ** 2)))
+    cv_ratio = (max(1.0, min(sc for sc, _, _ in scores_a) / fit_a), max(1.0, min(sc for sc, _, _ in scores_m) / fit_m))
+    budget = uncertainty.build(JointSlices.of(ca.layout, cm.layout).pack(xa, xm), d, ca, cm, band, cd,
+                               profile or load_profile(), float(t.max() - t.min()) if t.size else 0.0,
+                               float(xm[ms.dip]), cv_ratio)
     sol = Solution(accel=TriadModel(ca.layout, xa), mag=TriadModel(cm.layout, xm[ms.triad.all]),
                    dalpha_deg=float(xm[ms.dalpha]), dip_deg=float(xm[ms.dip]), method=method,
-                   used=frozenset(d.ids), failures=tuple(failures), cos_dip0=cd, covariance=cov_full)
+                   used=frozenset(d.ids), failures=tuple(failures), cos_dip0=cd, budget=budget)
     cal = finish(d_full, sol, probe, tol)
     progress(1.0, "done")
     return cal

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from .. import angles as ang
+from ..budget import Budget
 from ..calibration import Calibration
 from ..model import TriadModel
 from ..results import (
@@ -19,9 +20,7 @@ from ..results import (
     MagFit,
     Method,
     Noise,
-    Spread,
     Temperature,
-    Uncertainty,
     VerificationPoint,
 )
 from . import uncertainty
@@ -52,7 +51,7 @@ class Solution:
     used: frozenset[str]                    # positions kept in the final fit
     failures: tuple[GateFailure, ...] = ()  # gates that already failed (misplaced positions)
     cos_dip0: float = 1.0                   # cos δ₀ that weighted the azimuth residuals
-    covariance: np.ndarray | None = None    # over JointSlices.of(accel.layout, mag.layout)
+    budget: Budget | None = None            # the uncertainty budget (None: the paper's baseline)
 
     @property
     def slices(self) -> JointSlices:
@@ -62,7 +61,7 @@ class Solution:
 def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, Any]) -> Calibration:
     """The Calibration of a solution: fit table, remaining gates, uncertainty, verification."""
     am, mm, dalpha, dip, used = sol.accel, sol.mag, sol.dalpha_deg, sol.dip_deg, sol.used
-    failures, cos_dip0, cov_full = sol.failures, sol.cos_dip0, sol.covariance
+    failures, cos_dip0, budget = sol.failures, sol.cos_dip0, sol.budget
     g = am.apply(d.ra)
     b = mm.apply(d.rm)
     inc, az, tf = ang.angles(g, b)
@@ -117,24 +116,13 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
         failures.append(GateFailure("magnetometer residual",
                                     f"azimuth residual RMS {_rms(az_res):.3f}° is beyond the limit"))
 
-    unc: Uncertainty | None = None
-    if cov_full is not None:
-        js = sol.slices
-        idx = js.triads
-        try:
-            spread = uncertainty.propagate(am.params, am.layout, mm.params, mm.layout,
-                                           cov_full[np.ix_(idx, idx)], dip)
-            unc = Uncertainty(Spread(**spread["zenith_deg"]), Spread(**spread["azimuth_deg"]),
-                              Spread(**spread["toolface_deg"]), spread["coverage"],
-                              azimuth_offset_deg=float(np.sqrt(max(cov_full[js.mag.dalpha, js.mag.dalpha], 0.0))),
-                              dip_deg=float(np.sqrt(max(cov_full[js.mag.dip, js.mag.dip], 0.0))))
-        except (np.linalg.LinAlgError, ValueError) as e:
-            log.warning("no uncertainty: the covariance cannot be propagated (%s)", e)
-            unc = None
-
     ver = []
     if len(d.ver_ids):
         vi, va, vt = ang.angles(am.apply(d.ver_raw[:, :3]), mm.apply(d.ver_raw[:, 3:]))
+        if budget is not None:
+            u_meas, u_err = uncertainty.verification_uncertainty(budget, am, mm, d.ver_raw)
+        else:
+            u_meas, u_err = np.full((len(d.ver_ids), 3), np.nan), np.full((len(d.ver_ids), 2), np.nan)
         for k, pid in enumerate(d.ver_ids):
             rz, ra = d.ver_ref[k]
             ez = float(vi[k] - rz) if np.isfinite(rz) else None
@@ -143,7 +131,10 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
             ver.append(VerificationPoint(
                 id=pid, reference_zenith_deg=_r(rz, 4), reference_azimuth_deg=_r(ra, 4),
                 zenith_deg=_r(vi[k], 4), azimuth_deg=_r(va[k], 4), toolface_deg=_r(vt[k], 4),
-                zenith_error_deg=_r(ez, 4), azimuth_error_deg=_r(ea, 4)))
+                zenith_error_deg=_r(ez, 4), azimuth_error_deg=_r(ea, 4),
+                u_zenith_deg=_r(u_meas[k, 0], 4), u_azimuth_deg=_r(u_meas[k, 1], 4), u_toolface_deg=_r(u_meas[k, 2], 4),
+                u_zenith_error_deg=_r(u_err[k, 0], 4) if ez is not None else None,
+                u_azimuth_error_deg=_r(u_err[k, 1], 4) if ea is not None else None))
     warnings = []
     t = d.temp[np.isfinite(d.temp)]
     temp: Temperature | None = None
@@ -161,5 +152,5 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
     na_, nm_ = np.nanmedian(d.noise[:, :3], 0), np.nanmedian(d.noise[:, 3:], 0)
     noise = Noise((float(na_[0]), float(na_[1]), float(na_[2])), (float(nm_[0]), float(nm_[1]), float(nm_[2])))
     return Calibration(probe=probe, accel=am, mag=mm, azimuth_offset_deg=dalpha, dip_deg=dip, method=sol.method,
-                       fit=fit, uncertainty=unc, verification=tuple(ver), gate_failures=tuple(failures),
+                       fit=fit, uncertainty=budget, verification=tuple(ver), gate_failures=tuple(failures),
                        warnings=tuple(warnings), temperature=temp, noise=noise)

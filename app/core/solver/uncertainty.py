@@ -1,17 +1,55 @@
-"""Coefficient covariance propagated to zenith, azimuth and toolface (method.md note 8).
+"""The uncertainty budget of a calibration (GUM, JCGM 100: first-order propagation).
 
-The covariance is σ²(JᵀJ)⁻¹ at the optimum (σ² the residual variance). For a grid of
-attitudes across the azimuth band, raw counts are synthesised by inverting the fitted
-model, the angles' Jacobian with respect to the coefficients is taken by finite
-differences, and the 1σ angle uncertainty is √diag(J C Jᵀ).
+Type A — the scatter of the fit: the coefficient covariance H⁻¹ Jᵀ Σ J H⁻¹ from the
+analytic Jacobian J of the joint residuals (H = JᵀJ with the ridge rows, Σ the residual
+variance of each kind of residual: plane norm, perpendicular, |g|, azimuth, |b|, dip).
+
+Type B — the stand and the day, values from the stand profile. The stand errors enter the
+fit's conditions (a levelling error makes a plane's perpendicular projection non-zero, a
+toolface mark error mixes an in-plane axis into it, a limb error shifts an azimuth), so
+their effect on the coefficients is the same linearised estimator applied to how they move
+the residuals: Δx = H⁻¹ Jᵀ N z, N = the residuals' sensitivity to the stand error z. The
+field's change over the session and the stability of the limb zero enter the azimuth
+directly; the temperature coefficient times the session's temperature range enters as a
+bias of each axis of both triads.
+
+All of it is then propagated per attitude through the analytic angle gradients: the
+uncertainty of zenith, azimuth and toolface depends on where the probe points (azimuth and
+toolface grow without bound towards vertical).
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .. import angles as ang
-from ..model import Layout, apply_batch
+from ..budget import AngleJacobians, Budget
+from ..model import N_LINEAR, Layout, TriadModel, apply_batch
+from ..stand import StandProfile
+from . import joint
+from .data import SolveData
+from .jacobian import DEG, azimuth_grad, inclination_grad, joint_jacobian, model_jacobian, toolface_grad
+
+ACCEL_GROUPS = ("norm", "perp", "sphere")
+MAG_GROUPS = ("azimuth", "total", "dip")
+ANGLES = ("zenith", "azimuth", "toolface")
+BY_ZENITH_DEG = (10.0, 30.0, 60.0, 90.0, 120.0, 150.0, 170.0)
+#: how each budget component enters (a code the views translate) and its English text
+ENTERED = {
+    "fit_covariance": "coefficient covariance of the fit (residual scatter of each kind of condition)",
+    "plane0_perpendicular": "perpendicular residuals of plane 0, through the fit into the coefficients",
+    "sweep_tilt": "perpendicular residuals of planes 1 and 2 and the azimuth residuals, through the fit",
+    "toolface_marks": "perpendicular residuals of planes 1 and 2 (a roll about the tool axis): once common to "
+                      "both marks (the dial's zero) and once for the 180° mark alone, through the fit",
+    "limb_residuals": "each azimuth residual independently, through the fit; and the verification reference azimuth",
+    "verification_zenith": "the verification reference zenith only",
+    "azimuth_direct": "the azimuth directly (sensitivity 1)",
+    "bias_per_axis": "a bias of each axis of both triads, of a reading averaged as long as a stand position",
+    "temperature": "each axis's counts drift with the board temperature during the session (through the fit), "
+                   "and a bias of each axis in use: coefficient × the session's temperature range",
+}
 
 
 def invert(params: np.ndarray, layout: Layout, v: np.ndarray, iterations: int = 4) -> np.ndarray:
@@ -26,33 +64,250 @@ def invert(params: np.ndarray, layout: Layout, v: np.ndarray, iterations: int = 
     return raw
 
 
-def attitude_grid(dip_deg: float) -> tuple[np.ndarray, np.ndarray]:
-    inc = np.array([10.0, 30.0, 60.0, 90.0, 120.0, 150.0, 170.0])
+def attitude_grid(dip_deg: float, inclinations: tuple[float, ...] = BY_ZENITH_DEG) -> tuple[np.ndarray, np.ndarray]:
+    inc = np.array(inclinations)
     az = np.arange(0.0, 360.0, 45.0)
-    tf = np.arange(0.0, 360.0, 90.0)
+    tf = np.arange(0.0, 360.0, 45.0)
     ii, aa, tt = (x.ravel() for x in np.meshgrid(inc, az, tf, indexing="ij"))
     return ang.vectors_from_angles(ii, aa, tt, dip_deg)
 
 
-def propagate(xa: np.ndarray, la: Layout, xm: np.ndarray, lm: Layout, cov: np.ndarray, dip_deg: float) -> dict:
-    """1σ angle uncertainty (rms and max over the grid). cov is over [xa, xm(no Δα, δ)]."""
-    g, b = attitude_grid(dip_deg)
-    raw_a = invert(xa, la, g)
-    raw_m = invert(xm, lm, b)
-    x = np.concatenate([xa, xm])
-    na = len(xa)
-    step = np.maximum(np.abs(x) * 1e-6, 1e-8)
-    xs = np.vstack([x[None], x[None] + np.diag(step)])
-    ga = apply_batch(xs[:, :na], raw_a, la)
-    bm = apply_batch(xs[:, na:], raw_m, lm)
-    inc = ang.inclination(ga)
-    az = ang.azimuth(ga, bm)
-    tf = ang.toolface(ga)
-    out = {}
-    for name, a in (("zenith_deg", inc), ("azimuth_deg", az), ("toolface_deg", tf)):
-        j = ang.wrap180(a[1:] - a[0]) / step[:, None]    # (P, G)
-        var = np.einsum("pg,pq,qg->g", j, cov, j)
-        sd = np.sqrt(np.maximum(var, 0.0))
-        out[name] = {"rms": float(np.sqrt(np.mean(sd**2))), "max": float(sd.max())}
-    out["coverage"] = "1 sigma"
+def parameter_names(la: Layout, lm: Layout) -> list[str]:
+    out = []
+    for triad, lay in (("accelerometer", la), ("magnetometer", lm)):
+        out += [f"{triad}.bias.{a}" for a in "xyz"] + [f"{triad}.scale.{a}" for a in "xyz"]
+        out += [f"{triad}.g{i}" for i in range(6)]
+        out += [f"{triad}.c.{a}.{t}" for a in "xyz" for t in lay.term_names]
+    return out + ["azimuth_offset_deg", "dip_deg"]
+
+
+def angle_jacobians(pa: np.ndarray, la: Layout, pm: np.ndarray, lm: Layout, raw: np.ndarray) -> AngleJacobians:
+    """Angles and their analytic derivatives for raw frames (N, 6)."""
+    raw = np.atleast_2d(raw)
+    g, jg = model_jacobian(pa, raw[:, :3], la)
+    b, jb = model_jacobian(pm, raw[:, 3:6], lm)
+    inc, az, tf = ang.angles(g, b)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        di, dt = inclination_grad(g), toolface_grad(g)
+        dag, dab = azimuth_grad(g, b)
+    na, nm = len(pa), len(pm)
+    n = len(raw)
+    jp = np.zeros((n, 3, na + nm + 2))
+    jp[:, 0, :na] = np.einsum("nk,nkp->np", di, jg)
+    jp[:, 1, :na] = np.einsum("nk,nkp->np", dag, jg)
+    jp[:, 1, na:na + nm] = np.einsum("nk,nkp->np", dab, jb)
+    jp[:, 2, :na] = np.einsum("nk,nkp->np", dt, jg)
+    zero = np.zeros_like(di)
+    return AngleJacobians(inc, az, tf, jp, np.stack([di, dag, dt], 1), np.stack([zero, dab, zero], 1))
+
+
+def nuisance(d: SolveData, groups: list[str], x: np.ndarray, la: Layout, band: np.ndarray, cos_dip0: float
+             ) -> dict[str, np.ndarray]:
+    """Per stand error z (degrees), ∂r/∂z (rows, columns) of the residuals corrected for it.
+
+    Data made with a stand error z move the residuals by −N·z at fixed coefficients
+    (tests/core/test_uncertainty.py checks this against the simulator's stand).
+    """
+    g = apply_batch(x[: la.n_params], d.ra, la)[0]
+    rows = len(groups)
+    a = np.flatnonzero(d.is_a)
+    perp0 = groups.index("perp")
+    az0 = groups.index("azimuth")
+    bi = np.flatnonzero(band)
+    cd = cos_dip0
+    out: dict[str, np.ndarray] = {}
+    lev_h = np.zeros((rows, 1))
+    sweep = np.zeros((rows, 1))
+    mark1 = np.zeros((rows, 1))
+    mark2 = np.zeros((rows, 1))
+    for k, i in enumerate(a):
+        plane = int(d.plane[i])
+        r = perp0 + k
+        if plane == 0:
+            lev_h[r, 0] = 1.0 / DEG          # g_z = −ε: tool axis tilted out of the horizontal
+        else:
+            sweep[r, 0] = -1.0 / DEG         # the sweep axis, perpendicular to g, rises by ε
+            # a roll μ of the tool about its axis mixes −μ·g_x into g_y (plane 1) and μ·g_y
+            # into g_x (plane 2); the marks share the dial's zero (a common roll) and each
+            # has its own error
+            roll = g[i, 0] / DEG if plane == 1 else -g[i, 1] / DEG
+            mark1[r, 0] = roll
+            if plane == 2:
+                mark2[r, 0] = roll
+    inc = ang.inclination(g)
+    limb = np.zeros((rows, len(bi)))
+    for k, i in enumerate(bi):
+        r = az0 + k
+        over_top = d.stage[i] == "A" and int(d.ids[i].split("-")[1]) > 4
+        if d.stage[i] == "M" or (d.stage[i] == "A" and int(d.plane[i]) > 0):
+            # a tilt ε about the limb direction moves the true azimuth by −ε·cos I·cos(A−a)/sin I
+            sweep[r, 0] = cd / DEG * np.cos(np.radians(inc[i])) / np.sin(np.radians(inc[i])) * (-1.0 if over_top else 1.0)
+        limb[r, k] = -cd / DEG
+    out["level_horizontal_deg"] = lev_h
+    out["level_sweep_deg"] = sweep
+    out["toolface_mark_deg:common"] = mark1
+    out["toolface_mark_deg:180"] = mark2
+    out["limb_reading_deg"] = limb
     return out
+
+
+def temperature_nuisance(d: SolveData, jac: np.ndarray, row_pos: np.ndarray, x: np.ndarray, na: int
+                         ) -> dict[str, np.ndarray]:
+    """A residual temperature coefficient z (unit field per °C) on one axis shifts that axis's
+    raw counts at position k by z·s·(T_k − T̄): as a bias change, ∂r/∂z = J_bias·s·(T_k − T̄)."""
+    t = d.temp
+    if not np.isfinite(t).any():
+        return {}
+    dt = np.where(row_pos >= 0, t[np.clip(row_pos, 0, None)] - np.nanmean(t), 0.0)
+    dt = np.nan_to_num(dt)
+    out = {}
+    for triad, off in (("a", 0), ("m", na)):
+        for ax in range(3):
+            col = off + ax
+            out[f"temperature_coefficient_per_c:{triad}{ax}"] = (jac[:, col] * x[off + 3 + ax] * dt)[:, None]
+    return out
+
+
+def reading_noise(d: SolveData, pa: np.ndarray, pm: np.ndarray) -> tuple[float, float]:
+    """Standard uncertainty of one reading averaged like a stand position (the median sample
+    spread inside the positions over √samples), in units of the field, per triad."""
+    n = float(np.median(d.n_samples)) if d.n else 1.0
+    out = []
+    for cols, params in ((slice(0, 3), pa), (slice(3, 6), pm)):
+        sd = np.nanmedian(d.noise[:, cols], 0) if np.isfinite(d.noise[:, cols]).any() else np.zeros(3)
+        out.append(float(np.sqrt(np.mean((sd / np.abs(params[3:6])) ** 2)) / np.sqrt(max(n, 1.0))))
+    return out[0], out[1]
+
+
+def build(x: np.ndarray, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float, profile: StandProfile,
+          temperature_range_c: float, dip_deg: float, cv_ratio: tuple[float, float] = (1.0, 1.0)) -> Budget:
+    """The budget at the final parameters x = [accel, mag, Δα, δ] of the joint residuals."""
+    la, lm = ca.layout, cm.layout
+    na, nml = la.n_params, lm.n_params
+    r = joint.residuals(x[None], d, ca, cm, band, cos_dip0)[0]
+    jac, groups, row_pos = joint_jacobian(x, d, la, ca.ridge, lm, cm.ridge, band, cos_dip0)
+    grp = np.array(groups)
+    data = grp != "ridge"
+    # residual variance of each kind of condition, corrected for the degrees of freedom its
+    # triad's coefficients take out (accelerometer conditions: accelerometer coefficients)
+    s2 = np.zeros(len(grp))
+    for kinds, n_par in ((ACCEL_GROUPS, na), (MAG_GROUPS, nml + 2)):
+        rows = np.isin(grp, kinds)
+        m_t = int(rows.sum())
+        for gname in kinds:
+            sel = grp == gname
+            if sel.any():
+                s2[sel] = float(np.sum(r[sel] ** 2)) / sel.sum() * m_t / max(m_t - n_par, 1)
+    s2[np.isin(grp, ACCEL_GROUPS)] *= cv_ratio[0] ** 2
+    s2[np.isin(grp, MAG_GROUPS)] *= cv_ratio[1] ** 2
+    h = jac.T @ jac
+    hinv = np.linalg.pinv(h, rcond=1e-12, hermitian=True)
+    a = hinv @ jac[data].T                               # (P, m): Δx = −A·Δr
+    # Type A: the ridge rows are a prior on the nonlinearity coefficients, weighted in the
+    # fit like the triad's own conditions; the posterior covariance (whitened normal
+    # matrix inverted) also carries the shrinkage the ridge leaves in the coefficients
+    w = np.zeros(len(grp))
+    w[data] = 1.0 / np.sqrt(s2[data])
+    ra = data & np.isin(grp, ACCEL_GROUPS)
+    rm = data & ~np.isin(grp, ACCEL_GROUPS)
+    ridge = np.flatnonzero(~data)
+    n_ridge_a = 3 * la.n_terms
+    w[ridge[:n_ridge_a]] = 1.0 / np.sqrt(np.mean(s2[ra]))
+    w[ridge[n_ridge_a:]] = 1.0 / np.sqrt(np.mean(s2[rm]))
+    jw = jac * w[:, None]
+    cov_a = np.linalg.pinv(jw.T @ jw, rcond=1e-12, hermitian=True)
+    nuis = nuisance(d, groups, x, la, band, cos_dip0)
+    nuis.update(temperature_nuisance(d, jac, row_pos, x, na))
+    cov_b: dict[str, np.ndarray] = {}
+    for key, nmat in nuis.items():
+        comp = key.split(":")[0]
+        s = a @ nmat[data]
+        cov_b[key] = profile.u(comp) ** 2 * (s @ s.T)
+    cov = cov_a + sum(cov_b.values())
+    u_zero, u_field = profile.u("azimuth_zero_deg"), profile.u("field_change_deg")
+    direct = u_zero**2 + u_field**2
+    u_temp = profile.u("temperature_coefficient_per_c") * max(temperature_range_c, 0.0)
+    noise = reading_noise(d, x[:na], x[na:na + nml])
+    bias = (u_temp**2 + noise[0] ** 2, u_temp**2 + noise[1] ** 2)
+    ref = {"zenith_deg": profile.u("quadrant_deg"), "azimuth_deg": profile.u("limb_reading_deg")}
+    budget = Budget(parameter_names(la, lm), cov, direct, bias, ref, profile=profile.to_json(),
+                    temperature_range_c=float(temperature_range_c))
+
+    # per attitude over a grid, and each component's share of it
+    gv, bv = attitude_grid(dip_deg)
+    raw = np.concatenate([invert(x[:na], la, gv), invert(x[na:na + nml], lm, bv)], 1)
+    aj = angle_jacobians(x[:na], la, x[na:na + nml], lm, raw)
+    big_u = budget.expanded(aj)
+    summary: dict[str, Any] = {}
+    for k, name in enumerate(ANGLES):
+        col = big_u[:, k]
+        summary[f"{name}_deg"] = {"U_rms": float(np.sqrt(np.nanmean(col**2))), "U_max": float(np.nanmax(col))}
+    inc_grid = np.round(ang.inclination(gv), 6)
+    summary["by_zenith"] = [
+        {"zenith_deg": z, **{f"U_{name}_deg": float(np.nanmax(big_u[np.isclose(inc_grid, z), k]))
+                             for k, name in enumerate(ANGLES)}} for z in BY_ZENITH_DEG]
+    summary["azimuth_offset_deg"] = float(np.sqrt(max(cov[na + nml, na + nml], 0.0)))
+    summary["dip_deg"] = float(np.sqrt(max(cov[na + nml + 1, na + nml + 1], 0.0)))
+    budget.summary = summary
+
+    zero_c = np.zeros_like(cov)
+    no_bias = (0.0, 0.0)
+
+    def share(cov_k: np.ndarray | None, direct_k: float = 0.0, bias_k: tuple[float, float] = no_bias) -> dict:
+        v = budget.variances(aj, zero_c if cov_k is None else cov_k, direct_k, bias_k)
+        return {name: float(np.sqrt(np.nanmean(v[:, k]))) for k, name in enumerate(ANGLES)}
+
+    comps = [{"key": "fit", "type": "A", "value": None, "distribution": "normal", "standard_uncertainty": None,
+              "unit": "", "entered": "fit_covariance", "contribution_deg": share(cov_a)},
+             {"key": "reading_noise", "type": "A", "value": None, "distribution": "normal",
+              "standard_uncertainty": float(max(noise)), "unit": "of the unit field", "entered": "bias_per_axis",
+              "contribution_deg": share(None, 0.0, (noise[0] ** 2, noise[1] ** 2))}]
+    mark = cov_b["toolface_mark_deg:common"] + cov_b["toolface_mark_deg:180"]
+    entered = {"limb_reading_deg": ("limb_residuals", cov_b["limb_reading_deg"]),
+               "quadrant_deg": ("verification_zenith", None),
+               "level_horizontal_deg": ("plane0_perpendicular", cov_b["level_horizontal_deg"]),
+               "level_sweep_deg": ("sweep_tilt", cov_b["level_sweep_deg"]),
+               "toolface_mark_deg": ("toolface_marks", mark),
+               "azimuth_zero_deg": ("azimuth_direct", None),
+               "field_change_deg": ("azimuth_direct", None),
+               "temperature_coefficient_per_c": ("temperature", None)}
+    for key, (how, cov_k) in entered.items():
+        c = profile.components[key]
+        if key in ("azimuth_zero_deg", "field_change_deg"):
+            contrib = share(None, c.standard**2)
+        elif key == "temperature_coefficient_per_c":
+            cov_t = sum((v for kk, v in cov_b.items() if kk.startswith(key)), zero_c)
+            contrib = share(cov_t, 0.0, (u_temp**2, u_temp**2))
+        else:
+            contrib = share(cov_k)
+        comps.append({"key": key, "type": "B", "value": c.value, "distribution": c.distribution,
+                      "standard_uncertainty": c.standard, "unit": "1/°C" if key.endswith("per_c") else "°",
+                      "entered": how,
+                      "contribution_deg": contrib})
+    budget.components = comps
+    return budget
+
+
+def for_calibration(budget: Budget, accel: TriadModel, mag: TriadModel, raw: np.ndarray) -> np.ndarray:
+    """Expanded U (N, 3) of zenith, azimuth, toolface for raw frames (N, 6)."""
+    return budget.expanded(angle_jacobians(accel.params, accel.layout, mag.params, mag.layout, raw))
+
+
+def verification_uncertainty(budget: Budget, accel: TriadModel, mag: TriadModel, raw: np.ndarray
+                             ) -> tuple[np.ndarray, np.ndarray]:
+    """(U of the measured angles (V, 3), U of the errors against the references (V, 2)).
+
+    The azimuth error is measured − limb − Δα, so its derivative carries −1 on Δα and the
+    limb reading's own uncertainty; the zenith error carries the quadrant's.
+    """
+    aj = angle_jacobians(accel.params, accel.layout, mag.params, mag.layout, raw)
+    var = budget.variances(aj)
+    ia = budget.parameters.index("azimuth_offset_deg")
+    aj.jp[:, 1, ia] = -1.0
+    var_e = budget.variances(aj)
+    ez = var[:, 0] + budget.reference_u.get("zenith_deg", 0.0) ** 2
+    ea = var_e[:, 1] + budget.reference_u.get("azimuth_deg", 0.0) ** 2
+    return budget.k * np.sqrt(var), budget.k * np.sqrt(np.stack([ez, ea], 1))
+
+
+__all__ = ["Budget", "build", "for_calibration", "verification_uncertainty", "invert", "attitude_grid", "N_LINEAR"]

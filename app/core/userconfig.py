@@ -1,0 +1,51 @@
+"""Where the lab's own files live, and how the shipped defaults are found.
+
+The user's configuration folder is $INCLICAL_CONFIG_DIR if set (tests, a shared lab
+folder), else the platform's user configuration folder for "inclical" (platformdirs:
+~/.config/inclical on Linux, %LOCALAPPDATA%\\inclical on Windows). Shipped defaults are
+read with importlib.resources so they are found in a wheel as well as in the source tree.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from .errors import SessionError
+
+
+def config_dir() -> Path:
+    env = os.environ.get("INCLICAL_CONFIG_DIR")
+    if env:
+        return Path(env)
+    from platformdirs import user_config_dir
+
+    return Path(user_config_dir("inclical", appauthor=False))
+
+
+def resource_text(name: str) -> tuple[str, str]:
+    """(text, where) of a shipped resource file: the package's copy, else the source tree's."""
+    for pkg in ("app.resources", "resources"):
+        try:
+            f = resources.files(pkg).joinpath(name)
+            if f.is_file():
+                return f.read_text(encoding="utf-8"), f"{pkg}/{name}"
+        except (ModuleNotFoundError, FileNotFoundError, NotADirectoryError):
+            continue
+    p = Path(__file__).resolve().parents[2] / "resources" / name
+    return p.read_text(encoding="utf-8"), str(p)
+
+
+def read_json_file(path: Path) -> Any:
+    """A JSON document from a lab file; SessionError names the file on anything wrong."""
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError:
+        raise SessionError(str(path), "", "not UTF-8 text") from None
+    except json.JSONDecodeError as e:
+        raise SessionError(str(path), f"line {e.lineno}", f"not valid JSON ({e.msg})") from None
+    except OSError as e:
+        raise SessionError(str(path), "", f"cannot read: {e.strerror}") from None

@@ -1,0 +1,231 @@
+"""The uncertainty budget: analytic Jacobians against finite differences, the stand errors'
+sensitivities against the simulator's stand, the stand profile, and the budget on file."""
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+
+from app.core import angles as ang
+from app.core.calibration import Calibration
+from app.core.errors import SessionError
+from app.core.model import Layout, apply_batch
+from app.core.simulate import Bench, StandTruth, simulate_session
+from app.core.solver import SolveOptions, accel, joint, lsq, mag, select, solve
+from app.core.solver.data import prepare
+from app.core.solver.jacobian import joint_jacobian, model_jacobian
+from app.core.solver.select import Candidate
+from app.core.solver.uncertainty import angle_jacobians, invert, nuisance
+from app.core.stand import COMPONENTS, default_profile, load_profile
+
+
+@pytest.fixture(scope="module")
+def data():
+    session, _ = simulate_session(31)
+    return prepare(session)
+
+
+def _params(layout: Layout, scale: float, seed: int = 0) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    p = np.zeros(layout.n_params)
+    p[:3] = rng.normal(0, 100, 3)
+    p[3:6] = scale * (1 + rng.normal(0, 0.02, 3))
+    p[6:12] = rng.normal(0, 0.01, 6)
+    p[12:] = rng.normal(0, 0.003, layout.n_params - 12)
+    return p
+
+
+@pytest.mark.parametrize("form,degree", [("none", 0), ("own-sign", 4), ("printed", 3), ("blend", 3), ("paper", 2)])
+def test_model_jacobian_matches_finite_differences(data, form, degree):
+    lay = Layout(form, degree)
+    p = _params(lay, 16000.0)
+    v, jac = model_jacobian(p, data.ra, lay)
+    np.testing.assert_allclose(v, apply_batch(p, data.ra, lay)[0], rtol=0, atol=1e-12)
+    fd = lsq.jacobian(lambda q: apply_batch(q, data.ra, lay).reshape(len(q), -1), p, accel.steps(lay, p))
+    assert np.abs(jac.reshape(-1, lay.n_params) - fd).max() <= 1e-5 * np.abs(fd).max()
+
+
+@pytest.mark.parametrize("fa,fm", [(("own-sign", 4), ("own-sign", 3)), (("blend", 3), ("printed", 3)),
+                                   (("none", 0), ("none", 0))])
+def test_joint_residual_jacobian_matches_finite_differences(data, fa, fm):
+    ca, cm = Candidate(Layout(*fa), 0.01), Candidate(Layout(*fm), 0.03)
+    xa, _, _ = select.fit_accel(data, ca, accel.initial_solution(data))
+    g = apply_batch(xa, data.ra, ca.layout)[0]
+    band, cd = mag.band_mask(g), np.cos(np.radians(70.0))
+    xm, _, _ = select.fit_mag(data, g, cm, mag.initial(data, g, 70.0), band, cd)
+    x = np.concatenate([xa, xm])
+    jac, groups, pos = joint_jacobian(x, data, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cd)
+    step = np.concatenate([accel.steps(ca.layout, xa), mag.steps(cm.layout, xm)])
+    fd = lsq.jacobian(lambda q: joint.residuals(q, data, ca, cm, band, cd), x, step)
+    assert jac.shape == fd.shape and len(groups) == len(pos) == len(jac)
+    if cm.layout.form == "printed":
+        # a finite step across the hard half-space switch is a jump, not a derivative: leave
+        # out the rows of positions whose switching axis lies within the step of zero
+        bm = apply_batch(xm[:-2], data.rm, cm.layout)[0]
+        near = np.flatnonzero(np.abs(bm[:, 0]) < 1e-3)
+        keep = ~np.isin(pos, near)
+    else:
+        keep = np.ones(len(jac), bool)
+    assert np.abs(jac[keep] - fd[keep]).max() <= 1e-5 * np.abs(fd).max()
+
+
+def test_angle_jacobians_match_finite_differences(data):
+    la, lm = Layout("own-sign", 3), Layout("own-sign", 2)
+    pa, pm = _params(la, 16000.0, 1), _params(lm, 20000.0, 2)
+    g, b = ang.vectors_from_angles(np.array([20.0, 85.0, 150.0]), np.array([10.0, 200.0, 300.0]),
+                                   np.array([30.0, 100.0, 250.0]), 70.0)
+    raw = np.concatenate([invert(pa, la, g), invert(pm, lm, b)], 1)
+    aj = angle_jacobians(pa, la, pm, lm, raw)
+    x = np.concatenate([pa, pm, [0.0, 70.0]])
+    h = np.full(len(x), 1e-7)
+    h[[0, 1, 2, len(pa), len(pa) + 1, len(pa) + 2]] = 1e-3
+    h[[3, 4, 5]] = 1e-3
+    h[[len(pa) + 3, len(pa) + 4, len(pa) + 5]] = 1e-3
+
+    def angles_of(q):
+        return np.stack(ang.angles(apply_batch(q[: len(pa)], raw[:, :3], la)[0],
+                                   apply_batch(q[len(pa): len(pa) + len(pm)], raw[:, 3:], lm)[0]), 1)
+
+    a0 = angles_of(x)
+    for k in range(len(x) - 2):
+        xk = x.copy()
+        xk[k] += h[k]
+        fd = ang.wrap180(angles_of(xk) - a0) / h[k]
+        np.testing.assert_allclose(aj.jp[:, :, k], fd, rtol=1e-3, atol=1e-6 * max(1.0, np.abs(fd).max()), err_msg=str(k))
+
+
+def _pair(**stand_error):
+    """Sessions from one seed without and with one stand error (same noise draws), reduced."""
+    def make(**kw):
+        bench = Bench.random(41)
+        bench.stand = StandTruth(delta_alpha_deg=bench.stand.delta_alpha_deg, limb_noise_deg=0.0,
+                                 quadrant_noise_deg=0.0, **kw)
+        bench.field = dataclasses.replace(bench.field, dec_var_deg=0.0, dip_var_deg=0.0, total_var_nt=0.0)
+        return prepare(simulate_session(41, bench=bench)[0])
+    return make(), make(**stand_error)
+
+
+@pytest.mark.parametrize("error,key,rows", [
+    ("level_horizontal_deg", "level_horizontal_deg", "perp"),
+    ("level_sweep_deg", "level_sweep_deg", "perp"),
+    ("level_sweep_deg", "level_sweep_deg", "azimuth"),
+    ("mark90_deg", "toolface_mark_deg:common", "perp"),
+    ("mark180_deg", "toolface_mark_deg:180", "perp"),
+])
+def test_stand_error_sensitivity_predicts_what_the_simulated_stand_does(error, key, rows):
+    """Data made with stand error z move the residuals by −N·z at fixed coefficients."""
+    d0, d1 = _pair(**{error: 0.02})
+    ca, cm = Candidate(Layout("own-sign", 3), 0.01), Candidate(Layout("own-sign", 2), 0.01)
+    xa, _, _ = select.fit_accel(d0, ca, accel.initial_solution(d0))
+    g = apply_batch(xa, d0.ra, ca.layout)[0]
+    band, cd = mag.band_mask(g), np.cos(np.radians(d0.dip_deg))
+    xm, _, _ = select.fit_mag(d0, g, cm, mag.initial(d0, g, d0.dip_deg), band, cd)
+    x = np.concatenate([xa, xm])
+    _, groups, _ = joint_jacobian(x, d0, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cd)
+    dr = joint.residuals(x[None], d1, ca, cm, band, cd)[0] - joint.residuals(x[None], d0, ca, cm, band, cd)[0]
+    n = nuisance(d0, groups, x, ca.layout, band, cd)[key][:, 0]
+    sel = np.array(groups) == rows
+    if error == "mark90_deg":
+        sel &= np.isin(np.arange(len(groups)) - groups.index("perp"), np.flatnonzero(d0.plane[d0.is_a] == 1))
+    pred = -n[sel] * 0.02
+    assert np.abs(pred).max() > 1e-6, "this error must move these residuals"
+    assert np.abs(dr[sel] - pred).max() <= 0.1 * np.abs(pred).max(), (dr[sel], pred)
+
+
+def test_default_profile_has_every_component_and_a_lab_copy_overrides_it(tmp_path, monkeypatch):
+    base = default_profile()
+    assert set(base.components) == set(COMPONENTS)
+    monkeypatch.setenv("INCLICAL_CONFIG_DIR", str(tmp_path))
+    assert load_profile().u("limb_reading_deg") == base.u("limb_reading_deg")
+    (tmp_path / "stand_profile.json").write_text(json.dumps(
+        {"name": "Stand 2", "stand_certificate": "C-17/2026",
+         "components": {"limb_reading_deg": {"value": 0.05, "distribution": "rectangular"}}}))
+    lab = load_profile()
+    assert lab.name == "Stand 2" and lab.stand_certificate == "C-17/2026"
+    assert lab.u("limb_reading_deg") == pytest.approx(0.05 / np.sqrt(3))
+    assert lab.u("quadrant_deg") == base.u("quadrant_deg")
+
+
+@pytest.mark.parametrize("doc,where", [
+    ("{not json", "line 1"),
+    ({"components": {"limb_reading_deg": {"value": -1}}}, "components.limb_reading_deg.value"),
+    ({"components": {"limb_reading_deg": {"value": 0.1, "distribution": "triangular"}}},
+     "components.limb_reading_deg.distribution"),
+    ({"components": {"limb_readings": {"value": 0.1}}}, "components.limb_readings"),
+    ({"stand_certificate": 17}, "stand_certificate"),
+    ({"format": "something.else"}, "format"),
+])
+def test_malformed_lab_profile_is_an_error_naming_file_and_field(tmp_path, monkeypatch, doc, where):
+    monkeypatch.setenv("INCLICAL_CONFIG_DIR", str(tmp_path))
+    f = tmp_path / "stand_profile.json"
+    f.write_text(doc if isinstance(doc, str) else json.dumps(doc))
+    with pytest.raises(SessionError) as e:
+        load_profile()
+    assert e.value.file == str(f) and e.value.path == where
+
+
+@pytest.fixture(scope="module")
+def solved():
+    session, truth = simulate_session(33, verification=True)
+    return session, solve(session)
+
+
+def test_budget_lists_each_component_with_value_and_how_it_entered(solved):
+    _, cal = solved
+    u = cal.to_json()["uncertainty"]
+    keys = [c["key"] for c in u["components"]]
+    assert keys[:2] == ["fit", "reading_noise"] and set(keys[2:]) == set(COMPONENTS)
+    prof = default_profile()
+    for c in u["components"]:
+        assert c["type"] in ("A", "B") and c["entered"]
+        assert all(v >= 0 for v in c["contribution_deg"].values())
+        if c["type"] == "B":
+            assert c["value"] == prof.components[c["key"]].value
+    assert u["coverage_factor"] == 2.0
+    # azimuth uncertainty grows towards vertical; the expanded U is reported per zenith
+    by = {r["zenith_deg"]: r for r in u["by_zenith"]}
+    assert by[10.0]["U_azimuth_deg"] > 1.1 * by[90.0]["U_azimuth_deg"]
+    assert by[170.0]["U_toolface_deg"] > 2 * by[90.0]["U_toolface_deg"]
+
+
+def test_worse_stand_profile_gives_a_larger_stated_uncertainty(solved):
+    session, cal = solved
+    worse = default_profile().scaled({"level_sweep_deg": 5, "level_horizontal_deg": 5, "limb_reading_deg": 5})
+    cal_w = solve(session, SolveOptions(stand_profile=worse))
+    for k in ("zenith_deg", "azimuth_deg", "toolface_deg"):
+        assert cal_w.uncertainty.summary[k]["U_rms"] > 1.2 * cal.uncertainty.summary[k]["U_rms"]
+
+
+def test_budget_round_trips_through_the_file_and_gives_the_same_uncertainty(solved):
+    session, cal = solved
+    raw = session.means()
+    back = Calibration.from_json(json.loads(json.dumps(cal.to_json())))
+    u0, u1 = cal.angle_uncertainty(raw[:, :6]), back.angle_uncertainty(raw[:, :6])
+    np.testing.assert_allclose(np.nan_to_num(u1), np.nan_to_num(u0), rtol=1e-4)
+    assert np.isnan(u0).sum() == np.isnan(u1).sum()
+
+
+def test_verification_rows_carry_the_expanded_uncertainty_of_reading_and_error(solved):
+    _, cal = solved
+    assert cal.verification
+    for v in cal.verification:
+        assert v.u_zenith_deg > 0 and v.u_toolface_deg > 0
+        # the error's U adds the quadrant (zenith), the limb and Δα (azimuth) to the reading's
+        assert v.u_zenith_error_deg > v.u_zenith_deg
+        if v.azimuth_error_deg is not None:
+            assert v.u_azimuth_error_deg > v.u_azimuth_deg
+
+
+@pytest.mark.parametrize("key,bad,where", [
+    ("covariance", [[1.0]], "uncertainty.covariance"),
+    ("parameters", "x", "uncertainty.parameters"),
+    ("azimuth_direct_variance_deg2", -1.0, "uncertainty.azimuth_direct_variance_deg2"),
+])
+def test_malformed_budget_in_a_calibration_file_names_the_field(solved, key, bad, where):
+    _, cal = solved
+    doc = json.loads(json.dumps(cal.to_json()))
+    doc["uncertainty"][key] = bad
+    with pytest.raises(SessionError) as e:
+        Calibration.from_json(doc, "cal.json")
+    assert e.value.path == where and e.value.file == "cal.json"
