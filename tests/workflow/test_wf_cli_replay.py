@@ -8,6 +8,8 @@ from pathlib import Path
 
 from simrec import make_recording
 
+from app.core.plan import N_CALIBRATION_POSITIONS
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -23,4 +25,4 @@ def test_replay_command_in_a_fresh_process_issues_the_certificate(tmp_path):
     cal = json.loads((out / "calibration.json").read_text())
     assert cal["accepted"] is True
     assert (out / "certificate.pdf").read_bytes()[:4] == b"%PDF"
-    assert len(json.loads((out / "session.json").read_text())["positions"]) == 48
+    assert len(json.loads((out / "session.json").read_text())["positions"]) == N_CALIBRATION_POSITIONS

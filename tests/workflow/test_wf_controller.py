@@ -318,3 +318,19 @@ def test_link_log_reports_rejected_sentences_and_state_changes(qapp, qtbot, tmp_
     finally:
         ctl.shutdown()
     assert any("streaming → " in m for m in log) and any("→ streaming" in m for m in log)
+
+
+def test_frames_lost_while_the_cable_was_out_are_counted_and_logged(bench):
+    c = bench.ctl
+    log = []
+    c.logMessage.connect(log.append)
+    assert c.dropped_frames == 0
+    bench.src.pull_cable()
+    seq_out = bench.src.probe.seq          # the next frame the probe sends is lost on the wire
+    bench.run(1.0)
+    seq_back = bench.src.probe.seq         # …and so is every one up to here
+    bench.src.plug_cable()
+    bench.run(0.5)
+    lost = seq_back - seq_out
+    assert lost >= 19 and c.dropped_frames == lost
+    assert f"{lost} frame(s) dropped before #{seq_back}." in log

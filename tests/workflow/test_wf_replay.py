@@ -12,7 +12,7 @@ from simrec import make_recording
 
 from app import cli
 from app.core import angles as ang
-from app.core.plan import full_plan, verification_plan
+from app.core.plan import N_CALIBRATION_POSITIONS, full_plan, verification_plan
 from app.core.session import read_session
 from app.core.simulate import Bench, simulate_session
 from app.core.solver import solve
@@ -66,7 +66,7 @@ def test_a_recording_that_ends_early_says_where_and_exits_3(full_recording, tmp_
     assert len(err) == 1 and str(short) in err[0] and "ends at t=" in err[0] and "next missing: " in err[0]
     assert not (tmp_path / "out" / "calibration.json").exists()
     # nothing captured is lost: the partial session is there to look at
-    assert 10 < len(read_session(tmp_path / "out" / "session.json").positions) < 48
+    assert 10 < len(read_session(tmp_path / "out" / "session.json").positions) < N_CALIBRATION_POSITIONS
 
 
 @pytest.mark.parametrize("text, where", [
@@ -102,7 +102,7 @@ def _held_out_errors(cal, truth, field) -> tuple[float, float]:
     b = np.einsum("nji,j->ni", c, field.b_ned(0.0))
     raw = np.column_stack([truth.accel.counts(g, 22.0), truth.mag.counts(b, 22.0)])
     i2, a2, _t2 = cal.angles(raw)
-    band = (inc > 6.5) & (inc < 173.5)
+    band = ang.in_azimuth_band(inc)
     return float(np.max(np.abs(i2 - inc))), float(np.max(np.abs((a2 - az + 180) % 360 - 180)[band]))
 
 
