@@ -57,11 +57,14 @@ class Solved:
         if self.calibration is not None:
             doc = self.calibration.to_json()
         else:
+            from .core.solver.gates import tolerances  # late, like the solver (start-up time)
+
             e = self.failure
             assert e is not None
             doc = {"format": CAL_FORMAT, "version": CAL_VERSION, "accepted": False,
                    "gate_failures": [{"gate": e.gate, "message": e.message, "positions": e.positions}],
-                   "probe": self.probe, "software": {"name": SOFTWARE_NAME, "version": __version__}}
+                   "probe": self.probe, "software": {"name": SOFTWARE_NAME, "version": __version__},
+                   "tolerances": tolerances()}
         doc["session_sha256"] = self.session_sha256
         doc.setdefault("session", {})["file"] = Path(self.session_file).name
         return doc

@@ -2,12 +2,15 @@
 # Build with installer/build.sh; the target machine still needs libgl1, libegl1 and a font.
 from pathlib import Path
 
+from PyInstaller.utils.hooks import copy_metadata
+
 root = Path(SPECPATH).parent
 a = Analysis(
     [str(root / "installer" / "entry.py")],
     pathex=[str(root)],
+    # resources/ is the package inclical_resources (setup.py); the metadata gives app.__version__;
     # the registry's Alembic scripts are loaded from files by path, so they ship as data
-    datas=[(str(root / "resources"), "resources"),
+    datas=[(str(root / "resources"), "inclical_resources"), *copy_metadata("inclical"),
            (str(root / "app" / "registry" / "migrations"), "app/registry/migrations"),
            (str(root / "app" / "registry" / "drift_limits.json"), "app/registry")],
     hiddenimports=["app.gui.main", "app.workflow.replay", "app.probe.commands", "app.commands",

@@ -50,6 +50,20 @@ def no_thread_left_running():
     assert not extra, f"threads left running: {extra}"
 
 
+@pytest.fixture(scope="session")
+def pyside_tool():
+    """The command line of one of PySide6's tools (lrelease, lupdate) from this interpreter, not PATH."""
+    def command(name: str) -> list[str]:
+        return [sys.executable, "-c", f"import sys; from PySide6.scripts.pyside_tool import {name}; sys.exit({name}())"]
+    return command
+
+
+@pytest.fixture(scope="session")
+def inclical_command():
+    """`inclical` as this interpreter runs it (python -m app), whatever PATH holds."""
+    return [sys.executable, "-m", "app"]
+
+
 def pytest_collection_modifyitems(config, items):
     """`gui` on every test that needs a Qt application: those under tests/gui and any using qtbot/qapp."""
     for item in items:

@@ -45,6 +45,7 @@ class Calibration:
     gate_failures: tuple[GateFailure, ...] = ()
     warnings: tuple[str, ...] = ()
     temperature: Temperature | None = None      # None: the session has no temperature readings
+    tolerances: dict[str, float] = field(default_factory=dict)   # the limits it was judged by (tolerances.json)
     session: dict[str, Any] = field(default_factory=dict)
     session_sha256: str = ""
     created_utc: str = field(default_factory=utc_now)
@@ -97,6 +98,7 @@ class Calibration:
             "verification": [v.to_json() for v in self.verification],
             "temperature": self.temperature.to_json() if self.temperature is not None else {},
             "noise": self.noise.to_json(),
+            "tolerances": dict(self.tolerances),
             "curves": self.nonlinearity_curves(),
             "session_sha256": self.session_sha256,
             "software": {"name": SOFTWARE_NAME, "version": __version__},
@@ -139,5 +141,14 @@ class Calibration:
                    verification=tuple(VerificationPoint.from_json(v) for v in r.items("verification")),
                    gate_failures=tuple(GateFailure.from_json(g) for g in r.items("gate_failures")),
                    warnings=r.texts("warnings"), temperature=Temperature.from_json(r.sub("temperature")),
+                   tolerances=_tolerances(r),
                    session=d.get("session", {}), session_sha256=d.get("session_sha256", ""),
                    created_utc=d.get("created_utc", ""))
+
+
+def _tolerances(r: Reader) -> dict[str, float]:
+    """The recorded limits: numbers by name; absent in files written before they were recorded."""
+    if "tolerances" not in r.d:
+        return {}
+    t = r.sub("tolerances")
+    return {k: t.number(k) for k in t.d}

@@ -3,17 +3,18 @@
 The user's configuration folder is $INCLICAL_CONFIG_DIR if set (tests, a shared lab
 folder), else the platform's user configuration folder for "inclical" (platformdirs:
 ~/.config/inclical on Linux, %LOCALAPPDATA%\\inclical on Windows). Shipped defaults are
-read with importlib.resources so they are found in a wheel as well as in the source tree.
+read through app/resources.py (importlib.resources), so they are found in a wheel as well as
+in the source tree.
 """
 
 from __future__ import annotations
 
 import json
 import os
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from ..resources import resource
 from .errors import SessionError
 
 
@@ -27,16 +28,9 @@ def config_dir() -> Path:
 
 
 def resource_text(name: str) -> tuple[str, str]:
-    """(text, where) of a shipped resource file: the package's copy, else the source tree's."""
-    for pkg in ("app.resources", "resources"):
-        try:
-            f = resources.files(pkg).joinpath(name)
-            if f.is_file():
-                return f.read_text(encoding="utf-8"), f"{pkg}/{name}"
-        except (ModuleNotFoundError, FileNotFoundError, NotADirectoryError):
-            continue
-    p = Path(__file__).resolve().parents[2] / "resources" / name
-    return p.read_text(encoding="utf-8"), str(p)
+    """(text, where) of a shipped resource file (resources/, installed as inclical_resources)."""
+    f = resource(name)
+    return f.read_text(encoding="utf-8"), str(f)
 
 
 def read_json_file(path: Path) -> Any:

@@ -7,12 +7,11 @@ both languages load the same way.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
 
+from ..resources import TRANSLATIONS, resource_path
+
 LANGUAGES = ("en", "ru")
-TRANSLATIONS_DIR = Path(__file__).resolve().parents[2] / "resources" / "translations"
 
 
 def pick_language(requested: str | None, system: QLocale | None = None) -> str:
@@ -28,8 +27,9 @@ def install_translators(app: QCoreApplication, lang: str) -> list[QTranslator]:
     """Load and install the catalogues for `lang`; returns them (keep them alive)."""
     out: list[QTranslator] = []
     ours = QTranslator(app)
-    if not ours.load(str(TRANSLATIONS_DIR / f"inclical_{lang}.qm")):
-        raise FileNotFoundError(f"missing translation {TRANSLATIONS_DIR / f'inclical_{lang}.qm'}")
+    with resource_path(*TRANSLATIONS, f"inclical_{lang}.qm") as qm:
+        if not ours.load(str(qm)):
+            raise FileNotFoundError(f"missing or unreadable translation {qm}")
     qt = QTranslator(app)
     if qt.load(f"qtbase_{lang}", QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)):
         app.installTranslator(qt)

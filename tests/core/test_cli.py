@@ -1,27 +1,57 @@
-"""The headless commands as automation uses them: exit codes, one-line messages, files."""
+"""The headless commands as automation uses them: exit codes, one-line messages, files.
 
+They run in this process through `main([...])` (what the console script calls); one test
+runs the program as a process to check that the exit status reaches the shell.
+"""
+
+import contextlib
 import csv
 import io
 import json
 import os
 import subprocess
-import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from app.cli import main
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def run(*args, cwd=None):
+@dataclass
+class Result:
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+def run(*args, cwd=None) -> Result:
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.chdir(cwd or ROOT), contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = main([str(a) for a in args])
+        except SystemExit as e:  # argparse's usage errors exit 2
+            code = e.code if isinstance(e.code, int) else 2
+    return Result(code, out.getvalue(), err.getvalue())
+
+
+def test_the_exit_status_and_message_reach_the_shell(tmp_path, inclical_command):
     env = {**os.environ, "QT_QPA_PLATFORM": "offscreen"}
-    return subprocess.run([sys.executable, "-m", "app.cli", *map(str, args)], capture_output=True, text=True,
-                          cwd=cwd or ROOT, env=env, timeout=300)
+    r = subprocess.run([*inclical_command, "solve", str(tmp_path / "none.json"), "-o", str(tmp_path / "o")],
+                       capture_output=True, text=True, env=env, timeout=120)
+    assert r.returncode == 2 and r.stderr.strip().splitlines() == [
+        f"inclical solve: {tmp_path / 'none.json'}: no such file"], r.stderr
+    r = subprocess.run([*inclical_command, "frobnicate"], capture_output=True, text=True, env=env, timeout=120)
+    assert r.returncode == 2 and "invalid choice" in r.stderr
 
 
 @pytest.fixture(scope="module")
-def solved(tmp_path_factory):
+def solved(tmp_path_factory, qapp):
+    # qapp: the certificate renders with the process's Qt application; made here it is a
+    # QApplication, so the GUI tests later in this process can still make widgets
     d = tmp_path_factory.mktemp("cli")
     s = d / "s.session.json"
     r = run("simulate", "-o", s, "--seed", 5, "--verification")
@@ -177,6 +207,8 @@ def test_failed_gates_exit_3_with_reasons_and_no_certificate(solved, tmp_path):
     assert "M-5" in r.stderr and "Traceback" not in r.stderr
     cal = json.loads((out / "calibration.json").read_text())
     assert cal["accepted"] is False and cal["gate_failures"][0]["positions"] == ["M-5"]
+    from app.core.solver.gates import tolerances
+    assert cal["tolerances"] == tolerances()   # what it was judged by, also when it failed
     assert not (out / "certificate.pdf").exists()
 
 

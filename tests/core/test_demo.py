@@ -1,22 +1,21 @@
 """The shipped demo session is what the simulator makes, and it calibrates."""
 
 import json
-from pathlib import Path
 
 from app.core.session import read_session
 from app.core.simulate import simulate_session
 from app.core.solver import solve
-
-DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "demo.session.json"
+from app.resources import demo_session, resource_path
 
 
 def test_demo_session_matches_the_simulator():
     s, _ = simulate_session(1, verification=True)
-    assert json.loads(DEMO.read_text()) == json.loads(s.dumps())
+    assert json.loads(demo_session().read_text(encoding="utf-8")) == json.loads(s.dumps())
 
 
 def test_demo_session_calibrates():
-    cal = solve(read_session(DEMO))
+    with resource_path("demo", "demo.session.json") as path:
+        cal = solve(read_session(path))
     assert cal.accepted
     errors = [v.zenith_error_deg for v in cal.verification]
     assert errors and None not in errors  # every demo verification position has a zenith reference

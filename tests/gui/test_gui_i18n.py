@@ -3,7 +3,6 @@ and both our strings and Qt's own (standard buttons) switch to Russian."""
 
 from __future__ import annotations
 
-import shutil
 import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -11,16 +10,10 @@ from pathlib import Path
 import pytest
 from PySide6.QtCore import QCoreApplication, QLocale
 
-from app.gui.i18n import TRANSLATIONS_DIR, install_translators, pick_language
+from app.gui.i18n import install_translators, pick_language
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def _tool(name: str) -> str:
-    exe = shutil.which(f"pyside6-{name}")
-    if exe is None:
-        pytest.fail(f"pyside6-{name} is not on PATH (it comes with PySide6-Essentials)")
-    return exe
+TRANSLATIONS_DIR = ROOT / "resources" / "translations"   # the sources in this checkout
 
 
 def _messages(ts: Path) -> dict[tuple[str, str], ET.Element]:
@@ -33,18 +26,18 @@ def _messages(ts: Path) -> dict[tuple[str, str], ET.Element]:
 
 
 @pytest.mark.parametrize("lang", ["en", "ru"])
-def test_committed_qm_is_what_lrelease_makes_of_the_ts(lang, tmp_path):
+def test_committed_qm_is_what_lrelease_makes_of_the_ts(lang, tmp_path, pyside_tool):
     ts = TRANSLATIONS_DIR / f"inclical_{lang}.ts"
     out = tmp_path / f"{lang}.qm"
-    subprocess.run([_tool("lrelease"), str(ts), "-qm", str(out)], check=True, capture_output=True)
+    subprocess.run([*pyside_tool("lrelease"), str(ts), "-qm", str(out)], check=True, capture_output=True)
     assert out.read_bytes() == (TRANSLATIONS_DIR / f"inclical_{lang}.qm").read_bytes(), \
         f"inclical_{lang}.qm is stale: run pyside6-lrelease (resources/translations/README.md)"
 
 
-def test_the_ts_sources_hold_every_string_of_the_code(tmp_path):
+def test_the_ts_sources_hold_every_string_of_the_code(tmp_path, pyside_tool):
     fresh = tmp_path / "fresh.ts"
     sources = sorted(str(p) for d in ("app/gui", "app/workflow") for p in (ROOT / d).glob("*.py"))
-    subprocess.run([_tool("lupdate"), "-no-obsolete", "-locations", "none", *sources, "-ts", str(fresh)],
+    subprocess.run([*pyside_tool("lupdate"), "-no-obsolete", "-locations", "none", *sources, "-ts", str(fresh)],
                    check=True, capture_output=True, cwd=ROOT)
     in_code = set(_messages(fresh))
     assert len(in_code) > 150

@@ -8,38 +8,61 @@ the fit, and the search repeated. Limits live in resources/tolerances.json.
 from __future__ import annotations
 
 import json
-from pathlib import Path
+import math
 
 import numpy as np
 
+from ...resources import TOLERANCES, resource
+from ..errors import SessionError
 from ..results import GateFailure
 
-_TOL_FILE = Path(__file__).resolve().parents[3] / "resources" / "tolerances.json"
-
-DEFAULT_TOLERANCES = {
-    "outlier_sigma": 10.0,
-    "accel_outlier_floor_g": 1.0e-3,
-    "mag_outlier_floor": 3.0e-3,
-    "azimuth_outlier_floor_deg": 0.5,
-    "plane_rms_limit_g": 5.0e-4,
-    "mag_rms_limit": 2.0e-3,
-    "max_outliers": 4,
-    "temperature_range_warn_c": 5.0,
-    "verification_zenith_deg": 0.1,
-    "verification_azimuth_deg": 0.5,
+# Every field tolerances.json must have: the limits live in the file only, and a file that
+# misses one, misspells one or gives a non-number is an error naming the file and the field.
+TOLERANCE_FIELDS: dict[str, type] = {
+    "outlier_sigma": float,             # robust sigmas above which a position is an outlier
+    "accel_outlier_floor_g": float,     # ... and never below these absolute floors
+    "mag_outlier_floor": float,
+    "azimuth_outlier_floor_deg": float,
+    "plane_rms_limit_g": float,         # gates: stage-1 plane residual RMS, magnetometer RMS
+    "mag_rms_limit": float,
+    "max_outliers": int,                # positions the gates may remove before giving up
+    "temperature_range_warn_c": float,  # warnings
+    "verification_zenith_deg": float,
+    "verification_azimuth_deg": float,
 }
 
 
-__all__ = ["GateFailure", "tolerances", "robust_sigma", "worst_position", "per_position_max"]
+__all__ = ["GateFailure", "TOLERANCE_FIELDS", "tolerances", "parse_tolerances", "robust_sigma", "worst_position",
+           "per_position_max"]
 
 
-def tolerances() -> dict:
-    tol = dict(DEFAULT_TOLERANCES)
+def tolerances() -> dict[str, float]:
+    """The limits the quality gates judge by, from resources/tolerances.json."""
+    node = resource(*TOLERANCES)
+    return parse_tolerances(node.read_text(encoding="utf-8"), str(node))
+
+
+def parse_tolerances(text: str, file: str) -> dict[str, float]:
     try:
-        tol.update(json.loads(_TOL_FILE.read_text(encoding="utf-8")))
-    except (OSError, ValueError):
-        pass
-    return tol
+        doc = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise SessionError(file, "", f"not valid JSON at line {e.lineno} column {e.colno}: {e.msg}") from None
+    if not isinstance(doc, dict):
+        raise SessionError(file, "$", "expected a JSON object of named limits")
+    unknown = sorted(set(doc) - set(TOLERANCE_FIELDS))
+    if unknown:
+        raise SessionError(file, unknown[0], f"unknown tolerance (known: {', '.join(TOLERANCE_FIELDS)})")
+    out: dict[str, float] = {}
+    for name, kind in TOLERANCE_FIELDS.items():
+        if name not in doc:
+            raise SessionError(file, name, "missing")
+        v = doc[name]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+            raise SessionError(file, name, f"expected a non-negative number, got {v!r}")
+        if kind is int and v != int(v):
+            raise SessionError(file, name, f"expected a whole number, got {v!r}")
+        out[name] = int(v) if kind is int else float(v)
+    return out
 
 
 def robust_sigma(r: np.ndarray) -> float:

@@ -153,4 +153,4 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
     noise = Noise((float(na_[0]), float(na_[1]), float(na_[2])), (float(nm_[0]), float(nm_[1]), float(nm_[2])))
     return Calibration(probe=probe, accel=am, mag=mm, azimuth_offset_deg=dalpha, dip_deg=dip, method=sol.method,
                        fit=fit, uncertainty=budget, verification=tuple(ver), gate_failures=tuple(failures),
-                       warnings=tuple(warnings), temperature=temp, noise=noise)
+                       warnings=tuple(warnings), temperature=temp, noise=noise, tolerances=dict(tol))
