@@ -46,6 +46,7 @@ def installed(tmp_path_factory):
     _copy_sources(src)
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
     env["QT_QPA_PLATFORM"] = "offscreen"
+    env["INCLICAL_REGISTRY"] = f"sqlite:///{tmp / 'registry.sqlite'}"   # solve registers; a registry of its own
     _run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(dist), str(src)], tmp, env)
     (wheel,) = dist.glob("inclical-*.whl")
     _run([sys.executable, "-m", "venv", "--without-pip", str(venv)], tmp, env)
