@@ -127,6 +127,9 @@ def export(solved: Solved, folder: str | os.PathLike, lang: str = "en") -> int:
         return 3
     from .report.certificate import write_certificate
 
-    write_certificate(doc, cert, lang)
+    files = {CALIBRATION_FILE: (outdir / CALIBRATION_FILE).read_bytes()}
+    if Path(solved.session_file).is_file():
+        files[Path(solved.session_file).name] = Path(solved.session_file).read_bytes()
+    write_certificate(doc, cert, lang, attachments=files)
     log.info("%s: calibration and certificate written", outdir)
     return 0

@@ -36,5 +36,10 @@ def install_translators(app: QCoreApplication, lang: str) -> list[QTranslator]:
         out.append(qt)
     app.installTranslator(ours)
     out.append(ours)
-    QLocale.setDefault(QLocale(QLocale.Language.Russian if lang == "ru" else QLocale.Language.English))
+    # one rule for numbers in the whole UI and the certificate, in both languages: a decimal
+    # point and no digit grouping, so what is read off a screen types into a file unchanged
+    # (README, "Numbers"); words, dates and Qt's own dialogs still follow `lang`
+    numbers = QLocale.c()
+    numbers.setNumberOptions(QLocale.NumberOption.OmitGroupSeparator | QLocale.NumberOption.RejectGroupSeparator)
+    QLocale.setDefault(numbers)
     return out

@@ -8,27 +8,36 @@ so each gets a footer with the certificate number and "page n of N".
 
 from __future__ import annotations
 
+import json
+import os
 from pathlib import Path
+from typing import Any
 
 from PySide6.QtCore import QMarginsF, QPointF, QRectF, QSizeF, Qt, QUrl
 from PySide6.QtGui import QColor, QFont, QImage, QPageLayout, QPageSize, QPainter, QPdfWriter, QTextDocument
 
 from app.core.errors import InclicalError
+from app.core.lab import load_lab_settings, recalibration_due
 
-from . import desk_sections, figures, sections
+from . import desk_sections, figures, iso, sections
 from .issue import DRAFT, Issue
 from .plot import FONT, SCALE
 from .qtapp import ensure_gui_app
 from .strings import strings_for
-from .values import get
+from .values import date_part, get
 
 MARGINS_MM = QMarginsF(15.0, 12.0, 15.0, 10.0)  # left, top, right, bottom
 FOOTER_PT = 16.0
 RESOLUTION_DPI = 600  # the writer's device resolution; layout does not depend on it
 
 
-def write_certificate(calibration: dict, path: str | Path, lang: str = "en", issue: Issue = DRAFT) -> None:
+def write_certificate(calibration: dict, path: str | Path, lang: str = "en", issue: Issue = DRAFT,
+                      attachments: dict[str, bytes] | None = None) -> None:
     """Write `calibration` (decoded calibration.json) as a PDF certificate at `path`.
+
+    `attachments` (file name → bytes) are embedded in the PDF; by default the calibration.json
+    and the session file named in it, where they lie beside the certificate, else the
+    calibration as given.
 
     `issue` is its approval state: the default, a draft, has no number and "DRAFT — not
     approved" on every page; a final one (from `inclical review --approve`) its number.
@@ -44,7 +53,9 @@ def write_certificate(calibration: dict, path: str | Path, lang: str = "en", iss
     _check_writable(out)
     try:
         ensure_gui_app()
-        doc = build_document(calibration, s, issue)
+        lab = load_lab_settings().to_json()
+        files = attachments if attachments is not None else default_attachments(calibration, out)
+        doc = build_document(calibration, s, issue, lab, list(files))
         writer = QPdfWriter(str(out))
         writer.setResolution(RESOLUTION_DPI)
         writer.setPageLayout(QPageLayout(QPageSize(QPageSize.PageSizeId.A4), QPageLayout.Orientation.Portrait,
@@ -58,6 +69,7 @@ def write_certificate(calibration: dict, path: str | Path, lang: str = "en", iss
         del writer  # closes the file
         if out.stat().st_size == 0:
             raise InclicalError(f"{out}: the certificate could not be written")
+        attach(out, files)
     except BaseException:
         if not existed:  # leave no half-written certificate that looks issued
             out.unlink(missing_ok=True)
@@ -78,29 +90,77 @@ def _check_writable(out: Path) -> None:
         raise InclicalError(f"{out}: cannot write the certificate ({e.strerror or e})") from None
 
 
-def build_document(cal: dict, s: dict[str, str], issue: Issue = DRAFT) -> QTextDocument:
+def default_attachments(cal: dict, out: Path) -> dict[str, bytes]:
+    """The calibration and session files beside the certificate (the calibration as given
+    when its file is not there)."""
+    files: dict[str, bytes] = {}
+    cal_file = out.parent / "calibration.json"
+    files["calibration.json"] = (cal_file.read_bytes() if cal_file.is_file()
+                                 else json.dumps(cal, ensure_ascii=False, indent=1).encode("utf-8"))
+    name = get(cal, "session", "file")
+    if isinstance(name, str) and name and (out.parent / name).is_file():
+        files[name] = (out.parent / name).read_bytes()
+    return files
+
+
+def attach(pdf: Path, files: dict[str, bytes]) -> None:
+    """Embed the data files in the PDF Qt wrote (QPdfWriter cannot attach files; pypdf, a
+    maintained pure-Python PDF library, adds them as standard embedded files, §7.11.3)."""
+    if not files:
+        return
+    from pypdf import PdfReader, PdfWriter
+
+    writer = PdfWriter(clone_from=PdfReader(str(pdf)))
+    for name, data in files.items():
+        writer.add_attachment(name, data)
+    tmp = pdf.with_name(pdf.name + ".attach.tmp")
+    try:
+        with open(tmp, "wb") as f:
+            writer.write(f)
+        os.replace(tmp, pdf)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def tolerance_for(cal: dict) -> dict[str, Any]:
+    """The verification tolerance of the probe model behind the decision rule."""
+    from app.core.solver import gates
+
+    tol = gates.tolerances()
+    return {"zenith_deg": tol.get("verification_zenith_deg"), "azimuth_deg": tol.get("verification_azimuth_deg"),
+            "model": get(cal, "probe", "model"), "source": "resources/tolerances.json"}
+
+
+def build_document(cal: dict, s: dict[str, str], issue: Issue = DRAFT, lab: dict[str, Any] | None = None,
+                   attached: list[str] | None = None) -> QTextDocument:
     """The whole certificate as one QTextDocument, figures attached as image resources."""
+    lab = lab if lab is not None else load_lab_settings().to_json()
     doc = QTextDocument()
     doc.setDefaultFont(_text_font(9))
     doc.setDocumentMargin(0)
     doc.setDefaultStyleSheet(sections.STYLESHEET)
     images: dict[str, QImage] = {
-        "acc": figures.nonlinearity_figure(get(cal, "curves", "accelerometer"), s),
-        "mag": figures.nonlinearity_figure(get(cal, "curves", "magnetometer"), s),
+        "acc": figures.nonlinearity_figure(get(cal, "curves", "accelerometer"), s, s["fig_acc_title"]),
+        "mag": figures.nonlinearity_figure(get(cal, "curves", "magnetometer"), s, s["fig_mag_title"]),
         "res": figures.residuals_figure(get(cal, "fit", "positions"), s),
     }
     urls = {k: f"inclical-fig://{k}.png" for k in images}
     sizes = {k: (img.width() / SCALE, img.height() / SCALE) for k, img in images.items()}
     for k, img in images.items():
         doc.addResource(QTextDocument.ResourceType.ImageResource, QUrl(urls[k]), img)
+    accepted = get(cal, "accepted") is True
+    due = recalibration_due(date_part(get(cal, "session", "started_utc")), lab.get("recalibration_interval_months"))
     html = "".join([
-        sections.header(cal, s, issue.number), sections.status(cal, s, desk_sections.approval(issue, s) if get(cal, "accepted") is True else ""),
-        sections.identity(cal, s), sections.method(cal, s),
-        sections.coefficients(cal, s), sections.fit_quality(cal, s), sections.uncertainty(cal, s),
-        sections.verification(cal, s), desk_sections.as_found(issue, s),
-        desk_sections.drift(issue, str(get(cal, "probe", "model")), s), sections.warnings(cal, s),
-        sections.figures(s, urls, sizes),
-        sections.closing(cal, s),
+        sections.header(cal, s, issue.number),
+        sections.status(cal, s, desk_sections.approval(issue, s) if accepted else ""),
+        iso.laboratory(lab, s), iso.item(cal, s), iso.method(cal, s),
+        iso.verification(cal, tolerance_for(cal), s), desk_sections.as_found(issue, s),
+        desk_sections.drift(issue, str(get(cal, "probe", "model")), s),
+        iso.uncertainty_statement(cal, s), iso.conditions(cal, s), iso.traceability(cal, s),
+        sections.warnings(cal, s), iso.statements(cal, lab, s, due), iso.signatures(cal, lab, s),
+        iso.annex_title(s), sections.coefficients(cal, s), sections.fit_quality(cal, s), iso.budget(cal, s),
+        sections.figures(s, urls, sizes), iso.residual_table(cal, s), iso.data_files(cal, s, attached or []),
+        iso.end(s),
     ])
     doc.setHtml(f'<html><body style="font-size: 9px;">{html}</body></html>')
     return doc

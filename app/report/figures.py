@@ -39,8 +39,9 @@ def _curve(half: Any) -> tuple[list[float], list[float]]:
     return out_x, out_y
 
 
-def nonlinearity_figure(triad_curves: Any, s: dict[str, str]) -> QImage:
-    """Three panels (x, y, z) sharing one correction scale so the axes compare at a glance."""
+def nonlinearity_figure(triad_curves: Any, s: dict[str, str], triad: str = "") -> QImage:
+    """Three panels (x, y, z) sharing one correction scale so the axes compare at a glance;
+    each panel titled with its triad and axis, so a figure read alone says what it shows."""
     img, p = canvas(WIDTH_PT, NL_HEIGHT_PT)
     curves = {ax: {h: _curve(get(triad_curves, ax, h)) for h in ("positive", "negative")} for ax in "xyz"}
     all_y = [y for ax in curves.values() for _, ys in ax.values() for y in ys]
@@ -55,7 +56,8 @@ def nonlinearity_figure(triad_curves: Any, s: dict[str, str]) -> QImage:
         a.grid_and_frame(xticks, yticks, size=6.0, ylabels=i == 0)  # shared scale: label it once
         p.setFont(font(7.5, bold=True))
         p.setPen(INK)
-        p.drawText(QRectF(r.left(), 1, r.width(), 12), int(Qt.AlignmentFlag.AlignCenter), ax)
+        p.drawText(QRectF(r.left(), 1, r.width(), 12), int(Qt.AlignmentFlag.AlignCenter),
+                   f"{triad}: {ax}" if triad else ax)
         pos, neg = curves[ax]["positive"], curves[ax]["negative"]
         if not pos[0] and not neg[0]:
             p.setFont(font(7))

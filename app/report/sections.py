@@ -160,11 +160,12 @@ def _triad_table(t: Any, title: str, s: dict[str, str]) -> str:
     if not nl_rows:
         nl_rows.append(f'<tr><td colspan="4" align="center">{s["no_terms"]}</td></tr>')
     sub = 'style="font-size: 8px; margin-top: 4px; margin-bottom: 1px;"'
+    form_text = s.get(f"form_{get(nl, 'form')}", esc(get(nl, "form")))
     return (
         f'<p style="font-size: 9px; font-weight: bold; margin-bottom: 2px;">{title}</p>'
         f'{COEF_TABLE}<tr>{_th(s["axis"], "align=left")}{axes_head}</tr>{"".join(rows)}</table>'
         f'<p {sub}>{s["nonorth"]}</p>{COEF_TABLE}{g_rows}</table>'
-        f'<p {sub}>{s["nonlin"]} (<i>{esc(get(nl, "form"))}</i>, n = {fnum(get(nl, "degree"), ".0f")})</p>'
+        f'<p {sub}>{s["nonlin"]} ({form_text}, n = {fnum(get(nl, "degree"), ".0f")})</p>'
         f'{COEF_TABLE}<tr>{_th(s["term"], "align=left")}{axes_head}</tr>{"".join(nl_rows)}</table>'
     )
 

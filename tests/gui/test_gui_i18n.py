@@ -85,3 +85,23 @@ def test_language_from_the_flag_or_else_the_system_locale():
     assert pick_language(None, QLocale("de_DE")) == "en"
     with pytest.raises(ValueError, match="unknown language"):
         pick_language("fr")
+
+
+def test_numbers_take_a_decimal_point_in_both_languages(qapp, qtbot):
+    """One rule for the whole UI and the certificate: 1.5, never 1,5, and no digit groups."""
+    from PySide6.QtWidgets import QDoubleSpinBox
+
+    for lang in ("ru", "en"):
+        translators = install_translators(qapp, lang)
+        try:
+            box = QDoubleSpinBox()
+            qtbot.addWidget(box)
+            box.setRange(0, 100000)
+            box.setDecimals(1)
+            box.setValue(52400.5)
+            assert box.text() == "52400.5", lang
+            assert QLocale().toString(1.25, "f", 2) == "1.25"
+        finally:
+            for t in translators:
+                qapp.removeTranslator(t)
+            QLocale.setDefault(QLocale(QLocale.Language.English))

@@ -27,7 +27,7 @@ def pdfs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
 def test_pdf_is_written_and_is_a_pdf(pdfs: dict[str, Path]) -> None:
     for pdf in pdfs.values():
         assert pdf.read_bytes()[:5] == b"%PDF-"
-        assert 1 <= page_count(pdf) <= 3
+        assert 1 <= page_count(pdf) <= 8
 
 
 def test_identity_and_status_are_printed(pdfs: dict[str, Path]) -> None:
@@ -56,8 +56,8 @@ def test_offset_dip_fit_and_uncertainty_are_printed(pdfs: dict[str, Path]) -> No
     assert "71.962°" in text
     assert "2.13e-04" in text and "2.88e-04" in text  # overall and plane-1 RMS
     assert "0.118°" in text  # magnetometer azimuth RMS
-    assert "0.392°" in text and "Uncertainty of Δα 0.038°" in text
-    assert "Uncertainty of the fitted dip δ 0.012°" in text
+    assert "0.392°" in text and "Uncertainty of Δα (u): 0.038°" in text  # U of the azimuth at 10°
+    assert "Uncertainty of the fitted dip δ (u): 0.012°" in text
 
 
 def test_verification_table_and_max_errors(pdfs: dict[str, Path]) -> None:
@@ -73,15 +73,16 @@ def test_warnings_sha_and_signature(pdfs: dict[str, Path]) -> None:
     text = pdf_text(pdfs["en"])
     assert "Position A1-3: residual 9.8 times the median of its plane" in text
     assert calibration()["session_sha256"] in text
-    assert "Calibrated by" in text and "Checked by" in text
-    assert "Page 3 of 3" in text
+    assert "Calibrated by" in text and "Authorised by" in text
+    n = page_count(pdfs["en"])
+    assert f"Page {n} of {n}" in text
 
 
 def test_russian_certificate_has_russian_labels(pdfs: dict[str, Path]) -> None:
     text = pdf_text(pdfs["ru"])
     for expected in ("Сертификат калибровки", "КАЛИБРОВКА ПРИНЯТА", "Заводской номер", "зенитный угол",
-                     "азимут", "угол установки отклонителя (визирный угол)", "Сдвиг нуля азимута установки Δα",
-                     "Калибровку выполнил", "Лист 1 из 3"):
+                     "азимут", "угол установки отклонителя", "Сдвиг нуля азимута установки Δα",
+                     "Калибровку выполнил", "Лист 1 из"):
         assert expected in text, expected
     assert "Calibration certificate" not in text
     assert "+1.2345e-03" in text and "V-3" in text

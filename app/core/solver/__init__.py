@@ -43,7 +43,8 @@ def solve(session: Session, options: SolveOptions | None = None,
         cal = solve_hybrid(d, probe, prog, cancel, opts.coupled, ac, mc, opts.stand_profile)
     else:
         raise ValueError(f"unknown solver {opts.solver!r}")
-    cal.session = {"operator": session.operator, "site": session.site, "started_utc": session.started_utc,
+    cal.session = {"operator": session.operator, "customer": str(session.extra.get("customer") or ""),
+                   "site": session.site, "started_utc": session.started_utc,
                    "positions": len(session.positions)}
     return cal
 
