@@ -33,6 +33,8 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--baud", type=int, default=115200)
     g.add_argument("--lang", choices=["ru", "en"])
     g.add_argument("--session", help="resume or start this session file")
+    g.add_argument("--screenshot", metavar="PNG",
+                   help="save a picture of the first window to PNG, then quit (smoke tests, manuals)")
 
     s = sub.add_parser("simulate", help="write a session from the simulated probe and stand")
     s.add_argument("-o", "--output", required=True)
@@ -95,6 +97,12 @@ def _parser() -> argparse.ArgumentParser:
     for x in (rl, rs, ry):
         x.add_argument("--registry", metavar="URL", help=REGISTRY_HELP)
 
+    fl = sub.add_parser("field", help="the geomagnetic model's total field, dip and declination for a site and date")
+    fl.add_argument("--lat", type=float, required=True, metavar="DEG", help="latitude, degrees north")
+    fl.add_argument("--lon", type=float, required=True, metavar="DEG", help="longitude, degrees east")
+    fl.add_argument("--date", metavar="YYYY-MM-DD", help="default: today")
+    fl.add_argument("--altitude-km", type=float, default=0.0, metavar="KM")
+
     ps = sub.add_parser("probe-sim", help="the simulated probe as a serial device")
     where = ps.add_mutually_exclusive_group(required=True)
     where.add_argument("--pty", action="store_true")
@@ -134,6 +142,9 @@ def main(argv: list[str] | None = None) -> int:
         if cmd == "record":
             from .probe.commands import cmd_record
             return cmd_record(args)
+        if cmd == "field":
+            from .commands import cmd_field
+            return cmd_field(args)
         if cmd == "probe-sim":
             from .probe.commands import cmd_probe_sim
             return cmd_probe_sim(args)

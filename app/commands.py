@@ -159,3 +159,24 @@ def cmd_apply(args) -> int:
 
 __all__ = ["cmd_simulate", "cmd_solve", "cmd_apply", "solve_to_dir", "read_calibration", "read_frames_csv",
            "InclicalError"]
+
+
+def cmd_field(args) -> int:
+    """The geomagnetic model's total field, dip and declination for a site and date."""
+    import datetime as _dt
+
+    from .workflow.geomag import site_field
+
+    try:
+        day = _dt.date.fromisoformat(args.date) if args.date else _dt.date.today()
+    except ValueError:
+        raise SessionError("--date", "", f"expected YYYY-MM-DD, got {args.date!r}") from None
+    if not (-90.0 <= args.lat <= 90.0 and -180.0 <= args.lon <= 360.0):
+        raise SessionError("--lat/--lon", "", f"expected latitude within ±90° and longitude within -180…360°, "
+                           f"got {args.lat}, {args.lon}")
+    f = site_field(args.lat, args.lon, day, altitude_km=args.altitude_km)
+    if f is None:
+        raise SessionError("field", "", "no geomagnetic model is available (pygeomag missing or failed; see the log)")
+    print(f"total_field_nt={f.total_field_nt:.1f}\ndip_deg={f.dip_deg:.3f}\ndeclination_deg={f.declination_deg:.3f}\n"
+          f"model={f.model}\ndate={day.isoformat()}")
+    return 0

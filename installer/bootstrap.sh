@@ -35,7 +35,7 @@ apt_install() {
 
 system_packages() {
   command -v apt-get >/dev/null 2>&1 || { log "no apt-get: skipping system packages"; return 0; }
-  apt_install fonts-dejavu-core poppler-utils socat xvfb xauth \
+  apt_install fonts-dejavu-core poppler-utils socat xvfb xauth binutils \
     libgl1 libegl1 libopengl0 libfontconfig1 libdbus-1-3 libglib2.0-0 \
     libxkbcommon0 libxkbcommon-x11-0 libxcb-cursor0 libxcb-icccm4 libxcb-keysyms1 libxcb-image0 \
     libxcb-render-util0 libxcb-shape0 libxcb-randr0 libxcb-xinerama0 libxcb-xkb1 libxcb-xfixes0

@@ -3,17 +3,22 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import os
 import signal
 import sys
 
 from PySide6.QtCore import QCoreApplication, QTimer
+from PySide6.QtGui import QIcon, QPixmap
 from PySide6.QtWidgets import QApplication
 
 from ..core.errors import InclicalError
+from ..resources import resource
 from ..workflow.controller import WorkflowController
 from .i18n import install_translators, pick_language
 from .main_window import MainWindow
+
+log = logging.getLogger(__name__)
 
 
 def _quit_on_signals(app: QCoreApplication) -> tuple[QTimer, dict]:
@@ -36,6 +41,53 @@ def _no_display() -> bool:
 
 # at exit, after the event loop: how long a background job may still take to end
 EXIT_WAIT_S = 60.0
+# after the first window is exposed: time for its first paint before --screenshot grabs it
+SCREENSHOT_SETTLE_MS = 300
+
+
+def _app_icon() -> QIcon:
+    """The program's icon (resources/icons/inclical.svg) for every window and the task bar."""
+    pixmap = QPixmap()
+    if not pixmap.loadFromData(resource("icons", "inclical.svg").read_bytes(), "SVG"):
+        log.error("the application icon resources/icons/inclical.svg cannot be read")
+    return QIcon(pixmap)
+
+
+def process_age_s() -> float | None:
+    """Seconds since this process started (the bundle's unpacking included), Linux only."""
+    try:
+        with open("/proc/self/stat", encoding="ascii") as f:
+            start_ticks = int(f.read().rsplit(")", 1)[1].split()[19])
+        with open("/proc/uptime", encoding="ascii") as f:
+            uptime = float(f.read().split()[0])
+    except (OSError, ValueError, IndexError):
+        return None
+    return uptime - start_ticks / os.sysconf("SC_CLK_TCK")
+
+
+def _report_first_window(app: QApplication, win: MainWindow, screenshot: str) -> None:
+    """Say when the first window is on screen; save a picture of it and quit (smoke tests, manuals)."""
+    poll = QTimer(app)
+
+    def check() -> None:
+        handle = win.windowHandle()
+        if handle is None or not handle.isExposed():
+            return
+        poll.stop()
+        age = process_age_s()
+        if age is not None:
+            print(f"inclical gui: first window after {age:.2f} s", file=sys.stderr)
+        QTimer.singleShot(SCREENSHOT_SETTLE_MS, save)
+
+    def save() -> None:
+        if not win.grab().save(screenshot):
+            log.error("cannot save the screenshot to %s", screenshot)
+            app.exit(2)
+            return
+        app.closeAllWindows()
+
+    poll.timeout.connect(check)
+    poll.start(10)
 
 
 def run_gui(args: argparse.Namespace) -> int:
@@ -45,6 +97,7 @@ def run_gui(args: argparse.Namespace) -> int:
               file=sys.stderr)
         return 2
     app = QApplication.instance() or QApplication(sys.argv[:1])
+    app.setWindowIcon(_app_icon())
     lang = pick_language(getattr(args, "lang", None))
     _keep = install_translators(app, lang)
     ctl = WorkflowController(lang=lang)
@@ -70,6 +123,8 @@ def run_gui(args: argparse.Namespace) -> int:
     app.aboutToQuit.connect(ctl.shutdown)
     tick, old = _quit_on_signals(app)
     win.show()
+    if getattr(args, "screenshot", None):
+        _report_first_window(app, win, args.screenshot)
     try:
         code = app.exec()
     finally:
