@@ -96,7 +96,8 @@ def run_gui(args: argparse.Namespace) -> int:
               "under Xvfb, or use the headless commands (inclical solve, inclical replay --headless)",
               file=sys.stderr)
         return 2
-    app = QApplication.instance() or QApplication(sys.argv[:1])
+    existing = QApplication.instance()
+    app = existing if isinstance(existing, QApplication) else QApplication(sys.argv[:1])
     app.setWindowIcon(_app_icon())
     lang = pick_language(getattr(args, "lang", None))
     _keep = install_translators(app, lang)
