@@ -29,12 +29,22 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.stats import chi2
 
 from ..core import angles as ang
 from .frames import Frame
 
 CHANNELS = ("ax", "ay", "az", "fx", "fy", "fz")
+
+
+def chi2_quantile(p: float, nu: float) -> float:
+    """The χ² quantile (scipy.stats.chi2.ppf) from the inverse regularised gamma function.
+
+    scipy.special loads with scipy.optimize anyway; scipy.stats would add about a second to
+    the workstation's start-up (issue 10, point 8), so it is not imported for one quantile.
+    """
+    from scipy.special import gammaincinv
+
+    return 2.0 * float(gammaincinv(0.5 * nu, p))
 
 
 @dataclass(frozen=True)
@@ -320,7 +330,7 @@ class StabilityDetector:
         lim = self._lim_cache.get(n)
         if lim is None:
             nu = max(n - 2, 1)
-            q = float(np.sqrt(chi2.ppf(1.0 - self.false_alarm, nu) / nu))
+            q = float(np.sqrt(chi2_quantile(1.0 - self.false_alarm, nu) / nu))
             lim = self._lim_cache[n] = max(self.spread_limit, self.spread_margin * q)
         return lim
 

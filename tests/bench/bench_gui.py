@@ -1,7 +1,13 @@
-"""Benchmark of the workstation's responsiveness and of the headless replay.
+"""Benchmark of the workstation's start-up and responsiveness, and of the headless replay.
 
-    python tests/bench/bench_gui.py [--quick] [--seconds S]
+    python tests/bench/bench_gui.py [--quick] [--seconds S] [--startup-only] [--runs N]
 
+0. start-up: the time from launching `python -m app gui` to its first window being visible,
+   against the floor of our stack in the same run: a bare PySide6 window in a process that
+   imports numpy, scipy.optimize and pyqtgraph. Both are fresh processes, launched
+   alternately N times after one warm-up each (the first-run column is a cold start only
+   when the files are not in the page cache); the median of each is compared.
+   Target (issue 10): ours within 1.4x of the floor.
 1. streaming: the main window on the in-process simulated probe at 50 frames/s, the
    positions page with its live plots showing, the stand moved every few seconds;
 2. solving: the same, while the real solver runs in its worker on a complete session;
@@ -62,6 +68,86 @@ class TimerProbe:
 
     def stalls_ms(self) -> np.ndarray:
         return np.maximum(0.0, np.array(self.gaps) * 1000.0 - PROBE_MS)
+
+
+# Run in each launched process before anything else: make QApplication.exec return as soon as
+# a top-level window is visible and exposed, printing "shown". The program itself is unchanged.
+_SHOWN_HOOK = """
+import sys, time
+from PySide6.QtWidgets import QApplication
+def _exec(self=None):
+    app = QApplication.instance()
+    end = time.monotonic() + 60
+    while time.monotonic() < end:
+        app.processEvents()
+        w = [w for w in app.topLevelWidgets() if w.isVisible() and w.windowHandle() is not None
+             and w.windowHandle().isExposed()]
+        if w:
+            print("shown", flush=True)
+            app.closeAllWindows()
+            return 0
+        time.sleep(0.001)
+    print("never shown", flush=True)
+    return 1
+QApplication.exec = _exec
+"""
+
+STARTUP_OURS = _SHOWN_HOOK + """
+from app.cli import main
+sys.exit(main(["gui", "--lang", "en"]))
+"""
+
+STARTUP_FLOOR = _SHOWN_HOOK + """
+import numpy, scipy.optimize, pyqtgraph
+from PySide6.QtWidgets import QMainWindow, QLabel
+app = QApplication(sys.argv[:1])
+win = QMainWindow()
+win.setCentralWidget(QLabel("floor"))
+win.resize(1280, 900)
+win.show()
+sys.exit(app.exec())
+"""
+
+STARTUP_TARGET = 1.4
+
+
+def _launch_to_window(code: str, cwd: Path) -> float:
+    """Seconds from starting a fresh interpreter on `code` to its "shown" line."""
+    import subprocess
+
+    env = {**os.environ, "QT_QPA_PLATFORM": os.environ.get("QT_QPA_PLATFORM", "offscreen")}
+    t0 = time.perf_counter()
+    proc = subprocess.Popen([sys.executable, "-c", code], cwd=cwd, env=env, text=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    line = proc.stdout.readline().strip()
+    el = time.perf_counter() - t0
+    _, err = proc.communicate(timeout=60)
+    if line != "shown" or proc.returncode != 0:
+        raise RuntimeError(f"start-up run failed (exit {proc.returncode}, {line!r}): {err[-2000:]}")
+    return el
+
+
+def bench_startup(tmp: Path, runs: int = 5) -> dict:
+    first = {"floor": _launch_to_window(STARTUP_FLOOR, tmp), "ours": _launch_to_window(STARTUP_OURS, tmp)}
+    times: dict[str, list[float]] = {"floor": [], "ours": []}
+    for _ in range(runs):
+        times["floor"].append(_launch_to_window(STARTUP_FLOOR, tmp))
+        times["ours"].append(_launch_to_window(STARTUP_OURS, tmp))
+    med = {k: float(np.median(v)) for k, v in times.items()}
+    return {"first": first, "times": times, "median": med, "ratio": med["ours"] / med["floor"]}
+
+
+def print_startup(r: dict) -> bool:
+    ok = r["ratio"] <= STARTUP_TARGET
+    print(f"{'start-up: launch to first visible window':48} {'median s':>8} {'min s':>6} {'max s':>6} "
+          f"{'first run s':>11}")
+    names = {"floor": "bare PySide6 + numpy, scipy.optimize, pyqtgraph", "ours": "inclical gui"}
+    for k in ("floor", "ours"):
+        t = r["times"][k]
+        print(f"{names[k]:48} {r['median'][k]:8.2f} {min(t):6.2f} {max(t):6.2f} {r['first'][k]:11.2f}")
+    print(f"{'ratio inclical / floor (medians)':48} {r['ratio']:8.2f}  target ≤{STARTUP_TARGET}  "
+          f"{'PASS' if ok else 'FAIL'}   ({len(r['times']['ours'])} runs each, alternating)")
+    return ok
 
 
 def pump(app: QApplication, seconds: float, until=None) -> None:
@@ -236,8 +322,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true", help="5 s of streaming instead of 20")
     ap.add_argument("--seconds", type=float, help="streaming duration")
     ap.add_argument("--probe-sim", action="store_true", help="also the real probe-sim → record → replay path")
+    ap.add_argument("--startup-only", action="store_true", help="only the start-up comparison")
+    ap.add_argument("--runs", type=int, default=5, help="start-up launches of each kind (after one warm-up)")
     args = ap.parse_args(argv)
     secs = args.seconds or (5.0 if args.quick else 20.0)
+    with tempfile.TemporaryDirectory() as d:
+        startup = bench_startup(Path(d), args.runs)
+    print()
+    startup_ok = print_startup(startup)
+    if args.startup_only:
+        return 0 if startup_ok else 1
     app = QApplication.instance() or QApplication(sys.argv[:1])
     rows = []
     with tempfile.TemporaryDirectory() as d:
@@ -262,7 +356,7 @@ def main(argv: list[str] | None = None) -> int:
               f"{'PASS' if ok else 'FAIL'}    {r['note']}")
     print(f"\n(timer probe: {PROBE_MS} ms QTimer on the GUI thread; stall = gap − {PROBE_MS} ms; "
           f"{os.cpu_count()} cores)")
-    return 0 if ok_all else 1
+    return 0 if ok_all and startup_ok else 1
 
 
 if __name__ == "__main__":

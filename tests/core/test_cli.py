@@ -38,6 +38,7 @@ def run(*args, cwd=None) -> Result:
     return Result(code, out.getvalue(), err.getvalue())
 
 
+@pytest.mark.slow
 def test_the_exit_status_and_message_reach_the_shell(tmp_path, inclical_command):
     env = {**os.environ, "QT_QPA_PLATFORM": "offscreen"}
     r = subprocess.run([*inclical_command, "solve", str(tmp_path / "none.json"), "-o", str(tmp_path / "o")],

@@ -18,6 +18,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+import pytest
 from PySide6.QtGui import QImage
 
 from app.gui.main_window import MainWindow
@@ -70,6 +71,7 @@ def not_blank(path: Path) -> tuple[bool, str]:
             f"{w}x{h}, {len(colours)} colours, background {background:.0%}")
 
 
+@pytest.mark.slow
 def test_full_calibration_in_simulator_mode(qtbot, tmp_path):
     shots = tmp_path / "shots"
     shots.mkdir()

@@ -54,6 +54,7 @@ def test_gui_with_a_missing_port_is_exit_2(capsys, qapp):
     assert code == 2 and "does-not-exist-inclical" in err and "Traceback" not in err
 
 
+@pytest.mark.slow
 def test_gui_without_a_display_says_so_instead_of_aborting():
     import os
     import subprocess

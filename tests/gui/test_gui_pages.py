@@ -7,6 +7,8 @@ import threading
 import time
 from types import SimpleNamespace
 
+import pytest
+
 from app.core.errors import SolveCancelled
 from app.core.session import read_session
 from app.workflow.controller import WorkflowController
@@ -124,6 +126,7 @@ def test_wrong_attitude_warns_and_needs_an_override_reason(gui):
     assert doc["positions"][0]["override_reason"] == "quadrant re-checked, stand is right"
 
 
+@pytest.mark.slow
 def test_cancel_a_running_solve(gui, qtbot, captured_session):
     started = threading.Event()
 

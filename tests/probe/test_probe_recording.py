@@ -159,6 +159,7 @@ def test_record_refuses_bad_arguments(tmp_path, capsys):
     assert main(["record", "--port", "loop://", "-o", str(tmp_path / "r.inclrec"), "--seconds", "-1"]) == 2
 
 
+@pytest.mark.slow
 def test_probe_sim_pty_and_record_make_the_recording_formats_md_describes(tmp_path):
     """The acceptance path: two real processes, a pty between them."""
     env = dict(os.environ, PYTHONUNBUFFERED="1")
@@ -231,6 +232,7 @@ def test_probe_sim_refuses_a_bad_rate(capsys):
     assert "--rate" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_record_rides_through_a_pulled_cable_and_notes_it(tmp_path):
     import threading
 

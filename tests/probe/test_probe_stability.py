@@ -179,3 +179,13 @@ def test_position_check_takes_angles_or_a_custom_transform():
         return nominal_angles(raw)
     assert position_check(captured_mean((60.0, 45.0, 90.0)), (60, 45, 90), to_angles=to_angles).ok
     assert len(calls) == 1
+
+
+@pytest.mark.parametrize("nu", [1, 2, 5, 18, 98])
+@pytest.mark.parametrize("p", [0.5, 0.99, 1 - 1e-4, 1 - 1e-7])
+def test_chi2_quantile_is_scipy_stats_own(nu, p):
+    from scipy.stats import chi2
+
+    from app.probe.stability import chi2_quantile
+
+    assert chi2_quantile(p, nu) == pytest.approx(chi2.ppf(p, nu), rel=1e-10)

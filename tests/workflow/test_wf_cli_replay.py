@@ -6,6 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from simrec import make_recording
 
 from app.core.plan import N_CALIBRATION_POSITIONS
@@ -13,6 +14,7 @@ from app.core.plan import N_CALIBRATION_POSITIONS
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.slow
 def test_replay_command_in_a_fresh_process_issues_the_certificate(tmp_path):
     rec = make_recording(tmp_path / "r.inclrec", seed=3)
     out = tmp_path / "out"

@@ -172,6 +172,7 @@ def _complete(b) -> None:
     assert b.ctl.step == Step.SOLVE and b.ctl.calibration_complete()
 
 
+@pytest.mark.slow
 def test_solve_in_a_worker_reports_progress_and_result(bench, qtbot):
     seen_threads = []
 
@@ -197,6 +198,7 @@ def test_solve_in_a_worker_reports_progress_and_result(bench, qtbot):
     assert c.live.calibrated and c.live.zenith_deg == 45.0
 
 
+@pytest.mark.slow
 def test_cancel_a_running_solve(bench, qtbot):
     started = threading.Event()
 
@@ -285,6 +287,7 @@ os.kill(os.getpid(), signal.SIGKILL)
 '''
 
 
+@pytest.mark.slow
 def test_a_killed_application_resumes_where_it_stopped(tmp_path, qapp):
     import subprocess
     import sys
