@@ -378,6 +378,60 @@ class Selection:
 
 
 @dataclass(frozen=True)
+class StandErrors:
+    """The stand's errors the accelerometer fit found (nuisance terms, not applied to the probe)."""
+
+    plane_level_deg: tuple[float, float, float]   # gravity's constant tilt out of planes 0, 1, 2
+    toolface_marks_90_error_deg: float            # (180° mark − 90° mark) − 90°
+
+    def to_json(self) -> JSON:
+        return {"plane_level_deg": list(self.plane_level_deg),
+                "toolface_marks_90_error_deg": self.toolface_marks_90_error_deg}
+
+    @classmethod
+    def from_json(cls, r: Reader) -> StandErrors:
+        a, b, c = r.numbers("plane_level_deg", 3)
+        return cls((a, b, c), r.number("toolface_marks_90_error_deg"))
+
+
+@dataclass(frozen=True)
+class FieldDrift:
+    """The field's drift over the session the magnetometer fit found (the day's, not the probe's)."""
+
+    azimuth_offset_deg_per_h: float
+    dip_deg_per_h: float
+    total_field_per_h: float
+
+    def to_json(self) -> JSON:
+        return {"azimuth_offset_deg_per_h": self.azimuth_offset_deg_per_h, "dip_deg_per_h": self.dip_deg_per_h,
+                "total_field_per_h": self.total_field_per_h}
+
+    @classmethod
+    def from_json(cls, r: Reader) -> FieldDrift:
+        return cls(r.number("azimuth_offset_deg_per_h"), r.number("dip_deg_per_h"), r.number("total_field_per_h"))
+
+
+@dataclass(frozen=True)
+class ProbeModelTolerance:
+    """Which probe-model profile set the verification tolerances (app/core/probe_model.py)."""
+
+    model: str
+    source: str
+    verification_zenith_deg: float
+    verification_azimuth_deg: float
+
+    def to_json(self) -> JSON:
+        return {"model": self.model, "source": self.source,
+                "verification": {"zenith_deg": self.verification_zenith_deg,
+                                 "azimuth_deg": self.verification_azimuth_deg}}
+
+    @classmethod
+    def from_json(cls, r: Reader) -> ProbeModelTolerance:
+        v = r.sub("verification")
+        return cls(r.text("model"), r.text("source"), v.number("zenith_deg"), v.number("azimuth_deg"))
+
+
+@dataclass(frozen=True)
 class Method:
     """Which solver and which models produced the coefficients, and why those models."""
 
@@ -388,18 +442,30 @@ class Method:
     coupled_refinement: bool
     selection: Selection
     azimuth_band_deg: tuple[float, float]
+    stand_errors: StandErrors | None = None     # written only where fitted
+    field_drift: FieldDrift | None = None
+    probe_model: ProbeModelTolerance | None = None
 
     def to_json(self) -> JSON:
-        return {"name": self.name, "solver": self.solver, "accelerometer": self.accelerometer.to_json(),
-                "magnetometer": self.magnetometer.to_json(), "coupled_refinement": self.coupled_refinement,
-                "selection": self.selection.to_json(), "azimuth_band_deg": list(self.azimuth_band_deg)}
+        out: JSON = {"name": self.name, "solver": self.solver, "accelerometer": self.accelerometer.to_json(),
+                     "magnetometer": self.magnetometer.to_json(), "coupled_refinement": self.coupled_refinement,
+                     "selection": self.selection.to_json(), "azimuth_band_deg": list(self.azimuth_band_deg)}
+        for key, v in (("stand_errors_fitted", self.stand_errors), ("field_drift_fitted", self.field_drift),
+                       ("probe_model_profile", self.probe_model)):
+            if v is not None:
+                out[key] = v.to_json()
+        return out
 
     @classmethod
     def from_json(cls, r: Reader) -> Method:
         lo, hi = r.numbers("azimuth_band_deg", 2)
         return cls(r.text("name"), r.text("solver"), TriadMethod.from_json(r.sub("accelerometer")),
                    TriadMethod.from_json(r.sub("magnetometer")), r.flag("coupled_refinement"),
-                   Selection.from_json(r.sub("selection")), (lo, hi))
+                   Selection.from_json(r.sub("selection")), (lo, hi),
+                   StandErrors.from_json(r.sub("stand_errors_fitted")) if "stand_errors_fitted" in r.d else None,
+                   FieldDrift.from_json(r.sub("field_drift_fitted")) if "field_drift_fitted" in r.d else None,
+                   ProbeModelTolerance.from_json(r.sub("probe_model_profile"))
+                   if "probe_model_profile" in r.d else None)
 
 
 # ------------------------------------------------------------------ temperature and noise

@@ -325,6 +325,43 @@ class StandTruth:
         return _rot(ua, np.radians(self.level_sweep_deg)) @ c, p.azimuth_deg
 
 
+SLIP_KINDS = ("zenith", "toolface", "tilt", "limb")
+
+
+@dataclass(frozen=True)
+class OperatorSlip:
+    """A position the operator set wrong, for tests of the quality gates.
+
+    - ``zenith``: the tool axis tilted by `deg` in its vertical plane (plane 0: not horizontal);
+    - ``toolface``: the tool turned by `deg` about its own axis (a wrong toolface mark);
+    - ``tilt``: gravity moved `deg` out of the stage-1 rotation plane (any point, vertical ones too);
+    - ``limb``: the azimuth limb `deg` away from the setting the plan asked (and recorded).
+    """
+
+    kind: str
+    deg: float
+
+    def __post_init__(self) -> None:
+        if self.kind not in SLIP_KINDS:
+            raise ValueError(f"unknown slip {self.kind!r} (known: {', '.join(SLIP_KINDS)})")
+
+    def apply(self, c: np.ndarray, plane: int) -> np.ndarray:
+        """The attitude the slip gives instead of c (tool→NED)."""
+        a = np.radians(self.deg)
+        if self.kind == "toolface":
+            return c @ _rot(np.array([0.0, 0.0, 1.0]), a).T
+        if self.kind == "limb":
+            return _rot(np.array([0.0, 0.0, 1.0]), a) @ c
+        if self.kind == "zenith":
+            axis = np.cross(c[:, 2], [0.0, 0.0, 1.0])
+            if np.linalg.norm(axis) < 1e-6:
+                axis = c[:, 0]
+            return _rot(axis, a) @ c
+        g = c.T @ np.array([0.0, 0.0, 1.0])
+        perp = np.eye(3)[{0: 2, 1: 1, 2: 0}[plane]]
+        return c @ _rot(np.cross(g, perp), a).T
+
+
 @dataclass
 class SimTruth:
     """What the simulation knows and the solver must not: for tests and the oracle."""
@@ -396,8 +433,12 @@ class Bench:
 
 
 def simulate_session(seed: int = 1, verification: bool = False, *, step_s: float = 60.0,
-                     bench: Bench | None = None, family: str = "standard") -> tuple[Session, SimTruth]:
-    """A complete session (48 positions, plus verification ones) and the truth behind it."""
+                     bench: Bench | None = None, family: str = "standard",
+                     slips: dict[str, OperatorSlip] | None = None) -> tuple[Session, SimTruth]:
+    """A complete session (48 positions, plus verification ones) and the truth behind it.
+
+    slips: positions the operator set wrong (by id); their recorded settings are the plan's.
+    """
     bench = bench or Bench.random(seed, family)
     truth = SimTruth(probe=bench.probe, field=bench.field, stand=bench.stand)
     started = _dt.datetime(2026, 12, 12, 8, 0, 0, tzinfo=_dt.UTC)
@@ -413,6 +454,8 @@ def simulate_session(seed: int = 1, verification: bool = False, *, step_s: float
     )
     for k, p in enumerate(full_plan(verification=verification)):
         c, limb = bench.stand.attitude(p, bench.rng)
+        if slips and p.id in slips:
+            c = slips[p.id].apply(c, p.plane if p.plane is not None else -1)
         t0 = k * step_s
         samples = bench.capture(c, t0)
         ref: dict = {"azimuth_deg": limb, "zenith_deg": None}

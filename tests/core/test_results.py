@@ -12,7 +12,7 @@ from app.core.errors import SessionError
 from app.core.model import Layout
 from app.core.session import read_session
 from app.core.solver import solve
-from app.core.solver.params import JointSlices, MagSlices, TriadSlices
+from app.core.solver.params import N_DRIFT, N_STAND, JointSlices, MagSlices, TriadSlices
 
 DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "demo.session.json"
 
@@ -71,11 +71,15 @@ def test_an_empty_uncertainty_reads_as_none(doc: dict) -> None:
 
 def test_parameter_slices_tile_the_vectors() -> None:
     lay_a, lay_m = Layout("own-sign", 3), Layout("printed", 3)
-    js = JointSlices.of(lay_a, lay_m)
-    cover = [js.accel.bias, js.accel.scale, js.accel.nonorthogonality, js.accel.nonlinearity,
-             js.mag.triad.bias, js.mag.triad.scale, js.mag.triad.nonorthogonality, js.mag.triad.nonlinearity]
-    idx = [i for s in cover for i in range(s.start, s.stop)] + [js.mag.dalpha, js.mag.dip]
-    assert idx == list(range(js.size)) and js.size == lay_a.n_params + lay_m.n_params + 2
+    for drift in (False, True):
+        js = JointSlices.of(lay_a, lay_m, fits_stand=True, fits_drift=drift)
+        a = js.accel.triad
+        cover = [a.bias, a.scale, a.nonorthogonality, a.nonlinearity, js.accel.stand,
+                 js.mag.triad.bias, js.mag.triad.scale, js.mag.triad.nonorthogonality, js.mag.triad.nonlinearity,
+                 js.mag.drift]
+        idx = [i for s in cover for i in range(s.start, s.stop)] + [js.mag.dalpha, js.mag.dip]
+        assert idx == list(range(js.size))
+        assert js.size == lay_a.n_params + N_STAND + lay_m.n_params + (N_DRIFT if drift else 0) + 2
     paper = MagSlices.of(Layout("paper", 3), fits_dip=False)
     assert paper.size == Layout("paper", 3).n_params + 1 and paper.dalpha == paper.size - 1
     with pytest.raises(AttributeError):

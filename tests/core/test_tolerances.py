@@ -27,7 +27,7 @@ def test_the_shipped_file_holds_every_limit():
     (lambda d: d.update(outlier_sigma="10"), "outlier_sigma", "expected a non-negative number, got '10'"),
     (lambda d: d.update(plane_rms_limit_g=-1e-4), "plane_rms_limit_g", "non-negative"),
     (lambda d: d.update(max_outliers=2.5), "max_outliers", "whole number"),
-    (lambda d: d.update(verification_zenith_deg=True), "verification_zenith_deg", "got True"),
+    (lambda d: d.update(temperature_range_warn_c=True), "temperature_range_warn_c", "got True"),
 ])
 def test_a_malformed_file_names_the_file_and_the_field(edit, field, words):
     d = json.loads(SHIPPED)

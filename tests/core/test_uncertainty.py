@@ -15,15 +15,20 @@ from app.core.simulate import Bench, StandTruth, simulate_session
 from app.core.solver import SolveOptions, accel, joint, lsq, mag, select, solve
 from app.core.solver.data import prepare
 from app.core.solver.jacobian import joint_jacobian, model_jacobian
+from app.core.solver.params import N_STAND
 from app.core.solver.select import Candidate
 from app.core.solver.uncertainty import angle_jacobians, invert, nuisance
 from app.core.stand import COMPONENTS, default_profile, load_profile
+
+#: the stand's fitted terms held at zero: the residuals the analytic Jacobian describes
+NO_STAND = np.zeros(N_STAND)
 
 
 @pytest.fixture(scope="module")
 def data():
     session, _ = simulate_session(31)
-    return prepare(session)
+    # the budget is over the calibration's own terms: no field drift fitted here
+    return dataclasses.replace(prepare(session), time_h=None)
 
 
 def _params(layout: Layout, scale: float, seed: int = 0) -> np.ndarray:
@@ -50,14 +55,14 @@ def test_model_jacobian_matches_finite_differences(data, form, degree):
                                    (("none", 0), ("none", 0))])
 def test_joint_residual_jacobian_matches_finite_differences(data, fa, fm):
     ca, cm = Candidate(Layout(*fa), 0.01), Candidate(Layout(*fm), 0.03)
-    xa, _, _ = select.fit_accel(data, ca, accel.initial_solution(data))
+    xa = accel.split(select.fit_accel(data, ca, accel.initial_solution(data))[0], ca.layout)[0][0]
     g = apply_batch(xa, data.ra, ca.layout)[0]
     band, cd = mag.band_mask(g), np.cos(np.radians(70.0))
     xm, _, _ = select.fit_mag(data, g, cm, mag.initial(data, g, 70.0), band, cd)
     x = np.concatenate([xa, xm])
     jac, groups, pos = joint_jacobian(x, data, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cd)
     step = np.concatenate([accel.steps(ca.layout, xa), mag.steps(cm.layout, xm)])
-    fd = lsq.jacobian(lambda q: joint.residuals(q, data, ca, cm, band, cd), x, step)
+    fd = lsq.jacobian(lambda q: joint.residuals(q, data, ca, cm, band, cd, fixed_stand=NO_STAND), x, step)
     assert jac.shape == fd.shape and len(groups) == len(pos) == len(jac)
     if cm.layout.form == "printed":
         # a finite step across the hard half-space switch is a jump, not a derivative: leave
@@ -102,7 +107,7 @@ def _pair(**stand_error):
         bench.stand = StandTruth(delta_alpha_deg=bench.stand.delta_alpha_deg, limb_noise_deg=0.0,
                                  quadrant_noise_deg=0.0, **kw)
         bench.field = dataclasses.replace(bench.field, dec_var_deg=0.0, dip_var_deg=0.0, total_var_nt=0.0)
-        return prepare(simulate_session(41, bench=bench)[0])
+        return dataclasses.replace(prepare(simulate_session(41, bench=bench)[0]), time_h=None)
     return make(), make(**stand_error)
 
 
@@ -117,13 +122,14 @@ def test_stand_error_sensitivity_predicts_what_the_simulated_stand_does(error, k
     """Data made with stand error z move the residuals by −N·z at fixed coefficients."""
     d0, d1 = _pair(**{error: 0.02})
     ca, cm = Candidate(Layout("own-sign", 3), 0.01), Candidate(Layout("own-sign", 2), 0.01)
-    xa, _, _ = select.fit_accel(d0, ca, accel.initial_solution(d0))
+    xa = accel.split(select.fit_accel(d0, ca, accel.initial_solution(d0))[0], ca.layout)[0][0]
     g = apply_batch(xa, d0.ra, ca.layout)[0]
     band, cd = mag.band_mask(g), np.cos(np.radians(d0.dip_deg))
     xm, _, _ = select.fit_mag(d0, g, cm, mag.initial(d0, g, d0.dip_deg), band, cd)
     x = np.concatenate([xa, xm])
     _, groups, _ = joint_jacobian(x, d0, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cd)
-    dr = joint.residuals(x[None], d1, ca, cm, band, cd)[0] - joint.residuals(x[None], d0, ca, cm, band, cd)[0]
+    dr = (joint.residuals(x[None], d1, ca, cm, band, cd, fixed_stand=NO_STAND)[0]
+          - joint.residuals(x[None], d0, ca, cm, band, cd, fixed_stand=NO_STAND)[0])
     n = nuisance(d0, groups, x, ca.layout, band, cd)[key][:, 0]
     sel = np.array(groups) == rows
     if error == "mark90_deg":

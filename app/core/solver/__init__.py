@@ -10,6 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..calibration import Calibration
+from ..probe_model import load_profile
 from ..session import Session
 from ..stand import StandProfile
 from .data import prepare
@@ -32,6 +33,7 @@ def solve(session: Session, options: SolveOptions | None = None,
     prog = progress or (lambda f, m: None)
     d = prepare(session, file)
     probe = dict(session.probe)
+    load_profile(probe.get("model"))   # a malformed profile is an error before any work
     if opts.solver == "gradient":
         from .gradient import solve_gradient
         cal = solve_gradient(d, probe, prog, cancel)

@@ -3,6 +3,19 @@
 Stage-1 points must lie in their rotation plane (the perpendicular projection is zero)
 on the unit circle (the in-plane norm is one); stage-2 points only on the unit sphere.
 Residuals are in units of g, so a perpendicular residual of 1e-4 is a 0.0057° tilt.
+
+The stand itself is not perfect, and two of its errors are visible in the data, so the
+fit carries them as four nuisance terms after the triad's (params.AccelSlices):
+
+- the levelling of each plane: the quadrant's error for plane 0 and the tilt of the sweep
+  axis for planes 1–2 put a constant component t_p of g on the axis that should be
+  perpendicular (the other planes, where that axis sweeps ±1, fix its bias);
+- the error of the 90° between the two toolface marks: with the frame taken halfway
+  between the marks, plane 1's condition becomes y + β·x = 0 and plane 2's x + β·y = 0
+  (β half the error; plane 0's circle fixes the x–y angle, so β is not a misalignment).
+
+A common error of both marks is a rotation of the toolface zero and stays unobservable:
+the marks define it.
 """
 
 from __future__ import annotations
@@ -12,9 +25,10 @@ from collections.abc import Callable
 import numpy as np
 
 from ..model import Layout, apply_batch
+from ..results import StandErrors
 from . import lsq
 from .data import PLANE_AXES, SolveData, nominal_vectors
-from .params import TriadSlices
+from .params import AccelSlices, TriadSlices
 
 
 def _plane_index(d: SolveData) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -25,13 +39,26 @@ def _plane_index(d: SolveData) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.n
     return a, ia, ib, ic, np.flatnonzero(~d.is_a)
 
 
-def residuals_from_vectors(v: np.ndarray, d: SolveData) -> np.ndarray:
-    """(B, M) residuals for calibrated vectors v (B, N, 3): in-plane norm, perpendicular, |g|−1."""
+def n_params(layout: Layout) -> int:
+    """Length of an accelerometer fit vector: the triad's parameters, then the stand's."""
+    return AccelSlices.of(layout).size
+
+
+def residuals_from_vectors(v: np.ndarray, d: SolveData, stand: np.ndarray | None = None) -> np.ndarray:
+    """(B, M) residuals for calibrated vectors v (B, N, 3): in-plane norm, perpendicular, |g|−1.
+
+    stand (B, N_STAND), when given, holds the planes' levelling offsets and the marks' β.
+    """
     a, ia, ib, ic, m = _plane_index(d)
     va = v[:, a, :]
     r = np.arange(len(a))
     rn = np.hypot(va[:, r, ia], va[:, r, ib]) - 1.0
     rp = va[:, r, ic]
+    if stand is not None:
+        st = np.atleast_2d(stand)
+        plane = d.plane[a].astype(int)
+        # plane 1: y + β·x, plane 2: x + β·y — the first in-plane axis is x resp. y
+        rp = rp - st[:, plane] + st[:, 3:4] * va[:, r, ia] * (plane > 0)
     rm = np.linalg.norm(v[:, m, :], axis=-1) - 1.0
     return np.concatenate([rn, rp, rm], axis=1)
 
@@ -43,13 +70,33 @@ def residual_labels(d: SolveData) -> list[tuple[str, str]]:
             + [(d.ids[i], "norm") for i in m])
 
 
+def split(params: np.ndarray, layout: Layout) -> tuple[np.ndarray, np.ndarray | None]:
+    """(triad parameters, stand terms or None) of fit vectors (B, P) with or without the stand."""
+    p = np.atleast_2d(params)
+    sl = AccelSlices.of(layout)
+    return p[:, sl.triad.all], (p[:, sl.stand] if p.shape[1] == sl.size else None)
+
+
 def residuals(params: np.ndarray, d: SolveData, layout: Layout) -> np.ndarray:
-    return residuals_from_vectors(apply_batch(params, d.ra, layout), d)
+    """Residuals for fit vectors with (n_params) or without (layout.n_params) the stand's terms."""
+    tri, stand = split(params, layout)
+    return residuals_from_vectors(apply_batch(tri, d.ra, layout), d, stand)
+
+
+def stand_errors(stand: np.ndarray | None) -> StandErrors | None:
+    """The fitted stand errors in the words of a lab: degrees of levelling and of the marks."""
+    if stand is None:
+        return None
+    st = np.asarray(stand, float).ravel()
+    tilt = np.degrees(np.arcsin(np.clip(st[:3], -1.0, 1.0)))
+    return StandErrors((round(float(tilt[0]), 4), round(float(tilt[1]), 4), round(float(tilt[2]), 4)),
+                       round(float(np.degrees(-2.0 * st[3])), 4))
 
 
 def steps(layout: Layout, x: np.ndarray) -> np.ndarray:
+    """Finite-difference steps for a fit vector x (with or without the stand's terms)."""
     sl = TriadSlices(layout)
-    s = np.full(sl.size, 1e-7)
+    s = np.full(len(x), 1e-7)
     s[sl.bias] = 1e-3
     s[sl.scale] = np.maximum(np.abs(x[sl.scale]), 1.0) * 1e-7
     return s

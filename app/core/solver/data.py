@@ -33,6 +33,8 @@ class SolveData:
     ver_ids: list[str]
     ver_raw: np.ndarray        # (V, 6) verification mean frames
     ver_ref: np.ndarray        # (V, 2) reference zenith (quadrant), limb azimuth
+    time_h: np.ndarray | None = None      # (N,) mid-capture time, hours from the calibration's mean
+    ver_time_h: np.ndarray | None = None  # (V,) the same for the verification positions
 
     def subset(self, keep: np.ndarray) -> SolveData:
         k = np.asarray(keep)
@@ -40,7 +42,8 @@ class SolveData:
             ids=[i for i, m in zip(self.ids, k, strict=True) if m], stage=self.stage[k], plane=self.plane[k],
             ra=self.ra[k], rm=self.rm[k], ref_az=self.ref_az[k], nominal=self.nominal[k], noise=self.noise[k],
             n_samples=self.n_samples[k], temp=self.temp[k], dip_deg=self.dip_deg,
-            ver_ids=self.ver_ids, ver_raw=self.ver_raw, ver_ref=self.ver_ref)
+            ver_ids=self.ver_ids, ver_raw=self.ver_raw, ver_ref=self.ver_ref,
+            time_h=None if self.time_h is None else self.time_h[k], ver_time_h=self.ver_time_h)
 
     @property
     def is_a(self) -> np.ndarray:
@@ -91,6 +94,20 @@ def prepare(session: Session, file: str = "<session>") -> SolveData:
         return float(t.mean()) if t.size else float("nan")
 
     site_dip = session.site.get("dip_deg") if isinstance(session.site, dict) else None
+    tcol = cols.index("t_s") if "t_s" in cols else None
+
+    def time_of(p) -> float:
+        if tcol is None:
+            return float("nan")
+        t = p.samples[:, tcol]
+        t = t[np.isfinite(t)]
+        return float(t.mean()) if t.size else float("nan")
+
+    t_cal = np.array([time_of(p) for _, p, _ in cal]) / 3600.0
+    t_ver = np.array([time_of(p) for _, p, _ in ver]) / 3600.0
+    # the field's drift is fitted only where every position has a time (hours from their mean)
+    times_known = bool(np.all(np.isfinite(t_cal))) and np.ptp(t_cal) > 0
+    t0 = float(np.mean(t_cal)) if times_known else 0.0
     return SolveData(
         ids=[p.id for _, p, _ in cal],
         stage=np.array(["A" if p.stage == STAGE_ACCEL else "M" for _, p, _ in cal]),
@@ -109,6 +126,8 @@ def prepare(session: Session, file: str = "<session>") -> SolveData:
         ver_raw=np.array([s.mean(0) for _, _, s in ver]).reshape(-1, 6),
         ver_ref=np.array([[np.nan if p.reference.get("zenith_deg") is None else p.reference["zenith_deg"],
                            p.reference.get("azimuth_deg", np.nan)] for _, p, _ in ver], float).reshape(-1, 2),
+        time_h=t_cal - t0 if times_known else None,
+        ver_time_h=np.nan_to_num(t_ver - t0) if times_known else None,
     )
 
 

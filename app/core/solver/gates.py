@@ -27,9 +27,8 @@ TOLERANCE_FIELDS: dict[str, type] = {
     "mag_rms_limit": float,
     "max_outliers": int,                # positions the gates may remove before giving up
     "temperature_range_warn_c": float,  # warnings
-    "verification_zenith_deg": float,
-    "verification_azimuth_deg": float,
 }
+# verification tolerances belong to the probe model: resources/probe_models/ (app/core/probe_model.py)
 
 
 __all__ = ["GateFailure", "TOLERANCE_FIELDS", "tolerances", "parse_tolerances", "robust_sigma", "worst_position",

@@ -10,7 +10,9 @@
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Callable
+from dataclasses import replace
 
 import numpy as np
 
@@ -20,19 +22,24 @@ from ..errors import SolveError
 from ..model import Layout, TriadModel, apply_batch
 from ..results import CandidateScore, CoupledScores, GateFailure, Method, Selection
 from ..stand import StandProfile, load_profile
-from . import accel, gates, joint, mag, select, uncertainty
+from . import accel, gates, joint, lsq, mag, robust, select, uncertainty
 from .data import SolveData
-from .params import JointSlices, MagSlices, TriadSlices
+from .params import TriadSlices
 from .report import Solution, finish
 
+log = logging.getLogger(__name__)
 Progress = Callable[[float, str], None]
 #: residual sizes beyond which the preliminary fits stop listening (Cauchy loss): a
 #: misplaced position must not drag the others along, or it could not be singled out
 ROBUST_ACCEL = 3e-4
 ROBUST_MAG = 1e-3
+#: a drift rate of the field is kept only this many standard errors from zero
+DRIFT_SIGNIFICANCE = 4.0
+#: the magnetometer model the drift is tested under (the preliminary fits' flexible one)
+DRIFT_TEST_MODEL = select.Candidate(Layout("own-sign", 3), 0.01)
 
 
-def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[gates.GateFailure]]:
+def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[GateFailure]]:
     """Fit a flexible model robustly, set aside positions that stand far above the rest.
 
     The model must be flexible enough that a strongly nonlinear probe's extreme points are
@@ -40,8 +47,18 @@ def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[gate
     ±1 under a degree-2 model).
     """
     cand = select.Candidate(Layout("own-sign", 4), 0.01)
-    failures: list[gates.GateFailure] = []
-    for _ in range(int(tol["max_outliers"]) + 1):
+    failures: list[GateFailure] = []
+    # gross slips first, judged by a fit that trusts no single position (robust.py): the
+    # flexible fit below, started from the extreme points, would blame the neighbours
+    gross = robust.gross_slips(d, tol, cancel)
+    if len(gross) > int(tol["max_outliers"]):
+        raise SolveError("misplaced positions", "too many positions do not fit their planes: "
+                         + ", ".join(s.pid for s in gross), [s.pid for s in gross])
+    failures += [GateFailure("misplaced position", s.message(), (s.pid,)) for s in gross]
+    if gross:
+        slipped = {s.pid for s in gross}
+        d = d.subset(np.array([i not in slipped for i in d.ids]))
+    for _ in range(int(tol["max_outliers"]) + 1 - len(gross)):
         x0 = accel.initial_solution(d, cancel)
         x, r, _ = select.fit_accel(d, cand, x0, cancel, robust_scale=ROBUST_ACCEL)
         labels = accel.residual_labels(d)
@@ -50,10 +67,13 @@ def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[gate
         if worst is None:
             return d, failures
         pid, val = worst
-        failures.append(GateFailure(
-            "misplaced position",
-            f"{pid} does not fit its plane: residual {val:.2e} g ({np.degrees(val):.2f}°) — "
-            "probably set at the wrong toolface mark or zenith; redo it", (pid,)))
+        i = d.ids.index(pid)
+        if d.stage[i] == "A":
+            g = apply_batch(accel.split(x, cand.layout)[0], d.ra[i:i + 1], cand.layout)[0, 0]
+            msg = robust.Slip(pid, int(d.plane[i]), robust.out_of_plane_deg(g, int(d.plane[i])), val).message()
+        else:
+            msg = f"{pid}: |g| is off by {val:.2e} g — the probe probably moved during the capture; redo it"
+        failures.append(GateFailure("misplaced position", msg, (pid,)))
         d = d.subset(np.array([i != pid for i in d.ids]))
     raise SolveError("misplaced positions", "too many positions do not fit their planes: "
                      + ", ".join(f.positions[0] for f in failures), [f.positions[0] for f in failures])
@@ -74,8 +94,14 @@ def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict, cancel
         labels = mag.residual_labels(dk, band)
         rr = r[: len(labels)]
         az_deg = {pid: float(np.degrees(abs(float(v)) / cd)) for (pid, k), v in zip(labels, rr, strict=True) if k == "azimuth"}
+        # near vertical the azimuth answers every error of gravity's direction 1/sin I
+        # times louder; judge it as if the tool lay at 30° or more, report it as it is
+        sin_i = dict(zip(dk.ids, np.sin(np.radians(ang.inclination(gk))), strict=True))
+        az_eff = {pid: v * min(1.0, sin_i[pid] / 0.5) for pid, v in az_deg.items()}
         field = gates.per_position_max(labels, rr, {"total", "dip"})
-        w_az = gates.worst_position(az_deg, tol["azimuth_outlier_floor_deg"], tol["outlier_sigma"])
+        w_az = gates.worst_position(az_eff, tol["azimuth_outlier_floor_deg"], tol["outlier_sigma"])
+        if w_az is not None:
+            w_az = (w_az[0], az_deg[w_az[0]])
         w_f = gates.worst_position(field, tol["mag_outlier_floor"], tol["outlier_sigma"])
         if w_az is None and w_f is None:
             return keep, failures
@@ -116,14 +142,14 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
         progress(0.08 + 0.35 * (k + 1) / len(accel_candidates), f"accelerometer model {cand.describe()}")
     _, ka, xa = min(scores_a, key=lambda s: s[0])
     ca = accel_candidates[ka]
-    g_all = apply_batch(xa, d.ra, ca.layout)[0]
+    g_all = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout)[0]
 
     keep, mfail = _prelim_mag(d, g_all, dip0, tol, cancel)
     failures += mfail
     if not keep.all():
         d = d.subset(keep)
         xa, _, _ = select.fit_accel(d, ca, xa, cancel)
-        g_all = apply_batch(xa, d.ra, ca.layout)[0]
+        g_all = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout)[0]
     band = mag.band_mask(g_all)
     if band.sum() < 8:
         raise SolveError("azimuth coverage", f"only {band.sum()} positions lie in the azimuth band "
@@ -131,6 +157,18 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
 
     progress(0.45, "magnetometer model selection")
     m_init = mag.initial(d, g_all, dip0)
+    if mag.fits_drift(d):
+        # the field's drift stays in only where the data tell it: a rate several standard
+        # errors from zero (over a short session it is noise, and stage 2's zenith groups
+        # following one another in time would let it soak up other errors)
+        x_d, r_d, j_d = select.fit_mag(d, g_all, DRIFT_TEST_MODEL, m_init, band, cd, cancel)
+        sl_d = mag.of_vector(DRIFT_TEST_MODEL.layout, x_d)
+        sd = np.sqrt(np.maximum(np.diag(lsq.covariance(j_d, r_d))[sl_d.drift], 1e-30))
+        z = np.abs(x_d[sl_d.drift]) / sd
+        log.info("field drift %s, %s standard errors from zero", np.round(x_d[sl_d.drift], 4), np.round(z, 1))
+        if not np.any(z >= DRIFT_SIGNIFICANCE):
+            d = replace(d, time_h=None, ver_time_h=None)
+            m_init = mag.initial(d, g_all, dip0)
     scores_m = []
     for k, cand in enumerate(mag_candidates):
         x, _, _ = select.fit_mag(d, g_all, cand, m_init, band, cd, cancel)
@@ -160,21 +198,28 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
             magnetometer=tuple(CandidateScore(c.describe(), s) for (s, _, _), c in zip(scores_m, mag_candidates, strict=True)),
             coupled=CoupledScores(score_two, score_joint)),
         azimuth_band_deg=ang.AZIMUTH_BAND_DEG,
+        stand_errors=accel.stand_errors(accel.split(xa, ca.layout)[1]),
+        field_drift=mag.field_drift(cm.layout, xm),
     )
     progress(0.95, "fit report")
-    ms = MagSlices.of(cm.layout)
+    ms = mag.of_vector(cm.layout, xm)
     t = d_full.temp[np.isfinite(d_full.temp)]
     # the fit's residuals understate how the model predicts positions it has not seen: the
     # Type A scatter of each triad is taken from its cross-validated residual RMS where larger
     fit_a = float(np.sqrt(np.mean(accel.residuals(xa_two[None], d, ca.layout)[0] ** 2)))
     fit_m = float(np.sqrt(np.mean(mag.residuals(xm_two[None], g_two[None], d, cm.layout, band, cd)[0] ** 2)))
     cv_ratio = (max(1.0, min(sc for sc, _, _ in scores_a) / fit_a), max(1.0, min(sc for sc, _, _ in scores_m) / fit_m))
-    budget = uncertainty.build(JointSlices.of(ca.layout, cm.layout).pack(xa, xm), d, ca, cm, band, cd,
+    # the budget is over the calibration's own terms; the stand's terms and the field's
+    # drift are held at their fitted values there (joint.core_vector)
+    tri_a, stand = accel.split(xa, ca.layout)
+    drift = xm[ms.drift] if ms.fits_drift else None
+    budget = uncertainty.build(joint.core_vector(ca, cm, xa, xm), d, ca, cm, band, cd,
                                profile or load_profile(), float(t.max() - t.min()) if t.size else 0.0,
-                               float(xm[ms.dip]), cv_ratio)
-    sol = Solution(accel=TriadModel(ca.layout, xa), mag=TriadModel(cm.layout, xm[ms.triad.all]),
+                               float(xm[ms.dip]), cv_ratio, fixed=joint.fixed_terms(ca, cm, xa, xm))
+    sol = Solution(accel=TriadModel(ca.layout, tri_a[0]), mag=TriadModel(cm.layout, xm[ms.triad.all]),
                    dalpha_deg=float(xm[ms.dalpha]), dip_deg=float(xm[ms.dip]), method=method,
-                   used=frozenset(d.ids), failures=tuple(failures), cos_dip0=cd, budget=budget)
+                   used=frozenset(d.ids), failures=tuple(failures), cos_dip0=cd, budget=budget,
+                   stand=None if stand is None else stand[0], drift=drift)
     cal = finish(d_full, sol, probe, tol)
     progress(1.0, "done")
     return cal

@@ -4,7 +4,12 @@ Residuals (all in units of the local total field):
 - azimuth, at positions with 6.5° < I < 173.5°: (A′ − limb − Δα) · cos δ₀ (method.md note 5);
 - total field |b| − 1 (note 6: the azimuth is blind to a common scale);
 - dip b̂·ĝ − sin δ, δ fitted (constant dip over the session).
-Parameters: the triad model, then Δα and δ in degrees.
+Parameters: the triad model, then (where the positions carry times) the field's drift —
+Δα in °/h, δ in °/h and the total field in units per hour, about the session's mean time
+(a disturbed day moves the declination by tenths of a degree while stage 2 is captured,
+and a constant Δα would push that into the coefficients) — then Δα and δ in degrees.
+The drift is kept only where its rates stand several standard errors from zero
+(hybrid.py): over a short session they are barely determined and would only absorb noise.
 """
 
 from __future__ import annotations
@@ -13,9 +18,10 @@ import numpy as np
 
 from .. import angles as ang
 from ..model import Layout, apply_batch
+from ..results import FieldDrift
 from .accel import linear_from_map, map_fit
 from .data import SolveData, nominal_vectors
-from .params import MagSlices, TriadSlices
+from .params import MagSlices
 
 
 def band_mask(g: np.ndarray) -> np.ndarray:
@@ -23,14 +29,25 @@ def band_mask(g: np.ndarray) -> np.ndarray:
 
 
 def residuals_from_vectors(b: np.ndarray, g: np.ndarray, d: SolveData, dalpha: np.ndarray, dip: np.ndarray,
-                           band: np.ndarray, cos_dip0: float) -> np.ndarray:
-    """(B, M): azimuth (band only), total field, dip — for b (B, N, 3) and g (B or 1, N, 3)."""
+                           band: np.ndarray, cos_dip0: float, drift: np.ndarray | None = None) -> np.ndarray:
+    """(B, M): azimuth (band only), total field, dip — for b (B, N, 3) and g (B or 1, N, 3).
+
+    drift (B, N_DRIFT): rates of Δα, δ and the total field per hour, about d.time_h = 0.
+    """
     g = np.broadcast_to(g, b.shape)
+    da = np.asarray(dalpha, float)[:, None]
+    dp = np.asarray(dip, float)[:, None]
+    tot: np.ndarray | float = 1.0
+    if drift is not None and d.time_h is not None:
+        h = d.time_h[None, :]
+        da = da + drift[:, 0:1] * h
+        dp = dp + drift[:, 1:2] * h
+        tot = 1.0 + drift[:, 2:3] * h
     az = ang.azimuth(g[:, band], b[:, band])
-    r_az = np.radians(ang.wrap180(az - d.ref_az[None, band] - dalpha[:, None])) * cos_dip0
+    r_az = np.radians(ang.wrap180(az - d.ref_az[None, band] - np.broadcast_to(da, b.shape[:2])[:, band])) * cos_dip0
     bn = np.linalg.norm(b, axis=-1)
-    r_tot = bn - 1.0
-    r_dip = np.sum(b * g, -1) / (bn * np.linalg.norm(g, axis=-1)) - np.sin(np.radians(dip))[:, None]
+    r_tot = bn - tot
+    r_dip = np.sum(b * g, -1) / (bn * np.linalg.norm(g, axis=-1)) - np.sin(np.radians(dp))
     return np.concatenate([r_az, r_tot, r_dip], axis=1)
 
 
@@ -39,20 +56,45 @@ def residual_labels(d: SolveData, band: np.ndarray) -> list[tuple[str, str]]:
             + [(i, "dip") for i in d.ids])
 
 
-def n_params(layout: Layout) -> int:
-    return MagSlices.of(layout).size
+def fits_drift(d: SolveData) -> bool:
+    """Whether a fit over d carries the drift: every position has a time."""
+    return d.time_h is not None
+
+
+def slices(layout: Layout, d: SolveData | None = None) -> MagSlices:
+    return MagSlices.of(layout, fits_drift=d is not None and fits_drift(d))
+
+
+def n_params(layout: Layout, d: SolveData | None = None) -> int:
+    return slices(layout, d).size
+
+
+def of_vector(layout: Layout, x: np.ndarray) -> MagSlices:
+    """The slices of a magnetometer vector, told by its length (with or without the drift)."""
+    with_drift = MagSlices.of(layout, fits_drift=True)
+    return with_drift if np.shape(x)[-1] == with_drift.size else MagSlices.of(layout)
 
 
 def residuals(params: np.ndarray, g: np.ndarray, d: SolveData, layout: Layout, band: np.ndarray,
-              cos_dip0: float) -> np.ndarray:
+              cos_dip0: float, fixed_drift: np.ndarray | None = None) -> np.ndarray:
+    """Residuals of fit vectors with or without the drift; fixed_drift (N_DRIFT,) applies to those without."""
     p = np.atleast_2d(params)
-    sl = MagSlices.of(layout)
+    sl = of_vector(layout, p)
     b = apply_batch(p[:, sl.triad.all], d.rm, layout)
-    return residuals_from_vectors(b, g, d, p[:, sl.dalpha], p[:, sl.dip], band, cos_dip0)
+    drift = p[:, sl.drift] if sl.fits_drift else (None if fixed_drift is None else fixed_drift[None, :])
+    return residuals_from_vectors(b, g, d, p[:, sl.dalpha], p[:, sl.dip], band, cos_dip0, drift)
+
+
+def field_drift(layout: Layout, x: np.ndarray) -> FieldDrift | None:
+    sl = of_vector(layout, x)
+    if not sl.fits_drift:
+        return None
+    r = np.asarray(x, float)[sl.drift]
+    return FieldDrift(round(float(r[0]), 4), round(float(r[1]), 4), round(float(r[2]), 6))
 
 
 def steps(layout: Layout, x: np.ndarray) -> np.ndarray:
-    sl = MagSlices.of(layout)
+    sl = of_vector(layout, x)
     s = np.full(sl.size, 1e-7)
     s[sl.triad.bias] = 1e-3
     s[sl.triad.scale] = np.maximum(np.abs(x[sl.triad.scale]), 1.0) * 1e-7
@@ -67,4 +109,4 @@ def initial(d: SolveData, g: np.ndarray, dip0: float) -> np.ndarray:
     inc, tf = ang.inclination(g), ang.toolface(g)
     _, b_att = ang.vectors_from_angles(inc, d.ref_az, tf, dip0)
     bias, s = map_fit(d.rm, b_att)
-    return MagSlices(TriadSlices(Layout())).pack(linear_from_map(bias, s), 0.0, dip0)
+    return slices(Layout(), d).pack(linear_from_map(bias, s), 0.0, dip0)

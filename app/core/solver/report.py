@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -12,6 +12,7 @@ from .. import angles as ang
 from ..budget import Budget
 from ..calibration import Calibration
 from ..model import TriadModel
+from ..probe_model import load_profile
 from ..results import (
     AccelFit,
     Fit,
@@ -20,6 +21,7 @@ from ..results import (
     MagFit,
     Method,
     Noise,
+    ProbeModelTolerance,
     Temperature,
     VerificationPoint,
 )
@@ -52,10 +54,19 @@ class Solution:
     failures: tuple[GateFailure, ...] = ()  # gates that already failed (misplaced positions)
     cos_dip0: float = 1.0                   # cos δ₀ that weighted the azimuth residuals
     budget: Budget | None = None            # the uncertainty budget (None: the paper's baseline)
+    stand: np.ndarray | None = None         # the stand's fitted terms (params.N_STAND), if fitted
+    drift: np.ndarray | None = None         # the field's fitted drift (params.N_DRIFT), if fitted
 
     @property
     def slices(self) -> JointSlices:
-        return JointSlices.of(self.accel.layout, self.mag.layout)
+        return JointSlices.of(self.accel.layout, self.mag.layout, fits_stand=self.stand is not None,
+                              fits_drift=self.drift is not None)
+
+    def dalpha_at(self, time_h: np.ndarray | None, k: int) -> float:
+        """Δα at the time of position k (the drift, where fitted, about the session's mean time)."""
+        if self.drift is None or time_h is None:
+            return self.dalpha_deg
+        return self.dalpha_deg + float(self.drift[0]) * float(time_h[k])
 
 
 def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, Any]) -> Calibration:
@@ -76,15 +87,20 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
             (ia, ib), ic = PLANE_AXES[int(d.plane[i])]
             rn = float(np.hypot(gi[ia], gi[ib]) - 1.0)
             rp = float(gi[ic])
+            if sol.stand is not None:   # the condition the fit used (accel.residuals_from_vectors)
+                p_ = int(d.plane[i])
+                rp = rp - float(sol.stand[p_]) + (float(sol.stand[3]) * float(gi[ia]) if p_ > 0 else 0.0)
             res_a = float(np.hypot(rn, rp))
             if pid in used:
                 plane_res[int(d.plane[i])] += [rn, rp]
         else:
             res_a = float(np.linalg.norm(gi) - 1.0)
         in_band = lo < inc[i] < hi
-        r_az = float(ang.wrap180(az[i] - d.ref_az[i] - dalpha)) if in_band else None
-        r_tot = float(np.linalg.norm(bi) - 1.0)
-        r_dip = float(ang.dip(gi, bi) - dip)
+        r_az = float(ang.wrap180(az[i] - d.ref_az[i] - sol.dalpha_at(d.time_h, i))) if in_band else None
+        h_i = float(d.time_h[i]) if d.time_h is not None and sol.drift is not None else 0.0
+        dr = sol.drift if sol.drift is not None else np.zeros(3)
+        r_tot = float(np.linalg.norm(bi) - 1.0 - float(dr[2]) * h_i)
+        r_dip = float(ang.dip(gi, bi) - dip - float(dr[1]) * h_i)
         if pid in used:
             if r_az is not None:
                 az_res.append(r_az)
@@ -127,7 +143,7 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
             rz, ra = d.ver_ref[k]
             ez = float(vi[k] - rz) if np.isfinite(rz) else None
             in_band = lo < vi[k] < hi
-            ea = float(ang.wrap180(va[k] - ra - dalpha)) if in_band and np.isfinite(ra) else None
+            ea = float(ang.wrap180(va[k] - ra - sol.dalpha_at(d.ver_time_h, k))) if in_band and np.isfinite(ra) else None
             ver.append(VerificationPoint(
                 id=pid, reference_zenith_deg=_r(rz, 4), reference_azimuth_deg=_r(ra, 4),
                 zenith_deg=_r(vi[k], 4), azimuth_deg=_r(va[k], 4), toolface_deg=_r(vt[k], 4),
@@ -143,14 +159,24 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
         if temp.range_c > tol["temperature_range_warn_c"]:
             warnings.append(f"board temperature changed by {temp.range_c:.1f} °C during the session "
                             f"(limit {tol['temperature_range_warn_c']:.1f} °C): coefficients may carry a drift")
+    # verification beyond the probe model's tolerance fails the calibration (no certificate)
+    # until the operator redoes that position; the tolerance is the model's, not ours
+    prof = load_profile(probe.get("model") if isinstance(probe, dict) else None)
+    method = replace(sol.method, probe_model=ProbeModelTolerance(
+        prof.model, prof.source, prof.verification_zenith_deg, prof.verification_azimuth_deg))
     for v in ver:
         ez, ea = v.zenith_error_deg, v.azimuth_error_deg
-        if ez is not None and abs(ez) > tol["verification_zenith_deg"]:
-            warnings.append(f"verification {v.id}: zenith error {ez:+.3f}° beyond ±{tol['verification_zenith_deg']}°")
-        if ea is not None and abs(ea) > tol["verification_azimuth_deg"]:
-            warnings.append(f"verification {v.id}: azimuth error {ea:+.3f}° beyond ±{tol['verification_azimuth_deg']}°")
+        bad = []
+        if ez is not None and abs(ez) > prof.verification_zenith_deg:
+            bad.append(f"zenith error {ez:+.3f}° beyond ±{prof.verification_zenith_deg:g}°")
+        if ea is not None and abs(ea) > prof.verification_azimuth_deg:
+            bad.append(f"azimuth error {ea:+.3f}° beyond ±{prof.verification_azimuth_deg:g}°")
+        if bad:
+            failures.append(GateFailure(
+                "verification", f"verification {v.id}: {' and '.join(bad)} (probe model {prof.model}, "
+                f"{prof.source}) — redo {v.id}", (v.id,)))
     na_, nm_ = np.nanmedian(d.noise[:, :3], 0), np.nanmedian(d.noise[:, 3:], 0)
     noise = Noise((float(na_[0]), float(na_[1]), float(na_[2])), (float(nm_[0]), float(nm_[1]), float(nm_[2])))
-    return Calibration(probe=probe, accel=am, mag=mm, azimuth_offset_deg=dalpha, dip_deg=dip, method=sol.method,
+    return Calibration(probe=probe, accel=am, mag=mm, azimuth_offset_deg=dalpha, dip_deg=dip, method=method,
                        fit=fit, uncertainty=budget, verification=tuple(ver), gate_failures=tuple(failures),
                        warnings=tuple(warnings), temperature=temp, noise=noise, tolerances=dict(tol))

@@ -16,7 +16,7 @@ from ..model import Layout
 from ..results import TriadMethod
 from . import accel, lsq, mag
 from .data import SolveData
-from .params import MagSlices, TriadSlices
+from .params import AccelSlices, MagSlices
 
 
 @dataclass(frozen=True)
@@ -65,16 +65,19 @@ def _ridge_rows(p: np.ndarray, terms: slice, ridge: float) -> np.ndarray:
 
 def fit_accel(d: SolveData, cand: Candidate, x0: np.ndarray, cancel: Callable[[], bool] | None = None,
               max_nfev: int = 200, robust_scale: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Fit the triad and the stand's terms (AccelSlices); x0 may carry the stand's terms or not."""
     lay = cand.layout
-    sl = TriadSlices(lay)
+    sl = AccelSlices.of(lay)
     x = np.zeros(sl.size)
-    x[sl.linear] = x0[sl.linear]
+    x[sl.triad.linear] = x0[sl.triad.linear]
     if len(x0) == sl.size:
         x = x0.copy()
+    elif len(x0) == sl.triad.size:
+        x[sl.triad.all] = x0
 
     def fun(p: np.ndarray) -> np.ndarray:
         r = accel.residuals(p, d, lay)
-        return np.concatenate([r, _ridge_rows(p, sl.nonlinearity, cand.ridge)], 1) if lay.n_terms else r
+        return np.concatenate([r, _ridge_rows(p, sl.triad.nonlinearity, cand.ridge)], 1) if lay.n_terms else r
 
     return lsq.fit(fun, x, accel.steps(lay, x), cancel, max_nfev, robust_scale)
 
@@ -82,18 +85,24 @@ def fit_accel(d: SolveData, cand: Candidate, x0: np.ndarray, cancel: Callable[[]
 def fit_mag(d: SolveData, g: np.ndarray, cand: Candidate, x0: np.ndarray, band: np.ndarray, cos_dip0: float,
             cancel: Callable[[], bool] | None = None, max_nfev: int = 200, robust_scale: float | None = None
             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Fit the triad, the field's drift where d has times (mag.py), Δα and δ; x0 of any layout."""
     lay = cand.layout
-    sl = MagSlices.of(lay)
+    sl = mag.slices(lay, d)
     x = np.zeros(sl.size)
     x[sl.triad.linear] = x0[sl.triad.linear]
     x[sl.angles] = x0[MagSlices.angles_in(x0)]
+    start = mag.of_vector(Layout(), x0)     # a linear start (mag.initial) may carry the drift
+    if sl.fits_drift and start.fits_drift and len(x0) == start.size:
+        x[sl.drift] = x0[start.drift]
     if len(x0) == len(x):
         x = x0.copy()
     g1 = g[None]
 
     def fun(p: np.ndarray) -> np.ndarray:
-        r = mag.residuals(p, g1, d, lay, band, cos_dip0)
-        return np.concatenate([r, _ridge_rows(p, sl.triad.nonlinearity, cand.ridge)], 1) if lay.n_terms else r
+        parts = [mag.residuals(p, g1, d, lay, band, cos_dip0)]
+        if lay.n_terms:
+            parts.append(_ridge_rows(p, sl.triad.nonlinearity, cand.ridge))
+        return np.concatenate(parts, 1) if len(parts) > 1 else parts[0]
 
     return lsq.fit(fun, x, mag.steps(lay, x), cancel, max_nfev, robust_scale)
 

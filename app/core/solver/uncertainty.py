@@ -20,6 +20,7 @@ toolface grow without bound towards vertical).
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -31,6 +32,7 @@ from ..stand import StandProfile
 from . import joint
 from .data import SolveData
 from .jacobian import DEG, azimuth_grad, inclination_grad, joint_jacobian, model_jacobian, toolface_grad
+from .params import N_STAND
 
 ACCEL_GROUPS = ("norm", "perp", "sphere")
 MAG_GROUPS = ("azimuth", "total", "dip")
@@ -180,11 +182,18 @@ def reading_noise(d: SolveData, pa: np.ndarray, pm: np.ndarray) -> tuple[float, 
 
 
 def build(x: np.ndarray, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float, profile: StandProfile,
-          temperature_range_c: float, dip_deg: float, cv_ratio: tuple[float, float] = (1.0, 1.0)) -> Budget:
-    """The budget at the final parameters x = [accel, mag, Δα, δ] of the joint residuals."""
+          temperature_range_c: float, dip_deg: float, cv_ratio: tuple[float, float] = (1.0, 1.0),
+          fixed: dict | None = None) -> Budget:
+    """The budget at the final parameters x = [accel, mag, Δα, δ] of the joint residuals.
+
+    fixed: the stand's terms and the field's drift the fit found (joint.fixed_terms), held
+    at their values here; without them the residuals are taken without either.
+    """
     la, lm = ca.layout, cm.layout
     na, nml = la.n_params, lm.n_params
-    r = joint.residuals(x[None], d, ca, cm, band, cos_dip0)[0]
+    held = fixed if fixed is not None else {"fixed_stand": np.zeros(N_STAND), "fixed_drift": None}
+    r = joint.residuals(x[None], replace(d, time_h=None) if held.get("fixed_drift") is None else d,
+                        ca, cm, band, cos_dip0, **held)[0]
     jac, groups, row_pos = joint_jacobian(x, d, la, ca.ridge, lm, cm.ridge, band, cos_dip0)
     grp = np.array(groups)
     data = grp != "ridge"
