@@ -10,25 +10,36 @@ import os
 from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import Qt
-from PySide6.QtGui import QCloseEvent
+from PySide6.QtCore import QEvent, QObject, QRect, QSize, Qt
+from PySide6.QtGui import QAction, QCloseEvent, QKeySequence, QResizeEvent
 from PySide6.QtWidgets import (
     QDockWidget,
+    QFrame,
     QLabel,
     QListWidget,
     QListWidgetItem,
     QMainWindow,
+    QMessageBox,
     QPlainTextEdit,
+    QScrollArea,
     QSplitter,
     QStackedWidget,
+    QWidget,
 )
 
+from .. import __version__
 from ..workflow.controller import STEP_ORDER, Step, WorkflowController
 from ..workflow.link import link_state_text
 from ..workflow.sources import StandOperator, open_serial, open_simulator
 from .logdock import detach, feed_widget
 from .pages import CapturePage, ConnectPage, DetailsPage, ExportPage, Page, SolvePage
 from .results import ResultsPage
+
+# the window's size where the screen has room for it; smaller screens get their free area
+PREFERRED_SIZE = (1280, 860)
+TITLE_BAR_PX = 40
+# below this free screen height the log dock starts hidden, so the capture page fits whole
+LOG_SHOWN_FROM_SCREEN_HEIGHT = 900
 
 # (source, stand operator or None) for a connect-page choice: kind, port, baud
 SourceFactory = Callable[[str, str | None, int], tuple[Any, Any]]
@@ -40,6 +51,33 @@ def default_source_factory(kind: str, port: str | None, baud: int) -> tuple[Any,
         return src, StandOperator(src)
     assert port is not None
     return open_serial(port, baud), None
+
+
+class _PageHolder(QWidget):
+    """Holds the page stack in the scroll area at the viewport's size, never below the pages'
+    minimum. (Given the stack itself, the scroll area would size it by height-for-width — the
+    preferred height of the word-wrapped labels — and scroll where everything fits.)"""
+
+    def __init__(self, stack: QStackedWidget) -> None:
+        super().__init__()
+        self._stack = stack
+        stack.setParent(self)
+        stack.installEventFilter(self)
+
+    def minimumSizeHint(self) -> QSize:  # noqa: N802 - Qt override
+        return self._stack.minimumSizeHint()
+
+    def sizeHint(self) -> QSize:  # noqa: N802 - Qt override
+        return self._stack.minimumSizeHint()
+
+    def resizeEvent(self, event: QResizeEvent) -> None:  # noqa: N802 - Qt override
+        self._stack.setGeometry(self.rect())
+        super().resizeEvent(event)
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt override
+        if watched is self._stack and event.type() == QEvent.Type.LayoutRequest:
+            self.updateGeometry()  # a page's minimum changed: the scroll area re-measures
+        return False
 
 
 class MainWindow(QMainWindow):
@@ -73,9 +111,15 @@ class MainWindow(QMainWindow):
                      self.results_page, self.export_page):
             self.stack.addWidget(page)
             self.pages[page.step] = page
+        # the pages scroll where a small screen (1280x720, 1366x768 at 150 %) is shorter than
+        # a page: nothing is cut off, and the window's own minimum height stays small
+        self.page_scroll = QScrollArea()
+        self.page_scroll.setWidgetResizable(True)
+        self.page_scroll.setFrameShape(QFrame.Shape.NoFrame)
+        self.page_scroll.setWidget(_PageHolder(self.stack))
         split = QSplitter()
         split.addWidget(self.steps)
-        split.addWidget(self.stack)
+        split.addWidget(self.page_scroll)
         split.setStretchFactor(1, 1)
         self.setCentralWidget(split)
         self.log = QPlainTextEdit()
@@ -86,8 +130,11 @@ class MainWindow(QMainWindow):
         dock.setObjectName("log")
         dock.setWidget(self.log)
         dock.setFeatures(QDockWidget.DockWidgetFeature.DockWidgetMovable |
-                         QDockWidget.DockWidgetFeature.DockWidgetFloatable)
+                         QDockWidget.DockWidgetFeature.DockWidgetFloatable |
+                         QDockWidget.DockWidgetFeature.DockWidgetClosable)
         self.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, dock)
+        self.log_dock = dock
+        self._build_menus()
         self.link_label = QLabel()
         self.statusBar().addPermanentWidget(self.link_label)
         ctl.logMessage.connect(self.log.appendPlainText)
@@ -97,7 +144,46 @@ class MainWindow(QMainWindow):
         self._current: Page | None = None
         self._on_step(ctl.step.value)
         self._on_link(ctl.link_state.value)
-        self.resize(1280, 900)
+        self._fit_to_screen()
+
+    def _build_menus(self) -> None:
+        """File (quit), View (the log, which folds away on a short screen), Help (about)."""
+        bar = self.menuBar()
+        file_menu = bar.addMenu(self.tr("&File"))
+        quit_action = QAction(self.tr("&Quit"), self)
+        quit_action.setShortcut(QKeySequence.StandardKey.Quit)
+        quit_action.setShortcutContext(Qt.ShortcutContext.ApplicationShortcut)
+        quit_action.triggered.connect(self.close)
+        file_menu.addAction(quit_action)
+        view_menu = bar.addMenu(self.tr("&View"))
+        log_action = self.log_dock.toggleViewAction()
+        log_action.setText(self.tr("Probe link &log"))
+        log_action.setShortcut(QKeySequence("Ctrl+L"))
+        view_menu.addAction(log_action)
+        help_menu = bar.addMenu(self.tr("&Help"))
+        about = QAction(self.tr("&About inclical"), self)
+        about.triggered.connect(self._about)
+        help_menu.addAction(about)
+
+    def _about(self) -> None:
+        QMessageBox.about(self, self.tr("About inclical"),
+                          self.tr("inclical {0}\nCalibration workstation for inclinometer probes "
+                                  "(hybrid method).").format(__version__))
+
+    def _fit_to_screen(self) -> None:
+        screen = self.screen()
+        if screen is not None:
+            self.fit_to(screen.availableGeometry())
+        else:
+            self.resize(*PREFERRED_SIZE)
+
+    def fit_to(self, free: QRect) -> None:
+        """Open at 1280x860 or the screen's free area, whichever is smaller; on a short screen
+        the log starts folded away (View ▸ Probe link log, Ctrl+L, brings it back)."""
+        width, height = PREFERRED_SIZE
+        # leave room for the title bar the window manager adds
+        self.resize(min(width, free.width()), min(height, free.height() - TITLE_BAR_PX))
+        self.log_dock.setVisible(free.height() >= LOG_SHOWN_FROM_SCREEN_HEIGHT)
 
     def open_source(self, kind: str, port: str | None, baud: int) -> None:
         src, op = self._factory(kind, port, baud)

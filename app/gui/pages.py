@@ -38,6 +38,7 @@ from ..workflow.capture import CaptureRefused
 from ..workflow.controller import Step, WorkflowController
 from ..workflow.details import SessionDetails
 from ..workflow.link import link_state_text
+from .keys import bind_keys
 from .plots import LivePlots
 from .probe_view import ProbeView
 from .progress_grid import ProgressGrid
@@ -417,6 +418,10 @@ class CapturePage(Page):
         self.finish_btn.clicked.connect(self._finish)
         self.auto.toggled.connect(lambda on: setattr(ctl, "auto_capture", bool(on)))
         self.quadrant.valueChanged.connect(self._quadrant)
+        self.shortcuts = [sc for button, action in ((self.capture_btn, "capture"), (self.override_btn, "override"),
+                                                    (self.redo_btn, "redo"), (self.skip_btn, "skip"),
+                                                    (self.move_btn, "move"), (self.finish_btn, "finish"))
+                          for sc in bind_keys(self, button, action)]
         self.grid.positionClicked.connect(self._cell)
         ctl.positionChanged.connect(lambda _p: self.refresh_position())
         ctl.sessionChanged.connect(self.refresh_position)

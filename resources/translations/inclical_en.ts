@@ -489,6 +489,40 @@
         <translation>Probe link log</translation>
     </message>
     <message>
+        <source>&amp;File</source>
+        <translation>&amp;File</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quit</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;View</translation>
+    </message>
+    <message>
+        <source>Probe link &amp;log</source>
+        <translation>Probe link &amp;log</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Help</translation>
+    </message>
+    <message>
+        <source>&amp;About inclical</source>
+        <translation>&amp;About inclical</translation>
+    </message>
+    <message>
+        <source>About inclical</source>
+        <translation>About inclical</translation>
+    </message>
+    <message>
+        <source>inclical {0}
+Calibration workstation for inclinometer probes (hybrid method).</source>
+        <translation>inclical {0}
+Calibration workstation for inclinometer probes (hybrid method).</translation>
+    </message>
+    <message>
         <source>Simulator operator</source>
         <translation>Simulator operator</translation>
     </message>

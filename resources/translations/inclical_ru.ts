@@ -489,6 +489,40 @@
         <translation>Журнал связи с прибором</translation>
     </message>
     <message>
+        <source>&amp;File</source>
+        <translation>&amp;Файл</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>В&amp;ыход</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Вид</translation>
+    </message>
+    <message>
+        <source>Probe link &amp;log</source>
+        <translation>&amp;Журнал связи с датчиком</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Справка</translation>
+    </message>
+    <message>
+        <source>&amp;About inclical</source>
+        <translation>&amp;О программе inclical</translation>
+    </message>
+    <message>
+        <source>About inclical</source>
+        <translation>О программе inclical</translation>
+    </message>
+    <message>
+        <source>inclical {0}
+Calibration workstation for inclinometer probes (hybrid method).</source>
+        <translation>inclical {0}
+Рабочее место градуировки инклинометрических датчиков (гибридный метод).</translation>
+    </message>
+    <message>
         <source>Simulator operator</source>
         <translation>Оператор симулятора</translation>
     </message>
