@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import signal
 import sys
 
 from . import __version__
@@ -50,6 +51,8 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("--solver", choices=["hybrid", "gradient"], default="hybrid",
                    help="hybrid (ours, default) or gradient (the paper's gradient descent)")
     v.add_argument("--registry", metavar="URL", help=REGISTRY_HELP)
+    v.add_argument("--replace", action="store_true",
+                   help="replace the calibration of another session that OUTPUT already holds")
 
     a = sub.add_parser("apply", help="angles for raw frames (CSV on stdout)")
     a.add_argument("calibration")
@@ -112,11 +115,25 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+class Terminated(BaseException):
+    """SIGTERM in a headless command: unwinds like Ctrl-C, so no half-made file is left."""
+
+
+def _terminate(signum: int, frame: object) -> None:
+    raise Terminated
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     cmd = args.command or "gui"
     setup_logging()
     log.info("inclical %s: %s", __version__, " ".join(sys.argv[1:] if argv is None else argv) or cmd)
+    old_term = None
+    if cmd in ("simulate", "solve", "apply", "replay", "review", "registry"):   # gui, record, probe-sim: their own
+        try:
+            old_term = signal.signal(signal.SIGTERM, _terminate)
+        except ValueError:   # not the main thread (embedded use)
+            pass
     try:
         if cmd == "gui":
             from .gui.main import run_gui
@@ -155,6 +172,12 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         log.info("%s: interrupted", cmd)
         return 130
+    except Terminated:
+        print(f"inclical {cmd}: terminated; files being written were left as they were before", file=sys.stderr)
+        return 143
+    finally:
+        if old_term is not None:
+            signal.signal(signal.SIGTERM, old_term)
     return 2
 
 

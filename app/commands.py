@@ -31,10 +31,7 @@ APPLY_COLUMNS = ["ax", "ay", "az", "fx", "fy", "fz", "temp_c"]
 def cmd_simulate(args) -> int:
     family = getattr(args, "family", "standard")
     session, _ = simulate_session(args.seed, verification=args.verification, family=family)
-    try:
-        write_session(session, args.output)
-    except OSError as e:
-        raise SessionError(args.output, "", f"cannot write: {e.strerror}") from None
+    write_session(session, args.output)
     print(f"{args.output}: {len(session.positions)} positions, probe {session.probe['model']} "
           f"#{session.probe['serial']} (seed {args.seed}, family {family})")
     return 0
@@ -42,14 +39,15 @@ def cmd_simulate(args) -> int:
 
 def solve_to_dir(session_path: str | os.PathLike, outdir: str | os.PathLike, lang: str = "en",
                  progress: Callable[[float, str], None] | None = None, cancel: Callable[[], bool] | None = None,
-                 solver: str = "hybrid") -> tuple[dict, int]:
+                 solver: str = "hybrid", replace: bool = False) -> tuple[dict, int]:
     """Solve a session file into OUT/calibration.json (+ certificate.pdf when accepted).
 
     Returns (calibration document, exit code 0 or 3). Unreadable input raises SessionError
-    before anything is written.
+    before anything is written; so does an OUT holding what this session's solve may not
+    replace (see `check_replaceable`).
     """
     solved = solve_file(session_path, core_solve(solver, os.fspath(session_path)), progress, cancel)
-    code = export(solved, outdir, lang)
+    code = export(solved, outdir, lang, replace=replace)
     return solved.document(), code
 
 
@@ -58,7 +56,8 @@ def cmd_solve(args) -> int:
         if os.environ.get("INCLICAL_PROGRESS"):
             print(f"{f * 100:5.1f}% {msg}", file=sys.stderr)
 
-    doc, code = solve_to_dir(args.session, args.output, args.lang, progress, solver=getattr(args, "solver", "hybrid"))
+    doc, code = solve_to_dir(args.session, args.output, args.lang, progress, solver=getattr(args, "solver", "hybrid"),
+                             replace=bool(getattr(args, "replace", False)))
     if code:
         for f in doc.get("gate_failures", []):
             where = f" [{', '.join(f['positions'])}]" if f.get("positions") else ""

@@ -25,7 +25,8 @@ from . import SOFTWARE_NAME, __version__
 from .core.calibration import FORMAT as CAL_FORMAT
 from .core.calibration import VERSION as CAL_VERSION
 from .core.errors import SessionError, SolveError
-from .core.session import Session, atomic_write_text, read_session_and_sha256
+from .core.fileio import OutputError, StagedFile, describe_os_error, dumps_strict, signals_deferred
+from .core.session import Session, read_session_and_sha256
 
 log = logging.getLogger(__name__)
 
@@ -108,28 +109,91 @@ def _writable_dir(outdir: Path) -> None:
     try:
         outdir.mkdir(parents=True, exist_ok=True)
     except OSError as e:
-        raise SessionError(str(outdir), "", f"cannot create the output folder: {e.strerror}") from None
+        raise SessionError(str(outdir), "", f"cannot create the output folder: {describe_os_error(e)}") from None
     if not os.access(outdir, os.W_OK):
         raise SessionError(str(outdir), "", "the output folder is not writable")
 
 
-def export(solved: Solved, folder: str | os.PathLike, lang: str = "en") -> int:
-    """Write calibration.json (and certificate.pdf when accepted); 0 accepted, 3 not."""
+def export(solved: Solved, folder: str | os.PathLike, lang: str = "en", replace: bool = False) -> int:
+    """Write calibration.json (and certificate.pdf when accepted); 0 accepted, 3 not.
+
+    What the folder holds from another session is kept unless `replace` (check_replaceable);
+    the files are written as `write_outputs` says (staged, checked, renamed together).
+    """
     outdir = Path(folder)
     doc = solved.document()
+    check_replaceable(outdir, solved.session_sha256, replace)
     _writable_dir(outdir)
-    atomic_write_text(outdir / CALIBRATION_FILE, json.dumps(doc, ensure_ascii=False, indent=1))
-    cert = outdir / CERTIFICATE_FILE
-    if not doc["accepted"]:
-        if cert.exists():
-            cert.unlink()  # a certificate must never sit beside a calibration it does not certify
-        log.info("%s: calibration not accepted, no certificate", outdir)
-        return 3
-    from .report.certificate import write_certificate
+    code = write_outputs(doc, outdir, lang, solved.session_file)
+    log.info("%s: %s", outdir, "calibration and certificate written" if code == 0 else
+             "calibration not accepted, no certificate")
+    return code
 
-    files = {CALIBRATION_FILE: (outdir / CALIBRATION_FILE).read_bytes()}
-    if Path(solved.session_file).is_file():
-        files[Path(solved.session_file).name] = Path(solved.session_file).read_bytes()
-    write_certificate(doc, cert, lang, attachments=files)
-    log.info("%s: calibration and certificate written", outdir)
-    return 0
+
+#: A calibration.json larger than this is not one of ours (ours are well under a megabyte).
+MAX_CALIBRATION_BYTES = 64 << 20
+
+
+def check_replaceable(outdir: Path, session_sha256: str, replace: bool = False) -> None:
+    """Refuse (OutputError) to replace what OUT holds unless it is this same session's result.
+
+    Solving a session again into its own folder makes the same files again; a calibration
+    of another session (another run, another probe) is kept unless `replace` is asked for,
+    and a calibration.json that is not ours is kept whatever is asked.
+    """
+    cal, cert = outdir / CALIBRATION_FILE, outdir / CERTIFICATE_FILE
+    hint = "choose another output folder"
+    if os.path.lexists(cal):
+        try:
+            old = json.loads(cal.read_bytes()) if cal.stat().st_size <= MAX_CALIBRATION_BYTES else None
+        except (OSError, ValueError):
+            old = None
+        if not (isinstance(old, dict) and old.get("format") == CAL_FORMAT):
+            raise OutputError(cal, f"exists and is not a calibration written by inclical; it is kept — {hint}")
+        if old.get("session_sha256") != session_sha256 and not replace:
+            raise OutputError(cal, "holds the calibration of another session (another run); it is kept — "
+                                   f"{hint}, or give --replace")
+    elif os.path.lexists(cert) and not replace:
+        raise OutputError(cert, f"a certificate without its calibration.json; it is kept — {hint}, or give --replace")
+
+
+def write_outputs(doc: dict, outdir: Path, lang: str = "en", session_file: str | None = None) -> int:
+    """OUT/calibration.json, and OUT/certificate.pdf when accepted; returns 0 or 3.
+
+    Both are made in temporary files first (the certificate rendered and checked), so a
+    failure before the renames leaves the previous pair. The renames go: remove the old
+    certificate, calibration, new certificate, with SIGTERM and Ctrl-C held back meanwhile,
+    so a signal leaves the old pair or the new one. Only a kill -9 or a power cut in those
+    microseconds can leave a calibration without a certificate (run again) — never a
+    certificate beside a calibration it does not certify. The certificate embeds the exact
+    bytes of this calibration.json and of `session_file`.
+    """
+    cal_file = outdir / CALIBRATION_FILE
+    cert = outdir / CERTIFICATE_FILE
+    text = dumps_strict(doc, cal_file, indent=1)
+    staged: list[StagedFile] = []
+    try:
+        cal = StagedFile(cal_file)
+        staged.append(cal)
+        cal.write_bytes(text.encode("utf-8"))
+        if doc.get("accepted"):
+            from .report.certificate import stage_certificate
+
+            files = {CALIBRATION_FILE: text.encode("utf-8")}
+            if session_file and Path(session_file).is_file():
+                files[Path(session_file).name] = Path(session_file).read_bytes()
+            staged.append(stage_certificate(doc, cert, lang, attachments=files))
+        with signals_deferred():
+            try:
+                cert.unlink()
+            except FileNotFoundError:
+                pass
+            except OSError as e:
+                raise SessionError(str(cert), "", "cannot remove the previous certificate: "
+                                   f"{describe_os_error(e)}") from None
+            for f in staged:
+                f.commit()
+    finally:
+        for f in staged:
+            f.discard()
+    return 0 if doc.get("accepted") else 3

@@ -84,3 +84,46 @@ def _registry_of_the_test_run(tmp_path_factory):
         os.environ.pop("INCLICAL_REGISTRY", None)
     else:
         os.environ["INCLICAL_REGISTRY"] = old
+
+
+class SmallDisk:
+    """A tiny tmpfs mounted for one test, to fill up (full-disk fault tests)."""
+
+    def __init__(self, path) -> None:
+        self.path = path
+        self.filler = path / ".filler"
+
+    def free(self) -> int:
+        st = os.statvfs(self.path)
+        return st.f_bavail * st.f_frsize
+
+    def fill(self, leave: int = 0) -> None:
+        """Take all free space but about `leave` bytes (in 4 KiB blocks)."""
+        with open(self.filler, "ab") as f:
+            while self.free() > leave + 4096:
+                try:
+                    f.write(b"\0" * min(1 << 20, self.free() - leave - 4096))
+                    f.flush()
+                except OSError:
+                    break
+
+    def unfill(self) -> None:
+        self.filler.unlink(missing_ok=True)
+
+
+@pytest.fixture
+def small_disk(tmp_path):
+    """A 4 MiB tmpfs at tmp_path/disk (needs root: CI runs as root; elsewhere the test is skipped)."""
+    import subprocess
+
+    if not hasattr(os, "geteuid") or os.geteuid() != 0:
+        pytest.skip("a full-disk test mounts a tmpfs, which needs root (CI runs as root)")
+    d = tmp_path / "disk"
+    d.mkdir()
+    r = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=4m", "tmpfs", str(d)], capture_output=True, text=True)
+    if r.returncode:
+        pytest.skip(f"cannot mount a tmpfs here: {r.stderr.strip()}")
+    try:
+        yield SmallDisk(d)
+    finally:
+        subprocess.run(["umount", "-l", str(d)], capture_output=True)

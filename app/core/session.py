@@ -1,18 +1,19 @@
 """Session files (formats.md): read with validation, write incrementally and atomically.
 
 Every rejection is a SessionError naming the file, the JSON path and what was expected.
-A write replaces the file through a temporary sibling and os.replace, so a process killed
-at any moment leaves either the previous or the new complete file, never a torn one.
+A write replaces the file through app.core.fileio (a temporary sibling, fsync, rename), so
+a process killed at any moment leaves either the previous or the new complete file.
 """
 
 from __future__ import annotations
 
+import copy
 import json
 import logging
 import math
 import os
 import re
-import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -20,6 +21,8 @@ from typing import Any
 import numpy as np
 
 from .errors import SessionError, check_format
+from .fileio import atomic_write_text, dumps_strict
+from .filelock import SessionLock
 from .plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY
 
 log = logging.getLogger(__name__)
@@ -56,7 +59,8 @@ class Position:
         idx = [columns.index(c) for c in SENSOR_COLUMNS]
         return self.samples[:, idx].mean(axis=0)
 
-    def to_json(self) -> dict:
+    def to_json(self, columns: list[str] | None = None) -> dict:
+        """The position as formats.md has it; a missing temperature (NaN in `samples`) is null."""
         d: dict[str, Any] = {"id": self.id, "stage": self.stage}
         if self.plane is not None:
             d["plane"] = self.plane
@@ -65,7 +69,13 @@ class Position:
         d["nominal"] = dict(self.nominal)
         d["reference"] = dict(self.reference)
         d.update(self.extra)
-        d["samples"] = [[_num(v) for v in row] for row in self.samples.tolist()]
+        rows = self.samples.tolist()
+        ti = columns.index("temp_c") if columns and "temp_c" in columns else -1
+        if ti >= 0:
+            d["samples"] = [[None if k == ti and not math.isfinite(v) else _num(v) for k, v in enumerate(row)]
+                            for row in rows]
+        else:
+            d["samples"] = [[_num(v) for v in row] for row in rows]
         return d
 
 
@@ -115,69 +125,67 @@ class Session:
                              "operator": self.operator, "site": self.site,
                              "started_utc": self.started_utc, "columns": self.columns}
         d.update(self.extra)
-        d["positions"] = [p.to_json() for p in self.positions]
+        d["positions"] = [p.to_json(self.columns) for p in self.positions]
         return d
 
-    def dumps(self) -> str:
-        return json.dumps(self.to_json(), ensure_ascii=False, separators=(",", ":"))
-
-
-def atomic_write_text(path: str | os.PathLike, text: str) -> None:
-    """Write text so that a crash leaves the old file or the new one, whole."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; a session is an ordinary file
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError as e:
-            log.warning("cannot remove the temporary file %s: %s", tmp, e.strerror or e)
-        raise
-    try:  # make the rename itself durable
-        dfd = os.open(path.parent, os.O_RDONLY)
-        try:
-            os.fsync(dfd)
-        finally:
-            os.close(dfd)
-    except OSError:  # some file systems cannot sync a folder; the file itself is synced
-        log.debug("folder sync unsupported for %s", path, exc_info=True)
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+    def dumps(self, file: str = "<session>") -> str:
+        """Strict JSON text of the session (OutputError naming `file` at a NaN/Infinity)."""
+        return dumps_strict(self.to_json(), file, separators=(",", ":"))
 
 
 def write_session(session: Session, path: str | os.PathLike) -> None:
-    atomic_write_text(path, session.dumps())
+    """Write the whole session file atomically (OutputError naming the file on failure)."""
+    atomic_write_text(path, session.dumps(str(path)))
 
 
 class SessionWriter:
-    """Keeps a session file current: every put/remove rewrites it atomically."""
+    """Keeps a session file current: every put/remove rewrites it atomically.
 
-    def __init__(self, session: Session, path: str | os.PathLike) -> None:
+    A change is made in memory only once it is on disk: when the write fails (disk full,
+    permission, …) the session is left as it was and the OutputError goes to the caller,
+    so what the operator sees as captured is always what the file holds.
+    With `lock=True` the file is locked (SessionLock) for as long as this writer is open,
+    so a second workstation cannot open it and overwrite our captures.
+    """
+
+    def __init__(self, session: Session, path: str | os.PathLike, *, lock: bool = False) -> None:
         self.session = session
         self.path = Path(path)
-        write_session(session, self.path)
+        self.lock: SessionLock | None = SessionLock(self.path) if lock else None
+        try:
+            write_session(session, self.path)
+        except BaseException:
+            self.close()
+            raise
 
-    def put(self, pos: Position) -> None:
-        self.session.put(pos)
-        write_session(self.session, self.path)
+    def _change(self, fn: Callable[[], None]) -> None:
+        positions, extra = list(self.session.positions), copy.deepcopy(self.session.extra)
+        fn()
+        try:
+            write_session(self.session, self.path)
+        except BaseException:
+            self.session.positions, self.session.extra = positions, extra
+            raise
+
+    def put(self, pos: Position, superseded: dict | None = None) -> None:
+        """Add or replace a position; `superseded` (the replaced capture) is kept in `superseded`."""
+        def change() -> None:
+            if superseded is not None:
+                self.session.extra.setdefault("superseded", []).append(superseded)
+            self.session.put(pos)
+        self._change(change)
 
     def remove(self, pid: str) -> None:
-        self.session.remove(pid)
-        write_session(self.session, self.path)
+        self._change(lambda: self.session.remove(pid))
 
     def save(self) -> None:
         write_session(self.session, self.path)
+
+    def close(self) -> None:
+        """Release the lock (the file stays as last written)."""
+        if self.lock is not None:
+            self.lock.release()
+            self.lock = None
 
 
 # ---------------------------------------------------------------- reading / validation

@@ -428,6 +428,7 @@ class CapturePage(Page):
         ctl.stillChanged.connect(lambda _s: self.refresh_live())
         ctl.linkStateChanged.connect(lambda _s: self.refresh_live())
         ctl.captured.connect(self._on_captured)
+        ctl.captureFailed.connect(self.show_error)   # an auto-capture whose write failed, too
 
     # reading the controller ----------------------------------------------------
     def refresh_position(self) -> None:

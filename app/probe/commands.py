@@ -13,6 +13,7 @@ import time
 from types import FrameType
 
 from ..core.errors import InclicalError
+from ..core.fileio import OutputError
 from .frames import LinkState
 from .link import SerialLink
 from .recording import RecordingWriter
@@ -41,6 +42,71 @@ def _probe_of(args) -> dict:
             if v}
 
 
+#: What `record` writes at most: lines per second (a probe sends 10–50 frames/s) and, of
+#: those, rejected sentences per second. Beyond that (a flood of noise on the line) the
+#: sentences are counted, not recorded, and a "dropped" event says how many.
+RECORD_MAX_LINES_PER_S = 1000
+RECORD_MAX_REJECTED_PER_S = 100
+#: Lines waiting between the reader thread and the writer; beyond, dropped and counted.
+RECORD_QUEUE_MAX = 20_000
+#: Longest the writer works at a time before looking at the clock again (s).
+DRAIN_SLICE_S = 0.05
+
+
+class RateBudget:
+    """At most `per_second` items in any one-second slot of the clock; the rest are counted."""
+
+    def __init__(self, per_second: int) -> None:
+        self.per_second = per_second
+        self._slot = -1
+        self._used = 0
+        self.over = 0
+
+    def take(self, t: float) -> bool:
+        slot = int(t)
+        if slot != self._slot:
+            self._slot, self._used = slot, 0
+        if self._used >= self.per_second:
+            self.over += 1
+            return False
+        self._used += 1
+        return True
+
+
+class _RecordFeed:
+    """The reader thread's side of `record`: budgets, then a bounded queue to the writer."""
+
+    def __init__(self) -> None:
+        self.lines: queue.Queue = queue.Queue(maxsize=RECORD_QUEUE_MAX)
+        self.all_lines = RateBudget(RECORD_MAX_LINES_PER_S)
+        self.rejected = RateBudget(RECORD_MAX_REJECTED_PER_S)
+        self.queue_full = 0
+        self._reported = 0
+
+    def sentence(self, t: float, s: bytes, frame: object) -> None:
+        if frame is None and not self.rejected.take(t):
+            return
+        if not self.all_lines.take(t):
+            return
+        self.put((t, s))
+
+    def put(self, item: tuple[float, bytes | dict]) -> None:
+        try:
+            self.lines.put_nowait(item)
+        except queue.Full:
+            self.queue_full += 1
+
+    @property
+    def unrecorded(self) -> int:
+        return self.all_lines.over + self.rejected.over + self.queue_full
+
+    def new_unrecorded(self) -> int:
+        """Sentences left out since the last call (for a "dropped" event)."""
+        n = self.unrecorded - self._reported
+        self._reported += n
+        return n
+
+
 def cmd_record(args: argparse.Namespace) -> int:
     """Capture a live stream to a recording until --seconds elapse or Ctrl-C / SIGTERM."""
     seconds = args.seconds
@@ -49,55 +115,91 @@ def cmd_record(args: argparse.Namespace) -> int:
     out_dir = os.path.dirname(os.path.abspath(args.output))
     if not os.path.isdir(out_dir):
         raise UsageError(f"{args.output}: directory {out_dir} does not exist")
+    if os.path.lexists(args.output):
+        raise OutputError(args.output, "already exists and is kept; a recording never replaces a file — "
+                                       "choose another name")
     link = SerialLink(args.port, args.baud, stall_timeout=1.0)
     link.open()   # a missing port is the user's mistake: say so now (PortError, exit 2)
-    lines: queue.SimpleQueue = queue.SimpleQueue()
-    link.protocol.sentence_sink = lambda t, s, f: lines.put((t, s))
+    feed = _RecordFeed()
+    link.protocol.sentence_sink = feed.sentence
     trouble = {LinkState.DISCONNECTED, LinkState.STALLED}
     seen_trouble = [False]
 
     def on_state(state: LinkState, detail: str) -> None:
         if state in trouble or (seen_trouble[0] and state is LinkState.STREAMING):
             seen_trouble[0] = True
-            lines.put((time.monotonic(), {"event": "link", "state": state.value, "detail": detail}))
+            feed.put((time.monotonic(), {"event": "link", "state": state.value, "detail": detail}))
     link.add_state_listener(on_state)
     try:
-        writer = RecordingWriter(args.output, probe=_probe_of(args), extra={"port": args.port, "baud": args.baud})
+        writer = RecordingWriter(args.output, probe=_probe_of(args), extra={"port": args.port, "baud": args.baud},
+                                 autoflush=False)
     except InclicalError:
         link.stop()   # closes the port opened above
         raise
     deadline = math.inf if seconds is None else writer.t0 + seconds
     _sigterm_as_interrupt()
 
-    def drain() -> None:
+    last_note = [0.0]
+
+    def drain(until: float) -> None:
+        """Write queued lines (those before the deadline) until the queue is empty or `until`."""
+        n = 0
         while True:
             try:
-                t, item = lines.get_nowait()
+                t, item = feed.lines.get_nowait()
             except queue.Empty:
-                return
-            if t >= deadline:
-                continue
-            if isinstance(item, dict):
-                writer.write_event(writer.clock(t), item)
-            else:
-                writer.write_sentence(writer.clock(t), item)
+                break
+            if t < deadline:
+                if isinstance(item, dict):
+                    writer.write_event(writer.clock(t), item)
+                else:
+                    writer.write_sentence(writer.clock(t), item)
+            n += 1
+            if n % 256 == 0 and time.monotonic() >= until:
+                break
+        now = time.monotonic()
+        lost = feed.new_unrecorded() if now - last_note[0] >= 1.0 or until >= deadline else 0
+        if lost:
+            last_note[0] = now
+            writer.write_event(writer.clock(min(time.monotonic(), deadline)),
+                               {"event": "dropped", "sentences": lost,
+                                "reason": f"more than {RECORD_MAX_REJECTED_PER_S} rejected or "
+                                          f"{RECORD_MAX_LINES_PER_S} sentences per second, or the writer fell behind"})
+        writer.flush()
 
     interrupted = False
+    failure: OutputError | None = None
     try:
         link.start()
-        while time.monotonic() < deadline:
-            link.poll(timeout=min(0.05, max(0.0, deadline - time.monotonic())))
-            drain()
+        while (now := time.monotonic()) < deadline:
+            link.poll(timeout=min(0.05, max(0.0, deadline - now)))   # frames are not needed here: keep the queue empty
+            drain(min(deadline, time.monotonic() + DRAIN_SLICE_S))
     except KeyboardInterrupt:
         interrupted = True
+    except OutputError as e:
+        failure = e
     finally:
         link.stop()
-        drain()
-        writer.close()
+        try:
+            if failure is None:
+                deadline = min(deadline, time.monotonic())
+                drain(deadline + 0.5)   # what the reader queued before the stop, bounded
+            writer.close()
+        except OutputError as e:
+            failure = failure or e
+    if failure is not None:
+        raise OutputError(failure.file, f"{failure.problem}; the recording stops here "
+                                        f"({writer.sentences} sentences kept)")
     st = link.stats()
     rej = ", ".join(f"{k} {v}" for k, v in st["rejected"].items() if v) or "none"
+    extra = ""
+    if feed.unrecorded:
+        extra += (f"; not recorded: {feed.unrecorded} sentences (limits {RECORD_MAX_REJECTED_PER_S} rejected "
+                  f"and {RECORD_MAX_LINES_PER_S} in all per second; {feed.queue_full} behind the writer)")
+    if st["overflow"]:
+        extra += f"; {st['overflow']} frames dropped from the link's full queue"
     print(f"inclical record: {writer.sentences} sentences ({st['frames']} frames; rejected: {rej}; "
-          f"lost {st['lost']}; disconnects {st['disconnects']}) to {args.output}"
+          f"lost {st['lost']}; disconnects {st['disconnects']}) to {args.output}{extra}"
           + (" (interrupted)" if interrupted else ""), file=sys.stderr)
     return 0
 

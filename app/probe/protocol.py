@@ -277,8 +277,14 @@ class IncAsciiV1(Protocol):
             pieces = line.split(b"$")
             if pieces[0].strip():
                 self.counters.rejected["format"] += 1   # noise before any `$`
+            sink = self.sentence_sink
             for p in pieces[1:]:
-                self._reject_candidate(b"$" + p, t)
+                if p and p != b"\r":
+                    self._reject_candidate(b"$" + p, t)
+                    continue
+                self.counters.rejected["format"] += 1   # a lone `$` (a flood of them is cheap to count)
+                if sink:
+                    sink(t, b"$", None)
 
     def _reject_candidate(self, s: bytes, t: float) -> None:
         s = s.rstrip(b"\r")

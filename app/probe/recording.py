@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import IO, Any, NamedTuple
 
 from ..core.errors import SessionError, check_format
+from ..core.fileio import OutputError, describe_os_error, dumps_strict, fsync_folder
 from .frames import Frame, LinkState
 from .protocol import PROTOCOLS, IncAsciiV1, Protocol, make_protocol
 from .source import QueuedSource
@@ -100,11 +101,17 @@ class RecordingWriter:
     """Append-only writer. `t` passed to the writes is seconds since the recording started.
 
     Use `clock()` for that time from `time.monotonic()` stamps (Frame.t of a live link).
+    The file is created, never replaced: an existing `path` is refused (OutputError). It is
+    written in place rather than renamed at the end, so that a crash keeps everything up to
+    the last flush (the reader accepts a torn last line). With `autoflush` every line is
+    flushed; otherwise the owner calls `flush()` (once per batch). `close()` syncs it to disk.
+    A failed write (disk full, …) raises OutputError naming the file.
     """
 
     def __init__(self, path: str | os.PathLike, *, protocol: str = IncAsciiV1.name,
                  probe: dict | None = None, started_utc: str | None = None,
-                 t0_monotonic: float | None = None, extra: dict | None = None) -> None:
+                 t0_monotonic: float | None = None, extra: dict | None = None,
+                 autoflush: bool = True) -> None:
         self.path = os.fspath(path)
         self.t0 = time.monotonic() if t0_monotonic is None else t0_monotonic
         header = {"format": FORMAT, "version": VERSION, "protocol": protocol,
@@ -113,13 +120,17 @@ class RecordingWriter:
         self.header = header
         self.sentences = 0
         self.events = 0
+        self.autoflush = autoflush
         self._last_t = 0.0
         try:
-            self._f: IO[str] | None = open(self.path, "w", encoding="utf-8", newline="\n")
+            self._f: IO[str] | None = open(self.path, "x", encoding="utf-8", newline="\n")
+        except FileExistsError:
+            raise OutputError(self.path, "already exists and is kept; a recording never replaces a file — "
+                                         "choose another name") from None
         except OSError as e:
-            raise SessionError(self.path, "", f"cannot write the recording: {e.strerror or e}") from None
-        self._f.write(json.dumps(header, ensure_ascii=False) + "\n")
-        self._f.flush()
+            raise OutputError(self.path, f"cannot write the recording: {describe_os_error(e)}") from None
+        self._write(dumps_strict(header, self.path) + "\n")
+        self.flush()
 
     def clock(self, t_monotonic: float) -> float:
         """Recording time for a monotonic timestamp."""
@@ -130,30 +141,54 @@ class RecordingWriter:
         self._last_t = t
         return f"{t:.4f}"
 
+    def _write(self, line: str) -> None:
+        assert self._f is not None, "recording is closed"
+        try:
+            self._f.write(line)
+            if self.autoflush:
+                self._f.flush()
+        except OSError as e:
+            raise OutputError(self.path, f"cannot write the recording: {describe_os_error(e)}") from None
+
+    def flush(self) -> None:
+        if self._f is not None:
+            try:
+                self._f.flush()
+            except OSError as e:
+                raise OutputError(self.path, f"cannot write the recording: {describe_os_error(e)}") from None
+
     def write_sentence(self, t: float, sentence: bytes | str) -> None:
         """A sentence as received, without its line end (non-UTF-8 bytes become U+FFFD)."""
         s = sentence.decode("utf-8", "replace") if isinstance(sentence, bytes) else sentence
         s = s.rstrip("\r\n")
         if not s or s.startswith("#") or "\n" in s:
             raise ValueError("a recorded sentence must be one non-empty line not starting with '#'")
-        assert self._f is not None, "recording is closed"
-        self._f.write(f"{self._t(t)}\t{s}\n")
-        self._f.flush()
+        self._write(f"{self._t(t)}\t{s}\n")
         self.sentences += 1
 
     def write_event(self, t: float, event: dict) -> None:
         """An operator event: a JSON object with an "event" key."""
         if not isinstance(event, dict) or not isinstance(event.get("event"), str):
             raise ValueError('an event is a dict with a string "event" key')
-        assert self._f is not None, "recording is closed"
-        self._f.write(f"{self._t(t)}\t#{json.dumps(event, ensure_ascii=False)}\n")
-        self._f.flush()
+        self._write(f"{self._t(t)}\t#{dumps_strict(event, self.path)}\n")
         self.events += 1
 
     def close(self) -> None:
-        if self._f is not None:
-            self._f.close()
-            self._f = None
+        """Flush, sync and close (idempotent); OutputError if the last lines cannot be written."""
+        f, self._f = self._f, None
+        if f is None:
+            return
+        try:
+            f.flush()
+            os.fsync(f.fileno())
+        except OSError as e:
+            raise OutputError(self.path, f"cannot write the recording: {describe_os_error(e)}") from None
+        finally:
+            try:
+                f.close()
+            except OSError:
+                pass
+        fsync_folder(os.path.dirname(os.path.abspath(self.path)))
 
     def __enter__(self) -> RecordingWriter:
         return self

@@ -17,6 +17,7 @@ from PySide6.QtCore import QMarginsF, QPointF, QRectF, QSizeF, Qt, QUrl
 from PySide6.QtGui import QColor, QFont, QImage, QPageLayout, QPageSize, QPainter, QPdfWriter, QTextDocument
 
 from app.core.errors import InclicalError
+from app.core.fileio import StagedFile, check_pdf, pause_point
 from app.core.lab import load_lab_settings, recalibration_due
 
 from . import desk_sections, figures, iso, sections
@@ -42,52 +43,61 @@ def write_certificate(calibration: dict, path: str | Path, lang: str = "en", iss
     `issue` is its approval state: the default, a draft, has no number and "DRAFT — not
     approved" on every page; a final one (from `inclical review --approve`) its number.
 
-    Raises InclicalError for an unknown language or a path that cannot be written, so the
-    CLI exits 2 with one line instead of Qt silently producing nothing.
+    The PDF is rendered to a temporary sibling, checked to be a whole PDF and only then
+    renamed to `path` (app.core.fileio): a full disk or a signal leaves the previous file, or
+    none, never a cut-short certificate. Raises InclicalError (OutputError for the file) so
+    the CLI exits 2 with one line.
+    """
+    staged = stage_certificate(calibration, path, lang, issue, attachments)
+    try:
+        staged.commit()
+    finally:
+        staged.discard()
+
+
+def stage_certificate(calibration: dict, path: str | Path, lang: str = "en", issue: Issue = DRAFT,
+                      attachments: dict[str, bytes] | None = None) -> StagedFile:
+    """Render and check the certificate into a temporary sibling of `path`; the caller commits.
+
+    For callers that must order several renames (the export: the calibration, then its certificate).
     """
     s = strings_for(lang)
     if not isinstance(calibration, dict):
         raise InclicalError("certificate: the calibration is not a JSON object")
-    out = Path(path)
-    existed = out.exists()
-    _check_writable(out)
+    staged = StagedFile(path, check=check_pdf, make_folder=False)
     try:
-        ensure_gui_app()
-        lab = load_lab_settings().to_json()
-        files = attachments if attachments is not None else default_attachments(calibration, out)
-        doc = build_document(calibration, s, issue, lab, list(files))
-        writer = QPdfWriter(str(out))
-        writer.setResolution(RESOLUTION_DPI)
-        writer.setPageLayout(QPageLayout(QPageSize(QPageSize.PageSizeId.A4), QPageLayout.Orientation.Portrait,
-                                         MARGINS_MM, QPageLayout.Unit.Millimeter))
-        number = issue.number or s["draft_mark"]
-        writer.setTitle(f'{s["title"]} {number}')
-        writer.setCreator(_software(calibration))
-        footer = f'{s["cert_no"]} {issue.number or s["draft_number"]} · {_software(calibration)}'
-        mark = s["not_accepted"] if get(calibration, "accepted") is not True else s["draft_mark"] if issue.draft else ""
-        _paint(doc, writer, footer, mark, s, str(out))
-        del writer  # closes the file
-        if out.stat().st_size == 0:
-            raise InclicalError(f"{out}: the certificate could not be written")
-        attach(out, files)
+        files = attachments if attachments is not None else default_attachments(calibration, staged.path)
+        render_certificate(calibration, staged.tmp, s, issue, files, str(staged.path))
+        pause_point(staged.path, "rendered")
+        staged.sync()
+        staged.verify()
     except BaseException:
-        if not existed:  # leave no half-written certificate that looks issued
-            out.unlink(missing_ok=True)
+        staged.discard()
         raise
+    return staged
 
 
-def _check_writable(out: Path) -> None:
-    """Fail early with the path named: QPdfWriter only warns on stderr when it cannot open."""
-    if out.is_dir():
-        raise InclicalError(f"{out}: is a directory, not a certificate file name")
-    parent = out.parent if str(out.parent) else Path(".")
-    if not parent.is_dir():
-        raise InclicalError(f"{out}: the folder {parent} does not exist")
-    try:
-        with open(out, "ab"):
-            pass
-    except OSError as e:
-        raise InclicalError(f"{out}: cannot write the certificate ({e.strerror or e})") from None
+def render_certificate(calibration: dict, out: Path, s: dict[str, str], issue: Issue = DRAFT,
+                       files: dict[str, bytes] | None = None, where: str | None = None) -> None:
+    """Paint the certificate into the PDF file `out` and embed `files` (no checks, no rename:
+    see write_certificate). `where` names the file in messages (the final name, not the
+    temporary one)."""
+    ensure_gui_app()
+    files = files or {}
+    lab = load_lab_settings().to_json()
+    doc = build_document(calibration, s, issue, lab, list(files))
+    writer = QPdfWriter(str(out))
+    writer.setResolution(RESOLUTION_DPI)
+    writer.setPageLayout(QPageLayout(QPageSize(QPageSize.PageSizeId.A4), QPageLayout.Orientation.Portrait,
+                                     MARGINS_MM, QPageLayout.Unit.Millimeter))
+    number = issue.number or s["draft_mark"]
+    writer.setTitle(f'{s["title"]} {number}')
+    writer.setCreator(_software(calibration))
+    footer = f'{s["cert_no"]} {issue.number or s["draft_number"]} · {_software(calibration)}'
+    mark = s["not_accepted"] if get(calibration, "accepted") is not True else s["draft_mark"] if issue.draft else ""
+    _paint(doc, writer, footer, mark, s, where or str(out))
+    del writer  # closes the file
+    attach(out, files)
 
 
 def default_attachments(cal: dict, out: Path) -> dict[str, bytes]:

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from ..core.errors import SessionError
+from ..core.fileio import OutputError
 from ..core.plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY, PlannedPosition, full_plan, reference_azimuth
 from ..core.session import COLUMNS, Position, Session, SessionWriter, read_session
 from ..probe.stability import PositionCheck
@@ -35,6 +36,27 @@ T_COLUMN = COLUMNS.index("t_s")
 
 class CaptureRefused(Exception):
     """Capture is not possible now; the message says why (translated)."""
+
+
+class CaptureNotSaved(CaptureRefused):
+    """The session file could not be written: the capture is not counted (message translated)."""
+
+
+def refuse_existing_session(path: Path) -> None:
+    """A new session never replaces a file: ours with captures, ours unreadable, or not ours."""
+    if not path.exists():
+        return
+    if path.is_dir():
+        raise SessionError(str(path), "", translate("Workflow", "is a folder; choose a file name"))
+    try:
+        old = read_session(path)
+    except SessionError as e:
+        raise SessionError(str(path), "", translate(
+            "Workflow", "exists and is not a session this program can resume ({0}); it is kept as it is — "
+            "choose another file name").format(e.problem)) from None
+    if old.positions:
+        raise SessionError(str(path), "", translate("Workflow", "already holds {0} captured positions; open it to resume "
+                                                                "or choose another file").format(len(old.positions)))
 
 
 def utc_now() -> _dt.datetime:
@@ -74,14 +96,7 @@ class CaptureSession:
         if problems:
             raise SessionError(str(path), "", " ".join(problems))
         path = Path(path)
-        if path.exists():
-            try:
-                old = read_session(path)
-            except SessionError:
-                old = None
-            if old is not None and old.positions:
-                raise SessionError(str(path), "", translate("Workflow", "already holds {0} captured positions; open it to resume "
-                                                                        "or choose another file").format(len(old.positions)))
+        refuse_existing_session(path)
         session = Session(probe={"model": details.probe_model.strip(), "serial": details.probe_serial.strip()},
                           operator=details.operator.strip(), site=details.site(),
                           started_utc=started_utc or iso_utc(utc_now()),
@@ -91,6 +106,12 @@ class CaptureSession:
         self._use(session, path, details)
         log.info("new session %s", path)
 
+    def close(self) -> None:
+        """Let go of the session file (its lock); the file stays as last written."""
+        if self._writer is not None:
+            self._writer.close()
+            self._writer = None
+
     def open(self, path: str | os.PathLike) -> None:
         """Reopen a session file; the place is its first missing position."""
         session = read_session(path)
@@ -98,11 +119,15 @@ class CaptureSession:
         log.info("resumed %s: %d of %d positions", path, self.captured_count(), len(self.plan))
 
     def _use(self, session: Session, path: Path, details: SessionDetails) -> None:
+        if self.path is not None and os.path.abspath(self.path) == os.path.abspath(path):
+            self.close()   # reopening our own file: our lock must not refuse us
+        writer = SessionWriter(session, path, lock=True)   # SessionLocked if another workstation has it
+        self.close()
+        self._writer = writer
         self.details = details
         self.plan = full_plan(verification=details.verification, stage1_limb_deg=details.stage1_limb_deg)
         self.session = session
         self.path = path
-        self._writer = SessionWriter(session, path)
         self.suspects = {}
         self._redo_queue = []
         self.quadrant_zenith = None
@@ -209,10 +234,14 @@ class CaptureSession:
         old = self.session.position(p.id)
         if old is not None:
             extra["redo_count"] = int(old.extra.get("redo_count", 0)) + 1
-            self.session.extra.setdefault("superseded", []).append(old.to_json())
         pos = Position(id=p.id, stage=p.stage, nominal=p.nominal, reference=ref, samples=np.array(samples, float),
                        plane=p.plane, step=p.step, extra=extra)
-        self._writer.put(pos)           # the file is current before anything else happens
+        try:   # on disk first; the session in memory changes only when the file did
+            self._writer.put(pos, superseded=None if old is None else old.to_json(self.session.columns))
+        except OutputError as e:
+            log.error("capture of %s not saved: %s", p.id, e)
+            raise CaptureNotSaved(translate("Workflow", "{0} was NOT captured: the session file could not be "
+                                                        "written ({1}).").format(p.id, str(e))) from e
         self.revision += 1
         self.suspects.pop(p.id, None)
         log.info("captured %s (%d frames) into %s", p.id, len(pos.samples), self.path)

@@ -30,7 +30,7 @@ from ..core.session import Position, Session
 from ..export import Solved, export, solve_file
 from ..probe.frames import Frame, LinkState
 from ..probe.stability import PositionCheck, position_check
-from .capture import T_COLUMN, CaptureRefused, CaptureSession, parse_utc, utc_now
+from .capture import T_COLUMN, CaptureNotSaved, CaptureRefused, CaptureSession, parse_utc, utc_now
 from .details import SessionDetails
 from .geomag import SiteField, site_field
 from .jobs import JobRunner
@@ -69,6 +69,7 @@ class WorkflowController(QObject):
     stepChanged = Signal(str)
     positionChanged = Signal(str)
     captured = Signal(str)
+    captureFailed = Signal(str)   # a capture whose session write failed (not counted), the message
     sessionChanged = Signal()
     stillChanged = Signal(bool)
     linkStateChanged = Signal(str)
@@ -264,7 +265,10 @@ class WorkflowController(QObject):
             self.stillChanged.emit(self.detector.still)
         if self.auto_capture and self.detector.moved_since_capture and self.can_capture() \
                 and self.check is not None and self.check.ok:
-            self.capture(auto=True)
+            try:
+                self.capture(auto=True)
+            except CaptureNotSaved:   # already shown (captureFailed); do not retry every frame
+                self.auto_capture = False
 
     # ---------------------------------------------------------------- session
     def lookup_field(self, latitude_deg: float, longitude_deg: float, date: str) -> SiteField | None:
@@ -381,6 +385,10 @@ class WorkflowController(QObject):
         try:
             pos = self.positions.capture(samples, check, override_reason, reference=reference, auto=auto,
                                          replayed=replayed)
+        except CaptureNotSaved as e:   # shown to the operator; the position stays missing
+            self.logMessage.emit(str(e))
+            self.captureFailed.emit(str(e))
+            raise
         except CaptureRefused as e:
             self.check = check
             raise CaptureRefused(self.check_warning() + " " + str(e)) from None
@@ -532,3 +540,8 @@ class WorkflowController(QObject):
         for at most `wait_s`), the timer, the source."""
         self.jobs.shutdown(wait_s)
         self.detach_source()
+        self.close_session()
+
+    def close_session(self) -> None:
+        """Let go of the session file (its lock) — the file stays as last written."""
+        self.positions.close()

@@ -49,6 +49,7 @@ class LinkMonitor(QObject):
         self.counters = ProtocolCounters()   # what this consumer saw: sequence gaps
         self._seq = SequenceTracker()
         self._rejected: dict[str, int] = {}
+        self._overflow = 0
         self._last_stats_t = 0.0
         self._timer = QTimer(self)
         self._timer.setInterval(drain_ms)
@@ -119,12 +120,18 @@ class LinkMonitor(QObject):
             return
         self._last_stats_t = now
         try:
-            rej = dict(stats().get("rejected", {}))
+            st = stats()
+            rej = dict(st.get("rejected", {}))
+            overflow = int(st.get("overflow", 0))
         except Exception:  # a link without counters still streams; say so once in the log file
             log.exception("the link's counters could not be read")
             return
         new = {k: v - self._rejected.get(k, 0) for k, v in rej.items() if v > self._rejected.get(k, 0)}
         self._rejected = rej
+        if overflow > self._overflow:   # the link's bounded queue dropped its oldest frames
+            self.logMessage.emit(QCoreApplication.translate(
+                "Workflow", "{0} frame(s) dropped: the program fell behind the probe.").format(overflow - self._overflow))
+            self._overflow = overflow
         if new:
             detail = ", ".join(f"{k} {v}" for k, v in sorted(new.items()))
             self.logMessage.emit(QCoreApplication.translate("Workflow", "{0} sentence(s) rejected ({1}).")

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from ..core.errors import SessionError
+from ..core.fileio import OutputError, describe_os_error, refuse_existing
 from ..export import export
 from ..probe.frames import Frame, LinkState
 from ..probe.recording import RecordedEvent, Recording, read_recording, replay_items
@@ -66,8 +67,6 @@ def replay_to_session(rec: Recording, session_path: Path, controller: WorkflowCo
     details = _details(rec, verification=not auto)
     c.attach_source(_ReplayLink(), timer=False)
     c.connection_done()
-    if session_path.exists():
-        session_path.unlink()  # the replay's own output: made afresh each run
     c.new_session(details, session_path, started_utc=rec.header.get("started_utc") or None, t_offset=0.0)
     c.auto_capture = auto
     batch: list[Frame] = []
@@ -130,7 +129,12 @@ def cmd_replay(args: argparse.Namespace) -> int:
     _app: Any = ensure_gui_app()
     rec = read_recording(args.recording)
     out = Path(args.output)
-    out.mkdir(parents=True, exist_ok=True)
+    refuse_existing([out / "session.json", out / "calibration.json", out / "certificate.pdf"],
+                    "replay writes a new session and calibration: give it a new or empty folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise OutputError(out, f"cannot create the output folder: {describe_os_error(e)}") from None
     c = WorkflowController(lang=getattr(args, "lang", "en") or "en")
     try:
         c, where = replay_to_session(rec, out / "session.json", c)

@@ -826,6 +826,18 @@ Calibration workstation for inclinometer probes (hybrid method).</translation>
         <translation>New session {0}.</translation>
     </message>
     <message>
+        <source>{0} frame(s) dropped: the program fell behind the probe.</source>
+        <translation>{0} frame(s) dropped: the program fell behind the probe.</translation>
+    </message>
+    <message>
+        <source>is a folder; choose a file name</source>
+        <translation>is a folder; choose a file name</translation>
+    </message>
+    <message>
+        <source>exists and is not a session this program can resume ({0}); it is kept as it is — choose another file name</source>
+        <translation>exists and is not a session this program can resume ({0}); it is kept as it is — choose another file name</translation>
+    </message>
+    <message>
         <source>Resumed {0}: {1} of {2} positions captured.</source>
         <translation>Resumed {0}: {1} of {2} positions captured.</translation>
     </message>
@@ -864,6 +876,10 @@ Calibration workstation for inclinometer probes (hybrid method).</translation>
     <message>
         <source>Capture refused; override with a reason.</source>
         <translation>Capture refused; override with a reason.</translation>
+    </message>
+    <message>
+        <source>{0} was NOT captured: the session file could not be written ({1}).</source>
+        <translation>{0} was NOT captured: the session file could not be written ({1}).</translation>
     </message>
     <message>
         <source>Captured {0} ({1} frames).</source>

@@ -826,6 +826,18 @@ Calibration workstation for inclinometer probes (hybrid method).</source>
         <translation>Новый сеанс {0}.</translation>
     </message>
     <message>
+        <source>{0} frame(s) dropped: the program fell behind the probe.</source>
+        <translation>{0} кадр(ов) потеряно: программа не успевала за зондом.</translation>
+    </message>
+    <message>
+        <source>is a folder; choose a file name</source>
+        <translation>это папка; укажите имя файла</translation>
+    </message>
+    <message>
+        <source>exists and is not a session this program can resume ({0}); it is kept as it is — choose another file name</source>
+        <translation>файл существует, но это не сеанс, который программа может продолжить ({0}); он оставлен как есть — выберите другое имя файла</translation>
+    </message>
+    <message>
         <source>Resumed {0}: {1} of {2} positions captured.</source>
         <translation>Продолжен {0}: записано {1} из {2} положений.</translation>
     </message>
@@ -864,6 +876,10 @@ Calibration workstation for inclinometer probes (hybrid method).</source>
     <message>
         <source>Capture refused; override with a reason.</source>
         <translation>Запись отклонена; можно записать с указанием причины.</translation>
+    </message>
+    <message>
+        <source>{0} was NOT captured: the session file could not be written ({1}).</source>
+        <translation>{0} НЕ записано: файл сеанса не удалось записать ({1}).</translation>
     </message>
     <message>
         <source>Captured {0} ({1} frames).</source>

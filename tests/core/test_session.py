@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from app.core.errors import SessionError
+from app.core.fileio import OutputError
 from app.core.session import Position, Session, SessionWriter, read_session, write_session
 from app.core.simulate import simulate_session
 from app.core.solver.data import prepare
@@ -128,10 +129,11 @@ def test_writer_rewrites_after_every_put_and_failed_write_keeps_old_file(tmp_pat
     def boom(*a, **k):
         raise OSError(28, "No space left on device")
     monkeypatch.setattr(os, "replace", boom)
-    with pytest.raises(OSError):
+    with pytest.raises(OutputError, match=r"live\.session\.json: .*the disk is full"):
         w.put(s.positions[5])
     monkeypatch.undo()
     assert len(read_session(path).positions) == 5          # the old file is whole
+    assert [p.id for p in w.session.positions] == [p.id for p in s.positions[:5]]   # and memory agrees
     assert not [f for f in os.listdir(tmp_path) if f.endswith(".tmp")]
 
 

@@ -89,6 +89,10 @@ def test_resume_opens_at_the_first_missing_position(gui, tmp_path, qtbot):
     from app.gui.main_window import MainWindow
     win2 = MainWindow(other, source_factory=lambda k, p, b: (gui.src, gui.operator), work_dir=str(tmp_path))
     qtbot.addWidget(win2)
+    win2.details_page.resume(str(path))           # still open in the first window: refused, named
+    assert win2.stack.currentWidget() is not win2.capture_page
+    assert "is open on another workstation" in win2.details_page.message.text()
+    gui.ctl.close_session()                       # the first window lets go of it
     win2.details_page.resume(str(path))
     assert win2.stack.currentWidget() is win2.capture_page
     assert other.current.id == "A0-3" and "A0-3" in win2.capture_page.title.text()

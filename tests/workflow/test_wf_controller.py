@@ -115,6 +115,7 @@ def test_killed_application_resumes_at_the_first_missing_position(bench, qapp):
         c.capture()
     c.goto("A0-5")              # the operator had wandered on, then the program died
     path = c.session_path
+    c.close_session()           # (dying lets go of the session's lock; tests/workflow/test_fault_sessions.py kills one)
     again = WorkflowController()
     again.open_session(path)
     assert again.step == Step.CAPTURE and again.current.id == "A0-3"
