@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from app.core.errors import SessionError
+from app.core.filelock import SessionLocked
 from app.core.session import read_session
 from app.probe.stability import PositionCheck
 from app.workflow.capture import CaptureRefused, CaptureSession
@@ -92,6 +93,9 @@ def test_new_refuses_a_file_that_holds_captures_and_open_resumes_it(tmp_path):
     with pytest.raises(SessionError, match="open it to resume"):
         CaptureSession().new(_details(), tmp_path / "a.json")
     again = CaptureSession()
+    with pytest.raises(SessionLocked):        # still open in `s`
+        again.open(tmp_path / "a.json")
+    s.close()
     again.open(tmp_path / "a.json")
     assert again.current.id == again.plan[1].id and again.details.probe_serial == "0001"
 
