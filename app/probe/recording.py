@@ -26,6 +26,8 @@ from .source import QueuedSource
 
 FORMAT = "inclical.recording"
 VERSION = 1
+#: Longest line a reader takes (header, sentence or event); anything longer is refused.
+MAX_LINE_BYTES = 64 * 1024
 
 
 @dataclass(frozen=True)
@@ -277,7 +279,13 @@ def read_recording(path: str | os.PathLike) -> Recording:
         except OSError as e:
             raise SessionError(file, "", f"cannot read: {e.strerror or e}") from None
         with f:
-            yield from f
+            n = 0
+            while raw := f.readline(MAX_LINE_BYTES + 1):   # never more than one bounded line in memory
+                n += 1
+                if len(raw) > MAX_LINE_BYTES and not raw.endswith(b"\n"):
+                    raise SessionError(file, f"line {n}", f"longer than {MAX_LINE_BYTES} bytes (a sentence is "
+                                                          "under 100): not a recording line")
+                yield raw
     return _open(file, next(lines(), b""), lines)
 
 

@@ -88,7 +88,7 @@ def test_a_dollar_flood_is_counted_not_recorded_and_seconds_hold(tmp_path, dolla
     assert elapsed - startup < seconds + 1.0, (elapsed, startup)
     assert dollar_flood.sent > 1_000_000    # the line really was flooded
     rec = read_recording(out)
-    assert rec.duration <= seconds
+    assert max(r.t for r in rec.records()) <= seconds
     size = out.stat().st_size
     # what it may hold: the lines allowed per second, ~25 bytes each, and a note per second
     assert size < (seconds + 1) * RECORD_MAX_LINES_PER_S * 25, size
@@ -111,10 +111,30 @@ def test_a_disk_that_fills_while_recording_stops_with_a_message_and_a_readable_f
     assert str(out) in line and "disk is full" in line and "the recording stops here" in line
     assert "Traceback" not in r.stderr
     rec = read_recording(out)              # what was written is a valid recording (torn last line allowed)
-    assert len(rec.sentences()) > 0
+    assert len(list(rec.sentences())) > 0
 
 
 def test_rate_budget_counts_what_it_turns_away():
     b = RateBudget(3)
     took = [b.take(10.0 + i * 0.1) for i in range(5)] + [b.take(11.0)]
     assert took == [True, True, True, False, False, True] and b.over == 2
+
+
+def test_an_endless_line_in_a_recording_is_refused_by_line_without_loading_it(tmp_path):
+    import tracemalloc
+
+    from app.core.errors import SessionError
+    from app.probe.recording import MAX_LINE_BYTES
+
+    p = tmp_path / "long.inclrec"
+    header = b'{"format": "inclical.recording", "version": 1, "protocol": "INC ASCII v1"}\n'
+    p.write_bytes(header + b"0.1\t$INC,1,1,2,3,4,5,6,20.0*00\n0.2\t" + b"$" * 8_000_000)
+    tracemalloc.start()
+    try:
+        with pytest.raises(SessionError, match=rf"line 3: longer than {MAX_LINE_BYTES} bytes"):
+            for _ in read_recording(p).records():
+                pass
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < 1_000_000, peak    # one bounded line at a time, not the 8 MB one
