@@ -13,6 +13,7 @@ made of), not the wall clock of the solve.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import logging
 import os
@@ -143,6 +144,9 @@ def check_replaceable(outdir: Path, session_sha256: str, replace: bool = False) 
     """
     cal, cert = outdir / CALIBRATION_FILE, outdir / CERTIFICATE_FILE
     hint = "choose another output folder"
+    ses = outdir / "session.json"   # the registry keeps the solved session there (app.registry.folder)
+    if os.path.lexists(ses) and not replace and _sha256_of(ses) != session_sha256:
+        raise OutputError(ses, f"holds another session; it is kept — {hint}, or give --replace")
     if os.path.lexists(cal):
         try:
             old = json.loads(cal.read_bytes()) if cal.stat().st_size <= MAX_CALIBRATION_BYTES else None
@@ -155,6 +159,17 @@ def check_replaceable(outdir: Path, session_sha256: str, replace: bool = False) 
                                    f"{hint}, or give --replace")
     elif os.path.lexists(cert) and not replace:
         raise OutputError(cert, f"a certificate without its calibration.json; it is kept — {hint}, or give --replace")
+
+
+def _sha256_of(path: Path) -> str:
+    h = hashlib.sha256()
+    try:
+        with open(path, "rb") as f:
+            for chunk in iter(lambda: f.read(1 << 20), b""):
+                h.update(chunk)
+    except OSError:
+        return ""
+    return h.hexdigest()
 
 
 def write_outputs(doc: dict, outdir: Path, lang: str = "en", session_file: str | None = None) -> int:

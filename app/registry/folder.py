@@ -15,7 +15,7 @@ import os
 from pathlib import Path
 
 from app.core.errors import SessionError
-from app.core.session import atomic_write_text
+from app.core.fileio import atomic_write_bytes, atomic_write_text
 
 from .errors import TamperedError
 from .records import Registration, sha256_bytes, utc_now
@@ -68,12 +68,7 @@ class CalibrationFolder:
         data = src.read_bytes()
         if dst.exists() and dst.read_bytes() != data:
             log.warning("%s: replaced by the session this folder was solved from (%s)", dst, src)
-        tmp = dst.with_name(f".{dst.name}.tmp")
-        with open(tmp, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, dst)
+        atomic_write_bytes(dst, data)
 
     def registration(self) -> Registration:
         cal = self.read_bytes(CALIBRATION)

@@ -138,6 +138,17 @@ def test_solve_keeps_another_sessions_calibration_unless_told_to_replace_it(sess
     assert json.loads((out / "calibration.json").read_text())["session_sha256"] != json.loads(cal)["session_sha256"]
 
 
+def test_solve_keeps_a_users_session_json_in_the_output_folder(sessions, tmp_path):
+    s1, s2, _ = sessions
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "session.json").write_bytes(s2.read_bytes())   # the user keeps another session there
+    r = run("solve", s1, "-o", out)
+    assert r.returncode == 2 and "session.json: holds another session; it is kept" in r.stderr
+    assert (out / "session.json").read_bytes() == s2.read_bytes()
+    assert sorted(os.listdir(out)) == ["session.json"]
+
+
 def test_solve_never_replaces_a_calibration_json_that_is_not_ours(sessions, tmp_path):
     s1, _, _ = sessions
     out = tmp_path / "out"

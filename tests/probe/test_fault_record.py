@@ -138,3 +138,24 @@ def test_an_endless_line_in_a_recording_is_refused_by_line_without_loading_it(tm
     finally:
         tracemalloc.stop()
     assert peak < 1_000_000, peak    # one bounded line at a time, not the 8 MB one
+
+
+def test_sigterm_while_recording_leaves_a_whole_recording(tmp_path):
+    import signal
+
+    flood = Flood(IncAsciiV1().encode(7, (1, 2, 3, 4, 5, 6), 20.0) * 500)
+    out = tmp_path / "r.inclrec"
+    try:
+        p = subprocess.Popen([sys.executable, "-m", "app.cli", "record", "--port", flood.url, "-o", str(out)],
+                             cwd=ROOT, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 60
+        while (not out.exists() or out.stat().st_size < 20_000) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=30)
+    finally:
+        flood.stop()
+    assert p.returncode == 0 and "(interrupted)" in err, err
+    data = out.read_bytes()
+    assert data.endswith(b"\n")                   # whole lines only: the last batch was flushed, not torn
+    assert len(list(read_recording(out).sentences())) > 100
