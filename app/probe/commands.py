@@ -187,6 +187,7 @@ def cmd_record(args: argparse.Namespace) -> int:
             writer.close()
         except OutputError as e:
             failure = failure or e
+    took = time.monotonic() - writer.t0   # from the recording's start to its file closed
     if failure is not None:
         raise OutputError(failure.file, f"{failure.problem}; the recording stops here "
                                         f"({writer.sentences} sentences kept)")
@@ -199,7 +200,7 @@ def cmd_record(args: argparse.Namespace) -> int:
     if st["overflow"]:
         extra += f"; {st['overflow']} frames dropped from the link's full queue"
     print(f"inclical record: {writer.sentences} sentences ({st['frames']} frames; rejected: {rej}; "
-          f"lost {st['lost']}; disconnects {st['disconnects']}) to {args.output}{extra}"
+          f"lost {st['lost']}; disconnects {st['disconnects']}) to {args.output} in {took:.2f} s{extra}"
           + (" (interrupted)" if interrupted else ""), file=sys.stderr)
     return 0
 

@@ -27,6 +27,11 @@ from .source import QueuedSource
 log = logging.getLogger(__name__)
 
 
+#: Bytes parsed per read: a flood on a fast socket or pty is taken in slices, so a stop (or a
+#: deadline) waits for one slice, never for megabytes (115200 baud brings 11.5 kB a second).
+READ_CHUNK_MAX = 4096
+
+
 class PortError(InclicalError):
     """A port that cannot be opened (does not exist, busy, bad URL): one line, names the port."""
 
@@ -167,7 +172,7 @@ class SerialLink(QueuedSource):
             if data:
                 n = ser.in_waiting  # type: ignore[attr-defined]  # every port serial_for_url opens has it
                 if n:
-                    data += ser.read(n)
+                    data += ser.read(min(n, READ_CHUNK_MAX))
                 now = time.monotonic()
                 frames = proto.feed(data, now)
                 if frames:

@@ -17,7 +17,7 @@ from PySide6.QtCore import QMarginsF, QPointF, QRectF, QSizeF, Qt, QUrl
 from PySide6.QtGui import QColor, QFont, QImage, QPageLayout, QPageSize, QPainter, QPdfWriter, QTextDocument
 
 from app.core.errors import InclicalError
-from app.core.fileio import StagedFile, check_pdf, pause_point
+from app.core.fileio import OutputError, StagedFile, check_pdf, describe_os_error, pause_point
 from app.core.lab import load_lab_settings, recalibration_due
 
 from . import desk_sections, figures, iso, sections
@@ -95,9 +95,16 @@ def render_certificate(calibration: dict, out: Path, s: dict[str, str], issue: I
     writer.setCreator(_software(calibration))
     footer = f'{s["cert_no"]} {issue.number or s["draft_number"]} · {_software(calibration)}'
     mark = s["not_accepted"] if get(calibration, "accepted") is not True else s["draft_mark"] if issue.draft else ""
-    _paint(doc, writer, footer, mark, s, where or str(out))
+    name = where or str(out)
+    _paint(doc, writer, footer, mark, s, name)
     del writer  # closes the file
-    attach(out, files)
+    try:
+        check_pdf(out)   # Qt reports no failed write: a cut-short PDF stops here, before pypdf reads it
+        attach(out, files)
+    except OutputError as e:
+        raise OutputError(name, e.problem) from None
+    except OSError as e:
+        raise OutputError(name, f"cannot write: {describe_os_error(e)}") from None
 
 
 def default_attachments(cal: dict, out: Path) -> dict[str, bytes]:

@@ -3,6 +3,7 @@ file, a flood of `$` on the line, a disk that fills while recording."""
 
 from __future__ import annotations
 
+import re
 import socket
 import subprocess
 import sys
@@ -78,14 +79,13 @@ def test_record_onto_an_existing_file_refuses_and_keeps_it(tmp_path):
 
 
 def test_a_dollar_flood_is_counted_not_recorded_and_seconds_hold(tmp_path, dollar_flood):
-    quiet, t_quiet = record("--port", "loop://", "-o", tmp_path / "quiet.inclrec", "--seconds", "0.2")
-    assert quiet.returncode == 0, quiet.stderr
-    startup = t_quiet - 0.2                 # interpreter, imports, port: the same for both runs
     seconds = 4.0
     out = tmp_path / "flood.inclrec"
-    r, elapsed = record("--port", dollar_flood.url, "-o", out, "--seconds", seconds)
-    assert r.returncode == 0, r.stderr
-    assert elapsed - startup < seconds + 1.0, (elapsed, startup)
+    r, _ = record("--port", dollar_flood.url, "-o", out, "--seconds", seconds)
+    err = r.stderr
+    assert r.returncode == 0, err
+    took = float(re.search(r" in ([0-9.]+) s", err).group(1))   # start of the recording to its file closed
+    assert seconds <= took < seconds + 1.0, err
     assert dollar_flood.sent > 1_000_000    # the line really was flooded
     rec = read_recording(out)
     assert max(r.t for r in rec.records()) <= seconds
@@ -94,7 +94,7 @@ def test_a_dollar_flood_is_counted_not_recorded_and_seconds_hold(tmp_path, dolla
     assert size < (seconds + 1) * RECORD_MAX_LINES_PER_S * 25, size
     dropped = [e for e in rec.events() if e.kind == "dropped"]
     assert dropped and sum(e.data["sentences"] for e in dropped) > 10_000
-    assert "not recorded:" in r.stderr
+    assert "not recorded:" in err
 
 
 def test_a_disk_that_fills_while_recording_stops_with_a_message_and_a_readable_file(small_disk):
