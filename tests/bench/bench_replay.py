@@ -1,8 +1,12 @@
 """Whole-replay memory: `replay_to_session` (reader, parser, stability detector, controller,
 session file) on recordings of the same 48 positions held a short and a long time, as a table.
 
-    python tests/bench/bench_replay.py            # holds of 3 and 24 s
-    python tests/bench/bench_replay.py --quick    # holds of 3 and 9 s
+    python tests/bench/bench_replay.py            # holds of 3 and 24 s (about 3 min)
+
+Measured 2026-12-14 on the 2-core CI machine under load: peak 3.03 MB for a 0.5 MB
+recording, 2.78 MB for a 1.8 MB one (48 positions, 0.13 MB of captured frames each time):
+the peak does not follow the file. Smaller differences between the two files drown in the
+~0.1 MB run-to-run spread of the peak, so there is no quicker variant.
 
 Target (issue 12 point 5): the peak memory of a replay (tracemalloc) depends on what is
 captured (48 positions' frames, the plot ring, the plan), not on the length of the file: the
@@ -56,9 +60,8 @@ def measure(hold_s: float, tmp: Path) -> dict:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true")
-    a = ap.parse_args()
-    holds = (3.0, 9.0) if a.quick else (3.0, 24.0)
+    ap.parse_args()
+    holds = (3.0, 24.0)
     with tempfile.TemporaryDirectory() as d:
         short, long = (measure(h, Path(d)) for h in holds)
     slope = max(0, long["peak"] - short["peak"]) / (long["file"] - short["file"])
