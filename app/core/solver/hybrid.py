@@ -189,8 +189,8 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
 
     method = Method(
         name="hybrid",
-        solver="Levenberg–Marquardt least squares on signed residuals, batched finite-difference Jacobian; "
-               "analytic Jacobian for the uncertainty budget",
+        solver="trust-region (Levenberg–Marquardt type) least squares on signed residuals, "
+               "batched finite-difference Jacobian; analytic Jacobian for the uncertainty budget",
         accelerometer=ca.method(), magnetometer=cm.method(), coupled_refinement=bool(use_joint),
         selection=Selection(
             criterion=f"{select.N_FOLDS}-fold cross-validation over positions (held-out residual RMS)",

@@ -1,4 +1,12 @@
-"""Least squares with a batched forward-difference Jacobian (one numpy call per Jacobian)."""
+"""Least squares with a batched forward-difference Jacobian (one numpy call per Jacobian).
+
+The fits use scipy's trust-region method ("trf", steps scaled by the Jacobian's columns,
+as MINPACK's Levenberg–Marquardt scales them) rather than its MINPACK wrapper ("lm"): with
+scipy 1.17 "lm" returned different last bits for the same inputs depending on the heap
+(one demo session gave four different calibrations in four processes), which breaks
+"the same session gives the same calibration". "trf" is numpy throughout and
+repeatable; on the solver benchmark the accuracy is the same to every printed digit.
+"""
 
 from __future__ import annotations
 
@@ -32,7 +40,8 @@ def fit(fun: BatchFun, x0: np.ndarray, step: np.ndarray, cancel: Callable[[], bo
     x0 = np.asarray(x0, float)
     if not np.all(np.isfinite(x0)) or not np.all(np.isfinite(fun(x0[None])[0])):
         raise SolveError("fit", "the data give no finite starting point (do the positions span the sensor axes?)")
-    res = least_squares(f, x0, jac=jac, method="lm", max_nfev=max_nfev, xtol=1e-10, ftol=1e-12, gtol=1e-12)
+    res = least_squares(f, x0, jac=jac, method="trf", x_scale="jac", max_nfev=max_nfev,
+                        xtol=1e-10, ftol=1e-12, gtol=1e-12)
     if robust_scale is not None:
         # graduated: start from the least-squares fit and tighten the Cauchy scale step by
         # step; started cold at a small scale every residual looks like an outlier and the
