@@ -20,11 +20,11 @@ import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 from . import SOFTWARE_NAME, __version__
 from .core.calibration import FORMAT as CAL_FORMAT
 from .core.calibration import VERSION as CAL_VERSION
+from .core.calibration import Calibration
 from .core.errors import SessionError, SolveError
 from .core.fileio import OutputError, StagedFile, describe_os_error, dumps_strict, signals_deferred
 from .core.session import Session, read_session_and_sha256
@@ -34,7 +34,7 @@ log = logging.getLogger(__name__)
 Progress = Callable[[float, str], None]
 Cancel = Callable[[], bool]
 # (session, progress, cancel) -> Calibration; raises SolveError, SolveCancelled
-SolveFn = Callable[[Session, Progress | None, Cancel | None], Any]
+SolveFn = Callable[[Session, Progress | None, Cancel | None], Calibration]
 
 CALIBRATION_FILE = "calibration.json"
 CERTIFICATE_FILE = "certificate.pdf"
@@ -44,7 +44,7 @@ CERTIFICATE_FILE = "certificate.pdf"
 class Solved:
     """A solve and what it was solved from: the calibration, or the gate that stopped it."""
 
-    calibration: Any                 # Calibration, or None when `failure` stopped the solve
+    calibration: Calibration | None  # None when `failure` stopped the solve
     failure: SolveError | None
     session_file: str
     session_sha256: str
@@ -52,7 +52,7 @@ class Solved:
 
     @property
     def accepted(self) -> bool:
-        return self.calibration is not None and bool(getattr(self.calibration, "accepted", True))
+        return self.calibration is not None and self.calibration.accepted
 
     def document(self) -> dict:
         """calibration.json as it is written."""
@@ -72,16 +72,10 @@ class Solved:
         return doc
 
 
-def data_time(session: Session) -> str:
-    """The UTC time of the session's newest capture (its start when no capture says)."""
-    times = [str(p.extra["captured_utc"]) for p in session.positions if p.extra.get("captured_utc")]
-    return max(times) if times else session.started_utc
-
-
 def core_solve(solver: str = "hybrid", file: str = "<session>") -> SolveFn:
     """The core solver with its options, in the shape `solve_file` calls (`file` names the
     session in the solver's messages)."""
-    def run(session: Session, progress: Progress | None, cancel: Cancel | None) -> Any:
+    def run(session: Session, progress: Progress | None, cancel: Cancel | None) -> Calibration:
         from .core.solver import SolveOptions, solve  # imported late: the GUI starts without scipy.optimize
         return solve(session, SolveOptions(solver=solver), progress, cancel, file=file)
     return run
@@ -99,10 +93,7 @@ def solve_file(path: str | os.PathLike, solve_fn: SolveFn | None = None, progres
     except SolveError as e:
         log.warning("%s: not accepted: %s: %s", file, e.gate, e.message)
         return Solved(None, e, file, sha, dict(session.probe))
-    if hasattr(cal, "created_utc"):
-        cal.created_utc = data_time(session)
-    if hasattr(cal, "session_sha256"):
-        cal.session_sha256 = sha
+    cal.session_sha256 = sha  # created_utc is the session's data time already (core solve)
     return Solved(cal, None, file, sha, dict(session.probe))
 
 

@@ -12,6 +12,8 @@ import time
 import pytest
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+# tests/report/calibration_fixture.py (the demo session's real calibration) serves every folder
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "report"))
 # Never the user's real log folder, also not for the programs the tests start (they inherit it).
 _LOG_DIR = tempfile.mkdtemp(prefix="inclical-test-logs-")
 os.environ["INCLICAL_LOG_DIR"] = _LOG_DIR

@@ -23,6 +23,11 @@ FORMAT = "inclical.calibration"
 VERSION = 1
 
 
+def _software(r: Reader) -> dict[str, str]:
+    sw = r.sub("software")
+    return {"name": sw.text("name"), "version": sw.text("version")}
+
+
 def utc_now() -> str:
     """The current time as calibration.json writes it (ISO 8601, seconds, Z)."""
     return _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
@@ -49,6 +54,8 @@ class Calibration:
     session: dict[str, Any] = field(default_factory=dict)
     session_sha256: str = ""
     created_utc: str = field(default_factory=utc_now)
+    #: the program that computed it (as read back: a reissue shows the original version)
+    software: dict[str, str] = field(default_factory=lambda: {"name": SOFTWARE_NAME, "version": __version__})
 
     @property
     def accepted(self) -> bool:
@@ -101,7 +108,7 @@ class Calibration:
             "tolerances": dict(self.tolerances),
             "curves": self.nonlinearity_curves(),
             "session_sha256": self.session_sha256,
-            "software": {"name": SOFTWARE_NAME, "version": __version__},
+            "software": dict(self.software),
         }
 
     @classmethod
@@ -143,7 +150,7 @@ class Calibration:
                    warnings=r.texts("warnings"), temperature=Temperature.from_json(r.sub("temperature")),
                    tolerances=_tolerances(r),
                    session=d.get("session", {}), session_sha256=d.get("session_sha256", ""),
-                   created_utc=d.get("created_utc", ""))
+                   created_utc=d.get("created_utc", ""), software=_software(r))
 
 
 def _tolerances(r: Reader) -> dict[str, float]:

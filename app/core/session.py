@@ -133,6 +133,16 @@ class Session:
         return dumps_strict(self.to_json(), file, separators=(",", ":"))
 
 
+def data_time(session: Session) -> str:
+    """The UTC time of the session's newest capture (its start when no capture says).
+
+    What a calibration is dated by: the data it is made of, not the clock of the solve, so
+    that solving the same session again gives the same calibration.json.
+    """
+    times = [str(p.extra["captured_utc"]) for p in session.positions if p.extra.get("captured_utc")]
+    return max(times) if times else session.started_utc
+
+
 def write_session(session: Session, path: str | os.PathLike) -> None:
     """Write the whole session file atomically (OutputError naming the file on failure)."""
     atomic_write_text(path, session.dumps(str(path)))

@@ -8,7 +8,6 @@ positions and offers to redo them.
 from __future__ import annotations
 
 import logging
-from typing import Any
 
 import numpy as np
 import pyqtgraph as pg
@@ -24,6 +23,8 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..core.calibration import Calibration
+from ..core.results import max_abs
 from ..workflow.capture import CaptureRefused
 from ..workflow.controller import Step, WorkflowController
 from .pages import Page
@@ -122,7 +123,6 @@ class ResultsPage(Page):
         ctl.sessionChanged.connect(self.show_stale)
         self.tabs.currentChanged.connect(self._render_tab)
         self._dirty: set[int] = set()
-        self._doc: dict[str, Any] = {}
 
     def redo_suspects(self) -> None:
         ids = [p.id for p in self.ctl.plan if p.id in self.ctl.suspects]
@@ -150,53 +150,52 @@ class ResultsPage(Page):
         cal = self.ctl.calibration
         if cal is None:
             return
-        j: dict[str, Any] = cal.to_json()
-        self._doc = j
-        accepted = bool(getattr(cal, "accepted", j.get("accepted", True)))
-        self.verdict.setText(self.tr("Calibration accepted") if accepted else
+        self.verdict.setText(self.tr("Calibration accepted") if cal.accepted else
                              self.tr("The calibration failed its quality gates"))
-        self.verdict.setStyleSheet("color:#107010;" if accepted else "color:#b00000;")
-        self._summary(j)
+        self.verdict.setStyleSheet("color:#107010;" if cal.accepted else "color:#b00000;")
+        self._summary(cal)
         self.show_stale()
         self._dirty = set(range(1, self.tabs.count()))
         self._render_tab(self.tabs.currentIndex())
 
     def _render_tab(self, index: int) -> None:
-        if index not in self._dirty or self.ctl.calibration is None:
+        cal = self.ctl.calibration
+        if index not in self._dirty or cal is None:
             return
         self._dirty.discard(index)
         if index in (1, 2):
-            self._nonlinearity(self.ctl.calibration, "accelerometer" if index == 1 else "magnetometer")
+            self._nonlinearity(cal, "accelerometer" if index == 1 else "magnetometer")
         elif index == 3:
-            self._residuals(self._doc)
+            self._residuals(cal)
         elif index == 4:
-            self._verification(self._doc)
+            self._verification(cal)
 
-    def _summary(self, j: dict) -> None:
-        unc = j.get("uncertainty", {}) or {}
-        lines = [self.tr("Stand azimuth offset Δα: {0:+.3f}°").format(float(j.get("azimuth_offset_deg", 0.0)))]
-        if "dip_deg" in j:
-            lines.append(self.tr("Fitted dip: {0:.3f}°").format(float(j["dip_deg"])))
-        for key, name in (("zenith_deg", self.tr("zenith")), ("azimuth_deg", self.tr("azimuth")),
-                          ("toolface_deg", self.tr("toolface"))):
-            u = unc.get(key)
-            if isinstance(u, dict) and "U_rms" in u:
-                lines.append(self.tr("Expanded uncertainty of the {0} (k = 2, rms over attitudes): {1:.3f}°")
-                             .format(name, float(u["U_rms"])))
-        ver = j.get("verification") or []
+    def _summary(self, cal: Calibration) -> None:
+        lines = [self.tr("Stand azimuth offset Δα: {0:+.3f}°").format(cal.azimuth_offset_deg),
+                 self.tr("Fitted dip: {0:.3f}°").format(cal.dip_deg)]
+        unc = cal.uncertainty
+        if unc is not None:  # None: a solver without a budget (the paper's baseline)
+            for key, name in (("zenith", self.tr("zenith")), ("azimuth", self.tr("azimuth")),
+                              ("toolface", self.tr("toolface"))):
+                u_rms, _ = unc.spread(key)
+                if u_rms is not None:
+                    lines.append(self.tr("Expanded uncertainty of the {0} (k = 2, rms over attitudes): {1:.3f}°")
+                                 .format(name, float(u_rms)))
+        ver = cal.verification
         if ver:
-            ez = max(abs(float((v.get("error") or {}).get("zenith_deg") or 0.0)) for v in ver)
-            ea = max(abs(float((v.get("error") or {}).get("azimuth_deg") or 0.0)) for v in ver)
-            lines.append(self.tr("Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° "
-                                 "({2} positions)").format(ez, ea, len(ver)))
-        for w in j.get("warnings") or []:
-            lines.append(self.tr("Warning: {0}").format(w if isinstance(w, str) else w.get("message", str(w))))
+            ez = max_abs([v.zenith_error_deg for v in ver])
+            ea = max_abs([v.azimuth_error_deg for v in ver])
+            if ez is not None and ea is not None:  # else the table below shows which are undefined
+                lines.append(self.tr("Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° "
+                                     "({2} positions)").format(ez, ea, len(ver)))
+        for w in cal.warnings:
+            lines.append(self.tr("Warning: {0}").format(w))
         self.figures.setText("\n".join(lines))
         sus = self.ctl.suspects
         rows = [(pid, r) for pid in [p.id for p in self.ctl.plan] if pid in sus for r in sus[pid]]
-        general = [g for g in j.get("gate_failures") or [] if not (g.get("positions") if isinstance(g, dict) else None)]
-        for g in general:
-            rows.append(("—", f"{g.get('gate', '')}: {g.get('message', '')}" if isinstance(g, dict) else str(g)))
+        for g in cal.gate_failures:
+            if not g.positions:
+                rows.append(("—", f"{g.gate}: {g.message}"))
         self.reasons.setRowCount(len(rows))
         for r, (pid, text) in enumerate(rows):
             self.reasons.setItem(r, 0, QTableWidgetItem(pid))
@@ -206,7 +205,7 @@ class ResultsPage(Page):
         self.redo_btn.setVisible(bool(rows))
         self.no_reasons.setVisible(not rows)
 
-    def _nonlinearity(self, cal: Any, triad: str) -> None:
+    def _nonlinearity(self, cal: Calibration, triad: str) -> None:
         try:
             curves = cal.nonlinearity_curves()
         except Exception:  # noqa: BLE001 - a drawing bug must not take the results page down
@@ -219,31 +218,34 @@ class ResultsPage(Page):
                 w.plot(np.asarray(xs, float), 100.0 * np.asarray(ys, float),
                        pen=pg.mkPen(HALF_COLOURS.get(half, "k"), width=2), name=names.get(half, half))
 
-    def _residuals(self, j: dict) -> None:
+    def _residuals(self, cal: Calibration) -> None:
         self.res_plot.clear()
-        pos = (j.get("fit") or {}).get("positions") or []
+        pos = cal.fit.positions
         if not pos:
             return
-        vals = np.array([abs(float(p.get("residual") or 0.0)) for p in pos])
-        colours = [pg.mkBrush("#f6b26b" if p.get("suspect") else "#6fa8dc") for p in pos]
-        self.res_plot.addItem(pg.BarGraphItem(x=np.arange(len(vals)), height=vals, width=0.8, brushes=colours))
+        vals = np.array([np.nan if p.residual is None else abs(p.residual) for p in pos])
+        colours = [pg.mkBrush("#f6b26b" if p.suspect else "#6fa8dc") for p in pos]
+        self.res_plot.addItem(pg.BarGraphItem(x=np.arange(len(vals)), height=np.nan_to_num(vals), width=0.8,
+                                              brushes=colours))
         ax = self.res_plot.getAxis("bottom")
-        ax.setTicks([[(k, p["id"]) for k, p in enumerate(pos) if k % 4 == 0]])
+        ax.setTicks([[(k, p.id) for k, p in enumerate(pos) if k % 4 == 0]])
 
-    def _verification(self, j: dict) -> None:
-        ver = j.get("verification") or []
+    def _verification(self, cal: Calibration) -> None:
+        ver = cal.verification
         self.ver_plot.clear()
         self.ver_table.setRowCount(len(ver))
         if not ver:
             return
-        ez = np.array([float((v.get("error") or {}).get("zenith_deg") or 0.0) for v in ver])
-        ea = np.array([float((v.get("error") or {}).get("azimuth_deg") or np.nan) for v in ver])
+        # NaN where an error is undefined (no reference zenith, azimuth of a vertical attitude)
+        ez = np.array([np.nan if v.zenith_error_deg is None else v.zenith_error_deg for v in ver])
+        ea = np.array([np.nan if v.azimuth_error_deg is None else v.azimuth_error_deg for v in ver])
         x = np.arange(len(ver))
-        self.ver_plot.addItem(pg.BarGraphItem(x=x - 0.2, height=ez, width=0.4, brush="#1f77b4", name=self.tr("zenith")))
+        self.ver_plot.addItem(pg.BarGraphItem(x=x - 0.2, height=np.nan_to_num(ez), width=0.4, brush="#1f77b4",
+                                              name=self.tr("zenith")))
         self.ver_plot.addItem(pg.BarGraphItem(x=x + 0.2, height=np.nan_to_num(ea), width=0.4, brush="#ff7f0e",
                                               name=self.tr("azimuth")))
-        self.ver_plot.getAxis("bottom").setTicks([[(k, v.get("id", "")) for k, v in enumerate(ver)]])
+        self.ver_plot.getAxis("bottom").setTicks([[(k, v.id) for k, v in enumerate(ver)]])
         for r, v in enumerate(ver):
-            self.ver_table.setItem(r, 0, QTableWidgetItem(str(v.get("id", ""))))
-            self.ver_table.setItem(r, 1, QTableWidgetItem(f"{ez[r]:+.3f}"))
+            self.ver_table.setItem(r, 0, QTableWidgetItem(v.id))
+            self.ver_table.setItem(r, 1, QTableWidgetItem("—" if not np.isfinite(ez[r]) else f"{ez[r]:+.3f}"))
             self.ver_table.setItem(r, 2, QTableWidgetItem("—" if not np.isfinite(ea[r]) else f"{ea[r]:+.3f}"))

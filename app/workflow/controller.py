@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 from PySide6.QtCore import QCoreApplication, QObject, Signal
 
+from ..core.calibration import Calibration
 from ..core.errors import SolveError
 from ..core.plan import PlannedPosition
 from ..core.session import Position, Session
@@ -162,7 +163,7 @@ class WorkflowController(QObject):
         return self.positions.suspects
 
     @property
-    def calibration(self) -> Any:
+    def calibration(self) -> Calibration | None:
         """The calibration on the results page (None before a successful solve)."""
         return self.solved.calibration if self.solved is not None else None
 
@@ -451,23 +452,22 @@ class WorkflowController(QObject):
             return
         self.solved, self._solved_revision = solved, revision
         cal = solved.calibration
+        assert cal is not None  # a solve without a failure has its calibration
         self.positions.suspects = self._suspects_of(cal)
-        ok = bool(getattr(cal, "accepted", True))
+        ok = cal.accepted
         self.logMessage.emit(QCoreApplication.translate("Workflow", "Solved: calibration accepted.") if ok else
                              QCoreApplication.translate("Workflow", "Solved, but the calibration failed its quality gates."))
         self.sessionChanged.emit()
         self._set_step(Step.RESULTS)
         self.solveFinished.emit(cal)
 
-    def _suspects_of(self, cal: Any) -> dict[str, list[str]]:
+    def _suspects_of(self, cal: Calibration) -> dict[str, list[str]]:
         out: dict[str, list[str]] = {}
-        for gf in getattr(cal, "gate_failures", []) or []:
-            for pid in getattr(gf, "positions", []) or []:
-                out.setdefault(pid, []).append(f"{getattr(gf, 'gate', '')}: {getattr(gf, 'message', '')}")
-        fit = cal.to_json().get("fit") or {}
-        for fp in fit.get("positions", []) or []:
-            if fp.get("suspect"):
-                out.setdefault(fp["id"], []).append(QCoreApplication.translate("Workflow", "residual far above the rest (probably misplaced)"))
+        for gf in cal.gate_failures:
+            for pid in gf.positions:
+                out.setdefault(pid, []).append(f"{gf.gate}: {gf.message}")
+        for pid in cal.fit.suspects:
+            out.setdefault(pid, []).append(QCoreApplication.translate("Workflow", "residual far above the rest (probably misplaced)"))
         return out
 
     def _solve_failed(self, err: object) -> None:

@@ -5,11 +5,12 @@ from __future__ import annotations
 import json
 import threading
 import time
-from types import SimpleNamespace
 
 import pytest
+from calibration_fixture import solved
 
 from app.core.errors import SolveCancelled
+from app.core.results import GateFailure
 from app.core.session import read_session
 from app.workflow.controller import WorkflowController
 
@@ -156,14 +157,6 @@ def test_cancel_a_running_solve(gui, qtbot, captured_session):
     assert "Cancelled" in sp.status.text() and not sp.cancel_btn.isEnabled()
 
 
-def _calibration(accepted: bool, gate_failures: list) -> SimpleNamespace:
-    """A solver's result as the results page reads it (no solver run: the page is under test)."""
-    doc = {"accepted": accepted, "azimuth_offset_deg": 0.4, "fit": {"positions": []}, "verification": [],
-           "gate_failures": [{"gate": g.gate, "message": g.message, "positions": g.positions} for g in gate_failures]}
-    return SimpleNamespace(accepted=accepted, gate_failures=gate_failures, angles=lambda raw: ([0.0], [0.0], [0.0]),
-                           nonlinearity_curves=lambda: {}, to_json=lambda: dict(doc))
-
-
 def _solve_with(gui, qtbot, session_path, cal) -> None:
     """Resume a captured session and solve it with `cal` as the solver's answer."""
     gui.ctl.solve_fn = lambda s, p, c: cal
@@ -173,13 +166,18 @@ def _solve_with(gui, qtbot, session_path, cal) -> None:
 
 
 def test_failed_gates_show_reasons_per_position_and_offer_redo(gui, qtbot, captured_session):
-    gf = SimpleNamespace(gate="outlier", message="residual 9σ above the rest", positions=["A2-5"])
-    _solve_with(gui, qtbot, captured_session, _calibration(False, [gf]))
+    # the demo session's real calibration, failing a gate at A2-5 and one that names no position
+    cal = solved((GateFailure("outlier", "residual 9σ above the rest", ("A2-5",)),
+                  GateFailure("magnetometer residual", "azimuth residual RMS 0.61° is beyond the limit")))
+    _solve_with(gui, qtbot, captured_session, cal)
     rp = gui.win.results_page
     assert gui.win.stack.currentWidget() is rp
     assert "failed" in rp.verdict.text()
-    assert rp.reasons.rowCount() == 1 and rp.reasons.item(0, 0).text() == "A2-5"
+    assert rp.reasons.rowCount() == 2 and rp.reasons.item(0, 0).text() == "A2-5"
     assert "9σ" in rp.reasons.item(0, 1).text()
+    assert rp.reasons.item(1, 0).text() == "—" and "0.61°" in rp.reasons.item(1, 1).text()
+    summary = rp.figures.text()
+    assert f"{cal.azimuth_offset_deg:+.3f}°" in summary and "(12 positions)" in summary
     rp.redo_btn.click()
     assert gui.win.stack.currentWidget() is gui.win.capture_page and gui.ctl.current.id == "A2-5"
     assert gui.win.capture_page.grid.cells["A2-5"].property("status") == "suspect"
@@ -206,7 +204,7 @@ def test_verification_page_asks_for_the_quadrant_reading(gui):
 
 
 def test_results_say_stale_after_a_redo_and_the_export_waits_for_a_new_solve(gui, qtbot, captured_session):
-    _solve_with(gui, qtbot, captured_session, _calibration(True, []))
+    _solve_with(gui, qtbot, captured_session, solved())
     rp = gui.win.results_page
     assert gui.win.stack.currentWidget() is rp
     assert rp.stale.isHidden() and rp.export_btn.isEnabled()

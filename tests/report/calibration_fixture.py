@@ -1,13 +1,40 @@
-"""A hand-built calibration.json for a BI-33 probe, with numbers of the size the method
-yields (paper: accelerometer nonlinearity ±0.4 %, magnetometer ±0.2 % of range).
+"""Calibrations for the tests: a real solve of the demo session, and a hand-built one.
 
-Built in code rather than stored so that the curves follow from the coefficients, as the
-solver's would, and so tests can state the exact values they expect on the certificate.
+`solved()` is what the solver gives for the shipped demo session, for tests that need a
+whole, real Calibration (the results page, the controller). `calibration()` is a
+calibration.json of a BI-33 probe with numbers of the size the method yields (paper:
+accelerometer nonlinearity ±0.4 %, magnetometer ±0.2 % of range), built in code so the
+curves follow from the coefficients and certificate tests can state the exact text.
 """
 
 from __future__ import annotations
 
+import copy
+import dataclasses
+import functools
+from pathlib import Path
+
 import numpy as np
+
+from app.core.calibration import Calibration
+from app.core.results import GateFailure
+
+DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "demo.session.json"
+
+
+@functools.lru_cache(maxsize=1)
+def _solved_doc() -> dict:
+    from app.export import solve_file
+
+    solved = solve_file(DEMO)  # what `inclical solve` and the workstation do
+    assert solved.calibration is not None
+    return solved.calibration.to_json()
+
+
+def solved(failures: tuple[GateFailure, ...] | None = None) -> Calibration:
+    """The demo session's real calibration (a fresh copy); `failures` replaces its gate failures."""
+    cal = Calibration.from_json(copy.deepcopy(_solved_doc()), str(DEMO))
+    return cal if failures is None else dataclasses.replace(cal, gate_failures=failures)
 
 OWN_SIGN_3 = ["|v|", "v^2·H(+v)", "v^2·H(-v)", "v^3·H(+v)", "v^3·H(-v)"]
 

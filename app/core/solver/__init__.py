@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from ..calibration import Calibration
 from ..probe_model import load_profile
-from ..session import Session
+from ..session import Session, data_time
 from ..stand import StandProfile
 from .data import prepare
 
@@ -27,8 +27,17 @@ class SolveOptions:
 
 def solve(session: Session, options: SolveOptions | None = None,
           progress: Callable[[float, str], None] | None = None,
-          cancel: Callable[[], bool] | None = None, file: str = "<session>") -> Calibration:
-    """Calibrate a session. Raises SessionError (unusable data), SolveError, SolveCancelled."""
+          cancel: Callable[[], bool] | None = None, file: str = "<session>", *,
+          created_utc: str | None = None) -> Calibration:
+    """Calibrate a session. Raises SessionError (unusable data), SolveError, SolveCancelled.
+
+    A solve is a pure function of the session and the options: the same session gives a
+    byte-identical calibration.json, in one process or in two (tests/core/test_repeatable).
+    That is why `created_utc` is not the clock: None takes the session's data time, the
+    newest capture (session.data_time), so the calibration is dated by the measurements it
+    is made of; a caller that must stamp another time passes it. `session_sha256` is set
+    by whoever read the file (app.export.solve_file hashes the very bytes it parsed).
+    """
     opts = options or SolveOptions()
     prog = progress or (lambda f, m: None)
     d = prepare(session, file)
@@ -48,6 +57,7 @@ def solve(session: Session, options: SolveOptions | None = None,
     cal.session = {"operator": session.operator, "customer": str(session.extra.get("customer") or ""),
                    "site": session.site, "started_utc": session.started_utc,
                    "positions": len(session.positions)}
+    cal.created_utc = created_utc if created_utc is not None else data_time(session)
     return cal
 
 
