@@ -140,12 +140,19 @@ def attach(pdf: Path, files: dict[str, bytes]) -> None:
 
 
 def tolerance_for(cal: dict) -> dict[str, Any]:
-    """The verification tolerance of the probe model behind the decision rule."""
-    from app.core.solver import gates
+    """The verification tolerance behind the decision rule: the probe-model profile the
+    calibration was judged by (method.probe_model_profile in calibration.json), else the
+    profile the probe model has today."""
+    recorded = get(cal, "method", "probe_model_profile")
+    if isinstance(recorded, dict) and isinstance(recorded.get("verification"), dict):
+        v = recorded["verification"]
+        return {"zenith_deg": v.get("zenith_deg"), "azimuth_deg": v.get("azimuth_deg"),
+                "model": recorded.get("model"), "source": recorded.get("source")}
+    from app.core.probe_model import load_profile
 
-    tol = gates.tolerances()
-    return {"zenith_deg": tol.get("verification_zenith_deg"), "azimuth_deg": tol.get("verification_azimuth_deg"),
-            "model": get(cal, "probe", "model"), "source": "resources/tolerances.json"}
+    prof = load_profile(get(cal, "probe", "model"))
+    return {"zenith_deg": prof.verification_zenith_deg, "azimuth_deg": prof.verification_azimuth_deg,
+            "model": prof.model, "source": prof.source}
 
 
 def build_document(cal: dict, s: dict[str, str], issue: Issue = DRAFT, lab: dict[str, Any] | None = None,
