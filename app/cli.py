@@ -74,6 +74,11 @@ def _parser() -> argparse.ArgumentParser:
     rec.add_argument("--model", help="probe model, written to the recording's header")
     rec.add_argument("--serial", help="probe serial number, written to the recording's header")
 
+    dk = sub.add_parser("desk", help="the supervisor's desk: review page and registry browser (GUI)")
+    dk.add_argument("outdir", nargs="?", metavar="OUTDIR", help="a calibration folder to open for review")
+    dk.add_argument("--lang", choices=["ru", "en"])
+    dk.add_argument("--registry", metavar="URL", help=REGISTRY_HELP)
+
     rv = sub.add_parser("review", help="the supervisor's decision on a solved calibration folder")
     rv.add_argument("outdir", metavar="OUTDIR")
     what = rv.add_mutually_exclusive_group(required=True)
@@ -144,6 +149,9 @@ def main(argv: list[str] | None = None) -> int:
         if cmd == "solve":
             from .commands import cmd_solve
             return cmd_solve(args)
+        if cmd == "desk":
+            from .gui.main import run_desk
+            return run_desk(args)
         if cmd == "review":
             from .desk import cmd_review
             return cmd_review(args)

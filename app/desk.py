@@ -22,7 +22,9 @@ from .registry.review import Assessment, assess, integrity, locate, register_fol
 log = logging.getLogger(__name__)
 
 
-def _issue(cert: CertificateRecord | None, a: Assessment, comment: str | None = None):
+def issue_for(cert: CertificateRecord | None, a: Assessment, comment: str | None = None):
+    """The certificate's approval state: a draft (no certificate yet) or final, with the
+    as found rows and drift flags of `a`."""
     from .report.issue import Issue
 
     draft = Issue(as_found=list(a.as_found or []), as_found_from=a.earlier_label, drift_flags=list(a.flags),
@@ -31,11 +33,6 @@ def _issue(cert: CertificateRecord | None, a: Assessment, comment: str | None = 
         return draft
     return replace(draft, number=cert.label, approved_by=cert.approved_by, approved_utc=cert.issued_utc,
                    comment=comment, supersedes=cert.supersedes, reason=cert.reason)
-
-
-def _stored(rec: CalibrationRecord) -> Assessment:
-    """The assessment kept in the registry for a record (as of its registration or approval)."""
-    return Assessment(None, rec.as_found, list(rec.drift_flags or []))
 
 
 def render(folder: CalibrationFolder, doc: dict, lang: str, issue, target: str = CERTIFICATE) -> str:
@@ -74,7 +71,7 @@ def register_after_solve(outdir: str | os.PathLike, session_path: str | os.PathL
                 f"registration is pending ({marker.name}). When the registry is back run "
                 f"`inclical registry sync {outdir}` (review of the folder also registers it first).")
     if a.earlier is not None or a.flags:
-        tmp = render(folder, folder.document(), lang, _issue(None, a))
+        tmp = render(folder, folder.document(), lang, issue_for(None, a))
         os.replace(tmp, folder.file(CERTIFICATE))
     state = "registered as pending" if new else "already registered"
     extra = f"; as found against {a.earlier_label}" if a.earlier is not None else ""
@@ -108,7 +105,7 @@ def approve(registry: Registry, outdir: str | os.PathLike, by: str, comment: str
         if final.exists() and cert.pdf_sha256 == _sha_file(final):
             return Outcome(rec, cert, False, f"{cert.label} (already approved by {cert.approved_by} "
                                              f"on {cert.issued_utc}; nothing changed)")
-        tmp = render(folder, doc, lang, _issue(cert, _assessment_of(registry, rec, doc, folder)))
+        tmp = render(folder, doc, lang, issue_for(cert, _assessment_of(registry, rec, doc, folder)))
         os.replace(tmp, final)
         registry.record_pdf(cert.label, _sha_file(final))
         return Outcome(rec, cert, True, f"{cert.label} (already approved; {final} rendered again as final)")
@@ -116,7 +113,7 @@ def approve(registry: Registry, outdir: str | os.PathLike, by: str, comment: str
     tmp_path: list[str] = []
 
     def _render(cert: CertificateRecord, _rec: CalibrationRecord) -> str:
-        tmp_path.append(render(folder, doc, lang, _issue(cert, a, comment)))
+        tmp_path.append(render(folder, doc, lang, issue_for(cert, a, comment)))
         return _sha_file(tmp_path[-1])
 
     try:
@@ -150,7 +147,7 @@ def reissue(registry: Registry, outdir: str | os.PathLike, by: str, reason: str,
     tmp_path: list[str] = []
 
     def _render(cert: CertificateRecord, _rec: CalibrationRecord) -> str:
-        tmp_path.append(render(folder, doc, lang, _issue(cert, a)))
+        tmp_path.append(render(folder, doc, lang, issue_for(cert, a)))
         return _sha_file(tmp_path[-1])
 
     try:
@@ -277,4 +274,4 @@ def _f(x) -> str:
     return "—" if x is None else f"{x:.3f}"
 
 
-__all__ = ["register_after_solve", "approve", "reject", "reissue", "cmd_review", "cmd_registry", "show_json"]
+__all__ = ["issue_for", "register_after_solve", "approve", "reject", "reissue", "cmd_review", "cmd_registry", "show_json"]

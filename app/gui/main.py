@@ -136,3 +136,27 @@ def run_gui(args: argparse.Namespace) -> int:
         # outlive the application), without holding any visible window
         ctl.shutdown(wait_s=EXIT_WAIT_S)
     return int(code)
+
+
+def run_desk(args: argparse.Namespace) -> int:
+    """`inclical desk`: the supervisor's window (review page, registry browser)."""
+    if QApplication.instance() is None and _no_display():
+        print("inclical desk: no display (DISPLAY and WAYLAND_DISPLAY are unset): start it on a desktop or "
+              "under Xvfb, or use inclical review / inclical registry", file=sys.stderr)
+        return 2
+    from .desk_window import DeskWindow
+
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    lang = pick_language(getattr(args, "lang", None))
+    _keep = install_translators(app, lang)
+    win = DeskWindow(getattr(args, "registry", None), lang)
+    if getattr(args, "outdir", None):
+        win.open_folder(args.outdir)
+    tick, old = _quit_on_signals(app)
+    win.show()
+    try:
+        return int(app.exec())
+    finally:
+        tick.stop()
+        for sig, handler in old.items():
+            signal.signal(sig, handler)

@@ -247,6 +247,25 @@
     </message>
 </context>
 <context>
+    <name>DeskWindow</name>
+    <message>
+        <source>inclical — supervisor&apos;s desk</source>
+        <translation>inclical — supervisor&apos;s desk</translation>
+    </message>
+    <message>
+        <source>Registry: {0}</source>
+        <translation>Registry: {0}</translation>
+    </message>
+    <message>
+        <source>Review</source>
+        <translation>Review</translation>
+    </message>
+    <message>
+        <source>Registry</source>
+        <translation>Registry</translation>
+    </message>
+</context>
+<context>
     <name>DetailsPage</name>
     <message>
         <source>Session details</source>
@@ -578,6 +597,145 @@ Calibration workstation for inclinometer probes (hybrid method).</translation>
     </message>
 </context>
 <context>
+    <name>RegistryBrowser</name>
+    <message>
+        <source>serial</source>
+        <translation>serial</translation>
+    </message>
+    <message>
+        <source>from YYYY-MM-DD</source>
+        <translation>from YYYY-MM-DD</translation>
+    </message>
+    <message>
+        <source>to YYYY-MM-DD</source>
+        <translation>to YYYY-MM-DD</translation>
+    </message>
+    <message>
+        <source>operator</source>
+        <translation>operator</translation>
+    </message>
+    <message>
+        <source>any status</source>
+        <translation>any status</translation>
+    </message>
+    <message>
+        <source>pending</source>
+        <translation>pending</translation>
+    </message>
+    <message>
+        <source>approved</source>
+        <translation>approved</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>rejected</translation>
+    </message>
+    <message>
+        <source>superseded</source>
+        <translation>superseded</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Search</translation>
+    </message>
+    <message>
+        <source>change since the previous calibration / limit</source>
+        <translation>change since the previous calibration / limit</translation>
+    </message>
+    <message>
+        <source>calibration</source>
+        <translation>calibration</translation>
+    </message>
+    <message>
+        <source>accelerometer bias</source>
+        <translation>accelerometer bias</translation>
+    </message>
+    <message>
+        <source>accelerometer scale</source>
+        <translation>accelerometer scale</translation>
+    </message>
+    <message>
+        <source>accelerometer non-orthogonality</source>
+        <translation>accelerometer non-orthogonality</translation>
+    </message>
+    <message>
+        <source>magnetometer bias</source>
+        <translation>magnetometer bias</translation>
+    </message>
+    <message>
+        <source>magnetometer scale</source>
+        <translation>magnetometer scale</translation>
+    </message>
+    <message>
+        <source>magnetometer non-orthogonality</source>
+        <translation>magnetometer non-orthogonality</translation>
+    </message>
+    <message>
+        <source>verification zenith error</source>
+        <translation>verification zenith error</translation>
+    </message>
+    <message>
+        <source>verification azimuth error</source>
+        <translation>verification azimuth error</translation>
+    </message>
+    <message>
+        <source>No registry is open.</source>
+        <translation>No registry is open.</translation>
+    </message>
+    <message>
+        <source>unchanged</source>
+        <translation>unchanged</translation>
+    </message>
+    <message>
+        <source>CHANGED: {0}</source>
+        <translation>CHANGED: {0}</translation>
+    </message>
+    <message>
+        <source>missing: {0}</source>
+        <translation>missing: {0}</translation>
+    </message>
+    <message>
+        <source>not on this workstation</source>
+        <translation>not on this workstation</translation>
+    </message>
+    <message>
+        <source>model</source>
+        <translation>model</translation>
+    </message>
+    <message>
+        <source>status</source>
+        <translation>status</translation>
+    </message>
+    <message>
+        <source>certificate</source>
+        <translation>certificate</translation>
+    </message>
+    <message>
+        <source>calibrated (UTC)</source>
+        <translation>calibrated (UTC)</translation>
+    </message>
+    <message>
+        <source>workstation</source>
+        <translation>workstation</translation>
+    </message>
+    <message>
+        <source>files</source>
+        <translation>files</translation>
+    </message>
+    <message>
+        <source>Drift of probe {0} #{1} over {2} calibrations</source>
+        <translation>Drift of probe {0} #{1} over {2} calibrations</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>limit</translation>
+    </message>
+    <message>
+        <source>quantity</source>
+        <translation>quantity</translation>
+    </message>
+</context>
+<context>
     <name>ResultsPage</name>
     <message>
         <source>Results</source>
@@ -722,6 +880,145 @@ Calibration workstation for inclinometer probes (hybrid method).</translation>
     <message>
         <source>negative half-space</source>
         <translation>negative half-space</translation>
+    </message>
+</context>
+<context>
+    <name>ReviewPage</name>
+    <message>
+        <source>Open calibration folder…</source>
+        <translation>Open calibration folder…</translation>
+    </message>
+    <message>
+        <source>No calibration open</source>
+        <translation>No calibration open</translation>
+    </message>
+    <message>
+        <source>Certificate</source>
+        <translation>Certificate</translation>
+    </message>
+    <message>
+        <source>Raw positions</source>
+        <translation>Raw positions</translation>
+    </message>
+    <message>
+        <source>Decision</source>
+        <translation>Decision</translation>
+    </message>
+    <message>
+        <source>your name</source>
+        <translation>your name</translation>
+    </message>
+    <message>
+        <source>comment (required to reject), or the reason of a re-issue</source>
+        <translation>comment (required to reject), or the reason of a re-issue</translation>
+    </message>
+    <message>
+        <source>Supervisor</source>
+        <translation>Supervisor</translation>
+    </message>
+    <message>
+        <source>Comment</source>
+        <translation>Comment</translation>
+    </message>
+    <message>
+        <source>Approve and number</source>
+        <translation>Approve and number</translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation>Reject</translation>
+    </message>
+    <message>
+        <source>Re-issue with a new number</source>
+        <translation>Re-issue with a new number</translation>
+    </message>
+    <message>
+        <source>Calibration folder</source>
+        <translation>Calibration folder</translation>
+    </message>
+    <message>
+        <source>No registry: the calibration can be read but not reviewed.</source>
+        <translation>No registry: the calibration can be read but not reviewed.</translation>
+    </message>
+    <message>
+        <source>Pending review</source>
+        <translation>Pending review</translation>
+    </message>
+    <message>
+        <source>Approved</source>
+        <translation>Approved</translation>
+    </message>
+    <message>
+        <source>Rejected</source>
+        <translation>Rejected</translation>
+    </message>
+    <message>
+        <source>certificate {0}, approved by {1}</source>
+        <translation>certificate {0}, approved by {1}</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>limit</translation>
+    </message>
+    <message>
+        <source>Beyond the probe model&apos;s limits: {0}</source>
+        <translation>Beyond the probe model&apos;s limits: {0}</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>position</translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation>stage</translation>
+    </message>
+    <message>
+        <source>zenith (nominal)</source>
+        <translation>zenith (nominal)</translation>
+    </message>
+    <message>
+        <source>limb azimuth</source>
+        <translation>limb azimuth</translation>
+    </message>
+    <message>
+        <source>quadrant zenith</source>
+        <translation>quadrant zenith</translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation>frames</translation>
+    </message>
+    <message>
+        <source>residual</source>
+        <translation>residual</translation>
+    </message>
+    <message>
+        <source>suspect</source>
+        <translation>suspect</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>yes</translation>
+    </message>
+    <message>
+        <source>Approved: certificate {0}</source>
+        <translation>Approved: certificate {0}</translation>
+    </message>
+    <message>
+        <source>Say why in the comment to reject.</source>
+        <translation>Say why in the comment to reject.</translation>
+    </message>
+    <message>
+        <source>Rejected.</source>
+        <translation>Rejected.</translation>
+    </message>
+    <message>
+        <source>Give the reason of the re-issue in the comment.</source>
+        <translation>Give the reason of the re-issue in the comment.</translation>
+    </message>
+    <message>
+        <source>Re-issued: certificate {0} replaces {1}</source>
+        <translation>Re-issued: certificate {0} replaces {1}</translation>
     </message>
 </context>
 <context>

@@ -247,6 +247,25 @@
     </message>
 </context>
 <context>
+    <name>DeskWindow</name>
+    <message>
+        <source>inclical — supervisor&apos;s desk</source>
+        <translation>inclical — рабочее место руководителя</translation>
+    </message>
+    <message>
+        <source>Registry: {0}</source>
+        <translation>Реестр: {0}</translation>
+    </message>
+    <message>
+        <source>Review</source>
+        <translation>Проверка</translation>
+    </message>
+    <message>
+        <source>Registry</source>
+        <translation>Реестр</translation>
+    </message>
+</context>
+<context>
     <name>DetailsPage</name>
     <message>
         <source>Session details</source>
@@ -578,6 +597,145 @@ Calibration workstation for inclinometer probes (hybrid method).</source>
     </message>
 </context>
 <context>
+    <name>RegistryBrowser</name>
+    <message>
+        <source>serial</source>
+        <translation>заводской номер</translation>
+    </message>
+    <message>
+        <source>from YYYY-MM-DD</source>
+        <translation>с ГГГГ-ММ-ДД</translation>
+    </message>
+    <message>
+        <source>to YYYY-MM-DD</source>
+        <translation>по ГГГГ-ММ-ДД</translation>
+    </message>
+    <message>
+        <source>operator</source>
+        <translation>оператор</translation>
+    </message>
+    <message>
+        <source>any status</source>
+        <translation>любой статус</translation>
+    </message>
+    <message>
+        <source>pending</source>
+        <translation>ожидает</translation>
+    </message>
+    <message>
+        <source>approved</source>
+        <translation>утверждена</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>отклонена</translation>
+    </message>
+    <message>
+        <source>superseded</source>
+        <translation>заменён</translation>
+    </message>
+    <message>
+        <source>Search</source>
+        <translation>Найти</translation>
+    </message>
+    <message>
+        <source>change since the previous calibration / limit</source>
+        <translation>изменение с предыдущей калибровки / предел</translation>
+    </message>
+    <message>
+        <source>calibration</source>
+        <translation>калибровка</translation>
+    </message>
+    <message>
+        <source>accelerometer bias</source>
+        <translation>смещение акселерометров</translation>
+    </message>
+    <message>
+        <source>accelerometer scale</source>
+        <translation>масштаб акселерометров</translation>
+    </message>
+    <message>
+        <source>accelerometer non-orthogonality</source>
+        <translation>неортогональность акселерометров</translation>
+    </message>
+    <message>
+        <source>magnetometer bias</source>
+        <translation>смещение магнитометров</translation>
+    </message>
+    <message>
+        <source>magnetometer scale</source>
+        <translation>масштаб магнитометров</translation>
+    </message>
+    <message>
+        <source>magnetometer non-orthogonality</source>
+        <translation>неортогональность магнитометров</translation>
+    </message>
+    <message>
+        <source>verification zenith error</source>
+        <translation>погрешность поверки по зениту</translation>
+    </message>
+    <message>
+        <source>verification azimuth error</source>
+        <translation>погрешность поверки по азимуту</translation>
+    </message>
+    <message>
+        <source>No registry is open.</source>
+        <translation>Реестр не открыт.</translation>
+    </message>
+    <message>
+        <source>unchanged</source>
+        <translation>не изменены</translation>
+    </message>
+    <message>
+        <source>CHANGED: {0}</source>
+        <translation>ИЗМЕНЁН: {0}</translation>
+    </message>
+    <message>
+        <source>missing: {0}</source>
+        <translation>отсутствует: {0}</translation>
+    </message>
+    <message>
+        <source>not on this workstation</source>
+        <translation>не на этом рабочем месте</translation>
+    </message>
+    <message>
+        <source>model</source>
+        <translation>модель</translation>
+    </message>
+    <message>
+        <source>status</source>
+        <translation>статус</translation>
+    </message>
+    <message>
+        <source>certificate</source>
+        <translation>сертификат</translation>
+    </message>
+    <message>
+        <source>calibrated (UTC)</source>
+        <translation>дата калибровки (UTC)</translation>
+    </message>
+    <message>
+        <source>workstation</source>
+        <translation>рабочее место</translation>
+    </message>
+    <message>
+        <source>files</source>
+        <translation>файлы</translation>
+    </message>
+    <message>
+        <source>Drift of probe {0} #{1} over {2} calibrations</source>
+        <translation>Дрейф зонда {0} № {1} за {2} калибровки</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>предел</translation>
+    </message>
+    <message>
+        <source>quantity</source>
+        <translation>величина</translation>
+    </message>
+</context>
+<context>
     <name>ResultsPage</name>
     <message>
         <source>Results</source>
@@ -722,6 +880,145 @@ Calibration workstation for inclinometer probes (hybrid method).</source>
     <message>
         <source>negative half-space</source>
         <translation>отрицательное полупространство</translation>
+    </message>
+</context>
+<context>
+    <name>ReviewPage</name>
+    <message>
+        <source>Open calibration folder…</source>
+        <translation>Открыть папку калибровки…</translation>
+    </message>
+    <message>
+        <source>No calibration open</source>
+        <translation>Калибровка не открыта</translation>
+    </message>
+    <message>
+        <source>Certificate</source>
+        <translation>Сертификат</translation>
+    </message>
+    <message>
+        <source>Raw positions</source>
+        <translation>Исходные положения</translation>
+    </message>
+    <message>
+        <source>Decision</source>
+        <translation>Решение</translation>
+    </message>
+    <message>
+        <source>your name</source>
+        <translation>ваше имя</translation>
+    </message>
+    <message>
+        <source>comment (required to reject), or the reason of a re-issue</source>
+        <translation>комментарий (обязателен при отклонении) или причина переиздания</translation>
+    </message>
+    <message>
+        <source>Supervisor</source>
+        <translation>Руководитель</translation>
+    </message>
+    <message>
+        <source>Comment</source>
+        <translation>Комментарий</translation>
+    </message>
+    <message>
+        <source>Approve and number</source>
+        <translation>Утвердить и присвоить номер</translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation>Отклонить</translation>
+    </message>
+    <message>
+        <source>Re-issue with a new number</source>
+        <translation>Переиздать под новым номером</translation>
+    </message>
+    <message>
+        <source>Calibration folder</source>
+        <translation>Папка калибровки</translation>
+    </message>
+    <message>
+        <source>No registry: the calibration can be read but not reviewed.</source>
+        <translation>Нет реестра: калибровку можно просмотреть, но не утвердить.</translation>
+    </message>
+    <message>
+        <source>Pending review</source>
+        <translation>Ожидает проверки</translation>
+    </message>
+    <message>
+        <source>Approved</source>
+        <translation>Утверждена</translation>
+    </message>
+    <message>
+        <source>Rejected</source>
+        <translation>Отклонена</translation>
+    </message>
+    <message>
+        <source>certificate {0}, approved by {1}</source>
+        <translation>сертификат {0}, утвердил {1}</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>предел</translation>
+    </message>
+    <message>
+        <source>Beyond the probe model&apos;s limits: {0}</source>
+        <translation>Сверх пределов модели зонда: {0}</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>положение</translation>
+    </message>
+    <message>
+        <source>stage</source>
+        <translation>этап</translation>
+    </message>
+    <message>
+        <source>zenith (nominal)</source>
+        <translation>зенит (номинал)</translation>
+    </message>
+    <message>
+        <source>limb azimuth</source>
+        <translation>азимут по лимбу</translation>
+    </message>
+    <message>
+        <source>quadrant zenith</source>
+        <translation>зенит по квадранту</translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation>кадры</translation>
+    </message>
+    <message>
+        <source>residual</source>
+        <translation>невязка</translation>
+    </message>
+    <message>
+        <source>suspect</source>
+        <translation>подозрительное</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>да</translation>
+    </message>
+    <message>
+        <source>Approved: certificate {0}</source>
+        <translation>Утверждена: сертификат {0}</translation>
+    </message>
+    <message>
+        <source>Say why in the comment to reject.</source>
+        <translation>Чтобы отклонить, укажите причину в комментарии.</translation>
+    </message>
+    <message>
+        <source>Rejected.</source>
+        <translation>Отклонена.</translation>
+    </message>
+    <message>
+        <source>Give the reason of the re-issue in the comment.</source>
+        <translation>Укажите причину переиздания в комментарии.</translation>
+    </message>
+    <message>
+        <source>Re-issued: certificate {0} replaces {1}</source>
+        <translation>Переиздан: сертификат {0} заменяет {1}</translation>
     </message>
 </context>
 <context>

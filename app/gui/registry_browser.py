@@ -1,0 +1,211 @@
+"""The registry browser: search by serial, date, operator, status; per probe its history,
+the drift table and the drift plot. Thin over app.registry.browse (no Qt there)."""
+
+from __future__ import annotations
+
+import logging
+
+import pyqtgraph as pg
+from PySide6.QtCore import Qt, Signal
+from PySide6.QtGui import QBrush, QColor
+from PySide6.QtWidgets import (
+    QComboBox,
+    QHBoxLayout,
+    QLabel,
+    QLineEdit,
+    QPushButton,
+    QSplitter,
+    QTableWidget,
+    QTableWidgetItem,
+    QVBoxLayout,
+    QWidget,
+)
+
+from ..core.errors import InclicalError
+from ..registry import Registry, browse
+from ..registry.drift import GROUPS
+
+log = logging.getLogger(__name__)
+
+GROUP_COLOURS = ("#d62728", "#ff7f0e", "#8c564b", "#1f77b4", "#2ca02c", "#17becf", "#9467bd", "#7f7f7f")
+FLAG_BG = QColor("#fdecea")
+
+
+class RegistryBrowser(QWidget):
+    openFolder = Signal(str)  # a calibration folder to review (double-click)
+
+    def __init__(self, registry: Registry | None, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.registry = registry
+        self.rows: list[dict] = []
+        self.history: browse.ProbeHistory | None = None
+        outer = QVBoxLayout(self)
+        bar = QHBoxLayout()
+        self.serial = QLineEdit()
+        self.serial.setPlaceholderText(self.tr("serial"))
+        self.since = QLineEdit()
+        self.since.setPlaceholderText(self.tr("from YYYY-MM-DD"))
+        self.until = QLineEdit()
+        self.until.setPlaceholderText(self.tr("to YYYY-MM-DD"))
+        self.operator = QLineEdit()
+        self.operator.setPlaceholderText(self.tr("operator"))
+        self.status = QComboBox()
+        self.statuses = [("", self.tr("any status")), ("pending", self.tr("pending")),
+                         ("approved", self.tr("approved")), ("rejected", self.tr("rejected")),
+                         ("superseded", self.tr("superseded"))]
+        for _, text in self.statuses:
+            self.status.addItem(text)
+        self.search_button = QPushButton(self.tr("Search"))
+        self.search_button.clicked.connect(self.search)
+        for w in (self.serial, self.since, self.until, self.operator, self.status, self.search_button):
+            bar.addWidget(w)
+        outer.addLayout(bar)
+        self.message = QLabel()
+        self.message.setStyleSheet("color:#b00000;")
+        self.message.setWordWrap(True)
+        self.message.hide()
+        outer.addWidget(self.message)
+
+        split = QSplitter(Qt.Orientation.Vertical)
+        self.table = QTableWidget()
+        self.table.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)
+        self.table.setSelectionBehavior(QTableWidget.SelectionBehavior.SelectRows)
+        self.table.setSelectionMode(QTableWidget.SelectionMode.SingleSelection)
+        self.table.itemSelectionChanged.connect(self._selected)
+        self.table.cellDoubleClicked.connect(self._open)
+        split.addWidget(self.table)
+
+        lower = QSplitter()
+        self.plot = pg.PlotWidget(background="w")
+        self.plot.setLabel("left", self.tr("change since the previous calibration / limit"))
+        self.plot.setLabel("bottom", self.tr("calibration"))
+        self.plot.showGrid(x=True, y=True, alpha=0.3)
+        self.plot.addLegend(offset=(5, 5))
+        self.plot.setMinimumHeight(200)
+        self.table_drift = QTableWidget()
+        self.table_drift.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)
+        lower.addWidget(self.plot)
+        lower.addWidget(self.table_drift)
+        lower.setStretchFactor(0, 3)
+        lower.setStretchFactor(1, 2)
+        lower.setSizes([700, 580])
+        split.addWidget(lower)
+        split.setStretchFactor(0, 1)
+        split.setStretchFactor(1, 1)
+        outer.addWidget(split, 1)
+        self.group_names = {
+            "accelerometer.bias": self.tr("accelerometer bias"), "accelerometer.scale": self.tr("accelerometer scale"),
+            "accelerometer.nonorthogonality": self.tr("accelerometer non-orthogonality"),
+            "magnetometer.bias": self.tr("magnetometer bias"), "magnetometer.scale": self.tr("magnetometer scale"),
+            "magnetometer.nonorthogonality": self.tr("magnetometer non-orthogonality"),
+            "verification.zenith_deg": self.tr("verification zenith error"),
+            "verification.azimuth_deg": self.tr("verification azimuth error"),
+        }
+
+    def _error(self, text: str) -> None:
+        self.message.setText(text)
+        self.message.setVisible(bool(text))
+
+    def search(self) -> None:
+        if self.registry is None:
+            self._error(self.tr("No registry is open."))
+            return
+        status = self.statuses[self.status.currentIndex()][0]
+        try:
+            self.rows = browse.search(self.registry, self.serial.text().strip(), status, self.since.text().strip(),
+                                      self.until.text().strip(), self.operator.text().strip())
+            states = {r["calibration_sha256"]: browse.files_state(self.registry, r["calibration_sha256"])
+                      for r in self.rows}
+        except InclicalError as e:
+            log.info("registry browser: %s", e)
+            self._error(str(e))
+            return
+        self._error("")
+        words = {"pending": self.tr("pending"), "approved": self.tr("approved"), "rejected": self.tr("rejected"),
+                 "superseded": self.tr("superseded")}
+        files = {"ok": self.tr("unchanged"), "changed": self.tr("CHANGED: {0}"), "missing": self.tr("missing: {0}"),
+                 "absent": self.tr("not on this workstation")}
+        head = [self.tr("serial"), self.tr("model"), self.tr("status"), self.tr("certificate"),
+                self.tr("calibrated (UTC)"), self.tr("operator"), self.tr("workstation"), self.tr("files")]
+        t = self.table
+        t.setColumnCount(len(head))
+        t.setHorizontalHeaderLabels(head)
+        t.setRowCount(len(self.rows))
+        for i, r in enumerate(self.rows):
+            state, file = states[r["calibration_sha256"]]
+            cells = [r["serial"], r["model"], words.get(r["status"], r["status"]), r["certificate"] or "—",
+                     r["created_utc"], r["operator"], r["workstation"], files[state].format(file)]
+            for j, c in enumerate(cells):
+                item = QTableWidgetItem(str(c))
+                if state == "changed" or state == "missing":
+                    item.setBackground(QBrush(FLAG_BG))
+                t.setItem(i, j, item)
+        t.resizeColumnsToContents()
+        t.horizontalHeader().setStretchLastSection(True)
+        if self.rows:
+            t.selectRow(len(self.rows) - 1)
+
+    def _selected(self) -> None:
+        rows = self.table.selectionModel().selectedRows()
+        if not rows or self.registry is None:
+            return
+        r = self.rows[rows[0].row()]
+        self.show_probe(r["serial"], r["model"])
+
+    def _open(self, row: int, _col: int) -> None:
+        self.openFolder.emit(self.rows[row]["folder"])
+
+    def show_probe(self, serial: str, model: str | None = None) -> None:
+        assert self.registry is not None
+        try:
+            self.history = h = browse.history(self.registry, serial, model)
+        except InclicalError as e:
+            self._error(str(e))
+            return
+        self.plot.clear()
+        self.table_drift.clear()
+        if h is None:
+            return
+        self.plot.setTitle(self.tr("Drift of probe {0} #{1} over {2} calibrations").format(
+            h.model, h.serial, len(h.records)), color="k", size="10pt")
+        x = list(range(1, len(h.records) + 1))
+        for colour, g in zip(GROUP_COLOURS, [g for g in GROUPS if g in h.limits], strict=False):
+            self.plot.plot(x, h.ratios(g), pen=pg.mkPen(colour, width=2), symbol="o", symbolSize=6,
+                           symbolBrush=colour, name=self.group_names.get(g, g))
+        self.plot.addItem(pg.InfiniteLine(pos=1.0, angle=0, pen=pg.mkPen("#b00000", width=1, style=Qt.PenStyle.DashLine),
+                                          label=self.tr("limit"), labelOpts={"color": "#b00000", "position": 0.97}))
+        ax = self.plot.getAxis("bottom")
+        ax.setTicks([[(k, f"{k}: {r.created_utc[:10]}") for k, r in zip(x, h.records, strict=True)]])
+        self.plot.setXRange(0.7, len(x) + 0.3)
+        self._drift_table(h)
+
+    def _drift_table(self, h: browse.ProbeHistory) -> None:
+        """Rows: each coefficient and the verification errors; per calibration its value and,
+        from the second on, the change (red where beyond the limit)."""
+        names = list(h.rows[0]["coefficients"]) + ["verification.zenith_deg", "verification.azimuth_deg"]
+        t = self.table_drift
+        head = [self.tr("quantity")]
+        for k, r in enumerate(h.records, start=1):
+            head.append(f"{k}: {r.certificate.label if r.certificate else r.status}")
+        t.setColumnCount(len(head))
+        t.setHorizontalHeaderLabels(head)
+        t.setRowCount(len(names))
+        t.verticalHeader().hide()
+        for i, name in enumerate(names):
+            t.setItem(i, 0, QTableWidgetItem(name))
+            for k, row in enumerate(h.rows):
+                if name.startswith("verification."):
+                    v = row["verification"].get(name.split(".", 1)[1])
+                    text = "—" if v is None else f"{v:.3f}°"
+                else:
+                    v = row["coefficients"].get(name)
+                    text = "—" if v is None else f"{v:.5g}"
+                ch = row["changes"].get(name)
+                if ch is not None:
+                    text += f"  (Δ {ch:+.2g})"
+                item = QTableWidgetItem(text)
+                if any(f["quantity"] == name for f in row["flags"]):
+                    item.setBackground(QBrush(FLAG_BG))
+                    item.setForeground(QBrush(QColor("#b00000")))
+                t.setItem(i, k + 1, item)
+        t.resizeColumnsToContents()

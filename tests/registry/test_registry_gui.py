@@ -1,0 +1,131 @@
+"""The supervisor's GUI over the registry: the review page and the registry browser."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from aged import copy_folder
+
+from app.cli import main
+from app.registry import Registry
+
+pytest.importorskip("pytestqt")
+from PySide6.QtWidgets import QApplication  # noqa: E402
+
+# made at collection, before any test of this folder renders a certificate: the report would
+# otherwise start a QGuiApplication, on which no widget can be created
+_APP = QApplication.instance() or QApplication(["inclical-tests"])
+
+
+@pytest.fixture
+def desk(qtbot, registry_url: str):
+    from app.gui.desk_window import DeskWindow
+
+    win = DeskWindow(registry_url, "en")
+    qtbot.addWidget(win)
+    yield win
+    win.close()
+
+
+def _synced(folders, tmp_path: Path, url: str, approve: int = 0) -> list[Path]:
+    out = [copy_folder(f, tmp_path / f"c{k}") for k, f in enumerate(folders)]
+    for k, f in enumerate(out):
+        assert main(["registry", "sync", str(f), "--registry", url]) == 0
+        if k < approve:
+            assert main(["review", str(f), "--approve", "--by", "Petrov", "--registry", url]) == 0
+    return out
+
+
+def test_review_page_shows_the_certificate_and_positions_and_approves(desk, solved_folders, tmp_path: Path,
+                                                                      registry_url: str) -> None:
+    (folder,) = _synced(solved_folders[:1], tmp_path, registry_url)
+    page = desk.review
+    assert page.open_folder(folder)
+    assert page.state.text().startswith("Pending review")
+    text = page.certificate.toPlainText()
+    assert "Calibration certificate" in text and "DRAFT" in text
+    assert page.positions.rowCount() == len(json.loads((folder / "session.json").read_text())["positions"])
+    assert page.approve_button.isEnabled() and not page.reissue_button.isEnabled()
+    page.by.setText("Petrov S.")
+    page.approve_button.click()
+    assert page.result.text() == "Approved: certificate IC-000001"
+    assert "IC-000001" in page.certificate.toPlainText() and "DRAFT" not in page.certificate.toPlainText()
+    assert not page.approve_button.isEnabled() and page.reissue_button.isEnabled()
+    with Registry(registry_url) as r:
+        assert [x["certificate"] for x in r.list_rows()] == ["IC-000001"]
+
+
+def test_review_page_needs_a_comment_to_reject_and_a_reason_to_reissue(desk, solved_folders, tmp_path: Path,
+                                                                       registry_url: str) -> None:
+    (folder,) = _synced(solved_folders[:1], tmp_path, registry_url)
+    page = desk.review
+    assert page.open_folder(folder)
+    page.by.setText("Petrov")
+    page.reject_button.click()
+    assert "Say why" in page.result.text()
+    with Registry(registry_url) as r:
+        assert r.list_rows()[0]["status"] == "pending"
+    page.comment.setPlainText("toolface mark slipped")
+    page.reject_button.click()
+    assert page.result.text() == "Rejected." and page.state.text().startswith("Rejected")
+    assert not page.approve_button.isEnabled()
+
+
+def test_review_page_refuses_a_hand_edited_calibration(desk, solved_folders, tmp_path: Path,
+                                                       registry_url: str) -> None:
+    (folder,) = _synced(solved_folders[:1], tmp_path, registry_url)
+    doc = json.loads((folder / "calibration.json").read_text())
+    doc["azimuth_offset_deg"] += 1.0
+    (folder / "calibration.json").write_text(json.dumps(doc))
+    page = desk.review
+    assert not page.open_folder(folder)
+    assert str(folder / "calibration.json") in page.state.text() and "changed" in page.state.text()
+    assert not page.approve_button.isEnabled() and not page.reject_button.isEnabled()
+
+
+def test_browser_lists_filters_and_plots_the_drift_of_a_probe_calibrated_three_times(
+        desk, solved_folders, tmp_path: Path, registry_url: str) -> None:
+    folders = _synced(solved_folders, tmp_path, registry_url, approve=3)
+    b = desk.browser
+    b.search()
+    assert b.table.rowCount() == 3
+    assert [b.table.item(i, 3).text() for i in range(3)] == ["IC-000001", "IC-000002", "IC-000003"]
+    assert all(b.table.item(i, 7).text() == "unchanged" for i in range(3))
+    h = b.history
+    assert h is not None and len(h.records) == 3
+    curves = b.plot.getPlotItem().listDataItems()
+    assert len(curves) == 8 and all(len(c.getData()[0]) == 3 for c in curves)
+    bias = h.ratios("accelerometer.bias")
+    assert bias[0] == 0.0 and bias[1] < 1.0 < bias[2]  # inside the limit, then beyond it
+    row = [b.table_drift.item(i, 0).text() for i in range(b.table_drift.rowCount())].index("accelerometer.bias.x")
+    assert b.table_drift.item(row, 3).foreground().color().name() == "#b00000"
+    assert b.table_drift.item(row, 2).foreground().color().name() != "#b00000"
+    b.status.setCurrentIndex([s for s, _ in b.statuses].index("pending"))
+    b.search()
+    assert b.table.rowCount() == 0
+    b.status.setCurrentIndex(0)
+    b.serial.setText("9999")
+    b.search()
+    assert b.table.rowCount() == 0
+    # a folder edited after the fact is flagged in the list
+    b.serial.setText("")
+    (folders[1] / "session.json").write_text("{}")
+    b.search()
+    assert b.table.item(1, 7).text() == f"CHANGED: {folders[1] / 'session.json'}"
+    # double-click opens it on the review page (which refuses it)
+    b.table.cellDoubleClicked.emit(0, 0)
+    assert desk.tabs.currentWidget() is desk.review and desk.review.path.text() == str(folders[0])
+
+
+def test_the_desk_says_so_when_the_registry_is_out_of_reach(qtbot, tmp_path: Path) -> None:
+    from app.gui.desk_window import DeskWindow
+
+    (tmp_path / "bad.sqlite").write_bytes(b"garbage" * 100)
+    win = DeskWindow(f"sqlite:///{tmp_path / 'bad.sqlite'}", "en")
+    qtbot.addWidget(win)
+    assert win.registry is None
+    win.browser.search()
+    assert win.browser.message.text() == "No registry is open."
+    win.close()
