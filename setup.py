@@ -17,8 +17,8 @@ setup(
     package_dir={RESOURCES: "resources"},
     package_data={
         **{p: ["*"] for p in resource_packages},
-        # the registry's Alembic scripts and drift limits are read from the installed package
-        "app.registry": ["*.json", "migrations/*.py", "migrations/*.mako", "migrations/versions/*.py"],
+        # the registry's Alembic scripts are read from the installed package
+        "app.registry": ["migrations/*.py", "migrations/*.mako", "migrations/versions/*.py"],
     },
     exclude_package_data={p: ["*.pyc"] for p in resource_packages},
 )

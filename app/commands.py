@@ -77,8 +77,8 @@ def cmd_solve(args) -> int:
         print(f"warning: {w}", file=sys.stderr)
     from .desk import register_after_solve
 
-    line = register_after_solve(args.output, args.session, getattr(args, "registry", None), args.lang)
-    print(line, file=sys.stderr if line.startswith("warning") else sys.stdout)
+    done = register_after_solve(args.output, args.session, getattr(args, "registry", None), args.lang)
+    print(done.text(), file=sys.stderr if done.pending else sys.stdout)
     return 0
 
 

@@ -52,12 +52,36 @@ def _sha_file(path: str | os.PathLike) -> str:
 
 # -- after solve ---------------------------------------------------------------------------
 
+@dataclass(frozen=True)
+class Registered:
+    """What registering a solved folder did; `text()` is the command line's line."""
+
+    folder: str
+    pending: bool                  # True: the registry was out of reach, registration-pending.json left
+    where: str
+    reason: str = ""
+    new: bool = False
+    sha256: str = ""
+    earlier: str | None = None
+    flags: int = 0
+
+    def text(self) -> str:
+        if self.pending:
+            return (f"warning: {self.reason}\nwarning: {self.folder}: the calibration and its draft certificate are "
+                    f"written; the registration is pending (registration-pending.json). When the registry is back "
+                    f"run `inclical registry sync {self.folder}` (review of the folder also registers it first).")
+        state = "registered as pending" if self.new else "already registered"
+        extra = f"; as found against {self.earlier}" if self.earlier else ""
+        flags = f"; {self.flags} drift flag(s)" if self.flags else ""
+        return f"{self.folder}: {state} in {self.where} (calibration {self.sha256[:12]}…){extra}{flags}"
+
+
 def register_after_solve(outdir: str | os.PathLike, session_path: str | os.PathLike, url: str | None,
-                         lang: str) -> str:
+                         lang: str) -> Registered:
     """Register a just-solved folder as pending and redo its draft with as found / drift.
 
     Never raises for a registry problem: the outputs stay, a marker file says the
-    registration is pending. Returns the line to print."""
+    registration is pending."""
     folder = CalibrationFolder(outdir)
     folder.adopt_session(session_path)
     try:
@@ -66,17 +90,13 @@ def register_after_solve(outdir: str | os.PathLike, session_path: str | os.PathL
             where = registry.where
     except (RegistryUnavailable, RegistryTooNew) as e:
         log.warning("%s: registration pending: %s", outdir, e)
-        marker = folder.write_pending(folder.registration(), getattr(e, "where", url or ""), str(e))
-        return (f"warning: {e}\nwarning: {outdir}: the calibration and its draft certificate are written; the "
-                f"registration is pending ({marker.name}). When the registry is back run "
-                f"`inclical registry sync {outdir}` (review of the folder also registers it first).")
+        where = getattr(e, "where", url or "")
+        folder.write_pending(folder.registration(), where, str(e))
+        return Registered(str(outdir), True, where, str(e))
     if a.earlier is not None or a.flags:
         tmp = render(folder, folder.document(), lang, issue_for(None, a))
         os.replace(tmp, folder.file(CERTIFICATE))
-    state = "registered as pending" if new else "already registered"
-    extra = f"; as found against {a.earlier_label}" if a.earlier is not None else ""
-    flags = f"; {len(a.flags)} drift flag(s)" if a.flags else ""
-    return f"{outdir}: {state} in {where} (calibration {rec.sha256[:12]}…){extra}{flags}"
+    return Registered(str(outdir), False, where, "", new, rec.sha256, a.earlier_label, len(a.flags))
 
 
 # -- review ----------------------------------------------------------------------------------

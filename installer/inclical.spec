@@ -54,7 +54,6 @@ a = Analysis(
     # pygeomag reads its World Magnetic Model coefficients (*.COF) from its package folder
     datas=[(str(root / "resources"), "inclical_resources"), *copy_metadata("inclical"),
            (str(root / "app" / "registry" / "migrations"), "app/registry/migrations"),
-           (str(root / "app" / "registry" / "drift_limits.json"), "app/registry"),
            *collect_data_files("pygeomag", includes=["**/*.COF"])],
     hiddenimports=["app.gui.main", "app.workflow.replay", "app.probe.commands", "app.commands",
                    "app.report.certificate", "serial.tools.list_ports", "app.desk", "app.registry.schema",

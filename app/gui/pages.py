@@ -10,6 +10,7 @@ import logging
 import math
 import os
 from collections.abc import Callable
+from typing import Any
 
 from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import (
@@ -658,14 +659,15 @@ class ExportPage(Page):
     def __init__(self, ctl: WorkflowController, default_dir: str, parent: QWidget | None = None) -> None:
         super().__init__(ctl, parent)
         self.title.setText(self.tr("Export"))
-        intro = QLabel(self.tr("Writes calibration.json and, when the calibration is accepted, the certificate "
-                               "(certificate.pdf) into the folder below."))
+        intro = QLabel(self.tr("Writes calibration.json, the session and, when the calibration is accepted, the "
+                               "draft certificate (certificate.pdf) into a new folder of its own (serial, date, "
+                               "counter) under the folder below, and registers it for the supervisor's review."))
         intro.setWordWrap(True)
         self.outer.addWidget(intro)
         row = QHBoxLayout()
-        self.outdir = QLineEdit(os.path.join(default_dir, "calibration"))
+        self.outdir = QLineEdit(os.path.join(default_dir, "calibrations"))
         browse = QPushButton(self.tr("Browse…"))
-        row.addWidget(QLabel(self.tr("Folder:")))
+        row.addWidget(QLabel(self.tr("Calibrations folder:")))
         row.addWidget(self.outdir, 1)
         row.addWidget(browse)
         self.outer.addLayout(row)
@@ -690,6 +692,7 @@ class ExportPage(Page):
         self.export_btn.clicked.connect(self.export)
         ctl.exportFinished.connect(self._done)
         ctl.exportFailed.connect(self._failed)
+        self.registered: Any = None  # app.desk.Registered of the last export
 
     def _browse(self) -> None:
         d = QFileDialog.getExistingDirectory(self, self.tr("Export folder"), self.outdir.text())
@@ -697,18 +700,33 @@ class ExportPage(Page):
             self.outdir.setText(d)
 
     def export(self) -> None:
+        """Export into a new folder of its own: an earlier export is never overwritten."""
+        from ..registry.folder import new_calibration_folder
+
         self.show_error("")
+        try:
+            solved = self.ctl.solved
+            if solved is None or self.ctl.results_stale:
+                self.ctl.go_export()  # refuses with the reason
+            assert solved is not None
+            created = getattr(solved.calibration, "created_utc", "") if solved.calibration is not None else ""
+            folder = new_calibration_folder(self.outdir.text().strip(), str(solved.probe.get("serial", "")), created)
+        except (CaptureRefused, InclicalError) as e:
+            self._failed(str(e))
+            return
         self.status.setText(self.tr("Exporting…"))
         self.export_btn.setEnabled(False)
         try:
-            self.ctl.start_export(self.outdir.text().strip())
+            self.ctl.start_export(str(folder))
         except CaptureRefused as e:
+            folder.rmdir()
             self._failed(str(e))
 
     def _done(self, outdir: str, code: int) -> None:
         self.export_btn.setEnabled(True)
         if code == 0:
             self.status.setText(self.tr("Done: the calibration and its certificate are in {0}.").format(outdir))
+            self._register(outdir)
         else:
             self.status.setText(self.tr("calibration.json is in {0}, marked not accepted; no certificate was "
                                         "issued (the quality gates failed).").format(outdir))
@@ -716,6 +734,25 @@ class ExportPage(Page):
             self.files.setPlainText("\n".join(sorted(os.listdir(outdir))))
         except OSError as e:
             log.warning("cannot list %s: %s", outdir, e.strerror or e)
+
+    def _register(self, outdir: str) -> None:
+        """Record the exported folder as pending review (app.desk, as `inclical solve` does)."""
+        from ..desk import register_after_solve
+
+        if self.ctl.session_path is None:
+            return
+        try:
+            done = register_after_solve(outdir, self.ctl.session_path, None, self.ctl.lang)
+        except InclicalError as e:
+            log.warning("export: %s not registered: %s", outdir, e)
+            self.show_error(self.tr("Not registered: {0}").format(str(e)))
+            return
+        if done.pending:
+            self.show_error(self.tr("The registry is out of reach ({0}); the registration is pending: run "
+                                    "inclical registry sync {1} when it is back.").format(done.reason, outdir))
+        else:
+            self.status.setText(self.status.text() + " " + self.tr("Registered as pending review."))
+        self.registered = done
 
     def _failed(self, msg: str) -> None:
         self.export_btn.setEnabled(True)

@@ -1,5 +1,5 @@
 """Drift of one probe across its calibrations: every coefficient, the verification errors,
-and the changes beyond the probe model's limits (drift_limits.json, package data).
+and the changes beyond the probe model's limits (resources/drift_limits.json).
 
 Changes are taken between consecutive calibrations (the certificate's question: what
 moved since the probe was last calibrated) and kept in the units the limits use: bias as
@@ -13,8 +13,9 @@ import logging
 import math
 from dataclasses import dataclass
 from functools import lru_cache
-from importlib import resources
 from typing import Any
+
+from app.resources import resource
 
 from .errors import RegistryError
 
@@ -29,7 +30,7 @@ GROUPS = tuple(f"{t}.{k}" for t in TRIADS for k in ("bias", "scale", "nonorthogo
 
 @lru_cache(maxsize=1)
 def _limits_doc() -> dict:
-    src = resources.files("app.registry") / LIMITS_FILE
+    src = resource(LIMITS_FILE)
     try:
         doc = json.loads(src.read_text(encoding="utf-8"))
     except (OSError, json.JSONDecodeError) as e:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import re
 from pathlib import Path
 
 from app.core.errors import SessionError
@@ -109,3 +110,26 @@ class CalibrationFolder:
             now = self.sha256(name)
             if now != registered:
                 raise TamperedError(str(self.file(name)), registered, now)
+
+
+def new_calibration_folder(root: str | os.PathLike, serial: str, created_utc: str) -> Path:
+    """A new folder for one calibration: ROOT/<serial>-<YYYYMMDD>-<NN>, NN the first counter
+    not used yet. It is created here (mkdir, never exist_ok), so two exports never share a
+    folder and nothing of an earlier calibration is overwritten."""
+    safe = re.sub(r"[^A-Za-z0-9_.-]+", "_", str(serial or "probe")).strip("._") or "probe"
+    day = re.sub(r"[^0-9]", "", str(created_utc or ""))[:8] or "undated"
+    base = Path(root)
+    try:
+        base.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise SessionError(str(base), "", f"cannot create the folder: {e.strerror}") from None
+    for n in range(1, 1000):
+        p = base / f"{safe}-{day}-{n:02d}"
+        try:
+            p.mkdir()
+        except FileExistsError:
+            continue
+        except OSError as e:
+            raise SessionError(str(p), "", f"cannot create the folder: {e.strerror}") from None
+        return p
+    raise SessionError(str(base), "", f"999 calibrations of #{serial} on {day} already; choose another folder")

@@ -395,16 +395,16 @@
         <translation>Export</translation>
     </message>
     <message>
-        <source>Writes calibration.json and, when the calibration is accepted, the certificate (certificate.pdf) into the folder below.</source>
-        <translation>Writes calibration.json and, when the calibration is accepted, the certificate (certificate.pdf) into the folder below.</translation>
-    </message>
-    <message>
         <source>Browse…</source>
         <translation>Browse…</translation>
     </message>
     <message>
-        <source>Folder:</source>
-        <translation>Folder:</translation>
+        <source>Writes calibration.json, the session and, when the calibration is accepted, the draft certificate (certificate.pdf) into a new folder of its own (serial, date, counter) under the folder below, and registers it for the supervisor&apos;s review.</source>
+        <translation>Writes calibration.json, the session and, when the calibration is accepted, the draft certificate (certificate.pdf) into a new folder of its own (serial, date, counter) under the folder below, and registers it for the supervisor&apos;s review.</translation>
+    </message>
+    <message>
+        <source>Calibrations folder:</source>
+        <translation>Calibrations folder:</translation>
     </message>
     <message>
         <source>Back</source>
@@ -425,6 +425,18 @@
     <message>
         <source>calibration.json is in {0}, marked not accepted; no certificate was issued (the quality gates failed).</source>
         <translation>calibration.json is in {0}, marked not accepted; no certificate was issued (the quality gates failed).</translation>
+    </message>
+    <message>
+        <source>Not registered: {0}</source>
+        <translation>Not registered: {0}</translation>
+    </message>
+    <message>
+        <source>The registry is out of reach ({0}); the registration is pending: run inclical registry sync {1} when it is back.</source>
+        <translation>The registry is out of reach ({0}); the registration is pending: run inclical registry sync {1} when it is back.</translation>
+    </message>
+    <message>
+        <source>Registered as pending review.</source>
+        <translation>Registered as pending review.</translation>
     </message>
     <message>
         <source>Export failed: {0}</source>

@@ -395,16 +395,16 @@
         <translation>Экспорт</translation>
     </message>
     <message>
-        <source>Writes calibration.json and, when the calibration is accepted, the certificate (certificate.pdf) into the folder below.</source>
-        <translation>Записывает calibration.json и, если калибровка принята, сертификат (certificate.pdf) в указанную папку.</translation>
-    </message>
-    <message>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
     <message>
-        <source>Folder:</source>
-        <translation>Папка:</translation>
+        <source>Writes calibration.json, the session and, when the calibration is accepted, the draft certificate (certificate.pdf) into a new folder of its own (serial, date, counter) under the folder below, and registers it for the supervisor&apos;s review.</source>
+        <translation>Записывает calibration.json, сеанс и, если калибровка принята, проект сертификата (certificate.pdf) в новую отдельную папку (заводской номер, дата, счётчик) внутри указанной ниже и регистрирует её для проверки руководителем.</translation>
+    </message>
+    <message>
+        <source>Calibrations folder:</source>
+        <translation>Папка калибровок:</translation>
     </message>
     <message>
         <source>Back</source>
@@ -425,6 +425,18 @@
     <message>
         <source>calibration.json is in {0}, marked not accepted; no certificate was issued (the quality gates failed).</source>
         <translation>calibration.json записан в {0} с отметкой «не принята»; сертификат не выдан (не пройдены критерии качества).</translation>
+    </message>
+    <message>
+        <source>Not registered: {0}</source>
+        <translation>Не зарегистрировано: {0}</translation>
+    </message>
+    <message>
+        <source>The registry is out of reach ({0}); the registration is pending: run inclical registry sync {1} when it is back.</source>
+        <translation>Реестр недоступен ({0}); регистрация отложена: когда он снова будет доступен, выполните inclical registry sync {1}.</translation>
+    </message>
+    <message>
+        <source>Registered as pending review.</source>
+        <translation>Зарегистрировано, ожидает проверки.</translation>
     </message>
     <message>
         <source>Export failed: {0}</source>

@@ -151,8 +151,11 @@ def test_full_calibration_in_simulator_mode(qtbot, tmp_path):
             ep.export_btn.click()
         assert sig.args[1] == 0
         shot("export")
-        doc = json.loads((out / "calibration.json").read_text())
-        assert doc["accepted"] and (out / "certificate.pdf").stat().st_size > 1000
+        exported = Path(sig.args[0])  # a folder of its own under the one chosen
+        assert exported.parent == out and exported.name.endswith("-01")
+        assert ep.registered.new and not ep.registered.pending
+        doc = json.loads((exported / "calibration.json").read_text())
+        assert doc["accepted"] and (exported / "certificate.pdf").stat().st_size > 1000
         assert [v["id"] for v in doc["verification"]] == ["V-0", "V-1", "V-2", "V-3"]
     finally:
         ctl.shutdown()
