@@ -8,7 +8,9 @@ from __future__ import annotations
 import argparse
 import logging
 import signal
+import math
 import sys
+from typing import Callable
 
 from . import __version__
 from .core.errors import InclicalError
@@ -22,8 +24,45 @@ REGISTRY_HELP = ("registry database URL (sqlite:///PATH or postgresql://USER@HOS
                  "default: $INCLICAL_REGISTRY, the settings, or an SQLite file in the user's data folder")
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (formats.md: exit 2, one line naming what was wrong)."""
+
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(2, f"{self.prog}: {message} (see {self.prog} --help)\n")
+
+
+def _int_in(lo: int, hi: int, what: str) -> Callable[[str], int]:
+    def parse(text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what} (an integer), got {text!r}") from None
+        if not lo <= v <= hi:
+            raise argparse.ArgumentTypeError(f"expected {what} within {lo}…{hi}, got {v}")
+        return v
+    return parse
+
+
+def _float_in(lo: float, hi: float, what: str) -> Callable[[str], float]:
+    """A finite number in (lo, hi]."""
+    def parse(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what} (a number), got {text!r}") from None
+        if not (math.isfinite(v) and lo < v <= hi):
+            raise argparse.ArgumentTypeError(f"expected {what} above {lo:g} and at most {hi:g}, got {text}")
+        return v
+    return parse
+
+
+_seed = _int_in(0, 2**63 - 1, "a seed")
+_baud = _int_in(50, 20_000_000, "a baud rate")
+_port = _int_in(0, 65535, "a TCP port")
+
+
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="inclical", description="Inclinometer calibration workstation (hybrid method).")
+    p = _Parser(prog="inclical", description="Inclinometer calibration workstation (hybrid method).")
     p.add_argument("--version", action="version", version=f"inclical {__version__}")
     sub = p.add_subparsers(dest="command")
 
@@ -31,7 +70,7 @@ def _parser() -> argparse.ArgumentParser:
     src = g.add_mutually_exclusive_group()
     src.add_argument("--simulator", action="store_true", help="use the built-in simulated probe")
     src.add_argument("--port", help="serial port or pyserial URL")
-    g.add_argument("--baud", type=int, default=115200)
+    g.add_argument("--baud", type=_baud, default=115200)
     g.add_argument("--lang", choices=["ru", "en"])
     g.add_argument("--session", help="resume or start this session file")
     g.add_argument("--screenshot", metavar="PNG",
@@ -39,7 +78,7 @@ def _parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("simulate", help="write a session from the simulated probe and stand")
     s.add_argument("-o", "--output", required=True)
-    s.add_argument("--seed", type=int, default=1)
+    s.add_argument("--seed", type=_seed, default=1)
     s.add_argument("--verification", action="store_true", help="add verification positions")
     s.add_argument("--family", choices=FAMILIES, default=DEFAULT_FAMILY,
                    help="simulated probe and stand family (see app/core/simulate.py; default standard)")
@@ -59,6 +98,8 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("frames")
     a.add_argument("--uncertainty", action="store_true",
                    help="add u_zenith_deg,u_azimuth_deg,u_toolface_deg: expanded uncertainty (k = 2) of each angle")
+    a.add_argument("--allow-rejected", action="store_true",
+                   help="apply a calibration that failed its quality gates (refused otherwise, exit 3)")
 
     r = sub.add_parser("replay", help="drive the wizard from a recording")
     r.add_argument("recording")
@@ -68,9 +109,9 @@ def _parser() -> argparse.ArgumentParser:
 
     rec = sub.add_parser("record", help="capture a live stream to a recording")
     rec.add_argument("--port", required=True)
-    rec.add_argument("--baud", type=int, default=115200)
+    rec.add_argument("--baud", type=_baud, default=115200)
     rec.add_argument("-o", "--output", required=True)
-    rec.add_argument("--seconds", type=float)
+    rec.add_argument("--seconds", type=_float_in(0.0, 1e7, "a duration in seconds"))
     rec.add_argument("--model", help="probe model, written to the recording's header")
     rec.add_argument("--serial", help="probe serial number, written to the recording's header")
 
@@ -114,9 +155,10 @@ def _parser() -> argparse.ArgumentParser:
     ps = sub.add_parser("probe-sim", help="the simulated probe as a serial device")
     where = ps.add_mutually_exclusive_group(required=True)
     where.add_argument("--pty", action="store_true")
-    where.add_argument("--tcp", type=int, metavar="PORT")
-    ps.add_argument("--seed", type=int, default=1)
-    ps.add_argument("--rate", type=float, default=20.0, help="frames per second")
+    where.add_argument("--tcp", type=_port, metavar="PORT")
+    ps.add_argument("--seed", type=_seed, default=1)
+    ps.add_argument("--rate", type=_float_in(0.0, 1000.0, "frames per second"), default=20.0,
+                    help="frames per second")
     return p
 
 
@@ -129,7 +171,10 @@ def _terminate(signum: int, frame: object) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as e:  # usage errors (2), --help and --version (0): a status, in-process too
+        return e.code if isinstance(e.code, int) else 2
     cmd = args.command or "gui"
     setup_logging()
     log.info("inclical %s: %s", __version__, " ".join(sys.argv[1:] if argv is None else argv) or cmd)
@@ -180,6 +225,10 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         log.info("%s: interrupted", cmd)
         return 130
+    except OSError as e:  # a path the program may not read or write, a full disk: one line, not a traceback
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"inclical {cmd}: {where}{e.strerror or e}", file=sys.stderr)
+        return 2
     except Terminated:
         print(f"inclical {cmd}: terminated; files being written were left as they were before", file=sys.stderr)
         return 143

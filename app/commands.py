@@ -18,9 +18,11 @@ from pathlib import Path
 import numpy as np
 
 from .core.calibration import Calibration
-from .core.errors import InclicalError, SessionError
+from .core.calibration_schema import rejection_reasons, validate_calibration
+from .core.errors import CalibrationRejected, InclicalError, SessionError
 from .core.session import load_json, write_session
 from .core.simulate import simulate_session
+from .core.validate import MAX_CALIBRATION_BYTES
 from .export import core_solve, export, solve_file
 
 log = logging.getLogger(__name__)
@@ -82,8 +84,17 @@ def cmd_solve(args) -> int:
     return 0
 
 
-def read_calibration(path: str | os.PathLike) -> Calibration:
-    return Calibration.from_json(load_json(path), str(path))
+def read_calibration(path: str | os.PathLike, allow_rejected: bool = True) -> Calibration:
+    """A validated calibration file (SessionError, exit 2, naming the field otherwise).
+
+    With allow_rejected False a calibration that failed its quality gates raises
+    CalibrationRejected (exit 3) saying why.
+    """
+    doc = load_json(path, MAX_CALIBRATION_BYTES)
+    validate_calibration(doc, str(path), require_coefficients=False)
+    if not doc["accepted"] and not allow_rejected:
+        raise CalibrationRejected(str(path), rejection_reasons(doc))
+    return Calibration.from_json(doc, str(path))
 
 
 def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
@@ -132,7 +143,7 @@ def _fmt(x: float) -> str:
 
 
 def cmd_apply(args) -> int:
-    cal = read_calibration(args.calibration)
+        cal = read_calibration(args.calibration, allow_rejected=getattr(args, "allow_rejected", False))
     with_u = bool(getattr(args, "uncertainty", False))
     if with_u and cal.uncertainty is None:
         raise SessionError(str(args.calibration), "uncertainty",
@@ -151,8 +162,8 @@ def cmd_apply(args) -> int:
                                                        u[k, 2] if np.isfinite(t) else np.nan])
             out.write(",".join(_fmt(c) for c in cells) + "\n")
     if not cal.accepted:
-        print(f"warning: {args.calibration}: this calibration was not accepted by its quality gates",
-              file=sys.stderr)
+        print(f"warning: {args.calibration}: applied although it was rejected by its quality gates "
+              "(--allow-rejected)", file=sys.stderr)
     return 0
 
 

@@ -15,12 +15,11 @@ import numpy as np
 from .. import SOFTWARE_NAME, __version__
 from . import angles as ang
 from .budget import Budget
-from .errors import SessionError, check_format
+from .calibration_schema import FORMAT, VERSION, validate_calibration
+from .errors import SessionError
 from .model import TriadModel
 from .results import Fit, GateFailure, Method, Noise, Reader, Temperature, VerificationPoint
 
-FORMAT = "inclical.calibration"
-VERSION = 1
 
 
 def _software(r: Reader) -> dict[str, str]:
@@ -114,25 +113,8 @@ class Calibration:
     @classmethod
     def from_json(cls, d: Any, file: str = "<calibration>") -> Calibration:
         """Read a calibration document; SessionError names the file and field on anything wrong."""
-        if not isinstance(d, dict):
-            raise SessionError(file, "$", "expected a JSON object")
-        check_format(d, FORMAT, VERSION, file)
-        triads = {}
-        for key in ("accelerometer", "magnetometer"):
-            t = d.get(key)
-            if not isinstance(t, dict):
-                raise SessionError(file, key, "expected an object with the triad's coefficients")
-            for sub, n in (("bias", 3), ("scale", 3), ("nonorthogonality", 6)):
-                v = t.get(sub)
-                if not (isinstance(v, list) and len(v) == n and all(isinstance(x, (int, float)) and not isinstance(x, bool)
-                                                                    and np.isfinite(x) for x in v)):
-                    raise SessionError(file, f"{key}.{sub}", f"expected {n} finite numbers")
-            if any(abs(s) < 1e-9 for s in t["scale"]):
-                raise SessionError(file, f"{key}.scale", "a scale factor of zero cannot be applied")
-            try:
-                triads[key] = TriadModel.from_json(t)
-            except (ValueError, KeyError, TypeError) as e:
-                raise SessionError(file, f"{key}.nonlinearity", f"malformed ({e})") from None
+        validate_calibration(d, file)
+        triads = {key: TriadModel.from_json(d[key]) for key in ("accelerometer", "magnetometer")}
         r = Reader(d, "", file)
         budget = Budget.from_json(r.sub("uncertainty"))
         if budget is not None:

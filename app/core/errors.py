@@ -50,3 +50,17 @@ def check_format(doc: dict, fmt: str, version: int, file: str, prefix: str = "")
     if ver > version:
         raise SessionError(file, f"{prefix}version", f"version {ver} is newer than this program reads ({version})")
     return ver
+
+
+class CalibrationRejected(InclicalError):
+    """A valid calibration whose quality gates failed ("accepted": false): not to be applied."""
+
+    exit_code = 3
+
+    def __init__(self, file: str, reasons: list[str]) -> None:
+        self.file = str(file)
+        self.reasons = list(reasons)
+        first = " ".join(reasons[0].split()) if reasons else "no reason recorded"
+        more = f" (+{len(reasons) - 1} more)" if len(reasons) > 1 else ""
+        super().__init__(f"{self.file}: this calibration was rejected by its quality gates: {first}{more}; "
+                         "--allow-rejected applies it anyway")

@@ -99,6 +99,11 @@ def _opt_json(x: float) -> float | None:
     return None if math.isnan(x) else x
 
 
+def _opt_triple(v: tuple[float, float, float]) -> list[float] | None:
+    """A per-channel triple, or null where it could not be estimated (one sample per position)."""
+    return None if any(math.isnan(x) for x in v) else list(v)
+
+
 # ------------------------------------------------------------------ gate failures
 
 @dataclass(frozen=True)
@@ -497,12 +502,13 @@ class Noise:
     magnetometer_counts: tuple[float, float, float]
 
     def to_json(self) -> JSON:
-        return {"accelerometer_counts": list(self.accelerometer_counts),
-                "magnetometer_counts": list(self.magnetometer_counts)}
+        return {"accelerometer_counts": _opt_triple(self.accelerometer_counts),
+                "magnetometer_counts": _opt_triple(self.magnetometer_counts)}
 
     @classmethod
     def from_json(cls, r: Reader) -> Noise:
-        a = r.numbers("accelerometer_counts", 3, optional=True)
-        m = r.numbers("magnetometer_counts", 3, optional=True)
+        nan3 = (math.nan, math.nan, math.nan)
+        a = nan3 if r.raw("accelerometer_counts") is None else r.numbers("accelerometer_counts", 3, optional=True)
+        m = nan3 if r.raw("magnetometer_counts") is None else r.numbers("magnetometer_counts", 3, optional=True)
         return cls((a[0], a[1], a[2]), (m[0], m[1], m[2]))
 

@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from . import validate as V
 from .errors import SessionError, check_format
 from .fileio import atomic_write_text, dumps_strict
 from .filelock import SessionLock
@@ -79,7 +80,11 @@ class Position:
         return d
 
 
-def _num(v: float) -> float | int:
+def _num(v: float) -> float | int | None:
+    """A sample value for JSON: an integer where it is one, None where it is not finite
+    (a frame without a temperature); the writer never emits NaN or Infinity."""
+    if not math.isfinite(v):
+        return None
     return int(v) if float(v).is_integer() and abs(v) < 2**53 else round(float(v), 6)
 
 
@@ -199,6 +204,25 @@ class SessionWriter:
 
 
 # ---------------------------------------------------------------- reading / validation
+# The session schema (formats.md): types, ranges and sizes of every field we interpret.
+# Fields we do not interpret are kept on rewrite; the document size and depth bound them.
+
+#: more positions than any plan holds (48 calibration + verification + redos)
+MAX_POSITIONS = 1000
+#: frames in one captured window (minutes at 50 Hz)
+MAX_SAMPLES = 100_000
+MAX_COLUMNS = 32
+#: raw counts beyond a 32-bit ADC are not a reading (saturation of our 16-bit ADC is
+#: named per channel by the solver's checks)
+RAW_LIMIT = 2**31
+TEMP_RANGE_C = (-100.0, 200.0)
+#: Earth's field at the surface lies within ~22 000…67 000 nT; outside this a unit is wrong
+TOTAL_FIELD_RANGE_NT = (20_000.0, 70_000.0)
+ZENITH_RANGE = (0.0, 180.0)
+#: azimuths and toolfaces: a reading in either convention, 0…360 or −180…180, plus the
+#: "over the top" limb + 180°
+ANGLE_RANGE = (-360.0, 720.0)
+
 
 def _expect(cond: bool, file: str, path: str, problem: str) -> None:
     if not cond:
@@ -206,125 +230,142 @@ def _expect(cond: bool, file: str, path: str, problem: str) -> None:
 
 
 def _finite_number(v: Any) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+    return V.is_number(v)
 
 
-def _opt_number(d: dict, key: str, file: str, path: str) -> None:
-    if key in d and d[key] is not None:
-        _expect(_finite_number(d[key]), file, f"{path}.{key}", f"expected a finite number or null, got {d[key]!r}")
+def load_json(path: str | os.PathLike, max_bytes: int = V.MAX_SESSION_BYTES) -> Any:
+    """Parse a JSON file (bounded size and depth, no NaN); any failure is a SessionError naming the file."""
+    return V.load_json(path, max_bytes)
 
 
-def load_json(path: str | os.PathLike) -> Any:
-    """Parse a JSON file; any failure is a SessionError naming the file."""
-    return parse_json_bytes(read_bytes(path), str(path))
-
-
-def read_bytes(path: str | os.PathLike) -> bytes:
-    """A file's bytes; any failure is a SessionError naming the file."""
-    p = str(path)
-    try:
-        return Path(path).read_bytes()
-    except FileNotFoundError:
-        raise SessionError(p, "", "no such file") from None
-    except OSError as e:
-        raise SessionError(p, "", f"cannot read: {e.strerror}") from None
+def read_bytes(path: str | os.PathLike, max_bytes: int = V.MAX_SESSION_BYTES) -> bytes:
+    """A file's bytes (refused beyond max_bytes, before reading); any failure is a SessionError naming it."""
+    return V.read_bounded(path, max_bytes)
 
 
 def parse_json_bytes(raw: bytes, file: str) -> Any:
-    """Decode a JSON document read from `file`; any failure is a SessionError naming it."""
-    p = file
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as e:
-        raise SessionError(p, "", f"not UTF-8 text (byte {e.start})") from None
-    if not text.strip():
-        raise SessionError(p, "", "the file is empty")
-    try:
-        return json.loads(text, parse_constant=lambda c: _reject_constant(p, c))
-    except json.JSONDecodeError as e:
-        raise SessionError(p, "", f"not valid JSON at line {e.lineno} column {e.colno}: {e.msg}"
-                           + (" (truncated file?)" if e.pos >= len(text.rstrip()) - 1 else "")) from None
+    """Decode a JSON document read from `file` (strict, bounded depth); SessionError naming it."""
+    return V.parse_json_bytes(raw, file)
 
 
-def _reject_constant(file: str, c: str) -> None:
-    raise SessionError(file, "", f"{c} is not allowed in JSON (expected a finite number)")
+def _parse_probe(data: dict, file: str) -> dict:
+    probe = V.obj(data.get("probe"), file, "probe", "an object with model and serial")
+    for key in ("model", "serial"):
+        if key in probe:
+            V.string(probe[key], file, f"probe.{key}", V.MAX_NAME_CHARS)
+    return probe
+
+
+def _parse_site(data: dict, file: str) -> dict:
+    site = data.get("site")
+    return {} if site is None else validate_site(site, file)
+
+
+def validate_site(site: Any, file: str, prefix: str = "") -> dict:
+    """The site object of a session or a recording header (prefix places it, e.g. "line 1: ")."""
+    V.obj(site, file, f"{prefix}site")
+    for key in ("name", "stand"):
+        if key in site:
+            V.string(site[key], file, f"{prefix}site.{key}", V.MAX_NAME_CHARS, nullable=True)
+    V.number(site.get("latitude_deg"), file, f"{prefix}site.latitude_deg", -90, 90, "°", nullable=True)
+    V.number(site.get("longitude_deg"), file, f"{prefix}site.longitude_deg", -180, 360, "°", nullable=True)
+    V.number(site.get("total_field_nt"), file, f"{prefix}site.total_field_nt", *TOTAL_FIELD_RANGE_NT, " nT",
+             nullable=True)
+    V.number(site.get("dip_deg"), file, f"{prefix}site.dip_deg", -90, 90, "°", nullable=True)
+    return site
 
 
 def parse_session(data: Any, file: str = "<session>") -> Session:
-    """Validate a decoded session document and build a Session."""
-    _expect(isinstance(data, dict), file, "$", "expected a JSON object")
+    """Validate a decoded session document and build a Session (the one session schema)."""
+    V.obj(data, file, "$")
     check_format(data, FORMAT, VERSION, file)
-    probe = data.get("probe")
-    _expect(isinstance(probe, dict), file, "probe", "expected an object with model and serial")
-    site = data.get("site", {}) or {}
-    _expect(isinstance(site, dict), file, "site", "expected an object")
-    for key in ("latitude_deg", "longitude_deg", "total_field_nt", "dip_deg"):
-        _opt_number(site, key, file, "site")
+    probe = _parse_probe(data, file)
+    site = _parse_site(data, file)
     columns = data.get("columns", COLUMNS)
-    _expect(isinstance(columns, list) and all(isinstance(c, str) for c in columns), file, "columns",
-            "expected a list of column names")
+    V.array(columns, file, "columns", "a list of column names", max_len=MAX_COLUMNS)
+    for k, c in enumerate(columns):
+        V.string(c, file, f"columns[{k}]", 32, "a column name")
     missing = [c for c in SENSOR_COLUMNS if c not in columns]
     _expect(not missing, file, "columns", f"missing sensor column(s) {', '.join(missing)}")
     _expect(len(set(columns)) == len(columns), file, "columns", "duplicate column names")
-    positions = data.get("positions")
-    _expect(isinstance(positions, list), file, "positions", "expected a list of positions")
+    operator = V.string(data.get("operator", ""), file, "operator", V.MAX_NAME_CHARS, "the operator's name")
+    started = V.string(data.get("started_utc", ""), file, "started_utc", 64, "an ISO 8601 UTC time string")
+    positions = V.array(data.get("positions"), file, "positions", "a list of positions", max_len=MAX_POSITIONS)
     seen: dict[str, int] = {}
     out: list[Position] = []
     for i, pd in enumerate(positions):
         out.append(_parse_position(pd, i, columns, file, seen))
     known = {"format", "version", "probe", "operator", "site", "started_utc", "columns", "positions"}
     extra = {k: v for k, v in data.items() if k not in known}
-    operator = data.get("operator", "")
-    _expect(isinstance(operator, str), file, "operator", "expected a string")
-    started = data.get("started_utc", "")
-    _expect(isinstance(started, str), file, "started_utc", "expected an ISO 8601 UTC time string")
-    return Session(probe=probe, operator=operator, site=site, started_utc=started,
+    return Session(probe=probe, operator=operator or "", site=site, started_utc=started or "",
                    columns=list(columns), positions=out, extra=extra)
 
 
-def _parse_position(pd: Any, i: int, columns: list[str], file: str, seen: dict[str, int]) -> Position:
-    base = f"positions[{i}]"
-    _expect(isinstance(pd, dict), file, base, "expected an object")
-    pid = pd.get("id")
-    _expect(isinstance(pid, str), file, f"{base}.id", f"expected a position id string, got {pid!r}")
-    _expect(pid not in seen, file, f"{base}.id", f"duplicate position id {pid!r} (also positions[{seen.get(pid)}])")
-    seen[pid] = i
-    stage = pd.get("stage")
-    _expect(stage in _ID_PATTERNS, file, f"{base}.stage",
-            f"expected one of accelerometer, magnetometer, verification, got {stage!r}")
-    m = _ID_PATTERNS[stage].match(pid)
-    _expect(m is not None, file, f"{base}.id", f"{pid!r} is not a valid id for stage {stage}")
-    plane = pd.get("plane")
-    step = pd.get("step")
-    if stage == STAGE_ACCEL:
-        _expect(plane == int(m.group(1)), file, f"{base}.plane", f"expected {m.group(1)} for {pid}, got {plane!r}")
-        _expect(step == int(m.group(2)), file, f"{base}.step", f"expected {m.group(2)} for {pid}, got {step!r}")
-    nominal = pd.get("nominal")
-    _expect(isinstance(nominal, dict), file, f"{base}.nominal", "expected an object with zenith/azimuth/toolface")
-    for key in ("zenith_deg", "azimuth_deg", "toolface_deg"):
-        _expect(key in nominal and _finite_number(nominal[key]), file, f"{base}.nominal.{key}",
-                f"expected a finite number, got {nominal.get(key)!r}")
-    ref = pd.get("reference")
-    _expect(isinstance(ref, dict), file, f"{base}.reference", "expected an object")
-    _expect("azimuth_deg" in ref, file, f"{base}.reference.azimuth_deg", "missing (the limb reading)")
-    _opt_number(ref, "azimuth_deg", file, f"{base}.reference")
-    _opt_number(ref, "zenith_deg", file, f"{base}.reference")
-    if stage != STAGE_ACCEL:
-        _expect(ref.get("azimuth_deg") is not None, file, f"{base}.reference.azimuth_deg",
-                "expected the limb reading (a number)")
-    samples = pd.get("samples")
-    _expect(isinstance(samples, list), file, f"{base}.samples", "expected a list of frames")
+def _column_limits(columns: list[str]) -> list[tuple[float, float, bool]]:
+    """(lo, hi, nullable) for each column of a sample row."""
+    out = []
+    for c in columns:
+        if c in SENSOR_COLUMNS:
+            out.append((-RAW_LIMIT, RAW_LIMIT, False))
+        elif c == "temp_c":
+            out.append((*TEMP_RANGE_C, True))
+        elif c == "t_s":
+            out.append((0.0, 1e9, False))
+        else:
+            out.append((-1e300, 1e300, False))
+    return out
+
+
+def _parse_samples(samples: Any, pid: str, base: str, columns: list[str], file: str) -> np.ndarray:
+    V.array(samples, file, f"{base}.samples", "a list of frames", max_len=MAX_SAMPLES)
     _expect(len(samples) > 0, file, f"{base}.samples", f"position {pid} has no samples")
     n = len(columns)
+    limits = _column_limits(columns)
     for j, row in enumerate(samples):
         _expect(isinstance(row, list) and len(row) == n, file, f"{base}.samples[{j}]",
                 f"expected a list of {n} numbers ({', '.join(columns)})")
         for k, v in enumerate(row):
-            if columns[k] == "temp_c" and v is None:
+            lo, hi, nullable = limits[k]
+            if v is None and nullable:
                 continue
-            _expect(_finite_number(v), file, f"{base}.samples[{j}][{k}]",
-                    f"expected a finite number for {columns[k]}, got {v!r}")
-    arr = np.array([[np.nan if v is None else v for v in row] for row in samples], dtype=float)
+            if not (V.is_number(v) and lo <= v <= hi):
+                raise SessionError(file, f"{base}.samples[{j}][{k}]",
+                                   f"expected a finite number{' or null' if nullable else ''} within "
+                                   f"{lo:g}…{hi:g} for {columns[k]}, got {V.show(v)}")
+    return np.array([[np.nan if v is None else v for v in row] for row in samples], dtype=float)
+
+
+def _parse_position(pd: Any, i: int, columns: list[str], file: str, seen: dict[str, int]) -> Position:
+    base = f"positions[{i}]"
+    V.obj(pd, file, base)
+    pid = V.string(pd.get("id"), file, f"{base}.id", 16, "a position id string")
+    assert pid is not None
+    _expect(pid not in seen, file, f"{base}.id", f"duplicate position id {pid!r} (also positions[{seen.get(pid)}])")
+    seen[pid] = i
+    stage = pd.get("stage")
+    _expect(isinstance(stage, str) and stage in _ID_PATTERNS, file, f"{base}.stage",
+            f"expected one of accelerometer, magnetometer, verification, got {V.show(stage)}")
+    m = _ID_PATTERNS[stage].match(pid)
+    _expect(m is not None, file, f"{base}.id", f"{pid!r} is not a valid id for stage {stage}")
+    assert m is not None
+    plane = pd.get("plane")
+    step = pd.get("step")
+    if stage == STAGE_ACCEL:
+        _expect(V.is_number(plane) and isinstance(plane, int) and plane == int(m.group(1)), file, f"{base}.plane",
+                f"expected {m.group(1)} for {pid}, got {V.show(plane)}")
+        _expect(V.is_number(step) and isinstance(step, int) and step == int(m.group(2)), file, f"{base}.step",
+                f"expected {m.group(2)} for {pid}, got {V.show(step)}")
+    nominal = V.obj(pd.get("nominal"), file, f"{base}.nominal", "an object with zenith/azimuth/toolface")
+    V.number(nominal.get("zenith_deg"), file, f"{base}.nominal.zenith_deg", *ZENITH_RANGE, "°")
+    V.number(nominal.get("azimuth_deg"), file, f"{base}.nominal.azimuth_deg", *ANGLE_RANGE, "°")
+    V.number(nominal.get("toolface_deg"), file, f"{base}.nominal.toolface_deg", *ANGLE_RANGE, "°")
+    ref = V.obj(pd.get("reference"), file, f"{base}.reference")
+    _expect("azimuth_deg" in ref, file, f"{base}.reference.azimuth_deg", "missing (the limb reading)")
+    V.number(ref.get("azimuth_deg"), file, f"{base}.reference.azimuth_deg", *ANGLE_RANGE, "° (the limb reading)",
+             nullable=stage == STAGE_ACCEL)
+    V.number(ref.get("zenith_deg"), file, f"{base}.reference.zenith_deg", *ZENITH_RANGE, "° (the quadrant reading)",
+             nullable=True)
+    arr = _parse_samples(pd.get("samples"), pid, base, columns, file)
     known = {"id", "stage", "plane", "step", "nominal", "reference", "samples"}
     extra = {k: v for k, v in pd.items() if k not in known}
     return Position(id=pid, stage=stage, nominal=dict(nominal), reference=dict(ref), samples=arr,

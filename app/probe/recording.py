@@ -20,6 +20,7 @@ from typing import IO, Any, NamedTuple
 
 from ..core.errors import SessionError, check_format
 from ..core.fileio import OutputError, describe_os_error, dumps_strict, fsync_folder
+from ..core.recording_schema import parse_json_line, validate_event, validate_header_fields
 from .frames import Frame, LinkState
 from .protocol import PROTOCOLS, IncAsciiV1, Protocol, make_protocol
 from .source import QueuedSource
@@ -212,10 +213,7 @@ def _check_header(h: Any, file: str) -> dict:
         raise _bad(file, "line 1: protocol", f"expected a protocol name, got {json.dumps(p)}")
     if p not in PROTOCOLS:
         raise _bad(file, "line 1: protocol", f"unknown protocol {p!r} (known: {', '.join(PROTOCOLS)})")
-    if "probe" in h and not isinstance(h["probe"], dict):
-        raise _bad(file, "line 1: probe", "expected a JSON object")
-    if "started_utc" in h and not isinstance(h["started_utc"], str):
-        raise _bad(file, "line 1: started_utc", "expected a UTC time string")
+    validate_header_fields(h, file)
     return h
 
 
@@ -223,11 +221,10 @@ def _open(file: str, header_line: bytes, lines: Callable[[], Iterator[bytes]]) -
     if not header_line.strip():
         raise _bad(file, "line 1", "empty file: expected a JSON header")
     try:
-        header = json.loads(header_line.decode("utf-8"))
+        text = header_line.decode("utf-8")
     except UnicodeDecodeError:
         raise _bad(file, "line 1", "not UTF-8 text") from None
-    except json.JSONDecodeError as e:
-        raise _bad(file, "line 1", f"the header is not valid JSON ({e.msg})") from None
+    header = parse_json_line(text.rstrip("\r\n"), file, "line 1")
     return Recording(file, _check_header(header, file), lines)
 
 
@@ -254,13 +251,7 @@ def _parse_line(line: str, file: str, i: int, last_t: float) -> tuple[float, str
     if t < last_t:
         raise _bad(file, where, f"time goes backwards ({ts} after {last_t:g})")
     if rest.startswith("#"):
-        try:
-            ev = json.loads(rest[1:])
-        except json.JSONDecodeError as e:
-            raise _bad(file, where, f"event is not valid JSON ({e.msg})") from None
-        if not isinstance(ev, dict) or not isinstance(ev.get("event"), str):
-            raise _bad(file, where, 'an event must be a JSON object with a string "event"')
-        return t, ev
+        return t, validate_event(parse_json_line(rest[1:], file, where), file, where)
     if not rest:
         raise _bad(file, where, "empty sentence")
     return t, rest

@@ -424,7 +424,7 @@ class PositionCheck:
     def to_json(self) -> dict:
         """What a session stores of the check (formats.md addition: position `check`)."""
         def r(v: float | None) -> float | None:
-            return None if v is None else round(float(v), 2)
+            return None if v is None or not math.isfinite(v) else round(float(v), 2)   # strict JSON
         return {"ok": self.ok,
                 "measured": {"zenith_deg": r(self.measured[0]), "azimuth_deg": r(self.measured[1]),
                              "toolface_deg": r(self.measured[2])},

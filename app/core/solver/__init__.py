@@ -13,6 +13,7 @@ from ..calibration import Calibration
 from ..probe_model import load_profile
 from ..session import Session, data_time
 from ..stand import StandProfile
+from ..site import check_site
 from .data import prepare
 
 
@@ -40,6 +41,7 @@ def solve(session: Session, options: SolveOptions | None = None,
     """
     opts = options or SolveOptions()
     prog = progress or (lambda f, m: None)
+    site_warnings = check_site(session.site, session.started_utc, file)
     d = prepare(session, file)
     probe = dict(session.probe)
     load_profile(probe.get("model"))   # a malformed profile is an error before any work
@@ -54,6 +56,7 @@ def solve(session: Session, options: SolveOptions | None = None,
         cal = solve_hybrid(d, probe, prog, cancel, opts.coupled, ac, mc, opts.stand_profile)
     else:
         raise ValueError(f"unknown solver {opts.solver!r}")
+    cal.warnings = site_warnings + list(cal.warnings)
     cal.session = {"operator": session.operator, "customer": str(session.extra.get("customer") or ""),
                    "site": session.site, "started_utc": session.started_utc,
                    "positions": len(session.positions)}

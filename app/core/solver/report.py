@@ -69,6 +69,16 @@ class Solution:
         return self.dalpha_deg + float(self.drift[0]) * float(time_h[k])
 
 
+def noise_summary(noise: np.ndarray) -> Noise:
+    """Median per-channel noise over the positions with two samples or more (counts); NaN,
+    written as null ("not estimable"), where no position has them."""
+    def med(x: np.ndarray) -> tuple[float, float, float]:
+        ok = np.isfinite(x).all(axis=1)
+        m = np.median(x[ok], 0) if ok.any() else np.full(3, np.nan)
+        return float(m[0]), float(m[1]), float(m[2])
+    return Noise(med(noise[:, :3]), med(noise[:, 3:]))
+
+
 def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, Any]) -> Calibration:
     """The Calibration of a solution: fit table, remaining gates, uncertainty, verification."""
     am, mm, dalpha, dip, used = sol.accel, sol.mag, sol.dalpha_deg, sol.dip_deg, sol.used
@@ -175,8 +185,10 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
             failures.append(GateFailure(
                 "verification", f"verification {v.id}: {' and '.join(bad)} (probe model {prof.model}, "
                 f"{prof.source}) — redo {v.id}", (v.id,)))
-    na_, nm_ = np.nanmedian(d.noise[:, :3], 0), np.nanmedian(d.noise[:, 3:], 0)
-    noise = Noise((float(na_[0]), float(na_[1]), float(na_[2])), (float(nm_[0]), float(nm_[1]), float(nm_[2])))
+    noise = noise_summary(d.noise)
+    if not np.isfinite(noise.accelerometer_counts).any():
+        warnings.append("every position has a single sample: the sensor noise cannot be estimated "
+                        "(noise is null in calibration.json)")
     return Calibration(probe=probe, accel=am, mag=mm, azimuth_offset_deg=dalpha, dip_deg=dip, method=method,
                        fit=fit, uncertainty=budget, verification=tuple(ver), gate_failures=tuple(failures),
                        warnings=tuple(warnings), temperature=temp, noise=noise, tolerances=dict(tol))

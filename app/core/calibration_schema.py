@@ -1,0 +1,118 @@
+"""The calibration.json schema: what `apply`, the workstation and the report may rely on.
+
+formats.md: every triad holds bias (3), scale (3, none zero), nonorthogonality (6) and a
+`nonlinearity` section {form, degree, coefficients (3 rows of the layout's term count)};
+a linear triad says so explicitly (form "none", degree 0). A missing section, a null or
+boolean coefficient, NaN, a degree beyond MAX_DEGREE, or counts that do not match the
+layout are refused with the file, the JSON path and what was expected.
+
+Only the envelope (format, version, accepted, gate_failures) is required of a rejected
+calibration written after a failed gate; its coefficients, when present, are checked too.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from . import validate as V
+from .errors import check_format
+from .model import FORMS, Layout
+
+FORMAT = "inclical.calibration"
+VERSION = 1
+#: highest nonlinearity degree any solver here fits is 5 (the paper's baseline); more is
+#: refused before a basis of that size is built
+MAX_DEGREE = 12
+#: generous physical bounds: counts of a 32-bit ADC, cross-axis terms below 1 (45°)
+MAX_BIAS = 2.0**31
+SCALE_RANGE = (1e-6, 2.0**31)
+MAX_NONORTHOGONALITY = 1.0
+MAX_NL_COEFFICIENT = 1e3
+MAX_GATE_FAILURES = 1000
+
+
+def _numbers(v: Any, file: str, path: str, n: int, bound: float) -> list[float]:
+    V.array(v, file, path, f"a list of {n} finite numbers", length=n)
+    return [float(V.number(x, file, f"{path}[{i}]", -bound, bound)) for i, x in enumerate(v)]  # type: ignore[arg-type]
+
+
+def validate_triad(t: Any, file: str, key: str) -> Layout:
+    """One triad's coefficients; returns its nonlinearity layout."""
+    V.obj(t, file, key, "an object with the triad's coefficients")
+    _numbers(t.get("bias"), file, f"{key}.bias", 3, MAX_BIAS)
+    scale = _numbers(t.get("scale"), file, f"{key}.scale", 3, SCALE_RANGE[1])
+    for i, s in enumerate(scale):
+        if abs(s) < SCALE_RANGE[0]:
+            raise V.fail(file, f"{key}.scale[{i}]", f"a scale factor of {s:g} cannot be applied "
+                                                     f"(expected |scale| ≥ {SCALE_RANGE[0]:g})")
+    _numbers(t.get("nonorthogonality"), file, f"{key}.nonorthogonality", 6, MAX_NONORTHOGONALITY)
+    nl_path = f"{key}.nonlinearity"
+    if "nonlinearity" not in t:
+        raise V.fail(file, nl_path, 'missing; a linear triad says {"form": "none", "degree": 0, "coefficients": '
+                                    '[[], [], []]}')
+    nl = V.obj(t["nonlinearity"], file, nl_path, "an object {form, degree, coefficients}")
+    form = nl.get("form")
+    if not isinstance(form, str) or form not in FORMS:
+        raise V.fail(file, f"{nl_path}.form", f"expected one of {', '.join(FORMS)}, got {V.show(form)}")
+    degree = V.integer(nl.get("degree"), file, f"{nl_path}.degree", 0, MAX_DEGREE)
+    layout = Layout(form, degree)
+    n = layout.n_terms
+    coef = V.array(nl.get("coefficients"), file, f"{nl_path}.coefficients",
+                   f"3 rows of {n} coefficients each ({layout.describe()})", length=3)
+    for i, row in enumerate(coef):
+        _numbers(row, file, f"{nl_path}.coefficients[{i}]", n, MAX_NL_COEFFICIENT)
+    if "terms" in nl:
+        terms = V.array(nl["terms"], file, f"{nl_path}.terms", "a list of term names", max_len=n + 1)
+        if terms != layout.term_names:
+            raise V.fail(file, f"{nl_path}.terms", f"expected {layout.term_names} for {layout.describe()}, "
+                                                   f"got {V.show(terms, 80)}")
+    return layout
+
+
+def validate_calibration(d: Any, file: str, require_coefficients: bool = True) -> dict:
+    """Check a decoded calibration document; returns it. SessionError on anything malformed."""
+    V.obj(d, file, "$")
+    check_format(d, FORMAT, VERSION, file)
+    accepted = d.get("accepted")
+    if not isinstance(accepted, bool):
+        raise V.fail(file, "accepted", f"expected true or false, got {V.show(accepted)}")
+    failures = V.array(d.get("gate_failures", []), file, "gate_failures", "a list of gate failures",
+                       max_len=MAX_GATE_FAILURES)
+    for i, f in enumerate(failures):
+        V.obj(f, file, f"gate_failures[{i}]", "an object {gate, message, positions}")
+        V.string(f.get("gate"), file, f"gate_failures[{i}].gate")
+        V.string(f.get("message"), file, f"gate_failures[{i}].message", V.MAX_TEXT_CHARS)
+        for j, p in enumerate(V.array(f.get("positions", []), file, f"gate_failures[{i}].positions",
+                                      max_len=1000)):
+            V.string(p, file, f"gate_failures[{i}].positions[{j}]", 16, "a position id")
+    if accepted and failures:
+        raise V.fail(file, "accepted", f"true, but gate_failures lists {len(failures)} failure(s)")
+    for i, w in enumerate(V.array(d.get("warnings", []), file, "warnings", max_len=1000)):
+        V.string(w, file, f"warnings[{i}]", V.MAX_TEXT_CHARS)
+    probe = V.obj(d.get("probe", {}), file, "probe")
+    for key in ("model", "serial"):
+        if key in probe:
+            V.string(probe[key], file, f"probe.{key}")
+    for key in ("method", "fit", "uncertainty", "temperature", "noise", "session", "software", "curves"):
+        if key in d:
+            V.obj(d[key], file, key)
+    if "verification" in d:
+        V.array(d["verification"], file, "verification")
+    if "session_sha256" in d:
+        V.string(d["session_sha256"], file, "session_sha256", 64, "a SHA-256 in hex")
+    has_triads = "accelerometer" in d or "magnetometer" in d
+    if require_coefficients or accepted or has_triads:
+        for key in ("accelerometer", "magnetometer"):
+            validate_triad(d.get(key), file, key)
+        V.number(d.get("azimuth_offset_deg"), file, "azimuth_offset_deg", -360, 360, "°")
+        V.number(d.get("dip_deg"), file, "dip_deg", -90, 90, "°", nullable=True)
+    return d
+
+
+def rejection_reasons(d: dict) -> list[str]:
+    """One line per failed gate of a validated, rejected calibration."""
+    out = []
+    for f in d.get("gate_failures", []):
+        where = f" [{', '.join(f['positions'])}]" if f.get("positions") else ""
+        out.append(f"{f.get('gate')}: {f.get('message')}{where}")
+    return out

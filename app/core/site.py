@@ -1,0 +1,102 @@
+"""The site's geomagnetic field from the World Magnetic Model, and the check of what was entered.
+
+pygeomag ships the WMM coefficients, so no download is needed; without the package the
+model is simply absent (None) and nothing is checked against it. The solver refuses a
+site dip whose sign contradicts the model (−85° typed for 85° would turn every azimuth by
+≈180° through Δα) and warns when the entered dip or total field is far from the model.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import logging
+from dataclasses import dataclass
+
+from .errors import SessionError
+
+log = logging.getLogger(__name__)
+
+#: entered dip further than this from the model's: a warning (local anomalies are a few tenths)
+DIP_WARN_DEG = 3.0
+#: below this model dip (near the magnetic equator) the sign says nothing
+DIP_SIGN_MIN_DEG = 10.0
+#: entered total field further than this fraction from the model's: a warning
+FIELD_WARN_FRACTION = 0.05
+
+
+@dataclass(frozen=True)
+class SiteField:
+    total_field_nt: float
+    dip_deg: float
+    declination_deg: float
+    model: str
+
+
+def decimal_year(d: _dt.date) -> float:
+    start = _dt.date(d.year, 1, 1)
+    days = (_dt.date(d.year + 1, 1, 1) - start).days
+    return d.year + (d - start).days / days
+
+
+def site_field(latitude_deg: float, longitude_deg: float, date: _dt.date,
+               altitude_km: float = 0.0) -> SiteField | None:
+    """Total field, dip and declination at the site, or None if no model is available."""
+    try:
+        from pygeomag import GeoMag
+    except ImportError:
+        log.warning("pygeomag is not installed: no field look-up")
+        return None
+    if not (-90.0 <= latitude_deg <= 90.0 and -180.0 <= longitude_deg <= 360.0):
+        raise ValueError(f"latitude must be within ±90° and longitude between -180° and 360°, "
+                         f"got {latitude_deg}, {longitude_deg}")
+    try:
+        r = GeoMag().calculate(glat=latitude_deg, glon=longitude_deg, alt=altitude_km,
+                               time=decimal_year(date), allow_date_outside_lifespan=True)
+    except Exception:  # noqa: BLE001 - the package's own zone warnings and errors: no value, not a crash
+        log.exception("geomagnetic model failed at %s, %s", latitude_deg, longitude_deg)
+        return None
+    return SiteField(total_field_nt=float(r.f), dip_deg=float(r.i), declination_deg=float(r.d), model="WMM")
+
+
+def session_date(started_utc: str) -> _dt.date:
+    """The session's date from its started_utc (today when it is absent or unreadable)."""
+    try:
+        return _dt.date.fromisoformat(str(started_utc)[:10])
+    except ValueError:
+        return _dt.datetime.now(_dt.timezone.utc).date()
+
+
+def check_site(site: dict, started_utc: str, file: str) -> list[str]:
+    """Compare the entered dip and total field with the model; warnings, or SessionError.
+
+    A dip of the wrong sign (the model's |dip| ≥ DIP_SIGN_MIN_DEG) is refused naming
+    site.dip_deg, the entered and the model's value. Types and ranges are the session
+    schema's (app.core.session); this is the physics on top.
+    """
+    lat, lon = site.get("latitude_deg"), site.get("longitude_deg")
+    dip, tot = site.get("dip_deg"), site.get("total_field_nt")
+    if lat is None or lon is None or (dip is None and tot is None):
+        return []
+    date = session_date(started_utc)
+    model = site_field(float(lat), float(lon), date)
+    if model is None:
+        return []
+    where = f"latitude {float(lat):.2f}°, longitude {float(lon):.2f}° on {date.isoformat()}"
+    warnings = []
+    if dip is not None:
+        dip = float(dip)
+        if abs(model.dip_deg) >= DIP_SIGN_MIN_DEG and dip * model.dip_deg < 0:
+            raise SessionError(file, "site.dip_deg",
+                               f"entered {dip:+.1f}°, but the geomagnetic model ({model.model}) gives "
+                               f"{model.dip_deg:+.1f}° at {where}: the sign is wrong (it would turn every "
+                               "azimuth by about 180°); correct it or leave it empty")
+        if abs(dip - model.dip_deg) > DIP_WARN_DEG:
+            warnings.append(f"site dip {dip:.1f}° differs by {abs(dip - model.dip_deg):.1f}° from the geomagnetic "
+                            f"model's {model.dip_deg:.1f}° ({model.model}, {where}); check the value entered")
+    if tot is not None:
+        tot = float(tot)
+        if abs(tot - model.total_field_nt) > FIELD_WARN_FRACTION * model.total_field_nt:
+            warnings.append(f"site total field {tot:.0f} nT differs by "
+                            f"{100 * abs(tot / model.total_field_nt - 1):.0f}% from the geomagnetic model's "
+                            f"{model.total_field_nt:.0f} nT ({model.model}, {where}); check the value entered")
+    return warnings
