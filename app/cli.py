@@ -10,7 +10,7 @@ import logging
 import signal
 import math
 import sys
-from typing import Callable
+from collections.abc import Callable
 
 from . import __version__
 from .core.errors import InclicalError

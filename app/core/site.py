@@ -63,7 +63,7 @@ def session_date(started_utc: str) -> _dt.date:
     try:
         return _dt.date.fromisoformat(str(started_utc)[:10])
     except ValueError:
-        return _dt.datetime.now(_dt.timezone.utc).date()
+        return _dt.datetime.now(_dt.UTC).date()
 
 
 def check_site(site: dict, started_utc: str, file: str) -> list[str]:
