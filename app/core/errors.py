@@ -32,6 +32,15 @@ class SolveError(InclicalError):
         super().__init__(f"{gate}: {message}")
 
 
+class SensorFault(SolveError):
+    """Faults found in the raw data of a triad before the fit (app.core.diagnose): each a gate failure."""
+
+    def __init__(self, failures: list[dict]) -> None:
+        self.failures = [dict(f) for f in failures]
+        first = self.failures[0]
+        super().__init__(first["gate"], first["message"], first.get("positions"))
+
+
 class SolveCancelled(Exception):
     """Raised inside the solver when its cancel flag is set."""
 

@@ -15,8 +15,14 @@ from app.core.session import read_session
 from app.core.simulate import simulate_session
 
 
+@pytest.fixture(autouse=True)
+def _qt(qapp):
+    """solve renders the certificate in-process: one QApplication for the whole test run."""
+    return qapp
+
+
 @pytest.fixture(scope="module")
-def base(tmp_path_factory):
+def base(tmp_path_factory, qapp):
     """A simulated session with verification positions, and its accepted calibration."""
     d = tmp_path_factory.mktemp("inputs")
     session, _ = simulate_session(5, verification=True)

@@ -95,6 +95,5 @@ def test_simulate_command_writes_the_family(tmp_path, capsys):
     s = read_session(out)
     assert s.extra["simulated"]["family"] == "large-offset"
     assert "family large-offset" in capsys.readouterr().out
-    with pytest.raises(SystemExit) as e:
-        main(["simulate", "-o", str(out), "--family", "bogus"])
-    assert e.value.code == 2
+    assert main(["simulate", "-o", str(out), "--family", "bogus"]) == 2   # a usage error: a status, in-process too
+    assert "bogus" in capsys.readouterr().err

@@ -10,6 +10,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..calibration import Calibration
+from ..diagnose import diagnose
+from ..errors import SensorFault
 from ..probe_model import load_profile
 from ..session import Session, data_time
 from ..stand import StandProfile
@@ -38,11 +40,19 @@ def solve(session: Session, options: SolveOptions | None = None,
     newest capture (session.data_time), so the calibration is dated by the measurements it
     is made of; a caller that must stamp another time passes it. `session_sha256` is set
     by whoever read the file (app.export.solve_file hashes the very bytes it parsed).
+
+    Each triad is checked on its own first (app.core.diagnose): a dead, stuck, clipped or
+    swapped channel is a SensorFault naming the sensor, not a failed fit downstream.
     """
     opts = options or SolveOptions()
     prog = progress or (lambda f, m: None)
     site_warnings = check_site(session.site, session.started_utc, file)
     d = prepare(session, file)
+    findings = diagnose(session, d.dip_deg)
+    faults = [f.to_json() for f in findings if f.fatal]
+    if faults:
+        raise SensorFault(faults)
+    site_warnings += [f.message for f in findings if not f.fatal]
     probe = dict(session.probe)
     load_profile(probe.get("model"))   # a malformed profile is an error before any work
     if opts.solver == "gradient":
