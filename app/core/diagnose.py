@@ -39,8 +39,10 @@ MIN_SPREAD = 100.0
 STUCK_MIN_SAMPLES = 10
 #: a clipped channel holds its extreme value in at least this share of a window's samples...
 CLIP_SHARE = 0.5
-#: ...at this many positions or more
+#: ...at this many positions or more, in windows of at least this many samples (a single
+#: frame cannot tell a clipped value from two positions at the same attitude)
 CLIP_MIN_POSITIONS = 2
+CLIP_MIN_SAMPLES = 5
 #: |u| deviation from the median beyond this is not nonlinearity or misalignment (a few 1e-3)
 MAGNITUDE_TOLERANCE = 0.03
 #: more positions than this beyond the tolerance is a sensor (or site) fault, not a misplacement
@@ -136,14 +138,25 @@ def _stuck(t: _Triad, skip: set[int]) -> set[int]:
     return stuck
 
 
+def _flat_at(s: np.ndarray, k: int, extreme: float, typical_sd: float) -> bool:
+    """A window where channel k sits at its extreme value, flattened, while the others show noise."""
+    if len(s) < CLIP_MIN_SAMPLES or np.mean(s[:, k] == extreme) < CLIP_SHARE:
+        return False
+    sd = s.std(0)
+    others = [j for j in range(3) if j != k]
+    return bool(np.all(sd[others] > 0.5) and sd[k] < 0.5 * typical_sd)
+
+
 def _clipped(t: _Triad, skip: set[int]) -> set[int]:
     clipped = set()
+    sds = [s.std(0) for s in t.samples if len(s) >= CLIP_MIN_SAMPLES]
+    typical = np.median(np.array(sds), 0) if sds else np.zeros(3)
     for k in range(3):
         if k in skip or not t.samples:
             continue
         for extreme in (max(float(s[:, k].max()) for s in t.samples),
                         min(float(s[:, k].min()) for s in t.samples)):
-            ids = [pid for pid, s in zip(t.ids, t.samples, strict=True) if np.mean(s[:, k] == extreme) >= CLIP_SHARE]
+            ids = [pid for pid, s in zip(t.ids, t.samples, strict=True) if _flat_at(s, k, extreme, typical[k])]
             if len(ids) >= CLIP_MIN_POSITIONS:
                 clipped.add(k)
                 t.findings.append(Finding(
