@@ -66,7 +66,7 @@ def solve(session: Session, options: SolveOptions | None = None,
         cal = solve_hybrid(d, probe, prog, cancel, opts.coupled, ac, mc, opts.stand_profile)
     else:
         raise ValueError(f"unknown solver {opts.solver!r}")
-    cal.warnings = site_warnings + list(cal.warnings)
+    cal.warnings = tuple(site_warnings) + tuple(cal.warnings)
     cal.session = {"operator": session.operator, "customer": str(session.extra.get("customer") or ""),
                    "site": session.site, "started_utc": session.started_utc,
                    "positions": len(session.positions)}
