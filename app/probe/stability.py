@@ -23,6 +23,7 @@ now" takes); an armed capture (`start_capture`) is the part of the run since it 
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
