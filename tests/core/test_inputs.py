@@ -193,7 +193,7 @@ def test_a_recording_with_nan_in_a_capture_event_is_refused_not_written_into_the
                        "reference.zenith_deg")):
         rec = _write(tmp_path, "r.inclrec", f"{head}\n0.0\t#{bad}\n")
         with pytest.raises(Exception) as e:
-            read_recording(rec)
+            list(read_recording(rec).records())   # records are read (and checked) as they stream
         assert type(e.value).__name__ == "SessionError" and "line 2" in str(e.value) and path in str(e.value)
         out = tmp_path / "rep"
         assert main(["replay", str(rec), "--headless", "-o", str(out)]) == 2
