@@ -15,8 +15,10 @@ import os
 import re
 from pathlib import Path
 
+from app.core.calibration_schema import validate_calibration
 from app.core.errors import SessionError
 from app.core.fileio import atomic_write_bytes, atomic_write_text
+from app.core.validate import parse_json_bytes
 
 from .errors import TamperedError
 from .records import Registration, sha256_bytes, utc_now
@@ -51,14 +53,10 @@ class CalibrationFolder:
         return sha256_bytes(self.read_bytes(name))
 
     def document(self) -> dict:
-        data = self.read_bytes(CALIBRATION)
-        try:
-            doc = json.loads(data.decode("utf-8"))
-        except (UnicodeDecodeError, json.JSONDecodeError) as e:
-            raise SessionError(str(self.file(CALIBRATION)), "", f"not a JSON document ({e})") from None
-        if not isinstance(doc, dict):
-            raise SessionError(str(self.file(CALIBRATION)), "$", "expected a JSON object")
-        return doc
+        file = str(self.file(CALIBRATION))
+        # the one calibration schema (strict JSON, bounded depth, typed fields)
+        return validate_calibration(parse_json_bytes(self.read_bytes(CALIBRATION), file), file,
+                                    require_coefficients=False)
 
     def adopt_session(self, session_path: str | os.PathLike) -> None:
         """Put the exact bytes of the solved session into the folder as session.json."""
@@ -74,10 +72,7 @@ class CalibrationFolder:
     def registration(self) -> Registration:
         cal = self.read_bytes(CALIBRATION)
         ses = self.read_bytes(SESSION)
-        try:
-            session_doc = json.loads(ses.decode("utf-8"))
-        except (UnicodeDecodeError, json.JSONDecodeError) as e:
-            raise SessionError(str(self.file(SESSION)), "", f"not a JSON document ({e})") from None
+        session_doc = parse_json_bytes(ses, str(self.file(SESSION)))
         return Registration.from_bytes(cal, ses, session_doc, self.path, SESSION)
 
     # -- pending registration -----------------------------------------------------------

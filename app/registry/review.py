@@ -47,9 +47,9 @@ def assess(registry: Registry, doc: dict, session_bytes: bytes, sha256: str = ""
     earlier = registry.earlier(model, serial, str(doc.get("created_utc", "")), sha256)
     if earlier is None:
         return Assessment(None, None, [f.to_json() for f in drift.flags(None, doc, model)])
-    import json
+    from ..core.validate import parse_json_bytes
 
-    session = parse_session(json.loads(session_bytes.decode("utf-8")), file)
+    session = parse_session(parse_json_bytes(session_bytes, file), file)
     old = Calibration.from_json(earlier.doc(), f"registry:{earlier.sha256[:12]}")
     new = Calibration.from_json(doc, file)
     rows = as_found(old, new, session) or None

@@ -120,11 +120,9 @@ def test_reissue_gives_a_new_number_naming_the_old_one_which_is_kept(registry_ur
 
 
 def test_review_needs_exactly_one_decision_and_a_name(registry_url: str, folder: Path) -> None:
-    with pytest.raises(SystemExit) as e:
-        main(["review", str(folder), "--approve", "--reject", "--by", "X", "--registry", registry_url])
-    assert e.value.code == 2
-    with pytest.raises(SystemExit):
-        main(["review", str(folder), "--approve", "--registry", registry_url])
+    # usage errors are exit 2 (main returns the status in-process too)
+    assert main(["review", str(folder), "--approve", "--reject", "--by", "X", "--registry", registry_url]) == 2
+    assert main(["review", str(folder), "--approve", "--registry", registry_url]) == 2
 
 
 def test_a_folder_the_registry_does_not_know_is_named_with_how_to_register_it(registry_url: str, folder: Path,
