@@ -143,7 +143,7 @@ def _fmt(x: float) -> str:
 
 
 def cmd_apply(args) -> int:
-        cal = read_calibration(args.calibration, allow_rejected=getattr(args, "allow_rejected", False))
+    cal = read_calibration(args.calibration, allow_rejected=getattr(args, "allow_rejected", False))
     with_u = bool(getattr(args, "uncertainty", False))
     if with_u and cal.uncertainty is None:
         raise SessionError(str(args.calibration), "uncertainty",

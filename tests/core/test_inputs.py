@@ -246,10 +246,16 @@ def test_apply_refuses_nan_in_a_calibration(base, tmp_path, capsys):
 
 def test_a_linear_triad_applies_when_it_says_so(base, tmp_path, capsys):
     _, cal = base
-    lin = _mutated(cal, lambda x: x["magnetometer"].update(
+    def linear(x):
+        x["magnetometer"]["nonlinearity"] = {"form": "none", "degree": 0, "coefficients": [[], [], []]}
+        x["uncertainty"] = {}   # the budget belongs to the fitted parameters; without it: no budget
+    code, out, err = _apply(tmp_path, _mutated(cal, linear), capsys)
+    assert code == 0 and len(out.strip().splitlines()) == 2, err
+    # a budget left over from the nonlinear fit no longer matches the coefficients: refused
+    stale = _mutated(cal, lambda x: x["magnetometer"].update(
         nonlinearity={"form": "none", "degree": 0, "coefficients": [[], [], []]}))
-    code, out, _ = _apply(tmp_path, lin, capsys)
-    assert code == 0 and len(out.strip().splitlines()) == 2
+    code, _, err = _apply(tmp_path, stale, capsys)
+    assert code == 2 and "uncertainty.parameters" in err
 
 
 def test_apply_refuses_a_rejected_calibration_unless_asked(base, tmp_path, capsys):
