@@ -20,13 +20,15 @@ import numpy as np
 from .core.calibration import Calibration
 from .core.calibration_schema import rejection_reasons, validate_calibration
 from .core.errors import CalibrationRejected, InclicalError, SessionError
-from .core.session import load_json, write_session
+from .core.session import RAW_LIMIT, load_json, write_session
 from .core.simulate import simulate_session
-from .core.validate import MAX_CALIBRATION_BYTES
+from .core.validate import MAX_CALIBRATION_BYTES, read_bounded
 from .export import core_solve, export, solve_file
 
 log = logging.getLogger(__name__)
 
+#: frames given to `apply` (a few million rows)
+MAX_FRAMES_BYTES = 256 * 1024 * 1024
 APPLY_COLUMNS = ["ax", "ay", "az", "fx", "fy", "fz", "temp_c"]
 
 
@@ -101,14 +103,13 @@ def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
     """Raw frames (N, 6) from an `apply` CSV; SessionError names the line and column."""
     p = str(path)
     try:
-        text = Path(path).read_text(encoding="utf-8-sig")
-    except FileNotFoundError:
-        raise SessionError(p, "", "no such file") from None
+        text = read_bounded(path, MAX_FRAMES_BYTES).decode("utf-8-sig")
     except UnicodeDecodeError:
         raise SessionError(p, "", "not UTF-8 text") from None
-    except OSError as e:
-        raise SessionError(p, "", f"cannot read: {e.strerror}") from None
-    rows = list(csv.reader(io.StringIO(text)))
+    try:
+        rows = list(csv.reader(io.StringIO(text)))
+    except csv.Error as e:   # a field beyond the csv module's limit, a NUL byte
+        raise SessionError(p, "", f"not a CSV file of frames ({e})") from None
     if not rows:
         raise SessionError(p, "line 1", f"empty file; expected the header {','.join(APPLY_COLUMNS)}")
     header = [h.strip() for h in rows[0]]
@@ -126,8 +127,9 @@ def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
                 v = float(cell)
             except ValueError:
                 raise SessionError(p, f"line {n} column {col}", f"expected a number, got {cell.strip()!r}") from None
-            if not math.isfinite(v):
-                raise SessionError(p, f"line {n} column {col}", f"expected a finite number, got {cell.strip()!r}")
+            if not (math.isfinite(v) and abs(v) <= RAW_LIMIT):
+                raise SessionError(p, f"line {n} column {col}",
+                                   f"expected a raw count within ±{RAW_LIMIT}, got {cell.strip()[:40]!r}")
             vals.append(v)
         if len(row) > 6 and row[6].strip():
             try:

@@ -305,3 +305,19 @@ def test_paths_the_program_may_not_write_give_exit_2(base, tmp_path, capsys):
         assert main(argv) == 2
         err = capsys.readouterr().err
         assert err.count("\n") == 1 and str(blocker) in err
+
+
+@pytest.mark.parametrize("csv_text, where", [
+    ("ax,ay,az,fx,fy,fz,temp_c\n" + "1" * 200_000 + ",2,3,4,5,6,\n", ""),        # beyond csv's field limit
+    ("ax,ay,az,fx,fy,fz,temp_c\n1e300,2,3,4,5,6,\n", "line 2 column ax"),
+    ("ax,ay,az,fx,fy,fz,temp_c\n1,2,3,4,nan,6,\n", "line 2 column fy"),
+    ("ax,ay,az,fx,fy,fz,temp_c\n1,2,3,4,5\n", "line 2"),
+    ("ax,ay,az\n1,2,3\n", "line 1"),
+])
+def test_apply_refuses_frames_it_cannot_read_with_the_line(base, tmp_path, capsys, csv_text, where):
+    _, cal = base
+    c = _write(tmp_path, "cal.json", cal)
+    f = _write(tmp_path, "f.csv", csv_text)
+    assert main(["apply", str(c), str(f)]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and err.count("\n") == 1 and f"{f}: {where}" in err and "Traceback" not in err
