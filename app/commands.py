@@ -129,7 +129,7 @@ def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
                 raise SessionError(p, f"line {n} column {col}", f"expected a number, got {cell.strip()!r}") from None
             if not (math.isfinite(v) and abs(v) <= RAW_LIMIT):
                 raise SessionError(p, f"line {n} column {col}",
-                                   f"expected a raw count within ±{RAW_LIMIT}, got {cell.strip()[:40]!r}")
+                                   f"expected a finite raw count within ±{RAW_LIMIT}, got {cell.strip()[:40]!r}")
             vals.append(v)
         if len(row) > 6 and row[6].strip():
             try:
