@@ -289,6 +289,8 @@ def parse_session(data: Any, file: str = "<session>") -> Session:
     _expect(not missing, file, "columns", f"missing sensor column(s) {', '.join(missing)}")
     _expect(len(set(columns)) == len(columns), file, "columns", "duplicate column names")
     operator = V.string(data.get("operator", ""), file, "operator", V.MAX_NAME_CHARS, "the operator's name")
+    if "customer" in data:   # printed on the certificate, like the operator
+        V.string(data["customer"], file, "customer", V.MAX_NAME_CHARS, "the customer's name", nullable=True)
     started = V.string(data.get("started_utc", ""), file, "started_utc", 64, "an ISO 8601 UTC time string")
     positions = V.array(data.get("positions"), file, "positions", "a list of positions", max_len=MAX_POSITIONS)
     seen: dict[str, int] = {}

@@ -108,6 +108,7 @@ def test_a_megabyte_operator_name_is_refused_before_any_work(base, tmp_path, cap
 
 @pytest.mark.parametrize("mutate, path", [
     (lambda x: x.update(operator=5), "operator"),
+    (lambda x: x.update(customer="c" * 100_000), "customer"),
     (lambda x: x.update(site=[]), "site"),
     (lambda x: x["site"].update(latitude_deg="56.8"), "site.latitude_deg"),
     (lambda x: x["probe"].update(model=["BI"]), "probe.model"),
