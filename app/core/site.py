@@ -66,12 +66,13 @@ def session_date(started_utc: str) -> _dt.date:
         return _dt.datetime.now(_dt.UTC).date()
 
 
-def check_site(site: dict, started_utc: str, file: str) -> list[str]:
+def check_site(site: dict, started_utc: str, file: str, simulated: bool = False) -> list[str]:
     """Compare the entered dip and total field with the model; warnings, or SessionError.
 
     A dip of the wrong sign (the model's |dip| ≥ DIP_SIGN_MIN_DEG) is refused naming
     site.dip_deg, the entered and the model's value. Types and ranges are the session
-    schema's (app.core.session); this is the physics on top.
+    schema's (app.core.session); this is the physics on top. A simulated session's field is
+    drawn at random, not taken from the model at its coordinates: only the sign is checked.
     """
     lat, lon = site.get("latitude_deg"), site.get("longitude_deg")
     dip, tot = site.get("dip_deg"), site.get("total_field_nt")
@@ -90,10 +91,10 @@ def check_site(site: dict, started_utc: str, file: str) -> list[str]:
                                f"entered {dip:+.1f}°, but the geomagnetic model ({model.model}) gives "
                                f"{model.dip_deg:+.1f}° at {where}: the sign is wrong (it would turn every "
                                "azimuth by about 180°); correct it or leave it empty")
-        if abs(dip - model.dip_deg) > DIP_WARN_DEG:
+        if abs(dip - model.dip_deg) > DIP_WARN_DEG and not simulated:
             warnings.append(f"site dip {dip:.1f}° differs by {abs(dip - model.dip_deg):.1f}° from the geomagnetic "
                             f"model's {model.dip_deg:.1f}° ({model.model}, {where}); check the value entered")
-    if tot is not None:
+    if tot is not None and not simulated:
         tot = float(tot)
         if abs(tot - model.total_field_nt) > FIELD_WARN_FRACTION * model.total_field_nt:
             warnings.append(f"site total field {tot:.0f} nT differs by "

@@ -72,7 +72,10 @@ def test_a_dip_beyond_90_degrees_is_refused(base, tmp_path, capsys):
 
 def test_a_dip_a_few_degrees_from_the_model_is_a_warning_not_a_refusal(base, tmp_path, capsys):
     session, _ = base
-    code, err = _solve(tmp_path, _mutated(session, lambda x: x["site"].update(dip_deg=80.0)), capsys)
+    def lab(x):   # a lab's session (a simulated one draws its field at random: only its sign is checked)
+        x.pop("simulated")
+        x["site"].update(dip_deg=80.0)
+    code, err = _solve(tmp_path, _mutated(session, lab), capsys)
     assert code == 0
     assert "site dip 80.0° differs by 7.7° from the geomagnetic model's 72.3°" in err
     cal = json.loads((tmp_path / "out" / "calibration.json").read_text())

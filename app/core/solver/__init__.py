@@ -47,7 +47,7 @@ def solve(session: Session, options: SolveOptions | None = None,
     """
     opts = options or SolveOptions()
     prog = progress or (lambda f, m: None)
-    site_warnings = check_site(session.site, session.started_utc, file)
+    site_warnings = check_site(session.site, session.started_utc, file, simulated="simulated" in session.extra)
     d = prepare(session, file)
     findings = diagnose(session, d.dip_deg)
     faults = [f.to_json() for f in findings if f.fatal]
