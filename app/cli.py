@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import argparse
 import logging
-import signal
 import math
+import signal
 import sys
 from collections.abc import Callable
 

@@ -8,7 +8,6 @@ a process killed at any moment leaves either the previous or the new complete fi
 from __future__ import annotations
 
 import copy
-import json
 import logging
 import math
 import os
