@@ -160,7 +160,7 @@ def test_fuzzed_sessions_solve_to_0_2_or_3_and_touch_only_the_output_folder(corp
         src.write_text(text, encoding="utf-8")
         out = root / "out"
         before = _snapshot(root, out)
-        code, err = _run(["solve", str(src), "-o", str(out)])
+        code, err = _run(["solve", str(src), "-o", str(out), "--replace"])   # out is ours, each case anew
         _check(code, err, src)
         assert _snapshot(root, out) == before
         if code in (0, 3):
