@@ -21,7 +21,6 @@ from .model import TriadModel
 from .results import Fit, GateFailure, Method, Noise, Reader, Temperature, VerificationPoint
 
 
-
 def _software(r: Reader) -> dict[str, str]:
     sw = r.sub("software")
     return {"name": sw.text("name"), "version": sw.text("version")}

@@ -14,7 +14,6 @@ from ..diagnose import diagnose
 from ..errors import SensorFault
 from ..probe_model import load_profile
 from ..session import Session, data_time
-from ..stand import StandProfile
 from ..site import check_site
 from ..stand import StandProfile
 from .data import prepare
