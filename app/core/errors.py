@@ -45,15 +45,17 @@ class SolveCancelled(Exception):
     """Raised inside the solver when its cancel flag is set."""
 
 
-def check_format(doc: dict, fmt: str, version: int, file: str, prefix: str = "") -> int:
+def check_format(doc: dict, fmt: str, version: int, file: str, prefix: str = "", *, required: bool = True) -> int:
     """The `format` / `version` rule of formats.md for any of our documents; returns the version.
 
     A wrong format, a non-integer version or one newer than this reader is a SessionError
     naming the file and the field (prefix, e.g. "line 1: ", places it in a line-based file).
+    With required=False (hand-edited lab files) a missing format or version means this
+    program's own; a present one is checked as always.
     """
-    if doc.get("format") != fmt:
+    if doc.get("format", None if required else fmt) != fmt:
         raise SessionError(file, f"{prefix}format", f"expected \"{fmt}\", got {doc.get('format')!r}")
-    ver = doc.get("version")
+    ver = doc.get("version", None if required else version)
     if not isinstance(ver, int) or isinstance(ver, bool) or ver < 1:
         raise SessionError(file, f"{prefix}version", f"expected a positive integer, got {ver!r}")
     if ver > version:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .errors import SessionError
+from .errors import SessionError, check_format
 from .userconfig import config_dir, read_json_file, resource_text
 
 FORMAT = "inclical.lab-settings"
@@ -43,11 +43,7 @@ class LabSettings:
 def _merge(base: dict[str, Any], doc: Any, file: str) -> dict[str, Any]:
     if not isinstance(doc, dict):
         raise SessionError(file, "$", "expected a JSON object")
-    if doc.get("format", FORMAT) != FORMAT:
-        raise SessionError(file, "format", f'expected "{FORMAT}", got {doc.get("format")!r}')
-    ver = doc.get("version", VERSION)
-    if not isinstance(ver, int) or isinstance(ver, bool) or not 1 <= ver <= VERSION:
-        raise SessionError(file, "version", f"expected an integer 1…{VERSION}, got {ver!r}")
+    check_format(doc, FORMAT, VERSION, file, required=False)
     out = dict(base)
     for key, v in doc.items():
         if key in ("format", "version"):

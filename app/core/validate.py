@@ -181,11 +181,6 @@ def load_json(path: str | os.PathLike, max_bytes: int = MAX_SESSION_BYTES) -> An
     return parse_json_bytes(read_bounded(path, max_bytes), str(path))
 
 
-def dumps_strict(doc: Any, **kw: Any) -> str:
-    """json.dumps that refuses NaN/Infinity: what we write, our readers (and others) accept."""
-    return json.dumps(doc, ensure_ascii=False, allow_nan=False, **kw)
-
-
 def null_nonfinite(doc: Any, path: str = "$") -> tuple[Any, list[str]]:
     """A copy of doc with every NaN/Infinity replaced by null, and the JSON paths replaced.
 
@@ -222,4 +217,4 @@ def finite_or_none(x: Any, ndigits: int | None = None) -> float | None:
 
 __all__ = ["MAX_DEPTH", "MAX_SESSION_BYTES", "MAX_CALIBRATION_BYTES", "MAX_NAME_CHARS", "MAX_TEXT_CHARS",
            "fail", "show", "is_number", "obj", "array", "number", "integer", "string", "check_depth",
-           "parse_json_text", "read_bounded", "parse_json_bytes", "load_json", "dumps_strict", "null_nonfinite", "finite_or_none"]
+           "parse_json_text", "read_bounded", "parse_json_bytes", "load_json", "null_nonfinite", "finite_or_none"]
