@@ -6,12 +6,15 @@ Qt-free: the problems it names are translated through app.workflow.text.
 from __future__ import annotations
 
 import datetime as _dt
+import logging
 from dataclasses import dataclass, field
 from typing import Any
 
 from ..core.plan import DEFAULT_STAGE1_AZIMUTH_DEG
 from ..core.session import Session
 from .text import translate
+
+log = logging.getLogger(__name__)
 
 
 @dataclass

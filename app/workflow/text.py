@@ -8,7 +8,10 @@ by `pyside6-lupdate` and shown in the operator's language.
 
 from __future__ import annotations
 
+import logging
 import sys
+
+log = logging.getLogger(__name__)
 
 
 def translate(context: str, text: str) -> str:

@@ -41,6 +41,14 @@ class Gui:
         rest = max(0.0, self.src.probe.settled_at - self.src.probe.t)
         self.run(rest + self.ctl.detector.config.settle_s + 0.3)
 
+    def capture_next(self, n: int) -> None:
+        """As the operator: move the stand to the asked position, wait, press Capture; n times."""
+        for _ in range(n):
+            self.ctl.move_stand()
+            self.settle()
+            assert self.win.capture_page.capture_btn.isEnabled(), self.win.capture_page.stability.text()
+            self.win.capture_page.capture_btn.click()
+
     def start_session(self) -> None:
         w = self.win
         w.connect_page.sim.setChecked(True)

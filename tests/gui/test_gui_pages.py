@@ -60,15 +60,10 @@ def test_capture_is_enabled_only_when_still(gui):
 def test_redo_from_the_grid_and_back(gui):
     gui.start_session()
     cp = gui.win.capture_page
-    for _ in range(2):
-        gui.ctl.move_stand()
-        gui.settle()
-        cp.capture_btn.click()
+    gui.capture_next(2)
     cp.grid.cells["A0-0"].click()
     assert gui.ctl.current.id == "A0-0" and "A0-0" in cp.title.text()
-    gui.ctl.move_stand()
-    gui.settle()
-    cp.capture_btn.click()
+    gui.capture_next(1)
     assert cp.grid.cells["A0-0"].property("status") == "redone"
     assert gui.ctl.current.id == "A0-2"
     cp.back_btn.click()
@@ -80,11 +75,7 @@ def test_redo_from_the_grid_and_back(gui):
 
 def test_resume_opens_at_the_first_missing_position(gui, tmp_path, qtbot):
     gui.start_session()
-    cp = gui.win.capture_page
-    for _ in range(3):
-        gui.ctl.move_stand()
-        gui.settle()
-        cp.capture_btn.click()
+    gui.capture_next(3)
     path = gui.ctl.session_path
     other = WorkflowController()
     from app.gui.main_window import MainWindow
