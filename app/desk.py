@@ -14,8 +14,9 @@ import sys
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from .core.calibration import Calibration
 from .registry import Registry, RegistryError, RegistryTooNew, RegistryUnavailable, drift
-from .registry.folder import CERTIFICATE, SESSION, CalibrationFolder
+from .registry.folder import CALIBRATION, CERTIFICATE, SESSION, CalibrationFolder
 from .registry.records import CalibrationRecord, CertificateRecord, sha256_bytes
 from .registry.review import Assessment, assess, integrity, locate, register_folder, sync
 
@@ -35,14 +36,14 @@ def issue_for(cert: CertificateRecord | None, a: Assessment, comment: str | None
                    comment=comment, supersedes=cert.supersedes, reason=cert.reason)
 
 
-def render(folder: CalibrationFolder, doc: dict, lang: str, issue, target: str = CERTIFICATE) -> str:
+def render(folder: CalibrationFolder, cal: Calibration, lang: str, issue, target: str = CERTIFICATE) -> str:
     """Write the certificate to a temporary file beside `target` and return its path (the
     caller renames it over `target` once the registry has committed)."""
     from .report.certificate import write_certificate
 
     tmp = folder.file(f".{target}.tmp")
     tmp.unlink(missing_ok=True)
-    write_certificate(doc, tmp, lang, issue)
+    write_certificate(cal, tmp, lang, issue, source=str(folder.file(CALIBRATION)))
     return str(tmp)
 
 
@@ -94,7 +95,7 @@ def register_after_solve(outdir: str | os.PathLike, session_path: str | os.PathL
         folder.write_pending(folder.registration(), where, str(e))
         return Registered(str(outdir), True, where, str(e))
     if a.earlier is not None or a.flags:
-        tmp = render(folder, folder.document(), lang, issue_for(None, a))
+        tmp = render(folder, folder.calibration(), lang, issue_for(None, a))
         os.replace(tmp, folder.file(CERTIFICATE))
     return Registered(str(outdir), False, where, "", new, rec.sha256, a.earlier_label, len(a.flags))
 
@@ -118,22 +119,22 @@ def _open_for_review(registry: Registry, folder: CalibrationFolder) -> Calibrati
 def approve(registry: Registry, outdir: str | os.PathLike, by: str, comment: str | None, lang: str = "en") -> Outcome:
     folder = CalibrationFolder(outdir)
     rec = _open_for_review(registry, folder)
-    doc = folder.document()
+    cal = folder.calibration()
     final = folder.file(CERTIFICATE)
     if rec.status == "approved" and rec.certificate is not None:
         cert = rec.certificate
         if final.exists() and cert.pdf_sha256 == _sha_file(final):
             return Outcome(rec, cert, False, f"{cert.label} (already approved by {cert.approved_by} "
                                              f"on {cert.issued_utc}; nothing changed)")
-        tmp = render(folder, doc, lang, issue_for(cert, _assessment_of(registry, rec, doc, folder)))
+        tmp = render(folder, cal, lang, issue_for(cert, _assessment_of(registry, rec, cal, folder)))
         os.replace(tmp, final)
         registry.record_pdf(cert.label, _sha_file(final))
         return Outcome(rec, cert, True, f"{cert.label} (already approved; {final} rendered again as final)")
-    a = assess(registry, doc, folder.read_bytes(SESSION), rec.sha256)
+    a = assess(registry, cal, folder.read_bytes(SESSION), rec.sha256)
     tmp_path: list[str] = []
 
     def _render(cert: CertificateRecord, _rec: CalibrationRecord) -> str:
-        tmp_path.append(render(folder, doc, lang, issue_for(cert, a, comment)))
+        tmp_path.append(render(folder, cal, lang, issue_for(cert, a, comment)))
         return _sha_file(tmp_path[-1])
 
     try:
@@ -147,8 +148,9 @@ def approve(registry: Registry, outdir: str | os.PathLike, by: str, comment: str
     return Outcome(registry.calibration(rec.sha256) or rec, cert, issued, cert.label)
 
 
-def _assessment_of(registry: Registry, rec: CalibrationRecord, doc: dict, folder: CalibrationFolder) -> Assessment:
-    a = assess(registry, doc, folder.read_bytes(SESSION), rec.sha256)
+def _assessment_of(registry: Registry, rec: CalibrationRecord, cal: Calibration,
+                   folder: CalibrationFolder) -> Assessment:
+    a = assess(registry, cal, folder.read_bytes(SESSION), rec.sha256)
     return Assessment(a.earlier, rec.as_found, list(rec.drift_flags or []))
 
 
@@ -162,12 +164,12 @@ def reject(registry: Registry, outdir: str | os.PathLike, by: str, comment: str)
 def reissue(registry: Registry, outdir: str | os.PathLike, by: str, reason: str, lang: str = "en") -> Outcome:
     folder = CalibrationFolder(outdir)
     rec = _open_for_review(registry, folder)
-    doc = folder.document()
-    a = _assessment_of(registry, rec, doc, folder)
+    cal = folder.calibration()
+    a = _assessment_of(registry, rec, cal, folder)
     tmp_path: list[str] = []
 
     def _render(cert: CertificateRecord, _rec: CalibrationRecord) -> str:
-        tmp_path.append(render(folder, doc, lang, issue_for(cert, a)))
+        tmp_path.append(render(folder, cal, lang, issue_for(cert, a)))
         return _sha_file(tmp_path[-1])
 
     try:
@@ -225,15 +227,15 @@ def show_json(registry: Registry, serial: str) -> dict:
     hist: dict[str, dict] = {}
     for model, recs in by_model.items():
         kept = [r for r in recs if r.status != "rejected"]
-        for r, h in zip(kept, drift.history([r.doc() for r in kept], model), strict=True):
+        for r, h in zip(kept, drift.history([r.calibration() for r in kept], model), strict=True):
             hist[r.sha256] = h
     for c in cals:
         h = hist.get(c.sha256, {})
-        doc = c.doc()
+        cal = c.calibration()
         state, where = integrity(c)
         out.append({**c.row_json(),
-                    "coefficients": drift.coefficients(doc),
-                    "verification": drift.max_abs_errors(doc.get("verification")),
+                    "coefficients": drift.coefficients(cal),
+                    "verification": drift.max_abs_errors(cal.verification),
                     "changes": h.get("changes", {}),
                     "drift_flags": _merge_flags(h.get("flags", []), c.drift_flags or []),
                     "as_found": c.as_found,

@@ -195,7 +195,9 @@ def write_outputs(doc: dict, outdir: Path, lang: str = "en", session_file: str |
             files = {CALIBRATION_FILE: text.encode("utf-8")}
             if session_file and Path(session_file).is_file():
                 files[Path(session_file).name] = Path(session_file).read_bytes()
-            staged.append(stage_certificate(doc, cert, lang, attachments=files))
+            # the certificate states what calibration.json says: its bytes, read by the one codec
+            written = Calibration.from_json(json.loads(text), str(cal_file))
+            staged.append(stage_certificate(written, cert, lang, attachments=files, source=str(cal_file)))
         with signals_deferred():
             try:
                 cert.unlink()

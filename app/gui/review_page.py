@@ -31,6 +31,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..core.calibration import Calibration
 from ..core.errors import InclicalError
 from ..registry import Registry
 from ..registry.folder import CALIBRATION, SESSION, CalibrationFolder
@@ -123,11 +124,11 @@ class ReviewPage(QWidget):
         self.result.clear()
         self.flags.hide()
         try:
-            doc = self.folder.document()
+            cal = self.folder.calibration()
+            self._show_document(cal, None)
         except InclicalError as e:
             return self._refuse(str(e))
-        self._show_document(doc, None)
-        self._show_positions(doc)
+        self._show_positions(cal)
         if self.registry is None:
             return self._refuse(self.tr("No registry: the calibration can be read but not reviewed."))
         try:
@@ -165,7 +166,7 @@ class ReviewPage(QWidget):
             self.flags.show()
         from ..desk import issue_for
 
-        self._show_document(self.folder.document(), issue_for(cert, self._assessment(), None))
+        self._show_document(self.folder.calibration(), issue_for(cert, self._assessment(), None))
         self._buttons()
 
     def _assessment(self):
@@ -173,19 +174,21 @@ class ReviewPage(QWidget):
 
         rec, folder = self.record, self.folder
         assert rec is not None and folder is not None and self.registry is not None
-        a = assess(self.registry, folder.document(), folder.read_bytes(SESSION), rec.sha256)
+        a = assess(self.registry, folder.calibration(), folder.read_bytes(SESSION), rec.sha256)
         return Assessment(a.earlier, rec.as_found if rec.as_found is not None else a.as_found,
                           list(rec.drift_flags if rec.drift_flags is not None else a.flags))
 
-    def _show_document(self, doc: dict, issue) -> None:
+    def _show_document(self, cal: Calibration, issue) -> None:
         from ..report.certificate import build_document
         from ..report.issue import DRAFT
         from ..report.strings import strings_for
 
-        self._document = build_document(doc, strings_for(self.lang), issue or DRAFT)
+        assert self.folder is not None
+        self._document = build_document(cal, strings_for(self.lang), issue or DRAFT,
+                                        source=str(self.folder.file(CALIBRATION)))
         self.certificate.setDocument(self._document)
 
-    def _show_positions(self, doc: dict) -> None:
+    def _show_positions(self, cal: Calibration) -> None:
         """Every captured position: what was asked, what the stand read, the mean raw frame
         and the fit's residual — the data behind the certificate's tables."""
         assert self.folder is not None
@@ -196,7 +199,7 @@ class ReviewPage(QWidget):
             t.setRowCount(0)
             self.result.setText(str(e))
             return
-        fit = {p.get("id"): p for p in (doc.get("fit") or {}).get("positions") or [] if isinstance(p, dict)}
+        fit = {p.id: p for p in cal.fit.positions}
         cols = session.get("columns") or []
         head = [self.tr("position"), self.tr("stage"), self.tr("zenith (nominal)"), self.tr("limb azimuth"),
                 self.tr("quadrant zenith"), self.tr("frames"), "ax", "ay", "az", "fx", "fy", "fz",
@@ -209,12 +212,12 @@ class ReviewPage(QWidget):
             s = np.asarray(p.get("samples") or [], float)
             mean = [s[:, cols.index(c)].mean() if len(s) and c in cols else float("nan")
                     for c in ("ax", "ay", "az", "fx", "fy", "fz")]
-            f = fit.get(p.get("id"), {})
+            f = fit.get(p.get("id"))
             ref = p.get("reference") or {}
             cells = [p.get("id"), p.get("stage"), _num((p.get("nominal") or {}).get("zenith_deg"), ".1f"),
                      _num(ref.get("azimuth_deg"), ".2f"), _num(ref.get("zenith_deg"), ".3f"), str(len(s)),
-                     *[_num(m, ".1f") for m in mean], _num(f.get("residual"), ".2e"),
-                     self.tr("yes") if f.get("suspect") else ""]
+                     *[_num(m, ".1f") for m in mean], _num(f.residual if f else None, ".2e"),
+                     self.tr("yes") if f is not None and f.suspect else ""]
             for j, c in enumerate(cells):
                 t.setItem(i, j, QTableWidgetItem(str(c)))
         t.resizeColumnsToContents()

@@ -46,7 +46,7 @@ def history(registry: Registry, serial: str, model: str | None = None) -> ProbeH
         return None
     model = recs[-1].model
     recs = [c for c in recs if c.model == model]
-    return ProbeHistory(serial, model, recs, drift.history([c.doc() for c in recs], model), drift.limits_for(model))
+    return ProbeHistory(serial, model, recs, drift.history([c.calibration() for c in recs], model), drift.limits_for(model))
 
 
 def files_state(registry: Registry, sha256: str) -> tuple[str, str | None]:

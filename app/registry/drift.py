@@ -11,10 +11,13 @@ from __future__ import annotations
 import json
 import logging
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
+from app.core.calibration import Calibration
+from app.core.results import VerificationPoint, max_abs
 from app.resources import resource
 
 from .errors import RegistryError
@@ -50,37 +53,35 @@ def limits_for(model: str) -> dict[str, float]:
     return {**doc["default"], **((doc.get("models") or {}).get(model) or {})}
 
 
-def coefficients(doc: dict) -> dict[str, float]:
-    """The named coefficients of a calibration document (bias/scale per axis, g0…g5, Δα)."""
+def coefficients(cal: Calibration) -> dict[str, float]:
+    """The named coefficients of a calibration (bias/scale per axis, g0…g5, Δα)."""
     out: dict[str, float] = {}
-    for t in TRIADS:
-        tri = doc.get(t) or {}
-        for k in ("bias", "scale"):
-            for a, v in zip(AXES, tri.get(k) or [], strict=False):
+    for t, tri in zip(TRIADS, (cal.accel, cal.mag), strict=True):
+        for k, values in (("bias", tri.bias), ("scale", tri.scale)):
+            for a, v in zip(AXES, values, strict=True):
                 out[f"{t}.{k}.{a}"] = float(v)
-        for i, v in enumerate(tri.get("nonorthogonality") or []):
+        for i, v in enumerate(tri.nonorthogonality):
             out[f"{t}.nonorthogonality.g{i}"] = float(v)
-    if doc.get("azimuth_offset_deg") is not None:
-        out["azimuth_offset_deg"] = float(doc["azimuth_offset_deg"])
+    out["azimuth_offset_deg"] = cal.azimuth_offset_deg
     return out
 
 
-def max_abs_errors(rows: list[dict] | None, key: str = "error") -> dict[str, float | None]:
-    """Largest |zenith| and |azimuth| error of verification rows (None where there are none)."""
-    out: dict[str, float | None] = {}
-    for q in ("zenith_deg", "azimuth_deg"):
-        vals = [abs(float(r[key][q])) for r in rows or [] if isinstance(r.get(key), dict) and r[key].get(q) is not None]
-        out[q] = max(vals) if vals else None
-    return out
+def max_abs_errors(rows: Sequence[VerificationPoint]) -> dict[str, float | None]:
+    """Largest |zenith| and |azimuth| error of the verification positions (None where there are none)."""
+    return {"zenith_deg": max_abs([v.zenith_error_deg for v in rows]),
+            "azimuth_deg": max_abs([v.azimuth_error_deg for v in rows])}
 
 
-def changes(prev: dict, doc: dict) -> dict[str, float]:
+def max_abs_as_found(rows: Sequence[dict] | None) -> dict[str, float | None]:
+    """Largest |zenith| and |azimuth| error as found (asfound.as_found rows; None where there are none)."""
+    return {q: max_abs([r["as_found"][q] for r in rows or []]) for q in ("zenith_deg", "azimuth_deg")}
+
+
+def changes(prev: Calibration, cal: Calibration) -> dict[str, float]:
     """Change of every coefficient and of the verification errors, in the limits' units."""
-    a, b = coefficients(prev), coefficients(doc)
+    a, b = coefficients(prev), coefficients(cal)
     out: dict[str, float] = {}
     for name, v in b.items():
-        if name not in a:
-            continue
         if ".bias." in name:
             scale = a[name.replace(".bias.", ".scale.")]
             out[name] = (v - a[name]) / abs(scale) if scale else math.inf
@@ -88,7 +89,7 @@ def changes(prev: dict, doc: dict) -> dict[str, float]:
             out[name] = (v - a[name]) / abs(a[name]) if a[name] else math.inf
         else:
             out[name] = v - a[name]
-    ea, eb = max_abs_errors(prev.get("verification")), max_abs_errors(doc.get("verification"))
+    ea, eb = max_abs_errors(prev.verification), max_abs_errors(cal.verification)
     for q in ("zenith_deg", "azimuth_deg"):
         before, after = ea[q], eb[q]
         if before is not None and after is not None:
@@ -112,16 +113,16 @@ class Flag:
         return {"quantity": self.quantity, "change": self.change, "limit": self.limit}
 
 
-def flags(prev: dict | None, doc: dict, model: str, as_found: list[dict] | None = None) -> list[Flag]:
+def flags(prev: Calibration | None, cal: Calibration, model: str, as_found: list[dict] | None = None) -> list[Flag]:
     """What changed beyond the model's limits since `prev` (and an as-found beyond tolerance)."""
     lim = limits_for(model)
     out: list[Flag] = []
     if prev is not None:
-        for name, ch in changes(prev, doc).items():
+        for name, ch in changes(prev, cal).items():
             limit = lim.get(group_of(name))
             if limit is not None and not abs(ch) <= limit:
                 out.append(Flag(name, ch, limit))
-    found = max_abs_errors(as_found, "as_found")
+    found = max_abs_as_found(as_found)
     for q in ("zenith_deg", "azimuth_deg"):
         limit, worst = lim.get(f"as_found.{q}"), found[q]
         if limit is not None and worst is not None and worst > limit:
@@ -129,19 +130,19 @@ def flags(prev: dict | None, doc: dict, model: str, as_found: list[dict] | None 
     return out
 
 
-def history(docs: list[dict], model: str) -> list[dict[str, Any]]:
+def history(cals: list[Calibration], model: str) -> list[dict[str, Any]]:
     """One row per calibration, oldest first: its coefficients, its verification errors, the
     changes since the one before and the flags among them (the drift table)."""
     lim = limits_for(model)
     rows = []
-    for i, doc in enumerate(docs):
-        ch = changes(docs[i - 1], doc) if i else {}
+    for i, cal in enumerate(cals):
+        ch = changes(cals[i - 1], cal) if i else {}
         rows.append({
-            "created_utc": doc.get("created_utc"),
-            "coefficients": coefficients(doc),
-            "verification": max_abs_errors(doc.get("verification")),
+            "created_utc": cal.created_utc,
+            "coefficients": coefficients(cal),
+            "verification": max_abs_errors(cal.verification),
             "changes": ch,
-            "flags": [f.to_json() for f in flags(docs[i - 1] if i else None, doc, model)],
+            "flags": [f.to_json() for f in flags(cals[i - 1] if i else None, cal, model)],
             # per limit group, the largest |change| as a fraction of its limit: the plot's y
             "ratio": {g: max((abs(v) / lim[g] for n, v in ch.items() if group_of(n) == g), default=0.0)
                       for g in GROUPS if g in lim} if i else {g: 0.0 for g in GROUPS if g in lim},

@@ -15,9 +15,11 @@ import os
 import re
 from pathlib import Path
 
+from app.core.calibration import Calibration
 from app.core.calibration_schema import validate_calibration
 from app.core.errors import SessionError
 from app.core.fileio import atomic_write_bytes, atomic_write_text
+from app.core.session import parse_session
 from app.core.validate import parse_json_bytes
 
 from .errors import TamperedError
@@ -58,6 +60,10 @@ class CalibrationFolder:
         return validate_calibration(parse_json_bytes(self.read_bytes(CALIBRATION), file), file,
                                     require_coefficients=False)
 
+    def calibration(self) -> Calibration:
+        """calibration.json read by the one codec (SessionError naming the field otherwise)."""
+        return Calibration.from_json(self.document(), str(self.file(CALIBRATION)))
+
     def adopt_session(self, session_path: str | os.PathLike) -> None:
         """Put the exact bytes of the solved session into the folder as session.json."""
         src = Path(session_path)
@@ -72,8 +78,9 @@ class CalibrationFolder:
     def registration(self) -> Registration:
         cal = self.read_bytes(CALIBRATION)
         ses = self.read_bytes(SESSION)
-        session_doc = parse_json_bytes(ses, str(self.file(SESSION)))
-        return Registration.from_bytes(cal, ses, session_doc, self.path, SESSION)
+        where = str(self.file(SESSION))
+        session = parse_session(parse_json_bytes(ses, where), where)
+        return Registration.from_bytes(cal, ses, session, self.path, SESSION, str(self.file(CALIBRATION)))
 
     # -- pending registration -----------------------------------------------------------
 

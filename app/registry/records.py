@@ -10,6 +10,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from app.core.calibration import Calibration
+from app.core.session import Session
+from app.core.validate import parse_json_bytes
+
 
 def utc_now() -> str:
     return _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
@@ -42,19 +46,19 @@ class Registration:
     workstation: str = field(default_factory=workstation)
 
     @classmethod
-    def from_bytes(cls, calibration_bytes: bytes, session_bytes: bytes, session_doc: dict, folder: str | Path,
-                   session_file: str) -> Registration:
-        doc = json.loads(calibration_bytes.decode("utf-8"))
-        probe = doc.get("probe") or {}
-        site = session_doc.get("site") or {}
+    def from_bytes(cls, calibration_bytes: bytes, session_bytes: bytes, session: Session, folder: str | Path,
+                   session_file: str, file: str = "calibration.json") -> Registration:
+        """The registration of calibration.json's exact bytes, read by the one codec
+        (SessionError naming `file` and the field where they are not a calibration)."""
+        cal = Calibration.from_json(parse_json_bytes(calibration_bytes, file), file)
+        site = session.site.get("name")
         return cls(
             calibration_sha256=sha256_bytes(calibration_bytes), document=calibration_bytes.decode("utf-8"),
-            session_sha256=sha256_bytes(session_bytes), model=str(probe.get("model", "")),
-            serial=str(probe.get("serial", "")), operator=str(session_doc.get("operator", "")),
-            session_started_utc=str(session_doc.get("started_utc", "")),
-            site=str(site.get("name", "")) if isinstance(site, dict) else "",
-            session_file=session_file, positions=len(session_doc.get("positions") or []),
-            created_utc=str(doc.get("created_utc", "")), folder=str(Path(folder).resolve()),
+            session_sha256=sha256_bytes(session_bytes), model=str(cal.probe.get("model", "")),
+            serial=str(cal.probe.get("serial", "")), operator=session.operator,
+            session_started_utc=session.started_utc, site=site if isinstance(site, str) else "",
+            session_file=session_file, positions=len(session.positions),
+            created_utc=cal.created_utc, folder=str(Path(folder).resolve()),
         )
 
 
@@ -118,8 +122,9 @@ class CalibrationRecord:
         valid = [c for c in self.certificates if c.status == "valid"]
         return valid[-1] if valid else None
 
-    def doc(self) -> dict:
-        return json.loads(self.document)
+    def calibration(self) -> Calibration:
+        """The registered calibration.json, read by the one codec."""
+        return Calibration.from_json(json.loads(self.document), f"registry:{self.sha256[:12]}")
 
     def row_json(self) -> dict[str, Any]:
         """The keys of `registry list --json` (formats.md) for this calibration's current state."""

@@ -40,30 +40,29 @@ class Assessment:
         return f"{cert.label} ({e.created_utc[:10]})" if cert else f"{e.sha256[:12]} ({e.created_utc[:10]})"
 
 
-def assess(registry: Registry, doc: dict, session_bytes: bytes, sha256: str = "", file: str = SESSION) -> Assessment:
-    """As found / as left and drift flags against the last approved calibration before `doc`."""
-    probe = doc.get("probe") or {}
-    model, serial = str(probe.get("model", "")), str(probe.get("serial", ""))
-    earlier = registry.earlier(model, serial, str(doc.get("created_utc", "")), sha256)
+def assess(registry: Registry, cal: Calibration, session_bytes: bytes, sha256: str = "",
+           file: str = SESSION) -> Assessment:
+    """As found / as left and drift flags against the last approved calibration before `cal`."""
+    model, serial = str(cal.probe.get("model", "")), str(cal.probe.get("serial", ""))
+    earlier = registry.earlier(model, serial, cal.created_utc, sha256)
     if earlier is None:
-        return Assessment(None, None, [f.to_json() for f in drift.flags(None, doc, model)])
+        return Assessment(None, None, [f.to_json() for f in drift.flags(None, cal, model)])
     from ..core.validate import parse_json_bytes
 
     session = parse_session(parse_json_bytes(session_bytes, file), file)
-    old = Calibration.from_json(earlier.doc(), f"registry:{earlier.sha256[:12]}")
-    new = Calibration.from_json(doc, file)
-    rows = as_found(old, new, session) or None
-    return Assessment(earlier, rows, [f.to_json() for f in drift.flags(earlier.doc(), doc, model, rows)])
+    old = earlier.calibration()
+    rows = as_found(old, cal, session) or None
+    return Assessment(earlier, rows, [f.to_json() for f in drift.flags(old, cal, model, rows)])
 
 
 def register_folder(registry: Registry, folder: CalibrationFolder) -> tuple[CalibrationRecord, bool, Assessment]:
     """Register a solved folder as pending (idempotent); its session must be the one solved."""
     reg: Registration = folder.registration()
-    doc = folder.document()
-    solved = doc.get("session_sha256")
+    cal = folder.calibration()
+    solved = cal.session_sha256
     if solved and solved != reg.session_sha256:
         raise TamperedError(str(folder.file(SESSION)), solved, reg.session_sha256)
-    a = assess(registry, doc, folder.read_bytes(SESSION), reg.calibration_sha256)
+    a = assess(registry, cal, folder.read_bytes(SESSION), reg.calibration_sha256)
     rec, new = registry.register(reg, a.as_found, a.flags)
     return rec, new, a
 
@@ -94,10 +93,11 @@ def locate(registry: Registry, folder: CalibrationFolder) -> CalibrationRecord:
         candidates = [c for c in registry.calibrations() if c.folder == where]
         if not candidates:
             try:
-                doc = folder.document()
-                serial, created = str((doc.get("probe") or {}).get("serial", "")), str(doc.get("created_utc", ""))
+                cal = folder.calibration()
+                serial, created = str(cal.probe.get("serial", "")), cal.created_utc
                 candidates = registry.find(serial, created) if serial and created else []
             except SessionError:
+                log.info("%s: not readable as a calibration; not traced by probe and time", folder.path)
                 candidates = []
         if candidates:
             raise TamperedError(str(folder.file(CALIBRATION)), candidates[-1].sha256, sha)

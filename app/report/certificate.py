@@ -11,30 +11,31 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
-from typing import Any
 
 from PySide6.QtCore import QMarginsF, QPointF, QRectF, QSizeF, Qt, QUrl
 from PySide6.QtGui import QColor, QFont, QImage, QPageLayout, QPageSize, QPainter, QPdfWriter, QTextDocument
 
+from app.core.calibration import Calibration
 from app.core.errors import InclicalError
 from app.core.fileio import OutputError, StagedFile, check_pdf, describe_os_error, pause_point
-from app.core.lab import load_lab_settings, recalibration_due
+from app.core.lab import LabSettings, load_lab_settings, recalibration_due
 
 from . import desk_sections, figures, iso, sections
+from .facts import Facts, read_facts
 from .issue import DRAFT, Issue
 from .plot import FONT, SCALE
 from .qtapp import ensure_gui_app
 from .strings import strings_for
-from .values import date_part, get
+from .values import date_part
 
 MARGINS_MM = QMarginsF(15.0, 12.0, 15.0, 10.0)  # left, top, right, bottom
 FOOTER_PT = 16.0
 RESOLUTION_DPI = 600  # the writer's device resolution; layout does not depend on it
 
 
-def write_certificate(calibration: dict, path: str | Path, lang: str = "en", issue: Issue = DRAFT,
-                      attachments: dict[str, bytes] | None = None) -> None:
-    """Write `calibration` (decoded calibration.json) as a PDF certificate at `path`.
+def write_certificate(calibration: Calibration, path: str | Path, lang: str = "en", issue: Issue = DRAFT,
+                      attachments: dict[str, bytes] | None = None, source: str = "<calibration>") -> None:
+    """Write `calibration` as a PDF certificate at `path`; `source` names its file in errors.
 
     `attachments` (file name → bytes) are embedded in the PDF; by default the calibration.json
     and the session file named in it, where they lie beside the certificate, else the
@@ -45,29 +46,30 @@ def write_certificate(calibration: dict, path: str | Path, lang: str = "en", iss
 
     The PDF is rendered to a temporary sibling, checked to be a whole PDF and only then
     renamed to `path` (app.core.fileio): a full disk or a signal leaves the previous file, or
-    none, never a cut-short certificate. Raises InclicalError (OutputError for the file) so
-    the CLI exits 2 with one line.
+    none, never a cut-short certificate. Raises InclicalError (OutputError for the file,
+    facts.CertificateDataError for a field the certificate must state and the calibration
+    lacks) so the CLI exits 2 with one line.
     """
-    staged = stage_certificate(calibration, path, lang, issue, attachments)
+    staged = stage_certificate(calibration, path, lang, issue, attachments, source)
     try:
         staged.commit()
     finally:
         staged.discard()
 
 
-def stage_certificate(calibration: dict, path: str | Path, lang: str = "en", issue: Issue = DRAFT,
-                      attachments: dict[str, bytes] | None = None) -> StagedFile:
+def stage_certificate(calibration: Calibration, path: str | Path, lang: str = "en", issue: Issue = DRAFT,
+                      attachments: dict[str, bytes] | None = None, source: str = "<calibration>") -> StagedFile:
     """Render and check the certificate into a temporary sibling of `path`; the caller commits.
 
     For callers that must order several renames (the export: the calibration, then its certificate).
+    What the certificate must state is read first: a missing field stops it before any file.
     """
     s = strings_for(lang)
-    if not isinstance(calibration, dict):
-        raise InclicalError("certificate: the calibration is not a JSON object")
+    facts = read_facts(calibration, load_lab_settings(), source)
     staged = StagedFile(path, check=check_pdf, make_folder=False)
     try:
-        files = attachments if attachments is not None else default_attachments(calibration, staged.path)
-        render_certificate(calibration, staged.tmp, s, issue, files, str(staged.path))
+        files = attachments if attachments is not None else default_attachments(facts, staged.path)
+        render_certificate(facts, staged.tmp, s, issue, files, str(staged.path))
         pause_point(staged.path, "rendered")
         staged.sync()
         staged.verify()
@@ -77,24 +79,23 @@ def stage_certificate(calibration: dict, path: str | Path, lang: str = "en", iss
     return staged
 
 
-def render_certificate(calibration: dict, out: Path, s: dict[str, str], issue: Issue = DRAFT,
+def render_certificate(facts: Facts, out: Path, s: dict[str, str], issue: Issue = DRAFT,
                        files: dict[str, bytes] | None = None, where: str | None = None) -> None:
     """Paint the certificate into the PDF file `out` and embed `files` (no checks, no rename:
     see write_certificate). `where` names the file in messages (the final name, not the
     temporary one)."""
     ensure_gui_app()
     files = files or {}
-    lab = load_lab_settings().to_json()
-    doc = build_document(calibration, s, issue, lab, list(files))
+    doc = document_of(facts, s, issue, list(files))
     writer = QPdfWriter(str(out))
     writer.setResolution(RESOLUTION_DPI)
     writer.setPageLayout(QPageLayout(QPageSize(QPageSize.PageSizeId.A4), QPageLayout.Orientation.Portrait,
                                      MARGINS_MM, QPageLayout.Unit.Millimeter))
     number = issue.number or s["draft_mark"]
     writer.setTitle(f'{s["title"]} {number}')
-    writer.setCreator(_software(calibration))
-    footer = f'{s["cert_no"]} {issue.number or s["draft_number"]} · {_software(calibration)}'
-    mark = s["not_accepted"] if get(calibration, "accepted") is not True else s["draft_mark"] if issue.draft else ""
+    writer.setCreator(sections.software(facts))
+    footer = f'{s["cert_no"]} {issue.number or s["draft_number"]} · {sections.software(facts)}'
+    mark = s["not_accepted"] if not facts.cal.accepted else s["draft_mark"] if issue.draft else ""
     name = where or str(out)
     _paint(doc, writer, footer, mark, s, name)
     del writer  # closes the file
@@ -107,15 +108,15 @@ def render_certificate(calibration: dict, out: Path, s: dict[str, str], issue: I
         raise OutputError(name, f"cannot write: {describe_os_error(e)}") from None
 
 
-def default_attachments(cal: dict, out: Path) -> dict[str, bytes]:
-    """The calibration and session files beside the certificate (the calibration as given
-    when its file is not there)."""
+def default_attachments(f: Facts, out: Path) -> dict[str, bytes]:
+    """The calibration and session files beside the certificate (the calibration as written
+    by its codec when its file is not there)."""
     files: dict[str, bytes] = {}
     cal_file = out.parent / "calibration.json"
     files["calibration.json"] = (cal_file.read_bytes() if cal_file.is_file()
-                                 else json.dumps(cal, ensure_ascii=False, indent=1).encode("utf-8"))
-    name = get(cal, "session", "file")
-    if isinstance(name, str) and name and (out.parent / name).is_file():
+                                 else json.dumps(f.cal.to_json(), ensure_ascii=False, indent=1).encode("utf-8"))
+    name = f.session.file
+    if (out.parent / name).is_file():
         files[name] = (out.parent / name).read_bytes()
     return files
 
@@ -139,51 +140,40 @@ def attach(pdf: Path, files: dict[str, bytes]) -> None:
         tmp.unlink(missing_ok=True)
 
 
-def tolerance_for(cal: dict) -> dict[str, Any]:
-    """The verification tolerance behind the decision rule: the probe-model profile the
-    calibration was judged by (method.probe_model_profile in calibration.json), else the
-    profile the probe model has today."""
-    recorded = get(cal, "method", "probe_model_profile")
-    if isinstance(recorded, dict) and isinstance(recorded.get("verification"), dict):
-        v = recorded["verification"]
-        return {"zenith_deg": v.get("zenith_deg"), "azimuth_deg": v.get("azimuth_deg"),
-                "model": recorded.get("model"), "source": recorded.get("source")}
-    from app.core.probe_model import load_profile
-
-    prof = load_profile(get(cal, "probe", "model"))
-    return {"zenith_deg": prof.verification_zenith_deg, "azimuth_deg": prof.verification_azimuth_deg,
-            "model": prof.model, "source": prof.source}
+def build_document(cal: Calibration, s: dict[str, str], issue: Issue = DRAFT, lab: LabSettings | None = None,
+                   attached: list[str] | None = None, source: str = "<calibration>") -> QTextDocument:
+    """The whole certificate as one QTextDocument (the review page shows it as is)."""
+    return document_of(read_facts(cal, lab if lab is not None else load_lab_settings(), source), s, issue,
+                       attached or [])
 
 
-def build_document(cal: dict, s: dict[str, str], issue: Issue = DRAFT, lab: dict[str, Any] | None = None,
-                   attached: list[str] | None = None) -> QTextDocument:
-    """The whole certificate as one QTextDocument, figures attached as image resources."""
-    lab = lab if lab is not None else load_lab_settings().to_json()
+def document_of(f: Facts, s: dict[str, str], issue: Issue = DRAFT, attached: list[str] | None = None) -> QTextDocument:
+    """The certificate of `f` as one QTextDocument, figures attached as image resources."""
+    cal = f.cal
     doc = QTextDocument()
     doc.setDefaultFont(_text_font(9))
     doc.setDocumentMargin(0)
     doc.setDefaultStyleSheet(sections.STYLESHEET)
     images: dict[str, QImage] = {
-        "acc": figures.nonlinearity_figure(get(cal, "curves", "accelerometer"), s, s["fig_acc_title"]),
-        "mag": figures.nonlinearity_figure(get(cal, "curves", "magnetometer"), s, s["fig_mag_title"]),
-        "res": figures.residuals_figure(get(cal, "fit", "positions"), s),
+        "acc": figures.nonlinearity_figure(cal.accel.nonlinearity_curves(), s, s["fig_acc_title"]),
+        "mag": figures.nonlinearity_figure(cal.mag.nonlinearity_curves(), s, s["fig_mag_title"]),
+        "res": figures.residuals_figure(cal.fit.positions, s),
     }
     urls = {k: f"inclical-fig://{k}.png" for k in images}
     sizes = {k: (img.width() / SCALE, img.height() / SCALE) for k, img in images.items()}
     for k, img in images.items():
         doc.addResource(QTextDocument.ResourceType.ImageResource, QUrl(urls[k]), img)
-    accepted = get(cal, "accepted") is True
-    due = recalibration_due(date_part(get(cal, "session", "started_utc")), lab.get("recalibration_interval_months"))
+    due = recalibration_due(date_part(f.session.started_utc), f.lab.recalibration_interval_months)
     html = "".join([
-        sections.header(cal, s, issue.number),
-        sections.status(cal, s, desk_sections.approval(issue, s) if accepted else ""),
-        iso.laboratory(lab, s), iso.item(cal, s), iso.method(cal, s),
-        iso.verification(cal, tolerance_for(cal), s), desk_sections.as_found(issue, s),
-        desk_sections.drift(issue, str(get(cal, "probe", "model")), s),
-        iso.uncertainty_statement(cal, s), iso.conditions(cal, s), iso.traceability(cal, s),
-        sections.warnings(cal, s), iso.statements(cal, lab, s, due), iso.signatures(cal, lab, s),
-        iso.annex_title(s), sections.coefficients(cal, s), sections.fit_quality(cal, s), iso.budget(cal, s),
-        sections.figures(s, urls, sizes), iso.residual_table(cal, s), iso.data_files(cal, s, attached or []),
+        sections.header(f, s, issue.number),
+        sections.status(f, s, desk_sections.approval(issue, s) if cal.accepted else ""),
+        iso.laboratory(f, s), iso.item(f, s), iso.method(f, s),
+        iso.verification(f, s), desk_sections.as_found(issue, s),
+        desk_sections.drift(issue, f.probe.model, s),
+        iso.uncertainty_statement(f, s), iso.conditions(f, s), iso.traceability(f, s),
+        sections.warnings(f, s), iso.statements(s, due), iso.signatures(f, s),
+        iso.annex_title(s), sections.coefficients(f, s), sections.fit_quality(f, s), iso.budget(f, s),
+        sections.figures(s, urls, sizes), iso.residual_table(f, s), iso.data_files(f, s, attached or []),
         iso.end(s),
     ])
     doc.setHtml(f'<html><body style="font-size: 9px;">{html}</body></html>')
@@ -198,10 +188,6 @@ def _text_font(px: int) -> QFont:
     for tag in ("liga", "clig"):
         f.setFeature(QFont.Tag(tag), 0)
     return f
-
-
-def _software(cal: dict) -> str:
-    return f"{get(cal, 'software', 'name') or 'inclical'} {get(cal, 'software', 'version') or ''}".strip()
 
 
 def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, mark: str, s: dict[str, str], where: str) -> None:

@@ -1,19 +1,25 @@
 """The certificate's figures: nonlinearity curves per triad (the paper's Fig. 2 and 3) and
 residuals per position.
 
-They take the precomputed `curves` and `fit.positions` of calibration.json, so the report
-needs no model code and draws exactly what the solver found.
+They take the triads' nonlinearity curves (`TriadModel.nonlinearity_curves`, what
+calibration.json records as `curves`) and the typed fit positions, so they draw exactly
+what the solver found.
 """
 
 from __future__ import annotations
 
-from typing import Any
+import math
+from collections.abc import Mapping, Sequence
 
 from PySide6.QtCore import QPointF, QRectF, Qt
 from PySide6.QtGui import QColor, QImage
 
+from app.core.results import FitPosition
+
 from .plot import INK, Axes, canvas, font, legend, nice_ticks, padded_range, pen, rotated_text
-from .values import get, number
+
+#: per axis ("x", "y", "z"), per half ("positive", "negative"): (projections, corrections)
+Curves = Mapping[str, Mapping[str, Sequence[Sequence[float]]]]
 
 WIDTH_PT = 510.0  # the A4 text width at 15 mm margins, less a little air
 NL_HEIGHT_PT = 140.0
@@ -25,25 +31,21 @@ MAG_COLOR = "#4f9a6a"
 SUSPECT_COLOR = "#c62828"
 
 
-def _curve(half: Any) -> tuple[list[float], list[float]]:
-    """[[xs], [ys]] as two equal-length float lists (ys in % of the unit field), or empty."""
-    xs, ys = get(half, 0), get(half, 1)
-    if not isinstance(xs, list) or not isinstance(ys, list):
+def _curve(half: Sequence[Sequence[float]] | None) -> tuple[list[float], list[float]]:
+    """(xs, ys) as two equal-length float lists (ys in % of the unit field), finite points only."""
+    if half is None:
         return [], []
-    out_x, out_y = [], []
-    for x, y in zip(xs, ys, strict=False):  # a file's curve: pairs as far as both go
-        fx, fy = number(x), number(y)
-        if fx is not None and fy is not None:
-            out_x.append(fx)
-            out_y.append(100.0 * fy)
-    return out_x, out_y
+    xs, ys = half
+    pts = [(float(x), 100.0 * float(y)) for x, y in zip(xs, ys, strict=True) if math.isfinite(x) and math.isfinite(y)]
+    return [x for x, _ in pts], [y for _, y in pts]
 
 
-def nonlinearity_figure(triad_curves: Any, s: dict[str, str], triad: str = "") -> QImage:
+def nonlinearity_figure(triad_curves: Curves | None, s: dict[str, str], triad: str = "") -> QImage:
     """Three panels (x, y, z) sharing one correction scale so the axes compare at a glance;
     each panel titled with its triad and axis, so a figure read alone says what it shows."""
     img, p = canvas(WIDTH_PT, NL_HEIGHT_PT)
-    curves = {ax: {h: _curve(get(triad_curves, ax, h)) for h in ("positive", "negative")} for ax in "xyz"}
+    curves = {ax: {h: _curve(triad_curves[ax][h] if triad_curves is not None else None) for h in ("positive", "negative")}
+              for ax in "xyz"}
     all_y = [y for ax in curves.values() for _, ys in ax.values() for y in ys]
     yr = padded_range(all_y, symmetric=True, floor=0.01)
     yticks = nice_ticks(*yr, target=4)
@@ -73,24 +75,19 @@ def nonlinearity_figure(triad_curves: Any, s: dict[str, str], triad: str = "") -
     return img
 
 
-def _positions(fit_positions: Any) -> list[dict]:
-    return [q for q in fit_positions if isinstance(q, dict)] if isinstance(fit_positions, list) else []
-
-
-def residuals_figure(fit_positions: Any, s: dict[str, str]) -> QImage:
+def residuals_figure(rows: Sequence[FitPosition], s: dict[str, str]) -> QImage:
     """Per position in plan order: bars of the combined residual (×10⁻³ of the unit field)
     above, dots of the azimuth residual below; a misplaced position is the odd one out."""
     img, p = canvas(WIDTH_PT, RES_HEIGHT_PT)
-    rows = _positions(fit_positions)
     n = max(len(rows), 1)
-    res = [abs(number(q.get("residual")) or 0.0) * 1e3 for q in rows]
-    az = [number(q.get("azimuth_residual_deg")) for q in rows]
+    res = [abs(q.residual or 0.0) * 1e3 for q in rows]   # None: not computed there, no bar
+    az = [q.azimuth_residual_deg for q in rows]
     left, right, top, bottom, gap = 44.0, 6.0, 16.0, 30.0, 6.0
     plot_h = RES_HEIGHT_PT - top - bottom - gap
     r_bar = QRectF(left, top, WIDTH_PT - left - right, plot_h * 0.58)
     r_az = QRectF(left, r_bar.bottom() + gap, r_bar.width(), plot_h * 0.42)
     bw = r_bar.width() / n
-    colors = [SUSPECT_COLOR if q.get("suspect") else (MAG_COLOR if q.get("stage") == "magnetometer" else ACC_COLOR)
+    colors = [SUSPECT_COLOR if q.suspect else (MAG_COLOR if q.stage == "magnetometer" else ACC_COLOR)
               for q in rows]
 
     yr = (0.0, padded_range(res or [1.0], floor=1e-3)[1])
@@ -123,7 +120,7 @@ def residuals_figure(fit_positions: Any, s: dict[str, str]) -> QImage:
         p.translate(r_az.left() + (i + 0.5) * bw + 1.7, r_az.bottom() + 2)
         p.rotate(-90)
         p.drawText(QRectF(-26, -4, 26, 8), int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter),
-                   str(q.get("id", "")))
+                   q.id)
         p.restore()
     legend(p, left, 7, [(s["stage_acc"], QColor(ACC_COLOR)), (s["stage_mag"], QColor(MAG_COLOR)),
                         (s["suspect_short"], QColor(SUSPECT_COLOR))])

@@ -263,6 +263,12 @@ EN: dict[str, str] = {
     "end_of_certificate": "End of certificate",
     "fig_acc_title": "Accelerometers",
     "fig_mag_title": "Magnetometers",
+    # what stands where a value is not defined or not given (never a bare dash)
+    "n_a": "n/a",
+    "n_a_note": "n/a: not defined at that attitude (azimuth and toolface near vertical) or no reference recorded.",
+    "not_given": "not given",
+    "not_set": "not set",
+    "temp_none": "not recorded (the probe reports no temperature)",
 }
 
 RU: dict[str, str] = {
@@ -521,6 +527,11 @@ RU: dict[str, str] = {
     "end_of_certificate": "Конец сертификата",
     "fig_acc_title": "Акселерометры",
     "fig_mag_title": "Магнитометры",
+    "n_a": "не опр.",
+    "n_a_note": "не опр.: не определено в этом положении (азимут и угол установки отклонителя около вертикали) или эталон не записан.",
+    "not_given": "не указано",
+    "not_set": "не задано",
+    "temp_none": "не записывалась (прибор не сообщает температуру)",
 }
 
 STRINGS: dict[str, dict[str, str]] = {"en": EN, "ru": RU}

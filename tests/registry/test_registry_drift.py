@@ -13,6 +13,7 @@ from app.core.calibration import Calibration
 from app.core.session import read_session
 from app.registry import drift
 from app.registry.asfound import as_found
+from app.registry.folder import CalibrationFolder
 
 
 def test_as_found_with_the_same_coefficients_is_the_solvers_verification(solved_folders) -> None:
@@ -30,20 +31,24 @@ def test_as_found_with_the_same_coefficients_is_the_solvers_verification(solved_
                 assert r["as_found"][q] == r["as_left"][q]
 
 
+def _calibrations(folders) -> list[Calibration]:
+    return [CalibrationFolder(f).calibration() for f in folders]
+
+
 def test_changes_are_in_the_units_of_the_limits(solved_folders) -> None:
-    docs = [json.loads((f / "calibration.json").read_text()) for f in solved_folders]
-    ch = drift.changes(docs[0], docs[2])
+    cals = _calibrations(solved_folders)
+    ch = drift.changes(cals[0], cals[2])
     # the simulated probe moved its x accelerometer bias by +60 counts of ~16000 per g
-    assert ch["accelerometer.bias.x"] == pytest.approx(60 / docs[0]["accelerometer"]["scale"][0], rel=0.05)
+    assert ch["accelerometer.bias.x"] == pytest.approx(60 / cals[0].accel.scale[0], rel=0.05)
     assert ch["magnetometer.scale.y"] == pytest.approx(0.008, rel=0.05)
-    small = drift.changes(docs[0], docs[1])
+    small = drift.changes(cals[0], cals[1])
     assert abs(small["accelerometer.bias.x"]) < drift.limits_for("SIM-33")["accelerometer.bias"]
 
 
 def test_flags_name_only_the_changes_beyond_the_limits(solved_folders) -> None:
-    docs = [json.loads((f / "calibration.json").read_text()) for f in solved_folders]
-    assert drift.flags(docs[0], docs[1], "SIM-33") == []
-    big = {f.quantity for f in drift.flags(docs[1], docs[2], "SIM-33")}
+    cals = _calibrations(solved_folders)
+    assert drift.flags(cals[0], cals[1], "SIM-33") == []
+    big = {f.quantity for f in drift.flags(cals[1], cals[2], "SIM-33")}
     assert {"accelerometer.bias.x", "accelerometer.bias.y", "magnetometer.scale.x", "magnetometer.scale.y",
             "magnetometer.scale.z"} <= big
     assert not any(q.startswith("accelerometer.scale") for q in big)

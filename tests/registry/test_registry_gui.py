@@ -57,6 +57,20 @@ def test_review_page_shows_the_certificate_and_positions_and_approves(desk, solv
         assert [x["certificate"] for x in r.list_rows()] == ["IC-000001"]
 
 
+def test_review_page_refuses_a_calibration_without_a_serial_and_names_the_field(desk, solved_folders,
+                                                                            tmp_path: Path) -> None:
+    """What the certificate must state and the file lacks is said on the page, not printed blank."""
+    folder = copy_folder(solved_folders[0], tmp_path / "no-serial")
+    cal_file = folder / "calibration.json"
+    doc = json.loads(cal_file.read_text())
+    del doc["probe"]["serial"]
+    cal_file.write_text(json.dumps(doc, indent=1), encoding="utf-8")
+    page = desk.review
+    assert not page.open_folder(folder)
+    assert f"{cal_file}: probe.serial: missing" in page.state.text()
+    assert not page.approve_button.isEnabled()
+
+
 def test_review_page_needs_a_comment_to_reject_and_a_reason_to_reissue(desk, solved_folders, tmp_path: Path,
                                                                        registry_url: str) -> None:
     (folder,) = _synced(solved_folders[:1], tmp_path, registry_url)

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import pytest
+from calibration_fixture import DEMO, calibration_doc
 
+from app.core.session import read_session
 from app.registry import Registry, RegistryError
 from app.registry.folder import CalibrationFolder
 from app.registry.records import Registration
@@ -13,12 +16,12 @@ from app.registry.review import register_folder
 
 
 def _reg(n: int, serial: str = "0421", model: str = "BI-33") -> Registration:
-    doc = {"format": "inclical.calibration", "probe": {"model": model, "serial": serial},
-           "created_utc": f"2026-12-{10 + n:02d}T08:00:00Z", "n": n}
-    text = json.dumps(doc)
-    return Registration.from_bytes(text.encode(), f"session {n}".encode(),
-                                   {"operator": "Ivanov", "started_utc": "2026-12-10T07:00:00Z",
-                                    "site": {"name": "Stand 2"}, "positions": [1, 2, 3]}, f"/lab/{n}", "session.json")
+    """The demo session's real calibration as probe `serial` calibrated on day n: distinct bytes."""
+    doc = {**calibration_doc(), "probe": {"model": model, "serial": serial},
+           "created_utc": f"2026-12-{10 + n:02d}T08:00:00Z"}
+    session = dataclasses.replace(read_session(DEMO), operator="Ivanov", site={"name": "Stand 2"})
+    return Registration.from_bytes(json.dumps(doc).encode(), f"session {n}".encode(), session, f"/lab/{n}",
+                                   "session.json")
 
 
 def test_registering_the_same_bytes_twice_keeps_one_pending_record(registry_url: str) -> None:

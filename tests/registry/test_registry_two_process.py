@@ -10,8 +10,9 @@ import sys
 import time
 from pathlib import Path
 
+from calibration_fixture import calibration_doc
 from sqlalchemy import func, select
-from two_process_worker import registration
+from two_process_worker import TEMPLATE_ENV, registration
 
 from app.registry import Registry
 from app.registry.schema import calibrations, certificates, decisions
@@ -21,9 +22,14 @@ ROOT = HERE.parents[1]
 N = 15
 
 
-def _env() -> dict:
+def _env(tmp_path: Path | None = None) -> dict:
+    """The workers' environment; with `tmp_path`, the calibration they register is written there."""
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(ROOT), str(HERE), env.get("PYTHONPATH", "")])
+    if tmp_path is not None:
+        template = tmp_path / "template.calibration.json"
+        template.write_text(json.dumps(calibration_doc()), encoding="utf-8")
+        env[TEMPLATE_ENV] = str(template)
     return env
 
 
@@ -44,7 +50,7 @@ def test_two_processes_registering_and_approving_at_once_lose_and_duplicate_noth
     ready = [tmp_path / "ready-a", tmp_path / "ready-b"]
     procs = [subprocess.Popen([sys.executable, str(HERE / "two_process_worker.py"), registry_url, tag, str(N),
                                str(rd), str(go)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                              env=_env())
+                              env=_env(tmp_path))
              for tag, rd in zip(("a", "b"), ready, strict=True)]
     try:
         _wait(ready, procs, 60)

@@ -3,21 +3,43 @@ races the other process for the shared ones. Run as a script: URL TAG N READY GO
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import json
+import os
 import sys
 import time
 from pathlib import Path
 
+from app.core.session import Session, read_session
 from app.registry import Registry
 from app.registry.records import Registration
 
+#: a real calibration.json (the demo session's), written by the test for its workers
+TEMPLATE_ENV = "INCLICAL_TEST_CALIBRATION"
+DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "demo.session.json"
+
+
+@functools.lru_cache(maxsize=1)
+def _template() -> tuple[dict, Session]:
+    path = os.environ.get(TEMPLATE_ENV)
+    if path:
+        doc = json.loads(Path(path).read_text(encoding="utf-8"))
+    else:  # in the test's own process: the fixture's solve of the demo session
+        from calibration_fixture import calibration_doc
+
+        doc = calibration_doc()
+    return doc, read_session(DEMO)
+
 
 def registration(tag: str, i: int) -> Registration:
-    doc = {"format": "inclical.calibration", "probe": {"model": "BI-33", "serial": f"{tag}-{i % 3}"},
-           "created_utc": f"2026-12-14T10:{i // 60:02d}:{i % 60:02d}Z", "tag": tag, "i": i}
+    """The demo calibration as probe `tag-(i % 3)` calibrated at its own minute: distinct bytes."""
+    doc, session = _template()
+    doc = {**doc, "probe": {"model": "BI-33", "serial": f"{tag}-{i % 3}"},
+           "created_utc": f"2026-12-14T10:{i // 60:02d}:{i % 60:02d}Z"}
     return Registration.from_bytes(json.dumps(doc).encode(), f"session {tag} {i}".encode(),
-                                   {"operator": f"op {tag}", "started_utc": "2026-12-14T09:00:00Z",
-                                    "site": {"name": "Stand"}, "positions": []}, f"/bench-{tag}/{i}", "session.json")
+                                   dataclasses.replace(session, operator=f"op {tag}"), f"/bench-{tag}/{i}",
+                                   "session.json")
 
 
 def main(url: str, tag: str, n: int, ready: str, go: str) -> None:

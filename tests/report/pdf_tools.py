@@ -25,6 +25,12 @@ def pdf_text(pdf: Path) -> str:
     return re.sub(r"\s+", " ", out)
 
 
+def pdf_layout_text(pdf: Path) -> str:
+    """The PDF's text as laid out (pdftotext -layout): table cells apart by runs of spaces."""
+    return subprocess.run([need("pdftotext"), "-layout", "-enc", "UTF-8", str(pdf), "-"], check=True,
+                          capture_output=True).stdout.decode("utf-8")
+
+
 def page_count(pdf: Path) -> int:
     out = subprocess.run([need("pdfinfo"), str(pdf)], check=True, capture_output=True, text=True).stdout
     return int(re.search(r"^Pages:\s+(\d+)", out, re.M).group(1))

@@ -1,24 +1,42 @@
-"""The certificate PDF: what a lab reviewer and an archive's text search must find in it."""
+"""The certificate PDF of the demo session's real calibration: what a lab reviewer and an
+archive's text search must find in it, in English and Russian."""
 
 from __future__ import annotations
 
+import dataclasses
+import re
 from pathlib import Path
 
 import pytest
-from calibration_fixture import calibration, rejected
-from pdf_tools import gray_pixels, page_count, pdf_text, render_page
+from calibration_fixture import rejected, solved
+from pdf_tools import gray_pixels, page_count, pdf_layout_text, pdf_text, render_page
 
+from app import __version__
+from app.core.calibration import Calibration
 from app.core.errors import InclicalError
 from app.report.certificate import write_certificate
+from app.report.strings import EN, RU
+
+WARNING = "Position A1-3: residual 9.8 times the median of its plane; probably misplaced."
+
+
+def _warned() -> Calibration:
+    """The demo calibration with one warning, so the warnings section has something to print."""
+    return dataclasses.replace(solved(), warnings=(WARNING,))
+
+
+@pytest.fixture(scope="module")
+def cal() -> Calibration:
+    return _warned()
 
 
 @pytest.fixture(scope="module")
 def pdfs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
-    """The fixture calibration written once per language, plus the rejected one."""
+    """The demo calibration written once per language, plus the rejected one."""
     d = tmp_path_factory.mktemp("certs")
     out = {"en": d / "en.pdf", "ru": d / "ru.pdf", "rejected": d / "rejected.pdf", "rejected_ru": d / "rej_ru.pdf"}
-    write_certificate(calibration(), out["en"], "en")
-    write_certificate(calibration(), str(out["ru"]), lang="ru")
+    write_certificate(_warned(), out["en"], "en")
+    write_certificate(_warned(), str(out["ru"]), lang="ru")
     write_certificate(rejected(), out["rejected"])
     write_certificate(rejected(), out["rejected_ru"], "ru")
     return out
@@ -30,62 +48,103 @@ def test_pdf_is_written_and_is_a_pdf(pdfs: dict[str, Path]) -> None:
         assert 1 <= page_count(pdf) <= 8
 
 
-def test_identity_and_status_are_printed(pdfs: dict[str, Path]) -> None:
+def test_identity_and_status_are_printed(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["en"])
-    for expected in ("Calibration certificate", "0421-20261213", "BI-33", "0421", "Ivanov A. P.",
-                     "Stand 2, Tver", "52400 nT", "Result: ACCEPTED", "inclical 0.1.0"):
+    site = cal.session["site"]
+    cert_id = f'{cal.probe["serial"]}-{cal.created_utc[:10].replace("-", "")}'
+    for expected in ("Calibration certificate", cert_id, cal.probe["model"], cal.probe["serial"],
+                     cal.session["operator"], site["name"], f'{site["total_field_nt"]:.0f} nT', "Result: ACCEPTED",
+                     f"inclical {__version__}"):
         assert expected in text, expected
     assert "NOT ACCEPTED" not in text
 
 
-def test_coefficients_of_both_triads_are_printed(pdfs: dict[str, Path]) -> None:
+def test_coefficients_of_both_triads_are_printed(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["en"])
-    accelerometer = ["-123.46", "87.21", "16384.12", "+1.2345e-03", "-8.7650e-04", "+7.0130e-04",
-                     "+4.1000e-03", "-3.3000e-03"]
-    magnetometer = ["312.80", "11876.61", "-2.2101e-03", "-1.7765e-03", "+1.8000e-03", "-1.5000e-03"]
-    for value in accelerometer + magnetometer:
-        assert value in text, value
+    for triad in (cal.accel, cal.mag):
+        for v in list(triad.bias) + list(triad.scale):
+            assert f"{v:.2f}" in text, v
+        for g in triad.nonorthogonality:
+            assert f"{g:+.4e}" in text, g
+        for c in triad.nl_coefficients.ravel():
+            assert f"{c:+.4e}" in text, c
     # the term name, its power set as a superscript (pdftotext puts a raised "2" either in
     # place or just before the word, depending on where the row falls on the page)
     assert "v2·H(+v)" in text or "2 v ·H(+v)" in text
 
 
-def test_offset_dip_fit_and_uncertainty_are_printed(pdfs: dict[str, Path]) -> None:
+def test_offset_dip_fit_and_uncertainty_are_printed(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["en"])
-    assert "Azimuth zero offset of the stand Δα +1.234°" in text
-    assert "71.962°" in text
-    assert "2.13e-04" in text and "2.88e-04" in text  # overall and plane-1 RMS
-    assert "0.118°" in text  # magnetometer azimuth RMS
-    assert "0.392°" in text and "Uncertainty of Δα (u): 0.038°" in text  # U of the azimuth at 10°
-    assert "Uncertainty of the fitted dip δ (u): 0.012°" in text
+    assert f"Azimuth zero offset of the stand Δα {cal.azimuth_offset_deg:+.3f}°" in text
+    assert f"{cal.dip_deg:.3f}°" in text
+    fa = cal.fit.accelerometer
+    assert f"{fa.rms:.2e}" in text and all(f"{p:.2e}" in text for p in fa.by_plane)
+    assert f"{cal.fit.magnetometer.rms_azimuth_deg:.3f}°" in text
+    budget = cal.uncertainty
+    assert budget is not None
+    at10 = next(r for r in budget.summary["by_zenith"] if r["zenith_deg"] == 10.0)
+    assert f'{at10["U_azimuth_deg"]:.3f}°' in text
+    assert f'Uncertainty of Δα (u): {budget.summary["azimuth_offset_deg"]:.3f}°' in text
+    assert f'Uncertainty of the fitted dip δ (u): {budget.summary["dip_deg"]:.3f}°' in text
 
 
-def test_verification_table_and_max_errors(pdfs: dict[str, Path]) -> None:
+def test_verification_table_and_max_errors(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["en"])
-    for vid in ("V-0", "V-1", "V-2", "V-3", "V-4"):
-        assert vid in text, vid
-    assert "359.71°" in text and "-0.290°" in text
-    # max |error| over the table: zenith 0.090 (V-3), azimuth 0.480 (V-1); V-4's azimuth is undefined
-    assert "Maximum absolute error: zenith angle 0.090°, azimuth 0.480°" in text
+    for v in cal.verification:
+        assert f" {v.id} " in text, v.id
+        assert f"{v.azimuth_deg:.2f}°" in text and f"{v.zenith_error_deg:+.3f}°" in text
+    ez = max(abs(v.zenith_error_deg) for v in cal.verification if v.zenith_error_deg is not None)
+    ea = max(abs(v.azimuth_error_deg) for v in cal.verification if v.azimuth_error_deg is not None)
+    assert f"Maximum absolute error: zenith angle {ez:.3f}°, azimuth {ea:.3f}°" in text
 
 
-def test_warnings_sha_and_signature(pdfs: dict[str, Path]) -> None:
+def test_warnings_sha_and_signature(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["en"])
-    assert "Position A1-3: residual 9.8 times the median of its plane" in text
-    assert calibration()["session_sha256"] in text
+    assert WARNING in text
+    assert cal.session_sha256 in text
     assert "Calibrated by" in text and "Authorised by" in text
     n = page_count(pdfs["en"])
     assert f"Page {n} of {n}" in text
 
 
-def test_russian_certificate_has_russian_labels(pdfs: dict[str, Path]) -> None:
+def test_what_may_be_absent_is_said_in_words(pdfs: dict[str, Path], cal: Calibration) -> None:
+    """The demo session names no customer, its probe reports no board or firmware, the
+    shipped lab settings are empty, and six positions near vertical have no azimuth
+    residual: each is stated in the certificate's language."""
+    assert cal.session["customer"] == "" and "board" not in cal.probe
+    en, ru = pdf_text(pdfs["en"]), pdf_text(pdfs["ru"])
+    assert "Customer not given" in en and "Заказчик не указано" in ru
+    assert "Board / firmware not reported by the probe" in en and "прибор не сообщает" in ru
+    assert "Laboratory not set (lab_settings.json" in en and "не задана (lab_settings.json" in ru
+    undefined = sum(p.azimuth_residual_deg is None for p in cal.fit.positions)
+    assert undefined > 0 and en.count(" n/a") >= undefined and ru.count("не опр.") >= undefined
+
+
+#: a dash alone in a table cell: apart from its neighbours by column gaps (two spaces or
+#: more, or the line's end); a dash in a sentence ("DRAFT — not approved", a wrapped line
+#: ending "… M —") has a word one space away
+LONE_DASH = re.compile(r"(?:^|\s{2,})[—–-](?:\s{2,}|$)|^[—–-](?:\s{2,}|$)|\s{2,}[—–-]$")
+
+
+@pytest.mark.parametrize("which", ["en", "ru", "rejected", "rejected_ru"])
+def test_no_dash_stands_in_for_a_value(pdfs: dict[str, Path], which: str) -> None:
+    lines = [ln.strip() for ln in pdf_layout_text(pdfs[which]).splitlines()]
+    found = [ln for ln in lines if LONE_DASH.search(ln)]
+    assert not found, found
+    # the check would see it: the customer's row with a dash where "not given" is printed
+    not_given = EN["not_given"] if which in ("en", "rejected") else RU["not_given"]
+    row = next(ln for ln in lines if not_given in ln)
+    assert LONE_DASH.search(row.replace(not_given, "—", 1)), row
+
+
+def test_russian_certificate_has_russian_labels(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["ru"])
     for expected in ("Сертификат калибровки", "КАЛИБРОВКА ПРИНЯТА", "Заводской номер", "зенитный угол",
                      "азимут", "угол установки отклонителя", "Сдвиг нуля азимута установки Δα",
                      "Калибровку выполнил", "Лист 1 из"):
         assert expected in text, expected
     assert "Calibration certificate" not in text
-    assert "+1.2345e-03" in text and "V-3" in text
+    assert f"{cal.accel.nonorthogonality[0]:+.4e}" in text and cal.verification[3].id in text
 
 
 def test_rejected_calibration_shows_the_failed_gate_and_positions(pdfs: dict[str, Path]) -> None:
@@ -106,21 +165,11 @@ def test_pages_render_and_are_not_blank(pdfs: dict[str, Path], tmp_path: Path, w
         assert px.std() > 10 and 0.01 < ink < 0.5, f"page {page}: std {px.std():.1f}, ink {ink:.3f}"
 
 
-def test_missing_optional_keys_still_give_a_certificate(tmp_path: Path) -> None:
-    pdf = tmp_path / "bare.pdf"
-    write_certificate({"format": "inclical.calibration", "version": 1, "probe": {"serial": "0999"},
-                       "accelerometer": {"bias": [1.0, "x", None]}, "verification": [{"id": "V-7"}]}, pdf)
-    text = pdf_text(pdf)
-    assert "0999" in text and "V-7" in text and "1.00" in text
-    assert "NOT ACCEPTED" in text  # no "accepted": true means not accepted
-    assert text.count("—") > 20  # every absent value is shown as a dash
-
-
 def test_unwritable_paths_raise_one_line_inclical_errors(tmp_path: Path) -> None:
     cases = [tmp_path / "no-such-folder" / "certificate.pdf", tmp_path]
     for bad in cases:
         with pytest.raises(InclicalError) as err:
-            write_certificate(calibration(), bad)
+            write_certificate(solved(), bad)
         message = str(err.value)
         assert str(bad) in message and "\n" not in message
         assert err.value.exit_code == 2
@@ -129,5 +178,5 @@ def test_unwritable_paths_raise_one_line_inclical_errors(tmp_path: Path) -> None
 
 def test_unknown_language_is_a_usage_error(tmp_path: Path) -> None:
     with pytest.raises(InclicalError, match="de"):
-        write_certificate(calibration(), tmp_path / "c.pdf", "de")
+        write_certificate(solved(), tmp_path / "c.pdf", "de")
     assert not (tmp_path / "c.pdf").exists()

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
-from calibration_fixture import calibration
+from calibration_fixture import solved
 from PySide6.QtGui import QImage
 
 from app.report import figures
@@ -37,8 +39,10 @@ def _panel_x(rgb: np.ndarray) -> np.ndarray:
 
 
 def test_nonlinearity_curve_follows_its_data() -> None:
-    ramp = {"x": {"positive": [[0.0, 0.5, 1.0], [0.0, 0.002, 0.004]], "negative": [[-1.0, 0.0], [0.0, 0.0]]}}
-    flat = {"x": {"positive": [[0.0, 0.5, 1.0], [0.0, 0.0, 0.0]], "negative": [[-1.0, 0.0], [0.0, 0.0]]}}
+    still = {"positive": [[0.0, 0.5, 1.0], [0.0, 0.0, 0.0]], "negative": [[-1.0, 0.0], [0.0, 0.0]]}
+    ramp = {"x": {"positive": [[0.0, 0.5, 1.0], [0.0, 0.002, 0.004]], "negative": [[-1.0, 0.0], [0.0, 0.0]]},
+            "y": still, "z": still}
+    flat = {"x": still, "y": still, "z": still}
     rows_ramp = np.nonzero(_mask(_panel_x(_rgb(figures.nonlinearity_figure(ramp, EN))), figures.POS_COLOR).any(1))[0]
     rows_flat = np.nonzero(_mask(_panel_x(_rgb(figures.nonlinearity_figure(flat, EN))), figures.POS_COLOR).any(1))[0]
     plot_h = (figures.NL_HEIGHT_PT - 48) * SCALE  # 48 pt: the panel's top and bottom margins
@@ -54,23 +58,28 @@ def test_nonlinearity_figure_without_curves_draws_no_curve() -> None:
 
 
 def test_fixture_curves_use_both_half_spaces() -> None:
-    rgb = _rgb(figures.nonlinearity_figure(calibration()["curves"]["accelerometer"], EN))
+    rgb = _rgb(figures.nonlinearity_figure(solved().accel.nonlinearity_curves(), EN))
     top = rgb[: int(rgb.shape[0] * 0.8)]
     assert _mask(top, figures.POS_COLOR).sum() > 200 and _mask(top, figures.NEG_COLOR).sum() > 200
 
 
 def test_residuals_mark_suspect_positions_in_red() -> None:
-    positions = calibration()["fit"]["positions"]
-    marked = _rgb(figures.residuals_figure(positions, EN))
-    clean = _rgb(figures.residuals_figure([dict(p, suspect=False) for p in positions], EN))
+    positions = solved().fit.positions
+    assert not any(p.suspect for p in positions)  # the demo's fit names none: mark one
+    marked = _rgb(figures.residuals_figure(
+        [dataclasses.replace(p, suspect=p.id == "A1-3") for p in positions], EN))
+    clean = _rgb(figures.residuals_figure(positions, EN))
     legend_rows = int(14 * SCALE)  # the legend swatch is red in both
     assert _mask(marked[legend_rows:], figures.SUSPECT_COLOR).sum() > 100
     assert _mask(clean[legend_rows:], figures.SUSPECT_COLOR).sum() == 0
 
 
-def test_residuals_figure_tolerates_junk() -> None:
-    img = figures.residuals_figure([{"id": "A0-0", "residual": None}, "junk", {"residual": float("nan")}], EN)
-    assert not img.isNull()
+def test_residuals_figure_leaves_out_what_was_not_computed() -> None:
+    """Near vertical a position has no azimuth residual: it gets no dot, and the figure is drawn."""
+    positions = solved().fit.positions
+    assert any(p.azimuth_residual_deg is None for p in positions)
+    img = figures.residuals_figure(positions, EN)
+    assert not img.isNull() and (_rgb(img) < 128).any()
 
 
 @pytest.mark.parametrize("lo,hi", [(-0.55, 0.55), (0.0, 2.31), (-3e-4, 3e-4), (-1.05, 1.05)])

@@ -52,9 +52,9 @@ def test_writing_a_certificate_loads_no_widgets(tmp_path: Path) -> None:
         f"sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
         "os.environ.pop('DISPLAY', None); os.environ.pop('WAYLAND_DISPLAY', None)\n"
         "os.environ.pop('QT_QPA_PLATFORM', None)\n"
-        "from calibration_fixture import calibration\n"
+        "from calibration_fixture import solved\n"
         "from app.report.certificate import write_certificate\n"
-        f"write_certificate(calibration(), {str(tmp_path / 'c.pdf')!r})\n"
+        f"write_certificate(solved(), {str(tmp_path / 'c.pdf')!r})\n"
         "assert os.environ['QT_QPA_PLATFORM'] == 'offscreen'\n"
         "print(sorted(m for m in sys.modules if 'QtWidgets' in m or m.startswith('pyqtgraph')))\n"
     )
