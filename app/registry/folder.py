@@ -16,7 +16,6 @@ import re
 from pathlib import Path
 
 from app.core.calibration import Calibration
-from app.core.calibration_schema import validate_calibration
 from app.core.errors import SessionError
 from app.core.fileio import atomic_write_bytes, atomic_write_text
 from app.core.session import parse_session
@@ -54,15 +53,11 @@ class CalibrationFolder:
     def sha256(self, name: str) -> str:
         return sha256_bytes(self.read_bytes(name))
 
-    def document(self) -> dict:
-        file = str(self.file(CALIBRATION))
-        # the one calibration schema (strict JSON, bounded depth, typed fields)
-        return validate_calibration(parse_json_bytes(self.read_bytes(CALIBRATION), file), file,
-                                    require_coefficients=False)
-
     def calibration(self) -> Calibration:
-        """calibration.json read by the one codec (SessionError naming the field otherwise)."""
-        return Calibration.from_json(self.document(), str(self.file(CALIBRATION)))
+        """calibration.json read by the one codec: strict JSON, the calibration schema, typed
+        sections (SessionError naming the file and the field otherwise)."""
+        file = str(self.file(CALIBRATION))
+        return Calibration.from_json(parse_json_bytes(self.read_bytes(CALIBRATION), file), file)
 
     def adopt_session(self, session_path: str | os.PathLike) -> None:
         """Put the exact bytes of the solved session into the folder as session.json."""

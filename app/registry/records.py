@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import datetime as _dt
 import hashlib
-import json
 import socket
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -124,7 +123,8 @@ class CalibrationRecord:
 
     def calibration(self) -> Calibration:
         """The registered calibration.json, read by the one codec."""
-        return Calibration.from_json(json.loads(self.document), f"registry:{self.sha256[:12]}")
+        where = f"registry:{self.sha256[:12]}"
+        return Calibration.from_json(parse_json_bytes(self.document.encode("utf-8"), where), where)
 
     def row_json(self) -> dict[str, Any]:
         """The keys of `registry list --json` (formats.md) for this calibration's current state."""

@@ -137,6 +137,20 @@ def test_no_dash_stands_in_for_a_value(pdfs: dict[str, Path], which: str) -> Non
     assert LONE_DASH.search(row.replace(not_given, "—", 1)), row
 
 
+def test_no_budget_and_no_verification_are_stated_not_left_blank(tmp_path: Path) -> None:
+    """A calibration without a budget (the paper's gradient procedure) and one without
+    verification positions are certified with those facts said in words."""
+    bare = dataclasses.replace(solved(), uncertainty=None, verification=())
+    pdf = tmp_path / "bare.pdf"
+    write_certificate(bare, pdf)
+    text = pdf_text(pdf)
+    assert text.count("No uncertainty budget was computed for this calibration.") == 2  # statement and annex
+    assert "No verification positions were recorded." in text
+    assert "Deviations from the method no verification positions were recorded" in text
+    assert "No conformity statement" not in text  # no table, no decision to state
+    assert not [ln for ln in pdf_layout_text(pdf).splitlines() if LONE_DASH.search(ln.strip())]
+
+
 def test_russian_certificate_has_russian_labels(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["ru"])
     for expected in ("Сертификат калибровки", "КАЛИБРОВКА ПРИНЯТА", "Заводской номер", "зенитный угол",
