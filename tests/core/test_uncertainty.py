@@ -1,6 +1,7 @@
 """The uncertainty budget: analytic Jacobians against finite differences, the stand errors'
 sensitivities against the simulator's stand, the stand profile, and the budget on file."""
 
+import copy
 import dataclasses
 import json
 
@@ -235,3 +236,99 @@ def test_malformed_budget_in_a_calibration_file_names_the_field(solved, key, bad
     with pytest.raises(SessionError) as e:
         Calibration.from_json(doc, "cal.json")
     assert e.value.path == where and e.value.file == "cal.json"
+
+
+def _solve_capturing_budget_inputs(session, monkeypatch, **opts):
+    """Solve and keep the arguments the solver gave uncertainty.build (its optimum and data)."""
+    from app.core.solver import uncertainty
+    seen = []
+    real = uncertainty.build
+
+    def spy(*args, **kw):
+        seen.append((args, kw))
+        return real(*args, **kw)
+
+    monkeypatch.setattr(uncertainty, "build", spy)
+    cal = solve(session, SolveOptions(**opts))
+    return cal, seen[-1]
+
+
+def _limb_session(seed: int):
+    bench = Bench.random(seed)
+    bench.stand = dataclasses.replace(bench.stand, limb_noise_deg=0.0)
+    return simulate_session(seed, bench=bench)[0]
+
+
+def _coupled_fit(d, ca, cm):
+    """The solver's stages for fixed models: two-step, then the coupled refinement."""
+    xa = select.fit_accel(d, ca, accel.initial_solution(d))[0]
+    g = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout)[0]
+    band, cd = mag.band_mask(g), np.cos(np.radians(d.dip_deg))
+    xm = select.fit_mag(d, g, cm, mag.initial(d, g, d.dip_deg), band, cd)[0]
+    xa, xm, _, _ = joint.fit(d, ca, cm, xa, xm, band, cd)
+    return joint.core_vector(ca, cm, xa, xm), joint.fixed_terms(ca, cm, xa, xm), band, cd
+
+
+def test_budget_response_to_limb_errors_predicts_a_re_fit():
+    """Limb readings off by z move the coupled solution as the budget's estimator says:
+    re-fitting the session with its limb references shifted changes toolface, zenith and
+    azimuth as −E·Δr predicts (E with the residuals' curvature; see estimator)."""
+    from app.core.solver import uncertainty
+    session = _limb_session(102)
+    shifted = copy.deepcopy(session)
+    rng = np.random.default_rng(5)
+    for p in shifted.positions:
+        if p.stage != "verification":
+            p.reference["azimuth_deg"] += rng.normal(0, 0.003)
+    d0, d1 = (dataclasses.replace(prepare(s), time_h=None) for s in (session, shifted))
+    # the models the solver picks for this session
+    ca, cm = Candidate(Layout("own-sign", 4), 0.01), Candidate(Layout("own-sign", 2), 0.01)
+    x0, held, band, cd = _coupled_fit(d0, ca, cm)
+    x1, _, band1, _ = _coupled_fit(d1, ca, cm)
+    assert np.array_equal(band, band1)
+    dr = (joint.residuals(x0[None], d1, ca, cm, band, cd, **held)[0]
+          - joint.residuals(x0[None], d0, ca, cm, band, cd, **held)[0])
+    x_aug = np.concatenate([x0, held["fixed_stand"]])
+    dx = -uncertainty.estimator(x_aug, len(x0), d0, ca, cm, band, cd, True)[:len(x0)] @ dr
+    g, b = ang.vectors_from_angles(np.array([15.0, 50.0, 90.0, 130.0]), np.array([0.0, 100.0, 200.0, 300.0]),
+                                   np.array([30.0, 120.0, 210.0, 300.0]), 70.0)
+    na, nml = ca.layout.n_params, cm.layout.n_params
+    raw = np.concatenate([invert(x0[:na], ca.layout, g), invert(x0[na:na + nml], cm.layout, b)], 1)
+    jp = angle_jacobians(x0[:na], ca.layout, x0[na:na + nml], cm.layout, raw).jp
+    moved, pred = jp @ (x1 - x0), jp @ dx
+    assert np.abs(moved[:, 2]).max() > 3e-4, "the limb shift must move the toolface in a coupled fit"
+    for k in range(3):   # zenith, azimuth, toolface: within 10 % of the largest change of each
+        assert np.abs(pred[:, k] - moved[:, k]).max() <= 0.1 * np.abs(moved[:, k]).max(), (k, pred, moved)
+
+
+def test_a_stand_term_the_fit_estimates_is_not_added_again_as_type_b(monkeypatch):
+    """Plane 0's levelling is fitted (a constant on plane 0's perpendicular residuals): a
+    profile stating it 100× worse leaves U as it is and its component contributes nothing,
+    while the sweep tilt, which the azimuth conditions see beyond the fitted terms, still adds."""
+    from app.core.solver import uncertainty
+    session, _ = simulate_session(33)
+    cal, (args, kw) = _solve_capturing_budget_inputs(session, monkeypatch)
+    base = default_profile()
+
+    def budget(profile):
+        return uncertainty.build(*args[:6], profile, *args[7:], **kw)
+
+    raw = session.means()[:, :6]
+    u0 = uncertainty.for_calibration(budget(base), cal.accel, cal.mag, raw)
+    b_lev = budget(base.scaled({"level_horizontal_deg": 100.0}))
+    u_lev = uncertainty.for_calibration(b_lev, cal.accel, cal.mag, raw)
+    np.testing.assert_allclose(u_lev, u0, rtol=1e-3)
+    lev = next(c for c in b_lev.components if c["key"] == "level_horizontal_deg")
+    assert max(lev["contribution_deg"].values()) < 1e-4
+    u_sweep = uncertainty.for_calibration(budget(base.scaled({"level_sweep_deg": 100.0})), cal.accel, cal.mag, raw)
+    assert np.nanmedian(u_sweep[:, 1] / u0[:, 1]) > 2.0
+
+
+def test_two_step_solution_has_no_limb_term_in_zenith_or_toolface(monkeypatch):
+    """Without the coupled refinement the accelerometers never see an azimuth: the budget
+    follows the estimator the solve used, so limb errors reach the azimuth only."""
+    session = _limb_session(103)
+    cal, _ = _solve_capturing_budget_inputs(session, monkeypatch, coupled=False)
+    assert not cal.method.coupled_refinement
+    limb = next(c for c in cal.uncertainty.components if c["key"] == "limb_reading_deg")["contribution_deg"]
+    assert limb["zenith"] < 1e-6 and limb["toolface"] < 1e-6 and limb["azimuth"] > 1e-3

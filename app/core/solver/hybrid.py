@@ -215,7 +215,8 @@ def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled:
     drift = xm[ms.drift] if ms.fits_drift else None
     budget = uncertainty.build(joint.core_vector(ca, cm, xa, xm), d, ca, cm, band, cd,
                                profile or load_profile(), float(t.max() - t.min()) if t.size else 0.0,
-                               float(xm[ms.dip]), cv_ratio, fixed=joint.fixed_terms(ca, cm, xa, xm))
+                               float(xm[ms.dip]), cv_ratio, fixed=joint.fixed_terms(ca, cm, xa, xm),
+                               coupled=use_joint)
     sol = Solution(accel=TriadModel(ca.layout, tri_a[0]), mag=TriadModel(cm.layout, xm[ms.triad.all]),
                    dalpha_deg=float(xm[ms.dalpha]), dip_deg=float(xm[ms.dip]), method=method,
                    used=frozenset(d.ids), failures=tuple(failures), cos_dip0=cd, budget=budget,

@@ -1,21 +1,39 @@
 """The uncertainty budget of a calibration (GUM, JCGM 100: first-order propagation).
 
-Type A — the scatter of the fit: the coefficient covariance H⁻¹ Jᵀ Σ J H⁻¹ from the
-analytic Jacobian J of the joint residuals (H = JᵀJ with the ridge rows, Σ the residual
-variance of each kind of residual: plane norm, perpendicular, |g|, azimuth, |b|, dip).
+Everything goes through one linear map, the response of the estimator the solve used
+(`estimator`): Δx = −E·Δr, how the solution moves when the data move the residuals by Δr.
+E comes from the optimum's own condition, on equilibrated columns (nothing of the fit is
+cut away), and it follows the solve: the coupled refinement's one fit, or the two-step
+solution (accelerometers first, then the magnetometers at their gravity).
+
+Type A — the scatter of the fit: the sandwich E Σ Eᵀ (JCGM 100 §5.1, the residuals'
+variance Σ per kind of condition: plane norm, perpendicular, |g|, azimuth, |b|, dip; the
+ridge rows with their triad's, so that the covariance carries the ridge's shrinkage).
 
 Type B — the stand and the day, values from the stand profile. The stand errors enter the
 fit's conditions (a levelling error makes a plane's perpendicular projection non-zero, a
 toolface mark error mixes an in-plane axis into it, a limb error shifts an azimuth), so
-their effect on the coefficients is the same linearised estimator applied to how they move
-the residuals: Δx = H⁻¹ Jᵀ N z, N = the residuals' sensitivity to the stand error z. The
-field's change over the session and the stability of the limb zero enter the azimuth
-directly; the temperature coefficient times the session's temperature range enters as a
-bias of each axis of both triads.
+their effect on the coefficients is E applied to how they move the residuals:
+Δx = E N z, N the residuals' sensitivity to the stand error z. The field's change over the
+session and the stability of the limb zero enter the azimuth directly; the temperature
+coefficient times the session's temperature range enters as a bias of each axis.
+
+Stand terms the fit estimates are not counted twice. The solver fits the planes' levelling
+offsets and the marks' 90° error (accel.py), and the field's drift where it is significant
+(mag.py). Those are parameters of E here: the coefficients' covariance is marginal over them
+(their own fitted uncertainty, and its correlation with the coefficients, is in Type A), and a
+stand error whose effect on the residuals one of them can take up (plane 0's levelling, the
+sweep axis's tilt in planes 1–2, the 180° mark's own error) moves the coefficients by nothing
+through E. What a stand error still does — the part the fit cannot see: the sweep tilt in the
+azimuth conditions, the error both marks share (the toolface zero) — is what its Type B term
+carries. So the profile's value of a fitted term is the prior the fit corrects, not an error
+added again on top of the fit's own estimate of it (JCGM 100 §3.2.4: a recognised systematic
+effect is corrected, and the uncertainty of the correction is what remains; method.md
+"Uncertainty": the covariance from the Jacobian at the optimum).
 
 All of it is then propagated per attitude through the analytic angle gradients: the
 uncertainty of zenith, azimuth and toolface depends on where the probe points (azimuth and
-toolface grow without bound towards vertical).
+toolface grow as 1/sin of the zenith towards vertical).
 """
 
 from __future__ import annotations
@@ -30,7 +48,7 @@ from ..budget import AngleJacobians, Budget
 from ..model import N_LINEAR, Layout, TriadModel, apply_batch
 from ..stand import StandProfile
 from . import joint
-from .data import SolveData
+from .data import PLANE_AXES, SolveData
 from .jacobian import DEG, azimuth_grad, inclination_grad, joint_jacobian, model_jacobian, toolface_grad
 from .params import N_STAND
 
@@ -41,10 +59,13 @@ BY_ZENITH_DEG = (10.0, 30.0, 60.0, 90.0, 120.0, 150.0, 170.0)
 #: how each budget component enters (a code the views translate) and its English text
 ENTERED = {
     "fit_covariance": "coefficient covariance of the fit (residual scatter of each kind of condition)",
-    "plane0_perpendicular": "perpendicular residuals of plane 0, through the fit into the coefficients",
-    "sweep_tilt": "perpendicular residuals of planes 1 and 2 and the azimuth residuals, through the fit",
+    "plane0_perpendicular": "perpendicular residuals of plane 0, through the fit — which fits plane 0's levelling "
+                            "and so takes it up; its fitted uncertainty is in the fit covariance",
+    "sweep_tilt": "perpendicular residuals of planes 1 and 2 (taken up by their fitted levelling) and the azimuth "
+                  "residuals, through the fit",
     "toolface_marks": "perpendicular residuals of planes 1 and 2 (a roll about the tool axis): once common to "
-                      "both marks (the dial's zero) and once for the 180° mark alone, through the fit",
+                      "both marks (the dial's zero, which no fit can see) and once for the 180° mark alone "
+                      "(taken up by the fitted error of the marks' 90°), through the fit",
     "limb_residuals": "each azimuth residual independently, through the fit; and the verification reference azimuth",
     "verification_zenith": "the verification reference zenith only",
     "azimuth_direct": "the azimuth directly (sensitivity 1)",
@@ -153,6 +174,85 @@ def nuisance(d: SolveData, groups: list[str], x: np.ndarray, la: Layout, band: n
     return out
 
 
+def fitted_columns(d: SolveData, groups: list[str], x: np.ndarray, la: Layout, band: np.ndarray,
+                   cos_dip0: float, fits_drift: bool) -> np.ndarray:
+    """∂r/∂(the fit's nuisance terms) (rows, K): the stand's four terms (accel.py: the planes'
+    levelling offsets t0, t1, t2 and the marks' β), then the field's three drift rates where
+    the solve fitted them (mag.py). The budget carries them as parameters of the fit so that
+    the coefficients' covariance is marginal over them, as in the fit that estimated them."""
+    g = apply_batch(x[: la.n_params], d.ra, la)[0]
+    a = np.flatnonzero(d.is_a)
+    perp0 = groups.index("perp")
+    cols = np.zeros((len(groups), N_STAND + (3 if fits_drift else 0)))
+    for k, i in enumerate(a):
+        plane = int(d.plane[i])
+        cols[perp0 + k, plane] = -1.0
+        if plane > 0:
+            cols[perp0 + k, 3] = g[i, PLANE_AXES[plane][0][0]]
+    if fits_drift and d.time_h is not None:
+        h = d.time_h
+        bi = np.flatnonzero(band)
+        az0, tot0, dip0 = groups.index("azimuth"), groups.index("total"), groups.index("dip")
+        cols[az0:az0 + len(bi), N_STAND] = -cos_dip0 / DEG * h[bi]
+        cols[tot0:tot0 + d.n, N_STAND + 2] = -h
+        dip = float(x[-1])
+        cols[dip0:dip0 + d.n, N_STAND + 1] = -np.cos(np.radians(dip)) / DEG * h
+    return cols
+
+
+def _augmented_jacobian(x_aug: np.ndarray, n_core: int, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float
+                        ) -> tuple[np.ndarray, list[str], np.ndarray]:
+    """(∂r/∂x_aug, groups, row positions) over x_aug = [core vector, stand's terms, drift rates]."""
+    jc, groups, pos = joint_jacobian(x_aug[:n_core], d, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cos_dip0)
+    cols = fitted_columns(d, groups, x_aug[:n_core], ca.layout, band, cos_dip0, len(x_aug) > n_core + N_STAND)
+    return np.concatenate([jc, cols], 1), groups, pos
+
+
+def _residuals(x_aug: np.ndarray, n_core: int, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float
+               ) -> np.ndarray:
+    drift = x_aug[n_core + N_STAND:] if len(x_aug) > n_core + N_STAND else None
+    dd = d if drift is not None else replace(d, time_h=None)
+    return joint.residuals(x_aug[None, :n_core], dd, ca, cm, band, cos_dip0, fixed_drift=drift,
+                           fixed_stand=x_aug[n_core:n_core + N_STAND])[0]
+
+
+def estimator(x_aug: np.ndarray, n_core: int, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float,
+              coupled: bool) -> np.ndarray:
+    """E (P_aug, rows): how the solution moves, Δx = −E·Δr, when the data move the residuals
+    by Δr — the linear response of the estimator the solve actually used, at its optimum.
+
+    The optimum satisfies (J ⊙ M)ᵀ r(x) = 0, M saying which residuals each parameter is
+    fitted to: all of them for the coupled refinement; for the two-step solution the
+    accelerometer conditions (and ridge) for the accelerometer coefficients and the stand's
+    terms, the magnetometer conditions for the rest, at the accelerometers' gravity. To first
+    order Δx = −((J ⊙ M)ᵀ J)⁻¹ (J ⊙ M)ᵀ Δr (for the coupled fit the familiar (JᵀJ)⁻¹Jᵀ).
+
+    The columns are equilibrated before the solve: unscaled, JᵀJ spans 13 decades (biases in
+    counts beside nonlinearity coefficients of order one), and a pseudo-inverse cut at 1e-12
+    of its largest eigenvalue dropped a real direction of the fit (an axis's scale against its
+    nonlinearity terms). The budget then missed most of the toolface's response to the limb
+    readings and to the fit's own scatter (tests/core/test_uncertainty.py checks E against
+    re-fitting a session whose limb readings are shifted).
+    """
+    na = ca.layout.n_params
+    jac, groups, _ = _augmented_jacobian(x_aug, n_core, d, ca, cm, band, cos_dip0)
+    jm = jac
+    if not coupled:
+        grp = np.array(groups)
+        accel_rows = np.isin(grp, ACCEL_GROUPS)
+        ridge = np.flatnonzero(grp == "ridge")
+        accel_rows[ridge[:3 * ca.layout.n_terms]] = True
+        accel_par = np.zeros(jac.shape[1], bool)
+        accel_par[:na] = True
+        accel_par[n_core:n_core + N_STAND] = True
+        # accelerometer rows × accelerometer terms, magnetometer rows × the rest
+        jm = np.where(np.equal.outer(accel_rows, accel_par), jac, 0.0)
+    col = np.linalg.norm(jac, axis=0)
+    col = np.where(col > 0, col, 1.0)
+    k = (jm / col).T @ (jac / col)
+    return np.linalg.lstsq(k, (jm / col).T, rcond=1e-13)[0] / col[:, None]
+
+
 def temperature_nuisance(d: SolveData, jac: np.ndarray, row_pos: np.ndarray, x: np.ndarray, na: int
                          ) -> dict[str, np.ndarray]:
     """A residual temperature coefficient z (unit field per °C) on one axis shifts that axis's
@@ -183,24 +283,29 @@ def reading_noise(d: SolveData, pa: np.ndarray, pm: np.ndarray) -> tuple[float, 
 
 def build(x: np.ndarray, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float, profile: StandProfile,
           temperature_range_c: float, dip_deg: float, cv_ratio: tuple[float, float] = (1.0, 1.0),
-          fixed: dict | None = None) -> Budget:
+          fixed: dict | None = None, coupled: bool = True) -> Budget:
     """The budget at the final parameters x = [accel, mag, Δα, δ] of the joint residuals.
 
-    fixed: the stand's terms and the field's drift the fit found (joint.fixed_terms), held
-    at their values here; without them the residuals are taken without either.
+    fixed: the stand's terms and the field's drift the fit found (joint.fixed_terms): the
+    budget carries them as parameters of the fit (see the module's docstring); without them
+    the stand's terms are taken as zero and no drift. coupled: whether the solution is the
+    coupled refinement's (one fit of both triads) or the two-step one.
     """
     la, lm = ca.layout, cm.layout
     na, nml = la.n_params, lm.n_params
     held = fixed if fixed is not None else {"fixed_stand": np.zeros(N_STAND), "fixed_drift": None}
-    r = joint.residuals(x[None], replace(d, time_h=None) if held.get("fixed_drift") is None else d,
-                        ca, cm, band, cos_dip0, **held)[0]
-    jac, groups, row_pos = joint_jacobian(x, d, la, ca.ridge, lm, cm.ridge, band, cos_dip0)
+    drift = held.get("fixed_drift")
+    x_aug = np.concatenate([x, held["fixed_stand"], [] if drift is None else drift])
+    n_core = len(x)
+    r = _residuals(x_aug, n_core, d, ca, cm, band, cos_dip0)
+    jac, groups, row_pos = _augmented_jacobian(x_aug, n_core, d, ca, cm, band, cos_dip0)
     grp = np.array(groups)
     data = grp != "ridge"
     # residual variance of each kind of condition, corrected for the degrees of freedom its
     # triad's coefficients take out (accelerometer conditions: accelerometer coefficients)
     s2 = np.zeros(len(grp))
-    for kinds, n_par in ((ACCEL_GROUPS, na), (MAG_GROUPS, nml + 2)):
+    n_drift = jac.shape[1] - n_core - N_STAND
+    for kinds, n_par in ((ACCEL_GROUPS, na + N_STAND), (MAG_GROUPS, nml + 2 + n_drift)):
         rows = np.isin(grp, kinds)
         m_t = int(rows.sum())
         for gname in kinds:
@@ -209,28 +314,26 @@ def build(x: np.ndarray, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float
                 s2[sel] = float(np.sum(r[sel] ** 2)) / sel.sum() * m_t / max(m_t - n_par, 1)
     s2[np.isin(grp, ACCEL_GROUPS)] *= cv_ratio[0] ** 2
     s2[np.isin(grp, MAG_GROUPS)] *= cv_ratio[1] ** 2
-    h = jac.T @ jac
-    hinv = np.linalg.pinv(h, rcond=1e-12, hermitian=True)
-    a = hinv @ jac[data].T                               # (P, m): Δx = −A·Δr
-    # Type A: the ridge rows are a prior on the nonlinearity coefficients, weighted in the
-    # fit like the triad's own conditions; the posterior covariance (whitened normal
-    # matrix inverted) also carries the shrinkage the ridge leaves in the coefficients
-    w = np.zeros(len(grp))
-    w[data] = 1.0 / np.sqrt(s2[data])
+    # the ridge rows are a prior on the nonlinearity coefficients, weighted in the fit like
+    # the triad's own conditions: their scatter is that triad's, so the covariance also
+    # carries the shrinkage the ridge leaves in the coefficients
     ra = data & np.isin(grp, ACCEL_GROUPS)
     rm = data & ~np.isin(grp, ACCEL_GROUPS)
     ridge = np.flatnonzero(~data)
     n_ridge_a = 3 * la.n_terms
-    w[ridge[:n_ridge_a]] = 1.0 / np.sqrt(np.mean(s2[ra]))
-    w[ridge[n_ridge_a:]] = 1.0 / np.sqrt(np.mean(s2[rm]))
-    jw = jac * w[:, None]
-    cov_a = np.linalg.pinv(jw.T @ jw, rcond=1e-12, hermitian=True)
+    s2[ridge[:n_ridge_a]] = np.mean(s2[ra])
+    s2[ridge[n_ridge_a:]] = np.mean(s2[rm])
+    e_full = estimator(x_aug, n_core, d, ca, cm, band, cos_dip0, coupled)
+    e = e_full[:n_core]                                  # (P, rows): Δx = −E·Δr
+    # Type A: the sandwich E Σ Eᵀ over every row (data and ridge), marginal over the
+    # stand's and the drift's terms the fit estimated alongside
+    cov_a = (e * s2[None, :]) @ e.T
     nuis = nuisance(d, groups, x, la, band, cos_dip0)
-    nuis.update(temperature_nuisance(d, jac, row_pos, x, na))
+    nuis.update(temperature_nuisance(d, jac[:, :n_core], row_pos, x, na))
     cov_b: dict[str, np.ndarray] = {}
     for key, nmat in nuis.items():
         comp = key.split(":")[0]
-        s = a @ nmat[data]
+        s = e @ nmat
         cov_b[key] = profile.u(comp) ** 2 * (s @ s.T)
     cov = cov_a + sum(cov_b.values())
     u_zero, u_field = profile.u("azimuth_zero_deg"), profile.u("field_change_deg")
