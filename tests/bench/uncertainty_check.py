@@ -1,5 +1,12 @@
 """Does the stated uncertainty cover the real error? The part of bench_solver.py that checks it.
 
+bench_solver.py prints this table after its accuracy tables (probes 101…); run alone it
+checks the same on probes of other seeds, which nothing was tuned on:
+
+    python tests/bench/uncertainty_check.py                 # 20 probes × 200 attitudes, every family
+    python tests/bench/uncertainty_check.py --quick         # 4 probes × 100
+    python tests/bench/uncertainty_check.py --first-seed 901 --family standard
+
 For every held-out attitude the real error of each angle (against the simulator's truth) is
 compared with the expanded uncertainty U (k = 2) the calibration states for that frame:
 coverage is the fraction of attitudes with |error| ≤ U (target ≥ 95 %), padding the median
@@ -12,13 +19,22 @@ profile states what the stand is, the budget must then cover it.
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
+import os
+import sys
+from pathlib import Path
 
 import numpy as np
 
-from app.core import angles as ang
-from app.core.simulate import Bench
-from app.core.stand import StandProfile, default_profile
+if __name__ == "__main__":
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from app.core import angles as ang  # noqa: E402
+from app.core.simulate import FAMILIES, Bench, simulate_session  # noqa: E402
+from app.core.stand import StandProfile, default_profile  # noqa: E402
 
 ANGLES = ("zenith", "azimuth", "toolface")
 COVERAGE_TARGET = 0.95
@@ -43,13 +59,14 @@ def profile_for(family: str) -> StandProfile:
     return default_profile().scaled({}, name="default profile")
 
 
-def worse_profile() -> StandProfile:
-    return default_profile().scaled({k: WORSE for k in WORSE_COMPONENTS}, name=f"stand ×{WORSE:g} worse")
+def worse_profile(family: str = "standard") -> StandProfile:
+    """The profile of a family's stand made WORSE times as bad (WORSE_COMPONENTS)."""
+    return profile_for(family).scaled({k: WORSE for k in WORSE_COMPONENTS}, name=f"stand ×{WORSE:g} worse")
 
 
-def worse_bench(seed: int) -> Bench:
-    """The standard bench of this seed on a stand WORSE times as badly set up and read."""
-    bench = Bench.random(seed)
+def worse_bench(seed: int, family: str = "standard") -> Bench:
+    """A family's bench of this seed on a stand WORSE times as badly set up and read."""
+    bench = Bench.random(seed, family)
     s = bench.stand
     bench.stand = dataclasses.replace(
         s, level_horizontal_deg=WORSE * s.level_horizontal_deg, level_sweep_deg=WORSE * s.level_sweep_deg,
@@ -101,3 +118,46 @@ def print_table(rows: dict[str, dict[str, tuple[float, float, float]]], n_probes
         print(f"{stand:<40}{cells}{worst:>12.1%}")
     print(f"  {'MET' if ok else 'MISSED'} (! marks a missed target)")
     return ok
+
+
+def run(families: list[str], n_probes: int, n_held: int, first_seed: int, worse_all: bool) -> bool:
+    """Coverage and padding per family (on its stand's profile) and on the worse stand."""
+    from bench_solver import held_out  # the solver benchmark's held-out attitudes
+
+    from app.core.solver import SolveOptions, solve
+
+    rows: dict[str, list] = {}
+    for family in families:
+        runs = [(f"{family} ({profile_for(family).name})", profile_for(family), lambda s, f=family: Bench.random(s, f))]
+        if family == "standard" or worse_all:
+            worse = worse_profile(family)
+            runs.append((f"{family} ({worse.name})", worse, lambda s, f=family: worse_bench(s, f)))
+        for name, profile, make in runs:
+            rows[name] = []
+            for seed in range(first_seed, first_seed + n_probes):
+                bench = make(seed)
+                session, _ = simulate_session(seed, bench=bench)
+                raw, gt, bt = held_out(bench, n_held, seed, t0=48 * 60.0 + 600.0)
+                cal = solve(session, SolveOptions(stand_profile=profile))
+                rows[name].append(errors_and_u(cal, raw, gt, bt))
+            print(f"  {name}: {n_probes} probes done", flush=True)
+    print(f"probes of seeds {first_seed}…{first_seed + n_probes - 1}")
+    return print_table({k: summary(v) for k, v in rows.items()}, n_probes, n_held)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--probes", type=int, default=20)
+    ap.add_argument("--heldout", type=int, default=200)
+    ap.add_argument("--first-seed", type=int, default=501, help="seed of the first probe (bench_solver uses 101…)")
+    ap.add_argument("--quick", action="store_true", help="4 probes, 100 attitudes per family")
+    ap.add_argument("--family", action="append", choices=FAMILIES, help="only this family (repeatable)")
+    ap.add_argument("--worse-all", action="store_true", help="the worse stand for every family, not only standard")
+    a = ap.parse_args()
+    if a.quick:
+        a.probes, a.heldout = 4, 100
+    return 0 if run(a.family or list(FAMILIES), a.probes, a.heldout, a.first_seed, a.worse_all) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
