@@ -22,9 +22,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import SOFTWARE_NAME, __version__
-from .core.calibration import FORMAT as CAL_FORMAT
-from .core.calibration import VERSION as CAL_VERSION
 from .core.calibration import Calibration
+from .core.calibration_schema import FORMAT as CAL_FORMAT
+from .core.calibration_schema import VERSION as CAL_VERSION
 from .core.errors import SessionError, SolveError
 from .core.fileio import OutputError, StagedFile, describe_os_error, dumps_strict, signals_deferred
 from .core.session import Session, read_session_and_sha256

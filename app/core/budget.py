@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from .results import Reader
 
@@ -70,7 +71,8 @@ class Budget:
 
     def expanded(self, aj: AngleJacobians) -> np.ndarray:
         """Expanded uncertainty U = k·u (N, 3), degrees; NaN where the angle is undefined."""
-        return self.k * np.sqrt(self.variances(aj))
+        u: NDArray[np.float64] = self.k * np.sqrt(self.variances(aj))
+        return u
 
     def to_json(self) -> dict[str, Any]:
         return {

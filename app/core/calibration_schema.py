@@ -69,9 +69,9 @@ def validate_triad(t: Any, file: str, key: str) -> Layout:
     return layout
 
 
-def validate_calibration(d: Any, file: str, require_coefficients: bool = True) -> dict:
+def validate_calibration(d: Any, file: str, require_coefficients: bool = True) -> dict[str, Any]:
     """Check a decoded calibration document; returns it. SessionError on anything malformed."""
-    V.obj(d, file, "$")
+    doc = V.obj(d, file, "$")
     check_format(d, FORMAT, VERSION, file)
     accepted = d.get("accepted")
     if not isinstance(accepted, bool):
@@ -106,10 +106,10 @@ def validate_calibration(d: Any, file: str, require_coefficients: bool = True) -
             validate_triad(d.get(key), file, key)
         V.number(d.get("azimuth_offset_deg"), file, "azimuth_offset_deg", -360, 360, "°")
         V.number(d.get("dip_deg"), file, "dip_deg", -90, 90, "°", nullable=True)
-    return d
+    return doc
 
 
-def rejection_reasons(d: dict) -> list[str]:
+def rejection_reasons(d: dict[str, Any]) -> list[str]:
     """One line per failed gate of a validated, rejected calibration."""
     out = []
     for f in d.get("gate_failures", []):

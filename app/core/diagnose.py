@@ -23,8 +23,10 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from . import angles as ang
 from .plan import STAGE_ACCEL, STAGE_MAG
@@ -66,7 +68,7 @@ class Finding:
     def gate(self) -> str:
         return f"{self.sensor} {self.kind}"
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         return {"gate": self.gate, "message": self.message, "positions": list(self.positions)}
 
 
@@ -185,7 +187,8 @@ def _normalise(x: np.ndarray) -> np.ndarray | None:
     r2 = (1 + np.sum(lin**2 / (4 * q))) / q
     if np.any(r2 <= 0) or not np.all(np.isfinite(r2)):
         return None
-    return (z - centre) / np.sqrt(r2)
+    unit: NDArray[np.float64] = (z - centre) / np.sqrt(r2)
+    return unit
 
 
 def _magnitude(t: _Triad, cal: np.ndarray) -> np.ndarray | None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 
 class InclicalError(Exception):
     """Base of every error the command line turns into a one-line message."""
@@ -35,7 +37,7 @@ class SolveError(InclicalError):
 class SensorFault(SolveError):
     """Faults found in the raw data of a triad before the fit (app.core.diagnose): each a gate failure."""
 
-    def __init__(self, failures: list[dict]) -> None:
+    def __init__(self, failures: list[dict[str, Any]]) -> None:
         self.failures = [dict(f) for f in failures]
         first = self.failures[0]
         super().__init__(first["gate"], first["message"], first.get("positions"))
@@ -45,7 +47,7 @@ class SolveCancelled(Exception):
     """Raised inside the solver when its cancel flag is set."""
 
 
-def check_format(doc: dict, fmt: str, version: int, file: str, prefix: str = "", *, required: bool = True) -> int:
+def check_format(doc: dict[str, Any], fmt: str, version: int, file: str, prefix: str = "", *, required: bool = True) -> int:
     """The `format` / `version` rule of formats.md for any of our documents; returns the version.
 
     A wrong format, a non-integer version or one newer than this reader is a SessionError

@@ -46,7 +46,7 @@ _HOST = re.sub(r"[^A-Za-z0-9]", "", socket.gethostname())[:16] or "host"
 class OutputError(InclicalError):
     """A file that could not be written (the previous one, if any, is left as it was)."""
 
-    def __init__(self, file: str | os.PathLike, problem: str) -> None:
+    def __init__(self, file: str | os.PathLike[str], problem: str) -> None:
         self.file = os.fspath(file)
         self.problem = problem
         super().__init__(f"{self.file}: {problem}")
@@ -129,7 +129,7 @@ def remove_stale_temps(path: Path) -> list[Path]:
     return removed
 
 
-def fsync_folder(folder: str | os.PathLike) -> None:
+def fsync_folder(folder: str | os.PathLike[str]) -> None:
     """Make a rename or a new file in `folder` durable (where the platform can)."""
     try:
         fd = os.open(folder, os.O_RDONLY)
@@ -156,7 +156,7 @@ class StagedFile:
     it runs before the rename, so a bad file never takes the target's name.
     """
 
-    def __init__(self, path: str | os.PathLike, check: Callable[[Path], None] | None = None, *,
+    def __init__(self, path: str | os.PathLike[str], check: Callable[[Path], None] | None = None, *,
                  make_folder: bool = True) -> None:
         self.path = Path(path)
         self.check = check
@@ -258,7 +258,7 @@ class StagedFile:
 
 
 @contextmanager
-def staged(path: str | os.PathLike, check: Callable[[Path], None] | None = None) -> Iterator[StagedFile]:
+def staged(path: str | os.PathLike[str], check: Callable[[Path], None] | None = None) -> Iterator[StagedFile]:
     """`with staged(p) as f: ...write f.tmp...` — committed at the end unless an error left it."""
     f = StagedFile(path, check)
     try:
@@ -269,7 +269,7 @@ def staged(path: str | os.PathLike, check: Callable[[Path], None] | None = None)
         f.discard()
 
 
-def atomic_write_bytes(path: str | os.PathLike, data: bytes, check: Callable[[Path], None] | None = None) -> None:
+def atomic_write_bytes(path: str | os.PathLike[str], data: bytes, check: Callable[[Path], None] | None = None) -> None:
     """Replace `path` with `data` so that any failure leaves the previous file whole."""
     f = StagedFile(path, check)
     try:
@@ -279,7 +279,7 @@ def atomic_write_bytes(path: str | os.PathLike, data: bytes, check: Callable[[Pa
         f.discard()
 
 
-def atomic_write_text(path: str | os.PathLike, text: str) -> None:
+def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
     """atomic_write_bytes of UTF-8 text."""
     atomic_write_bytes(path, text.encode("utf-8"))
 
@@ -308,7 +308,7 @@ def nonfinite_path(doc: Any, where: str = "$") -> str | None:
     return None
 
 
-def dumps_strict(doc: Any, file: str | os.PathLike = "<json>", **kw: Any) -> str:
+def dumps_strict(doc: Any, file: str | os.PathLike[str] = "<json>", **kw: Any) -> str:
     """json.dumps that refuses NaN/Infinity with an OutputError naming file and JSON path."""
     try:
         return json.dumps(doc, ensure_ascii=False, allow_nan=False, **kw)
@@ -317,7 +317,7 @@ def dumps_strict(doc: Any, file: str | os.PathLike = "<json>", **kw: Any) -> str
         raise OutputError(file, f"{where}: not a finite number; refusing to write a file that is not JSON") from None
 
 
-def write_json(path: str | os.PathLike, doc: Any, **kw: Any) -> None:
+def write_json(path: str | os.PathLike[str], doc: Any, **kw: Any) -> None:
     """Write `doc` as strict JSON, atomically."""
     atomic_write_text(path, dumps_strict(doc, path, **kw))
 

@@ -17,6 +17,7 @@ import os
 import socket
 import sys
 from pathlib import Path
+from typing import Any
 
 from .errors import InclicalError
 
@@ -26,7 +27,7 @@ log = logging.getLogger(__name__)
 class SessionLocked(InclicalError):
     """Another process (here or on another workstation) has the session open."""
 
-    def __init__(self, path: str | os.PathLike, holder: dict) -> None:
+    def __init__(self, path: str | os.PathLike[str], holder: dict[str, Any]) -> None:
         self.file = os.fspath(path)
         self.holder = holder
         who = ", ".join(f"{k} {holder[k]}" for k in ("host", "user", "pid", "since") if holder.get(k))
@@ -34,12 +35,12 @@ class SessionLocked(InclicalError):
                          "close it there first, or work on another session file")
 
 
-def lock_path(path: str | os.PathLike) -> Path:
+def lock_path(path: str | os.PathLike[str]) -> Path:
     p = Path(path)
     return p.with_name(p.name + ".lock")
 
 
-def _holder() -> dict:
+def _holder() -> dict[str, Any]:
     try:
         user = getpass.getuser()
     except Exception:  # noqa: BLE001 - no user name in this environment: say nothing about it
@@ -80,7 +81,7 @@ else:
         fcntl.flock(fd, fcntl.LOCK_UN)
 
 
-def _read_holder(fd: int) -> dict:
+def _read_holder(fd: int) -> dict[str, Any]:
     try:
         os.lseek(fd, _INFO_AT, os.SEEK_SET)
         doc = json.loads(os.read(fd, 4096).decode("utf-8", "replace") or "{}")
@@ -96,7 +97,7 @@ class SessionLock:
     the lock file cannot be made (a read-only folder).
     """
 
-    def __init__(self, path: str | os.PathLike) -> None:
+    def __init__(self, path: str | os.PathLike[str]) -> None:
         self.path = Path(path)
         self.lock_file = lock_path(self.path)
         self._fd: int | None = None

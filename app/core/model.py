@@ -21,8 +21,10 @@ and gradients cost one numpy call.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 FORMS = ("none", "own-sign", "printed", "blend", "paper")
 BLEND_BAND = 0.02
@@ -113,13 +115,13 @@ def basis(v: np.ndarray, layout: Layout) -> np.ndarray:
     return np.stack(cols, -1)
 
 
-def apply_batch(params: np.ndarray, raw: np.ndarray, layout: Layout) -> np.ndarray:
+def apply_batch(params: np.ndarray, raw: np.ndarray, layout: Layout) -> NDArray[np.float64]:
     """Calibrated vectors (B, N, 3) for parameter vectors (B, P) and raw counts (N, 3)."""
     p = np.atleast_2d(params)
     bias, scale, g = p[:, None, 0:3], p[:, None, 3:6], p[:, 6:12]
     u = (raw[None, :, :] - bias) / scale
     u0, u1, u2 = u[..., 0], u[..., 1], u[..., 2]
-    v = np.empty_like(u)
+    v: NDArray[np.float64] = np.empty_like(u)
     v[..., 0] = u0 + g[:, 0, None] * u1 + g[:, 1, None] * u2
     v[..., 1] = g[:, 2, None] * u0 + u1 + g[:, 3, None] * u2
     v[..., 2] = g[:, 4, None] * u0 + g[:, 5, None] * u1 + u2
@@ -166,15 +168,16 @@ class TriadModel:
     def apply(self, raw: np.ndarray) -> np.ndarray:
         """Normalised projections (N, 3) of raw counts (N, 3)."""
         raw = np.atleast_2d(np.asarray(raw, float))
-        return apply_batch(self.params, raw, self.layout)[0]
+        v: NDArray[np.float64] = apply_batch(self.params, raw, self.layout)[0]
+        return v
 
-    def nonlinearity_curves(self, n: int = 101) -> dict:
+    def nonlinearity_curves(self, n: int = 101) -> dict[str, Any]:
         """N(v) of each axis along its own projection, per half-space of the switching axis.
 
         For the printed forms the switching axis is set to ±0.5 (a representative point in
         each half-space); for own-sign the halves are v > 0 and v < 0.
         """
-        out: dict = {}
+        out: dict[str, Any] = {}
         s = np.linspace(-1, 1, n)
         for ax, name in enumerate("xyz"):
             curves = {}
@@ -192,7 +195,7 @@ class TriadModel:
             out[name] = curves
         return out
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         return {
             "bias": self.bias.tolist(),
             "scale": self.scale.tolist(),
@@ -206,7 +209,7 @@ class TriadModel:
         }
 
     @classmethod
-    def from_json(cls, d: dict) -> TriadModel:
+    def from_json(cls, d: dict[str, Any]) -> TriadModel:
         nl = d.get("nonlinearity", {}) or {}
         layout = Layout(nl.get("form", "none"), int(nl.get("degree", 0)))
         coef = np.asarray(nl.get("coefficients", []), float).reshape(3, layout.n_terms)

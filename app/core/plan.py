@@ -8,6 +8,7 @@ toolfaces for the magnetometers. Verification (V-<k>): attitudes used by neither
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 STAGE_ACCEL = "accelerometer"
 STAGE_MAG = "magnetometer"
@@ -32,12 +33,12 @@ class PlannedPosition:
     azimuth_deg: float
     toolface_deg: float
     #: what the stand's dials show: sweep angle ψ, toolface mark, azimuth limb
-    dials: dict = field(default_factory=dict, compare=False)
+    dials: dict[str, Any] = field(default_factory=dict, compare=False)
     #: True where the limb reading is a precise reference (all positions here)
     azimuth_is_reference: bool = True
 
     @property
-    def nominal(self) -> dict:
+    def nominal(self) -> dict[str, Any]:
         return {"zenith_deg": self.zenith_deg, "azimuth_deg": self.azimuth_deg, "toolface_deg": self.toolface_deg}
 
 

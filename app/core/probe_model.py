@@ -16,6 +16,7 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib.resources.abc import Traversable
+from typing import Any
 
 from ..resources import resource
 from .errors import SessionError, check_format
@@ -38,7 +39,7 @@ class ProbeModelProfile:
     verification_azimuth_deg: float
     source: str   # the file it was read from, for messages and the calibration record
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         return {"model": self.model, "source": self.source,
                 "verification": {"zenith_deg": self.verification_zenith_deg,
                                  "azimuth_deg": self.verification_azimuth_deg}}
@@ -52,7 +53,7 @@ def _file_for(root: Traversable, model: str | None) -> Traversable:
     return root / "default.json"
 
 
-def _positive(doc: dict, path: str, file: str) -> float:
+def _positive(doc: dict[str, Any], path: str, file: str) -> float:
     node: object = doc
     for key in path.split("."):
         if not isinstance(node, dict) or key not in node:

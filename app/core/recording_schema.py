@@ -24,7 +24,7 @@ def parse_json_line(text: str, file: str, where: str) -> Any:
     return V.parse_json_text(text, file, where)
 
 
-def validate_header_fields(h: dict, file: str) -> None:
+def validate_header_fields(h: dict[str, Any], file: str) -> None:
     """Header fields besides format/version/protocol (which the reader checks first)."""
     w = "line 1: "
     if "probe" in h:
@@ -40,7 +40,7 @@ def validate_header_fields(h: dict, file: str) -> None:
         validate_site(h["site"], file, w)
 
 
-def validate_event(ev: Any, file: str, where: str) -> dict:
+def validate_event(ev: Any, file: str, where: str) -> dict[str, Any]:
     """An operator event: {"event": str, ...}; capture and note events field by field."""
     if not isinstance(ev, dict) or not isinstance(ev.get("event"), str):
         raise V.fail(file, where, 'an event must be a JSON object with a string "event"')

@@ -11,6 +11,7 @@ from __future__ import annotations
 import datetime as _dt
 import logging
 from dataclasses import dataclass
+from typing import Any
 
 from .errors import SessionError
 
@@ -66,7 +67,7 @@ def session_date(started_utc: str) -> _dt.date:
         return _dt.datetime.now(_dt.UTC).date()
 
 
-def check_site(site: dict, started_utc: str, file: str, simulated: bool = False) -> list[str]:
+def check_site(site: dict[str, Any], started_utc: str, file: str, simulated: bool = False) -> list[str]:
     """Compare the entered dip and total field with the model; warnings, or SessionError.
 
     A dip of the wrong sign (the model's |dip| ≥ DIP_SIGN_MIN_DEG) is refused naming

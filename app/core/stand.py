@@ -39,7 +39,7 @@ class Component:
         """Standard uncertainty: a / √3 for a rectangular half-width a, the value for normal."""
         return self.value / DISTRIBUTIONS[self.distribution]
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         return {"value": self.value, "distribution": self.distribution, "description": self.description}
 
 
@@ -61,13 +61,13 @@ class StandProfile:
         return StandProfile(name or self.name, comps, self.stand_certificate, self.quadrant_certificate,
                             self.sources)
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         return {"format": FORMAT, "version": VERSION, "name": self.name,
                 "stand_certificate": self.stand_certificate, "quadrant_certificate": self.quadrant_certificate,
                 "sources": list(self.sources), "components": {k: c.to_json() for k, c in self.components.items()}}
 
 
-def _text(doc: dict, key: str, file: str) -> str | None:
+def _text(doc: dict[str, Any], key: str, file: str) -> str | None:
     v = doc.get(key)
     if v is None:
         return None

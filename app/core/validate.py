@@ -49,14 +49,14 @@ def is_number(v: Any) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
 
-def obj(v: Any, file: str, path: str, what: str = "a JSON object") -> dict:
+def obj(v: Any, file: str, path: str, what: str = "a JSON object") -> dict[str, Any]:
     if not isinstance(v, dict):
         raise fail(file, path, f"expected {what}, got {show(v)}")
     return v
 
 
 def array(v: Any, file: str, path: str, what: str = "a list", max_len: int | None = None,
-          length: int | None = None) -> list:
+          length: int | None = None) -> list[Any]:
     if not isinstance(v, list):
         raise fail(file, path, f"expected {what}, got {show(v)}")
     if length is not None and len(v) != length:
@@ -142,7 +142,7 @@ def parse_json_text(text: str, file: str, where: str = "", max_depth: int = MAX_
     return doc
 
 
-def read_bounded(path: str | os.PathLike, max_bytes: int) -> bytes:
+def read_bounded(path: str | os.PathLike[str], max_bytes: int) -> bytes:
     """A file's bytes, refused (before reading) when larger than max_bytes; SessionError naming it."""
     p = str(path)
     try:
@@ -176,7 +176,7 @@ def parse_json_bytes(raw: bytes, file: str, max_depth: int = MAX_DEPTH) -> Any:
     return parse_json_text(text, file, "", max_depth)
 
 
-def load_json(path: str | os.PathLike, max_bytes: int = MAX_SESSION_BYTES) -> Any:
+def load_json(path: str | os.PathLike[str], max_bytes: int = MAX_SESSION_BYTES) -> Any:
     """Read and parse a JSON file of at most max_bytes; any failure is a SessionError naming it."""
     return parse_json_bytes(read_bounded(path, max_bytes), str(path))
 
