@@ -23,6 +23,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..model import Layout, apply_batch
 from ..results import StandErrors
@@ -146,7 +147,8 @@ def initial_solution(d: SolveData, cancel: Callable[[], bool] | None = None) -> 
     lay = Layout()
 
     def fun(p: np.ndarray) -> np.ndarray:
-        return np.linalg.norm(apply_batch(p, ra, lay), axis=-1) - 1.0
+        r: NDArray[np.float64] = np.linalg.norm(apply_batch(p, ra, lay), axis=-1) - 1.0
+        return r
 
     x, _, _ = lsq.fit(fun, x0, steps(lay, x0), cancel)
     return x

@@ -5,11 +5,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from .. import angles as ang
 from ..errors import SessionError
 from ..plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY
-from ..session import ADC_LIMIT, SENSOR_COLUMNS, Session
+from ..session import ADC_LIMIT, SENSOR_COLUMNS, Position, Session
 
 #: stage-1 plane p: (in-plane axes, axis perpendicular to g)
 PLANE_AXES = {0: ((0, 1), 2), 1: ((0, 2), 1), 2: ((1, 2), 0)}
@@ -47,7 +48,8 @@ class SolveData:
 
     @property
     def is_a(self) -> np.ndarray:
-        return self.stage == "A"
+        a: NDArray[np.bool_] = self.stage == "A"
+        return a
 
     @property
     def n(self) -> int:
@@ -76,7 +78,8 @@ def prepare(session: Session, file: str = "<session>") -> SolveData:
     cal = [(i, p, s) for i, p, s in rows if p.stage in (STAGE_ACCEL, STAGE_MAG)]
     ver = [(i, p, s) for i, p, s in rows if p.stage == STAGE_VERIFY]
     for plane in range(3):
-        have = sorted(p.step for _, p, _ in cal if p.stage == STAGE_ACCEL and p.plane == plane)
+        # a stage-1 position always has its step (the session schema and the plan set it)
+        have = sorted(p.step for _, p, _ in cal if p.stage == STAGE_ACCEL and p.plane == plane and p.step is not None)
         if len(have) < 6:
             missing = [f"A{plane}-{j}" for j in range(8) if j not in have]
             raise SessionError(file, "positions",
@@ -86,7 +89,7 @@ def prepare(session: Session, file: str = "<session>") -> SolveData:
     if n_mag < 12:
         raise SessionError(file, "positions", f"stage 2 has {n_mag} of 24 magnetometer positions; at least 12 are needed")
 
-    def temp_of(p) -> float:
+    def temp_of(p: Position) -> float:
         if ti is None:
             return float("nan")
         t = p.samples[:, ti]
@@ -96,7 +99,7 @@ def prepare(session: Session, file: str = "<session>") -> SolveData:
     site_dip = session.site.get("dip_deg") if isinstance(session.site, dict) else None
     tcol = cols.index("t_s") if "t_s" in cols else None
 
-    def time_of(p) -> float:
+    def time_of(p: Position) -> float:
         if tcol is None:
             return float("nan")
         t = p.samples[:, tcol]
@@ -114,8 +117,7 @@ def prepare(session: Session, file: str = "<session>") -> SolveData:
         plane=np.array([p.plane if p.stage == STAGE_ACCEL else -1 for _, p, _ in cal]),
         ra=np.array([s[:, :3].mean(0) for _, _, s in cal]),
         rm=np.array([s[:, 3:].mean(0) for _, _, s in cal]),
-        ref_az=np.array([float(p.reference.get("azimuth_deg") if p.reference.get("azimuth_deg") is not None
-                               else p.nominal["azimuth_deg"]) for _, p, _ in cal]),
+        ref_az=np.array([_limb(p) for _, p, _ in cal]),
         nominal=np.array([[p.nominal["zenith_deg"], p.nominal["azimuth_deg"], p.nominal["toolface_deg"]]
                           for _, p, _ in cal]),
         noise=np.array([s.std(0, ddof=1) if len(s) > 1 else np.full(6, np.nan) for _, _, s in cal]),
@@ -129,6 +131,12 @@ def prepare(session: Session, file: str = "<session>") -> SolveData:
         time_h=t_cal - t0 if times_known else None,
         ver_time_h=np.nan_to_num(t_ver - t0) if times_known else None,
     )
+
+
+def _limb(p: Position) -> float:
+    """The limb reading of a position; the plan's nominal azimuth where none was entered."""
+    az = p.reference.get("azimuth_deg")
+    return float(az if az is not None else p.nominal["azimuth_deg"])
 
 
 def nominal_vectors(d: SolveData, dip_deg: float) -> tuple[np.ndarray, np.ndarray]:

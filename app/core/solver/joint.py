@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..model import apply_batch
 from . import accel, lsq, mag
@@ -94,7 +95,8 @@ def heldout_scores(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, x
     """
     from .select import fit_accel, fit_mag
 
-    two, coupled = [], []
+    two: list[NDArray[np.float64]] = []
+    coupled: list[NDArray[np.float64]] = []
     for held in folds(d.n, seed=1):
         tr, te = d.subset(~held), d.subset(held)
         a, _, _ = fit_accel(tr, ca, xa, cancel, max_nfev=40)
@@ -108,5 +110,8 @@ def heldout_scores(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, x
             ra = accel.residuals_from_vectors(gt, te, stand)[0]
             rm = mag.residuals(pm[None], gt, te, cm.layout, mag.band_mask(gt[0]), cos_dip0)[0]
             out.append(np.concatenate([ra, rm]))
-    rms = lambda e: float(np.sqrt(np.mean(np.concatenate(e) ** 2)))  # noqa: E731
+
+    def rms(e: list[NDArray[np.float64]]) -> float:
+        return float(np.sqrt(np.mean(np.concatenate(e) ** 2)))
+
     return rms(two), rms(coupled)

@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy.optimize import least_squares
 
 from ..errors import SolveCancelled, SolveError
@@ -32,7 +33,8 @@ def fit(fun: BatchFun, x0: np.ndarray, step: np.ndarray, cancel: Callable[[], bo
     def f(x: np.ndarray) -> np.ndarray:
         if cancel is not None and cancel():
             raise SolveCancelled()
-        return fun(x[None])[0]
+        row: NDArray[np.float64] = fun(x[None])[0]
+        return row
 
     def jac(x: np.ndarray) -> np.ndarray:
         return jacobian(fun, x, step)
@@ -56,7 +58,8 @@ def jacobian(fun: BatchFun, x: np.ndarray, step: np.ndarray) -> np.ndarray:
     """Forward-difference Jacobian (M, P), all perturbations evaluated in one batch."""
     xs = np.vstack([x[None], x[None] + np.diag(step)])
     fx = fun(xs)
-    return ((fx[1:] - fx[0]) / step[:, None]).T
+    jac: NDArray[np.float64] = ((fx[1:] - fx[0]) / step[:, None]).T
+    return jac
 
 
 def covariance(jac: np.ndarray, resid: np.ndarray) -> np.ndarray:
@@ -67,4 +70,5 @@ def covariance(jac: np.ndarray, resid: np.ndarray) -> np.ndarray:
     u, s, vt = np.linalg.svd(jac, full_matrices=False)
     tol = s.max() * max(m, n) * np.finfo(float).eps * 1e3
     inv = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0) ** 2, 0.0)
-    return s2 * (vt.T * inv) @ vt
+    cov: NDArray[np.float64] = s2 * (vt.T * inv) @ vt
+    return cov

@@ -17,6 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..model import N_LINEAR, Layout
 
@@ -113,7 +114,8 @@ class MagSlices:
 
     @property
     def dalpha(self) -> int:
-        return self.drift.stop
+        stop: int = self.drift.stop
+        return stop
 
     @property
     def dip(self) -> int:
@@ -170,7 +172,8 @@ class JointSlices:
     @property
     def triads(self) -> np.ndarray:
         """Indices of both triads' coefficients, without the stand, drift, Δα, δ (covariance block)."""
-        return np.r_[self.accel.triad.all, self.mag.triad.all]
+        idx: NDArray[np.intp] = np.r_[self.accel.triad.all, self.mag.triad.all]
+        return idx
 
     def pack(self, xa: np.ndarray, xm: np.ndarray) -> np.ndarray:
         """The joint vector from the accelerometer vector and the magnetometer vector."""

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -63,7 +64,7 @@ def consensus_fit(d: SolveData, cancel: Callable[[], bool] | None = None) -> np.
     return best[1]
 
 
-def gross_slips(d: SolveData, tol: dict, cancel: Callable[[], bool] | None = None) -> list[Slip]:
+def gross_slips(d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] | None = None) -> list[Slip]:
     """Stage-1 positions the consensus fit cannot place in their plane, worst first."""
     lay = Layout()
     x = consensus_fit(d, cancel)
