@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from . import validate as V
 from .errors import SessionError, check_format
@@ -47,19 +48,20 @@ class Position:
 
     id: str
     stage: str
-    nominal: dict
-    reference: dict
+    nominal: dict[str, Any]
+    reference: dict[str, Any]
     samples: np.ndarray  # (n, len(columns))
     plane: int | None = None
     step: int | None = None
-    extra: dict = field(default_factory=dict)  # fields we do not interpret, kept on rewrite
+    extra: dict[str, Any] = field(default_factory=dict)  # fields we do not interpret, kept on rewrite
 
     def mean(self, columns: list[str]) -> np.ndarray:
         """Mean raw frame over the window, sensor channels only (6,)."""
         idx = [columns.index(c) for c in SENSOR_COLUMNS]
-        return self.samples[:, idx].mean(axis=0)
+        frame: NDArray[np.float64] = self.samples[:, idx].mean(axis=0)
+        return frame
 
-    def to_json(self, columns: list[str] | None = None) -> dict:
+    def to_json(self, columns: list[str] | None = None) -> dict[str, Any]:
         """The position as formats.md has it; a missing temperature (NaN in `samples`) is null."""
         d: dict[str, Any] = {"id": self.id, "stage": self.stage}
         if self.plane is not None:
@@ -91,13 +93,13 @@ def _num(v: float) -> float | int | None:
 class Session:
     """Everything captured for one calibration."""
 
-    probe: dict
+    probe: dict[str, Any]
     operator: str = ""
-    site: dict = field(default_factory=dict)
+    site: dict[str, Any] = field(default_factory=dict)
     started_utc: str = ""
     columns: list[str] = field(default_factory=lambda: list(COLUMNS))
     positions: list[Position] = field(default_factory=list)
-    extra: dict = field(default_factory=dict)
+    extra: dict[str, Any] = field(default_factory=dict)
 
     def position(self, pid: str) -> Position | None:
         for p in self.positions:
@@ -124,7 +126,7 @@ class Session:
         ps = self.positions if positions is None else positions
         return np.array([p.mean(self.columns) for p in ps]).reshape(-1, 6)
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         d: dict[str, Any] = {"format": FORMAT, "version": VERSION, "probe": self.probe,
                              "operator": self.operator, "site": self.site,
                              "started_utc": self.started_utc, "columns": self.columns}
@@ -147,7 +149,7 @@ def data_time(session: Session) -> str:
     return max(times) if times else session.started_utc
 
 
-def write_session(session: Session, path: str | os.PathLike) -> None:
+def write_session(session: Session, path: str | os.PathLike[str]) -> None:
     """Write the whole session file atomically (OutputError naming the file on failure)."""
     atomic_write_text(path, session.dumps(str(path)))
 
@@ -162,7 +164,7 @@ class SessionWriter:
     so a second workstation cannot open it and overwrite our captures.
     """
 
-    def __init__(self, session: Session, path: str | os.PathLike, *, lock: bool = False) -> None:
+    def __init__(self, session: Session, path: str | os.PathLike[str], *, lock: bool = False) -> None:
         self.session = session
         self.path = Path(path)
         self.lock: SessionLock | None = SessionLock(self.path) if lock else None
@@ -181,7 +183,7 @@ class SessionWriter:
             self.session.positions, self.session.extra = positions, extra
             raise
 
-    def put(self, pos: Position, superseded: dict | None = None) -> None:
+    def put(self, pos: Position, superseded: dict[str, Any] | None = None) -> None:
         """Add or replace a position; `superseded` (the replaced capture) is kept in `superseded`."""
         def change() -> None:
             if superseded is not None:
@@ -232,12 +234,12 @@ def _finite_number(v: Any) -> bool:
     return V.is_number(v)
 
 
-def load_json(path: str | os.PathLike, max_bytes: int = V.MAX_SESSION_BYTES) -> Any:
+def load_json(path: str | os.PathLike[str], max_bytes: int = V.MAX_SESSION_BYTES) -> Any:
     """Parse a JSON file (bounded size and depth, no NaN); any failure is a SessionError naming the file."""
     return V.load_json(path, max_bytes)
 
 
-def read_bytes(path: str | os.PathLike, max_bytes: int = V.MAX_SESSION_BYTES) -> bytes:
+def read_bytes(path: str | os.PathLike[str], max_bytes: int = V.MAX_SESSION_BYTES) -> bytes:
     """A file's bytes (refused beyond max_bytes, before reading); any failure is a SessionError naming it."""
     return V.read_bounded(path, max_bytes)
 
@@ -247,7 +249,7 @@ def parse_json_bytes(raw: bytes, file: str) -> Any:
     return V.parse_json_bytes(raw, file)
 
 
-def _parse_probe(data: dict, file: str) -> dict:
+def _parse_probe(data: dict[str, Any], file: str) -> dict[str, Any]:
     probe = V.obj(data.get("probe"), file, "probe", "an object with model and serial")
     for key in ("model", "serial"):
         if key in probe:
@@ -255,14 +257,14 @@ def _parse_probe(data: dict, file: str) -> dict:
     return probe
 
 
-def _parse_site(data: dict, file: str) -> dict:
+def _parse_site(data: dict[str, Any], file: str) -> dict[str, Any]:
     site = data.get("site")
     return {} if site is None else validate_site(site, file)
 
 
-def validate_site(site: Any, file: str, prefix: str = "") -> dict:
+def validate_site(site: Any, file: str, prefix: str = "") -> dict[str, Any]:
     """The site object of a session or a recording header (prefix places it, e.g. "line 1: ")."""
-    V.obj(site, file, f"{prefix}site")
+    checked = V.obj(site, file, f"{prefix}site")
     for key in ("name", "stand"):
         if key in site:
             V.string(site[key], file, f"{prefix}site.{key}", V.MAX_NAME_CHARS, nullable=True)
@@ -271,7 +273,7 @@ def validate_site(site: Any, file: str, prefix: str = "") -> dict:
     V.number(site.get("total_field_nt"), file, f"{prefix}site.total_field_nt", *TOTAL_FIELD_RANGE_NT, " nT",
              nullable=True)
     V.number(site.get("dip_deg"), file, f"{prefix}site.dip_deg", -90, 90, "°", nullable=True)
-    return site
+    return checked
 
 
 def parse_session(data: Any, file: str = "<session>") -> Session:
@@ -304,7 +306,7 @@ def parse_session(data: Any, file: str = "<session>") -> Session:
 
 def _column_limits(columns: list[str]) -> list[tuple[float, float, bool]]:
     """(lo, hi, nullable) for each column of a sample row."""
-    out = []
+    out: list[tuple[float, float, bool]] = []
     for c in columns:
         if c in SENSOR_COLUMNS:
             out.append((-RAW_LIMIT, RAW_LIMIT, False))
@@ -374,12 +376,12 @@ def _parse_position(pd: Any, i: int, columns: list[str], file: str, seen: dict[s
                     step=step if stage == STAGE_ACCEL else (int(pid.split("-")[1])), extra=extra)
 
 
-def read_session(path: str | os.PathLike) -> Session:
+def read_session(path: str | os.PathLike[str]) -> Session:
     """Read and validate a session file (SessionError on anything malformed)."""
     return parse_session(load_json(path), str(path))
 
 
-def read_session_and_sha256(path: str | os.PathLike) -> tuple[Session, str]:
+def read_session_and_sha256(path: str | os.PathLike[str]) -> tuple[Session, str]:
     """A session and the SHA-256 of the very bytes it was parsed from (the file is read once)."""
     import hashlib
 
