@@ -37,10 +37,13 @@ drifting       a field whose declination drifts 0.1–0.3°/h, dip 0.02–0.05°
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as _dt
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from . import angles as ang
 from .families import FAMILIES
@@ -50,12 +53,13 @@ from .session import ADC_LIMIT, COLUMNS, Position, Session
 NL_POWERS = (2, 3, 4, 5)
 
 
-def _rot(axis: np.ndarray, angle_rad: float) -> np.ndarray:
+def _rot(axis: np.ndarray, angle_rad: float) -> NDArray[np.float64]:
     """Rotation matrix about a unit axis (Rodrigues)."""
     a = np.asarray(axis, float)
     a = a / np.linalg.norm(a)
     k = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
-    return np.eye(3) + np.sin(angle_rad) * k + (1 - np.cos(angle_rad)) * (k @ k)
+    r: NDArray[np.float64] = np.eye(3) + np.sin(angle_rad) * k + (1 - np.cos(angle_rad)) * (k @ k)
+    return r
 
 
 @dataclass
@@ -82,7 +86,8 @@ class TriadTruth:
     def _halves(s: np.ndarray, pos: np.ndarray, neg: np.ndarray) -> np.ndarray:
         pw = np.stack([s**k for k in NL_POWERS], -1)          # (…, 3, P)
         c = np.where((s >= 0)[..., None], pos, neg)
-        return s + np.sum(pw * c, -1)
+        p: NDArray[np.float64] = s + np.sum(pw * c, -1)
+        return p
 
     def response(self, s: np.ndarray) -> np.ndarray:
         """Nonlinear response p(s) of each axis to its projection s (…, 3)."""
@@ -102,7 +107,8 @@ class TriadTruth:
         """Noise-free counts (float) for field vectors e (…, 3) in normalised units."""
         dt = np.asarray(temp_c, float)[..., None] - 20.0
         scale = self.scale if self.tempco_scale is None else self.scale * (1.0 + self.tempco_scale * dt)
-        return self.bias + scale * self.sensed(e) + self.tempco * dt
+        counts: NDArray[np.float64] = self.bias + scale * self.sensed(e) + self.tempco * dt
+        return counts
 
     def nonlinearity_max(self) -> float:
         """Largest deviation of the sensed output from the linear map along each axis."""
@@ -231,7 +237,8 @@ class ProbeTruth:
         m = self.mag.counts(b, temp_c)
         raw = np.concatenate([a + rng.normal(0, self.accel.noise_counts, a.shape),
                               m + rng.normal(0, self.mag.noise_counts, m.shape)], -1)
-        return np.clip(np.rint(raw), -ADC_LIMIT, ADC_LIMIT)
+        frames: NDArray[np.float64] = np.clip(np.rint(raw), -ADC_LIMIT, ADC_LIMIT)
+        return frames
 
 
 @dataclass
@@ -345,7 +352,7 @@ class OperatorSlip:
         if self.kind not in SLIP_KINDS:
             raise ValueError(f"unknown slip {self.kind!r} (known: {', '.join(SLIP_KINDS)})")
 
-    def apply(self, c: np.ndarray, plane: int) -> np.ndarray:
+    def apply(self, c: NDArray[np.float64], plane: int) -> NDArray[np.float64]:
         """The attitude the slip gives instead of c (tool→NED)."""
         a = np.radians(self.deg)
         if self.kind == "toolface":
@@ -369,7 +376,8 @@ class SimTruth:
     probe: ProbeTruth
     field: FieldTruth
     stand: StandTruth
-    attitudes: dict = field(default_factory=dict)  # position id -> (C (3,3), t_mid_s)
+    #: position id -> (C (3,3), t_mid_s); dataclasses.field, as `field` in here is the FieldTruth
+    attitudes: dict[str, tuple[NDArray[np.float64], float]] = dataclasses.field(default_factory=dict)
 
 
 @dataclass
@@ -425,7 +433,8 @@ class Bench:
 
     def measure(self, c: np.ndarray, t_s: float = 0.0) -> np.ndarray:
         """Mean raw frame (6,) of a still window at attitude c — a held-out measurement."""
-        return self.capture(c, t_s)[:, :6].mean(axis=0)
+        frame: NDArray[np.float64] = self.capture(c, t_s)[:, :6].mean(axis=0)
+        return frame
 
     def true_vectors(self, c: np.ndarray, t_s: float) -> tuple[np.ndarray, np.ndarray]:
         """Unit g and the field b (daily-mean units) in the tool frame at time t."""
@@ -458,7 +467,7 @@ def simulate_session(seed: int = 1, verification: bool = False, *, step_s: float
             c = slips[p.id].apply(c, p.plane if p.plane is not None else -1)
         t0 = k * step_s
         samples = bench.capture(c, t0)
-        ref: dict = {"azimuth_deg": limb, "zenith_deg": None}
+        ref: dict[str, Any] = {"azimuth_deg": limb, "zenith_deg": None}
         if p.stage == "verification":
             inc = float(ang.inclination(c.T @ np.array([0.0, 0.0, 1.0])))
             ref["zenith_deg"] = round(inc + bench.rng.normal(0, bench.stand.quadrant_noise_deg), 3)
