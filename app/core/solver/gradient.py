@@ -12,9 +12,12 @@ conventions.md (true magnetic azimuth = limb + Δα), so the residual of eq. 6 i
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from .. import angles as ang
 from ..calibration import Calibration
@@ -97,7 +100,8 @@ def _f0(p: np.ndarray, d: SolveData, layout: Layout, q: float) -> np.ndarray:
 def _fs(p: np.ndarray, d: SolveData) -> np.ndarray:
     """Fs = Σ | |v|² − 1 | over the stage-1 points (eq. 1)."""
     v = apply_batch(p, d.ra[d.is_a], Layout())
-    return np.sum(np.abs(np.sum(v**2, -1) - 1), 1)
+    fs: NDArray[np.float64] = np.sum(np.abs(np.sum(v**2, -1) - 1), 1)
+    return fs
 
 
 def _mag_slices(layout: Layout) -> MagSlices:
@@ -110,7 +114,8 @@ def _falpha(p: np.ndarray, g: np.ndarray, d: SolveData, layout: Layout, band: np
     sl = _mag_slices(layout)
     b = apply_batch(p[:, sl.triad.all], d.rm[band], layout)
     az = ang.azimuth(np.broadcast_to(g[band], b.shape), b)
-    return np.sum(ang.wrap180(d.ref_az[band][None] - az + p[:, sl.dalpha, None]) ** 2, 1)
+    fa: NDArray[np.float64] = np.sum(ang.wrap180(d.ref_az[band][None] - az + p[:, sl.dalpha, None]) ** 2, 1)
+    return fa
 
 
 def _param_scale(layout: Layout, x: np.ndarray) -> np.ndarray:
@@ -122,7 +127,7 @@ def _param_scale(layout: Layout, x: np.ndarray) -> np.ndarray:
     return s
 
 
-def _mag_fit(d: SolveData, g: np.ndarray, cancel) -> tuple[np.ndarray, float, np.ndarray]:
+def _mag_fit(d: SolveData, g: np.ndarray, cancel: Callable[[], bool] | None) -> tuple[np.ndarray, float, np.ndarray]:
     lay = Layout("paper", NL_DEGREE)
     sl = _mag_slices(lay)
     band = mag.band_mask(g)
@@ -131,7 +136,10 @@ def _mag_fit(d: SolveData, g: np.ndarray, cancel) -> tuple[np.ndarray, float, np
     x[sl.triad.bias] = (lo + hi) / 2
     x[sl.triad.scale] = (hi - lo) / 2
     sc = sl.pack(_param_scale(lay, x[sl.triad.all]), 1.0)
-    f = lambda p: _falpha(p, g, d, lay, band)  # noqa: E731
+
+    def f(p: np.ndarray) -> np.ndarray:
+        return _falpha(p, g, d, lay, band)
+
     free = np.ones_like(x, bool)
     free[sl.triad.nonlinearity] = False
     x, _ = descend(f, x, sc, MAG_ITER[0], cancel, free)                  # linear terms and Δα
@@ -139,25 +147,26 @@ def _mag_fit(d: SolveData, g: np.ndarray, cancel) -> tuple[np.ndarray, float, np
     return x, float(f(x[None])[0]), band
 
 
-def solve_gradient(d: SolveData, probe: dict, progress, cancel) -> Calibration:
+def solve_gradient(d: SolveData, probe: dict[str, Any], progress: Callable[[float, str], None],
+                   cancel: Callable[[], bool] | None) -> Calibration:
     tol = gates.tolerances()
     lin = Layout()
     lay = Layout("paper", NL_DEGREE)
     progress(0.02, "initial solution (eq. 1)")
     x0 = accel.initial(d)
     x0, _ = descend(lambda p: _fs(p, d), x0, _param_scale(lin, x0), LINEAR_ITER // 3, cancel)
-    best = None
-    trials = []
+    best: tuple[float, np.ndarray, np.ndarray, float, int] | None = None
+    trials: list[GradientTrial] = []
     n_runs = len(Q_CHOICES) * len(NL_LIMITS)
     for qi, q in enumerate(Q_CHOICES):
         progress(0.05 + 0.9 * qi / len(Q_CHOICES), f"accelerometers (eq. 3–4), q = {q:g}")
-        xl, _ = descend(lambda p, q=q: _f0(p, d, lin, q), x0, _param_scale(lin, x0), LINEAR_ITER, cancel)
+        xl, _ = descend(functools.partial(_f0, d=d, layout=lin, q=q), x0, _param_scale(lin, x0), LINEAR_ITER, cancel)
         sa = TriadSlices(lay)
         xa = np.zeros(sa.size)
         xa[sa.linear] = xl
         free = np.zeros(sa.size, bool)
         free[sa.nonlinearity] = True
-        _, snaps = descend(lambda p, q=q: _f0(p, d, lay, q), xa, _param_scale(lay, xa), max(NL_LIMITS), cancel, free,
+        _, snaps = descend(functools.partial(_f0, d=d, layout=lay, q=q), xa, _param_scale(lay, xa), max(NL_LIMITS), cancel, free,
                            checkpoints=NL_LIMITS)
         for li, xa_k in enumerate(snaps):
             progress(0.05 + 0.9 * (qi * len(NL_LIMITS) + li + 1) / n_runs, f"magnetometers (eq. 6), q = {q:g}")
@@ -166,6 +175,7 @@ def solve_gradient(d: SolveData, probe: dict, progress, cancel) -> Calibration:
             trials.append(GradientTrial(q, NL_LIMITS[li], fa))
             if best is None or fa < best[0]:
                 best = (fa, xa_k, xm, q, NL_LIMITS[li])
+    assert best is not None  # Q_CHOICES and NL_LIMITS are not empty
     fa, xa, xm, q, limit = best
     terms = tuple(lay.term_names)
     method = Method(

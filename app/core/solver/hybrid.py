@@ -13,6 +13,7 @@ from __future__ import annotations
 import logging
 from collections.abc import Callable
 from dataclasses import replace
+from typing import Any
 
 import numpy as np
 
@@ -39,7 +40,7 @@ DRIFT_SIGNIFICANCE = 4.0
 DRIFT_TEST_MODEL = select.Candidate(Layout("own-sign", 3), 0.01)
 
 
-def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[GateFailure]]:
+def _prelim_accel(d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] | None) -> tuple[SolveData, list[GateFailure]]:
     """Fit a flexible model robustly, set aside positions that stand far above the rest.
 
     The model must be flexible enough that a strongly nonlinear probe's extreme points are
@@ -79,7 +80,7 @@ def _prelim_accel(d: SolveData, tol: dict, cancel) -> tuple[SolveData, list[Gate
                      + ", ".join(f.positions[0] for f in failures), [f.positions[0] for f in failures])
 
 
-def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict, cancel
+def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict[str, Any], cancel: Callable[[], bool] | None
                 ) -> tuple[np.ndarray, list[gates.GateFailure]]:
     """Same for the magnetometer conditions; returns a keep-mask over d."""
     cand = select.Candidate(Layout("own-sign", 3), 0.01)
@@ -110,6 +111,7 @@ def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict, cancel
             msg = (f"{pid}: azimuth misfit {val:.2f}° against the limb — probably the azimuth limb was not "
                    "at the asked setting; redo it")
         else:
+            assert w_f is not None  # both None returned above
             pid, val = w_f
             msg = (f"{pid}: field magnitude or dip off by {val:.2e} — a magnetic object near the stand "
                    "or a wrong position; redo it")
@@ -119,8 +121,10 @@ def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict, cancel
                      + ", ".join(f.positions[0] for f in failures), [f.positions[0] for f in failures])
 
 
-def solve_hybrid(d: SolveData, probe: dict, progress: Progress, cancel, coupled: bool | None = None,
-                 accel_candidates=select.ACCEL_CANDIDATES, mag_candidates=select.MAG_CANDIDATES,
+def solve_hybrid(d: SolveData, probe: dict[str, Any], progress: Progress, cancel: Callable[[], bool] | None,
+                 coupled: bool | None = None,
+                 accel_candidates: tuple[select.Candidate, ...] = select.ACCEL_CANDIDATES,
+                 mag_candidates: tuple[select.Candidate, ...] = select.MAG_CANDIDATES,
                  profile: StandProfile | None = None) -> Calibration:
     tol = gates.tolerances()
     dip0 = d.dip_deg if d.dip_deg is not None else 72.0
