@@ -276,7 +276,7 @@ def cmd_registry(args) -> int:
                 print(f"{'serial':<10} {'model':<8} {'status':<10} {'certificate':<11} {'created (UTC)':<20} "
                       f"{'operator':<20} sha256")
                 for r in rows:
-                    print(f"{r['serial']:<10} {r['model']:<8} {r['status']:<10} {r['certificate'] or '—':<11} "
+                    print(f"{r['serial']:<10} {r['model']:<8} {r['status']:<10} {r['certificate'] or 'none':<11} "
                           f"{r['created_utc']:<20} {r['operator'][:20]:<20} {r['calibration_sha256'][:12]}")
             return 0
         doc = show_json(registry, args.serial)
@@ -286,14 +286,15 @@ def cmd_registry(args) -> int:
     print(f"probe #{doc['serial']} ({', '.join(doc['models'])}): {len(doc['calibrations'])} calibration(s)")
     for c in doc["calibrations"]:
         flags = ", ".join(f["quantity"] for f in c["drift_flags"]) or "none"
-        print(f"  {c['created_utc']}  {c['status']:<10} {c['certificate'] or '—':<11} "
-              f"ver. max |err| zenith {_f(c['verification']['zenith_deg'])}°, azimuth "
-              f"{_f(c['verification']['azimuth_deg'])}°  drift flags: {flags}  files: {c['files']['state']}")
+        print(f"  {c['created_utc']}  {c['status']:<10} {c['certificate'] or 'none':<11} "
+              f"ver. max |err| zenith {_deg(c['verification']['zenith_deg'])}, azimuth "
+              f"{_deg(c['verification']['azimuth_deg'])}  drift flags: {flags}  files: {c['files']['state']}")
     return 0
 
 
-def _f(x) -> str:
-    return "—" if x is None else f"{x:.3f}"
+def _deg(x: float | None) -> str:
+    """A verification error in degrees; "none" where the calibration has no verification."""
+    return "none" if x is None else f"{x:.3f}°"
 
 
 __all__ = ["issue_for", "register_after_solve", "approve", "reject", "reissue", "cmd_review", "cmd_registry", "show_json"]

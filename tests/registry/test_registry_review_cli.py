@@ -130,3 +130,20 @@ def test_a_folder_the_registry_does_not_know_is_named_with_how_to_register_it(re
     assert _review(folder, registry_url, "--approve", "--by", "Petrov") == 2
     err = capsys.readouterr().err
     assert "not in the registry" in err and f"inclical registry sync {folder}" in err
+
+
+def test_registry_list_and_show_print_words_where_there_is_no_certificate_yet(registry_url: str, folder: Path,
+                                                                             capsys) -> None:
+    """A pending calibration has no certificate number: the text tables say "none", no dash."""
+    assert main(["registry", "sync", str(folder), "--registry", registry_url]) == 0
+    capsys.readouterr()
+    assert main(["registry", "list", "--registry", registry_url]) == 0
+    listed = capsys.readouterr().out.splitlines()
+    assert listed[0].split()[:4] == ["serial", "model", "status", "certificate"]
+    assert listed[1].split()[:4] == ["0007", "SIM-33", "pending", "none"]
+    assert main(["registry", "show", "0007", "--registry", registry_url]) == 0
+    shown = capsys.readouterr().out
+    doc = json.loads((folder / "calibration.json").read_text())
+    ez = max(abs(v["error"]["zenith_deg"]) for v in doc["verification"])
+    assert f" pending    none        ver. max |err| zenith {ez:.3f}°, azimuth " in shown
+    assert "—" not in "".join(listed) + shown
