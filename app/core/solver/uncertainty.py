@@ -42,6 +42,7 @@ from dataclasses import replace
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from .. import angles as ang
 from ..budget import AngleJacobians, Budget
@@ -51,6 +52,7 @@ from . import joint
 from .data import PLANE_AXES, SolveData
 from .jacobian import DEG, azimuth_grad, inclination_grad, joint_jacobian, model_jacobian, toolface_grad
 from .params import N_STAND
+from .select import Candidate
 
 ACCEL_GROUPS = ("norm", "perp", "sphere")
 MAG_GROUPS = ("azimuth", "total", "dip")
@@ -80,7 +82,7 @@ def invert(params: np.ndarray, layout: Layout, v: np.ndarray, iterations: int = 
     bias, scale, g = params[0:3], params[3:6], params[6:12]
     m = np.array([[1, g[0], g[1]], [g[2], 1, g[3]], [g[4], g[5], 1]])
     minv = np.linalg.inv(m)
-    raw = bias + scale * (v @ minv.T)
+    raw: NDArray[np.float64] = bias + scale * (v @ minv.T)
     for _ in range(iterations):
         err = apply_batch(params, raw, layout)[0] - v
         raw = raw - scale * (err @ minv.T)
@@ -200,7 +202,7 @@ def fitted_columns(d: SolveData, groups: list[str], x: np.ndarray, la: Layout, b
     return cols
 
 
-def _augmented_jacobian(x_aug: np.ndarray, n_core: int, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float
+def _augmented_jacobian(x_aug: np.ndarray, n_core: int, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float
                         ) -> tuple[np.ndarray, list[str], np.ndarray]:
     """(∂r/∂x_aug, groups, row positions) over x_aug = [core vector, stand's terms, drift rates]."""
     jc, groups, pos = joint_jacobian(x_aug[:n_core], d, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cos_dip0)
@@ -208,15 +210,16 @@ def _augmented_jacobian(x_aug: np.ndarray, n_core: int, d: SolveData, ca, cm, ba
     return np.concatenate([jc, cols], 1), groups, pos
 
 
-def _residuals(x_aug: np.ndarray, n_core: int, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float
+def _residuals(x_aug: np.ndarray, n_core: int, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float
                ) -> np.ndarray:
     drift = x_aug[n_core + N_STAND:] if len(x_aug) > n_core + N_STAND else None
     dd = d if drift is not None else replace(d, time_h=None)
-    return joint.residuals(x_aug[None, :n_core], dd, ca, cm, band, cos_dip0, fixed_drift=drift,
-                           fixed_stand=x_aug[n_core:n_core + N_STAND])[0]
+    r: NDArray[np.float64] = joint.residuals(x_aug[None, :n_core], dd, ca, cm, band, cos_dip0, fixed_drift=drift,
+                                             fixed_stand=x_aug[n_core:n_core + N_STAND])[0]
+    return r
 
 
-def estimator(x_aug: np.ndarray, n_core: int, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float,
+def estimator(x_aug: np.ndarray, n_core: int, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float,
               coupled: bool) -> np.ndarray:
     """E (P_aug, rows): how the solution moves, Δx = −E·Δr, when the data move the residuals
     by Δr — the linear response of the estimator the solve actually used, at its optimum.
@@ -281,9 +284,9 @@ def reading_noise(d: SolveData, pa: np.ndarray, pm: np.ndarray) -> tuple[float, 
     return out[0], out[1]
 
 
-def build(x: np.ndarray, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float, profile: StandProfile,
+def build(x: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float, profile: StandProfile,
           temperature_range_c: float, dip_deg: float, cv_ratio: tuple[float, float] = (1.0, 1.0),
-          fixed: dict | None = None, coupled: bool = True) -> Budget:
+          fixed: dict[str, np.ndarray | None] | None = None, coupled: bool = True) -> Budget:
     """The budget at the final parameters x = [accel, mag, Δα, δ] of the joint residuals.
 
     fixed: the stand's terms and the field's drift the fit found (joint.fixed_terms): the
@@ -365,11 +368,11 @@ def build(x: np.ndarray, d: SolveData, ca, cm, band: np.ndarray, cos_dip0: float
     zero_c = np.zeros_like(cov)
     no_bias = (0.0, 0.0)
 
-    def share(cov_k: np.ndarray | None, direct_k: float = 0.0, bias_k: tuple[float, float] = no_bias) -> dict:
+    def share(cov_k: np.ndarray | None, direct_k: float = 0.0, bias_k: tuple[float, float] = no_bias) -> dict[str, float]:
         v = budget.variances(aj, zero_c if cov_k is None else cov_k, direct_k, bias_k)
         return {name: float(np.sqrt(np.nanmean(v[:, k]))) for k, name in enumerate(ANGLES)}
 
-    comps = [{"key": "fit", "type": "A", "value": None, "distribution": "normal", "standard_uncertainty": None,
+    comps: list[dict[str, Any]] = [{"key": "fit", "type": "A", "value": None, "distribution": "normal", "standard_uncertainty": None,
               "unit": "", "entered": "fit_covariance", "contribution_deg": share(cov_a)},
              {"key": "reading_noise", "type": "A", "value": None, "distribution": "normal",
               "standard_uncertainty": float(max(noise)), "unit": "of the unit field", "entered": "bias_per_axis",
