@@ -82,7 +82,8 @@ def noise_summary(noise: np.ndarray) -> Noise:
 def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, Any]) -> Calibration:
     """The Calibration of a solution: fit table, remaining gates, uncertainty, verification."""
     am, mm, dalpha, dip, used = sol.accel, sol.mag, sol.dalpha_deg, sol.dip_deg, sol.used
-    failures, cos_dip0, budget = sol.failures, sol.cos_dip0, sol.budget
+    cos_dip0, budget = sol.cos_dip0, sol.budget
+    failures = list(sol.failures)   # the gates below add theirs
     g = am.apply(d.ra)
     b = mm.apply(d.rm)
     inc, az, tf = ang.angles(g, b)
@@ -131,11 +132,10 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
     fit = Fit(accelerometer=AccelFit(_rms(all_plane), by_plane, "g"),
               magnetometer=MagFit(_rms(az_res), _rms(tot_res), _rms(dip_res)),
               positions=tuple(rows), excluded=tuple(sorted(set(d.ids) - used)))
-    failures = list(failures)
-    for k, v in enumerate(by_plane):
-        if v > tol["plane_rms_limit_g"]:
+    for k, plane_rms in enumerate(by_plane):
+        if plane_rms > tol["plane_rms_limit_g"]:
             failures.append(GateFailure(
-                "plane residual", f"stage-1 plane {k} residual RMS {v:.2e} g exceeds {tol['plane_rms_limit_g']:.1e} g",
+                "plane residual", f"stage-1 plane {k} residual RMS {plane_rms:.2e} g exceeds {tol['plane_rms_limit_g']:.1e} g",
                 tuple(p for p in d.ids if p.startswith(f"A{k}-"))))
     mag_rms = float(np.sqrt(np.mean(np.square(np.radians(az_res) * cos_dip0)))) if az_res else float("inf")
     if not mag_rms <= tol["mag_rms_limit"]:
