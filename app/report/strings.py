@@ -268,7 +268,7 @@ EN: dict[str, str] = {
     "n_a_note": "n/a: not defined at that attitude (azimuth and toolface near vertical) or no reference recorded.",
     "not_given": "not given",
     "not_set": "not set",
-    "temp_none": "not recorded (the probe reports no temperature)",
+    "temp_none": "not recorded in the session",
 }
 
 RU: dict[str, str] = {
@@ -531,7 +531,7 @@ RU: dict[str, str] = {
     "n_a_note": "не опр.: не определено в этом положении (азимут и угол установки отклонителя около вертикали) или эталон не записан.",
     "not_given": "не указано",
     "not_set": "не задано",
-    "temp_none": "не записывалась (прибор не сообщает температуру)",
+    "temp_none": "в сеансе не записывалась",
 }
 
 STRINGS: dict[str, dict[str, str]] = {"en": EN, "ru": RU}

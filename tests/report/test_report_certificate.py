@@ -4,6 +4,7 @@ archive's text search must find in it, in English and Russian."""
 from __future__ import annotations
 
 import dataclasses
+import math
 import re
 from pathlib import Path
 
@@ -14,6 +15,7 @@ from pdf_tools import gray_pixels, page_count, pdf_layout_text, pdf_text, render
 from app import __version__
 from app.core.calibration import Calibration
 from app.core.errors import InclicalError
+from app.core.results import Noise
 from app.report.certificate import write_certificate
 from app.report.strings import EN, RU
 
@@ -138,9 +140,12 @@ def test_no_dash_stands_in_for_a_value(pdfs: dict[str, Path], which: str) -> Non
 
 
 def test_no_budget_and_no_verification_are_stated_not_left_blank(tmp_path: Path) -> None:
-    """A calibration without a budget (the paper's gradient procedure) and one without
-    verification positions are certified with those facts said in words."""
-    bare = dataclasses.replace(solved(), uncertainty=None, verification=())
+    """A calibration without a budget (the paper's gradient procedure), without verification
+    positions, temperature readings or a noise estimate (one sample per position) is certified
+    with those facts said in words."""
+    nan3 = (math.nan, math.nan, math.nan)
+    bare = dataclasses.replace(solved(), uncertainty=None, verification=(), temperature=None,
+                               noise=Noise(nan3, nan3))
     pdf = tmp_path / "bare.pdf"
     write_certificate(bare, pdf)
     text = pdf_text(pdf)
@@ -148,6 +153,8 @@ def test_no_budget_and_no_verification_are_stated_not_left_blank(tmp_path: Path)
     assert "No verification positions were recorded." in text
     assert "Deviations from the method no verification positions were recorded" in text
     assert "No conformity statement" not in text  # no table, no decision to state
+    assert "Board temperature not recorded in the session" in text
+    assert "Accelerometers: n/a, n/a, n/a; Magnetometers: n/a, n/a, n/a" in text
     assert not [ln for ln in pdf_layout_text(pdf).splitlines() if LONE_DASH.search(ln.strip())]
 
 
