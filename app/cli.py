@@ -170,6 +170,15 @@ def _terminate(signum: int, frame: object) -> None:
     raise Terminated
 
 
+def _in_language(e: InclicalError, lang: str) -> str:
+    """An error's line in the command's language where it carries a code (a failed gate)."""
+    from .core.errors import SolveError
+
+    if isinstance(e, SolveError) and e.code:
+        return e.text(lang)
+    return str(e)
+
+
 def main(argv: list[str] | None = None) -> int:
     try:
         args = _parser().parse_args(argv)
@@ -220,7 +229,7 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_probe_sim(args)
     except InclicalError as e:
         log.warning("%s: %s (exit status %d)", cmd, e, e.exit_code)
-        print(f"inclical {cmd}: {e}", file=sys.stderr)
+        print(f"inclical {cmd}: {_in_language(e, getattr(args, 'lang', None) or 'en')}", file=sys.stderr)
         return e.exit_code
     except KeyboardInterrupt:
         log.info("%s: interrupted", cmd)

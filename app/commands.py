@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .core import messages
 from .core.calibration import Calibration
 from .core.calibration_schema import rejection_reasons, validate_calibration
 from .core.errors import CalibrationRejected, InclicalError, SessionError
@@ -64,26 +65,42 @@ def cmd_solve(args) -> int:
                              replace=bool(getattr(args, "replace", False)))
     if code:
         for f in doc.get("gate_failures", []):
-            where = f" [{', '.join(f['positions'])}]" if f.get("positions") else ""
-            print(f"inclical solve: {args.session}: {f['gate']}: {f['message']}{where}", file=sys.stderr)
-        print(f"inclical solve: calibration not accepted; see {Path(args.output) / 'calibration.json'}",
-              file=sys.stderr)
+            print(f"inclical solve: {args.session}: {messages.failure_dict_line(f, args.lang)}", file=sys.stderr)
+        print("inclical solve: " + messages.text("solve_not_accepted", {"file": Path(args.output) / "calibration.json"},
+                                                  args.lang), file=sys.stderr)
         return code
+    print(summary_line(doc, str(args.output), args.lang))
+    for w in warning_texts(doc, args.lang):
+        print(messages.text("warning", {"text": w}, args.lang), file=sys.stderr)
+    from .desk import register_after_solve
+
+    done = register_after_solve(args.output, args.session, getattr(args, "registry", None), args.lang)
+    print(done.text(args.lang), file=sys.stderr if done.pending else sys.stdout)
+    return 0
+
+
+def warning_texts(doc: dict, lang: str) -> list[str]:
+    """The warnings of a calibration document in `lang` (an old file's: as it wrote them)."""
+    if "warning_codes" in doc:
+        return [messages.text(n["code"], n.get("params") or {}, lang) for n in doc["warning_codes"]]
+    return [str(w) for w in doc.get("warnings", [])]
+
+
+def summary_line(doc: dict, out: str, lang: str = "en") -> str:
+    """The one line `solve` prints for an accepted calibration, in `lang`."""
     ver = doc.get("verification", [])
     ez = [abs(v["error"]["zenith_deg"]) for v in ver if v["error"]["zenith_deg"] is not None]
     ea = [abs(v["error"]["azimuth_deg"]) for v in ver if v["error"]["azimuth_deg"] is not None]
     m = doc["method"]
-    print(f"{args.output}: calibration accepted — accelerometers {m['accelerometer']['form']} "
-          f"degree {m['accelerometer']['degree']}, magnetometers {m['magnetometer']['form']} "
-          f"degree {m['magnetometer']['degree']}, Δα = {doc['azimuth_offset_deg']:+.3f}°"
-          + (f"; verification max |error| zenith {max(ez):.3f}°, azimuth {max(ea):.3f}°" if ez and ea else ""))
-    for w in doc.get("warnings", []):
-        print(f"warning: {w}", file=sys.stderr)
-    from .desk import register_after_solve
 
-    done = register_after_solve(args.output, args.session, getattr(args, "registry", None), args.lang)
-    print(done.text(), file=sys.stderr if done.pending else sys.stdout)
-    return 0
+    def model(t: dict) -> str:
+        return messages.text("solve_model", {"form": messages.form_name(t["form"], lang), "degree": t["degree"]}, lang)
+
+    line = messages.text("solve_accepted", {"out": out, "acc": model(m["accelerometer"]), "mag": model(m["magnetometer"]),
+                                            "dalpha": doc["azimuth_offset_deg"]}, lang)
+    if ez and ea:
+        line += messages.text("solve_verification", {"ez": max(ez), "ea": max(ea)}, lang)
+    return line
 
 
 def read_calibration(path: str | os.PathLike, allow_rejected: bool = True) -> Calibration:

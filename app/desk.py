@@ -14,6 +14,7 @@ import sys
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from .core import messages
 from .core.calibration import Calibration
 from .registry import Registry, RegistryError, RegistryTooNew, RegistryUnavailable, drift
 from .registry.folder import CALIBRATION, CERTIFICATE, SESSION, CalibrationFolder
@@ -66,15 +67,16 @@ class Registered:
     earlier: str | None = None
     flags: int = 0
 
-    def text(self) -> str:
+    def text(self, lang: str = "en") -> str:
         if self.pending:
-            return (f"warning: {self.reason}\nwarning: {self.folder}: the calibration and its draft certificate are "
-                    f"written; the registration is pending (registration-pending.json). When the registry is back "
-                    f"run `inclical registry sync {self.folder}` (review of the folder also registers it first).")
-        state = "registered as pending" if self.new else "already registered"
-        extra = f"; as found against {self.earlier}" if self.earlier else ""
-        flags = f"; {self.flags} drift flag(s)" if self.flags else ""
-        return f"{self.folder}: {state} in {self.where} (calibration {self.sha256[:12]}…){extra}{flags}"
+            warn = messages.TEMPLATES["warning"][messages.lang_of(lang)]
+            return (warn.format(text=self.reason) + "\n"
+                    + warn.format(text=messages.text("registration_pending", {"folder": self.folder}, lang)))
+        extra = messages.text("as_found_against", {"earlier": self.earlier}, lang) if self.earlier else ""
+        if self.flags:
+            extra += messages.text("drift_flags", {"n": self.flags}, lang)
+        return messages.text("registered" if self.new else "already_registered",
+                             {"folder": self.folder, "where": self.where, "sha": self.sha256[:12], "extra": extra}, lang)
 
 
 def register_after_solve(outdir: str | os.PathLike, session_path: str | os.PathLike, url: str | None,

@@ -27,6 +27,7 @@ from .core.calibration_schema import FORMAT as CAL_FORMAT
 from .core.calibration_schema import VERSION as CAL_VERSION
 from .core.errors import SessionError, SolveError
 from .core.fileio import OutputError, StagedFile, describe_os_error, dumps_strict, signals_deferred
+from .core.results import Notice
 from .core.session import Session, read_session_and_sha256
 from .core.validate import null_nonfinite
 
@@ -65,8 +66,7 @@ class Solved:
             e = self.failure
             assert e is not None
             doc = {"format": CAL_FORMAT, "version": CAL_VERSION, "accepted": False,
-                   "gate_failures": getattr(e, "failures", None)    # SensorFault: one per finding
-                   or [{"gate": e.gate, "message": e.message, "positions": e.positions}],
+                   "gate_failures": e.failures(),    # SensorFault: one per finding
                    "probe": self.probe, "software": {"name": SOFTWARE_NAME, "version": __version__},
                    "tolerances": tolerances()}
         doc["session_sha256"] = self.session_sha256
@@ -119,8 +119,9 @@ def export(solved: Solved, folder: str | os.PathLike, lang: str = "en", replace:
     if nulled:   # strict JSON out: a value that could not be estimated is null, and said so
         log.warning("%s: values that could not be estimated written as null: %s", solved.session_file,
                     ", ".join(nulled))
-        doc.setdefault("warnings", []).append("not estimable from this session (null in calibration.json): "
-                                              + ", ".join(nulled[:10]) + (" …" if len(nulled) > 10 else ""))
+        note = Notice.of("not_estimable", fields=nulled)
+        doc.setdefault("warnings", []).append(note.text("en"))
+        doc.setdefault("warning_codes", []).append(note.to_json())
     check_replaceable(outdir, solved.session_sha256, replace)
     _writable_dir(outdir)
     code = write_outputs(doc, outdir, lang, solved.session_file)

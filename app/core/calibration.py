@@ -18,7 +18,7 @@ from .budget import Budget
 from .calibration_schema import FORMAT, VERSION, validate_calibration
 from .errors import SessionError
 from .model import TriadModel
-from .results import Fit, GateFailure, Method, Noise, Reader, Temperature, VerificationPoint
+from .results import Fit, GateFailure, Method, Noise, Notice, Reader, Temperature, VerificationPoint
 
 
 def _software(r: Reader) -> dict[str, str]:
@@ -46,7 +46,8 @@ class Calibration:
     uncertainty: Budget | None = None           # None: no budget (the paper's baseline)
     verification: tuple[VerificationPoint, ...] = ()
     gate_failures: tuple[GateFailure, ...] = ()
-    warnings: tuple[str, ...] = ()
+    #: the warnings, as codes with parameters (each view words them in its language)
+    notices: tuple[Notice, ...] = ()
     temperature: Temperature | None = None      # None: the session has no temperature readings
     tolerances: dict[str, float] = field(default_factory=dict)   # the limits it was judged by (tolerances.json)
     session: dict[str, Any] = field(default_factory=dict)
@@ -58,6 +59,15 @@ class Calibration:
     @property
     def accepted(self) -> bool:
         return not self.gate_failures
+
+    @property
+    def warnings(self) -> tuple[str, ...]:
+        """The warnings in English, as calibration.json writes them for its readers."""
+        return self.warning_texts("en")
+
+    def warning_texts(self, lang: str = "en") -> tuple[str, ...]:
+        """The warnings in `lang` (core/messages.py)."""
+        return tuple(n.text(lang) for n in self.notices)
 
     def vectors(self, raw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Normalised gravity and field (N, 3) for raw frames (N, 6)."""
@@ -90,6 +100,7 @@ class Calibration:
             "accepted": self.accepted,
             "gate_failures": [f.to_json() for f in self.gate_failures],
             "warnings": list(self.warnings),
+            "warning_codes": [n.to_json() for n in self.notices],
             "probe": self.probe,
             "session": self.session,
             "created_utc": self.created_utc,
@@ -128,10 +139,17 @@ class Calibration:
                    uncertainty=budget,
                    verification=tuple(VerificationPoint.from_json(v) for v in r.items("verification")),
                    gate_failures=tuple(GateFailure.from_json(g) for g in r.items("gate_failures")),
-                   warnings=r.texts("warnings"), temperature=Temperature.from_json(r.sub("temperature")),
+                   notices=_notices(r), temperature=Temperature.from_json(r.sub("temperature")),
                    tolerances=_tolerances(r),
                    session=d.get("session", {}), session_sha256=d.get("session_sha256", ""),
                    created_utc=d.get("created_utc", ""), software=_software(r))
+
+
+def _notices(r: Reader) -> tuple[Notice, ...]:
+    """The warnings as codes; a file from before the codes has only their English text."""
+    if "warning_codes" in r.d:
+        return tuple(Notice.from_json(n) for n in r.items("warning_codes"))
+    return tuple(Notice.legacy(w) for w in r.texts("warnings"))
 
 
 def _tolerances(r: Reader) -> dict[str, float]:

@@ -69,6 +69,12 @@ def validate_triad(t: Any, file: str, key: str) -> Layout:
     return layout
 
 
+def _code(d: dict[str, Any], file: str, path: str) -> None:
+    """A message code and its parameters (core/messages.py)."""
+    V.string(d.get("code"), file, f"{path}.code", 64, "a message code")
+    V.obj(d.get("params"), file, f"{path}.params", "an object of named parameters")
+
+
 def validate_calibration(d: Any, file: str, require_coefficients: bool = True) -> dict[str, Any]:
     """Check a decoded calibration document; returns it. SessionError on anything malformed."""
     doc = V.obj(d, file, "$")
@@ -85,10 +91,15 @@ def validate_calibration(d: Any, file: str, require_coefficients: bool = True) -
         for j, p in enumerate(V.array(f.get("positions", []), file, f"gate_failures[{i}].positions",
                                       max_len=1000)):
             V.string(p, file, f"gate_failures[{i}].positions[{j}]", 16, "a position id")
+        if "code" in f:
+            _code(f, file, f"gate_failures[{i}]")
     if accepted and failures:
         raise V.fail(file, "accepted", f"true, but gate_failures lists {len(failures)} failure(s)")
     for i, w in enumerate(V.array(d.get("warnings", []), file, "warnings", max_len=1000)):
         V.string(w, file, f"warnings[{i}]", V.MAX_TEXT_CHARS)
+    for i, n in enumerate(V.array(d.get("warning_codes", []), file, "warning_codes", max_len=1000)):
+        V.obj(n, file, f"warning_codes[{i}]", "an object {code, params}")
+        _code(n, file, f"warning_codes[{i}]")
     probe = V.obj(d.get("probe", {}), file, "probe")
     for key in ("model", "serial"):
         if key in probe:

@@ -29,7 +29,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import angles as ang
+from . import messages
 from .plan import STAGE_ACCEL, STAGE_MAG
+from .results import GateFailure, Notice
 from .session import SENSOR_COLUMNS, Session
 
 SENSORS = (("accelerometer", (0, 1, 2)), ("magnetometer", (3, 4, 5)))
@@ -59,7 +61,8 @@ DIRECTION_MIN_COS = 0.9
 class Finding:
     sensor: str                 # "accelerometer" | "magnetometer"
     kind: str                   # dead | stuck | clipped | magnitude | swapped | flipped
-    message: str
+    code: str                   # core/messages.py: the message in each language
+    params: dict = field(default_factory=dict, hash=False)
     channels: tuple[str, ...] = ()
     positions: tuple[str, ...] = ()
     fatal: bool = True          # a gate failure; False: a warning
@@ -68,8 +71,16 @@ class Finding:
     def gate(self) -> str:
         return f"{self.sensor} {self.kind}"
 
+    @property
+    def message(self) -> str:
+        """In English, as calibration.json records it."""
+        return messages.text(self.code, self.params, "en")
+
+    def notice(self) -> Notice:
+        return Notice.of(self.code, **self.params)
+
     def to_json(self) -> dict[str, Any]:
-        return {"gate": self.gate, "message": self.message, "positions": list(self.positions)}
+        return GateFailure.coded(self.gate, self.code, self.positions, **self.params).to_json()
 
 
 @dataclass
@@ -85,10 +96,6 @@ class _Triad:
     @property
     def channels(self) -> list[str]:
         return [SENSOR_COLUMNS[c] for c in self.cols]
-
-
-def _few(ids: list[str], n: int = 8) -> str:
-    return ", ".join(ids[:n]) + (f" and {len(ids) - n} more" if len(ids) > n else "")
 
 
 def _triads(session: Session) -> list[_Triad]:
@@ -111,9 +118,10 @@ def _dead(t: _Triad) -> set[int]:
     for k in sorted(dead):
         v = float(np.median(t.means[:, k]))
         t.findings.append(Finding(
-            t.name, "dead", f"{t.name} channel {t.channels[k]} is dead: it reads {v:.0f} counts at every position "
-            f"(moves {spread[k]:.0f} counts while {t.channels[int(np.argmax(spread))]} moves {widest:.0f}); "
-            "check the sensor and its wiring", (t.channels[k],)))
+            t.name, "dead", "sensor_dead", {"sensor": t.name, "channel": t.channels[k], "value": v,
+                                            "spread": float(spread[k]),
+                                            "widest_channel": t.channels[int(np.argmax(spread))], "widest": widest},
+            (t.channels[k],)))
     return dead
 
 
@@ -134,8 +142,8 @@ def _stuck(t: _Triad, skip: set[int]) -> set[int]:
             continue
         stuck.add(k)
         t.findings.append(Finding(
-            t.name, "stuck", f"{t.name} channel {t.channels[k]} is stuck at {len(ids)} positions ({_few(ids)}): "
-            "its samples do not change within the window while the other channels show noise",
+            t.name, "stuck", "sensor_stuck", {"sensor": t.name, "channel": t.channels[k], "count": len(ids),
+                                              "ids": list(ids)},
             (t.channels[k],), tuple(ids)))
     return stuck
 
@@ -162,9 +170,10 @@ def _clipped(t: _Triad, skip: set[int]) -> set[int]:
             if len(ids) >= CLIP_MIN_POSITIONS:
                 clipped.add(k)
                 t.findings.append(Finding(
-                    t.name, "clipped", f"{t.name} channel {t.channels[k]} is clipped at {extreme:+.0f} counts at "
-                    f"{len(ids)} positions ({_few(ids)}): its readings pile up at one value, the sensor's range "
-                    "ends there; these positions cannot be calibrated", (t.channels[k],), tuple(ids)))
+                    t.name, "clipped", "sensor_clipped", {"sensor": t.name, "channel": t.channels[k],
+                                                          "extreme": float(extreme), "count": len(ids),
+                                                          "ids": list(ids)},
+                    (t.channels[k],), tuple(ids)))
     return clipped
 
 
@@ -199,13 +208,10 @@ def _magnitude(t: _Triad, cal: np.ndarray) -> np.ndarray | None:
     dev = m / np.median(m) - 1.0
     ids = [pid for pid, d in zip(np.array(t.ids)[cal], dev, strict=True) if abs(d) > MAGNITUDE_TOLERANCE]
     if len(ids) > MAGNITUDE_MAX_POSITIONS:
-        what = "gravity" if t.name == "accelerometer" else "the field"
-        cause = ("a faulty accelerometer (gain or nonlinearity changing)" if t.name == "accelerometer" else
-                 "a field that is not uniform at the stand (iron nearby) or a faulty magnetometer")
         t.findings.append(Finding(
-            t.name, "magnitude", f"{t.name}: the magnitude of {what} varies by up to {100 * np.abs(dev).max():.1f}% "
-            f"between positions (beyond ±{100 * MAGNITUDE_TOLERANCE:.0f}% at {len(ids)} positions: {_few(ids)}), "
-            f"where it should be constant: {cause}", (), tuple(ids)))
+            t.name, "magnitude", "accel_magnitude" if t.name == "accelerometer" else "mag_magnitude",
+            {"percent": 100 * float(np.abs(dev).max()), "limit_percent": 100 * MAGNITUDE_TOLERANCE,
+             "count": len(ids), "ids": list(ids)}, (), tuple(ids)))
     return u
 
 
@@ -221,15 +227,14 @@ def _describe_perm(t: _Triad, perm: tuple[int, ...], signs: tuple[float, ...], r
         signs = tuple(-s for s in signs)
     if list(perm) != [0, 1, 2]:
         moved = [k for k in range(3) if perm[k] != k]
-        pairs = ", ".join(f"{ch[k]} reads the {'xyz'[perm[k]]} axis" for k in moved)
-        out.append(Finding(t.name, "swapped", f"{t.name} channels {' and '.join(ch[k] for k in moved)} appear swapped "
-                           f"({pairs}): check the channel order of the probe's wiring or its profile",
+        pairs = [f"{ch[k]} → {'xyz'[perm[k]]}" for k in moved]
+        out.append(Finding(t.name, "swapped", "sensor_swapped",
+                           {"sensor": t.name, "channels": [ch[k] for k in moved], "pairs": pairs},
                            tuple(ch[k] for k in moved)))
     flipped = [k for k in range(3) if signs[k] < 0]
     if flipped:
-        names = " and ".join(ch[k] for k in flipped)
-        out.append(Finding(t.name, "flipped", f"{t.name} channel {names} reads with the opposite sign to the tool "
-                           "frame: the calibration absorbs it as a negative scale; check the probe's wiring",
+        out.append(Finding(t.name, "flipped", "sensor_flipped",
+                           {"sensor": t.name, "channels": [ch[k] for k in flipped]},
                            tuple(ch[k] for k in flipped), fatal=False))
     return out
 

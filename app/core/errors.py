@@ -27,20 +27,47 @@ class SolveError(InclicalError):
 
     exit_code = 3
 
-    def __init__(self, gate: str, message: str, positions: list[str] | None = None) -> None:
+    def __init__(self, gate: str, message: str, positions: list[str] | None = None, code: str = "",
+                 params: dict[str, Any] | None = None) -> None:
         self.gate = gate
         self.positions = list(positions or [])
         self.message = message
+        self.code = code                      # core/messages.py: the message in any language
+        self.params = dict(params or {})
         super().__init__(f"{gate}: {message}")
+
+    @classmethod
+    def coded(cls, gate: str, code: str, positions: list[str] | None = None, **params: Any) -> SolveError:
+        """A failure whose English message is made from its code (core/messages.py)."""
+        from . import messages
+
+        return cls(gate, messages.text(code, params, "en"), positions, code, params)
+
+    def failures(self) -> list[dict[str, Any]]:
+        """The gate failures as calibration.json records them."""
+        d: dict[str, Any] = {"gate": self.gate, "message": self.message, "positions": list(self.positions)}
+        if self.code:
+            d.update(code=self.code, params=dict(self.params))
+        return [d]
+
+    def text(self, lang: str = "en") -> str:
+        """One line per failure, in `lang`."""
+        from . import messages
+
+        return "; ".join(messages.failure_dict_line(f, lang) for f in self.failures())
 
 
 class SensorFault(SolveError):
     """Faults found in the raw data of a triad before the fit (app.core.diagnose): each a gate failure."""
 
     def __init__(self, failures: list[dict[str, Any]]) -> None:
-        self.failures = [dict(f) for f in failures]
-        first = self.failures[0]
-        super().__init__(first["gate"], first["message"], first.get("positions"))
+        self.faults = [dict(f) for f in failures]
+        first = self.faults[0]
+        super().__init__(first["gate"], first["message"], first.get("positions"), first.get("code", ""),
+                         first.get("params"))
+
+    def failures(self) -> list[dict[str, Any]]:
+        return [dict(f) for f in self.faults]
 
 
 class SolveCancelled(Exception):

@@ -14,6 +14,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from . import messages
 from .errors import SessionError
 
 JSON = dict[str, Any]
@@ -106,20 +107,97 @@ def _opt_triple(v: tuple[float, float, float]) -> list[float] | None:
 
 # ------------------------------------------------------------------ gate failures
 
+Params = tuple[tuple[str, Any], ...]
+
+
+def _params(kw: dict[str, Any]) -> Params:
+    """Parameters as an immutable tuple of pairs: lists become tuples, numpy scalars numbers."""
+    def plain(v: Any) -> Any:
+        if isinstance(v, (list, tuple)):
+            return tuple(plain(x) for x in v)
+        return v.item() if hasattr(v, "item") and not isinstance(v, (str, bytes)) else v
+    return tuple((k, plain(v)) for k, v in kw.items())
+
+
+def _params_json(params: Params) -> JSON:
+    return {k: list(v) if isinstance(v, tuple) else v for k, v in params}
+
+
+def _read_params(r: Reader) -> Params:
+    params = r.raw("params")
+    if not isinstance(params, dict):
+        raise r.fail("params", "expected an object")
+    return _params(params)
+
+
 @dataclass(frozen=True)
 class GateFailure:
-    """A failed quality gate: which, why, and the positions it names (may be none)."""
+    """A failed quality gate: which, why, and the positions it names (may be none).
+
+    `code` and `params` say why for each view to format in its own language
+    (core/messages.py); `message` is the English text, written for readers of the file. A
+    failure read from an older file may have no code: its message is shown as written.
+    """
 
     gate: str
     message: str
     positions: tuple[str, ...] = ()
+    code: str = ""
+    params: Params = ()
+
+    @classmethod
+    def coded(cls, gate: str, code: str, positions: tuple[str, ...] = (), **params: Any) -> GateFailure:
+        """A failure whose English message is made from its code (the two cannot disagree)."""
+        p = _params(params)
+        return cls(gate, messages.text(code, dict(p), "en"), tuple(positions), code, p)
+
+    def text(self, lang: str = "en") -> str:
+        """Why, in `lang`."""
+        return messages.text(self.code, dict(self.params), lang) if self.code else self.message
+
+    def line(self, lang: str = "en") -> str:
+        """"gate: why [positions]" in `lang`."""
+        return messages.failure_line(self.gate, self.code, dict(self.params), self.message, self.positions, lang)
 
     def to_json(self) -> JSON:
-        return {"gate": self.gate, "message": self.message, "positions": list(self.positions)}
+        d: JSON = {"gate": self.gate, "message": self.message, "positions": list(self.positions)}
+        if self.code:
+            d["code"] = self.code
+            d["params"] = _params_json(self.params)
+        return d
 
     @classmethod
     def from_json(cls, r: Reader) -> GateFailure:
-        return cls(r.text("gate"), r.text("message"), r.texts("positions"))
+        code = r.text("code") if "code" in r.d else ""
+        params = _read_params(r) if "params" in r.d else ()
+        return cls(r.text("gate"), r.text("message"), r.texts("positions"), code, params)
+
+
+@dataclass(frozen=True)
+class Notice:
+    """A warning as a code and its parameters (calibration.json `warning_codes`)."""
+
+    code: str
+    params: Params = ()
+
+    @classmethod
+    def of(cls, code: str, **params: Any) -> Notice:
+        return cls(code, _params(params))
+
+    @classmethod
+    def legacy(cls, text: str) -> Notice:
+        """A warning of an older file that recorded only its English text."""
+        return cls("text", (("text", text),))
+
+    def text(self, lang: str = "en") -> str:
+        return messages.text(self.code, dict(self.params), lang)
+
+    def to_json(self) -> JSON:
+        return {"code": self.code, "params": _params_json(self.params)}
+
+    @classmethod
+    def from_json(cls, r: Reader) -> Notice:
+        return cls(r.text("code"), _read_params(r))
 
 
 # ------------------------------------------------------------------ verification

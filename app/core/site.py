@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from .errors import SessionError
+from .results import Notice
 
 log = logging.getLogger(__name__)
 
@@ -67,7 +68,7 @@ def session_date(started_utc: str) -> _dt.date:
         return _dt.datetime.now(_dt.UTC).date()
 
 
-def check_site(site: dict[str, Any], started_utc: str, file: str, simulated: bool = False) -> list[str]:
+def check_site(site: dict[str, Any], started_utc: str, file: str, simulated: bool = False) -> list[Notice]:
     """Compare the entered dip and total field with the model; warnings, or SessionError.
 
     A dip of the wrong sign (the model's |dip| ≥ DIP_SIGN_MIN_DEG) is refused naming
@@ -83,22 +84,22 @@ def check_site(site: dict[str, Any], started_utc: str, file: str, simulated: boo
     model = site_field(float(lat), float(lon), date)
     if model is None:
         return []
-    where = f"latitude {float(lat):.2f}°, longitude {float(lon):.2f}° on {date.isoformat()}"
+    where = {"model": model.model, "lat": float(lat), "lon": float(lon), "date": date.isoformat()}
     warnings = []
     if dip is not None:
         dip = float(dip)
         if abs(model.dip_deg) >= DIP_SIGN_MIN_DEG and dip * model.dip_deg < 0:
             raise SessionError(file, "site.dip_deg",
                                f"entered {dip:+.1f}°, but the geomagnetic model ({model.model}) gives "
-                               f"{model.dip_deg:+.1f}° at {where}: the sign is wrong (it would turn every "
+                               f"{model.dip_deg:+.1f}° at latitude {float(lat):.2f}°, longitude {float(lon):.2f}° "
+                               f"on {date.isoformat()}: the sign is wrong (it would turn every "
                                "azimuth by about 180°); correct it or leave it empty")
         if abs(dip - model.dip_deg) > DIP_WARN_DEG and not simulated:
-            warnings.append(f"site dip {dip:.1f}° differs by {abs(dip - model.dip_deg):.1f}° from the geomagnetic "
-                            f"model's {model.dip_deg:.1f}° ({model.model}, {where}); check the value entered")
+            warnings.append(Notice.of("site_dip", dip=dip, diff=abs(dip - model.dip_deg), model_dip=model.dip_deg,
+                                      **where))
     if tot is not None and not simulated:
         tot = float(tot)
         if abs(tot - model.total_field_nt) > FIELD_WARN_FRACTION * model.total_field_nt:
-            warnings.append(f"site total field {tot:.0f} nT differs by "
-                            f"{100 * abs(tot / model.total_field_nt - 1):.0f}% from the geomagnetic model's "
-                            f"{model.total_field_nt:.0f} nT ({model.model}, {where}); check the value entered")
+            warnings.append(Notice.of("site_field", total=tot, percent=100 * abs(tot / model.total_field_nt - 1),
+                                      model_total=model.total_field_nt, **where))
     return warnings

@@ -188,7 +188,7 @@ class DetailsPage(Page):
         self.lat = _spin(-90, 90, 4, 56.86, "°")
         self.lon = _spin(-180, 180, 4, 35.90, "°")
         self.date = QLineEdit(SessionDetails().date)
-        self.total = _spin(0, 100000, 1, 0.0, " nT")
+        self.total = _spin(0, 100000, 1, 0.0, " " + self.tr("nT"))
         self.dip = _spin(-90, 90, 3, 0.0, "°")
         self.decl = _spin(-180, 180, 3, 0.0, "°")
         for w in (self.total, self.dip, self.decl):
@@ -624,7 +624,20 @@ class SolvePage(Page):
 
     def _progress(self, fraction: float, message: str) -> None:
         self.progress.setValue(int(round(1000 * max(0.0, min(1.0, fraction)))))
-        self.status.setText(message)
+        self.status.setText(self.stage_text(message))
+
+    def stage_text(self, message: str) -> str:
+        """The solver's stage (it reports in English, as its log does) in the UI's language."""
+        stages = [("initial solution", self.tr("Initial solution")),
+                  ("accelerometer", self.tr("Choosing the accelerometer model")),
+                  ("magnetometer", self.tr("Choosing the magnetometer model")),
+                  ("coupled refinement", self.tr("Coupled refinement of both triads")),
+                  ("fit report", self.tr("Fit report and uncertainty budget")),
+                  ("done", self.tr("Done"))]
+        for prefix, text in stages:
+            if message.startswith(prefix):
+                return text
+        return self.tr("Solving…")
 
     def _cancelled(self) -> None:
         self.status.setText(self.tr("Cancelled. Nothing was changed; you can solve again."))

@@ -23,6 +23,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..core import messages
 from ..core.calibration import Calibration
 from ..core.results import max_abs
 from ..workflow.capture import CaptureRefused
@@ -188,14 +189,14 @@ class ResultsPage(Page):
             if ez is not None and ea is not None:  # else the table below shows which are undefined
                 lines.append(self.tr("Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° "
                                      "({2} positions)").format(ez, ea, len(ver)))
-        for w in cal.warnings:
+        for w in cal.warning_texts(self.ctl.lang):
             lines.append(self.tr("Warning: {0}").format(w))
         self.figures.setText("\n".join(lines))
         sus = self.ctl.suspects
         rows = [(pid, r) for pid in [p.id for p in self.ctl.plan] if pid in sus for r in sus[pid]]
         for g in cal.gate_failures:
             if not g.positions:
-                rows.append(("—", f"{g.gate}: {g.message}"))
+                rows.append(("—", f"{messages.gate_name(g.gate, self.ctl.lang)}: {g.text(self.ctl.lang)}"))
         self.reasons.setRowCount(len(rows))
         for r, (pid, text) in enumerate(rows):
             self.reasons.setItem(r, 0, QTableWidgetItem(pid))

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 
+from app.core import messages
 from app.core.model import TriadModel
 
 from .facts import Facts
@@ -85,7 +86,7 @@ def status(f: Facts, s: dict[str, str], approval: str = "") -> str:
         for g in f.cal.gate_failures:
             pos = [esc(p) for p in g.positions]
             where = f' ({s["at_positions"]}: <b>{", ".join(pos)}</b>)' if pos else ""
-            items.append(f'<li><b>{esc(g.gate)}</b>: {esc(g.message)}{where}</li>')
+            items.append(f'<li><b>{esc(messages.gate_name(g.gate, s["lang"]))}</b>: {esc(g.text(s["lang"]))}{where}</li>')
         body.append(f'<p style="font-size: 8.5px; font-weight: bold; margin-top: 3px; margin-bottom: 0px;">{s["failed_gates"]}:</p>'
                     f'<ul style="font-size: 8.5px; margin-top: 1px; margin-bottom: 0px; -qt-list-indent: 1;">{"".join(items)}</ul>')
     return (f'<table width="100%" cellspacing="0" cellpadding="5" border="1" style="margin-top: 8px; '
@@ -159,7 +160,7 @@ def fit_quality(f: Facts, s: dict[str, str]) -> str:
 
 
 def warnings(f: Facts, s: dict[str, str]) -> str:
-    items = [esc(w) for w in f.cal.warnings if w.strip()]
+    items = [esc(w) for w in f.cal.warning_texts(s["lang"]) if w.strip()]   # worded from their codes
     inner = (f'<ul style="font-size: 8.5px; -qt-list-indent: 1;">{"".join(f"<li>{w}</li>" for w in items)}</ul>' if items
              else f'<p style="font-size: 8.5px;">{s["none"]}</p>')
     return _h(s["sec_warn"]) + inner

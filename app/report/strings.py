@@ -11,6 +11,7 @@ from app.core.errors import InclicalError
 LANGS = ("en", "ru")
 
 EN: dict[str, str] = {
+    "lang": "en",
     "title": "Calibration certificate",
     "subtitle": "Downhole inclinometer probe: three-axis accelerometer and magnetometer triads",
     "cert_no": "Certificate No.",
@@ -272,6 +273,7 @@ EN: dict[str, str] = {
 }
 
 RU: dict[str, str] = {
+    "lang": "ru",
     "title": "Сертификат калибровки",
     "subtitle": "Скважинный инклинометр: трёхосевые блоки акселерометров и магнитометров",
     "cert_no": "Сертификат №",

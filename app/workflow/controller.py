@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 from PySide6.QtCore import QCoreApplication, QObject, Signal
 
+from ..core import messages
 from ..core.calibration import Calibration
 from ..core.errors import SolveError
 from ..core.plan import PlannedPosition
@@ -465,16 +466,18 @@ class WorkflowController(QObject):
         out: dict[str, list[str]] = {}
         for gf in cal.gate_failures:
             for pid in gf.positions:
-                out.setdefault(pid, []).append(f"{gf.gate}: {gf.message}")
+                out.setdefault(pid, []).append(f"{messages.gate_name(gf.gate, self.lang)}: {gf.text(self.lang)}")
         for pid in cal.fit.suspects:
             out.setdefault(pid, []).append(QCoreApplication.translate("Workflow", "residual far above the rest (probably misplaced)"))
         return out
 
     def _solve_failed(self, err: object) -> None:
         if isinstance(err, SolveError):
-            self.positions.suspects = {pid: [f"{err.gate}: {err.message}"] for pid in err.positions}
+            why = messages.text(err.code, err.params, self.lang) if err.code else err.message
+            self.positions.suspects = {pid: [f"{messages.gate_name(err.gate, self.lang)}: {why}"]
+                                       for pid in err.positions}
             self.sessionChanged.emit()
-        msg = str(err) or type(err).__name__
+        msg = (err.text(self.lang) if isinstance(err, SolveError) else str(err)) or type(err).__name__
         self.logMessage.emit(QCoreApplication.translate("Workflow", "Solve failed: {0}").format(msg))
         self.solveFailed.emit(msg)
 

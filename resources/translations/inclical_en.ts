@@ -304,6 +304,10 @@
         <translation>Site and geomagnetic field</translation>
     </message>
     <message>
+        <source>nT</source>
+        <translation>nT</translation>
+    </message>
+    <message>
         <source>not set</source>
         <translation>not set</translation>
     </message>
@@ -1050,6 +1054,34 @@ Calibration workstation for inclinometer probes (hybrid method).</translation>
     <message>
         <source>Results</source>
         <translation>Results</translation>
+    </message>
+    <message>
+        <source>Initial solution</source>
+        <translation>Initial solution</translation>
+    </message>
+    <message>
+        <source>Choosing the accelerometer model</source>
+        <translation>Choosing the accelerometer model</translation>
+    </message>
+    <message>
+        <source>Choosing the magnetometer model</source>
+        <translation>Choosing the magnetometer model</translation>
+    </message>
+    <message>
+        <source>Coupled refinement of both triads</source>
+        <translation>Coupled refinement of both triads</translation>
+    </message>
+    <message>
+        <source>Fit report and uncertainty budget</source>
+        <translation>Fit report and uncertainty budget</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Done</translation>
+    </message>
+    <message>
+        <source>Solving…</source>
+        <translation>Solving…</translation>
     </message>
     <message>
         <source>Cancelled. Nothing was changed; you can solve again.</source>

@@ -304,6 +304,10 @@
         <translation>Место и геомагнитное поле</translation>
     </message>
     <message>
+        <source>nT</source>
+        <translation>нТл</translation>
+    </message>
+    <message>
         <source>not set</source>
         <translation>не задано</translation>
     </message>
@@ -1050,6 +1054,34 @@ Calibration workstation for inclinometer probes (hybrid method).</source>
     <message>
         <source>Results</source>
         <translation>Результаты</translation>
+    </message>
+    <message>
+        <source>Initial solution</source>
+        <translation>Начальное решение</translation>
+    </message>
+    <message>
+        <source>Choosing the accelerometer model</source>
+        <translation>Выбор модели акселерометров</translation>
+    </message>
+    <message>
+        <source>Choosing the magnetometer model</source>
+        <translation>Выбор модели магнитометров</translation>
+    </message>
+    <message>
+        <source>Coupled refinement of both triads</source>
+        <translation>Совместное уточнение обоих блоков</translation>
+    </message>
+    <message>
+        <source>Fit report and uncertainty budget</source>
+        <translation>Отчёт о подгонке и бюджет неопределённости</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Готово</translation>
+    </message>
+    <message>
+        <source>Solving…</source>
+        <translation>Расчёт…</translation>
     </message>
     <message>
         <source>Cancelled. Nothing was changed; you can solve again.</source>

@@ -3,6 +3,7 @@
 import csv
 import io
 import json
+import re
 
 import numpy as np
 import pytest
@@ -86,3 +87,13 @@ def test_solve_with_a_malformed_lab_stand_profile_exits_2_naming_file_and_field(
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert str(tmp_path / "stand_profile.json") in r.stderr and "components.level_sweep_deg.value" in r.stderr
     assert not (tmp_path / "out" / "calibration.json").exists()
+
+
+def test_solve_in_russian_prints_its_summary_line_in_russian(solved, tmp_path):  # noqa: F811
+    s, _, _ = solved
+    r = run("solve", s, "-o", tmp_path / "ru", "--lang", "ru")
+    assert r.returncode == 0, r.stderr
+    line = r.stdout.splitlines()[0]
+    assert "калибровка принята — акселерометры: по знаку собственной проекции, степень" in line
+    assert "проверка: макс. |погрешность| зенитного угла" in line
+    assert not re.findall(r"[A-Za-z]{4,}", line.split(":", 1)[1].replace("ru", "")), line

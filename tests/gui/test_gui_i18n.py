@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 from PySide6.QtCore import QCoreApplication, QLocale
+from PySide6.QtWidgets import QMessageBox
 
 from app.gui.i18n import install_translators, pick_language
 
@@ -71,6 +72,20 @@ def test_russian_for_our_strings_and_qts_standard_buttons(qapp, qtbot):
         assert QCoreApplication.translate("Workflow", "Enter the zenith read on the quadrant.") == \
             "Введите зенит, снятый по квадранту."
         assert QCoreApplication.translate("QPlatformTheme", "Cancel") == "Отмена"
+        # Qt's own dialogs: a standard button of a real message box
+        box = QMessageBox(QMessageBox.Icon.Question, "?", "?",
+                          QMessageBox.StandardButton.Ok | QMessageBox.StandardButton.Cancel, win)
+        assert box.button(QMessageBox.StandardButton.Cancel).text() == "Отмена"
+        # units: the total field reads in нТл
+        assert win.details_page.total.suffix() == " нТл"
+        assert "nT" not in win.details_page.total.text()
+        # the solver's progress stages appear on the solve page in Russian
+        for stage, ru in (("initial solution", "Начальное решение"),
+                          ("accelerometer model own-sign, degree 3, ridge 0.01", "Выбор модели акселерометров"),
+                          ("magnetometers (eq. 6), q = 0.5", "Выбор модели магнитометров"),
+                          ("fit report", "Отчёт о подгонке и бюджет неопределённости")):
+            win.solve_page._progress(0.5, stage)
+            assert win.solve_page.status.text() == ru, stage
         ctl.shutdown()
     finally:
         for t in translators:
@@ -105,3 +120,39 @@ def test_numbers_take_a_decimal_point_in_both_languages(qapp, qtbot):
             for t in translators:
                 qapp.removeTranslator(t)
             QLocale.setDefault(QLocale(QLocale.Language.English))
+
+
+def test_the_results_page_words_gate_failures_and_warnings_in_russian(qapp, qtbot):
+    """A failed gate and a warning come from the solver as codes: the page shows them in Russian."""
+    import re
+
+    from app.core.simulate import OperatorSlip, simulate_session
+    from app.core.solver import solve
+    from app.export import Solved
+    from app.gui.main_window import MainWindow
+    from app.workflow.controller import WorkflowController
+
+    session, _ = simulate_session(402, slips={"A0-3": OperatorSlip("zenith", 25.0)})
+    for k, p in enumerate(session.positions):   # the board warms by 8 °C: a warning
+        p.samples[:, 6] += 8.0 * k / len(session.positions)
+    cal = solve(session)
+    assert cal.gate_failures and cal.notices
+    translators = install_translators(qapp, "ru")
+    try:
+        ctl = WorkflowController(lang="ru")
+        win = MainWindow(ctl)
+        qtbot.addWidget(win)
+        ctl.solved = Solved(cal, None, "s.json", "0" * 64, dict(session.probe))
+        ctl.positions.suspects = ctl._suspects_of(cal)
+        win.results_page.show_calibration()
+        summary = win.results_page.figures.text()
+        assert "Предупреждение: температура платы за сеанс изменилась на" in summary, summary
+        reasons = [win.results_page.reasons.item(r, 1).text() for r in range(win.results_page.reasons.rowCount())]
+        assert any(r.startswith("неверно установленное положение: A0-3 не ложится в плоскость 0") for r in reasons)
+        for text in [summary, *reasons]:
+            assert not re.search(r"\b(the|of|is|at|beyond|redo|error|position)\b", text), text
+        ctl.shutdown()
+    finally:
+        for t in translators:
+            qapp.removeTranslator(t)
+        QLocale.setDefault(QLocale(QLocale.Language.English))

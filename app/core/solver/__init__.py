@@ -52,7 +52,7 @@ def solve(session: Session, options: SolveOptions | None = None,
     faults = [f.to_json() for f in findings if f.fatal]
     if faults:
         raise SensorFault(faults)
-    site_warnings += [f.message for f in findings if not f.fatal]
+    site_warnings += [f.notice() for f in findings if not f.fatal]
     probe = dict(session.probe)
     load_profile(probe.get("model"))   # a malformed profile is an error before any work
     if opts.solver == "gradient":
@@ -66,7 +66,7 @@ def solve(session: Session, options: SolveOptions | None = None,
         cal = solve_hybrid(d, probe, prog, cancel, opts.coupled, ac, mc, opts.stand_profile)
     else:
         raise ValueError(f"unknown solver {opts.solver!r}")
-    cal.warnings = tuple(site_warnings) + tuple(cal.warnings)
+    cal.notices = tuple(site_warnings) + tuple(cal.notices)
     cal.session = {"operator": session.operator, "customer": str(session.extra.get("customer") or ""),
                    "site": session.site, "started_utc": session.started_utc,
                    "positions": len(session.positions)}

@@ -53,9 +53,9 @@ def _prelim_accel(d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] 
     # flexible fit below, started from the extreme points, would blame the neighbours
     gross = robust.gross_slips(d, tol, cancel)
     if len(gross) > int(tol["max_outliers"]):
-        raise SolveError("misplaced positions", "too many positions do not fit their planes: "
-                         + ", ".join(s.pid for s in gross), [s.pid for s in gross])
-    failures += [GateFailure("misplaced position", s.message(), (s.pid,)) for s in gross]
+        raise SolveError.coded("misplaced positions", "too_many_slips", [s.pid for s in gross],
+                               ids=[s.pid for s in gross])
+    failures += [s.failure() for s in gross]
     if gross:
         slipped = {s.pid for s in gross}
         d = d.subset(np.array([i not in slipped for i in d.ids]))
@@ -71,13 +71,12 @@ def _prelim_accel(d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] 
         i = d.ids.index(pid)
         if d.stage[i] == "A":
             g = apply_batch(accel.split(x, cand.layout)[0], d.ra[i:i + 1], cand.layout)[0, 0]
-            msg = robust.Slip(pid, int(d.plane[i]), robust.out_of_plane_deg(g, int(d.plane[i])), val).message()
+            failures.append(robust.Slip(pid, int(d.plane[i]), robust.out_of_plane_deg(g, int(d.plane[i])), val).failure())
         else:
-            msg = f"{pid}: |g| is off by {val:.2e} g — the probe probably moved during the capture; redo it"
-        failures.append(GateFailure("misplaced position", msg, (pid,)))
+            failures.append(GateFailure.coded("misplaced position", "gravity_magnitude", (pid,), id=pid, off=val))
         d = d.subset(np.array([i != pid for i in d.ids]))
-    raise SolveError("misplaced positions", "too many positions do not fit their planes: "
-                     + ", ".join(f.positions[0] for f in failures), [f.positions[0] for f in failures])
+    ids = [f.positions[0] for f in failures]
+    raise SolveError.coded("misplaced positions", "too_many_slips", ids, ids=ids)
 
 
 def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict[str, Any], cancel: Callable[[], bool] | None
@@ -108,17 +107,14 @@ def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict[str, Any], c
             return keep, failures
         if w_az is not None:
             pid, val = w_az
-            msg = (f"{pid}: azimuth misfit {val:.2f}° against the limb — probably the azimuth limb was not "
-                   "at the asked setting; redo it")
+            failures.append(GateFailure.coded("misplaced position", "limb_misfit", (pid,), id=pid, misfit=val))
         else:
             assert w_f is not None  # both None returned above
             pid, val = w_f
-            msg = (f"{pid}: field magnitude or dip off by {val:.2e} — a magnetic object near the stand "
-                   "or a wrong position; redo it")
-        failures.append(GateFailure("misplaced position", msg, (pid,)))
+            failures.append(GateFailure.coded("misplaced position", "field_misfit", (pid,), id=pid, off=val))
         keep &= np.array([i != pid for i in d.ids])
-    raise SolveError("misplaced positions", "too many positions disagree with the limb: "
-                     + ", ".join(f.positions[0] for f in failures), [f.positions[0] for f in failures])
+    ids = [f.positions[0] for f in failures]
+    raise SolveError.coded("misplaced positions", "too_many_limb", ids, ids=ids)
 
 
 def solve_hybrid(d: SolveData, probe: dict[str, Any], progress: Progress, cancel: Callable[[], bool] | None,
@@ -133,8 +129,7 @@ def solve_hybrid(d: SolveData, probe: dict[str, Any], progress: Progress, cancel
     progress(0.02, "initial solution")
     x_init = accel.initial_solution(d, cancel)
     if not np.all(np.isfinite(x_init)) or np.any(np.abs(x_init[TriadSlices(Layout()).scale]) < 1.0):
-        raise SolveError("initial solution", "the stage-1 positions do not span the accelerometer axes "
-                         "(did the probe move between positions?)")
+        raise SolveError.coded("initial solution", "no_span")
     d, failures = _prelim_accel(d, tol, cancel)
 
     progress(0.08, "accelerometer model selection")
@@ -156,8 +151,8 @@ def solve_hybrid(d: SolveData, probe: dict[str, Any], progress: Progress, cancel
         g_all = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout)[0]
     band = mag.band_mask(g_all)
     if band.sum() < 8:
-        raise SolveError("azimuth coverage", f"only {band.sum()} positions lie in the azimuth band "
-                         f"{ang.AZIMUTH_BAND_DEG[0]}°–{ang.AZIMUTH_BAND_DEG[1]}°; at least 8 are needed")
+        raise SolveError.coded("azimuth coverage", "azimuth_coverage", n=int(band.sum()), lo=ang.AZIMUTH_BAND_DEG[0],
+                               hi=ang.AZIMUTH_BAND_DEG[1], need=8)
 
     progress(0.45, "magnetometer model selection")
     m_init = mag.initial(d, g_all, dip0)

@@ -41,7 +41,7 @@ def fit(fun: BatchFun, x0: np.ndarray, step: np.ndarray, cancel: Callable[[], bo
 
     x0 = np.asarray(x0, float)
     if not np.all(np.isfinite(x0)) or not np.all(np.isfinite(fun(x0[None])[0])):
-        raise SolveError("fit", "the data give no finite starting point (do the positions span the sensor axes?)")
+        raise SolveError.coded("fit", "no_start")
     res = least_squares(f, x0, jac=jac, method="trf", x_scale="jac", max_nfev=max_nfev,
                         xtol=1e-10, ftol=1e-12, gtol=1e-12)
     if robust_scale is not None:

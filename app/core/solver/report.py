@@ -21,6 +21,7 @@ from ..results import (
     MagFit,
     Method,
     Noise,
+    Notice,
     ProbeModelTolerance,
     Temperature,
     VerificationPoint,
@@ -134,13 +135,12 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
               positions=tuple(rows), excluded=tuple(sorted(set(d.ids) - used)))
     for k, plane_rms in enumerate(by_plane):
         if plane_rms > tol["plane_rms_limit_g"]:
-            failures.append(GateFailure(
-                "plane residual", f"stage-1 plane {k} residual RMS {plane_rms:.2e} g exceeds {tol['plane_rms_limit_g']:.1e} g",
-                tuple(p for p in d.ids if p.startswith(f"A{k}-"))))
+            failures.append(GateFailure.coded(
+                "plane residual", "plane_residual", tuple(p for p in d.ids if p.startswith(f"A{k}-")),
+                plane=k, rms=plane_rms, limit=tol["plane_rms_limit_g"]))
     mag_rms = float(np.sqrt(np.mean(np.square(np.radians(az_res) * cos_dip0)))) if az_res else float("inf")
     if not mag_rms <= tol["mag_rms_limit"]:
-        failures.append(GateFailure("magnetometer residual",
-                                    f"azimuth residual RMS {_rms(az_res):.3f}° is beyond the limit"))
+        failures.append(GateFailure.coded("magnetometer residual", "magnetometer_residual", rms_deg=_rms(az_res)))
 
     ver = []
     if len(d.ver_ids):
@@ -161,14 +161,13 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
                 u_zenith_deg=_r(u_meas[k, 0], 4), u_azimuth_deg=_r(u_meas[k, 1], 4), u_toolface_deg=_r(u_meas[k, 2], 4),
                 u_zenith_error_deg=_r(u_err[k, 0], 4) if ez is not None else None,
                 u_azimuth_error_deg=_r(u_err[k, 1], 4) if ea is not None else None))
-    warnings = []
+    notices: list[Notice] = []
     t = d.temp[np.isfinite(d.temp)]
     temp: Temperature | None = None
     if t.size:
         temp = Temperature(float(t.min()), float(t.max()), float(t.max() - t.min()))
         if temp.range_c > tol["temperature_range_warn_c"]:
-            warnings.append(f"board temperature changed by {temp.range_c:.1f} °C during the session "
-                            f"(limit {tol['temperature_range_warn_c']:.1f} °C): coefficients may carry a drift")
+            notices.append(Notice.of("temperature_range", range_c=temp.range_c, limit_c=tol["temperature_range_warn_c"]))
     # verification beyond the probe model's tolerance fails the calibration (no certificate)
     # until the operator redoes that position; the tolerance is the model's, not ours
     prof = load_profile(probe.get("model") if isinstance(probe, dict) else None)
@@ -176,19 +175,16 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
         prof.model, prof.source, prof.verification_zenith_deg, prof.verification_azimuth_deg))
     for v in ver:
         ez, ea = v.zenith_error_deg, v.azimuth_error_deg
-        bad = []
-        if ez is not None and abs(ez) > prof.verification_zenith_deg:
-            bad.append(f"zenith error {ez:+.3f}° beyond ±{prof.verification_zenith_deg:g}°")
-        if ea is not None and abs(ea) > prof.verification_azimuth_deg:
-            bad.append(f"azimuth error {ea:+.3f}° beyond ±{prof.verification_azimuth_deg:g}°")
-        if bad:
-            failures.append(GateFailure(
-                "verification", f"verification {v.id}: {' and '.join(bad)} (probe model {prof.model}, "
-                f"{prof.source}) — redo {v.id}", (v.id,)))
+        bad_z = ez is not None and abs(ez) > prof.verification_zenith_deg
+        bad_a = ea is not None and abs(ea) > prof.verification_azimuth_deg
+        if bad_z or bad_a:
+            code = "verification_both" if bad_z and bad_a else "verification_zenith" if bad_z else "verification_azimuth"
+            failures.append(GateFailure.coded(
+                "verification", code, (v.id,), id=v.id, zenith_error=ez, zenith_limit=prof.verification_zenith_deg,
+                azimuth_error=ea, azimuth_limit=prof.verification_azimuth_deg, model=prof.model, source=prof.source))
     noise = noise_summary(d.noise)
     if not np.isfinite(noise.accelerometer_counts).any():
-        warnings.append("every position has a single sample: the sensor noise cannot be estimated "
-                        "(noise is null in calibration.json)")
+        notices.append(Notice.of("single_sample_noise"))
     return Calibration(probe=probe, accel=am, mag=mm, azimuth_offset_deg=dalpha, dip_deg=dip, method=method,
                        fit=fit, uncertainty=budget, verification=tuple(ver), gate_failures=tuple(failures),
-                       warnings=tuple(warnings), temperature=temp, noise=noise, tolerances=dict(tol))
+                       notices=tuple(notices), temperature=temp, noise=noise, tolerances=dict(tol))

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from ..model import Layout, apply_batch
+from ..results import GateFailure
 from . import accel, gates, select
 from .data import PLANE_AXES, SolveData
 
@@ -35,11 +36,10 @@ class Slip:
     out_of_plane_deg: float   # angle of gravity out of the rotation plane
     residual_g: float         # largest residual of the position (g)
 
-    def message(self) -> str:
-        what = ("the wrong zenith (the tool was not horizontal)" if self.plane == 0
-                else "the wrong toolface mark")
-        return (f"{self.pid} does not fit plane {self.plane}: gravity lies {self.out_of_plane_deg:.1f}° out of the "
-                f"plane (residual {self.residual_g:.2e} g) — probably set at {what}; redo it")
+    def failure(self) -> GateFailure:
+        """The gate failure naming this position (plane 0: its zenith; planes 1, 2: the mark)."""
+        return GateFailure.coded("misplaced position", "slip_zenith" if self.plane == 0 else "slip_mark", (self.pid,),
+                                 id=self.pid, plane=self.plane, out_deg=self.out_of_plane_deg, residual=self.residual_g)
 
 
 def out_of_plane_deg(g: np.ndarray, plane: int) -> float:

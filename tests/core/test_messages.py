@@ -1,0 +1,196 @@
+"""Warnings and gate failures as codes with parameters, formatted by each view in its language."""
+
+from __future__ import annotations
+
+import re
+import string
+
+import pytest
+
+from app.core import messages
+from app.core.calibration import Calibration
+from app.core.errors import SolveError
+from app.core.plan import STAGE_VERIFY
+from app.core.results import GateFailure, Notice
+from app.core.simulate import OperatorSlip, simulate_session
+from app.core.solver import solve
+
+#: sample parameters of every code; numbers above 1000 and below 0.01 on purpose (the one rule)
+PARAMS = {
+    "temperature_range": {"range_c": 6.25, "limit_c": 5.0},
+    "single_sample_noise": {},
+    "not_estimable": {"fields": ["noise.accelerometer_counts", "uncertainty.delta_alpha_deg"]},
+    "site_dip": {"dip": 68.5, "diff": 4.25, "model_dip": 72.75, "model": "WMM", "lat": 56.8612, "lon": 35.9,
+                 "date": "2026-12-12"},
+    "site_field": {"total": 52400.4, "percent": 7.6, "model_total": 48750.6, "model": "WMM", "lat": 56.86,
+                   "lon": 35.9, "date": "2026-12-12"},
+    "slip_zenith": {"id": "A0-3", "plane": 0, "out_deg": 24.8, "residual": 0.0123},
+    "slip_mark": {"id": "A1-3", "plane": 1, "out_deg": 44.5, "residual": 0.0312},
+    "gravity_magnitude": {"id": "A1-2", "off": 0.00123},
+    "limb_misfit": {"id": "M1-4", "misfit": 4.98},
+    "field_misfit": {"id": "M2-1", "off": 0.0456},
+    "too_many_slips": {"ids": ["A0-1", "A0-3", "A1-2"]},
+    "too_many_limb": {"ids": [f"M1-{k}" for k in range(10)]},
+    "no_span": {},
+    "no_start": {},
+    "azimuth_coverage": {"n": 5, "lo": 10.0, "hi": 170.0, "need": 8},
+    "plane_residual": {"plane": 1, "rms": 6.1e-4, "limit": 5e-4},
+    "magnetometer_residual": {"rms_deg": 0.7125},
+    "verification_zenith": {"id": "V-3", "zenith_error": 0.1234, "zenith_limit": 0.1, "azimuth_error": None,
+                            "azimuth_limit": 0.5, "model": "SIM-33", "source": "probe_models/SIM-33.json"},
+    "verification_azimuth": {"id": "V-4", "zenith_error": 0.01, "zenith_limit": 0.1, "azimuth_error": -0.61,
+                             "azimuth_limit": 0.5, "model": "SIM-33", "source": "probe_models/SIM-33.json"},
+    "verification_both": {"id": "V-5", "zenith_error": -0.2, "zenith_limit": 0.1, "azimuth_error": 1.5,
+                          "azimuth_limit": 0.5, "model": "SIM-33", "source": "probe_models/SIM-33.json"},
+    "sensor_dead": {"sensor": "magnetometer", "channel": "my", "value": 1203.4, "spread": 3.0,
+                    "widest_channel": "mx", "widest": 24000.0},
+    "sensor_stuck": {"sensor": "accelerometer", "channel": "ax", "count": 3, "ids": ["A0-1", "A0-2", "A0-3"]},
+    "sensor_clipped": {"sensor": "accelerometer", "channel": "az", "extreme": 32767.0, "count": 2,
+                       "ids": ["A1-1", "A1-5"]},
+    "accel_magnitude": {"percent": 6.5, "limit_percent": 3.0, "count": 5, "ids": ["A0-1", "A0-2"]},
+    "mag_magnitude": {"percent": 12.25, "limit_percent": 3.0, "count": 9, "ids": [f"M1-{k}" for k in range(9)]},
+    "sensor_swapped": {"sensor": "magnetometer", "channels": ["mx", "my"], "pairs": ["mx → y", "my → x"]},
+    "sensor_flipped": {"sensor": "magnetometer", "channels": ["mz"]},
+    "solve_accepted": {"out": "out", "acc": "x", "mag": "y", "dalpha": 1.5},
+    "solve_verification": {"ez": 0.01, "ea": 0.02},
+    "solve_model": {"form": "own-sign", "degree": 3},
+    "solve_not_accepted": {"file": "out/calibration.json"},
+    "warning": {"text": "…"},
+    "registered": {"folder": "out", "where": "sqlite:///r.sqlite", "sha": "c9cb019d3b13", "extra": ""},
+    "already_registered": {"folder": "out", "where": "sqlite:///r.sqlite", "sha": "c9cb019d3b13", "extra": ""},
+    "as_found_against": {"earlier": "IC-000001"},
+    "drift_flags": {"n": 2},
+    "registration_pending": {"folder": "out"},
+    "text": {"text": "an old file's warning"},
+}
+#: Latin text a Russian message may hold besides its parameters: units, symbols, names
+LATIN_OK = {"g", "calibration", "json", "null", "inclical", "registry", "sync", "registration", "pending", "WMM"}
+
+
+def _latin_words(text: str, given: str) -> set[str]:
+    return {w for w in re.findall(r"[A-Za-z]{2,}", text) if w not in given and w not in LATIN_OK}
+
+
+def test_every_code_has_both_languages_with_the_same_parameters():
+    assert set(PARAMS) == set(messages.TEMPLATES), "each code needs a sample here"
+    for code, templates in messages.TEMPLATES.items():
+        assert set(templates) == set(messages.LANGS), code
+        per_lang = [{f for _, f, _, _ in string.Formatter().parse(t) if f} for t in templates.values()]
+        assert all(p == per_lang[0] for p in per_lang), code
+        assert per_lang[0] <= set(PARAMS[code]), (code, per_lang[0] - set(PARAMS[code]))
+
+
+def test_every_code_formats_in_russian_without_english_words():
+    for code, params in PARAMS.items():
+        en, ru = messages.text(code, params, "en"), messages.text(code, params, "ru")
+        assert not en.startswith(code + " {") and not ru.startswith(code + " {"), (code, en, ru)  # formatted
+        if code not in ("text", "single_sample_noise_old"):
+            assert en != ru or not re.search("[A-Za-z]{3}", en), code
+        given = " ".join(str(v) for v in params.values())
+        assert not _latin_words(ru, given), (code, ru)
+        assert not re.search("[а-яА-Я]", en), (code, en)
+
+
+def test_numbers_follow_the_one_rule_in_both_languages():
+    """A decimal point and no digit grouping, in Russian too (README, "Numbers")."""
+    for code, templates in messages.TEMPLATES.items():
+        for t in templates.values():
+            for _, _field, spec, _ in string.Formatter().parse(t):
+                assert not (spec and re.search(r"[,_n]", spec)), (code, spec)   # no grouping, no locale
+    for lang in messages.LANGS:
+        field = messages.text("site_field", PARAMS["site_field"], lang)
+        assert "52400" in field and "48751" in field and "52 400" not in field, field
+        dip = messages.text("site_dip", PARAMS["site_dip"], lang)
+        assert "68.5°" in dip and "56.86°" in dip and "68,5" not in dip, dip
+        assert "6.2 °C" in messages.text("temperature_range", PARAMS["temperature_range"], lang)
+        assert "1.23e-03 g" in messages.text("gravity_magnitude", PARAMS["gravity_magnitude"], lang)
+    assert "нТл" in messages.text("site_field", PARAMS["site_field"], "ru")
+    assert " nT" in messages.text("site_field", PARAMS["site_field"], "en")
+
+
+def test_lists_are_cut_short_in_each_language():
+    ids = PARAMS["too_many_limb"]["ids"]
+    assert messages.text("too_many_limb", {"ids": ids}, "en").endswith("M1-7 and 2 more")
+    assert messages.text("too_many_limb", {"ids": ids}, "ru").endswith("M1-7 и ещё 2")
+    assert "mx и my" in messages.text("sensor_swapped", PARAMS["sensor_swapped"], "ru")
+
+
+def test_an_unknown_code_shows_itself_rather_than_failing():
+    assert messages.text("from_a_newer_version", {"x": 1}, "ru").startswith("from_a_newer_version")
+    assert messages.gate_name("a newer gate", "ru") == "a newer gate"
+
+
+def test_every_gate_the_solver_names_has_a_russian_name():
+    for gate, names in messages.GATES.items():
+        assert names["ru"] != gate and not re.search("[A-Za-z]", names["ru"]), gate
+
+
+def test_a_coded_failure_and_error_word_themselves_from_their_code():
+    f = GateFailure.coded("misplaced position", "limb_misfit", ("M1-4",), id="M1-4", misfit=4.98)
+    assert f.message == ("M1-4: azimuth misfit 4.98° against the limb — probably the azimuth limb was not at "
+                         "the asked setting; redo it")
+    assert f.line("ru").startswith("неверно установленное положение: M1-4: расхождение с лимбом по азимуту 4.98°")
+    assert f.line("ru").endswith("[M1-4]")
+    e = SolveError.coded("azimuth coverage", "azimuth_coverage", n=5, lo=10.0, hi=170.0, need=8)
+    assert str(e) == "azimuth coverage: only 5 positions lie in the azimuth band 10°–170°; at least 8 are needed"
+    assert e.text("ru") == "охват по азимуту: в азимутальной зоне 10°–170° только 5 положений; нужно не меньше 8"
+
+
+@pytest.fixture(scope="module")
+def warm():
+    """A session whose board warmed by 8 °C: the temperature warning fires."""
+    session, _ = simulate_session(12, verification=True)
+    for k, p in enumerate(session.positions):
+        p.samples[:, 6] += 8.0 * k / len(session.positions)
+    return solve(session)
+
+
+def test_the_solver_records_its_warnings_as_codes_and_they_survive_the_file(warm):
+    codes = [n.code for n in warm.notices]
+    assert "temperature_range" in codes
+    doc = warm.to_json()
+    assert doc["warnings"] == list(warm.warning_texts("en"))  # the English text for readers of the file
+    assert [n["code"] for n in doc["warning_codes"]] == codes
+    back = Calibration.from_json(doc)
+    assert back.notices == warm.notices
+    n = next(n for n in warm.notices if n.code == "temperature_range")
+    assert dict(n.params)["range_c"] == pytest.approx(warm.temperature.range_c)
+    ru = back.warning_texts("ru")[codes.index("temperature_range")]
+    assert ru.startswith("температура платы за сеанс изменилась на ")
+
+
+def test_an_old_file_without_codes_keeps_its_warnings_as_written(warm):
+    doc = warm.to_json()
+    del doc["warning_codes"]
+    back = Calibration.from_json(doc)
+    assert back.notices == tuple(Notice.legacy(w) for w in doc["warnings"])
+    assert back.warning_texts("ru") == tuple(doc["warnings"])
+
+
+def test_a_misplaced_position_is_reported_as_a_code_worded_in_russian():
+    session, _ = simulate_session(402, slips={"A0-3": OperatorSlip("zenith", 25.0)})
+    cal = solve(session)
+    slips = [f for f in cal.gate_failures if f.gate == "misplaced position"]
+    assert slips and slips[0].code == "slip_zenith" and slips[0].positions == ("A0-3",)
+    assert slips[0].message == messages.text("slip_zenith", dict(slips[0].params), "en")
+    ru = slips[0].line("ru")
+    assert ru.startswith("неверно установленное положение: A0-3 не ложится в плоскость 0") and ru.endswith("[A0-3]")
+    back = Calibration.from_json(cal.to_json())
+    assert back.gate_failures == cal.gate_failures
+    for f in back.gate_failures:   # every gate failure of the solve has a code
+        assert f.code, f
+        assert not _latin_words(f.line("ru"), " ".join(f.positions)), f.line("ru")
+
+
+def test_verification_beyond_tolerance_is_a_code_with_its_numbers():
+    session, _ = simulate_session(12, verification=True)
+    for p in session.positions:
+        if p.stage == STAGE_VERIFY and p.reference.get("zenith_deg") is not None:
+            p.reference["zenith_deg"] += 1.0  # the quadrant read 1° off
+            break
+    cal = solve(session)
+    ver = [f for f in cal.gate_failures if f.gate == "verification"]
+    assert ver and ver[0].code in ("verification_zenith", "verification_both")
+    p = dict(ver[0].params)
+    assert abs(p["zenith_error"]) > p["zenith_limit"] and p["model"] == cal.method.probe_model.model
+    assert "погрешность зенитного угла" in ver[0].text("ru") and "zenith error" in ver[0].message
