@@ -15,6 +15,7 @@ from collections.abc import Callable
 from . import __version__
 from .core.errors import InclicalError
 from .core.families import DEFAULT_FAMILY, FAMILIES
+from .core.messages import error_text
 from .logs import setup_logging
 
 log = logging.getLogger(__name__)
@@ -170,15 +171,6 @@ def _terminate(signum: int, frame: object) -> None:
     raise Terminated
 
 
-def _in_language(e: InclicalError, lang: str) -> str:
-    """An error's line in the command's language where it carries a code (a failed gate)."""
-    from .core.errors import SolveError
-
-    if isinstance(e, SolveError) and e.code:
-        return e.text(lang)
-    return str(e)
-
-
 def main(argv: list[str] | None = None) -> int:
     try:
         args = _parser().parse_args(argv)
@@ -229,7 +221,7 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_probe_sim(args)
     except InclicalError as e:
         log.warning("%s: %s (exit status %d)", cmd, e, e.exit_code)
-        print(f"inclical {cmd}: {_in_language(e, getattr(args, 'lang', None) or 'en')}", file=sys.stderr)
+        print(f"inclical {cmd}: {error_text(e, getattr(args, 'lang', None) or 'en')}", file=sys.stderr)
         return e.exit_code
     except KeyboardInterrupt:
         log.info("%s: interrupted", cmd)

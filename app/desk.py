@@ -11,7 +11,7 @@ import json
 import logging
 import os
 import sys
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from .core import messages
@@ -109,7 +109,17 @@ class Outcome:
     record: CalibrationRecord
     certificate: CertificateRecord | None
     changed: bool
-    message: str
+    code: str = ""                 # what happened, worded by core/messages.py ("": the label alone)
+    params: dict = field(default_factory=dict)
+
+    @property
+    def message(self) -> str:
+        return self.text("en")
+
+    def text(self, lang: str = "en") -> str:
+        if not self.code:
+            return self.certificate.label if self.certificate else ""
+        return messages.text(self.code, self.params, lang)
 
 
 def _open_for_review(registry: Registry, folder: CalibrationFolder) -> CalibrationRecord:
@@ -126,12 +136,12 @@ def approve(registry: Registry, outdir: str | os.PathLike, by: str, comment: str
     if rec.status == "approved" and rec.certificate is not None:
         cert = rec.certificate
         if final.exists() and cert.pdf_sha256 == _sha_file(final):
-            return Outcome(rec, cert, False, f"{cert.label} (already approved by {cert.approved_by} "
-                                             f"on {cert.issued_utc}; nothing changed)")
+            return Outcome(rec, cert, False, "review_unchanged",
+                           {"label": cert.label, "by": cert.approved_by, "on": cert.issued_utc})
         tmp = render(folder, cal, lang, issue_for(cert, _assessment_of(registry, rec, cal, folder)))
         os.replace(tmp, final)
         registry.record_pdf(cert.label, _sha_file(final))
-        return Outcome(rec, cert, True, f"{cert.label} (already approved; {final} rendered again as final)")
+        return Outcome(rec, cert, True, "review_rerendered", {"label": cert.label, "file": str(final)})
     a = assess(registry, cal, folder.read_bytes(SESSION), rec.sha256)
     tmp_path: list[str] = []
 
@@ -147,7 +157,7 @@ def approve(registry: Registry, outdir: str | os.PathLike, by: str, comment: str
         raise
     if tmp_path:
         os.replace(tmp_path[-1], final)
-    return Outcome(registry.calibration(rec.sha256) or rec, cert, issued, cert.label)
+    return Outcome(registry.calibration(rec.sha256) or rec, cert, issued)
 
 
 def _assessment_of(registry: Registry, rec: CalibrationRecord, cal: Calibration,
@@ -160,7 +170,7 @@ def reject(registry: Registry, outdir: str | os.PathLike, by: str, comment: str)
     folder = CalibrationFolder(outdir)
     rec = _open_for_review(registry, folder)
     rec = registry.reject(rec.sha256, by, comment)
-    return Outcome(rec, None, True, f"{outdir}: calibration {rec.sha256[:12]}… rejected by {by}")
+    return Outcome(rec, None, True, "review_rejected", {"folder": str(outdir), "sha": rec.sha256[:12], "by": by})
 
 
 def reissue(registry: Registry, outdir: str | os.PathLike, by: str, reason: str, lang: str = "en") -> Outcome:
@@ -186,8 +196,8 @@ def reissue(registry: Registry, outdir: str | os.PathLike, by: str, reason: str,
         if not kept.exists():
             os.replace(final, kept)  # the withdrawn certificate is kept, never overwritten
     os.replace(tmp_path[-1], final)
-    return Outcome(registry.calibration(rec.sha256) or rec, cert, True,
-                   f"{cert.label} (replaces {cert.supersedes}: {reason})")
+    return Outcome(registry.calibration(rec.sha256) or rec, cert, True, "review_reissued",
+                   {"label": cert.label, "old": cert.supersedes, "reason": reason})
 
 
 def cmd_review(args) -> int:
@@ -198,19 +208,19 @@ def cmd_review(args) -> int:
         if args.approve:
             out = approve(registry, args.outdir, args.by, args.comment, args.lang)
             print(out.certificate.label if out.certificate else "")
-            if out.message != (out.certificate.label if out.certificate else ""):
-                print(f"inclical review: {out.message}", file=sys.stderr)
+            if out.code:
+                print(f"inclical review: {out.text(args.lang)}", file=sys.stderr)
         elif args.reject:
             if not args.comment:
                 raise RegistryError("review --reject: --comment TEXT is required (say why)")
             out = reject(registry, args.outdir, args.by, args.comment)
-            print(out.message)
+            print(out.text(args.lang))
         else:
             if not args.reason:
                 raise RegistryError("review --reissue: --reason TEXT is required (ISO/IEC 17025 §7.8.8)")
             out = reissue(registry, args.outdir, args.by, args.reason, args.lang)
             print(out.certificate.label if out.certificate else "")
-            print(f"inclical review: {out.message}", file=sys.stderr)
+            print(f"inclical review: {out.text(args.lang)}", file=sys.stderr)
     return 0
 
 

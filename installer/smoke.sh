@@ -78,6 +78,9 @@ if command -v xvfb-run >/dev/null; then
       "$bin" gui --simulator --lang "$lang" --screenshot "$tmp/gui-$lang.png" 2>&1 >/dev/null) \
       || fail "the frozen GUI did not start: $out"
     first=$(printf '%s\n' "$out" | sed -n 's/.*first window after \([0-9.]*\) s.*/\1/p' | tail -1)
+    cancel=$(printf '%s\n' "$out" | sed -n "s/.*Qt's Cancel button reads //p" | tail -1)
+    want=Cancel; [ "$lang" = ru ] && want="Отмена"   # Qt's own catalogue (qtbase_ru) is in the bundle
+    [ "$cancel" = "$want" ] || fail "Qt's standard buttons in $lang read '$cancel', not '$want': Qt's translations missing?"
     "$py" - "$tmp/gui-$lang.png" <<'EOF' || fail "the GUI screenshot is blank or missing"
 import os, sys
 os.environ["QT_QPA_PLATFORM"] = "offscreen"
@@ -88,7 +91,7 @@ assert not img.isNull() and img.width() >= 640 and img.height() >= 400, (img.wid
 colours = {img.pixel(x, y) for x in range(0, img.width(), 7) for y in range(0, img.height(), 7)}
 assert len(colours) > 20, f"only {len(colours)} colours: blank"
 EOF
-    log "  first window after ${first:-?} s; screenshot not blank"
+    log "  first window after ${first:-?} s; screenshot not blank; Qt's Cancel reads $cancel"
   done
   log "frozen GUI start to first window (warm): ${first:-?} s (target ≤ 2 s)"
 else

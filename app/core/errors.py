@@ -14,12 +14,29 @@ class InclicalError(Exception):
 class SessionError(InclicalError):
     """A session/recording/calibration file that cannot be used: names the file and JSON path."""
 
-    def __init__(self, file: str, path: str, problem: str) -> None:
+    def __init__(self, file: str, path: str, problem: str, code: str = "", params: dict[str, Any] | None = None) -> None:
         self.file = str(file)
         self.path = path
         self.problem = problem
-        where = f"{self.file}: {path}: " if path else f"{self.file}: "
-        super().__init__(where + problem)
+        self.code = code                      # core/messages.py: the problem in any language
+        self.params = dict(params or {})
+        super().__init__(self._where() + problem)
+
+    def _where(self) -> str:
+        return f"{self.file}: {self.path}: " if self.path else f"{self.file}: "
+
+    @classmethod
+    def coded(cls, file: str, path: str, code: str, **params: Any) -> SessionError:
+        """An error whose English problem is made from its code (core/messages.py)."""
+        from . import messages
+
+        return cls(file, path, messages.text(code, params, "en"), code, params)
+
+    def text(self, lang: str = "en") -> str:
+        """The line in `lang` where the problem has a code (file and JSON path as they are)."""
+        from . import messages
+
+        return self._where() + (messages.text(self.code, self.params, lang) if self.code else self.problem)
 
 
 class SolveError(InclicalError):

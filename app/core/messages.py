@@ -129,6 +129,56 @@ TEMPLATES: dict[str, dict[str, str]] = {
               "азимута {azimuth_error:+.3f}° вне ±{azimuth_limit:g}° (модель прибора {model}, {source}) — "
               "повторите {id}",
     },
+    # -- reading a file (SessionError with a code)
+    "no_such_file": {"en": "no such file", "ru": "нет такого файла"},
+    "is_folder": {"en": "is a folder, expected a file", "ru": "это папка, а нужен файл"},
+    "empty_file": {"en": "the file is empty", "ru": "файл пуст"},
+    "not_utf8": {"en": "not UTF-8 text (byte {byte})", "ru": "не текст UTF-8 (байт {byte})"},
+    "too_large": {
+        "en": "the file is {size_mb:.1f} MB, larger than the {limit_mb:.0f} MB this format allows",
+        "ru": "файл занимает {size_mb:.1f} МБ, больше допустимых для этого формата {limit_mb:.0f} МБ",
+    },
+    "too_large_stream": {
+        "en": "larger than the {limit_mb:.0f} MB this format allows",
+        "ru": "больше допустимых для этого формата {limit_mb:.0f} МБ",
+    },
+    "too_deep": {"en": "nested deeper than {levels} levels", "ru": "вложенность глубже {levels} уровней"},
+    "json_constant": {
+        "en": "{constant} is not allowed in JSON (expected a finite number)",
+        "ru": "{constant} в JSON недопустимо (нужно конечное число)",
+    },
+    # json's own reason (detail) is English: the Russian text gives where it is
+    "not_json": {
+        "en": "not valid JSON at line {line} column {column}: {detail}",
+        "ru": "не JSON: ошибка в строке {line}, столбце {column}",
+    },
+    "json_truncated": {
+        "en": "not valid JSON at line {line} column {column}: {detail} (truncated file?)",
+        "ru": "не JSON: ошибка в строке {line}, столбце {column} (файл обрезан?)",
+    },
+    # -- what makes a session unusable for the solver (SessionError with a code)
+    "saturated": {
+        "en": "channel {channel} of {id} is saturated ({value:.0f} counts, limit ±{limit}): the probe or its range "
+              "is not usable there",
+        "ru": "канал {channel} положения {id} в насыщении ({value:.0f} отсч., предел ±{limit}): прибор или его "
+              "диапазон там непригоден",
+    },
+    "plane_incomplete": {
+        "en": "stage-1 plane {plane} has {have} of 8 positions (missing {missing}); at least 6 are needed",
+        "ru": "в плоскости {plane} этапа 1 {have} положений из 8 (нет {missing}); нужно не меньше 6",
+    },
+    "stage2_incomplete": {
+        "en": "stage 2 has {have} of 24 magnetometer positions; at least 12 are needed",
+        "ru": "на этапе 2 {have} положений магнитометров из 24; нужно не меньше 12",
+    },
+    "site_dip_sign": {
+        "en": "entered {dip:+.1f}°, but the geomagnetic model ({model}) gives {model_dip:+.1f}° at latitude "
+              "{lat:.2f}°, longitude {lon:.2f}° on {date}: the sign is wrong (it would turn every azimuth by about "
+              "180°); correct it or leave it empty",
+        "ru": "введено {dip:+.1f}°, а модель геомагнитного поля ({model}) даёт {model_dip:+.1f}° для широты "
+              "{lat:.2f}°, долготы {lon:.2f}° на {date}: знак неверен (все азимуты повернулись бы примерно на "
+              "180°); исправьте значение или оставьте поле пустым",
+    },
     # -- sensor faults found before the fit (app.core.diagnose); {sensor} is a SENSORS key
     "sensor_dead": {
         "en": "{sensor} channel {channel} is dead: it reads {value:.0f} counts at every position (moves {spread:.0f} "
@@ -211,6 +261,22 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "ru": "{folder}: калибровка и проект сертификата записаны; регистрация отложена "
               "(registration-pending.json). Когда реестр станет доступен, выполните `inclical registry sync {folder}` "
               "(проверка папки тоже сначала её регистрирует).",
+    },
+    "review_unchanged": {
+        "en": "{label} (already approved by {by} on {on}; nothing changed)",
+        "ru": "{label} (уже утверждён: {by}, {on}; ничего не изменено)",
+    },
+    "review_rerendered": {
+        "en": "{label} (already approved; {file} rendered again as final)",
+        "ru": "{label} (уже утверждён; {file} заново выпущен как окончательный)",
+    },
+    "review_rejected": {
+        "en": "{folder}: calibration {sha}… rejected by {by}",
+        "ru": "{folder}: калибровка {sha}… отклонена ({by})",
+    },
+    "review_reissued": {
+        "en": "{label} (replaces {old}: {reason})",
+        "ru": "{label} (заменяет {old}: {reason})",
     },
     # an old file's warning, kept as its text (it has no code): shown as written
     "text": {"en": "{text}", "ru": "{text}"},
@@ -307,6 +373,14 @@ def fields(code: str) -> set[str]:
     for t in TEMPLATES[code].values():
         out |= {f for _, f, _, _ in string.Formatter().parse(t) if f}
     return out
+
+
+def error_text(e: BaseException, lang: str = "en") -> str:
+    """An error's line in `lang` where it carries a code (SessionError, SolveError), else as it is."""
+    text = getattr(e, "text", None)
+    if getattr(e, "code", "") and callable(text):
+        return str(text(lang))
+    return str(e)
 
 
 def failure_line(gate: str, code: str, params: Mapping[str, Any], message: str, positions: Sequence[str],

@@ -89,11 +89,7 @@ def check_site(site: dict[str, Any], started_utc: str, file: str, simulated: boo
     if dip is not None:
         dip = float(dip)
         if abs(model.dip_deg) >= DIP_SIGN_MIN_DEG and dip * model.dip_deg < 0:
-            raise SessionError(file, "site.dip_deg",
-                               f"entered {dip:+.1f}°, but the geomagnetic model ({model.model}) gives "
-                               f"{model.dip_deg:+.1f}° at latitude {float(lat):.2f}°, longitude {float(lon):.2f}° "
-                               f"on {date.isoformat()}: the sign is wrong (it would turn every "
-                               "azimuth by about 180°); correct it or leave it empty")
+            raise SessionError.coded(file, "site.dip_deg", "site_dip_sign", dip=dip, model_dip=model.dip_deg, **where)
         if abs(dip - model.dip_deg) > DIP_WARN_DEG and not simulated:
             warnings.append(Notice.of("site_dip", dip=dip, diff=abs(dip - model.dip_deg), model_dip=model.dip_deg,
                                       **where))

@@ -119,14 +119,14 @@ def check_depth(doc: Any, file: str, max_depth: int = MAX_DEPTH) -> None:
         else:
             continue
         if d > max_depth:
-            raise fail(file, path, f"nested deeper than {max_depth} levels")
+            raise SessionError.coded(file, path, "too_deep", levels=max_depth)
         for p, x in items:
             if isinstance(x, (dict, list)):
                 stack.append((x, d + 1, p))
 
 
 def _reject_constant(file: str, where: str, c: str) -> None:
-    raise fail(file, where, f"{c} is not allowed in JSON (expected a finite number)")
+    raise SessionError.coded(file, where, "json_constant", constant=c)
 
 
 def parse_json_text(text: str, file: str, where: str = "", max_depth: int = MAX_DEPTH) -> Any:
@@ -134,10 +134,10 @@ def parse_json_text(text: str, file: str, where: str = "", max_depth: int = MAX_
     try:
         doc = json.loads(text, parse_constant=lambda c: _reject_constant(file, where, c))
     except json.JSONDecodeError as e:
-        raise fail(file, where, f"not valid JSON at line {e.lineno} column {e.colno}: {e.msg}"
-                   + (" (truncated file?)" if e.pos >= len(text.rstrip()) - 1 else "")) from None
+        raise SessionError.coded(file, where, "json_truncated" if e.pos >= len(text.rstrip()) - 1 else "not_json",
+                                 line=e.lineno, column=e.colno, detail=e.msg) from None
     except RecursionError:
-        raise fail(file, where, f"nested deeper than {max_depth} levels") from None
+        raise SessionError.coded(file, where, "too_deep", levels=max_depth) from None
     check_depth(doc, file, max_depth)
     return doc
 
@@ -149,17 +149,16 @@ def read_bounded(path: str | os.PathLike[str], max_bytes: int) -> bytes:
         with open(path, "rb") as f:
             size = os.fstat(f.fileno()).st_size
             if size > max_bytes:
-                raise fail(p, "", f"the file is {size / 2**20:.1f} MB, larger than the {max_bytes / 2**20:.0f} MB "
-                                  "this format allows")
+                raise SessionError.coded(p, "", "too_large", size_mb=size / 2**20, limit_mb=max_bytes / 2**20)
             raw = f.read(max_bytes + 1)
     except FileNotFoundError:
-        raise fail(p, "", "no such file") from None
+        raise SessionError.coded(p, "", "no_such_file") from None
     except IsADirectoryError:
-        raise fail(p, "", "is a folder, expected a file") from None
+        raise SessionError.coded(p, "", "is_folder") from None
     except OSError as e:
         raise fail(p, "", f"cannot read: {e.strerror or e}") from None
     if len(raw) > max_bytes:  # a pipe or special file that reported no size
-        raise fail(p, "", f"larger than the {max_bytes / 2**20:.0f} MB this format allows")
+        raise SessionError.coded(p, "", "too_large_stream", limit_mb=max_bytes / 2**20)
     return raw
 
 
@@ -168,11 +167,11 @@ def parse_json_bytes(raw: bytes, file: str, max_depth: int = MAX_DEPTH) -> Any:
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as e:
-        raise fail(file, "", f"not UTF-8 text (byte {e.start})") from None
+        raise SessionError.coded(file, "", "not_utf8", byte=e.start) from None
     if text.startswith("\ufeff"):
         text = text[1:]
     if not text.strip():
-        raise fail(file, "", "the file is empty")
+        raise SessionError.coded(file, "", "empty_file")
     return parse_json_text(text, file, "", max_depth)
 
 

@@ -7,11 +7,14 @@ both languages load the same way.
 
 from __future__ import annotations
 
+import logging
+
 from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
 
 from ..resources import TRANSLATIONS, resource_path
 
 LANGUAGES = ("en", "ru")
+log = logging.getLogger(__name__)
 
 
 def pick_language(requested: str | None, system: QLocale | None = None) -> str:
@@ -31,9 +34,14 @@ def install_translators(app: QCoreApplication, lang: str) -> list[QTranslator]:
         if not ours.load(str(qm)):
             raise FileNotFoundError(f"missing or unreadable translation {qm}")
     qt = QTranslator(app)
-    if qt.load(f"qtbase_{lang}", QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)):
+    qt_dir = QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)
+    if qt.load(f"qtbase_{lang}", qt_dir):
         app.installTranslator(qt)
         out.append(qt)
+    elif lang != "en":   # English is Qt's source language: nothing to load
+        # the bundle keeps qtbase_ru (installer/inclical.spec); without it Qt's dialogs speak English
+        log.warning("Qt's own translations qtbase_%s are not in %s: standard buttons and dialogs stay in English",
+                    lang, qt_dir)
     app.installTranslator(ours)
     out.append(ours)
     # one rule for numbers in the whole UI and the certificate, in both languages: a decimal

@@ -10,7 +10,7 @@ import sys
 
 from PySide6.QtCore import QCoreApplication, QTimer
 from PySide6.QtGui import QIcon, QPixmap
-from PySide6.QtWidgets import QApplication
+from PySide6.QtWidgets import QApplication, QMessageBox
 
 from ..core.errors import InclicalError
 from ..resources import resource
@@ -77,6 +77,11 @@ def _report_first_window(app: QApplication, win: MainWindow, screenshot: str) ->
         age = process_age_s()
         if age is not None:
             print(f"inclical gui: first window after {age:.2f} s", file=sys.stderr)
+        # what a standard button of Qt's own dialogs reads: the smoke test checks that the
+        # bundle kept Qt's catalogues (qtbase_ru makes it "Отмена")
+        box = QMessageBox(QMessageBox.Icon.Question, "", "", QMessageBox.StandardButton.Cancel)
+        print(f"inclical gui: Qt's Cancel button reads {box.button(QMessageBox.StandardButton.Cancel).text()}",
+              file=sys.stderr)
         QTimer.singleShot(SCREENSHOT_SETTLE_MS, save)
 
     def save() -> None:

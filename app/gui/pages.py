@@ -33,6 +33,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..core import messages
 from ..core.errors import InclicalError
 from ..core.plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY, PlannedPosition
 from ..workflow.capture import CaptureRefused
@@ -279,14 +280,14 @@ class DetailsPage(Page):
         try:
             self.ctl.new_session(d, self.path.text().strip())
         except InclicalError as e:
-            self.show_error(str(e))
+            self.show_error(messages.error_text(e, self.ctl.lang))
 
     def resume(self, path: str) -> None:
         self.show_error("")
         try:
             self.ctl.open_session(path)
         except InclicalError as e:
-            self.show_error(self.tr("Cannot resume: {0}").format(str(e)))
+            self.show_error(self.tr("Cannot resume: {0}").format(messages.error_text(e, self.ctl.lang)))
 
     def _resume_dialog(self) -> None:
         fn, _ = QFileDialog.getOpenFileName(self, self.tr("Open a session"), os.path.dirname(self.path.text()),
@@ -725,7 +726,7 @@ class ExportPage(Page):
             created = getattr(solved.calibration, "created_utc", "") if solved.calibration is not None else ""
             folder = new_calibration_folder(self.outdir.text().strip(), str(solved.probe.get("serial", "")), created)
         except (CaptureRefused, InclicalError) as e:
-            self._failed(str(e))
+            self._failed(messages.error_text(e, self.ctl.lang))
             return
         self.status.setText(self.tr("Exporting…"))
         self.export_btn.setEnabled(False)

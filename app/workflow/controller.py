@@ -477,7 +477,8 @@ class WorkflowController(QObject):
             self.positions.suspects = {pid: [f"{messages.gate_name(err.gate, self.lang)}: {why}"]
                                        for pid in err.positions}
             self.sessionChanged.emit()
-        msg = (err.text(self.lang) if isinstance(err, SolveError) else str(err)) or type(err).__name__
+        msg = messages.error_text(err, self.lang) if isinstance(err, BaseException) else str(err)
+        msg = msg or type(err).__name__
         self.logMessage.emit(QCoreApplication.translate("Workflow", "Solve failed: {0}").format(msg))
         self.solveFailed.emit(msg)
 
@@ -527,8 +528,9 @@ class WorkflowController(QObject):
         if kind == SOLVE:
             self._solve_failed(err)
             return
-        self.logMessage.emit(QCoreApplication.translate("Workflow", "Export failed: {0}").format(str(err)))
-        self.exportFailed.emit(str(err))
+        msg = messages.error_text(err, self.lang) if isinstance(err, BaseException) else str(err)
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "Export failed: {0}").format(msg))
+        self.exportFailed.emit(msg)
 
     def _on_job_cancelled(self, kind: str) -> None:
         if kind == SOLVE:

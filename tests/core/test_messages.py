@@ -51,6 +51,21 @@ PARAMS = {
     "mag_magnitude": {"percent": 12.25, "limit_percent": 3.0, "count": 9, "ids": [f"M1-{k}" for k in range(9)]},
     "sensor_swapped": {"sensor": "magnetometer", "channels": ["mx", "my"], "pairs": ["mx → y", "my → x"]},
     "sensor_flipped": {"sensor": "magnetometer", "channels": ["mz"]},
+    "no_such_file": {},
+    "is_folder": {},
+    "empty_file": {},
+    "not_utf8": {"byte": 17},
+    "too_large": {"size_mb": 80.25, "limit_mb": 64.0},
+    "too_large_stream": {"limit_mb": 64.0},
+    "too_deep": {"levels": 32},
+    "json_constant": {"constant": "NaN"},
+    "not_json": {"line": 2, "column": 1, "detail": "Expecting ',' delimiter"},
+    "json_truncated": {"line": 2, "column": 1, "detail": "Expecting ',' delimiter"},
+    "saturated": {"channel": "ay", "id": "A0-4", "value": 32767.0, "limit": 32767},
+    "plane_incomplete": {"plane": 2, "have": 5, "missing": ["A2-1", "A2-4", "A2-6"]},
+    "stage2_incomplete": {"have": 10},
+    "site_dip_sign": {"dip": -70.0, "model_dip": 72.3, "model": "WMM", "lat": 56.86, "lon": 35.9,
+                      "date": "2026-12-12"},
     "solve_accepted": {"out": "out", "acc": "x", "mag": "y", "dalpha": 1.5},
     "solve_verification": {"ez": 0.01, "ea": 0.02},
     "solve_model": {"form": "own-sign", "degree": 3},
@@ -61,23 +76,31 @@ PARAMS = {
     "as_found_against": {"earlier": "IC-000001"},
     "drift_flags": {"n": 2},
     "registration_pending": {"folder": "out"},
+    "review_unchanged": {"label": "IC-000001", "by": "Petrov", "on": "2026-12-12T09:00:00Z"},
+    "review_rerendered": {"label": "IC-000001", "file": "out/certificate.pdf"},
+    "review_rejected": {"folder": "out", "sha": "c9cb019d3b13", "by": "Petrov"},
+    "review_reissued": {"label": "IC-000002", "old": "IC-000001", "reason": "typo in the serial"},
     "text": {"text": "an old file's warning"},
 }
 #: Latin text a Russian message may hold besides its parameters: units, symbols, names
-LATIN_OK = {"g", "calibration", "json", "null", "inclical", "registry", "sync", "registration", "pending", "WMM"}
+LATIN_OK = {"g", "UTF", "JSON", "NaN", "calibration", "json", "null", "inclical", "registry", "sync", "registration", "pending", "WMM"}
 
 
 def _latin_words(text: str, given: str) -> set[str]:
     return {w for w in re.findall(r"[A-Za-z]{2,}", text) if w not in given and w not in LATIN_OK}
 
 
+#: codes whose Russian text leaves out a parameter that is English itself (json's own reason)
+ENGLISH_PARAMS = {"not_json": {"detail"}, "json_truncated": {"detail"}}
+
+
 def test_every_code_has_both_languages_with_the_same_parameters():
     assert set(PARAMS) == set(messages.TEMPLATES), "each code needs a sample here"
     for code, templates in messages.TEMPLATES.items():
         assert set(templates) == set(messages.LANGS), code
-        per_lang = [{f for _, f, _, _ in string.Formatter().parse(t) if f} for t in templates.values()]
-        assert all(p == per_lang[0] for p in per_lang), code
-        assert per_lang[0] <= set(PARAMS[code]), (code, per_lang[0] - set(PARAMS[code]))
+        en, ru = ({f for _, f, _, _ in string.Formatter().parse(templates[lang]) if f} for lang in ("en", "ru"))
+        assert en - ENGLISH_PARAMS.get(code, set()) == ru, code
+        assert en <= set(PARAMS[code]), (code, en - set(PARAMS[code]))
 
 
 def test_every_code_formats_in_russian_without_english_words():

@@ -147,3 +147,21 @@ def test_registry_list_and_show_print_words_where_there_is_no_certificate_yet(re
     ez = max(abs(v["error"]["zenith_deg"]) for v in doc["verification"])
     assert f" pending    none        ver. max |err| zenith {ez:.3f}°, azimuth " in shown
     assert "—" not in "".join(listed) + shown
+
+
+def test_the_review_lines_are_in_the_chosen_language(registry_url: str, solved_folders, tmp_path: Path,
+                                                     capsys) -> None:
+    from aged import copy_folder
+
+    a, b = copy_folder(solved_folders[0], tmp_path / "a"), copy_folder(solved_folders[1], tmp_path / "b")
+    assert main(["registry", "sync", str(a), str(b), "--registry", registry_url]) == 0
+    capsys.readouterr()
+    assert _review(a, registry_url, "--reject", "--by", "Petrov", "--comment", "лимб сбит", "--lang", "ru") == 0
+    assert capsys.readouterr().out.strip().endswith("… отклонена (Petrov)")
+    assert _review(b, registry_url, "--approve", "--by", "Petrov", "--lang", "ru") == 0
+    assert _review(b, registry_url, "--approve", "--by", "Petrov", "--lang", "ru") == 0
+    out = capsys.readouterr()
+    assert out.out.split() == ["IC-000001", "IC-000001"]
+    assert out.err.startswith("inclical review: IC-000001 (уже утверждён: Petrov, ") and "ничего не изменено" in out.err
+    assert _review(b, registry_url, "--reissue", "--by", "Petrov", "--reason", "опечатка", "--lang", "ru") == 0
+    assert capsys.readouterr().err.strip() == "inclical review: IC-000002 (заменяет IC-000001: опечатка)"

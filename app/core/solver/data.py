@@ -71,9 +71,8 @@ def prepare(session: Session, file: str = "<session>") -> SolveData:
         sat = np.abs(s) >= ADC_LIMIT
         if sat.any():
             j, c = np.argwhere(sat)[0]
-            raise SessionError(file, f"positions[{i}].samples[{j}]",
-                               f"channel {SENSOR_COLUMNS[c]} of {p.id} is saturated ({s[j, c]:.0f} counts, "
-                               f"limit ±{ADC_LIMIT}): the probe or its range is not usable there")
+            raise SessionError.coded(file, f"positions[{i}].samples[{j}]", "saturated", channel=SENSOR_COLUMNS[c],
+                                     id=p.id, value=float(s[j, c]), limit=ADC_LIMIT)
         rows.append((i, p, s))
     cal = [(i, p, s) for i, p, s in rows if p.stage in (STAGE_ACCEL, STAGE_MAG)]
     ver = [(i, p, s) for i, p, s in rows if p.stage == STAGE_VERIFY]
@@ -82,12 +81,11 @@ def prepare(session: Session, file: str = "<session>") -> SolveData:
         have = sorted(p.step for _, p, _ in cal if p.stage == STAGE_ACCEL and p.plane == plane and p.step is not None)
         if len(have) < 6:
             missing = [f"A{plane}-{j}" for j in range(8) if j not in have]
-            raise SessionError(file, "positions",
-                               f"stage-1 plane {plane} has {len(have)} of 8 positions (missing {', '.join(missing)}); "
-                               "at least 6 are needed")
+            raise SessionError.coded(file, "positions", "plane_incomplete", plane=plane, have=len(have),
+                                     missing=list(missing))
     n_mag = sum(1 for _, p, _ in cal if p.stage == STAGE_MAG)
     if n_mag < 12:
-        raise SessionError(file, "positions", f"stage 2 has {n_mag} of 24 magnetometer positions; at least 12 are needed")
+        raise SessionError.coded(file, "positions", "stage2_incomplete", have=n_mag)
 
     def temp_of(p: Position) -> float:
         if ti is None:
