@@ -156,6 +156,21 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "not valid JSON at line {line} column {column}: {detail} (truncated file?)",
         "ru": "не JSON: ошибка в строке {line}, столбце {column} (файл обрезан?)",
     },
+    # -- a field of one of our files (core/results.py Reader)
+    "missing": {"en": "missing", "ru": "отсутствует"},
+    "expected_object": {"en": "expected a JSON object", "ru": "ожидался объект JSON"},
+    "expected_list": {"en": "expected a list", "ru": "ожидался список"},
+    "expected_number": {"en": "expected a number, got {got}", "ru": "ожидалось число, а записано {got}"},
+    "expected_integer": {"en": "expected an integer, got {got}", "ru": "ожидалось целое число, а записано {got}"},
+    "expected_string": {"en": "expected a string, got {got}", "ru": "ожидалась строка, а записано {got}"},
+    "expected_flag": {"en": "expected true or false, got {got}", "ru": "ожидалось true или false, а записано {got}"},
+    "expected_strings": {"en": "expected a list of strings", "ru": "ожидался список строк"},
+    "expected_numbers": {"en": "expected a list of {n} numbers", "ru": "ожидался список из {n} чисел"},
+    "expected_number_list": {"en": "expected a list of numbers", "ru": "ожидался список чисел"},
+    "cert_needs": {
+        "en": "{problem} — the certificate cannot be issued without it",
+        "ru": "{problem} — без этого сертификат выпустить нельзя",
+    },
     # -- what makes a session unusable for the solver (SessionError with a code)
     "saturated": {
         "en": "channel {channel} of {id} is saturated ({value:.0f} counts, limit ±{limit}): the probe or its range "
@@ -278,6 +293,18 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "{label} (replaces {old}: {reason})",
         "ru": "{label} (заменяет {old}: {reason})",
     },
+    "replay_short": {
+        "en": "the recording ends at t={t:.1f} s (line {line}) with {have} of {total} calibration positions captured; "
+              "next missing: {next}",
+        "ru": "запись кончается на t={t:.1f} с (строка {line}): записано {have} из {total} калибровочных положений; "
+              "следующее недостающее: {next}",
+    },
+    "replay_done": {
+        "en": "replayed {file}: {n} positions captured, session {session}, calibration {calibration} ({verdict})",
+        "ru": "воспроизведено {file}: записано положений: {n}, сеанс {session}, калибровка {calibration} ({verdict})",
+    },
+    "accepted": {"en": "accepted", "ru": "принята"},
+    "gates_failed": {"en": "gates failed", "ru": "критерии качества не выполнены"},
     # an old file's warning, kept as its text (it has no code): shown as written
     "text": {"en": "{text}", "ru": "{text}"},
 }

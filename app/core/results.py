@@ -25,7 +25,7 @@ class Reader:
 
     def __init__(self, d: Any, path: str, file: str = "<calibration>") -> None:
         if not isinstance(d, dict):
-            raise SessionError(file, path or "$", "expected a JSON object")
+            raise SessionError.coded(file, path or "$", "expected_object")
         self.d: dict[str, Any] = d
         self.path = path
         self.file = file
@@ -38,9 +38,13 @@ class Reader:
     def fail(self, key: str | int, problem: str) -> SessionError:
         return SessionError(self.file, self.where(key), problem)
 
+    def coded(self, key: str | int, code: str, **params: Any) -> SessionError:
+        """fail() with the problem as a code (core/messages.py), worded in each view's language."""
+        return SessionError.coded(self.file, self.where(key), code, **params)
+
     def raw(self, key: str) -> Any:
         if key not in self.d:
-            raise self.fail(key, "missing")
+            raise self.coded(key, "missing")
         return self.d[key]
 
     def sub(self, key: str) -> Reader:
@@ -49,13 +53,13 @@ class Reader:
     def items(self, key: str) -> list[Reader]:
         v = self.raw(key)
         if not isinstance(v, list):
-            raise self.fail(key, "expected a list")
+            raise self.coded(key, "expected_list")
         return [Reader(x, f"{self.where(key)}[{i}]", self.file) for i, x in enumerate(v)]
 
     def number(self, key: str) -> float:
         v = self.raw(key)
         if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise self.fail(key, f"expected a number, got {v!r}")
+            raise self.coded(key, "expected_number", got=repr(v))
         return float(v)
 
     def opt_number(self, key: str) -> float | None:
@@ -64,25 +68,25 @@ class Reader:
     def integer(self, key: str) -> int:
         v = self.raw(key)
         if isinstance(v, bool) or not isinstance(v, int):
-            raise self.fail(key, f"expected an integer, got {v!r}")
+            raise self.coded(key, "expected_integer", got=repr(v))
         return v
 
     def text(self, key: str) -> str:
         v = self.raw(key)
         if not isinstance(v, str):
-            raise self.fail(key, f"expected a string, got {v!r}")
+            raise self.coded(key, "expected_string", got=repr(v))
         return v
 
     def flag(self, key: str) -> bool:
         v = self.raw(key)
         if not isinstance(v, bool):
-            raise self.fail(key, f"expected true or false, got {v!r}")
+            raise self.coded(key, "expected_flag", got=repr(v))
         return v
 
     def texts(self, key: str) -> tuple[str, ...]:
         v = self.raw(key)
         if not (isinstance(v, list) and all(isinstance(x, str) for x in v)):
-            raise self.fail(key, "expected a list of strings")
+            raise self.coded(key, "expected_strings")
         return tuple(v)
 
     def numbers(self, key: str, n: int | None = None, optional: bool = False) -> tuple[float, ...]:
@@ -91,7 +95,7 @@ class Reader:
         ok = isinstance(v, list) and (n is None or len(v) == n) and all(
             (optional and x is None) or (isinstance(x, (int, float)) and not isinstance(x, bool)) for x in v)
         if not ok:
-            raise self.fail(key, f"expected a list of {n if n is not None else ''} numbers".replace("  ", " "))
+            raise self.coded(key, "expected_numbers", n=n) if n is not None else self.coded(key, "expected_number_list")
         return tuple(math.nan if x is None else float(x) for x in v)
 
 

@@ -11,7 +11,7 @@ import logging
 
 from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
 
-from ..resources import TRANSLATIONS, resource_path
+from ..workflow.text import install_catalogue
 
 LANGUAGES = ("en", "ru")
 log = logging.getLogger(__name__)
@@ -29,10 +29,6 @@ def pick_language(requested: str | None, system: QLocale | None = None) -> str:
 def install_translators(app: QCoreApplication, lang: str) -> list[QTranslator]:
     """Load and install the catalogues for `lang`; returns them (keep them alive)."""
     out: list[QTranslator] = []
-    ours = QTranslator(app)
-    with resource_path(*TRANSLATIONS, f"inclical_{lang}.qm") as qm:
-        if not ours.load(str(qm)):
-            raise FileNotFoundError(f"missing or unreadable translation {qm}")
     qt = QTranslator(app)
     qt_dir = QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)
     if qt.load(f"qtbase_{lang}", qt_dir):
@@ -42,8 +38,7 @@ def install_translators(app: QCoreApplication, lang: str) -> list[QTranslator]:
         # the bundle keeps qtbase_ru (installer/inclical.spec); without it Qt's dialogs speak English
         log.warning("Qt's own translations qtbase_%s are not in %s: standard buttons and dialogs stay in English",
                     lang, qt_dir)
-    app.installTranslator(ours)
-    out.append(ours)
+    out.append(install_catalogue(app, lang))   # installed last: asked first
     # one rule for numbers in the whole UI and the certificate, in both languages: a decimal
     # point and no digit grouping, so what is read off a screen types into a file unchanged
     # (README, "Numbers"); words, dates and Qt's own dialogs still follow `lang`

@@ -31,6 +31,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..core import messages
 from ..core.calibration import Calibration
 from ..core.errors import InclicalError
 from ..registry import Registry
@@ -127,7 +128,7 @@ class ReviewPage(QWidget):
             cal = self.folder.calibration()
             self._show_document(cal, None)
         except InclicalError as e:
-            return self._refuse(str(e))
+            return self._refuse(messages.error_text(e, self.lang))
         self._show_positions(cal)
         if self.registry is None:
             return self._refuse(self.tr("No registry: the calibration can be read but not reviewed."))
@@ -137,7 +138,7 @@ class ReviewPage(QWidget):
             self.record = locate(self.registry, self.folder)
         except InclicalError as e:
             log.info("review page: %s", e)
-            return self._refuse(str(e))
+            return self._refuse(messages.error_text(e, self.lang))
         self._show_record()
         return True
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from app.core import messages
 from app.core.calibration import Calibration
 from app.core.errors import SessionError
 from app.core.lab import LabSettings
@@ -29,8 +30,15 @@ class CertificateDataError(SessionError):
 
     A SessionError (exit status 2: bad input, one line naming the file and field)."""
 
-    def __init__(self, file: str, path: str, problem: str) -> None:
-        super().__init__(file, path, f"{problem} — the certificate cannot be issued without it")
+    def __init__(self, file: str, path: str, problem: str, code: str = "", params: dict | None = None) -> None:
+        super().__init__(file, path, messages.text("cert_needs", {"problem": problem}, "en"))
+        self.inner = (code, dict(params or {}), problem)   # why, as the reader said it (a code where it has one)
+        self.code = "cert_needs"
+
+    def text(self, lang: str = "en") -> str:
+        code, params, problem = self.inner
+        why = messages.text(code, params, lang) if code else problem
+        return self._where() + messages.text("cert_needs", {"problem": why}, lang)
 
 
 @dataclass(frozen=True)
@@ -221,4 +229,4 @@ def read_facts(cal: Calibration, lab: LabSettings, file: str = "<calibration>") 
     except CertificateDataError:
         raise
     except SessionError as e:
-        raise CertificateDataError(e.file, e.path, e.problem) from None
+        raise CertificateDataError(e.file, e.path, e.problem, e.code, e.params) from None

@@ -20,6 +20,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from ..core import messages
 from ..core.errors import SessionError
 from ..core.fileio import OutputError, describe_os_error, refuse_existing
 from ..export import export
@@ -27,6 +28,7 @@ from ..probe.frames import Frame, LinkState
 from ..probe.recording import RecordedEvent, Recording, read_recording, replay_items
 from .capture import CALIBRATION_STAGES
 from .controller import CaptureRefused, SessionDetails, Step, WorkflowController
+from .text import install_catalogue
 
 # frames fed to the controller at a time in auto mode (a quarter second at 20 frames/s)
 BATCH = 5
@@ -91,8 +93,9 @@ def replay_to_session(rec: Recording, session_path: Path, controller: WorkflowCo
     missing = c.missing(CALIBRATION_STAGES)
     if missing:
         total = len([p for p in c.plan if p.stage in CALIBRATION_STAGES])
-        where = (f"{rec.path}: the recording ends at t={last_t:.1f} s (line {rec.lines_read}) with "
-                 f"{total - len(missing)} of {total} calibration positions captured; next missing: {missing[0]}")
+        where = f"{rec.path}: " + messages.text("replay_short", {
+            "t": last_t, "line": rec.lines_read, "have": total - len(missing), "total": total, "next": missing[0]},
+            c.lang)
         return c, where
     return c, None
 
@@ -135,7 +138,9 @@ def cmd_replay(args: argparse.Namespace) -> int:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise OutputError(out, f"cannot create the output folder: {describe_os_error(e)}") from None
-    c = WorkflowController(lang=getattr(args, "lang", "en") or "en")
+    lang = getattr(args, "lang", "en") or "en"
+    catalogue = install_catalogue(_app, lang)   # the workflow's sentences in the chosen language
+    c = WorkflowController(lang=lang)
     try:
         c, where = replay_to_session(rec, out / "session.json", c)
         if where:
@@ -146,8 +151,11 @@ def cmd_replay(args: argparse.Namespace) -> int:
         code = c.export_blocking(out) if c.solved is not None else export(solved, out, c.lang)
     finally:
         c.shutdown()
+        _app.removeTranslator(catalogue)   # in-process callers (tests) keep their own language
     n = len(c.session.positions) if c.session else 0
-    print(f"replayed {rec.path}: {n} positions captured, session {out / 'session.json'}, "
-          f"calibration {out / 'calibration.json'} ({'accepted' if code == 0 else 'gates failed'})")
+    print(messages.text("replay_done", {"file": rec.path, "n": n, "session": out / "session.json",
+                                        "calibration": out / "calibration.json",
+                                        "verdict": messages.text("accepted" if code == 0 else "gates_failed", {}, lang)},
+                        lang))
     return code
 

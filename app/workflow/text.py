@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 import sys
+from typing import Any
 
 log = logging.getLogger(__name__)
 
@@ -19,3 +20,19 @@ def translate(context: str, text: str) -> str:
     if qtcore is None:
         return text
     return str(qtcore.QCoreApplication.translate(context, text))
+
+
+def install_catalogue(app: Any, lang: str) -> Any:
+    """Load our catalogue for `lang` (resources/translations) into the Qt application `app`
+    and return the QTranslator (keep it alive). The GUI adds Qt's own catalogue on top
+    (app/gui/i18n.py); the headless replay needs only ours."""
+    from PySide6.QtCore import QTranslator
+
+    from ..resources import TRANSLATIONS, resource_path
+
+    ours = QTranslator(app)
+    with resource_path(*TRANSLATIONS, f"inclical_{lang}.qm") as qm:
+        if not ours.load(str(qm)):
+            raise FileNotFoundError(f"missing or unreadable translation {qm}")
+    app.installTranslator(ours)
+    return ours

@@ -84,3 +84,22 @@ def test_an_unusable_session_is_one_russian_line(case, tmp_path):
     # the same error in English, as before
     r = run("solve", path, "-o", tmp_path / "out")
     assert r.returncode == 2 and not re.search("[а-яА-Я]", r.stderr), r.stderr
+
+
+def test_a_field_the_certificate_needs_is_named_in_russian(tmp_path):
+    """The certificate refuses a calibration without a field it states; the reason reads in Russian."""
+    import json
+
+    from app.core.calibration import Calibration
+    from app.report.certificate import write_certificate
+    from app.report.facts import CertificateDataError
+
+    session, path = _session(tmp_path, "ok")
+    write_session(session, path)
+    assert run("solve", path, "-o", tmp_path / "out").returncode == 0
+    doc = json.loads((tmp_path / "out" / "calibration.json").read_text(encoding="utf-8"))
+    del doc["probe"]["serial"]
+    with pytest.raises(CertificateDataError) as e:
+        write_certificate(Calibration.from_json(doc, "calibration.json"), tmp_path / "c.pdf", "ru")
+    assert str(e.value).endswith(": probe.serial: missing — the certificate cannot be issued without it")
+    assert e.value.text("ru").endswith(": probe.serial: отсутствует — без этого сертификат выпустить нельзя")

@@ -61,6 +61,17 @@ PARAMS = {
     "json_constant": {"constant": "NaN"},
     "not_json": {"line": 2, "column": 1, "detail": "Expecting ',' delimiter"},
     "json_truncated": {"line": 2, "column": 1, "detail": "Expecting ',' delimiter"},
+    "missing": {},
+    "expected_object": {},
+    "expected_list": {},
+    "expected_number": {"got": "'12.5'"},
+    "expected_integer": {"got": "1.5"},
+    "expected_string": {"got": "None"},
+    "expected_flag": {"got": "'yes'"},
+    "expected_strings": {},
+    "expected_numbers": {"n": 3},
+    "expected_number_list": {},
+    "cert_needs": {"problem": "…"},
     "saturated": {"channel": "ay", "id": "A0-4", "value": 32767.0, "limit": 32767},
     "plane_incomplete": {"plane": 2, "have": 5, "missing": ["A2-1", "A2-4", "A2-6"]},
     "stage2_incomplete": {"have": 10},
@@ -80,10 +91,15 @@ PARAMS = {
     "review_rerendered": {"label": "IC-000001", "file": "out/certificate.pdf"},
     "review_rejected": {"folder": "out", "sha": "c9cb019d3b13", "by": "Petrov"},
     "review_reissued": {"label": "IC-000002", "old": "IC-000001", "reason": "typo in the serial"},
+    "replay_short": {"t": 312.25, "line": 6120, "have": 40, "total": 48, "next": "M-17"},
+    "replay_done": {"file": "r.rec", "n": 60, "session": "out/session.json", "calibration": "out/calibration.json",
+                    "verdict": "…"},
+    "accepted": {},
+    "gates_failed": {},
     "text": {"text": "an old file's warning"},
 }
 #: Latin text a Russian message may hold besides its parameters: units, symbols, names
-LATIN_OK = {"g", "UTF", "JSON", "NaN", "calibration", "json", "null", "inclical", "registry", "sync", "registration", "pending", "WMM"}
+LATIN_OK = {"g", "UTF", "JSON", "NaN", "true", "false", "calibration", "json", "null", "inclical", "registry", "sync", "registration", "pending", "WMM"}
 
 
 def _latin_words(text: str, given: str) -> set[str]:

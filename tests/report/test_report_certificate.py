@@ -15,16 +15,17 @@ from pdf_tools import gray_pixels, page_count, pdf_layout_text, pdf_text, render
 from app import __version__
 from app.core.calibration import Calibration
 from app.core.errors import InclicalError
-from app.core.results import Noise
+from app.core.results import Noise, Notice
 from app.report.certificate import write_certificate
 from app.report.strings import EN, RU
 
-WARNING = "Position A1-3: residual 9.8 times the median of its plane; probably misplaced."
+NOTICE = Notice.of("temperature_range", range_c=6.2, limit_c=5.0)
+WARNING = NOTICE.text("en")
 
 
 def _warned() -> Calibration:
     """The demo calibration with one warning, so the warnings section has something to print."""
-    return dataclasses.replace(solved(), warnings=(WARNING,))
+    return dataclasses.replace(solved(), notices=(NOTICE,))
 
 
 @pytest.fixture(scope="module")
@@ -103,6 +104,7 @@ def test_verification_table_and_max_errors(pdfs: dict[str, Path], cal: Calibrati
 def test_warnings_sha_and_signature(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["en"])
     assert WARNING in text
+    assert NOTICE.text("ru") in pdf_text(pdfs["ru"])   # worded from its code in each language
     assert cal.session_sha256 in text
     assert "Calibrated by" in text and "Authorised by" in text
     n = page_count(pdfs["en"])

@@ -122,3 +122,17 @@ def test_replay_is_as_good_as_solve_on_the_equivalent_session(full_recording, tm
     # the paper's best figures (zenith 0.053°, azimuth 0.57°), whichever is looser.
     assert cal_replay.accepted and cal_solve.accepted
     assert ez_r <= max(2 * ez_s, 0.05) and ea_r <= max(2 * ea_s, 0.3), (ez_r, ea_r, ez_s, ea_s)
+
+
+def test_a_russian_replay_says_where_it_ended_in_russian(full_recording, tmp_path, capsys, qapp):
+    from PySide6.QtCore import QCoreApplication
+
+    lines = full_recording.read_text().splitlines()
+    short = tmp_path / "short.inclrec"
+    short.write_text("\n".join(lines[: len(lines) // 2]) + "\n")
+    code = cli.main(["replay", str(short), "--headless", "-o", str(tmp_path / "out"), "--lang", "ru"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 3 and len(err) == 1, err
+    assert err[0].startswith(f"inclical replay: {short}: запись кончается на t=") and "следующее недостающее: " in err[0]
+    # the catalogue was for that command only: this process still speaks English
+    assert QCoreApplication.translate("Workflow", "Solve first.") == "Solve first."
