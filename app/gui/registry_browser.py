@@ -179,20 +179,33 @@ class RegistryBrowser(QWidget):
         self.plot.setXRange(0.7, len(x) + 0.3)
         self._drift_table(h)
 
+    def _quantity(self, name: str) -> str:
+        """`accelerometer.bias.x` in the operator's words: "accelerometers, bias x"."""
+        parts = name.split(".")
+        words = {"accelerometer": self.tr("accelerometers"), "magnetometer": self.tr("magnetometers"),
+                 "verification": self.tr("verification error"), "bias": self.tr("bias"), "scale": self.tr("scale"),
+                 "nonorthogonality": self.tr("non-orthogonality"), "zenith_deg": self.tr("zenith, °"),
+                 "azimuth_deg": self.tr("azimuth, °")}
+        if not parts or parts[0] not in words:
+            return name
+        return words[parts[0]] + ", " + " ".join(words.get(p, p) for p in parts[1:])
+
     def _drift_table(self, h: browse.ProbeHistory) -> None:
         """Rows: each coefficient and the verification errors; per calibration its value and,
         from the second on, the change (red where beyond the limit)."""
         names = list(h.rows[0]["coefficients"]) + ["verification.zenith_deg", "verification.azimuth_deg"]
         t = self.table_drift
         head = [self.tr("quantity")]
+        words = {"pending": self.tr("pending"), "approved": self.tr("approved"), "rejected": self.tr("rejected"),
+                 "superseded": self.tr("superseded")}
         for k, r in enumerate(h.records, start=1):
-            head.append(f"{k}: {r.certificate.label if r.certificate else r.status}")
+            head.append(f"{k}: {r.certificate.label if r.certificate else words.get(r.status, r.status)}")
         t.setColumnCount(len(head))
         t.setHorizontalHeaderLabels(head)
         t.setRowCount(len(names))
         t.verticalHeader().hide()
         for i, name in enumerate(names):
-            t.setItem(i, 0, QTableWidgetItem(name))
+            t.setItem(i, 0, QTableWidgetItem(self._quantity(name)))
             for k, row in enumerate(h.rows):
                 if name.startswith("verification."):
                     v = row["verification"].get(name.split(".", 1)[1])

@@ -747,6 +747,38 @@ Calibration workstation for inclinometer probes (hybrid method).</translation>
         <translation>limit</translation>
     </message>
     <message>
+        <source>accelerometers</source>
+        <translation>accelerometers</translation>
+    </message>
+    <message>
+        <source>magnetometers</source>
+        <translation>magnetometers</translation>
+    </message>
+    <message>
+        <source>verification error</source>
+        <translation>verification error</translation>
+    </message>
+    <message>
+        <source>bias</source>
+        <translation>bias</translation>
+    </message>
+    <message>
+        <source>scale</source>
+        <translation>scale</translation>
+    </message>
+    <message>
+        <source>non-orthogonality</source>
+        <translation>non-orthogonality</translation>
+    </message>
+    <message>
+        <source>zenith, °</source>
+        <translation>zenith, °</translation>
+    </message>
+    <message>
+        <source>azimuth, °</source>
+        <translation>azimuth, °</translation>
+    </message>
+    <message>
         <source>quantity</source>
         <translation>quantity</translation>
     </message>

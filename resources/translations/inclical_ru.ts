@@ -747,6 +747,38 @@ Calibration workstation for inclinometer probes (hybrid method).</source>
         <translation>предел</translation>
     </message>
     <message>
+        <source>accelerometers</source>
+        <translation>акселерометры</translation>
+    </message>
+    <message>
+        <source>magnetometers</source>
+        <translation>магнитометры</translation>
+    </message>
+    <message>
+        <source>verification error</source>
+        <translation>погрешность поверки</translation>
+    </message>
+    <message>
+        <source>bias</source>
+        <translation>смещение</translation>
+    </message>
+    <message>
+        <source>scale</source>
+        <translation>масштаб</translation>
+    </message>
+    <message>
+        <source>non-orthogonality</source>
+        <translation>неортогональность</translation>
+    </message>
+    <message>
+        <source>zenith, °</source>
+        <translation>зенит, °</translation>
+    </message>
+    <message>
+        <source>azimuth, °</source>
+        <translation>азимут, °</translation>
+    </message>
+    <message>
         <source>quantity</source>
         <translation>величина</translation>
     </message>

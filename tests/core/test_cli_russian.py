@@ -20,6 +20,7 @@ def english(line: str, *known: object) -> list[str]:
     """Latin words of `line` that are not a path or value given to it, nor in ALLOWED."""
     for k in sorted(map(str, known), key=len, reverse=True):
         line = line.replace(k, " ")
+    line = re.sub(r"\b[0-9a-f]{12}…", " ", line)   # a calibration's SHA-256, shortened
     return [w for w in re.findall(r"[A-Za-z]{3,}", line) if w not in ALLOWED]
 
 

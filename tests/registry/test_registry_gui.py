@@ -113,7 +113,7 @@ def test_browser_lists_filters_and_plots_the_drift_of_a_probe_calibrated_three_t
     assert len(curves) == 8 and all(len(c.getData()[0]) == 3 for c in curves)
     bias = h.ratios("accelerometer.bias")
     assert bias[0] == 0.0 and bias[1] < 1.0 < bias[2]  # inside the limit, then beyond it
-    row = [b.table_drift.item(i, 0).text() for i in range(b.table_drift.rowCount())].index("accelerometer.bias.x")
+    row = [b.table_drift.item(i, 0).text() for i in range(b.table_drift.rowCount())].index("accelerometers, bias x")
     assert b.table_drift.item(row, 3).foreground().color().name() == "#b00000"
     assert b.table_drift.item(row, 2).foreground().color().name() != "#b00000"
     b.status.setCurrentIndex([s for s, _ in b.statuses].index("pending"))
@@ -143,3 +143,29 @@ def test_the_desk_says_so_when_the_registry_is_out_of_reach(qtbot, tmp_path: Pat
     win.browser.search()
     assert win.browser.message.text() == "No registry is open."
     win.close()
+
+
+def test_the_browser_names_quantities_and_statuses_in_russian(qtbot, solved_folders, tmp_path: Path,
+                                                              registry_url: str) -> None:
+    from PySide6.QtCore import QLocale
+
+    from app.gui.desk_window import DeskWindow
+    from app.gui.i18n import install_translators
+
+    _synced(solved_folders[:1], tmp_path, registry_url)
+    translators = install_translators(_APP, "ru")
+    try:
+        win = DeskWindow(registry_url, "ru")
+        qtbot.addWidget(win)
+        b = win.browser
+        b.search()
+        assert b.table.item(0, 2).text() == "ожидает"
+        names = [b.table_drift.item(i, 0).text() for i in range(b.table_drift.rowCount())]
+        assert "акселерометры, смещение x" in names and "погрешность поверки, зенит, °" in names
+        assert b.table_drift.horizontalHeaderItem(1).text() == "1: ожидает"
+        assert not [n for n in names if "." in n.split(",")[0]], names   # no JSON keys left
+        win.close()
+    finally:
+        for t in translators:
+            _APP.removeTranslator(t)
+        QLocale.setDefault(QLocale(QLocale.Language.English))
