@@ -93,7 +93,9 @@ def solve_file(path: str | os.PathLike, solve_fn: SolveFn | None = None, progres
     try:
         cal = fn(session, progress, cancel)
     except SolveError as e:
-        log.warning("%s: not accepted: %s: %s", file, e.gate, e.message)
+        # not the program's warning but the data's verdict: each view tells the operator in
+        # the operator's language (the log dock shows warnings, and logs are English)
+        log.info("%s: not accepted: %s: %s", file, e.gate, e.message)
         return Solved(None, e, file, sha, dict(session.probe))
     cal.session_sha256 = sha  # created_utc is the session's data time already (core solve)
     return Solved(cal, None, file, sha, dict(session.probe))

@@ -151,6 +151,7 @@ def test_the_results_page_words_gate_failures_and_warnings_in_russian(qapp, qtbo
         assert any(r.startswith("неверно установленное положение: A0-3 не ложится в плоскость 0") for r in reasons)
         for text in [summary, *reasons]:
             assert not re.search(r"\b(the|of|is|at|beyond|redo|error|position)\b", text), text
+            assert not re.search(r"\d,\d", text), text   # a decimal point, as everywhere
         ctl.shutdown()
     finally:
         for t in translators:

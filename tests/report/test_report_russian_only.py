@@ -92,6 +92,8 @@ def test_the_russian_certificate_has_no_english_word(which, request, tmp_path):
     doc = request.getfixturevalue(which)
     text = _certificate(doc, "ru", tmp_path)
     assert english_words(text, doc) == []
+    # the one rule for numbers: a decimal point in Russian too, never a decimal comma
+    assert re.search(r"\d\.\d", text) and not re.search(r"\d,\d", text)
     if which == "warned":
         assert "наклонение места 66.0° отличается на" in text and "45000 нТл" in text
         assert "температура платы за сеанс изменилась на" in text
