@@ -62,7 +62,7 @@ class Finding:
     sensor: str                 # "accelerometer" | "magnetometer"
     kind: str                   # dead | stuck | clipped | magnitude | swapped | flipped
     code: str                   # core/messages.py: the message in each language
-    params: dict = field(default_factory=dict, hash=False)
+    params: dict[str, Any] = field(default_factory=dict, hash=False)
     channels: tuple[str, ...] = ()
     positions: tuple[str, ...] = ()
     fatal: bool = True          # a gate failure; False: a warning
