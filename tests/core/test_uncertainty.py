@@ -332,3 +332,27 @@ def test_two_step_solution_has_no_limb_term_in_zenith_or_toolface(monkeypatch):
     assert not cal.method.coupled_refinement
     limb = next(c for c in cal.uncertainty.components if c["key"] == "limb_reading_deg")["contribution_deg"]
     assert limb["zenith"] < 1e-6 and limb["toolface"] < 1e-6 and limb["azimuth"] > 1e-3
+
+
+def test_a_fitted_field_drift_takes_up_the_change_of_the_field_and_the_verification_still_carries_it(monkeypatch):
+    """A drifting field whose drift the solve fits: a profile stating the field's change 100×
+    larger leaves U of the probe's azimuth as it is (the probe reads against the field of the
+    moment, and the fitted drift takes up the change in the session), while U of the
+    verification error — measured against the limb and the session's Δα — grows with it."""
+    from app.core.solver import uncertainty
+    session, _ = simulate_session(501, verification=True, family="drifting")
+    cal, (args, kw) = _solve_capturing_budget_inputs(session, monkeypatch)
+    assert cal.method.field_drift is not None and kw["fixed"]["fixed_drift"] is not None
+    base = default_profile()
+
+    def budget(profile):
+        return uncertainty.build(*args[:6], profile, *args[7:], **kw)
+
+    raw = session.means()[:, :6]
+    b0, b1 = budget(base), budget(base.scaled({"field_change_deg": 100.0}))
+    u0, u1 = (uncertainty.for_calibration(b, cal.accel, cal.mag, raw) for b in (b0, b1))
+    np.testing.assert_allclose(u1, u0, rtol=1e-3)
+    ver = np.array([p.samples[:, :6].mean(0) for p in session.positions if p.stage == "verification"])
+    e0, e1 = (uncertainty.verification_uncertainty(b, cal.accel, cal.mag, ver)[1][:, 1] for b in (b0, b1))
+    u_field = base.scaled({"field_change_deg": 100.0}).u("field_change_deg")
+    assert np.all(e1 >= 2 * u_field) and np.all(e0 < 0.2 * e1)

@@ -15,15 +15,19 @@ fit's conditions (a levelling error makes a plane's perpendicular projection non
 toolface mark error mixes an in-plane axis into it, a limb error shifts an azimuth), so
 their effect on the coefficients is E applied to how they move the residuals:
 Δx = E N z, N the residuals' sensitivity to the stand error z. The field's change over the
-session and the stability of the limb zero enter the azimuth directly; the temperature
-coefficient times the session's temperature range enters as a bias of each axis.
+session and the stability of the limb zero are Δα changing across the session: through the
+fit (a ramp of the azimuth conditions), and in the verification's reference azimuth — not in
+the probe's own azimuth, which is taken against the field of the moment (the held-out truth
+of tests/bench is too). The temperature coefficient times the session's temperature range
+enters as a bias of each axis.
 
 Stand terms the fit estimates are not counted twice. The solver fits the planes' levelling
 offsets and the marks' 90° error (accel.py), and the field's drift where it is significant
 (mag.py). Those are parameters of E here: the coefficients' covariance is marginal over them
 (their own fitted uncertainty, and its correlation with the coefficients, is in Type A), and a
 stand error whose effect on the residuals one of them can take up (plane 0's levelling, the
-sweep axis's tilt in planes 1–2, the 180° mark's own error) moves the coefficients by nothing
+sweep axis's tilt in planes 1–2, the 180° mark's own error, a steady change of Δα where the
+drift is fitted) moves the coefficients by nothing
 through E. What a stand error still does — the part the fit cannot see: the sweep tilt in the
 azimuth conditions, the error both marks share (the toolface zero) — is what its Type B term
 carries. So the profile's value of a fitted term is the prior the fit corrects, not an error
@@ -71,6 +75,8 @@ ENTERED = {
     "limb_residuals": "each azimuth residual independently, through the fit; and the verification reference azimuth",
     "verification_zenith": "the verification reference zenith only",
     "azimuth_direct": "the azimuth directly (sensitivity 1)",
+    "session_drift": "the azimuth conditions as a change of Δα across the session, through the fit (taken up "
+                     "where the fit estimates the field's drift); and the verification reference azimuth",
     "bias_per_axis": "a bias of each axis of both triads, of a reading averaged as long as a stand position",
     "temperature": "each axis's counts drift with the board temperature during the session (through the fit), "
                    "and a bias of each axis in use: coefficient × the session's temperature range",
@@ -173,6 +179,16 @@ def nuisance(d: SolveData, groups: list[str], x: np.ndarray, la: Layout, band: n
     out["toolface_mark_deg:common"] = mark1
     out["toolface_mark_deg:180"] = mark2
     out["limb_reading_deg"] = limb
+    # Δα changing across the session (the limb zero's stability, the field's declination):
+    # a ramp from −z at the first position to +z at the last, in time where the positions
+    # carry it (else in capture order, the positions' order)
+    t = d.time_h if d.time_h is not None else np.arange(d.n, dtype=float)
+    span = float(np.ptp(t)) if d.n > 1 else 0.0
+    tau = 2.0 * (t - 0.5 * (t.max() + t.min())) / span if span > 0 else np.zeros(d.n)
+    ramp = np.zeros((rows, 1))
+    ramp[az0:az0 + len(bi), 0] = -cd / DEG * tau[bi]
+    out["azimuth_zero_deg"] = ramp
+    out["field_change_deg"] = ramp
     return out
 
 
@@ -339,12 +355,16 @@ def build(x: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.nd
         s = e @ nmat
         cov_b[key] = profile.u(comp) ** 2 * (s @ s.T)
     cov = cov_a + sum(cov_b.values())
+    # the probe's azimuth is taken against the field of the moment, so a change of Δα is no
+    # error of it beyond what it did to the fit (cov_b); the verification's error is taken
+    # against the limb and the session's Δα, so there it adds in full (reference_u)
     u_zero, u_field = profile.u("azimuth_zero_deg"), profile.u("field_change_deg")
-    direct = u_zero**2 + u_field**2
+    direct = 0.0
     u_temp = profile.u("temperature_coefficient_per_c") * max(temperature_range_c, 0.0)
     noise = reading_noise(d, x[:na], x[na:na + nml])
     bias = (u_temp**2 + noise[0] ** 2, u_temp**2 + noise[1] ** 2)
-    ref = {"zenith_deg": profile.u("quadrant_deg"), "azimuth_deg": profile.u("limb_reading_deg")}
+    ref = {"zenith_deg": profile.u("quadrant_deg"),
+           "azimuth_deg": float(np.sqrt(profile.u("limb_reading_deg") ** 2 + u_zero**2 + u_field**2))}
     budget = Budget(parameter_names(la, lm), cov, direct, bias, ref, profile=profile.to_json(),
                     temperature_range_c=float(temperature_range_c))
 
@@ -383,14 +403,12 @@ def build(x: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.nd
                "level_horizontal_deg": ("plane0_perpendicular", cov_b["level_horizontal_deg"]),
                "level_sweep_deg": ("sweep_tilt", cov_b["level_sweep_deg"]),
                "toolface_mark_deg": ("toolface_marks", mark),
-               "azimuth_zero_deg": ("azimuth_direct", None),
-               "field_change_deg": ("azimuth_direct", None),
+               "azimuth_zero_deg": ("session_drift", cov_b["azimuth_zero_deg"]),
+               "field_change_deg": ("session_drift", cov_b["field_change_deg"]),
                "temperature_coefficient_per_c": ("temperature", None)}
     for key, (how, cov_k) in entered.items():
         c = profile.components[key]
-        if key in ("azimuth_zero_deg", "field_change_deg"):
-            contrib = share(None, c.standard**2)
-        elif key == "temperature_coefficient_per_c":
+        if key == "temperature_coefficient_per_c":
             cov_t = sum((v for kk, v in cov_b.items() if kk.startswith(key)), zero_c)
             contrib = share(cov_t, 0.0, (u_temp**2, u_temp**2))
         else:
