@@ -139,7 +139,13 @@ def run(families: list[str], n_probes: int, n_held: int, first_seed: int, worse_
                 session, _ = simulate_session(seed, bench=bench)
                 raw, gt, bt = held_out(bench, n_held, seed, t0=48 * 60.0 + 600.0)
                 cal = solve(session, SolveOptions(stand_profile=profile))
-                rows[name].append(errors_and_u(cal, raw, gt, bt))
+                e, u = errors_and_u(cal, raw, gt, bt)
+                rows[name].append((e, u))
+                with np.errstate(invalid="ignore"):
+                    cover = [float(np.mean((e[:, k] <= u[:, k])[np.isfinite(u[:, k])])) for k in range(3)]
+                if min(cover) < 0.8:   # a probe far outside: say which, so it can be looked at
+                    print(f"    probe {seed}: coverage " + ", ".join(f"{a} {c:.0%}" for a, c in zip(ANGLES, cover, strict=True))
+                          + ("" if cal.accepted else " (not accepted)"), flush=True)
             print(f"  {name}: {n_probes} probes done", flush=True)
     print(f"probes of seeds {first_seed}…{first_seed + n_probes - 1}")
     return print_table({k: summary(v) for k, v in rows.items()}, n_probes, n_held)
