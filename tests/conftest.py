@@ -17,10 +17,15 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "report"))
 # Never the user's real log folder, also not for the programs the tests start (they inherit it).
 _LOG_DIR = tempfile.mkdtemp(prefix="inclical-test-logs-")
 os.environ["INCLICAL_LOG_DIR"] = _LOG_DIR
+# Nor the user's settings (workstation.ini, lab settings) or data folder (sessions, calibrations).
+_USER_DIRS = tempfile.mkdtemp(prefix="inclical-test-user-")
+os.environ["INCLICAL_CONFIG_DIR"] = os.path.join(_USER_DIRS, "config")
+os.environ["INCLICAL_DATA_DIR"] = os.path.join(_USER_DIRS, "data")
 
 
 def pytest_sessionfinish(session, exitstatus):
     shutil.rmtree(_LOG_DIR, ignore_errors=True)
+    shutil.rmtree(_USER_DIRS, ignore_errors=True)
 
 
 def _qt_busy() -> list[str]:

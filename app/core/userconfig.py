@@ -2,7 +2,9 @@
 
 The user's configuration folder is $INCLICAL_CONFIG_DIR if set (tests, a shared lab
 folder), else the platform's user configuration folder for "inclical" (platformdirs:
-~/.config/inclical on Linux, %LOCALAPPDATA%\\inclical on Windows). Shipped defaults are
+~/.config/inclical on Linux, %LOCALAPPDATA%\\inclical on Windows). What the program writes
+by default (sessions, calibrations, certificates) goes under the data folder: $INCLICAL_DATA_DIR
+if set, else the platform's user data folder (~/.local/share/inclical on Linux). Shipped defaults are
 read through app/resources.py (importlib.resources), so they are found in a wheel as well as
 in the source tree.
 """
@@ -25,6 +27,16 @@ def config_dir() -> Path:
     from platformdirs import user_config_dir
 
     return Path(user_config_dir("inclical", appauthor=False))
+
+
+def data_dir() -> Path:
+    """Where sessions and calibration folders go unless the operator chose another folder."""
+    env = os.environ.get("INCLICAL_DATA_DIR")
+    if env:
+        return Path(env)
+    from platformdirs import user_data_dir
+
+    return Path(user_data_dir("inclical", appauthor=False))
 
 
 def resource_text(name: str) -> tuple[str, str]:

@@ -1,16 +1,18 @@
 """Keys for the capture page: the operator's hands are on the stand, so every action that
 matters there has a key that works wherever the focus is (a foot switch that types one works
 the same way). The defaults can be changed per workstation in the settings file
-(QSettings "inclical/inclical", keys `keys/<action>`, e.g. `keys/capture=F12, Space`).
+(workstation.ini, see settings.py: section [keys], e.g. `capture=F12, Space`).
 """
 
 from __future__ import annotations
 
 import logging
 
-from PySide6.QtCore import QSettings, Qt
+from PySide6.QtCore import Qt
 from PySide6.QtGui import QKeySequence, QShortcut
 from PySide6.QtWidgets import QAbstractButton, QWidget
+
+from .settings import WorkstationSettings
 
 log = logging.getLogger(__name__)
 
@@ -26,7 +28,7 @@ DEFAULT_KEYS: dict[str, tuple[str, ...]] = {
 
 def keys_for(action: str) -> list[QKeySequence]:
     """The key sequences of an action: the settings' if set (and valid), else the defaults."""
-    configured = QSettings("inclical", "inclical").value(f"keys/{action}")
+    configured = WorkstationSettings().raw(f"keys/{action}")
     names = DEFAULT_KEYS[action]
     if configured:
         text = ", ".join(configured) if isinstance(configured, list) else str(configured)

@@ -15,8 +15,9 @@ from PySide6.QtWidgets import QApplication, QMessageBox
 from ..core.errors import InclicalError
 from ..resources import resource
 from ..workflow.controller import WorkflowController
-from .i18n import install_translators, pick_language
-from .main_window import MainWindow
+from .i18n import LANGUAGES, install_translators, pick_language
+from .main_window import MainWindow, close_without_asking
+from .settings import WorkstationSettings
 
 log = logging.getLogger(__name__)
 
@@ -26,7 +27,7 @@ def _quit_on_signals(app: QCoreApplication) -> tuple[QTimer, dict]:
 
     Python runs signal handlers only between bytecodes, so a slow no-op timer gives it the
     chance while Qt's loop waits. Returns the timer and the handlers to restore."""
-    old = {sig: signal.signal(sig, lambda *_: QApplication.closeAllWindows()) for sig in (signal.SIGINT, signal.SIGTERM)}
+    old = {sig: signal.signal(sig, lambda *_: close_without_asking()) for sig in (signal.SIGINT, signal.SIGTERM)}
     tick = QTimer(app)
     tick.timeout.connect(lambda: None)
     tick.start(200)
@@ -89,10 +90,19 @@ def _report_first_window(app: QApplication, win: MainWindow, screenshot: str) ->
             log.error("cannot save the screenshot to %s", screenshot)
             app.exit(2)
             return
-        app.closeAllWindows()
+        close_without_asking()
 
     poll.timeout.connect(check)
     poll.start(10)
+
+
+def _remembered_language(settings: WorkstationSettings) -> str | None:
+    lang = settings.language()
+    if lang is not None and lang not in LANGUAGES:
+        log.warning("%s: ui/language = %r is not one of %s; the system's language is used", settings.path, lang,
+                    ", ".join(LANGUAGES))
+        return None
+    return lang
 
 
 def run_gui(args: argparse.Namespace) -> int:
@@ -104,17 +114,19 @@ def run_gui(args: argparse.Namespace) -> int:
     existing = QApplication.instance()
     app = existing if isinstance(existing, QApplication) else QApplication(sys.argv[:1])
     app.setWindowIcon(_app_icon())
-    lang = pick_language(getattr(args, "lang", None))
+    settings = WorkstationSettings()
+    lang = pick_language(getattr(args, "lang", None) or _remembered_language(settings))
     _keep = install_translators(app, lang)
     ctl = WorkflowController(lang=lang)
-    win = MainWindow(ctl, work_dir=os.getcwd())
+    win = MainWindow(ctl, settings=settings)
     try:
         if getattr(args, "simulator", False):
             win.connect_page.sim.setChecked(True)
             win.open_source("simulator", None, args.baud)
             ctl.connection_done()
         elif getattr(args, "port", None):
-            win.connect_page.port.setText(args.port)
+            win.connect_page.serial.setChecked(True)
+            win.connect_page.set_port(args.port)
             win.open_source("serial", args.port, args.baud)
             ctl.connection_done()
         session = getattr(args, "session", None)
@@ -122,7 +134,7 @@ def run_gui(args: argparse.Namespace) -> int:
             if os.path.exists(session):
                 ctl.open_session(session)
             else:
-                win.details_page.path.setText(session)
+                win.details_page.choose_path(session)
     except InclicalError:
         ctl.shutdown()
         raise

@@ -6,13 +6,15 @@ visible; they never look at frames, files or threads themselves.
 
 from __future__ import annotations
 
+import errno
 import logging
 import math
 import os
+import sys
 from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import QTimer
+from PySide6.QtCore import QCoreApplication, Qt, QTimer
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -36,10 +38,12 @@ from PySide6.QtWidgets import (
 from ..core import messages
 from ..core.errors import InclicalError
 from ..core.plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY, PlannedPosition
+from ..probe.link import PortInfo, list_ports
 from ..workflow.capture import CaptureRefused
 from ..workflow.controller import Step, WorkflowController
-from ..workflow.details import SessionDetails
+from ..workflow.details import SessionDetails, new_session_path
 from ..workflow.link import link_state_text
+from .folders import folder_problem, tell_unwritable
 from .keys import bind_keys
 from .plots import LivePlots
 from .probe_view import ProbeView
@@ -88,6 +92,27 @@ class Page(QWidget):
 
 
 # ----------------------------------------------------------------------------- connect
+def port_hint(error: str, port: str, platform: str = sys.platform) -> str:
+    """What to do about a port that cannot be opened, when the reason says more than the error."""
+    if os.strerror(errno.EACCES) in error or "Access is denied" in error or "PermissionError" in error:
+        if platform.startswith("linux"):
+            return QCoreApplication.translate(
+                "ConnectPage", "Your user may not open {0}. On Linux serial ports belong to the dialout group; "
+                "add yourself to it once with\n    sudo usermod -aG dialout $USER\nthen log out and in again "
+                "(or restart the PC) and press Connect.").format(port)
+        return QCoreApplication.translate(
+            "ConnectPage", "{0} is held by another program (a terminal, another workstation) or your user may not "
+            "open it: close the other program and press Connect.").format(port)
+    if os.strerror(errno.EBUSY) in error:
+        return QCoreApplication.translate(
+            "ConnectPage", "{0} is in use by another program: close it and press Connect.").format(port)
+    if os.strerror(errno.ENOENT) in error:
+        return QCoreApplication.translate(
+            "ConnectPage", "No such port: is the probe's cable plugged in? Press Refresh to list the ports "
+            "present now.")
+    return ""
+
+
 class ConnectPage(Page):
     step = Step.CONNECT
 
@@ -105,15 +130,31 @@ class ConnectPage(Page):
         self.sim = QRadioButton(self.tr("Simulated probe (in this program)"))
         self.serial = QRadioButton(self.tr("Serial port"))
         self.serial.setChecked(True)
-        self.port = QLineEdit()
-        self.port.setPlaceholderText(self.tr("e.g. /dev/ttyUSB0, COM3 or socket://127.0.0.1:7000"))
+        # the ports present now, and any pyserial URL or device path typed by hand
+        self.port = QComboBox()
+        self.port.setEditable(True)
+        self.port.setInsertPolicy(QComboBox.InsertPolicy.NoInsert)
+        self.port.setMinimumContentsLength(24)
+        self.port.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+        line = self.port.lineEdit()
+        assert line is not None
+        line.setPlaceholderText(self.tr("e.g. /dev/ttyUSB0, COM3 or socket://127.0.0.1:7000"))
+        self.refresh_ports_btn = QPushButton(self.tr("Refresh"))
+        self.refresh_ports_btn.setToolTip(self.tr("List the serial ports present now (after plugging in the cable)"))
+        port_row = QHBoxLayout()
+        port_row.addWidget(self.port, 1)
+        port_row.addWidget(self.refresh_ports_btn)
+        self.port_info = QLabel()
+        self.port_info.setWordWrap(True)
+        self.port_info.setStyleSheet("color:#555;")
         self.baud = QComboBox()
         for rate in (9600, 19200, 38400, 57600, 115200, 230400):
             self.baud.addItem(str(rate), rate)
         self.baud.setCurrentText("115200")
         form.addRow(self.sim)
         form.addRow(self.serial)
-        form.addRow(self.tr("Port:"), self.port)
+        form.addRow(self.tr("Port:"), port_row)
+        form.addRow("", self.port_info)
         form.addRow(self.tr("Baud rate:"), self.baud)
         self.outer.addWidget(box)
         row = QHBoxLayout()
@@ -126,25 +167,72 @@ class ConnectPage(Page):
         self.outer.addLayout(row)
         self.state = QLabel()
         self.outer.addWidget(self.state)
+        self.message.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)  # the command copies
         self.outer.addWidget(self.message)
         self.outer.addStretch(1)
         self.connect_btn.clicked.connect(self._connect)
         self.disconnect_btn.clicked.connect(self.ctl.detach_source)
         self.next_btn.clicked.connect(self._next)
+        self.refresh_ports_btn.clicked.connect(self.refresh_ports)
+        self.port.currentTextChanged.connect(self._show_port_info)
+        self.port.currentTextChanged.connect(lambda _t: self.serial.setChecked(True) if _t else None)
         ctl.linkStateChanged.connect(lambda _s: self.refresh())
+        self._ports: list[PortInfo] = []
+        self.refresh_ports()
         self.refresh()
+
+    def port_text(self) -> str:
+        return self.port.currentText().strip()
+
+    def set_port(self, text: str) -> None:
+        self.port.setEditText(text)
+
+    def refresh_ports(self) -> None:
+        """Fill the list with the serial ports present now; what was typed stays."""
+        typed = self.port_text()
+        try:
+            self._ports = list_ports()
+        except (OSError, RuntimeError) as e:  # a platform whose port enumeration fails
+            log.exception("cannot list the serial ports")
+            self._ports = []
+            self.port_info.setText(self.tr("Cannot list the serial ports: {0}").format(str(e)))
+            return
+        self.port.blockSignals(True)
+        self.port.clear()
+        for p in self._ports:
+            self.port.addItem(p.device, p.device)
+            self.port.setItemData(self.port.count() - 1, p.description, Qt.ItemDataRole.ToolTipRole)
+        # nothing typed or remembered, and one adapter plugged in (not a board's bare UART): that one
+        adapters = [p for p in self._ports if p.hwid and p.hwid != "n/a"]
+        self.port.setEditText(typed or (adapters[0].device if len(adapters) == 1 else ""))
+        self.port.blockSignals(False)
+        self._show_port_info(self.port_text())
+
+    def _show_port_info(self, text: str) -> None:
+        known = next((p for p in self._ports if p.device == text.strip()), None)
+        if known is not None:
+            self.port_info.setText(known.description if known.description != "n/a" else known.hwid)
+        elif not self._ports:
+            self.port_info.setText(self.tr("No serial port found: plug in the probe's adapter and press Refresh, "
+                                           "or type a device path or URL (socket://HOST:PORT)."))
+        else:
+            self.port_info.setText(self.tr("{0} serial port(s) found; open the list to choose.").format(
+                len(self._ports)))
 
     def _connect(self) -> None:
         self.show_error("")
         kind = "simulator" if self.sim.isChecked() else "serial"
-        port = self.port.text().strip() or None
+        port = self.port_text() or None
         if kind == "serial" and not port:
             self.show_error(self.tr("Enter the serial port (or choose the simulator)."))
             return
         try:
             self._open_source(kind, port, int(self.baud.currentData()))
         except (InclicalError, OSError, ValueError) as e:
-            self.show_error(self.tr("Cannot open the probe link: {0}").format(str(e)))
+            log.warning("cannot open the probe link %s: %s", port, e)
+            text = self.tr("Cannot open the probe link: {0}").format(messages.error_text(e, self.ctl.lang))
+            hint = port_hint(str(e), port or "")
+            self.show_error(text + ("\n" + hint if hint else ""))
         self.refresh()
 
     def _next(self) -> None:
@@ -216,7 +304,13 @@ class DetailsPage(Page):
         grid.addWidget(site)
         self.outer.addLayout(grid)
         frow = QHBoxLayout()
-        self.path = QLineEdit(os.path.join(default_dir, "calibration.session.json"))
+        # the session file: a new name per probe and day (serial, date, counter) in the sessions
+        # folder, until the operator types or browses to a file of their own
+        self.sessions_dir = default_dir
+        self._path_chosen = False
+        self.path = QLineEdit()
+        self.path.setToolTip(self.tr("Every capture is written to this file at once; a new file per probe and "
+                                     "day (serial, date, counter) unless you choose one"))
         browse = QPushButton(self.tr("Browse…"))
         frow.addWidget(QLabel(self.tr("Session file:")))
         frow.addWidget(self.path, 1)
@@ -238,6 +332,54 @@ class DetailsPage(Page):
         self.back_btn.clicked.connect(ctl.back)
         self.start_btn.clicked.connect(self.start)
         self.resume_btn.clicked.connect(self._resume_dialog)
+        self.path.textEdited.connect(lambda _t: setattr(self, "_path_chosen", True))
+        self.serial.textChanged.connect(lambda _t: self.suggest_path())
+        self.date.textChanged.connect(lambda _t: self.suggest_path())
+        self._set_tooltips()
+        self.suggest_path()
+
+    def _set_tooltips(self) -> None:
+        """What each stand and site value means, and its unit."""
+        tips = (
+            (self.limb, self.tr("The azimuth limb's setting for every stage 1 (accelerometer) position, in degrees; "
+                                "the plan's default is 45°")),
+            (self.stand, self.tr("The calibration stand's name or inventory number (printed on the certificate)")),
+            (self.lat, self.tr("The site's geographic latitude in degrees, north positive (for the geomagnetic "
+                               "model)")),
+            (self.lon, self.tr("The site's geographic longitude in degrees, east positive (for the geomagnetic "
+                               "model)")),
+            (self.total, self.tr("Magnitude of the Earth's magnetic field at the stand, in nanotesla (nT); the "
+                                 "magnetometers are scaled to it")),
+            (self.dip, self.tr("Magnetic dip (inclination): the field's angle below the horizontal, in degrees; "
+                               "positive in the northern hemisphere")),
+            (self.decl, self.tr("Magnetic declination: the angle from true north to magnetic north, in degrees, "
+                                "east positive")),
+        )
+        for widget, tip in tips:
+            widget.setToolTip(tip)
+
+    def set_sessions_dir(self, folder: str) -> None:
+        self.sessions_dir = folder
+        self.suggest_path()
+
+    def suggest_path(self) -> None:
+        """The next free session file name for this serial and date, unless one was chosen."""
+        if self._path_chosen:
+            return
+        self.path.setText(str(new_session_path(self.sessions_dir, self.serial.text(), self.date.text().strip())))
+
+    def choose_path(self, path: str) -> None:
+        """A session file the operator chose (Browse, --session): kept as it is."""
+        self._path_chosen = True
+        self.path.setText(path)
+
+    def clear_for_new_session(self) -> None:
+        """File ▸ New: the next probe. The operator, stand and site stay; the probe and file go."""
+        self.serial.clear()
+        self.date.setText(SessionDetails().date)
+        self._path_chosen = False
+        self.suggest_path()
+        self.show_error("")
 
     def details(self) -> SessionDetails:
         def opt(w: QDoubleSpinBox) -> float | None:
@@ -268,7 +410,7 @@ class DetailsPage(Page):
         fn, _ = QFileDialog.getSaveFileName(self, self.tr("Session file"), self.path.text(),
                                             self.tr("Sessions (*.session.json *.json)"))
         if fn:
-            self.path.setText(fn)
+            self.choose_path(fn)
 
     def start(self) -> None:
         self.show_error("")
@@ -277,10 +419,22 @@ class DetailsPage(Page):
         if problems:
             self.show_error("\n".join(problems))
             return
+        self.suggest_path()   # a file of this name may have appeared since (another workstation)
+        path = self.path.text().strip()
+        folder = os.path.dirname(os.path.abspath(path))
+        problem = folder_problem(folder)
+        if problem:
+            self.show_error(self.tr("Cannot write the session file: {0}").format(problem))
+            tell_unwritable(self, folder, problem)
+            return
         try:
-            self.ctl.new_session(d, self.path.text().strip())
+            self.ctl.new_session(d, path)
         except InclicalError as e:
             self.show_error(messages.error_text(e, self.ctl.lang))
+        except OSError as e:   # the folder went away or turned read-only between the check and the write
+            log.exception("cannot start the session %s", path)
+            self.show_error(str(e))
+            tell_unwritable(self, folder, e.strerror or str(e))
 
     def resume(self, path: str) -> None:
         self.show_error("")
@@ -303,6 +457,8 @@ class DetailsPage(Page):
             self.model.setText(d.probe_model)
             self.serial.setText(d.probe_serial)
             self.operator.setText(d.operator)
+            if self.ctl.session_path is not None:
+                self.choose_path(str(self.ctl.session_path))   # the open session's file, not a new name
 
 
 def _spin(lo: float, hi: float, decimals: int, value: float, suffix: str) -> QDoubleSpinBox:
@@ -338,6 +494,19 @@ class CapturePage(Page):
         df.addRow(self.tr("Zenith / sweep dial:"), self.dial_zenith)
         df.addRow(self.tr("Azimuth limb:"), self.dial_limb)
         df.addRow(self.tr("Toolface mark:"), self.dial_mark)
+        dial_tips = (
+            (self.dial_zenith, self.tr("Zenith angle to set on the stand's zenith (sweep) dial, in degrees: 0° is the "
+                                       "probe pointing straight down, 90° horizontal")),
+            (self.dial_limb, self.tr("Azimuth to set on the stand's azimuth limb, in degrees from the limb's zero; set "
+                                     "it precisely — the magnetometer calibration relies on it")),
+            (self.dial_mark, self.tr("Toolface (rotation of the probe about its own axis) to set on the toolface "
+                                     "mark, in degrees")),
+        )
+        for widget, tip in dial_tips:
+            widget.setToolTip(tip)
+            label = df.labelForField(widget)
+            if label is not None:
+                label.setToolTip(tip)
         left.addWidget(dials)
         readout = QGroupBox(self.tr("Live readout"))
         rf = QGridLayout(readout)
@@ -347,10 +516,21 @@ class CapturePage(Page):
         self.live_temp = QLabel()
         self.live_note = QLabel()
         self.live_note.setWordWrap(True)
-        for r, (name, w) in enumerate(((self.tr("Zenith:"), self.live_zenith), (self.tr("Azimuth:"), self.live_azimuth),
-                                       (self.tr("Toolface:"), self.live_toolface),
-                                       (self.tr("Temperature:"), self.live_temp))):
-            rf.addWidget(QLabel(name), r, 0)
+        live_rows = (
+            (self.tr("Zenith:"), self.live_zenith,
+             self.tr("The probe's zenith angle now, from its accelerometers, in degrees (0° = vertical, down)")),
+            (self.tr("Azimuth:"), self.live_azimuth,
+             self.tr("The probe's magnetic azimuth now, in degrees clockwise from magnetic north; undefined "
+                     "when the probe is vertical")),
+            (self.tr("Toolface:"), self.live_toolface,
+             self.tr("The probe's rotation about its axis now, in degrees; undefined when the probe is vertical")),
+            (self.tr("Temperature:"), self.live_temp, self.tr("The probe's internal temperature, in °C")),
+        )
+        for r, (name, w, tip) in enumerate(live_rows):
+            label = QLabel(name)
+            label.setToolTip(tip)
+            w.setToolTip(tip)
+            rf.addWidget(label, r, 0)
             rf.addWidget(w, r, 1)
         rf.addWidget(self.live_note, 4, 0, 1, 2)
         left.addWidget(readout)
@@ -376,6 +556,8 @@ class CapturePage(Page):
         self.quadrant_label = QLabel(self.tr("Zenith on the quadrant:"))
         self.quadrant = _spin(-1, 180, 2, -1, "°")
         self.quadrant.setSpecialValueText(self.tr("enter"))
+        self.quadrant.setToolTip(self.tr("The zenith angle read on the quadrant (the reference level) at this "
+                                         "verification position, in degrees"))
         qrow.addWidget(self.quadrant_label)
         qrow.addWidget(self.quadrant)
         qrow.addStretch(1)
@@ -679,7 +861,7 @@ class ExportPage(Page):
         intro.setWordWrap(True)
         self.outer.addWidget(intro)
         row = QHBoxLayout()
-        self.outdir = QLineEdit(os.path.join(default_dir, "calibrations"))
+        self.outdir = QLineEdit(default_dir)
         browse = QPushButton(self.tr("Browse…"))
         row.addWidget(QLabel(self.tr("Calibrations folder:")))
         row.addWidget(self.outdir, 1)
@@ -723,9 +905,19 @@ class ExportPage(Page):
             if solved is None or self.ctl.results_stale:
                 self.ctl.go_export()  # refuses with the reason
             assert solved is not None
+        except CaptureRefused as e:
+            self._failed(str(e))
+            return
+        root = self.outdir.text().strip()
+        problem = folder_problem(root)
+        if problem:
+            self._failed(problem)
+            tell_unwritable(self, root, problem)
+            return
+        try:
             created = getattr(solved.calibration, "created_utc", "") if solved.calibration is not None else ""
-            folder = new_calibration_folder(self.outdir.text().strip(), str(solved.probe.get("serial", "")), created)
-        except (CaptureRefused, InclicalError) as e:
+            folder = new_calibration_folder(root, str(solved.probe.get("serial", "")), created)
+        except InclicalError as e:
             self._failed(messages.error_text(e, self.ctl.lang))
             return
         self.status.setText(self.tr("Exporting…"))

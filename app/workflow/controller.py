@@ -296,6 +296,23 @@ class WorkflowController(QObject):
         self.logMessage.emit(QCoreApplication.translate("Workflow", "Resumed {0}: {1} of {2} positions captured.").format(
             str(path), self.positions.captured_count(), len(self.plan)))
 
+    def start_over(self) -> None:
+        """File ▸ New: let go of the open session (it stays on disk as last written) and ask for
+        the next probe's details (the connection page if no probe is connected)."""
+        if self.jobs.running():
+            raise CaptureRefused(QCoreApplication.translate(
+                "Workflow", "Wait for the solve or export to end (or cancel it) before a new session."))
+        self.close_session()
+        self.positions = CaptureSession()
+        self.solved = None
+        self._solved_revision = -1
+        self.export_dir = None
+        self.check = None
+        self._t_offset = None
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "New session: enter the probe's details."))
+        self.sessionChanged.emit()
+        self._set_step(Step.DETAILS if self.source is not None else Step.CONNECT)
+
     def _session_opened(self) -> None:
         self._t_offset = None
         self.solved = None

@@ -7,9 +7,13 @@ from __future__ import annotations
 
 import datetime as _dt
 import logging
+import os
+import re
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
+from ..core.filelock import lock_path
 from ..core.plan import DEFAULT_STAGE1_AZIMUTH_DEG
 from ..core.session import Session
 from .text import translate
@@ -81,3 +85,19 @@ class SessionDetails:
                    declination_deg=site.get("declination_deg"),
                    stage1_limb_deg=float(plan.get("stage1_limb_deg", DEFAULT_STAGE1_AZIMUTH_DEG)),
                    verification=bool(plan.get("verification", True)))
+
+
+SESSION_SUFFIX = ".session.json"
+
+
+def new_session_path(folder: str | os.PathLike, serial: str, date: str) -> Path:
+    """FOLDER/<serial>-<YYYYMMDD>-<NN>.session.json, NN the first counter with neither a file nor
+    a lock of that name: the second probe of a day never lands in the first one's session."""
+    safe = re.sub(r"[^A-Za-z0-9_.-]+", "_", serial.strip() or "probe").strip("._") or "probe"
+    day = re.sub(r"[^0-9]", "", date)[:8] or "undated"
+    base = Path(folder)
+    for n in range(1, 1000):
+        p = base / f"{safe}-{day}-{n:02d}{SESSION_SUFFIX}"
+        if not p.exists() and not lock_path(p).exists():
+            return p
+    return base / f"{safe}-{day}-{_dt.datetime.now().strftime('%H%M%S')}{SESSION_SUFFIX}"

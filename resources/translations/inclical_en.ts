@@ -20,6 +20,18 @@
         <translation>Toolface mark:</translation>
     </message>
     <message>
+        <source>Zenith angle to set on the stand&apos;s zenith (sweep) dial, in degrees: 0° is the probe pointing straight down, 90° horizontal</source>
+        <translation>Zenith angle to set on the stand&apos;s zenith (sweep) dial, in degrees: 0° is the probe pointing straight down, 90° horizontal</translation>
+    </message>
+    <message>
+        <source>Azimuth to set on the stand&apos;s azimuth limb, in degrees from the limb&apos;s zero; set it precisely — the magnetometer calibration relies on it</source>
+        <translation>Azimuth to set on the stand&apos;s azimuth limb, in degrees from the limb&apos;s zero; set it precisely — the magnetometer calibration relies on it</translation>
+    </message>
+    <message>
+        <source>Toolface (rotation of the probe about its own axis) to set on the toolface mark, in degrees</source>
+        <translation>Toolface (rotation of the probe about its own axis) to set on the toolface mark, in degrees</translation>
+    </message>
+    <message>
         <source>Live readout</source>
         <translation>Live readout</translation>
     </message>
@@ -28,16 +40,32 @@
         <translation>Zenith:</translation>
     </message>
     <message>
+        <source>The probe&apos;s zenith angle now, from its accelerometers, in degrees (0° = vertical, down)</source>
+        <translation>The probe&apos;s zenith angle now, from its accelerometers, in degrees (0° = vertical, down)</translation>
+    </message>
+    <message>
         <source>Azimuth:</source>
         <translation>Azimuth:</translation>
+    </message>
+    <message>
+        <source>The probe&apos;s magnetic azimuth now, in degrees clockwise from magnetic north; undefined when the probe is vertical</source>
+        <translation>The probe&apos;s magnetic azimuth now, in degrees clockwise from magnetic north; undefined when the probe is vertical</translation>
     </message>
     <message>
         <source>Toolface:</source>
         <translation>Toolface:</translation>
     </message>
     <message>
+        <source>The probe&apos;s rotation about its axis now, in degrees; undefined when the probe is vertical</source>
+        <translation>The probe&apos;s rotation about its axis now, in degrees; undefined when the probe is vertical</translation>
+    </message>
+    <message>
         <source>Temperature:</source>
         <translation>Temperature:</translation>
+    </message>
+    <message>
+        <source>The probe&apos;s internal temperature, in °C</source>
+        <translation>The probe&apos;s internal temperature, in °C</translation>
     </message>
     <message>
         <source>dashed grey: asked · blue: live</source>
@@ -50,6 +78,10 @@
     <message>
         <source>enter</source>
         <translation>enter</translation>
+    </message>
+    <message>
+        <source>The zenith angle read on the quadrant (the reference level) at this verification position, in degrees</source>
+        <translation>The zenith angle read on the quadrant (the reference level) at this verification position, in degrees</translation>
     </message>
     <message>
         <source>Back</source>
@@ -190,6 +222,26 @@
 <context>
     <name>ConnectPage</name>
     <message>
+        <source>Your user may not open {0}. On Linux serial ports belong to the dialout group; add yourself to it once with
+    sudo usermod -aG dialout $USER
+then log out and in again (or restart the PC) and press Connect.</source>
+        <translation>Your user may not open {0}. On Linux serial ports belong to the dialout group; add yourself to it once with
+    sudo usermod -aG dialout $USER
+then log out and in again (or restart the PC) and press Connect.</translation>
+    </message>
+    <message>
+        <source>{0} is held by another program (a terminal, another workstation) or your user may not open it: close the other program and press Connect.</source>
+        <translation>{0} is held by another program (a terminal, another workstation) or your user may not open it: close the other program and press Connect.</translation>
+    </message>
+    <message>
+        <source>{0} is in use by another program: close it and press Connect.</source>
+        <translation>{0} is in use by another program: close it and press Connect.</translation>
+    </message>
+    <message>
+        <source>No such port: is the probe&apos;s cable plugged in? Press Refresh to list the ports present now.</source>
+        <translation>No such port: is the probe&apos;s cable plugged in? Press Refresh to list the ports present now.</translation>
+    </message>
+    <message>
         <source>Connect the probe</source>
         <translation>Connect the probe</translation>
     </message>
@@ -214,6 +266,14 @@
         <translation>e.g. /dev/ttyUSB0, COM3 or socket://127.0.0.1:7000</translation>
     </message>
     <message>
+        <source>Refresh</source>
+        <translation>Refresh</translation>
+    </message>
+    <message>
+        <source>List the serial ports present now (after plugging in the cable)</source>
+        <translation>List the serial ports present now (after plugging in the cable)</translation>
+    </message>
+    <message>
         <source>Port:</source>
         <translation>Port:</translation>
     </message>
@@ -232,6 +292,18 @@
     <message>
         <source>Next: session details</source>
         <translation>Next: session details</translation>
+    </message>
+    <message>
+        <source>Cannot list the serial ports: {0}</source>
+        <translation>Cannot list the serial ports: {0}</translation>
+    </message>
+    <message>
+        <source>No serial port found: plug in the probe&apos;s adapter and press Refresh, or type a device path or URL (socket://HOST:PORT).</source>
+        <translation>No serial port found: plug in the probe&apos;s adapter and press Refresh, or type a device path or URL (socket://HOST:PORT).</translation>
+    </message>
+    <message>
+        <source>{0} serial port(s) found; open the list to choose.</source>
+        <translation>{0} serial port(s) found; open the list to choose.</translation>
     </message>
     <message>
         <source>Enter the serial port (or choose the simulator).</source>
@@ -344,6 +416,10 @@
         <translation>Declination:</translation>
     </message>
     <message>
+        <source>Every capture is written to this file at once; a new file per probe and day (serial, date, counter) unless you choose one</source>
+        <translation>Every capture is written to this file at once; a new file per probe and day (serial, date, counter) unless you choose one</translation>
+    </message>
+    <message>
         <source>Browse…</source>
         <translation>Browse…</translation>
     </message>
@@ -364,6 +440,34 @@
         <translation>Start the calibration</translation>
     </message>
     <message>
+        <source>The azimuth limb&apos;s setting for every stage 1 (accelerometer) position, in degrees; the plan&apos;s default is 45°</source>
+        <translation>The azimuth limb&apos;s setting for every stage 1 (accelerometer) position, in degrees; the plan&apos;s default is 45°</translation>
+    </message>
+    <message>
+        <source>The calibration stand&apos;s name or inventory number (printed on the certificate)</source>
+        <translation>The calibration stand&apos;s name or inventory number (printed on the certificate)</translation>
+    </message>
+    <message>
+        <source>The site&apos;s geographic latitude in degrees, north positive (for the geomagnetic model)</source>
+        <translation>The site&apos;s geographic latitude in degrees, north positive (for the geomagnetic model)</translation>
+    </message>
+    <message>
+        <source>The site&apos;s geographic longitude in degrees, east positive (for the geomagnetic model)</source>
+        <translation>The site&apos;s geographic longitude in degrees, east positive (for the geomagnetic model)</translation>
+    </message>
+    <message>
+        <source>Magnitude of the Earth&apos;s magnetic field at the stand, in nanotesla (nT); the magnetometers are scaled to it</source>
+        <translation>Magnitude of the Earth&apos;s magnetic field at the stand, in nanotesla (nT); the magnetometers are scaled to it</translation>
+    </message>
+    <message>
+        <source>Magnetic dip (inclination): the field&apos;s angle below the horizontal, in degrees; positive in the northern hemisphere</source>
+        <translation>Magnetic dip (inclination): the field&apos;s angle below the horizontal, in degrees; positive in the northern hemisphere</translation>
+    </message>
+    <message>
+        <source>Magnetic declination: the angle from true north to magnetic north, in degrees, east positive</source>
+        <translation>Magnetic declination: the angle from true north to magnetic north, in degrees, east positive</translation>
+    </message>
+    <message>
         <source>Cannot look up the field: {0}</source>
         <translation>Cannot look up the field: {0}</translation>
     </message>
@@ -382,6 +486,10 @@
     <message>
         <source>Sessions (*.session.json *.json)</source>
         <translation>Sessions (*.session.json *.json)</translation>
+    </message>
+    <message>
+        <source>Cannot write the session file: {0}</source>
+        <translation>Cannot write the session file: {0}</translation>
     </message>
     <message>
         <source>Cannot resume: {0}</source>
@@ -445,6 +553,27 @@
     <message>
         <source>Export failed: {0}</source>
         <translation>Export failed: {0}</translation>
+    </message>
+</context>
+<context>
+    <name>Folders</name>
+    <message>
+        <source>Folder not writable</source>
+        <translation>Folder not writable</translation>
+    </message>
+    <message>
+        <source>The workstation cannot write to the folder
+{0}
+
+{1}.
+
+Choose another folder (Browse…), or ask the PC&apos;s administrator for write access to this one. Nothing was written.</source>
+        <translation>The workstation cannot write to the folder
+{0}
+
+{1}.
+
+Choose another folder (Browse…), or ask the PC&apos;s administrator for write access to this one. Nothing was written.</translation>
     </message>
 </context>
 <context>
@@ -524,8 +653,24 @@
         <translation>Probe link log</translation>
     </message>
     <message>
+        <source>Settings not saved: {0}</source>
+        <translation>Settings not saved: {0}</translation>
+    </message>
+    <message>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
+    </message>
+    <message>
+        <source>&amp;New session</source>
+        <translation>&amp;New session</translation>
+    </message>
+    <message>
+        <source>&amp;Open a session or recording…</source>
+        <translation>&amp;Open a session or recording…</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>Open &amp;recent</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
@@ -540,8 +685,16 @@
         <translation>Probe link &amp;log</translation>
     </message>
     <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Language</translation>
+    </message>
+    <message>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
+    </message>
+    <message>
+        <source>&amp;Manual</source>
+        <translation>&amp;Manual</translation>
     </message>
     <message>
         <source>&amp;About inclical</source>
@@ -558,12 +711,129 @@ Calibration workstation for inclinometer probes (hybrid method).</source>
 Calibration workstation for inclinometer probes (hybrid method).</translation>
     </message>
     <message>
+        <source>Settings: {0}
+Sessions: {1}
+Calibrations: {2}
+Log: {3}</source>
+        <translation>Settings: {0}
+Sessions: {1}
+Calibrations: {2}
+Log: {3}</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <source>The workstation speaks {0} from its next start.</source>
+        <translation>The workstation speaks {0} from its next start.</translation>
+    </message>
+    <message>
+        <source>Clear the list</source>
+        <translation>Clear the list</translation>
+    </message>
+    <message>
+        <source>(none yet)</source>
+        <translation>(none yet)</translation>
+    </message>
+    <message>
+        <source>New session</source>
+        <translation>New session</translation>
+    </message>
+    <message>
+        <source>Open a session or recording</source>
+        <translation>Open a session or recording</translation>
+    </message>
+    <message>
+        <source>Sessions and recordings (*.session.json *.json *.inclrec);;Sessions (*.session.json *.json);;Recordings (*.inclrec)</source>
+        <translation>Sessions and recordings (*.session.json *.json *.inclrec);;Sessions (*.session.json *.json);;Recordings (*.inclrec)</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Open</translation>
+    </message>
+    <message>
+        <source>Wait for the solve or export to end (or cancel it) before opening another session.</source>
+        <translation>Wait for the solve or export to end (or cancel it) before opening another session.</translation>
+    </message>
+    <message>
+        <source>{0} is not there any more (moved or deleted); it is taken off the recent list.</source>
+        <translation>{0} is not there any more (moved or deleted); it is taken off the recent list.</translation>
+    </message>
+    <message>
+        <source>Cannot open the session</source>
+        <translation>Cannot open the session</translation>
+    </message>
+    <message>
+        <source>Cannot open the recording</source>
+        <translation>Cannot open the recording</translation>
+    </message>
+    <message>
+        <source>Cannot replay the recording</source>
+        <translation>Cannot replay the recording</translation>
+    </message>
+    <message>
+        <source>Recording replayed</source>
+        <translation>Recording replayed</translation>
+    </message>
+    <message>
+        <source>{0}
+
+The captures so far are in {1}; connect the probe to capture the rest.</source>
+        <translation>{0}
+
+The captures so far are in {1}; connect the probe to capture the rest.</translation>
+    </message>
+    <message>
+        <source>Replayed {0} into {1}.</source>
+        <translation>Replayed {0} into {1}.</translation>
+    </message>
+    <message>
+        <source>{0} — inclical</source>
+        <translation>{0} — inclical</translation>
+    </message>
+    <message>
         <source>Simulator operator</source>
         <translation>Simulator operator</translation>
     </message>
     <message>
         <source>Probe: {0}</source>
         <translation>Probe: {0}</translation>
+    </message>
+    <message>
+        <source>Quit inclical?</source>
+        <translation>Quit inclical?</translation>
+    </message>
+    <message>
+        <source>Quit in the middle of the session {0} ({1} of {2} positions captured)?</source>
+        <translation>Quit in the middle of the session {0} ({1} of {2} positions captured)?</translation>
+    </message>
+    <message>
+        <source>Every capture is already saved in the session file; File ▸ Open recent resumes it at the first missing position.</source>
+        <translation>Every capture is already saved in the session file; File ▸ Open recent resumes it at the first missing position.</translation>
+    </message>
+    <message>
+        <source>The solve running now is cancelled; solve again after resuming.</source>
+        <translation>The solve running now is cancelled; solve again after resuming.</translation>
+    </message>
+    <message>
+        <source>The export running now is cancelled; export again after resuming.</source>
+        <translation>The export running now is cancelled; export again after resuming.</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Quit</translation>
+    </message>
+</context>
+<context>
+    <name>ManualDialog</name>
+    <message>
+        <source>inclical manual</source>
+        <translation>inclical manual</translation>
+    </message>
+    <message>
+        <source>The manual cannot be read: {0}</source>
+        <translation>The manual cannot be read: {0}</translation>
     </message>
 </context>
 <context>
@@ -1293,6 +1563,14 @@ Calibration workstation for inclinometer probes (hybrid method).</translation>
     <message>
         <source>Solve first.</source>
         <translation>Solve first.</translation>
+    </message>
+    <message>
+        <source>Wait for the solve or export to end (or cancel it) before a new session.</source>
+        <translation>Wait for the solve or export to end (or cancel it) before a new session.</translation>
+    </message>
+    <message>
+        <source>New session: enter the probe&apos;s details.</source>
+        <translation>New session: enter the probe&apos;s details.</translation>
     </message>
     <message>
         <source>Exported to {0} (exit status {1}).</source>

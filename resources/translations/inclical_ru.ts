@@ -20,6 +20,18 @@
         <translation>Метка отклонителя:</translation>
     </message>
     <message>
+        <source>Zenith angle to set on the stand&apos;s zenith (sweep) dial, in degrees: 0° is the probe pointing straight down, 90° horizontal</source>
+        <translation>Зенитный угол, который нужно установить на зенитном лимбе стенда, в градусах: 0° — прибор направлен вертикально вниз, 90° — горизонтально</translation>
+    </message>
+    <message>
+        <source>Azimuth to set on the stand&apos;s azimuth limb, in degrees from the limb&apos;s zero; set it precisely — the magnetometer calibration relies on it</source>
+        <translation>Азимут, который нужно установить на азимутальном лимбе стенда, в градусах от нуля лимба; устанавливайте точно — на него опирается калибровка магнитометров</translation>
+    </message>
+    <message>
+        <source>Toolface (rotation of the probe about its own axis) to set on the toolface mark, in degrees</source>
+        <translation>Угол отклонителя (поворот прибора вокруг своей оси), который нужно установить по метке отклонителя, в градусах</translation>
+    </message>
+    <message>
         <source>Live readout</source>
         <translation>Текущие показания</translation>
     </message>
@@ -28,16 +40,32 @@
         <translation>Зенит:</translation>
     </message>
     <message>
+        <source>The probe&apos;s zenith angle now, from its accelerometers, in degrees (0° = vertical, down)</source>
+        <translation>Текущий зенитный угол прибора по акселерометрам, в градусах (0° — вертикально вниз)</translation>
+    </message>
+    <message>
         <source>Azimuth:</source>
         <translation>Азимут:</translation>
+    </message>
+    <message>
+        <source>The probe&apos;s magnetic azimuth now, in degrees clockwise from magnetic north; undefined when the probe is vertical</source>
+        <translation>Текущий магнитный азимут прибора, в градусах по часовой стрелке от магнитного севера; не определён, когда прибор вертикален</translation>
     </message>
     <message>
         <source>Toolface:</source>
         <translation>Отклонитель:</translation>
     </message>
     <message>
+        <source>The probe&apos;s rotation about its axis now, in degrees; undefined when the probe is vertical</source>
+        <translation>Текущий поворот прибора вокруг своей оси (отклонитель), в градусах; не определён, когда прибор вертикален</translation>
+    </message>
+    <message>
         <source>Temperature:</source>
         <translation>Температура:</translation>
+    </message>
+    <message>
+        <source>The probe&apos;s internal temperature, in °C</source>
+        <translation>Температура внутри прибора, °C</translation>
     </message>
     <message>
         <source>dashed grey: asked · blue: live</source>
@@ -50,6 +78,10 @@
     <message>
         <source>enter</source>
         <translation>введите</translation>
+    </message>
+    <message>
+        <source>The zenith angle read on the quadrant (the reference level) at this verification position, in degrees</source>
+        <translation>Зенитный угол, считанный с квадранта (эталонного уровня) в этом контрольном положении, в градусах</translation>
     </message>
     <message>
         <source>Back</source>
@@ -190,6 +222,26 @@
 <context>
     <name>ConnectPage</name>
     <message>
+        <source>Your user may not open {0}. On Linux serial ports belong to the dialout group; add yourself to it once with
+    sudo usermod -aG dialout $USER
+then log out and in again (or restart the PC) and press Connect.</source>
+        <translation>У вашего пользователя нет права открыть {0}. В Linux последовательные порты принадлежат группе dialout; добавьте себя в неё один раз командой
+    sudo usermod -aG dialout $USER
+затем выйдите из системы и войдите снова (или перезагрузите компьютер) и нажмите «Подключить».</translation>
+    </message>
+    <message>
+        <source>{0} is held by another program (a terminal, another workstation) or your user may not open it: close the other program and press Connect.</source>
+        <translation>{0} занят другой программой (терминалом, другим рабочим местом) или у вашего пользователя нет права его открыть: закройте другую программу и нажмите «Подключить».</translation>
+    </message>
+    <message>
+        <source>{0} is in use by another program: close it and press Connect.</source>
+        <translation>{0} занят другой программой: закройте её и нажмите «Подключить».</translation>
+    </message>
+    <message>
+        <source>No such port: is the probe&apos;s cable plugged in? Press Refresh to list the ports present now.</source>
+        <translation>Такого порта нет: подключён ли кабель прибора? Нажмите «Обновить», чтобы увидеть порты, доступные сейчас.</translation>
+    </message>
+    <message>
         <source>Connect the probe</source>
         <translation>Подключение прибора</translation>
     </message>
@@ -214,6 +266,14 @@
         <translation>например /dev/ttyUSB0, COM3 или socket://127.0.0.1:7000</translation>
     </message>
     <message>
+        <source>Refresh</source>
+        <translation>Обновить</translation>
+    </message>
+    <message>
+        <source>List the serial ports present now (after plugging in the cable)</source>
+        <translation>Показать последовательные порты, доступные сейчас (после подключения кабеля)</translation>
+    </message>
+    <message>
         <source>Port:</source>
         <translation>Порт:</translation>
     </message>
@@ -232,6 +292,18 @@
     <message>
         <source>Next: session details</source>
         <translation>Далее: данные сеанса</translation>
+    </message>
+    <message>
+        <source>Cannot list the serial ports: {0}</source>
+        <translation>Не удаётся получить список последовательных портов: {0}</translation>
+    </message>
+    <message>
+        <source>No serial port found: plug in the probe&apos;s adapter and press Refresh, or type a device path or URL (socket://HOST:PORT).</source>
+        <translation>Последовательных портов не найдено: подключите адаптер прибора и нажмите «Обновить» или введите путь к устройству либо URL (socket://HOST:PORT).</translation>
+    </message>
+    <message>
+        <source>{0} serial port(s) found; open the list to choose.</source>
+        <translation>Найдено последовательных портов: {0}; выберите из списка.</translation>
     </message>
     <message>
         <source>Enter the serial port (or choose the simulator).</source>
@@ -344,6 +416,10 @@
         <translation>Склонение:</translation>
     </message>
     <message>
+        <source>Every capture is written to this file at once; a new file per probe and day (serial, date, counter) unless you choose one</source>
+        <translation>Каждая запись сразу сохраняется в этот файл; для каждого прибора и дня — новый файл (номер, дата, счётчик), если вы не выберете свой</translation>
+    </message>
+    <message>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
@@ -364,6 +440,34 @@
         <translation>Начать калибровку</translation>
     </message>
     <message>
+        <source>The azimuth limb&apos;s setting for every stage 1 (accelerometer) position, in degrees; the plan&apos;s default is 45°</source>
+        <translation>Установка азимутального лимба для всех положений этапа 1 (акселерометры), в градусах; по плану — 45°</translation>
+    </message>
+    <message>
+        <source>The calibration stand&apos;s name or inventory number (printed on the certificate)</source>
+        <translation>Название или инвентарный номер калибровочного стенда (печатается в сертификате)</translation>
+    </message>
+    <message>
+        <source>The site&apos;s geographic latitude in degrees, north positive (for the geomagnetic model)</source>
+        <translation>Географическая широта места, в градусах, север положителен (для геомагнитной модели)</translation>
+    </message>
+    <message>
+        <source>The site&apos;s geographic longitude in degrees, east positive (for the geomagnetic model)</source>
+        <translation>Географическая долгота места, в градусах, восток положителен (для геомагнитной модели)</translation>
+    </message>
+    <message>
+        <source>Magnitude of the Earth&apos;s magnetic field at the stand, in nanotesla (nT); the magnetometers are scaled to it</source>
+        <translation>Модуль магнитного поля Земли на стенде, в нанотеслах (нТл); по нему масштабируются магнитометры</translation>
+    </message>
+    <message>
+        <source>Magnetic dip (inclination): the field&apos;s angle below the horizontal, in degrees; positive in the northern hemisphere</source>
+        <translation>Магнитное наклонение: угол поля ниже горизонта, в градусах; положительно в северном полушарии</translation>
+    </message>
+    <message>
+        <source>Magnetic declination: the angle from true north to magnetic north, in degrees, east positive</source>
+        <translation>Магнитное склонение: угол от истинного севера до магнитного, в градусах, восточное положительно</translation>
+    </message>
+    <message>
         <source>Cannot look up the field: {0}</source>
         <translation>Не удаётся получить поле: {0}</translation>
     </message>
@@ -382,6 +486,10 @@
     <message>
         <source>Sessions (*.session.json *.json)</source>
         <translation>Сеансы (*.session.json *.json)</translation>
+    </message>
+    <message>
+        <source>Cannot write the session file: {0}</source>
+        <translation>Не удаётся записать файл сеанса: {0}</translation>
     </message>
     <message>
         <source>Cannot resume: {0}</source>
@@ -445,6 +553,27 @@
     <message>
         <source>Export failed: {0}</source>
         <translation>Ошибка экспорта: {0}</translation>
+    </message>
+</context>
+<context>
+    <name>Folders</name>
+    <message>
+        <source>Folder not writable</source>
+        <translation>В папку нельзя записать</translation>
+    </message>
+    <message>
+        <source>The workstation cannot write to the folder
+{0}
+
+{1}.
+
+Choose another folder (Browse…), or ask the PC&apos;s administrator for write access to this one. Nothing was written.</source>
+        <translation>Программа не может записать в папку
+{0}
+
+{1}.
+
+Выберите другую папку (Обзор…) или попросите администратора компьютера дать право записи в эту. Ничего не записано.</translation>
     </message>
 </context>
 <context>
@@ -524,8 +653,24 @@
         <translation>Журнал связи с прибором</translation>
     </message>
     <message>
+        <source>Settings not saved: {0}</source>
+        <translation>Настройки не сохранены: {0}</translation>
+    </message>
+    <message>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
+    </message>
+    <message>
+        <source>&amp;New session</source>
+        <translation>&amp;Новый сеанс</translation>
+    </message>
+    <message>
+        <source>&amp;Open a session or recording…</source>
+        <translation>&amp;Открыть сеанс или запись…</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Недавние</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
@@ -540,8 +685,16 @@
         <translation>&amp;Журнал связи с датчиком</translation>
     </message>
     <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Язык</translation>
+    </message>
+    <message>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
+    </message>
+    <message>
+        <source>&amp;Manual</source>
+        <translation>&amp;Руководство</translation>
     </message>
     <message>
         <source>&amp;About inclical</source>
@@ -558,12 +711,129 @@ Calibration workstation for inclinometer probes (hybrid method).</source>
 Рабочее место градуировки инклинометрических датчиков (гибридный метод).</translation>
     </message>
     <message>
+        <source>Settings: {0}
+Sessions: {1}
+Calibrations: {2}
+Log: {3}</source>
+        <translation>Настройки: {0}
+Сеансы: {1}
+Калибровки: {2}
+Журнал: {3}</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>нет</translation>
+    </message>
+    <message>
+        <source>The workstation speaks {0} from its next start.</source>
+        <translation>Язык программы ({0}) сменится при следующем запуске.</translation>
+    </message>
+    <message>
+        <source>Clear the list</source>
+        <translation>Очистить список</translation>
+    </message>
+    <message>
+        <source>(none yet)</source>
+        <translation>(пока нет)</translation>
+    </message>
+    <message>
+        <source>New session</source>
+        <translation>Новый сеанс</translation>
+    </message>
+    <message>
+        <source>Open a session or recording</source>
+        <translation>Открыть сеанс или запись</translation>
+    </message>
+    <message>
+        <source>Sessions and recordings (*.session.json *.json *.inclrec);;Sessions (*.session.json *.json);;Recordings (*.inclrec)</source>
+        <translation>Сеансы и записи (*.session.json *.json *.inclrec);;Сеансы (*.session.json *.json);;Записи (*.inclrec)</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Открыть</translation>
+    </message>
+    <message>
+        <source>Wait for the solve or export to end (or cancel it) before opening another session.</source>
+        <translation>Дождитесь окончания расчёта или экспорта (или отмените его), прежде чем открывать другой сеанс.</translation>
+    </message>
+    <message>
+        <source>{0} is not there any more (moved or deleted); it is taken off the recent list.</source>
+        <translation>{0} больше нет (файл перемещён или удалён); он убран из списка недавних.</translation>
+    </message>
+    <message>
+        <source>Cannot open the session</source>
+        <translation>Не удаётся открыть сеанс</translation>
+    </message>
+    <message>
+        <source>Cannot open the recording</source>
+        <translation>Не удаётся открыть запись</translation>
+    </message>
+    <message>
+        <source>Cannot replay the recording</source>
+        <translation>Не удаётся воспроизвести запись</translation>
+    </message>
+    <message>
+        <source>Recording replayed</source>
+        <translation>Запись воспроизведена</translation>
+    </message>
+    <message>
+        <source>{0}
+
+The captures so far are in {1}; connect the probe to capture the rest.</source>
+        <translation>{0}
+
+Записанные положения — в {1}; подключите прибор, чтобы записать остальные.</translation>
+    </message>
+    <message>
+        <source>Replayed {0} into {1}.</source>
+        <translation>Запись {0} воспроизведена в {1}.</translation>
+    </message>
+    <message>
+        <source>{0} — inclical</source>
+        <translation>{0} — inclical</translation>
+    </message>
+    <message>
         <source>Simulator operator</source>
         <translation>Оператор симулятора</translation>
     </message>
     <message>
         <source>Probe: {0}</source>
         <translation>Прибор: {0}</translation>
+    </message>
+    <message>
+        <source>Quit inclical?</source>
+        <translation>Выйти из inclical?</translation>
+    </message>
+    <message>
+        <source>Quit in the middle of the session {0} ({1} of {2} positions captured)?</source>
+        <translation>Выйти посреди сеанса {0} (записано положений: {1} из {2})?</translation>
+    </message>
+    <message>
+        <source>Every capture is already saved in the session file; File ▸ Open recent resumes it at the first missing position.</source>
+        <translation>Все записи уже сохранены в файле сеанса; «Файл ▸ Недавние» продолжит его с первого незаписанного положения.</translation>
+    </message>
+    <message>
+        <source>The solve running now is cancelled; solve again after resuming.</source>
+        <translation>Идущий расчёт будет отменён; после возобновления запустите расчёт снова.</translation>
+    </message>
+    <message>
+        <source>The export running now is cancelled; export again after resuming.</source>
+        <translation>Идущий экспорт будет отменён; после возобновления выполните экспорт снова.</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Выйти</translation>
+    </message>
+</context>
+<context>
+    <name>ManualDialog</name>
+    <message>
+        <source>inclical manual</source>
+        <translation>Руководство inclical</translation>
+    </message>
+    <message>
+        <source>The manual cannot be read: {0}</source>
+        <translation>Не удаётся прочитать руководство: {0}</translation>
     </message>
 </context>
 <context>
@@ -1293,6 +1563,14 @@ Calibration workstation for inclinometer probes (hybrid method).</source>
     <message>
         <source>Solve first.</source>
         <translation>Сначала выполните расчёт.</translation>
+    </message>
+    <message>
+        <source>Wait for the solve or export to end (or cancel it) before a new session.</source>
+        <translation>Дождитесь окончания расчёта или экспорта (или отмените его), прежде чем начинать новый сеанс.</translation>
+    </message>
+    <message>
+        <source>New session: enter the probe&apos;s details.</source>
+        <translation>Новый сеанс: введите данные прибора.</translation>
     </message>
     <message>
         <source>Exported to {0} (exit status {1}).</source>

@@ -168,6 +168,7 @@ def streaming_window(app: QApplication, tmp: Path):
     src = SimulatedProbeSource(seed=2, rate_hz=50.0)
     ctl = WorkflowController()
     win = MainWindow(ctl, source_factory=lambda k, p, b: (src, StandOperator(src)), work_dir=str(tmp))
+    win.ask_before_quit = False   # closed mid-session at the end of the measurement
     win.resize(1280, 900)
     win.show()
     win.open_source("simulator", None, 115200)

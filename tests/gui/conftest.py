@@ -18,6 +18,42 @@ from app.workflow.controller import WorkflowController  # noqa: E402
 from app.workflow.sources import StandOperator  # noqa: E402
 
 
+@pytest.fixture(autouse=True)
+def user_dirs(tmp_path, monkeypatch) -> dict[str, Path]:
+    """Each GUI test its own settings file and data folder: what one test's window remembers
+    never reaches the next one (nor the user's own)."""
+    dirs = {"config": tmp_path / "user-config", "data": tmp_path / "user-data"}
+    monkeypatch.setenv("INCLICAL_CONFIG_DIR", str(dirs["config"]))
+    monkeypatch.setenv("INCLICAL_DATA_DIR", str(dirs["data"]))
+    return dirs
+
+
+@pytest.fixture(autouse=True)
+def no_quit_question(monkeypatch):
+    """Windows a test leaves open are closed by pytest-qt after it, mid-session as often as not:
+    they must not stop there to ask (test_gui_first_run turns the question on where it tests it)."""
+    monkeypatch.setattr(MainWindow, "ask_before_quit", False)
+
+
+def answer_next_dialog(qtbot, button_text: str | None = None, seen: list | None = None) -> None:
+    """Answer the next modal dialog when it opens: press the button with this text (the default
+    button if None), after noting the dialog's text in `seen`."""
+    from PySide6.QtCore import QTimer
+    from PySide6.QtWidgets import QApplication, QMessageBox
+
+    def answer() -> None:
+        box = QApplication.activeModalWidget()
+        if not isinstance(box, QMessageBox):
+            QTimer.singleShot(10, answer)
+            return
+        if seen is not None:
+            seen.append((box.objectName(), box.windowTitle(), box.text(), box.informativeText()))
+        buttons = [b for b in box.buttons() if button_text is None or b.text().replace("&", "") == button_text]
+        (box.defaultButton() if button_text is None and box.defaultButton() else buttons[0]).click()
+
+    QTimer.singleShot(0, answer)
+
+
 class Gui:
     """The main window on a simulated probe whose clock the test turns."""
 
