@@ -470,9 +470,12 @@ class MainWindow(QMainWindow):
         """The question before quitting mid-session: the captures are safe, say so."""
         ctl = self.ctl
         name = ctl.session_path.name if ctl.session_path is not None else ""
-        box = QMessageBox(QMessageBox.Icon.Question, self.tr("Quit inclical?"),
-                          self.tr("Quit in the middle of the session {0} ({1} of {2} positions captured)?").format(
-                              name, ctl.positions.captured_count(), len(ctl.plan)), parent=self)
+        captured, planned = ctl.positions.captured_count(), len(ctl.plan)
+        question = (self.tr("Quit before the export of the session {0}?").format(name)
+                    if ctl.calibration_complete() else
+                    self.tr("Quit in the middle of the session {0} ({1} of {2} positions captured)?").format(
+                        name, captured, planned))
+        box = QMessageBox(QMessageBox.Icon.Question, self.tr("Quit inclical?"), question, parent=self)
         info = self.tr("Every capture is already saved in the session file; File ▸ Open recent resumes it at the "
                        "first missing position.")
         if ctl.solve_running:

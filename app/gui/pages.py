@@ -410,6 +410,7 @@ class DetailsPage(Page):
         fn, _ = QFileDialog.getSaveFileName(self, self.tr("Session file"), self.path.text(),
                                             self.tr("Sessions (*.session.json *.json)"))
         if fn:
+            self.sessions_dir = os.path.dirname(fn)   # remembered: the next probe's session goes there too
             self.choose_path(fn)
 
     def start(self) -> None:

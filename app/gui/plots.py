@@ -6,6 +6,9 @@ stream costs one repaint every 80 ms whatever the rate.
 
 from __future__ import annotations
 
+import html
+from collections.abc import Iterable
+
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtWidgets import QHBoxLayout, QWidget
@@ -14,6 +17,13 @@ CHANNEL_COLOURS = ("#d62728", "#2ca02c", "#1f77b4", "#ff7f0e", "#9467bd", "#17be
 # seconds of history shown (the ring buffer may hold more)
 SPAN_S = 10.0
 PLOT_MIN_HEIGHT_PX = 110
+G_COLOUR, B_COLOUR = "#444444", "#9467bd"
+
+
+def _titled(title: str, names: Iterable[tuple[str, str]]) -> str:
+    """A plot title and, below it, its curves' names, each in its curve's colour (rich text)."""
+    keys = " ".join(f"<b><span style='color:{colour}'>{html.escape(name)}</span></b>" for name, colour in names)
+    return f"{html.escape(title)}<br>{keys}"
 
 
 class LivePlots(QWidget):
@@ -22,16 +32,19 @@ class LivePlots(QWidget):
         # side by side: the capture page must fit a 720-line screen
         lay = QHBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
+        # the legend is in the title, in the curves' colours: above the plot, it never covers a
+        # curve and is never cut off by a narrow plot (a legend inside one did both)
         self.channels = pg.PlotWidget(background="w")
-        self.channels.setTitle(self.tr("Raw channels (counts)"), color="k", size="9pt")
-        self.channels.addLegend(offset=(5, 2), colCount=6)  # one row along the top edge
+        names = ("ax", "ay", "az", "fx", "fy", "fz")
+        self.channels.setTitle(_titled(self.tr("Raw channels (counts)"), zip(names, CHANNEL_COLOURS, strict=True)),
+                               color="k", size="9pt")
         self.curves = [self.channels.plot(pen=pg.mkPen(c, width=1), name=n)
-                       for c, n in zip(CHANNEL_COLOURS, ("ax", "ay", "az", "fx", "fy", "fz"), strict=True)]
+                       for c, n in zip(CHANNEL_COLOURS, names, strict=True)]
         self.magnitudes = pg.PlotWidget(background="w")
-        self.magnitudes.setTitle(self.tr("|g| and |b| (counts)"), color="k", size="9pt")
-        self.magnitudes.addLegend(offset=(5, 2), colCount=2)
-        self.g_curve = self.magnitudes.plot(pen=pg.mkPen("#444444", width=1), name="|g|")
-        self.b_curve = self.magnitudes.plot(pen=pg.mkPen("#9467bd", width=1), name="|b|")
+        self.magnitudes.setTitle(_titled(self.tr("|g| and |b| (counts)"), (("|g|", G_COLOUR), ("|b|", B_COLOUR))),
+                                 color="k", size="9pt")
+        self.g_curve = self.magnitudes.plot(pen=pg.mkPen(G_COLOUR, width=1), name="|g|")
+        self.b_curve = self.magnitudes.plot(pen=pg.mkPen(B_COLOUR, width=1), name="|b|")
         for w in (self.channels, self.magnitudes):
             w.setLabel("bottom", self.tr("time, s"))
             w.showGrid(x=True, y=True, alpha=0.3)

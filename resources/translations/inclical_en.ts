@@ -801,6 +801,10 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
         <translation>Probe: {0}</translation>
     </message>
     <message>
+        <source>Quit before the export of the session {0}?</source>
+        <translation>Quit before the export of the session {0}?</translation>
+    </message>
+    <message>
         <source>Quit inclical?</source>
         <translation>Quit inclical?</translation>
     </message>

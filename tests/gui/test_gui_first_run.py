@@ -413,3 +413,17 @@ def test_every_page_fits_1280x720_logical_at_150_percent(tmp_path, lang):
         assert hbar == 0 and vbar == 0, step
     window = next(int(row[1]) for row in rows if row[0] == "window")
     assert window <= 650
+
+
+def test_the_live_plots_name_their_curves_above_the_plot_not_over_it(gui):
+    """A legend inside a plot covered the curves near its top and was cut off in a narrow plot;
+    the names are in the title now, each in its curve's colour."""
+    from app.gui.plots import CHANNEL_COLOURS
+
+    plots = gui.win.capture_page.plots
+    for widget in (plots.channels, plots.magnitudes):
+        assert widget.getPlotItem().legend is None
+    title = plots.channels.getPlotItem().titleLabel.text
+    for name, colour in zip(("ax", "ay", "az", "fx", "fy", "fz"), CHANNEL_COLOURS, strict=True):
+        assert f"color:{colour}'>{name}<" in title
+    assert "|g|" in plots.magnitudes.getPlotItem().titleLabel.text
