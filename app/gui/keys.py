@@ -49,7 +49,8 @@ def bind_keys(page: QWidget, button: QAbstractButton, action: str) -> list[QShor
         sc.setAutoRepeat(False)  # a held foot switch captures once
         sc.activated.connect(lambda b=button: b.click() if b.isVisible() and b.isEnabled() else None)
         shortcuts.append(sc)
-    label = seqs[0].toString(QKeySequence.SequenceFormat.NativeText)
+    # a PC keyboard's main Enter key is Qt's Return (Qt's Enter is the keypad's)
+    label = seqs[0].toString(QKeySequence.SequenceFormat.NativeText).replace("Return", "Enter")
     button.setText(f"{button.text()}  [{label}]")
     button.setToolTip(", ".join(s.toString(QKeySequence.SequenceFormat.NativeText) for s in seqs))
     return shortcuts

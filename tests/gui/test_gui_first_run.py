@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 import serial
 from conftest import answer_next_dialog
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QPoint, QRect, Qt
 
 from app.gui import main as gui_main
 from app.gui.main_window import MainWindow
@@ -427,3 +427,13 @@ def test_the_live_plots_name_their_curves_above_the_plot_not_over_it(gui):
     for name, colour in zip(("ax", "ay", "az", "fx", "fy", "fz"), CHANNEL_COLOURS, strict=True):
         assert f"color:{colour}'>{name}<" in title
     assert "|g|" in plots.magnitudes.getPlotItem().titleLabel.text
+
+
+def test_the_page_starts_beside_the_step_list_and_the_keys_read_as_printed(gui):
+    """No strip of nothing between the step list and the page (40 px of a 1280 px screen), and
+    the finish key named as a PC keyboard prints it (Qt calls the main Enter key Return)."""
+    w = gui.win
+    w.fit_to(QRect(0, 0, 1280, 720))
+    gap = w.page_scroll.mapTo(w, QPoint(0, 0)).x() - w.steps.mapTo(w, QPoint(w.steps.width(), 0)).x()
+    assert 0 <= gap <= 12, gap
+    assert "[Ctrl+Enter]" in w.capture_page.finish_btn.text()
