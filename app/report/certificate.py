@@ -13,14 +13,24 @@ import os
 from pathlib import Path
 
 from PySide6.QtCore import QMarginsF, QPointF, QRectF, QSizeF, Qt, QUrl
-from PySide6.QtGui import QColor, QFont, QImage, QPageLayout, QPageSize, QPainter, QPdfWriter, QTextDocument
+from PySide6.QtGui import (
+    QColor,
+    QFont,
+    QImage,
+    QPageLayout,
+    QPageSize,
+    QPainter,
+    QPdfWriter,
+    QTextDocument,
+    QTextOption,
+)
 
 from app.core.calibration import Calibration
 from app.core.errors import InclicalError
 from app.core.fileio import OutputError, StagedFile, check_pdf, describe_os_error, pause_point
 from app.core.lab import LabSettings, load_lab_settings, recalibration_due
 
-from . import desk_sections, figures, iso, sections
+from . import desk_sections, figures, iso, pagination, sections
 from .facts import Facts, read_facts
 from .issue import DRAFT, Issue
 from .plot import FONT, SCALE
@@ -154,6 +164,11 @@ def document_of(f: Facts, s: dict[str, str], issue: Issue = DRAFT, attached: lis
     doc.setDefaultFont(_text_font(9))
     doc.setDocumentMargin(0)
     doc.setDefaultStyleSheet(sections.STYLESHEET)
+    # lines break between words only: "250.25°" or "Погрешность" is never cut inside, so a
+    # table's columns are at least as wide as their widest word
+    option = doc.defaultTextOption()
+    option.setWrapMode(QTextOption.WrapMode.WordWrap)
+    doc.setDefaultTextOption(option)
     images: dict[str, QImage] = {
         "acc": figures.nonlinearity_figure(cal.accel.nonlinearity_curves(), s, s["fig_acc_title"]),
         "mag": figures.nonlinearity_figure(cal.mag.nonlinearity_curves(), s, s["fig_mag_title"]),
@@ -199,6 +214,7 @@ def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, mark: str, s: di
     body = writer.pageLayout().paintRect(QPageLayout.Unit.Point)
     page = QSizeF(body.width(), body.height() - FOOTER_PT)
     doc.setPageSize(page)
+    pagination.keep_headings_with_next(doc)
     total = doc.pageCount()
     painter = QPainter()
     if not painter.begin(writer):

@@ -15,6 +15,8 @@ from .sections import TABLE, _h, _page_break, _td, _th
 from .values import date_part, esc, fnum, onum, otext, utc_text
 
 KEY_COLOR = "#404040"
+#: twelve columns of whole words ("359.99°", "Погрешность") fit the page with 1 pt padding
+VERIFICATION_TABLE = '<table class="coef"' + TABLE[6:].replace('cellpadding="2"', 'cellpadding="1"', 1)
 PASS_COLOR = "#1b5e20"
 FAIL_COLOR = "#b71c1c"
 
@@ -114,10 +116,11 @@ def verification(f: Facts, s: dict[str, str]) -> str:
     if not rows:
         return _h(s["sec_results"]) + _p(s["ver_none"])
     z, a, t = s["zenith"], s["azimuth"], s["toolface_short"]
+    u_k2 = s["u_k2"].replace(" = ", "&nbsp;=&nbsp;")   # "U" over "(k = 2)", never "(k =" over "2)"
     head = (f'<thead><tr>{_th(s["pos_short"], "rowspan=2 align=left")}{_th(z, "colspan=4")}{_th(a, "colspan=4")}'
             f'{_th(t, "colspan=2")}{_th(s["conformity"], "rowspan=2")}</tr><tr>'
-            + "".join(_th(x) for x in (s["ref_short"], s["meas_short"], s["error"], s["u_k2"]) * 2)
-            + _th(s["meas_short"]) + _th(s["u_k2"]) + '</tr></thead>')
+            + "".join(_th(x) for x in (s["ref_short"], s["meas_short"], s["error"], u_k2) * 2)
+            + _th(s["meas_short"]) + _th(u_k2) + '</tr></thead>')
     body, verdicts = [], []
     for v in rows:
         vz = conformity(v.zenith_error_deg, v.u_zenith_error_deg, tol.verification_zenith_deg)
@@ -137,7 +140,7 @@ def verification(f: Facts, s: dict[str, str]) -> str:
     mx = _p(f'<b>{s["max_abs"]}:</b> {z} <b>{onum(ez, s, ".3f", "°")}</b>, {a} <b>{onum(ea, s, ".3f", "°")}</b>')
     note = _p(s["ver_note_u"] + (" " + s["n_a_note"] if any(s["n_a"] in b for b in body) else ""), 7.5,
               f"color: {KEY_COLOR};")
-    return (_h(s["sec_results"]) + '<table class="coef"' + TABLE[6:] + head + "".join(body) + "</table>" + mx + note
+    return (_h(s["sec_results"]) + VERIFICATION_TABLE + head + "".join(body) + "</table>" + mx + note
             + decision_rule(tol, verdicts, s))
 
 
@@ -153,7 +156,7 @@ def decision_rule(tol: ProbeModelTolerance, verdicts: list[str | None], s: dict[
         verdict = f'<b style="color: {PASS_COLOR};">{s["conf_pass"]}</b>'
     else:
         verdict = f'<b style="color: {FAIL_COLOR};">{s["conf_fail"]}</b>'
-    return (f'<p style="font-size: 9px; font-weight: bold; margin-top: 5px; margin-bottom: 1px;">{s["sec_rule"]}</p>'
+    return (f'<h4 style="font-size: 9px; font-weight: bold; margin-top: 5px; margin-bottom: 1px;">{s["sec_rule"]}</h4>'
             + _p(rule) + _p(verdict))
 
 
@@ -264,7 +267,8 @@ def budget(f: Facts, s: dict[str, str]) -> str:
 
 
 def residual_table(f: Facts, s: dict[str, str]) -> str:
-    """Residuals per position, in plan order, in two columns of rows."""
+    """Residuals per position, in plan order, in two columns of rows; the head row is
+    repeated on the next page when the table runs over."""
     rows = f.cal.fit.positions
     if not rows:
         return ""
@@ -280,7 +284,7 @@ def residual_table(f: Facts, s: dict[str, str]) -> str:
     half = (len(rows) + 1) // 2
     body = "".join(f'<tr>{cells(rows[i])}<td width="2%"></td>{cells(rows[i + half]) if i + half < len(rows) else ""}</tr>'
                    for i in range(half))
-    return (_h(s["sec_residuals"]) + '<table class="coef"' + TABLE[6:] + f'<tr>{head}<th></th>{head}</tr>' + body
+    return (_h(s["sec_residuals"]) + '<table class="coef"' + TABLE[6:] + f'<thead><tr>{head}<th></th>{head}</tr></thead>' + body
             + "</table>" + _p(s["residuals_note"], 7.5, f"color: {KEY_COLOR};"))
 
 

@@ -25,14 +25,15 @@ AXES = ("x", "y", "z")
 
 
 def _h(text: str) -> str:
-    return (f'<p style="font-size: 10.5px; font-weight: bold; color: #1d3557; margin-top: 7px; '
-            f'margin-bottom: 3px;">{text}</p>')
+    """A section heading: <h3>, so pagination.py keeps it with what follows."""
+    return (f'<h3 style="font-size: 10.5px; font-weight: bold; color: #1d3557; margin-top: 7px; '
+            f'margin-bottom: 3px;">{text}</h3>')
 
 
 def _page_break(block: str) -> str:
     """The same block starting a new page: results on page 2, figures on page 3, so no
     heading is left alone at the foot of a page whatever the table lengths."""
-    return block.replace('<p style="', '<p style="page-break-before: always; ', 1)
+    return re.sub(r'<(p|h3) style="', r'<\1 style="page-break-before: always; ', block, count=1)
 
 
 def _th(text: str, extra: str = "") -> str:
