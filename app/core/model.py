@@ -20,6 +20,7 @@ and gradients cost one numpy call.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -57,7 +58,7 @@ class Layout:
 
     @property
     def n_terms(self) -> int:
-        return len(self.term_names)
+        return _n_terms(self.form, self.degree)
 
     @property
     def n_params(self) -> int:
@@ -65,6 +66,12 @@ class Layout:
 
     def describe(self) -> str:
         return "linear" if self.n_terms == 0 else f"{self.form}, degree {self.degree}"
+
+
+@functools.cache
+def _n_terms(form: str, degree: int) -> int:
+    """Layout.n_terms, remembered: the fits ask for it at every residual evaluation."""
+    return len(Layout(form, degree).term_names)
 
 
 def _heaviside(w: np.ndarray, smooth: bool) -> tuple[np.ndarray, np.ndarray]:

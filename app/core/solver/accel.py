@@ -28,16 +28,12 @@ from numpy.typing import NDArray
 from ..model import Layout, apply_batch
 from ..results import StandErrors
 from . import lsq
-from .data import PLANE_AXES, SolveData, nominal_vectors
+from .data import SolveData, nominal_vectors
 from .params import AccelSlices, TriadSlices
 
 
 def _plane_index(d: SolveData) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    a = np.flatnonzero(d.is_a)
-    ia = np.array([PLANE_AXES[int(p)][0][0] for p in d.plane[a]], int)
-    ib = np.array([PLANE_AXES[int(p)][0][1] for p in d.plane[a]], int)
-    ic = np.array([PLANE_AXES[int(p)][1] for p in d.plane[a]], int)
-    return a, ia, ib, ic, np.flatnonzero(~d.is_a)
+    return d.plane_rows
 
 
 def n_params(layout: Layout) -> int:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,6 +51,16 @@ class SolveData:
     def is_a(self) -> np.ndarray:
         a: NDArray[np.bool_] = self.stage == "A"
         return a
+
+    @functools.cached_property
+    def plane_rows(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(stage-1 rows, their two in-plane axes, their perpendicular axis, stage-2 rows): the
+        index arrays of the plane conditions, made once (every residual evaluation uses them)."""
+        a = np.flatnonzero(self.is_a)
+        ia = np.array([PLANE_AXES[int(p)][0][0] for p in self.plane[a]], int)
+        ib = np.array([PLANE_AXES[int(p)][0][1] for p in self.plane[a]], int)
+        ic = np.array([PLANE_AXES[int(p)][1] for p in self.plane[a]], int)
+        return a, ia, ib, ic, np.flatnonzero(~self.is_a)
 
     @property
     def n(self) -> int:
