@@ -14,6 +14,7 @@ ours within ORACLE_RATIO of the oracle (median of per-probe max errors).
     python tests/bench/bench_solver.py            # 20 probes × 200 attitudes per family
     python tests/bench/bench_solver.py --quick    # 4 probes × 100 per family, a smoke run
     python tests/bench/bench_solver.py --family large-offset --no-gradient
+    python tests/bench/bench_solver.py --first-seed 901 --no-gradient   # fresh probes
 """
 
 from __future__ import annotations
@@ -46,6 +47,7 @@ TARGETS = {"zenith": 0.03, "azimuth": 0.15, "toolface": 0.1}
 ORACLE_RATIO = 1.6
 AXES = ("zenith", "azimuth", "toolface")
 RIDGE = 0.01
+MARKS_ORACLE = "oracle, marks' toolface zero"
 PAPER = "paper (10 real BI-33): max zenith 0.053–0.151°, max azimuth 0.57–0.96°"
 
 
@@ -69,11 +71,23 @@ def errors(g: np.ndarray, b: np.ndarray, gt: np.ndarray, bt: np.ndarray) -> dict
     return {k: (float(np.nanmax(v)), float(np.sqrt(np.nanmean(v**2)))) for k, v in e.items()}
 
 
-def oracle(session, truth, bench) -> tuple[TriadModel, TriadModel]:
-    """Fit each triad to the exact vectors of the 48 positions (what perfect dials would give)."""
+def marks_zero_deg(bench: Bench) -> float:
+    """The error both toolface marks share: it turns the toolface zero that planes 1-2 define,
+    and no position of a session shows it (accel.py) — the marks are the reference."""
+    return 0.5 * (bench.stand.mark90_deg + bench.stand.mark180_deg)
+
+
+def oracle(session, truth, bench, toolface_zero_deg: float = 0.0) -> tuple[TriadModel, TriadModel]:
+    """Fit each triad to the exact vectors of the 48 positions (what perfect dials would give).
+
+    toolface_zero_deg: the vectors as a tool frame turned by that much about its axis would
+    see them (the frame the stand's marks define, marks_zero_deg), for the second oracle.
+    """
     d = prepare(session)
-    gt = np.array([truth.attitudes[i][0].T @ [0.0, 0.0, 1.0] for i in d.ids])
-    bt = np.array([truth.attitudes[i][0].T @ bench.field.b_ned(truth.attitudes[i][1]) for i in d.ids])
+    a = np.radians(toolface_zero_deg)
+    rz = np.array([[np.cos(a), -np.sin(a), 0.0], [np.sin(a), np.cos(a), 0.0], [0.0, 0.0, 1.0]])
+    gt = np.array([rz @ truth.attitudes[i][0].T @ [0.0, 0.0, 1.0] for i in d.ids])
+    bt = np.array([rz @ truth.attitudes[i][0].T @ bench.field.b_ned(truth.attitudes[i][1]) for i in d.ids])
     lay = Layout("own-sign", 3)
     out = []
     for raw, vec in ((d.ra, gt), (d.rm, bt)):
@@ -89,10 +103,11 @@ def oracle(session, truth, bench) -> tuple[TriadModel, TriadModel]:
     return out[0], out[1]
 
 
-def run_family(family: str, n_probes: int, n_held: int, gradient: bool) -> tuple[bool, dict]:
+def run_family(family: str, n_probes: int, n_held: int, gradient: bool, first_seed: int = 101
+               ) -> tuple[bool, dict, dict]:
     """One family's table; returns (all targets met, summary row)."""
     methods = ["uncalibrated (nominal)"] + (["paper gradient descent"] if gradient else []) + \
-              ["ours, linear", "ours, with nonlinearity", "oracle (exact attitudes)"]
+              ["ours, linear", "ours, with nonlinearity", "oracle (exact attitudes)", MARKS_ORACLE]
     res: dict[str, list[dict]] = {m: [] for m in methods}
     # CPU seconds of this single-threaded process: "on one core", and not inflated by
     # whatever else the machine runs; wall time is printed beside it
@@ -104,8 +119,9 @@ def run_family(family: str, n_probes: int, n_held: int, gradient: bool) -> tuple
     unc: dict[str, list] = {f"{family} ({profile.name})": []}
     if family == "standard":
         unc[f"standard ({uc.worse_profile().name})"] = []
+    marks: list[float] = []
     for k in range(n_probes):
-        seed = 101 + k
+        seed = first_seed + k
         bench = Bench.random(seed, family)
         session, truth = simulate_session(seed, bench=bench)
         raw, gt, bt = held_out(bench, n_held, seed, t0=48 * 60.0 + 600.0)
@@ -132,6 +148,9 @@ def run_family(family: str, n_probes: int, n_held: int, gradient: bool) -> tuple
             res["paper gradient descent"].append(errors(*gd.vectors(raw), gt, bt))
         oa, om = oracle(session, truth, bench)
         res["oracle (exact attitudes)"].append(errors(oa.apply(raw[:, :3]), om.apply(raw[:, 3:]), gt, bt))
+        oa, om = oracle(session, truth, bench, marks_zero_deg(bench))
+        res[MARKS_ORACLE].append(errors(oa.apply(raw[:, :3]), om.apply(raw[:, 3:]), gt, bt))
+        marks.append(abs(marks_zero_deg(bench)))
         e = res["ours, with nonlinearity"][-1]
         flags = "" if cal.accepted else "  NOT ACCEPTED: " + "; ".join(f.message for f in cal.gate_failures)
         print(f"  probe {seed}: ours max zenith {e['zenith'][0]:.3f}° azimuth {e['azimuth'][0]:.3f}° "
@@ -170,6 +189,13 @@ def run_family(family: str, n_probes: int, n_held: int, gradient: bool) -> tuple
         summary[a] = (med, med_o, ratio, good)
         print(f"  {a:<9} median {med:.4f}° (≤ {lim}°)  worst {worst:.4f}° (≤ {2 * lim}°)  "
               f"oracle {med_o:.4f}° → {ratio:.2f}× (≤ {ORACLE_RATIO})  {'MET' if good else 'MISSED'}")
+    # not a target: what is left of the toolface once the marks' common error, which the
+    # session cannot show, is the oracle's too
+    orm = res[MARKS_ORACLE]
+    med_t, med_m = (statistics.median(r["toolface"][0] for r in rows) for rows in (ours, orm))
+    print(f"  (toolface beside the oracle in the marks' frame: {med_t:.4f}° / {med_m:.4f}° → "
+          f"{med_t / med_m if med_m > 0 else float('inf'):.2f}×; the marks' common error, median "
+          f"{statistics.median(marks):.4f}°, turns every calibration's toolface zero)")
     print()
     t_ours = statistics.median(times["ours"])
     t_ok = max(times["ours"]) < 1.0
@@ -189,13 +215,13 @@ def run_family(family: str, n_probes: int, n_held: int, gradient: bool) -> tuple
     return ok, summary, unc
 
 
-def run(families: list[str], n_probes: int, n_held: int, gradient: bool) -> int:
+def run(families: list[str], n_probes: int, n_held: int, gradient: bool, first_seed: int = 101) -> int:
     ok = True
     summaries = {}
     coverage: dict[str, list] = {}
     for fam in families:
         # the paper's (slow) gradient descent is the baseline on the standard family only
-        good, summaries[fam], cov = run_family(fam, n_probes, n_held, gradient and fam == "standard")
+        good, summaries[fam], cov = run_family(fam, n_probes, n_held, gradient and fam == "standard", first_seed)
         coverage.update(cov)
         ok &= good
     print("Summary per family: median of per-probe max error, ours / oracle (degrees)")
@@ -216,12 +242,14 @@ def main() -> int:
     ap.add_argument("--heldout", type=int, default=200)
     ap.add_argument("--quick", action="store_true", help="4 probes, 100 attitudes per family")
     ap.add_argument("--no-gradient", action="store_true", help="skip the (slow) gradient-descent baseline")
+    ap.add_argument("--first-seed", type=int, default=101,
+                    help="probes are seeds FIRST-SEED, FIRST-SEED+1, …: other seeds check a result on fresh probes")
     ap.add_argument("--family", action="append", choices=FAMILIES,
                     help="run only this simulator family (repeatable; default: all)")
     a = ap.parse_args()
     if a.quick:
         a.probes, a.heldout = 4, 100
-    return run(a.family or list(FAMILIES), a.probes, a.heldout, not a.no_gradient)
+    return run(a.family or list(FAMILIES), a.probes, a.heldout, not a.no_gradient, a.first_seed)
 
 
 if __name__ == "__main__":
