@@ -674,7 +674,8 @@ class CapturePage(Page):
         self.live_toolface.setText(undefined if lv.vertical and math.isfinite(lv.zenith_deg)
                                    else _fmt_angle(lv.toolface_deg, "—"))
         self.live_temp.setText("—" if lv.temp_c is None else f"{lv.temp_c:.2f} °C")
-        self.live_note.setText(self.tr("Calibrated readout.") if lv.calibrated else
+        self.live_note.setText(self.tr("Readout from the preliminary calibration (stage 1).") if lv.basis == "preliminary" else
+                               self.tr("Calibrated readout.") if lv.calibrated else
                                self.tr("Rough readout (not yet calibrated): a few degrees off is normal."))
         p = ctl.current
         asked = (p.zenith_deg, p.azimuth_deg, p.toolface_deg) if p else None

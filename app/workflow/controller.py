@@ -31,8 +31,10 @@ from ..core.plan import PlannedPosition
 from ..core.session import Position, Session
 from ..export import Solved, export, solve_file
 from ..probe.frames import Frame, LinkState
-from ..probe.stability import PositionCheck, position_check
+from ..probe.stability import PositionCheck
+from .bench import BenchCalibration
 from .capture import T_COLUMN, CaptureNotSaved, CaptureRefused, CaptureSession, parse_utc, utc_now
+from .checks import bench_check
 from .details import SessionDetails
 from .geomag import SiteField, site_field
 from .jobs import JobRunner
@@ -48,7 +50,7 @@ PLOT_WIDTH = 9
 # frames averaged for the live attitude
 LIVE_FRAMES = 5
 
-SOLVE, EXPORT = "solve", "export"
+SOLVE, EXPORT, BENCH = "solve", "export", "bench"
 
 __all__ = ["CaptureRefused", "SessionDetails", "Step", "STEP_ORDER", "WorkflowController", "link_state_text"]
 
@@ -107,6 +109,10 @@ class WorkflowController(QObject):
         self.auto_capture = False
         self.solved: Solved | None = None
         self._solved_revision = -1
+        # the calibration the bench checks and the live readout use before the operator's
+        # solve: preliminary once stage 1 is in, full once stage 2 is (bench.py)
+        self.bench = BenchCalibration()
+        self._solve_pending = False
         self.export_dir: str | None = None
         self._t_offset: float | None = None
 
@@ -254,23 +260,67 @@ class WorkflowController(QObject):
         if self._t_offset is None and self.session is not None:
             started = parse_utc(self.session.started_utc)
             self._t_offset = (utc_now() - started).total_seconds() - frames[0].t if started else -frames[0].t
-        self.live.show(raw[-min(len(raw), LIVE_FRAMES):].mean(axis=0), self.calibration)
+        cal, basis = self.checking_calibration()
+        self.live.show(raw[-min(len(raw), LIVE_FRAMES):].mean(axis=0), cal, basis)
         self.live.temp_c = frames[-1].temp_c
         self.live.frames += 1
         p = self.current
         if self.step == Step.CAPTURE and p is not None:
             win = self.detector.window()
-            self.check = position_check(win[:, :6].mean(axis=0) if len(win) else raw[-1], p)
+            self.check = bench_check(win[:, :6].mean(axis=0) if len(win) else raw[-1], p, cal)
         else:
             self.check = None
         if self.detector.still != was:
             self.stillChanged.emit(self.detector.still)
+        self._update_bench()
         if self.auto_capture and self.detector.moved_since_capture and self.can_capture() \
                 and self.check is not None and self.check.ok:
             try:
                 self.capture(auto=True)
             except CaptureNotSaved:   # already shown (captureFailed); do not retry every frame
                 self.auto_capture = False
+
+    def checking_calibration(self) -> tuple[Any, str]:
+        """The calibration the checks and the readout use, and what it is ("" when none)."""
+        cal = self.calibration
+        if self.solved is not None and not self.results_stale and bool(getattr(cal, "accepted", False)):
+            return cal, "calibration"
+        return self.bench.calibration, self.bench.basis
+
+    def _update_bench(self) -> None:
+        """Start the bench calibration the captured positions call for, when none is running."""
+        if self._solve_pending or self.step != Step.CAPTURE:
+            return
+        job = self.bench.due(self.session, self.session_path, self.positions.revision,
+                             self.solve_fn)
+        if job is None or self.jobs.running():
+            return
+        self.bench.started(self.positions.revision)
+        if self.bench.synchronous:
+            try:
+                self._on_bench(job(lambda f, m: None, lambda: False))
+            except Exception as e:  # noqa: BLE001 - a bench check must not stop the capture
+                self._on_bench_failed(e)
+        else:
+            self.jobs.start(BENCH, job)
+
+    def _bench_stopped(self) -> None:
+        """A bench job has ended: start the operator's solve if it waited for it."""
+        if self._solve_pending:
+            self._solve_pending = False
+            self.jobs.start(SOLVE, self._solve_job(self.positions.revision))
+
+    def _on_bench(self, result: Any) -> None:
+        for line in self.bench.accept(result, self.lang):
+            self.logMessage.emit(line)
+        for pid, why in self.bench.suspects().items():
+            self.positions.suspects.setdefault(pid, []).extend(why)
+        self.sessionChanged.emit()
+
+    def _on_bench_failed(self, err: object) -> None:
+        log.warning("bench calibration failed: %s", err)
+        msg = messages.error_text(err, self.lang) if isinstance(err, BaseException) else str(err)
+        self.logMessage.emit(QCoreApplication.translate("Workflow", "The bench calibration could not be solved: {0}").format(msg))
 
     # ---------------------------------------------------------------- session
     def lookup_field(self, latitude_deg: float, longitude_deg: float, date: str) -> SiteField | None:
@@ -398,7 +448,7 @@ class WorkflowController(QObject):
             raise CaptureRefused(" ".join(blockers))
         p = self.current
         assert p is not None
-        check = position_check(rows[:, :6].mean(axis=0), p)
+        check = bench_check(rows[:, :6].mean(axis=0), p, self.checking_calibration()[0])
         samples = rows.copy()
         samples[:, T_COLUMN] = np.round(samples[:, T_COLUMN] + (self._t_offset or 0.0), 3)
         try:
@@ -445,6 +495,15 @@ class WorkflowController(QObject):
 
     def start_solve(self) -> None:
         """Solve in a worker thread; progress, result or failure come back by signal."""
+        if self.jobs.running(BENCH):
+            # the bench calibration is cancelled; the operator's solve starts when it has stopped
+            self._solve_pending = True
+            self.jobs.cancel()
+            self.positions.require_complete()
+            self._set_step(Step.SOLVE)
+            self.logMessage.emit(QCoreApplication.translate("Workflow", "Solving…"))
+            self.solveStarted.emit()
+            return
         if self.jobs.running():
             return
         self.positions.require_complete()
@@ -536,6 +595,10 @@ class WorkflowController(QObject):
         if kind == SOLVE:
             self._on_solved(result)
             return
+        if kind == BENCH:
+            self._on_bench(result)
+            self._bench_stopped()
+            return
         outdir = self.export_dir or ""
         code = int(result)
         self.logMessage.emit(QCoreApplication.translate("Workflow", "Exported to {0} (exit status {1}).").format(outdir, code))
@@ -545,11 +608,19 @@ class WorkflowController(QObject):
         if kind == SOLVE:
             self._solve_failed(err)
             return
+        if kind == BENCH:
+            self._on_bench_failed(err)
+            self._bench_stopped()
+            return
         msg = messages.error_text(err, self.lang) if isinstance(err, BaseException) else str(err)
         self.logMessage.emit(QCoreApplication.translate("Workflow", "Export failed: {0}").format(msg))
         self.exportFailed.emit(msg)
 
     def _on_job_cancelled(self, kind: str) -> None:
+        if kind == BENCH:
+            self.bench.forget_start()
+            self._bench_stopped()
+            return
         if kind == SOLVE:
             self.logMessage.emit(QCoreApplication.translate("Workflow", "Solve cancelled."))
             self.solveCancelled.emit()

@@ -70,6 +70,7 @@ class LiveReadout:
     azimuth_deg: float = float("nan")
     toolface_deg: float = float("nan")
     calibrated: bool = False
+    basis: str = ""          # "preliminary" (stage 1 solved), "full", "calibration" (the solve), "" rough
     temp_c: float | None = None
     frames: int = 0
     failed_once: bool = False
@@ -79,14 +80,16 @@ class LiveReadout:
         """Azimuth and toolface mean nothing here (outside the band the solver uses them in)."""
         return not bool(in_azimuth_band(self.zenith_deg))
 
-    def show(self, mean_raw: np.ndarray, calibration: Any = None) -> None:
+    def show(self, mean_raw: np.ndarray, calibration: Any = None, basis: str = "calibration") -> None:
         """Angles from the mean of the latest raw frames: calibrated when a calibration can,
-        otherwise the probe layer's rough (normalised, uncalibrated) attitude."""
+        otherwise the probe layer's rough (normalised, uncalibrated) attitude. `basis` names
+        the calibration (the preliminary one from stage 1, or a full one)."""
         if calibration is not None:
             try:
                 inc, az, tf = calibration.angles(np.asarray(mean_raw, float).reshape(1, 6))
                 self.zenith_deg, self.azimuth_deg, self.toolface_deg = float(inc[0]), float(az[0]), float(tf[0])
                 self.calibrated = True
+                self.basis = basis
                 return
             except Exception:  # a readout must never stop the stream; the log says why, once
                 if not self.failed_once:
@@ -96,3 +99,4 @@ class LiveReadout:
         nan = float("nan")
         self.zenith_deg, self.azimuth_deg, self.toolface_deg = z, nan if a is None else a, nan if t is None else t
         self.calibrated = False
+        self.basis = ""

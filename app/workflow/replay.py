@@ -71,6 +71,7 @@ def replay_to_session(rec: Recording, session_path: Path, controller: WorkflowCo
     c.connection_done()
     c.new_session(details, session_path, started_utc=rec.header.get("started_utc") or None, t_offset=0.0)
     c.auto_capture = auto
+    c.bench.synchronous = True   # headless: the bench calibration is solved in line, before the next frames
     batch: list[Frame] = []
     last_t = 0.0
     for item in replay_items(rec):

@@ -164,6 +164,10 @@
         <translation>undefined (vertical)</translation>
     </message>
     <message>
+        <source>Readout from the preliminary calibration (stage 1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Calibrated readout.</source>
         <translation>Calibrated readout.</translation>
     </message>
@@ -1569,6 +1573,10 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
         <translation>Solve first.</translation>
     </message>
     <message>
+        <source>The bench calibration could not be solved: {0}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Wait for the solve or export to end (or cancel it) before a new session.</source>
         <translation>Wait for the solve or export to end (or cancel it) before a new session.</translation>
     </message>
@@ -1587,6 +1595,18 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
     <message>
         <source>Export failed: {0}</source>
         <translation>Export failed: {0}</translation>
+    </message>
+    <message>
+        <source>Preliminary calibration from stage 1: the checks use it from now on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration from all 48 positions: the verification checks use it.</source>
+        <translation>Calibration from all 48 positions: the verification checks use it.</translation>
+    </message>
+    <message>
+        <source>Bench check: {0}</source>
+        <translation>Bench check: {0}</translation>
     </message>
 </context>
 </TS>

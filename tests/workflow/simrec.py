@@ -12,7 +12,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
+from app.core import angles as ang
 from app.core.plan import PlannedPosition, calibration_plan
+from app.core.simulate import Bench, OperatorSlip
 from app.probe.recording import RecordingWriter
 from app.probe.simprobe import SimulatedProbe
 from app.workflow.sources import StandOperator
@@ -20,9 +24,18 @@ from app.workflow.sources import StandOperator
 
 def make_recording(path: Path, seed: int = 5, *, positions: list[PlannedPosition] | None = None,
                    rate_hz: float = 20.0, hold_s: float = 3.0, events: bool = False,
-                   noise_every: int = 7) -> Path:
-    probe = SimulatedProbe(seed, rate_hz)
-    op = StandOperator(probe, seed=seed + 100)
+                   noise_every: int = 7, family: str | None = None, drop_every: int = 0,
+                   slips: dict[str, OperatorSlip] | None = None) -> Path:
+    """`family` puts a probe, field and stand of that simulator family on the bench (None:
+    the probe layer's own draw of `seed`, as before); `drop_every` drops a few frames on the
+    wire at every k-th position; `slips` sets those positions wrong (simulate.OperatorSlip)."""
+    bench = Bench.random(seed, family) if family is not None else None
+    if bench is not None:
+        probe = SimulatedProbe(seed, rate_hz, truth=bench.probe, field=bench.field)
+        op = StandOperator(probe, bench=bench, seed=seed + 100)
+    else:
+        probe = SimulatedProbe(seed, rate_hz)
+        op = StandOperator(probe, seed=seed + 100)
     plan = positions if positions is not None else calibration_plan()
     with RecordingWriter(path, probe={"model": probe.truth.model, "serial": probe.truth.serial},
                          started_utc="2026-12-12T08:00:00Z",
@@ -34,8 +47,10 @@ def make_recording(path: Path, seed: int = 5, *, positions: list[PlannedPosition
                     w.write_sentence(e.t, e.data)
         run_until(1.0)
         for k, p in enumerate(plan):
-            q = op.move_to(p)
+            q = op.move_to(p) if not (slips and p.id in slips) else _move_slipped(op, probe, p, slips[p.id])
             settled = probe.settled_at
+            if drop_every and k % drop_every == 1:
+                probe.inject("drop", count=3)
             run_until(settled + hold_s / 2 + 0.5)
             if events:
                 ref = {"azimuth_deg": p.azimuth_deg}
@@ -46,3 +61,12 @@ def make_recording(path: Path, seed: int = 5, *, positions: list[PlannedPosition
             if noise_every and k % noise_every == 3:
                 w.write_sentence(probe.t, "$INC,garbage*00")
     return path
+
+
+def _move_slipped(op: StandOperator, probe: SimulatedProbe, p: PlannedPosition, slip: OperatorSlip) -> None:
+    """Set the stand as the operator would, then with the slip on top (no quadrant reading)."""
+    c, _limb = op.bench.stand.attitude(p, op.rng)
+    c = slip.apply(c, p.plane if p.plane is not None else -1)
+    g = c.T @ np.array([0.0, 0.0, 1.0])
+    probe.command_attitude(float(ang.inclination(g)), float(np.degrees(np.arctan2(c[1, 2], c[0, 2])) % 360.0),
+                           float(ang.toolface(g)))

@@ -67,8 +67,10 @@ class SolveData:
         return len(self.ids)
 
 
-def prepare(session: Session, file: str = "<session>") -> SolveData:
+def prepare(session: Session, file: str = "<session>", min_stage2: int = 12) -> SolveData:
     """Check that a session can be calibrated and reduce it to the solver's arrays.
+
+    min_stage2: the magnetometer positions needed (0 for the preliminary calibration).
 
     Raises SessionError for data that are unusable as given (a missing stage-1 plane,
     saturated channels) and SolveError where the session is simply too thin.
@@ -95,7 +97,7 @@ def prepare(session: Session, file: str = "<session>") -> SolveData:
             raise SessionError.coded(file, "positions", "plane_incomplete", plane=plane, have=len(have),
                                      missing=list(missing))
     n_mag = sum(1 for _, p, _ in cal if p.stage == STAGE_MAG)
-    if n_mag < 12:
+    if n_mag < min_stage2:
         raise SessionError.coded(file, "positions", "stage2_incomplete", have=n_mag)
 
     def temp_of(p: Position) -> float:

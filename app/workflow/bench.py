@@ -1,0 +1,94 @@
+"""The calibration the bench checks use before the operator's solve (issue 7 point 1).
+
+Once every stage-1 position is captured, a preliminary calibration is solved from them
+(app.core.solver.preliminary: the plane conditions, the magnetometers from the same 24
+attitudes); once every calibration position is, the full one. Either is solved again
+when the captured set changes (a redo), in the wizard's worker (synchronously in the
+headless replay), from the session file. The live readout and the position checks use
+it; a stage-1 position it names as slipped is marked for a redo at once. Qt-free.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from ..core import messages
+from ..core.plan import STAGE_ACCEL, calibration_plan
+from ..core.session import Session, read_session
+from .text import translate
+
+log = logging.getLogger(__name__)
+
+PRELIMINARY, FULL = "preliminary", "full"
+JobFn = Callable[[Callable[[float, str], None], Callable[[], bool]], tuple[str, Any, int]]
+
+
+def _core_solve(session: Session, progress: Callable[[float, str], None], cancel: Callable[[], bool]) -> Any:
+    from ..core.solver import solve  # late: the wizard starts without scipy.optimize
+    return solve(session, None, progress, cancel)
+
+
+class BenchCalibration:
+    """Which bench calibration the captured positions call for, and the latest one solved."""
+
+    def __init__(self) -> None:
+        self.calibration: Any = None
+        self.basis = ""                  # PRELIMINARY or FULL once solved
+        self.synchronous = False         # solve in line (headless replay) instead of a worker
+        self._started = -1               # the capture revision of the job under way
+        self._revision = -1              # the capture revision of `calibration`
+        self._suspects: dict[str, list[str]] = {}
+
+    def due(self, session: Session | None, path: Path | None, revision: int,
+            solve_fn: Callable[..., Any] | None = None) -> JobFn | None:
+        """The job to run now, or None (nothing new captured, or stage 1 not yet whole)."""
+        if session is None or path is None or revision in (self._started, self._revision):
+            return None
+        captured = {p.id for p in session.positions}
+        plan = calibration_plan()
+        if not all(p.id in captured for p in plan if p.stage == STAGE_ACCEL):
+            return None
+        kind = FULL if all(p.id in captured for p in plan) else PRELIMINARY
+        full = solve_fn or _core_solve
+
+        def job(progress: Callable[[float, str], None], cancel: Callable[[], bool]) -> tuple[str, Any, int]:
+            s = read_session(path)
+            if kind == PRELIMINARY:
+                from ..core.solver.preliminary import solve_preliminary
+                return kind, solve_preliminary(s, cancel, str(path)), revision
+            return kind, full(s, progress, cancel), revision
+        return job
+
+    def started(self, revision: int) -> None:
+        self._started = revision
+
+    def forget_start(self) -> None:
+        """The job was cancelled: the next capture (or frame) starts it again."""
+        self._started = -1
+
+    def accept(self, result: tuple[str, Any, int], lang: str = "en") -> list[str]:
+        """Take a solved bench calibration; returns what the operator is told (in `lang`)."""
+        kind, cal, revision = result
+        self._started = -1
+        if revision < self._revision:
+            return []
+        self.calibration, self.basis, self._revision = cal, kind, revision
+        self._suspects = {}
+        lines = [translate("Workflow", "Preliminary calibration from stage 1: the checks use it from now on.")
+                 if kind == PRELIMINARY else
+                 translate("Workflow", "Calibration from all 48 positions: the verification checks use it.")]
+        for f in getattr(cal, "gate_failures", ()) or ():
+            if f.gate == "misplaced position":
+                for pid in f.positions:
+                    self._suspects.setdefault(pid, []).append(f"{messages.gate_name(f.gate, lang)}: {f.text(lang)}")
+                lines.append(translate("Workflow", "Bench check: {0}").format(f.text(lang)))
+        log.info("bench calibration (%s) at capture revision %d: %d position(s) named", kind, revision,
+                 len(self._suspects))
+        return lines
+
+    def suspects(self) -> dict[str, list[str]]:
+        """Positions the latest bench calibration names as slipped (to redo)."""
+        return dict(self._suspects)
