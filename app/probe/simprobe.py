@@ -343,6 +343,12 @@ class SimulatedProbeSource(QueuedSource):
         self._down_until = 0.0
         self._last_frame = 0.0
 
+    @property
+    def probe_serial(self) -> str:
+        """The serial of the probe on the link: the simulator knows its own (INC ASCII v1 on a
+        port carries none), so the wizard can tell another probe from the session's."""
+        return self.probe.truth.serial
+
     def command_attitude(self, zenith_deg: float, azimuth_deg: float, toolface_deg: float) -> float:
         """Move the probe (see SimulatedProbe.command_attitude); returns the settle sim time."""
         return self.probe.command_attitude(zenith_deg, azimuth_deg, toolface_deg)
@@ -429,6 +435,11 @@ class SteppedProbeSource:
         s = self.protocol.counters.snapshot()
         s.update(state=self._state.value)
         return s
+
+    @property
+    def probe_serial(self) -> str:
+        """The serial of the simulated probe (see SimulatedProbeSource.probe_serial)."""
+        return self.probe.truth.serial
 
     def command_attitude(self, zenith_deg: float, azimuth_deg: float, toolface_deg: float) -> float:
         """Move the probe (see SimulatedProbe.command_attitude); returns the settle sim time."""

@@ -5,7 +5,9 @@ Once every stage-1 position is captured, a preliminary calibration is solved fro
 attitudes); once every calibration position is, the full one. Either is solved again
 when the captured set changes (a redo), in the wizard's worker (synchronously in the
 headless replay), from the session file. The live readout and the position checks use
-it; a stage-1 position it names as slipped is marked for a redo at once. Qt-free.
+it; a stage-1 position it names as slipped is marked for a redo at once. It belongs to one
+session (one probe): opening another forgets it, and a job solved for a session no longer
+open is thrown away, so a probe is never checked against another probe's calibration. Qt-free.
 """
 
 from __future__ import annotations
@@ -23,7 +25,9 @@ from .text import translate
 log = logging.getLogger(__name__)
 
 PRELIMINARY, FULL = "preliminary", "full"
-JobFn = Callable[[Callable[[float, str], None], Callable[[], bool]], tuple[str, Any, int]]
+# a job's result: (kind, calibration, capture revision, the session it was solved for)
+BenchResult = tuple[str, Any, int, int]
+JobFn = Callable[[Callable[[float, str], None], Callable[[], bool]], BenchResult]
 
 
 def _core_solve(session: Session, progress: Callable[[float, str], None], cancel: Callable[[], bool]) -> Any:
@@ -41,6 +45,14 @@ class BenchCalibration:
         self._started = -1               # the capture revision of the job under way
         self._revision = -1              # the capture revision of `calibration`
         self._suspects: dict[str, list[str]] = {}
+        self._session = 0                # which session (counted by reset) the state is of
+
+    def reset(self) -> None:
+        """A session was opened (or closed): forget the previous one's calibration."""
+        self.calibration, self.basis = None, ""
+        self._started = self._revision = -1
+        self._suspects = {}
+        self._session += 1
 
     def due(self, session: Session | None, path: Path | None, revision: int,
             solve_fn: Callable[..., Any] | None = None) -> JobFn | None:
@@ -53,13 +65,14 @@ class BenchCalibration:
             return None
         kind = FULL if all(p.id in captured for p in plan) else PRELIMINARY
         full = solve_fn or _core_solve
+        of_session = self._session
 
-        def job(progress: Callable[[float, str], None], cancel: Callable[[], bool]) -> tuple[str, Any, int]:
+        def job(progress: Callable[[float, str], None], cancel: Callable[[], bool]) -> BenchResult:
             s = read_session(path)
             if kind == PRELIMINARY:
                 from ..core.solver.preliminary import solve_preliminary
-                return kind, solve_preliminary(s, cancel, str(path)), revision
-            return kind, full(s, progress, cancel), revision
+                return kind, solve_preliminary(s, cancel, str(path)), revision, of_session
+            return kind, full(s, progress, cancel), revision, of_session
         return job
 
     def started(self, revision: int) -> None:
@@ -69,9 +82,12 @@ class BenchCalibration:
         """The job was cancelled: the next capture (or frame) starts it again."""
         self._started = -1
 
-    def accept(self, result: tuple[str, Any, int], lang: str = "en") -> list[str]:
+    def accept(self, result: BenchResult, lang: str = "en") -> list[str]:
         """Take a solved bench calibration; returns what the operator is told (in `lang`)."""
-        kind, cal, revision = result
+        kind, cal, revision, of_session = result
+        if of_session != self._session:
+            log.info("bench calibration (%s) dropped: solved for a session no longer open", kind)
+            return []
         self._started = -1
         if revision < self._revision:
             return []

@@ -113,6 +113,7 @@ class WorkflowController(QObject):
         # solve: preliminary once stage 1 is in, full once stage 2 is (bench.py)
         self.bench = BenchCalibration()
         self._solve_pending = False
+        self._warned_other_probe: str | None = None
         self.export_dir: str | None = None
         self._t_offset: float | None = None
 
@@ -281,11 +282,39 @@ class WorkflowController(QObject):
                 self.auto_capture = False
 
     def checking_calibration(self) -> tuple[Any, str]:
-        """The calibration the checks and the readout use, and what it is ("" when none)."""
-        cal = self.calibration
-        if self.solved is not None and not self.results_stale and bool(getattr(cal, "accepted", False)):
-            return cal, "calibration"
-        return self.bench.calibration, self.bench.basis
+        """The calibration the checks and the readout use, and what it is ("" when none).
+
+        Only a calibration of the probe on the bench: the operator's solve (accepted, not
+        stale) or the bench calibration, both of this session, and never when the probe on
+        the link says it is another one than the session's (a redo is then checked on the
+        raw data, as before any calibration).
+        """
+        cal, basis = self.calibration, "calibration"
+        if self.solved is None or self.results_stale or not bool(getattr(cal, "accepted", False)):
+            cal, basis = self.bench.calibration, self.bench.basis
+        if cal is None or not self._of_probe_on_bench(cal):
+            return None, ""
+        return cal, basis
+
+    def _of_probe_on_bench(self, cal: Any) -> bool:
+        """Whether `cal` is of the session's probe, and that probe is the one on the link
+        (where the link can tell: INC ASCII v1 on a port carries no serial)."""
+        if self.session is None:
+            return False
+        wanted = str(self.session.probe.get("serial", ""))
+        if str(getattr(cal, "probe", {}).get("serial", "")) != wanted:
+            return False
+        on_link = self.link.probe_serial
+        if on_link is not None and on_link != wanted:
+            if self._warned_other_probe != on_link:
+                self._warned_other_probe = on_link
+                log.warning("probe %s on the link, session for %s: checks on raw data", on_link, wanted)
+                self.logMessage.emit(QCoreApplication.translate(
+                    "Workflow", "The probe on the link reports serial {0}, the session is for serial {1}: "
+                    "positions are checked on the raw data only, never against another probe's "
+                    "calibration.").format(on_link, wanted))
+            return False
+        return True
 
     def _update_bench(self) -> None:
         """Start the bench calibration the captured positions call for, when none is running."""
@@ -366,6 +395,11 @@ class WorkflowController(QObject):
     def _session_opened(self) -> None:
         self._t_offset = None
         self.solved = None
+        # another session may be another probe: its checks start from the raw data again
+        if self.jobs.running(BENCH):
+            self.jobs.cancel()
+        self.bench.reset()
+        self._warned_other_probe = None
         self.sessionChanged.emit()
         missing = self.missing()
         if missing:
@@ -431,7 +465,8 @@ class WorkflowController(QObject):
 
     def check_warning(self) -> str:
         """The position check's warning, or '' when the probe is where it was asked to be."""
-        return "" if self.check is None else check_warning(self.check)
+        p = self.current
+        return "" if self.check is None else check_warning(self.check, p.id if p is not None else "")
 
     def capture(self, override_reason: str | None = None, *, reference: dict | None = None,
                 auto: bool = False, replayed: bool = False) -> Position:
@@ -638,3 +673,4 @@ class WorkflowController(QObject):
     def close_session(self) -> None:
         """Let go of the session file (its lock) — the file stays as last written."""
         self.positions.close()
+        self.bench.reset()

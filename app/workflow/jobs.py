@@ -1,5 +1,7 @@
-"""One runner for the wizard's background jobs (solve, export): one at a time, each in a
-Worker thread, with its progress, result, failure or cancellation back by signal.
+"""One runner for the wizard's background jobs (solve, export, bench calibration): one at a
+time, each in a Worker thread, with its progress, result, failure or cancellation back by
+signal. A job runs until its last signal has been delivered, not merely until its thread
+has ended: a result still queued is never taken for the next job's.
 """
 
 from __future__ import annotations
@@ -24,11 +26,12 @@ class JobRunner(QObject):
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self._worker: Worker | None = None
+        self._delivered = True        # the current worker's last signal has been handled
         self.kind = ""
 
     def running(self, kind: str | None = None) -> bool:
         w = self._worker
-        return w is not None and w.isRunning() and (kind is None or kind == self.kind)
+        return w is not None and (w.isRunning() or not self._delivered) and (kind is None or kind == self.kind)
 
     def start(self, kind: str, fn: JobFn) -> bool:
         """Start `fn` in a worker; False (and nothing started) while another job runs."""
@@ -41,7 +44,7 @@ class JobRunner(QObject):
         w.succeeded.connect(self._on_succeeded)
         w.failed.connect(self._on_failed)
         w.cancelled.connect(self._on_cancelled)
-        self._worker, self.kind = w, kind
+        self._worker, self.kind, self._delivered = w, kind, False
         log.info("%s started", kind)
         w.start()
         return True
@@ -55,14 +58,17 @@ class JobRunner(QObject):
 
     def _on_succeeded(self, result: object) -> None:
         self._join()
+        self._delivered = True
         self.succeeded.emit(self.kind, result)
 
     def _on_failed(self, error: object) -> None:
         self._join()
+        self._delivered = True
         self.failed.emit(self.kind, error)
 
     def _on_cancelled(self) -> None:
         self._join()
+        self._delivered = True
         log.info("%s cancelled", self.kind)
         self.cancelled.emit(self.kind)
 

@@ -60,6 +60,13 @@ class LinkMonitor(QObject):
         return self.state == LinkState.STREAMING
 
     @property
+    def probe_serial(self) -> str | None:
+        """The serial the probe on the link reports, where its source can tell (the
+        simulator); None for a protocol that carries none (INC ASCII v1 on a port)."""
+        serial = getattr(self.source, "probe_serial", None)
+        return None if serial is None else str(serial)
+
+    @property
     def dropped_frames(self) -> int:
         return self.counters.lost
 

@@ -98,8 +98,9 @@ class StillnessDetector:
         return cap.samples()
 
 
-def check_warning(check: PositionCheck) -> str:
-    """A translated sentence saying what looks wrong ('' when nothing does)."""
+def check_warning(check: PositionCheck, position_id: str = "") -> str:
+    """A translated sentence saying what looks wrong ('' when nothing does): the position,
+    and for each angle off what it reads, what was asked and by how much it is off."""
     if check.ok:
         return ""
     names = {"zenith": translate("Check", "zenith"), "toolface": translate("Check", "toolface"),
@@ -107,6 +108,13 @@ def check_warning(check: PositionCheck) -> str:
     parts = []
     for k, idx in (("zenith", 0), ("toolface", 2), ("azimuth", 1)):
         if any(p.startswith(k) for p in check.problems):
-            parts.append(translate("Check", "{0} reads ≈ {1:.0f}°, asked {2:.0f}°").format(
-                names[k], float(check.measured[idx] or 0.0) % 360.0, check.expected[idx] % 360.0))
+            part = translate("Check", "{0} reads ≈ {1:.0f}°, asked {2:.0f}°").format(
+                names[k], float(check.measured[idx] or 0.0) % 360.0, check.expected[idx] % 360.0)
+            err = check.errors.get(k)
+            if err is not None:
+                part += " " + translate("Check", "({0:+.1f}° off)").format(err)
+            parts.append(part)
+    if position_id:
+        return translate("Check", "{0}: the probe is not at the asked attitude: {1}.").format(
+            position_id, "; ".join(parts))
     return translate("Check", "The probe is not at the asked attitude: {0}.").format("; ".join(parts))

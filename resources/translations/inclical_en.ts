@@ -219,6 +219,14 @@
         <translation>{0} reads ≈ {1:.0f}°, asked {2:.0f}°</translation>
     </message>
     <message>
+        <source>({0:+.1f}° off)</source>
+        <translation>({0:+.1f}° off)</translation>
+    </message>
+    <message>
+        <source>{0}: the probe is not at the asked attitude: {1}.</source>
+        <translation>{0}: the probe is not at the asked attitude: {1}.</translation>
+    </message>
+    <message>
         <source>The probe is not at the asked attitude: {0}.</source>
         <translation>The probe is not at the asked attitude: {0}.</translation>
     </message>
@@ -1571,6 +1579,10 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
     <message>
         <source>Solve first.</source>
         <translation>Solve first.</translation>
+    </message>
+    <message>
+        <source>The probe on the link reports serial {0}, the session is for serial {1}: positions are checked on the raw data only, never against another probe&apos;s calibration.</source>
+        <translation>The probe on the link reports serial {0}, the session is for serial {1}: positions are checked on the raw data only, never against another probe&apos;s calibration.</translation>
     </message>
     <message>
         <source>The bench calibration could not be solved: {0}</source>

@@ -219,6 +219,14 @@
         <translation>{0} ≈ {1:.0f}°, задано {2:.0f}°</translation>
     </message>
     <message>
+        <source>({0:+.1f}° off)</source>
+        <translation>(отклонение {0:+.1f}°)</translation>
+    </message>
+    <message>
+        <source>{0}: the probe is not at the asked attitude: {1}.</source>
+        <translation>{0}: прибор не в заданном положении: {1}.</translation>
+    </message>
+    <message>
         <source>The probe is not at the asked attitude: {0}.</source>
         <translation>Прибор не в заданном положении: {0}.</translation>
     </message>
@@ -1571,6 +1579,10 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
     <message>
         <source>Solve first.</source>
         <translation>Сначала выполните расчёт.</translation>
+    </message>
+    <message>
+        <source>The probe on the link reports serial {0}, the session is for serial {1}: positions are checked on the raw data only, never against another probe&apos;s calibration.</source>
+        <translation>Подключённый прибор сообщает заводской номер {0}, а сеанс ведётся для номера {1}: положения проверяются только по сырым данным, а не по калибровке другого прибора.</translation>
     </message>
     <message>
         <source>The bench calibration could not be solved: {0}</source>

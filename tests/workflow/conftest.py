@@ -23,7 +23,8 @@ def bench(qapp, tmp_path: Path):
     ctl.attach_source(src, timer=False)
     ctl.connection_done()
     b = Bench(ctl, src, clock)
-    ctl.new_session(details(dip_deg=src.probe.field.dip_deg), tmp_path / "s.session.json")
+    # the session is for the probe on the link (the operator enters its serial)
+    ctl.new_session(details(dip_deg=src.probe.field.dip_deg, probe_serial=src.probe_serial), tmp_path / "s.session.json")
     b.run(3.0)     # the probe rests on the stand while the operator reads the first prompt
     yield b
     ctl.shutdown()

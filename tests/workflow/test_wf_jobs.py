@@ -57,3 +57,22 @@ def test_shutdown_waits_a_bounded_time_for_a_job_that_ignores_cancel(qapp, qtbot
     assert r.shutdown(timeout_s=0.1) is False
     assert time.monotonic() - t0 < 0.6                      # not the job's whole second
     qtbot.waitUntil(lambda: not r.running(), timeout=5000)  # it ends on its own
+
+
+def test_a_result_still_queued_keeps_its_job_running_and_is_never_taken_for_the_next(qapp, qtbot):
+    """A bench calibration whose thread has ended but whose result is not yet delivered must
+    not let a solve start and then receive the bench's result under the solve's name."""
+    r = JobRunner()
+    got: list = []
+    r.succeeded.connect(lambda kind, res: got.append((kind, res)))
+    ran: list = []
+    assert r.start("bench", _sleeper(0.0, ran))
+    w = r._worker
+    assert w is not None and w.wait(2000)          # the thread is done, its signal still queued
+    assert r.running("bench") and not r.start("solve", _sleeper(0.0, ran))
+    qtbot.waitUntil(lambda: bool(got), timeout=2000)
+    assert got == [("bench", 0.0)] and not r.running()
+    with qtbot.waitSignal(r.succeeded, timeout=2000):
+        assert r.start("solve", _sleeper(0.0, ran))
+    assert got[-1] == ("solve", 0.0)
+    qtbot.waitUntil(lambda: not r.running(), timeout=2000)
