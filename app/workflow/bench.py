@@ -5,7 +5,9 @@ Once every stage-1 position is captured, a preliminary calibration is solved fro
 attitudes); once every calibration position is, the full one. Either is solved again
 when the captured set changes (a redo), in the wizard's worker (synchronously in the
 headless replay), from the session file. The live readout and the position checks use
-it; a stage-1 position it names as slipped is marked for a redo at once. It belongs to one
+it; a stage-1 position it names as slipped is marked for a redo at once. Before that, each
+stage-1 plane's rough fit (app.core.plane_fit) judges the plane's next positions and names
+a captured one that lies out of the plane. It belongs to one
 session (one probe): opening another forgets it, and a job solved for a session no longer
 open is thrown away, so a probe is never checked against another probe's calibration. Qt-free.
 """
@@ -17,8 +19,11 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ..core import messages
-from ..core.plan import STAGE_ACCEL, calibration_plan
+from ..core.plan import STAGE_ACCEL, PlannedPosition, calibration_plan
+from ..core.plane_fit import PlaneFit, fit_plane
 from ..core.session import Session, read_session
 from .text import translate
 
@@ -46,13 +51,37 @@ class BenchCalibration:
         self._revision = -1              # the capture revision of `calibration`
         self._suspects: dict[str, list[str]] = {}
         self._session = 0                # which session (counted by reset) the state is of
+        self._planes: dict[tuple[int, int, str], PlaneFit | None] = {}   # (revision, plane, left out)
 
     def reset(self) -> None:
         """A session was opened (or closed): forget the previous one's calibration."""
         self.calibration, self.basis = None, ""
         self._started = self._revision = -1
         self._suspects = {}
+        self._planes = {}
         self._session += 1
+
+    def plane_fit(self, session: Session | None, p: PlannedPosition, revision: int) -> PlaneFit | None:
+        """The rough fit of p's stage-1 plane from its other captured positions (None outside
+        stage 1, or while too few of them agree on a plane)."""
+        if session is None or p.stage != STAGE_ACCEL or p.plane is None:
+            return None
+        key = (revision, p.plane, p.id)
+        if key not in self._planes:
+            if len(self._planes) > 64:
+                self._planes = {}
+            ids, raw = _plane_readings(session, p.plane, leave_out=p.id)
+            self._planes[key] = fit_plane(raw) if len(ids) else None
+        return self._planes[key]
+
+    def plane_outliers(self, session: Session, plane: int) -> dict[str, float]:
+        """Captured positions of a stage-1 plane that lie out of its rough fit: id → degrees."""
+        ids, raw = _plane_readings(session, plane)
+        fit = fit_plane(raw) if len(ids) else None
+        if fit is None:
+            return {}
+        off = fit.off_plane_deg(raw)
+        return {pid: float(off[k]) for k, pid in enumerate(ids) if k not in fit.agreeing}
 
     def due(self, session: Session | None, path: Path | None, revision: int,
             solve_fn: Callable[..., Any] | None = None) -> JobFn | None:
@@ -108,3 +137,10 @@ class BenchCalibration:
     def suspects(self) -> dict[str, list[str]]:
         """Positions the latest bench calibration names as slipped (to redo)."""
         return dict(self._suspects)
+
+
+def _plane_readings(session: Session, plane: int, leave_out: str = "") -> tuple[list[str], np.ndarray]:
+    """Ids and mean raw accelerometer readings (n, 3) of a stage-1 plane's captured positions."""
+    pos = [q for q in session.positions if q.stage == STAGE_ACCEL and q.plane == plane and q.id != leave_out]
+    raw = np.array([q.mean(session.columns)[:3] for q in pos], float).reshape(-1, 3)
+    return [q.id for q in pos], raw

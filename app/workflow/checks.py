@@ -8,6 +8,9 @@
   toolface marks of planes 1–2, the azimuth limb everywhere — so that a limb set 5° wrong
   is caught before the capture. What the operator sets only roughly (the sweep dial, the
   stage-2 zeniths and toolfaces) keeps the raw check's wide tolerances.
+- In stage 1, as soon as a few positions of the plane are in: the rough fit of that plane
+  (app.core.plane_fit), with or without a calibration. A plane-0 zenith or a plane-1/2
+  toolface mark set wrong puts the reading out of the plane by about the slip.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ import numpy as np
 
 from ..core import angles as ang
 from ..core.plan import STAGE_ACCEL, PlannedPosition
+from ..core.plane_fit import AGREE_DEG, PlaneFit
 from ..probe.stability import PositionCheck, position_check
 
 #: tight tolerances with a calibration (degrees at 30° or more from vertical; wider nearer it)
@@ -29,6 +33,8 @@ ROUGH_ZENITH_DEG = 10.0
 ROUGH_TOOLFACE_DEG = 15.0
 #: azimuth and toolface are not judged this close to vertical
 VERTICAL_DEG = 5.0
+#: a stage-1 reading further out of its plane's rough fit is a slip (degrees)
+PLANE_TOL_DEG = AGREE_DEG
 
 
 def raw_check(raw: np.ndarray, p: PlannedPosition) -> PositionCheck:
@@ -77,9 +83,26 @@ def calibrated_check(raw: np.ndarray, p: PlannedPosition, cal: Any) -> PositionC
     return PositionCheck(not problems, measured, (z_exp, a_exp, t_exp), errors, tuple(problems), message)
 
 
-def bench_check(raw: np.ndarray, p: PlannedPosition, cal: Any | None) -> PositionCheck:
-    """The check the wizard runs: against the best calibration known, else on raw data."""
-    return raw_check(raw, p) if cal is None else calibrated_check(raw, p, cal)
+def plane_check(raw: np.ndarray, p: PlannedPosition, c: PositionCheck, plane: PlaneFit) -> PositionCheck:
+    """`c` with the rough fit of p's stage-1 plane judged too: out of it by more than
+    PLANE_TOL_DEG is a slip (a zenith in plane 0, a toolface mark in planes 1–2)."""
+    off = float(plane.off_plane_deg(np.asarray(raw, float)[:3])[0])
+    errors = {**c.errors, "out_of_plane": off}
+    if abs(off) <= PLANE_TOL_DEG:
+        return PositionCheck(c.ok, c.measured, c.expected, errors, c.problems, c.message)
+    what = "zenith" if p.plane == 0 else "toolface mark"
+    problems = (*c.problems, f"out of plane {p.plane} by {off:+.1f}° (the {what})")
+    return PositionCheck(False, c.measured, c.expected, errors, problems, f"{p.id}: " + "; ".join(problems))
 
 
-__all__ = ["bench_check", "calibrated_check", "raw_check"]
+def bench_check(raw: np.ndarray, p: PlannedPosition, cal: Any | None,
+                plane: PlaneFit | None = None) -> PositionCheck:
+    """The check the wizard runs: against the best calibration known, else on raw data; in
+    stage 1 also against the rough fit of the position's plane once there is one."""
+    c = raw_check(raw, p) if cal is None else calibrated_check(raw, p, cal)
+    if plane is not None and p.stage == STAGE_ACCEL:
+        c = plane_check(raw, p, c, plane)
+    return c
+
+
+__all__ = ["PLANE_TOL_DEG", "bench_check", "calibrated_check", "plane_check", "raw_check"]

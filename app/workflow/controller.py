@@ -27,7 +27,7 @@ from PySide6.QtCore import QCoreApplication, QObject, Signal
 from ..core import messages
 from ..core.calibration import Calibration
 from ..core.errors import SolveError
-from ..core.plan import PlannedPosition
+from ..core.plan import STAGE_ACCEL, PlannedPosition
 from ..core.session import Position, Session
 from ..export import Solved, export, solve_file
 from ..probe.frames import Frame, LinkState
@@ -268,7 +268,7 @@ class WorkflowController(QObject):
         p = self.current
         if self.step == Step.CAPTURE and p is not None:
             win = self.detector.window()
-            self.check = bench_check(win[:, :6].mean(axis=0) if len(win) else raw[-1], p, cal)
+            self.check = bench_check(win[:, :6].mean(axis=0) if len(win) else raw[-1], p, cal, self._plane_of(p))
         else:
             self.check = None
         if self.detector.still != was:
@@ -296,14 +296,38 @@ class WorkflowController(QObject):
             return None, ""
         return cal, basis
 
+    def _plane_of(self, p: PlannedPosition) -> Any:
+        """The rough fit of a stage-1 position's plane from its other captures (or None): raw
+        counts of the session's probe, so only while that probe is the one on the link."""
+        if not self._sessions_probe_on_link():
+            return None
+        return self.bench.plane_fit(self.session, p, self.positions.revision)
+
+    def _name_out_of_plane(self, p: PlannedPosition) -> None:
+        """After a stage-1 capture: name a captured position of that plane lying out of it."""
+        if self.session is None or p.stage != STAGE_ACCEL or p.plane is None:
+            return
+        for pid, off in self.bench.plane_outliers(self.session, p.plane).items():
+            why = QCoreApplication.translate("Workflow", "{0} lies {1:.1f}° out of plane {2} of the other positions: "
+                                             "redo it.").format(pid, abs(off), p.plane)
+            if why not in self.positions.suspects.get(pid, []):
+                self.positions.suspects.setdefault(pid, []).append(why)
+                self.logMessage.emit(QCoreApplication.translate("Workflow", "Bench check: {0}").format(why))
+
     def _of_probe_on_bench(self, cal: Any) -> bool:
         """Whether `cal` is of the session's probe, and that probe is the one on the link
         (where the link can tell: INC ASCII v1 on a port carries no serial)."""
         if self.session is None:
             return False
-        wanted = str(self.session.probe.get("serial", ""))
-        if str(getattr(cal, "probe", {}).get("serial", "")) != wanted:
+        if str(getattr(cal, "probe", {}).get("serial", "")) != str(self.session.probe.get("serial", "")):
             return False
+        return self._sessions_probe_on_link()
+
+    def _sessions_probe_on_link(self) -> bool:
+        """Whether the probe on the link is the session's (True where the link cannot tell)."""
+        if self.session is None:
+            return False
+        wanted = str(self.session.probe.get("serial", ""))
         on_link = self.link.probe_serial
         if on_link is not None and on_link != wanted:
             if self._warned_other_probe != on_link:
@@ -483,7 +507,7 @@ class WorkflowController(QObject):
             raise CaptureRefused(" ".join(blockers))
         p = self.current
         assert p is not None
-        check = bench_check(rows[:, :6].mean(axis=0), p, self.checking_calibration()[0])
+        check = bench_check(rows[:, :6].mean(axis=0), p, self.checking_calibration()[0], self._plane_of(p))
         samples = rows.copy()
         samples[:, T_COLUMN] = np.round(samples[:, T_COLUMN] + (self._t_offset or 0.0), 3)
         try:
@@ -498,6 +522,7 @@ class WorkflowController(QObject):
             raise CaptureRefused(self.check_warning() + " " + str(e)) from None
         self.detector.mark_captured()
         self.logMessage.emit(QCoreApplication.translate("Workflow", "Captured {0} ({1} frames).").format(p.id, len(samples)))
+        self._name_out_of_plane(p)
         if self.solved is not None:
             self.logMessage.emit(QCoreApplication.translate("Workflow", "The results are stale now: solve again before the export."))
         self.captured.emit(p.id)

@@ -114,6 +114,10 @@ def check_warning(check: PositionCheck, position_id: str = "") -> str:
             if err is not None:
                 part += " " + translate("Check", "({0:+.1f}° off)").format(err)
             parts.append(part)
+    off = check.errors.get("out_of_plane")
+    if off is not None and any(p.startswith("out of plane") for p in check.problems):
+        parts.append(translate("Check", "gravity lies {0:.1f}° out of the plane of the other positions "
+                               "(check the zenith in plane 0, the toolface mark in planes 1–2)").format(abs(off)))
     if position_id:
         return translate("Check", "{0}: the probe is not at the asked attitude: {1}.").format(
             position_id, "; ".join(parts))

@@ -223,6 +223,10 @@
         <translation>({0:+.1f}° off)</translation>
     </message>
     <message>
+        <source>gravity lies {0:.1f}° out of the plane of the other positions (check the zenith in plane 0, the toolface mark in planes 1–2)</source>
+        <translation>gravity lies {0:.1f}° out of the plane of the other positions (check the zenith in plane 0, the toolface mark in planes 1–2)</translation>
+    </message>
+    <message>
         <source>{0}: the probe is not at the asked attitude: {1}.</source>
         <translation>{0}: the probe is not at the asked attitude: {1}.</translation>
     </message>
@@ -1579,6 +1583,10 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
     <message>
         <source>Solve first.</source>
         <translation>Solve first.</translation>
+    </message>
+    <message>
+        <source>{0} lies {1:.1f}° out of plane {2} of the other positions: redo it.</source>
+        <translation>{0} lies {1:.1f}° out of plane {2} of the other positions: redo it.</translation>
     </message>
     <message>
         <source>The probe on the link reports serial {0}, the session is for serial {1}: positions are checked on the raw data only, never against another probe&apos;s calibration.</source>

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import threading
 import time
@@ -169,8 +170,9 @@ def test_auto_capture_takes_each_position_once_per_move(bench):
 
 
 def _complete(b) -> None:
-    """Every position captured: a simulated session opened in place of the one being walked."""
-    b.ctl.open_session(captured_session(b.ctl.session_path.with_name("full.session.json")))
+    """Every position captured: a simulated session of the probe on the bench (the same seed)
+    opened in place of the one being walked."""
+    b.ctl.open_session(captured_session(b.ctl.session_path.with_name("full.session.json"), seed=b.src.probe.seed))
     assert b.ctl.step == Step.SOLVE and b.ctl.calibration_complete()
 
 
@@ -182,7 +184,9 @@ def test_solve_in_a_worker_reports_progress_and_result(bench, qtbot):
         seen_threads.append(threading.current_thread())
         progress(0.5, "half")
         progress(1.0, "done")
-        return solved()  # the demo session's real calibration
+        # the demo session's real calibration, as if of the probe on the bench (the checks and
+        # the readout use only a calibration of that probe)
+        return dataclasses.replace(solved(), probe=dict(session.probe))
     c = bench.ctl
     c.solve_fn = fake
     with pytest.raises(CaptureRefused, match="missing"):
