@@ -14,6 +14,7 @@ open is thrown away, so a probe is never checked against another probe's calibra
 
 from __future__ import annotations
 
+import hashlib
 import logging
 from collections.abc import Callable
 from pathlib import Path
@@ -22,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from ..core import messages
-from ..core.plan import STAGE_ACCEL, PlannedPosition, calibration_plan
+from ..core.plan import STAGE_ACCEL, STAGE_MAG, PlannedPosition, calibration_plan
 from ..core.plane_fit import PlaneFit, fit_plane
 from ..core.session import Session, read_session
 from .text import translate
@@ -30,8 +31,9 @@ from .text import translate
 log = logging.getLogger(__name__)
 
 PRELIMINARY, FULL = "preliminary", "full"
-# a job's result: (kind, calibration, capture revision, the session it was solved for)
-BenchResult = tuple[str, Any, int, int]
+# a job's result: (kind, calibration, capture revision, the session it was solved for, the
+# digest of the captures it was solved from)
+BenchResult = tuple[str, Any, int, int, str]
 JobFn = Callable[[Callable[[float, str], None], Callable[[], bool]], BenchResult]
 
 
@@ -51,6 +53,7 @@ class BenchCalibration:
         self._revision = -1              # the capture revision of `calibration`
         self._suspects: dict[str, list[str]] = {}
         self._session = 0                # which session (counted by reset) the state is of
+        self._solved_from = ""           # digest of the captures `calibration` is solved from
         self._planes: dict[tuple[int, int, str], PlaneFit | None] = {}   # (revision, plane, left out)
 
     def reset(self) -> None:
@@ -59,6 +62,7 @@ class BenchCalibration:
         self._started = self._revision = -1
         self._suspects = {}
         self._planes = {}
+        self._solved_from = ""
         self._session += 1
 
     def plane_fit(self, session: Session | None, p: PlannedPosition, revision: int) -> PlaneFit | None:
@@ -93,6 +97,12 @@ class BenchCalibration:
         if not all(p.id in captured for p in plan if p.stage == STAGE_ACCEL):
             return None
         kind = FULL if all(p.id in captured for p in plan) else PRELIMINARY
+        solved_from = _digest(session, (STAGE_ACCEL,) if kind == PRELIMINARY else (STAGE_ACCEL, STAGE_MAG))
+        if kind == self.basis and solved_from == self._solved_from:
+            # a capture the calibration is not solved from (stage 2 for the preliminary one,
+            # verification for the full one): it stands
+            self._revision = revision
+            return None
         full = solve_fn or _core_solve
         of_session = self._session
 
@@ -100,8 +110,8 @@ class BenchCalibration:
             s = read_session(path)
             if kind == PRELIMINARY:
                 from ..core.solver.preliminary import solve_preliminary
-                return kind, solve_preliminary(s, cancel, str(path)), revision, of_session
-            return kind, full(s, progress, cancel), revision, of_session
+                return kind, solve_preliminary(s, cancel, str(path)), revision, of_session, solved_from
+            return kind, full(s, progress, cancel), revision, of_session, solved_from
         return job
 
     def started(self, revision: int) -> None:
@@ -113,14 +123,14 @@ class BenchCalibration:
 
     def accept(self, result: BenchResult, lang: str = "en") -> list[str]:
         """Take a solved bench calibration; returns what the operator is told (in `lang`)."""
-        kind, cal, revision, of_session = result
+        kind, cal, revision, of_session, solved_from = result
         if of_session != self._session:
             log.info("bench calibration (%s) dropped: solved for a session no longer open", kind)
             return []
         self._started = -1
         if revision < self._revision:
             return []
-        self.calibration, self.basis, self._revision = cal, kind, revision
+        self.calibration, self.basis, self._revision, self._solved_from = cal, kind, revision, solved_from
         self._suspects = {}
         lines = [translate("Workflow", "Preliminary calibration from stage 1: the checks use it from now on.")
                  if kind == PRELIMINARY else
@@ -144,3 +154,13 @@ def _plane_readings(session: Session, plane: int, leave_out: str = "") -> tuple[
     pos = [q for q in session.positions if q.stage == STAGE_ACCEL and q.plane == plane and q.id != leave_out]
     raw = np.array([q.mean(session.columns)[:3] for q in pos], float).reshape(-1, 3)
     return [q.id for q in pos], raw
+
+
+def _digest(session: Session, stages: tuple[str, ...]) -> str:
+    """What a bench calibration is solved from: the ids and samples of those stages' captures."""
+    h = hashlib.sha256()
+    for q in session.positions:
+        if q.stage in stages:
+            h.update(q.id.encode())
+            h.update(np.ascontiguousarray(q.samples, float).tobytes())
+    return h.hexdigest()

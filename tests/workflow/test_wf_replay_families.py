@@ -42,9 +42,10 @@ def test_auto_replay_captures_every_position_without_a_warning(family, tmp_path,
     assert doc["accepted"] is True
 
 
-@pytest.mark.parametrize("family", ["large-offset", "rough-stand"])
+@pytest.mark.parametrize("family", FAMILIES)
 def test_replay_with_capture_events_calibrates(family, tmp_path, qapp, capsys):
-    rec = make_recording(tmp_path / "r.inclrec", seed=90, family=family, events=True, drop_every=4)
+    rec = make_recording(tmp_path / "r.inclrec", seed=90 + FAMILIES.index(family), family=family, events=True,
+                         drop_every=4)
     code, s = _replay(rec, tmp_path / "out")
     assert code == 0, capsys.readouterr().err
     assert [p.id for p in s.positions][:N_CAL] == [p.id for p in calibration_plan()]
@@ -63,12 +64,14 @@ def test_a_recorded_stage2_limb_slip_ends_with_that_position_named(tmp_path, qap
     assert not (tmp_path / "out" / "certificate.pdf").exists()
 
 
-def test_in_auto_mode_a_stage2_limb_slip_is_caught_at_the_bench(tmp_path, qapp, capsys):
-    """Without events the wizard's check (preliminary calibration) refuses the slipped
-    position, so the recording ends there, naming it."""
-    rec = make_recording(tmp_path / "r.inclrec", seed=92, family="large-offset",
-                         slips={"M-10": OperatorSlip("limb", 5.0)})
+@pytest.mark.parametrize(("pid", "slip"), [("M-10", OperatorSlip("limb", 5.0)), ("A1-6", OperatorSlip("toolface", 6.0))],
+                         ids=["stage-2 limb", "plane-1 toolface mark"])
+def test_in_auto_mode_a_slip_is_caught_at_the_bench(pid, slip, tmp_path, qapp, capsys):
+    """Without events the wizard's check refuses the slipped position — the preliminary
+    calibration at a stage-2 one, the rough fit of its plane at a stage-1 one — so the
+    recording ends there, naming it."""
+    rec = make_recording(tmp_path / "r.inclrec", seed=92, family="large-offset", slips={pid: slip})
     code = cli.main(["replay", str(rec), "--headless", "-o", str(tmp_path / "out")])
     assert code == 3
     err = capsys.readouterr().err
-    assert "next missing: M-10" in err
+    assert f"next missing: {pid}" in err
