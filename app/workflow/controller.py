@@ -557,9 +557,9 @@ class WorkflowController(QObject):
         """Solve in a worker thread; progress, result or failure come back by signal."""
         if self.jobs.running(BENCH):
             # the bench calibration is cancelled; the operator's solve starts when it has stopped
+            self.positions.require_complete()
             self._solve_pending = True
             self.jobs.cancel()
-            self.positions.require_complete()
             self._set_step(Step.SOLVE)
             self.logMessage.emit(QCoreApplication.translate("Workflow", "Solving…"))
             self.solveStarted.emit()
