@@ -46,3 +46,53 @@ def test_the_preliminary_calibration_is_solved_again_only_when_stage1_changes(tm
     assert _solve(bench, s, path, 41) == FULL              # the 48th: the full calibration
     bench.reset()
     assert bench.calibration is None and bench.basis == "" and _solve(bench, s, path, 41) == FULL
+
+
+def test_the_operators_solve_waits_for_a_running_bench_calibration_to_stop(tmp_path, qapp, qtbot):
+    """The 48th capture starts the full bench calibration in the worker; the operator's solve
+    pressed meanwhile cancels it and runs as soon as it has stopped."""
+    import dataclasses
+    import time
+
+    from calibration_fixture import solved
+    from wf_bench import Bench
+
+    from app.core.errors import SolveCancelled
+    from app.probe.simprobe import SteppedProbeSource
+    from app.workflow.controller import Step, WorkflowController
+
+    calls: list[str] = []
+
+    def slow(session, progress, cancel):
+        calls.append("bench" if not calls else "solve")
+        t_end = time.monotonic() + 10.0
+        while len(calls) == 1 and time.monotonic() < t_end:   # the bench's: until cancelled
+            if cancel():
+                raise SolveCancelled()
+            time.sleep(0.01)
+        return dataclasses.replace(solved(), probe=dict(session.probe))
+
+    clock = [0.0]
+    src = SteppedProbeSource(seed=6, rate_hz=20.0, clock=lambda: clock[0])
+    ctl = WorkflowController(solve_fn=slow)
+    ctl.attach_source(src, timer=False)
+    ctl.connection_done()
+    b = Bench(ctl, src, clock)
+    try:
+        whole = read_session(captured_session(tmp_path / "full.session.json", seed=6, verification=True))
+        whole.positions = [p for p in whole.positions if p.id != "M-23" and p.stage != "verification"]
+        write_session(whole, tmp_path / "s.session.json")
+        ctl.open_session(tmp_path / "s.session.json")
+        b.run(2.0)
+        qtbot.waitUntil(lambda: ctl.bench.basis == "preliminary", timeout=10000)   # stage 1 is in
+        assert ctl.current is not None and ctl.current.id == "M-23"
+        b.set_and_settle()
+        ctl.capture()                                        # the 48th: the full bench calibration
+        assert ctl.step == Step.CAPTURE and ctl.current.id == "V-0"
+        qtbot.waitUntil(lambda: b.run(0.1) or calls == ["bench"], timeout=5000)
+        with qtbot.waitSignal(ctl.solveFinished, timeout=15000):
+            ctl.start_solve()
+            assert ctl.step == Step.SOLVE
+        assert calls == ["bench", "solve"] and ctl.step == Step.RESULTS and ctl.calibration is not None
+    finally:
+        ctl.shutdown()
