@@ -2,17 +2,24 @@
 
 The preliminary calibration is of stage 1 alone, so a stage-2 capture leaves it standing
 (it used to be solved again after each of the 24, a second each in the headless replay);
-a stage-1 redo solves it again; a new session starts from nothing. Qt-free.
+a stage-1 redo solves it again; a new session starts from nothing. The operator's solve waits for a running one to stop.
 """
 
 from __future__ import annotations
 
-import numpy as np
-from wf_bench import captured_session
+import dataclasses
+import time
 
+import numpy as np
+from calibration_fixture import solved
+from wf_bench import Bench, captured_session
+
+from app.core.errors import SolveCancelled
 from app.core.plan import STAGE_ACCEL, STAGE_MAG
 from app.core.session import read_session, write_session
+from app.probe.simprobe import SteppedProbeSource
 from app.workflow.bench import FULL, PRELIMINARY, BenchCalibration
+from app.workflow.controller import Step, WorkflowController
 
 
 def _solve(bench: BenchCalibration, session, path, revision: int) -> str | None:
@@ -51,16 +58,6 @@ def test_the_preliminary_calibration_is_solved_again_only_when_stage1_changes(tm
 def test_the_operators_solve_waits_for_a_running_bench_calibration_to_stop(tmp_path, qapp, qtbot):
     """The 48th capture starts the full bench calibration in the worker; the operator's solve
     pressed meanwhile cancels it and runs as soon as it has stopped."""
-    import dataclasses
-    import time
-
-    from calibration_fixture import solved
-    from wf_bench import Bench
-
-    from app.core.errors import SolveCancelled
-    from app.probe.simprobe import SteppedProbeSource
-    from app.workflow.controller import Step, WorkflowController
-
     calls: list[str] = []
 
     def slow(session, progress, cancel):
