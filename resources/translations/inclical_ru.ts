@@ -165,7 +165,7 @@
     </message>
     <message>
         <source>Readout from the preliminary calibration (stage 1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Показания по предварительной калибровке (этап 1).</translation>
     </message>
     <message>
         <source>Calibrated readout.</source>
@@ -1594,7 +1594,7 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
     </message>
     <message>
         <source>The bench calibration could not be solved: {0}</source>
-        <translation type="unfinished"></translation>
+        <translation>Калибровку для проверок на стенде рассчитать не удалось: {0}</translation>
     </message>
     <message>
         <source>Wait for the solve or export to end (or cancel it) before a new session.</source>
@@ -1618,7 +1618,7 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
     </message>
     <message>
         <source>Preliminary calibration from stage 1: the checks use it from now on.</source>
-        <translation type="unfinished"></translation>
+        <translation>Предварительная калибровка по этапу 1: дальше проверки положений идут по ней.</translation>
     </message>
     <message>
         <source>Calibration from all 48 positions: the verification checks use it.</source>
