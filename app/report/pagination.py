@@ -1,5 +1,5 @@
 """Page breaks the certificate's HTML cannot express: a section heading is never the last
-thing on a page.
+thing on a page, and no line of text is cut in two by the page foot.
 
 QTextDocument has no keep-with-next. So, once the document is laid out on its pages, each
 heading whose following block starts on a later page gets "page break before" and the layout
@@ -45,6 +45,23 @@ def _orphan_heading(doc: QTextDocument) -> QTextBlock | None:
     return None
 
 
+def _straddling_block(doc: QTextDocument) -> tuple[QTextBlock, float] | None:
+    """The first block outside tables whose first line crosses a page boundary (Qt leaves
+    the first paragraph after a table that ends at the page foot cut in two)."""
+    page_h, lay = doc.pageSize().height(), doc.documentLayout()
+    block = doc.begin()
+    while block.isValid():
+        layout = block.layout()
+        if (layout is not None and layout.lineCount() and QTextCursor(block).currentTable() is None
+                and not _has_break(block)):
+            line = layout.lineAt(0)
+            top = lay.blockBoundingRect(block).top() + line.y()
+            if int(top // page_h) != int((top + line.height() - 0.5) // page_h):
+                return block, (top // page_h + 1) * page_h - top
+        block = block.next()
+    return None
+
+
 def keep_headings_with_next(doc: QTextDocument) -> int:
     """Move each heading left at a page foot to the next page; returns how many moved.
 
@@ -53,6 +70,15 @@ def keep_headings_with_next(doc: QTextDocument) -> int:
     for moved in range(MAX_PASSES):
         doc.documentLayout().documentSize()  # lays out what the last change moved
         heading = _orphan_heading(doc)
+        cut = _straddling_block(doc) if heading is None else None
+        if cut is not None:
+            # a page break here would skip a whole page (Qt breaks after the table as well):
+            # a top margin that reaches the boundary moves the line to the next page's top
+            block, gap = cut
+            fmt = block.blockFormat()
+            fmt.setTopMargin(fmt.topMargin() + gap + 0.5)
+            QTextCursor(block).setBlockFormat(fmt)
+            continue
         if heading is None:
             log.debug("certificate pagination: %d headings moved to a later page", moved)
             return moved
