@@ -21,8 +21,10 @@ from .logs import setup_logging
 log = logging.getLogger(__name__)
 
 
-REGISTRY_HELP = ("registry database URL (sqlite:///PATH or postgresql://USER@HOST:PORT/DB); "
-                 "default: $INCLICAL_REGISTRY, the settings, or an SQLite file in the user's data folder")
+REGISTRY_HELP = (
+    "registry database URL (sqlite:///PATH or postgresql://USER@HOST:PORT/DB); "
+    "default: $INCLICAL_REGISTRY, the settings, or an SQLite file in the user's data folder"
+)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -41,11 +43,13 @@ def _int_in(lo: int, hi: int, what: str) -> Callable[[str], int]:
         if not lo <= v <= hi:
             raise argparse.ArgumentTypeError(f"expected {what} within {lo}…{hi}, got {v}")
         return v
+
     return parse
 
 
 def _float_in(lo: float, hi: float, what: str) -> Callable[[str], float]:
     """A finite number in (lo, hi]."""
+
     def parse(text: str) -> float:
         try:
             v = float(text)
@@ -54,6 +58,7 @@ def _float_in(lo: float, hi: float, what: str) -> Callable[[str], float]:
         if not (math.isfinite(v) and lo < v <= hi):
             raise argparse.ArgumentTypeError(f"expected {what} above {lo:g} and at most {hi:g}, got {text}")
         return v
+
     return parse
 
 
@@ -74,33 +79,51 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--baud", type=_baud, default=115200)
     g.add_argument("--lang", choices=["ru", "en"])
     g.add_argument("--session", help="resume or start this session file")
-    g.add_argument("--screenshot", metavar="PNG",
-                   help="save a picture of the first window to PNG, then quit (smoke tests, manuals)")
+    g.add_argument(
+        "--screenshot",
+        metavar="PNG",
+        help="save a picture of the first window to PNG, then quit (smoke tests, manuals)",
+    )
 
     s = sub.add_parser("simulate", help="write a session from the simulated probe and stand")
     s.add_argument("-o", "--output", required=True)
     s.add_argument("--seed", type=_seed, default=1)
     s.add_argument("--verification", action="store_true", help="add verification positions")
-    s.add_argument("--family", choices=FAMILIES, default=DEFAULT_FAMILY,
-                   help="simulated probe and stand family (see app/core/simulate.py; default standard)")
+    s.add_argument(
+        "--family",
+        choices=FAMILIES,
+        default=DEFAULT_FAMILY,
+        help="simulated probe and stand family (see app/core/simulate.py; default standard)",
+    )
 
     v = sub.add_parser("solve", help="calibrate a session: calibration.json and certificate.pdf")
     v.add_argument("session")
     v.add_argument("-o", "--output", required=True)
     v.add_argument("--lang", choices=["ru", "en"], default="en")
-    v.add_argument("--solver", choices=["hybrid", "gradient"], default="hybrid",
-                   help="hybrid (ours, default) or gradient (the paper's gradient descent)")
+    v.add_argument(
+        "--solver",
+        choices=["hybrid", "gradient"],
+        default="hybrid",
+        help="hybrid (ours, default) or gradient (the paper's gradient descent)",
+    )
     v.add_argument("--registry", metavar="URL", help=REGISTRY_HELP)
-    v.add_argument("--replace", action="store_true",
-                   help="replace the calibration of another session that OUTPUT already holds")
+    v.add_argument(
+        "--replace", action="store_true", help="replace the calibration of another session that OUTPUT already holds"
+    )
 
     a = sub.add_parser("apply", help="angles for raw frames (CSV on stdout)")
     a.add_argument("calibration")
     a.add_argument("frames")
-    a.add_argument("--uncertainty", action="store_true",
-                   help="add u_zenith_deg,u_azimuth_deg,u_toolface_deg: expanded uncertainty (k = 2) of each angle")
-    a.add_argument("--allow-rejected", action="store_true",
-                   help="apply a calibration that failed its quality gates (refused otherwise, exit 3)")
+    a.add_argument(
+        "--uncertainty",
+        action="store_true",
+        help="add u_zenith_deg,u_azimuth_deg,u_toolface_deg: expanded uncertainty (k = 2) of each angle",
+    )
+    a.add_argument(
+        "--allow-rejected",
+        action="store_true",
+        help="apply a calibration that failed its quality gates (refused otherwise, exit 3)",
+    )
 
     r = sub.add_parser("replay", help="drive the wizard from a recording")
     r.add_argument("recording")
@@ -158,8 +181,7 @@ def _parser() -> argparse.ArgumentParser:
     where.add_argument("--pty", action="store_true")
     where.add_argument("--tcp", type=_port, metavar="PORT")
     ps.add_argument("--seed", type=_seed, default=1)
-    ps.add_argument("--rate", type=_float_in(0.0, 1000.0, "frames per second"), default=20.0,
-                    help="frames per second")
+    ps.add_argument("--rate", type=_float_in(0.0, 1000.0, "frames per second"), default=20.0, help="frames per second")
     return p
 
 
@@ -180,44 +202,55 @@ def main(argv: list[str] | None = None) -> int:
     setup_logging()
     log.info("inclical %s: %s", __version__, " ".join(sys.argv[1:] if argv is None else argv) or cmd)
     old_term = None
-    if cmd in ("simulate", "solve", "apply", "replay", "review", "registry"):   # gui, record, probe-sim: their own
+    if cmd in ("simulate", "solve", "apply", "replay", "review", "registry"):  # gui, record, probe-sim: their own
         try:
             old_term = signal.signal(signal.SIGTERM, _terminate)
-        except ValueError:   # not the main thread (embedded use)
+        except ValueError:  # not the main thread (embedded use)
             pass
     try:
         if cmd == "gui":
             from .gui.main import run_gui
+
             return run_gui(args)
         if cmd == "simulate":
             from .commands import cmd_simulate
+
             return cmd_simulate(args)
         if cmd == "solve":
             from .commands import cmd_solve
+
             return cmd_solve(args)
         if cmd == "desk":
             from .gui.main import run_desk
+
             return run_desk(args)
         if cmd == "review":
             from .desk import cmd_review
+
             return cmd_review(args)
         if cmd == "registry":
             from .desk import cmd_registry
+
             return cmd_registry(args)
         if cmd == "apply":
             from .commands import cmd_apply
+
             return cmd_apply(args)
         if cmd == "replay":
             from .workflow.replay import cmd_replay
+
             return cmd_replay(args)
         if cmd == "record":
             from .probe.commands import cmd_record
+
             return cmd_record(args)
         if cmd == "field":
             from .commands import cmd_field
+
             return cmd_field(args)
         if cmd == "probe-sim":
             from .probe.commands import cmd_probe_sim
+
             return cmd_probe_sim(args)
     except InclicalError as e:
         log.warning("%s: %s (exit status %d)", cmd, e, e.exit_code)

@@ -37,14 +37,22 @@ def cmd_simulate(args) -> int:
     family = getattr(args, "family", "standard")
     session, _ = simulate_session(args.seed, verification=args.verification, family=family)
     write_session(session, args.output)
-    print(f"{args.output}: {len(session.positions)} positions, probe {session.probe['model']} "
-          f"#{session.probe['serial']} (seed {args.seed}, family {family})")
+    print(
+        f"{args.output}: {len(session.positions)} positions, probe {session.probe['model']} "
+        f"#{session.probe['serial']} (seed {args.seed}, family {family})"
+    )
     return 0
 
 
-def solve_to_dir(session_path: str | os.PathLike, outdir: str | os.PathLike, lang: str = "en",
-                 progress: Callable[[float, str], None] | None = None, cancel: Callable[[], bool] | None = None,
-                 solver: str = "hybrid", replace: bool = False) -> tuple[dict, int]:
+def solve_to_dir(
+    session_path: str | os.PathLike,
+    outdir: str | os.PathLike,
+    lang: str = "en",
+    progress: Callable[[float, str], None] | None = None,
+    cancel: Callable[[], bool] | None = None,
+    solver: str = "hybrid",
+    replace: bool = False,
+) -> tuple[dict, int]:
     """Solve a session file into OUT/calibration.json (+ certificate.pdf when accepted).
 
     Returns (calibration document, exit code 0 or 3). Unreadable input raises SessionError
@@ -61,13 +69,22 @@ def cmd_solve(args) -> int:
         if os.environ.get("INCLICAL_PROGRESS"):
             print(f"{f * 100:5.1f}% {msg}", file=sys.stderr)
 
-    doc, code = solve_to_dir(args.session, args.output, args.lang, progress, solver=getattr(args, "solver", "hybrid"),
-                             replace=bool(getattr(args, "replace", False)))
+    doc, code = solve_to_dir(
+        args.session,
+        args.output,
+        args.lang,
+        progress,
+        solver=getattr(args, "solver", "hybrid"),
+        replace=bool(getattr(args, "replace", False)),
+    )
     if code:
         for f in doc.get("gate_failures", []):
             print(f"inclical solve: {args.session}: {messages.failure_dict_line(f, args.lang)}", file=sys.stderr)
-        print("inclical solve: " + messages.text("solve_not_accepted", {"file": Path(args.output) / "calibration.json"},
-                                                  args.lang), file=sys.stderr)
+        print(
+            "inclical solve: "
+            + messages.text("solve_not_accepted", {"file": Path(args.output) / "calibration.json"}, args.lang),
+            file=sys.stderr,
+        )
         return code
     print(summary_line(doc, str(args.output), args.lang))
     for w in warning_texts(doc, args.lang):
@@ -96,8 +113,16 @@ def summary_line(doc: dict, out: str, lang: str = "en") -> str:
     def model(t: dict) -> str:
         return messages.text("solve_model", {"form": messages.form_name(t["form"], lang), "degree": t["degree"]}, lang)
 
-    line = messages.text("solve_accepted", {"out": out, "acc": model(m["accelerometer"]), "mag": model(m["magnetometer"]),
-                                            "dalpha": doc["azimuth_offset_deg"]}, lang)
+    line = messages.text(
+        "solve_accepted",
+        {
+            "out": out,
+            "acc": model(m["accelerometer"]),
+            "mag": model(m["magnetometer"]),
+            "dalpha": doc["azimuth_offset_deg"],
+        },
+        lang,
+    )
     if ez and ea:
         line += messages.text("solve_verification", {"ez": max(ez), "ea": max(ea)}, lang)
     return line
@@ -125,7 +150,7 @@ def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
         raise SessionError(p, "", "not UTF-8 text") from None
     try:
         rows = list(csv.reader(io.StringIO(text)))
-    except csv.Error as e:   # a field beyond the csv module's limit, a NUL byte
+    except csv.Error as e:  # a field beyond the csv module's limit, a NUL byte
         raise SessionError(p, "", f"not a CSV file of frames ({e})") from None
     if not rows:
         raise SessionError(p, "line 1", f"empty file; expected the header {','.join(APPLY_COLUMNS)}")
@@ -145,14 +170,19 @@ def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
             except ValueError:
                 raise SessionError(p, f"line {n} column {col}", f"expected a number, got {cell.strip()!r}") from None
             if not (math.isfinite(v) and abs(v) <= RAW_LIMIT):
-                raise SessionError(p, f"line {n} column {col}",
-                                   f"expected a finite raw count within ±{RAW_LIMIT}, got {cell.strip()[:40]!r}")
+                raise SessionError(
+                    p,
+                    f"line {n} column {col}",
+                    f"expected a finite raw count within ±{RAW_LIMIT}, got {cell.strip()[:40]!r}",
+                )
             vals.append(v)
         if len(row) > 6 and row[6].strip():
             try:
                 float(row[6])
             except ValueError:
-                raise SessionError(p, f"line {n} column temp_c", f"expected a number or empty, got {row[6]!r}") from None
+                raise SessionError(
+                    p, f"line {n} column temp_c", f"expected a number or empty, got {row[6]!r}"
+                ) from None
         out.append(vals)
     return np.array(out, float).reshape(-1, 6)
 
@@ -165,29 +195,48 @@ def cmd_apply(args) -> int:
     cal = read_calibration(args.calibration, allow_rejected=getattr(args, "allow_rejected", False))
     with_u = bool(getattr(args, "uncertainty", False))
     if with_u and cal.uncertainty is None:
-        raise SessionError(str(args.calibration), "uncertainty",
-                           "this calibration carries no uncertainty budget (solved by an older version or by the "
-                           "paper's gradient procedure); solve it again to use --uncertainty")
+        raise SessionError(
+            str(args.calibration),
+            "uncertainty",
+            "this calibration carries no uncertainty budget (solved by an older version or by the "
+            "paper's gradient procedure); solve it again to use --uncertainty",
+        )
     raw = read_frames_csv(args.frames)
     out = sys.stdout
-    out.write("zenith_deg,azimuth_deg,toolface_deg" + (",u_zenith_deg,u_azimuth_deg,u_toolface_deg" if with_u else "")
-              + "\n")
+    out.write(
+        "zenith_deg,azimuth_deg,toolface_deg" + (",u_zenith_deg,u_azimuth_deg,u_toolface_deg" if with_u else "") + "\n"
+    )
     if len(raw):
         inc, az, tf = cal.angles(raw)
         u = cal.angle_uncertainty(raw) if with_u else None
         for k, (i, a, t) in enumerate(zip(inc, az, tf, strict=True)):
-            cells = [i, a, t] + ([] if u is None else [u[k, 0] if np.isfinite(i) else np.nan,
-                                                       u[k, 1] if np.isfinite(a) else np.nan,
-                                                       u[k, 2] if np.isfinite(t) else np.nan])
+            cells = [i, a, t] + (
+                []
+                if u is None
+                else [
+                    u[k, 0] if np.isfinite(i) else np.nan,
+                    u[k, 1] if np.isfinite(a) else np.nan,
+                    u[k, 2] if np.isfinite(t) else np.nan,
+                ]
+            )
             out.write(",".join(_fmt(c) for c in cells) + "\n")
     if not cal.accepted:
-        print(f"warning: {args.calibration}: applied although it was rejected by its quality gates "
-              "(--allow-rejected)", file=sys.stderr)
+        print(
+            f"warning: {args.calibration}: applied although it was rejected by its quality gates (--allow-rejected)",
+            file=sys.stderr,
+        )
     return 0
 
 
-__all__ = ["cmd_simulate", "cmd_solve", "cmd_apply", "solve_to_dir", "read_calibration", "read_frames_csv",
-           "InclicalError"]
+__all__ = [
+    "cmd_simulate",
+    "cmd_solve",
+    "cmd_apply",
+    "solve_to_dir",
+    "read_calibration",
+    "read_frames_csv",
+    "InclicalError",
+]
 
 
 def cmd_field(args) -> int:
@@ -201,11 +250,16 @@ def cmd_field(args) -> int:
     except ValueError:
         raise SessionError("--date", "", f"expected YYYY-MM-DD, got {args.date!r}") from None
     if not (-90.0 <= args.lat <= 90.0 and -180.0 <= args.lon <= 360.0):
-        raise SessionError("--lat/--lon", "", f"expected latitude within ±90° and longitude within -180…360°, "
-                           f"got {args.lat}, {args.lon}")
+        raise SessionError(
+            "--lat/--lon",
+            "",
+            f"expected latitude within ±90° and longitude within -180…360°, got {args.lat}, {args.lon}",
+        )
     f = site_field(args.lat, args.lon, day, altitude_km=args.altitude_km)
     if f is None:
         raise SessionError("field", "", "no geomagnetic model is available (pygeomag missing or failed; see the log)")
-    print(f"total_field_nt={f.total_field_nt:.1f}\ndip_deg={f.dip_deg:.3f}\ndeclination_deg={f.declination_deg:.3f}\n"
-          f"model={f.model}\ndate={day.isoformat()}")
+    print(
+        f"total_field_nt={f.total_field_nt:.1f}\ndip_deg={f.dip_deg:.3f}\ndeclination_deg={f.declination_deg:.3f}\n"
+        f"model={f.model}\ndate={day.isoformat()}"
+    )
     return 0

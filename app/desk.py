@@ -29,12 +29,23 @@ def issue_for(cert: CertificateRecord | None, a: Assessment, comment: str | None
     as found rows and drift flags of `a`."""
     from .report.issue import Issue
 
-    draft = Issue(as_found=list(a.as_found or []), as_found_from=a.earlier_label, drift_flags=list(a.flags),
-                  drift_since=a.earlier_label)
+    draft = Issue(
+        as_found=list(a.as_found or []),
+        as_found_from=a.earlier_label,
+        drift_flags=list(a.flags),
+        drift_since=a.earlier_label,
+    )
     if cert is None:
         return draft
-    return replace(draft, number=cert.label, approved_by=cert.approved_by, approved_utc=cert.issued_utc,
-                   comment=comment, supersedes=cert.supersedes, reason=cert.reason)
+    return replace(
+        draft,
+        number=cert.label,
+        approved_by=cert.approved_by,
+        approved_utc=cert.issued_utc,
+        comment=comment,
+        supersedes=cert.supersedes,
+        reason=cert.reason,
+    )
 
 
 def render(folder: CalibrationFolder, cal: Calibration, lang: str, issue, target: str = CERTIFICATE) -> str:
@@ -54,12 +65,13 @@ def _sha_file(path: str | os.PathLike) -> str:
 
 # -- after solve ---------------------------------------------------------------------------
 
+
 @dataclass(frozen=True)
 class Registered:
     """What registering a solved folder did; `text()` is the command line's line."""
 
     folder: str
-    pending: bool                  # True: the registry was out of reach, registration-pending.json left
+    pending: bool  # True: the registry was out of reach, registration-pending.json left
     where: str
     reason: str = ""
     new: bool = False
@@ -70,17 +82,24 @@ class Registered:
     def text(self, lang: str = "en") -> str:
         if self.pending:
             warn = messages.TEMPLATES["warning"][messages.lang_of(lang)]
-            return (warn.format(text=self.reason) + "\n"
-                    + warn.format(text=messages.text("registration_pending", {"folder": self.folder}, lang)))
+            return (
+                warn.format(text=self.reason)
+                + "\n"
+                + warn.format(text=messages.text("registration_pending", {"folder": self.folder}, lang))
+            )
         extra = messages.text("as_found_against", {"earlier": self.earlier}, lang) if self.earlier else ""
         if self.flags:
             extra += messages.text("drift_flags", {"n": self.flags}, lang)
-        return messages.text("registered" if self.new else "already_registered",
-                             {"folder": self.folder, "where": self.where, "sha": self.sha256[:12], "extra": extra}, lang)
+        return messages.text(
+            "registered" if self.new else "already_registered",
+            {"folder": self.folder, "where": self.where, "sha": self.sha256[:12], "extra": extra},
+            lang,
+        )
 
 
-def register_after_solve(outdir: str | os.PathLike, session_path: str | os.PathLike, url: str | None,
-                         lang: str) -> Registered:
+def register_after_solve(
+    outdir: str | os.PathLike, session_path: str | os.PathLike, url: str | None, lang: str
+) -> Registered:
     """Register a just-solved folder as pending and redo its draft with as found / drift.
 
     Never raises for a registry problem: the outputs stay, a marker file says the
@@ -104,12 +123,13 @@ def register_after_solve(outdir: str | os.PathLike, session_path: str | os.PathL
 
 # -- review ----------------------------------------------------------------------------------
 
+
 @dataclass(frozen=True)
 class Outcome:
     record: CalibrationRecord
     certificate: CertificateRecord | None
     changed: bool
-    code: str = ""                 # what happened, worded by core/messages.py ("": the label alone)
+    code: str = ""  # what happened, worded by core/messages.py ("": the label alone)
     params: dict = field(default_factory=dict)
 
     @property
@@ -136,8 +156,13 @@ def approve(registry: Registry, outdir: str | os.PathLike, by: str, comment: str
     if rec.status == "approved" and rec.certificate is not None:
         cert = rec.certificate
         if final.exists() and cert.pdf_sha256 == _sha_file(final):
-            return Outcome(rec, cert, False, "review_unchanged",
-                           {"label": cert.label, "by": cert.approved_by, "on": cert.issued_utc})
+            return Outcome(
+                rec,
+                cert,
+                False,
+                "review_unchanged",
+                {"label": cert.label, "by": cert.approved_by, "on": cert.issued_utc},
+            )
         tmp = render(folder, cal, lang, issue_for(cert, _assessment_of(registry, rec, cal, folder)))
         os.replace(tmp, final)
         registry.record_pdf(cert.label, _sha_file(final))
@@ -160,8 +185,9 @@ def approve(registry: Registry, outdir: str | os.PathLike, by: str, comment: str
     return Outcome(registry.calibration(rec.sha256) or rec, cert, issued)
 
 
-def _assessment_of(registry: Registry, rec: CalibrationRecord, cal: Calibration,
-                   folder: CalibrationFolder) -> Assessment:
+def _assessment_of(
+    registry: Registry, rec: CalibrationRecord, cal: Calibration, folder: CalibrationFolder
+) -> Assessment:
     a = assess(registry, cal, folder.read_bytes(SESSION), rec.sha256)
     return Assessment(a.earlier, rec.as_found, list(rec.drift_flags or []))
 
@@ -196,8 +222,13 @@ def reissue(registry: Registry, outdir: str | os.PathLike, by: str, reason: str,
         if not kept.exists():
             os.replace(final, kept)  # the withdrawn certificate is kept, never overwritten
     os.replace(tmp_path[-1], final)
-    return Outcome(registry.calibration(rec.sha256) or rec, cert, True, "review_reissued",
-                   {"label": cert.label, "old": cert.supersedes, "reason": reason})
+    return Outcome(
+        registry.calibration(rec.sha256) or rec,
+        cert,
+        True,
+        "review_reissued",
+        {"label": cert.label, "old": cert.supersedes, "reason": reason},
+    )
 
 
 def cmd_review(args) -> int:
@@ -226,6 +257,7 @@ def cmd_review(args) -> int:
 
 # -- registry list / show / sync -------------------------------------------------------------
 
+
 def show_json(registry: Registry, serial: str) -> dict:
     """`registry show SERIAL --json`: the probe's calibrations oldest first, with coefficients,
     verification errors, changes since the previous one and drift flags."""
@@ -245,15 +277,19 @@ def show_json(registry: Registry, serial: str) -> dict:
         h = hist.get(c.sha256, {})
         cal = c.calibration()
         state, where = integrity(c)
-        out.append({**c.row_json(),
-                    "coefficients": drift.coefficients(cal),
-                    "verification": drift.max_abs_errors(cal.verification),
-                    "changes": h.get("changes", {}),
-                    "drift_flags": _merge_flags(h.get("flags", []), c.drift_flags or []),
-                    "as_found": c.as_found,
-                    "certificates": [x.to_json() for x in c.certificates],
-                    "decisions": [d.to_json() for d in registry.decisions(c.sha256)],
-                    "files": {"state": state, "file": where}})
+        out.append(
+            {
+                **c.row_json(),
+                "coefficients": drift.coefficients(cal),
+                "verification": drift.max_abs_errors(cal.verification),
+                "changes": h.get("changes", {}),
+                "drift_flags": _merge_flags(h.get("flags", []), c.drift_flags or []),
+                "as_found": c.as_found,
+                "certificates": [x.to_json() for x in c.certificates],
+                "decisions": [d.to_json() for d in registry.decisions(c.sha256)],
+                "files": {"state": state, "file": where},
+            }
+        )
     return {"serial": serial, "models": sorted(by_model), "calibrations": out}
 
 
@@ -276,8 +312,10 @@ def cmd_registry(args) -> int:
                     rec, new, _ = register_folder(registry, folder)
                 else:
                     rec, new, _ = done
-                print(f"{outdir}: {'registered as pending' if new else 'already registered'} in {registry.where} "
-                      f"(calibration {rec.sha256[:12]}…, {rec.status})")
+                print(
+                    f"{outdir}: {'registered as pending' if new else 'already registered'} in {registry.where} "
+                    f"(calibration {rec.sha256[:12]}…, {rec.status})"
+                )
         return 0
     with Registry(args.registry) as registry:
         if args.registry_command == "list":
@@ -285,11 +323,15 @@ def cmd_registry(args) -> int:
             if args.json:
                 print(json.dumps(rows, ensure_ascii=False, indent=1))
             else:
-                print(f"{'serial':<10} {'model':<8} {'status':<10} {'certificate':<11} {'created (UTC)':<20} "
-                      f"{'operator':<20} sha256")
+                print(
+                    f"{'serial':<10} {'model':<8} {'status':<10} {'certificate':<11} {'created (UTC)':<20} "
+                    f"{'operator':<20} sha256"
+                )
                 for r in rows:
-                    print(f"{r['serial']:<10} {r['model']:<8} {r['status']:<10} {r['certificate'] or 'none':<11} "
-                          f"{r['created_utc']:<20} {r['operator'][:20]:<20} {r['calibration_sha256'][:12]}")
+                    print(
+                        f"{r['serial']:<10} {r['model']:<8} {r['status']:<10} {r['certificate'] or 'none':<11} "
+                        f"{r['created_utc']:<20} {r['operator'][:20]:<20} {r['calibration_sha256'][:12]}"
+                    )
             return 0
         doc = show_json(registry, args.serial)
     if args.json:
@@ -298,9 +340,11 @@ def cmd_registry(args) -> int:
     print(f"probe #{doc['serial']} ({', '.join(doc['models'])}): {len(doc['calibrations'])} calibration(s)")
     for c in doc["calibrations"]:
         flags = ", ".join(f["quantity"] for f in c["drift_flags"]) or "none"
-        print(f"  {c['created_utc']}  {c['status']:<10} {c['certificate'] or 'none':<11} "
-              f"ver. max |err| zenith {_deg(c['verification']['zenith_deg'])}, azimuth "
-              f"{_deg(c['verification']['azimuth_deg'])}  drift flags: {flags}  files: {c['files']['state']}")
+        print(
+            f"  {c['created_utc']}  {c['status']:<10} {c['certificate'] or 'none':<11} "
+            f"ver. max |err| zenith {_deg(c['verification']['zenith_deg'])}, azimuth "
+            f"{_deg(c['verification']['azimuth_deg'])}  drift flags: {flags}  files: {c['files']['state']}"
+        )
     return 0
 
 
@@ -309,4 +353,13 @@ def _deg(x: float | None) -> str:
     return "none" if x is None else f"{x:.3f}°"
 
 
-__all__ = ["issue_for", "register_after_solve", "approve", "reject", "reissue", "cmd_review", "cmd_registry", "show_json"]
+__all__ = [
+    "issue_for",
+    "register_after_solve",
+    "approve",
+    "reject",
+    "reissue",
+    "cmd_review",
+    "cmd_registry",
+    "show_json",
+]

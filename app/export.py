@@ -65,10 +65,15 @@ class Solved:
 
             e = self.failure
             assert e is not None
-            doc = {"format": CAL_FORMAT, "version": CAL_VERSION, "accepted": False,
-                   "gate_failures": e.failures(),    # SensorFault: one per finding
-                   "probe": self.probe, "software": {"name": SOFTWARE_NAME, "version": __version__},
-                   "tolerances": tolerances()}
+            doc = {
+                "format": CAL_FORMAT,
+                "version": CAL_VERSION,
+                "accepted": False,
+                "gate_failures": e.failures(),  # SensorFault: one per finding
+                "probe": self.probe,
+                "software": {"name": SOFTWARE_NAME, "version": __version__},
+                "tolerances": tolerances(),
+            }
         doc["session_sha256"] = self.session_sha256
         doc.setdefault("session", {})["file"] = Path(self.session_file).name
         return doc
@@ -77,14 +82,21 @@ class Solved:
 def core_solve(solver: str = "hybrid", file: str = "<session>") -> SolveFn:
     """The core solver with its options, in the shape `solve_file` calls (`file` names the
     session in the solver's messages)."""
+
     def run(session: Session, progress: Progress | None, cancel: Cancel | None) -> Calibration:
         from .core.solver import SolveOptions, solve  # imported late: the GUI starts without scipy.optimize
+
         return solve(session, SolveOptions(solver=solver), progress, cancel, file=file)
+
     return run
 
 
-def solve_file(path: str | os.PathLike, solve_fn: SolveFn | None = None, progress: Progress | None = None,
-               cancel: Cancel | None = None) -> Solved:
+def solve_file(
+    path: str | os.PathLike,
+    solve_fn: SolveFn | None = None,
+    progress: Progress | None = None,
+    cancel: Cancel | None = None,
+) -> Solved:
     """Read, hash and solve a session file. Unreadable input raises SessionError; a quality
     gate that stops the solve comes back as `failure`; SolveCancelled passes through."""
     file = os.fspath(path)
@@ -118,17 +130,21 @@ def export(solved: Solved, folder: str | os.PathLike, lang: str = "en", replace:
     """
     outdir = Path(folder)
     doc, nulled = null_nonfinite(solved.document())
-    if nulled:   # strict JSON out: a value that could not be estimated is null, and said so
-        log.warning("%s: values that could not be estimated written as null: %s", solved.session_file,
-                    ", ".join(nulled))
+    if nulled:  # strict JSON out: a value that could not be estimated is null, and said so
+        log.warning(
+            "%s: values that could not be estimated written as null: %s", solved.session_file, ", ".join(nulled)
+        )
         note = Notice.of("not_estimable", fields=nulled)
         doc.setdefault("warnings", []).append(note.text("en"))
         doc.setdefault("warning_codes", []).append(note.to_json())
     check_replaceable(outdir, solved.session_sha256, replace)
     _writable_dir(outdir)
     code = write_outputs(doc, outdir, lang, solved.session_file)
-    log.info("%s: %s", outdir, "calibration and certificate written" if code == 0 else
-             "calibration not accepted, no certificate")
+    log.info(
+        "%s: %s",
+        outdir,
+        "calibration and certificate written" if code == 0 else "calibration not accepted, no certificate",
+    )
     return code
 
 
@@ -145,7 +161,7 @@ def check_replaceable(outdir: Path, session_sha256: str, replace: bool = False) 
     """
     cal, cert = outdir / CALIBRATION_FILE, outdir / CERTIFICATE_FILE
     hint = "choose another output folder"
-    ses = outdir / "session.json"   # the registry keeps the solved session there (app.registry.folder)
+    ses = outdir / "session.json"  # the registry keeps the solved session there (app.registry.folder)
     if os.path.lexists(ses) and not replace and _sha256_of(ses) != session_sha256:
         raise OutputError(ses, f"holds another session; it is kept — {hint}, or give --replace")
     if os.path.lexists(cal):
@@ -156,8 +172,9 @@ def check_replaceable(outdir: Path, session_sha256: str, replace: bool = False) 
         if not (isinstance(old, dict) and old.get("format") == CAL_FORMAT):
             raise OutputError(cal, f"exists and is not a calibration written by inclical; it is kept — {hint}")
         if old.get("session_sha256") != session_sha256 and not replace:
-            raise OutputError(cal, "holds the calibration of another session (another run); it is kept — "
-                                   f"{hint}, or give --replace")
+            raise OutputError(
+                cal, f"holds the calibration of another session (another run); it is kept — {hint}, or give --replace"
+            )
     elif os.path.lexists(cert) and not replace:
         raise OutputError(cert, f"a certificate without its calibration.json; it is kept — {hint}, or give --replace")
 
@@ -207,8 +224,9 @@ def write_outputs(doc: dict, outdir: Path, lang: str = "en", session_file: str |
             except FileNotFoundError:
                 pass
             except OSError as e:
-                raise SessionError(str(cert), "", "cannot remove the previous certificate: "
-                                   f"{describe_os_error(e)}") from None
+                raise SessionError(
+                    str(cert), "", f"cannot remove the previous certificate: {describe_os_error(e)}"
+                ) from None
             for f in staged:
                 f.commit()
     finally:

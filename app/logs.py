@@ -58,11 +58,14 @@ def setup_logging(level: int = logging.INFO) -> Path | None:
     path = log_dir() / LOG_FILE
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        handler = logging.handlers.RotatingFileHandler(path, maxBytes=MAX_BYTES, backupCount=BACKUP_COUNT,
-                                                       encoding="utf-8", delay=True)
+        handler = logging.handlers.RotatingFileHandler(
+            path, maxBytes=MAX_BYTES, backupCount=BACKUP_COUNT, encoding="utf-8", delay=True
+        )
     except OSError as e:
-        print(f"inclical: no log file ({path.parent}: {e.strerror}); set {LOG_DIR_ENV} to a writable folder",
-              file=sys.stderr)
+        print(
+            f"inclical: no log file ({path.parent}: {e.strerror}); set {LOG_DIR_ENV} to a writable folder",
+            file=sys.stderr,
+        )
         return None
     handler.setFormatter(logging.Formatter(FILE_FORMAT))
     handler.setLevel(level)
@@ -90,8 +93,11 @@ def _install_excepthooks() -> None:
         def thread_hook(args: threading.ExceptHookArgs) -> None:
             if args.exc_value is not None and not isinstance(args.exc_value, SystemExit):
                 name = args.thread.name if args.thread is not None else "?"
-                log.critical("uncaught exception in thread %s", name,
-                             exc_info=(args.exc_type, args.exc_value, args.exc_traceback))
+                log.critical(
+                    "uncaught exception in thread %s",
+                    name,
+                    exc_info=(args.exc_type, args.exc_value, args.exc_traceback),
+                )
             previous_thread(args)
 
         thread_hook._inclical = True  # type: ignore[attr-defined]

@@ -2,7 +2,7 @@
 # One-step set-up for a fresh Debian 12/13 machine with Python ≥ 3.11, then a job:
 #   bash installer/bootstrap.sh run    the workstation on the simulated probe (headless demo without a display)
 #   bash installer/bootstrap.sh test   the test suite
-#   bash installer/bootstrap.sh lint   ruff check and mypy (configured in pyproject.toml)
+#   bash installer/bootstrap.sh lint   ruff check, ruff format --check and mypy (configured in pyproject.toml)
 #   bash installer/bootstrap.sh bench  the benchmarks (tables on stdout)
 #   bash installer/bootstrap.sh setup  only the set-up
 # System packages come from apt (as root, or through sudo); Python packages go into .venv.
@@ -77,6 +77,7 @@ case "$job" in
     ;;
   lint)
     ruff check app tests
+    ruff format --check app tests
     mypy
     ;;
   bench)

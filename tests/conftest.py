@@ -49,8 +49,11 @@ def no_thread_left_running():
     yield
     deadline = time.monotonic() + 3.0
     while True:
-        extra = [t.name for t in threading.enumerate() if t not in before and t.is_alive()
-                 and not isinstance(t, threading._DummyThread)] + _qt_busy()
+        extra = [
+            t.name
+            for t in threading.enumerate()
+            if t not in before and t.is_alive() and not isinstance(t, threading._DummyThread)
+        ] + _qt_busy()
         if not extra or time.monotonic() > deadline:
             break
         time.sleep(0.02)
@@ -60,8 +63,10 @@ def no_thread_left_running():
 @pytest.fixture(scope="session")
 def pyside_tool():
     """The command line of one of PySide6's tools (lrelease, lupdate) from this interpreter, not PATH."""
+
     def command(name: str) -> list[str]:
         return [sys.executable, "-c", f"import sys; from PySide6.scripts.pyside_tool import {name}; sys.exit({name}())"]
+
     return command
 
 
@@ -75,8 +80,9 @@ def pytest_collection_modifyitems(config, items):
     """`gui` on every test that needs a Qt application: those under tests/gui and any using qtbot/qapp."""
     for item in items:
         parts = item.path.parts
-        if ("tests" in parts and "gui" in parts[parts.index("tests"):]) or \
-                {"qtbot", "qapp"} & set(getattr(item, "fixturenames", ())):
+        if ("tests" in parts and "gui" in parts[parts.index("tests") :]) or {"qtbot", "qapp"} & set(
+            getattr(item, "fixturenames", ())
+        ):
             item.add_marker(pytest.mark.gui)
 
 

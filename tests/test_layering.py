@@ -74,8 +74,12 @@ def test_the_checker_sees_imports():
 
 
 def test_the_workflow_does_not_import_the_command_line():
-    bad = [f"{f.relative_to(APP.parent)} imports {m}" for f in files("workflow") for m in imports(f)
-           if m.split(".")[:2] in (["app", "commands"], ["app", "cli"])]
+    bad = [
+        f"{f.relative_to(APP.parent)} imports {m}"
+        for f in files("workflow")
+        for m in imports(f)
+        if m.split(".")[:2] in (["app", "commands"], ["app", "cli"])
+    ]
     assert not bad, "\n".join(bad)
 
 

@@ -14,9 +14,11 @@ HEAVY = ("scipy.stats", "scipy.optimize", "scipy.spatial", "app.core.solver")
 
 
 def test_the_gui_modules_load_without_scipy_stats_or_the_solver(tmp_path):
-    code = ("import json, sys\n"
-            "import app.cli, app.gui.main, app.gui.main_window\n"
-            f"print(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))\n")
+    code = (
+        "import json, sys\n"
+        "import app.cli, app.gui.main, app.gui.main_window\n"
+        f"print(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))\n"
+    )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path, timeout=120)
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout) == []

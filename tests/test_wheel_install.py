@@ -46,23 +46,24 @@ def installed(tmp_path_factory):
     _copy_sources(src)
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
     env["QT_QPA_PLATFORM"] = "offscreen"
-    env["INCLICAL_REGISTRY"] = f"sqlite:///{tmp / 'registry.sqlite'}"   # solve registers; a registry of its own
+    env["INCLICAL_REGISTRY"] = f"sqlite:///{tmp / 'registry.sqlite'}"  # solve registers; a registry of its own
     _run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(dist), str(src)], tmp, env)
     (wheel,) = dist.glob("inclical-*.whl")
     _run([sys.executable, "-m", "venv", "--without-pip", str(venv)], tmp, env)
     py = venv / "bin" / "python"
     _run([sys.executable, "-m", "pip", "--python", str(py), "install", "-q", str(wheel)], tmp, env)
-    work = tmp / "work"   # not the source tree: nothing may be imported from a checkout
+    work = tmp / "work"  # not the source tree: nothing may be imported from a checkout
     work.mkdir()
     yield {"py": py, "inclical": venv / "bin" / "inclical", "work": work, "env": env, "venv": venv}
-    shutil.rmtree(venv, ignore_errors=True)   # ≈ 0.5 GB
+    shutil.rmtree(venv, ignore_errors=True)  # ≈ 0.5 GB
 
 
 def test_the_package_and_its_resources_come_from_the_venv(installed):
-    code = ("import app, app.resources as r, inclical_resources as ir;"
-            "print(app.__file__); print(ir.__file__); print(r.demo_session())")
-    r = _run([str(installed["py"]), "-c", code],
-             installed["work"], installed["env"])
+    code = (
+        "import app, app.resources as r, inclical_resources as ir;"
+        "print(app.__file__); print(ir.__file__); print(r.demo_session())"
+    )
+    r = _run([str(installed["py"]), "-c", code], installed["work"], installed["env"])
     app_file, res_file, demo = r.stdout.splitlines()
     venv = str(installed["venv"])
     assert app_file.startswith(venv) and res_file.startswith(venv) and demo.startswith(venv), r.stdout
@@ -105,10 +106,12 @@ def test_simulate_then_apply(installed):
 
 
 def test_the_gui_translations_load_from_the_wheel(installed):
-    code = ("from PySide6.QtCore import QCoreApplication\n"
-            "from app.gui.i18n import install_translators\n"
-            "app = QCoreApplication([])\n"
-            "install_translators(app, 'ru')\n"
-            "print(QCoreApplication.translate('Workflow', 'Solving…'))\n")
+    code = (
+        "from PySide6.QtCore import QCoreApplication\n"
+        "from app.gui.i18n import install_translators\n"
+        "app = QCoreApplication([])\n"
+        "install_translators(app, 'ru')\n"
+        "print(QCoreApplication.translate('Workflow', 'Solving…'))\n"
+    )
     r = _run([str(installed["py"]), "-c", code], installed["work"], installed["env"])
-    assert r.stdout.strip() == "Расчёт…"   # the Russian catalogue answered
+    assert r.stdout.strip() == "Расчёт…"  # the Russian catalogue answered

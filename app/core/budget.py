@@ -27,9 +27,9 @@ class AngleJacobians:
     inc: np.ndarray
     az: np.ndarray
     tf: np.ndarray
-    jp: np.ndarray      # (N, 3, P) over [accel params, mag params, Δα, δ]
-    dg: np.ndarray      # (N, 3, 3): angle × g component
-    db: np.ndarray      # (N, 3, 3): angle × b component
+    jp: np.ndarray  # (N, 3, P) over [accel params, mag params, Δα, δ]
+    dg: np.ndarray  # (N, 3, 3): angle × g component
+    db: np.ndarray  # (N, 3, 3): angle × b component
 
 
 @dataclass(eq=False)
@@ -37,10 +37,10 @@ class Budget:
     """What calibration.json records under "uncertainty" and what `apply --uncertainty` uses."""
 
     parameters: list[str]
-    covariance: np.ndarray                      # combined (Type A + B) over `parameters`
-    direct_azimuth_var: float                   # deg², enters the azimuth directly
-    bias_var: tuple[float, float]               # (accelerometer, magnetometer), unit field²
-    reference_u: dict[str, float]               # standard u of the verification references, deg
+    covariance: np.ndarray  # combined (Type A + B) over `parameters`
+    direct_azimuth_var: float  # deg², enters the azimuth directly
+    bias_var: tuple[float, float]  # (accelerometer, magnetometer), unit field²
+    reference_u: dict[str, float]  # standard u of the verification references, deg
     components: list[dict[str, Any]] = field(default_factory=list)
     summary: dict[str, Any] = field(default_factory=dict)
     profile: dict[str, Any] = field(default_factory=dict)
@@ -58,8 +58,13 @@ class Budget:
         s = self.summary.get(f"{angle}_deg") or {}
         return s.get("U_rms"), s.get("U_max")
 
-    def variances(self, aj: AngleJacobians, cov: np.ndarray | None = None, direct: float | None = None,
-                  bias: tuple[float, float] | None = None) -> np.ndarray:
+    def variances(
+        self,
+        aj: AngleJacobians,
+        cov: np.ndarray | None = None,
+        direct: float | None = None,
+        bias: tuple[float, float] | None = None,
+    ) -> np.ndarray:
         """Variance (N, 3) of zenith, azimuth, toolface; NaN where the angle is undefined."""
         c = self.covariance if cov is None else cov
         var = np.einsum("nap,pq,naq->na", aj.jp, c, aj.jp)
@@ -113,11 +118,20 @@ class Budget:
 
         bias = r.sub("bias_variance")
         ref = r.sub("reference_standard_deg")
-        summary: dict[str, Any] = {k: d[k] for k in ("zenith_deg", "azimuth_deg", "toolface_deg", "by_zenith",
-                                     "azimuth_offset_deg", "dip_deg") if k in d}
-        return cls(names, c, num(r, "azimuth_direct_variance_deg2"),
-                   (num(bias, "accelerometer"), num(bias, "magnetometer")),
-                   {k: num(ref, k) for k in ("zenith_deg", "azimuth_deg")},
-                   components=list(d.get("components") or []), summary=summary,
-                   profile=d.get("stand_profile") or {}, temperature_range_c=num(r, "temperature_range_c"),
-                   k=num(r, "coverage_factor"))
+        summary: dict[str, Any] = {
+            k: d[k]
+            for k in ("zenith_deg", "azimuth_deg", "toolface_deg", "by_zenith", "azimuth_offset_deg", "dip_deg")
+            if k in d
+        }
+        return cls(
+            names,
+            c,
+            num(r, "azimuth_direct_variance_deg2"),
+            (num(bias, "accelerometer"), num(bias, "magnetometer")),
+            {k: num(ref, k) for k in ("zenith_deg", "azimuth_deg")},
+            components=list(d.get("components") or []),
+            summary=summary,
+            profile=d.get("stand_profile") or {},
+            temperature_range_c=num(r, "temperature_range_c"),
+            k=num(r, "coverage_factor"),
+        )

@@ -43,13 +43,13 @@ class Calibration:
     method: Method
     fit: Fit
     noise: Noise
-    uncertainty: Budget | None = None           # None: no budget (the paper's baseline)
+    uncertainty: Budget | None = None  # None: no budget (the paper's baseline)
     verification: tuple[VerificationPoint, ...] = ()
     gate_failures: tuple[GateFailure, ...] = ()
     #: the warnings, as codes with parameters (each view words them in its language)
     notices: tuple[Notice, ...] = ()
-    temperature: Temperature | None = None      # None: the session has no temperature readings
-    tolerances: dict[str, float] = field(default_factory=dict)   # the limits it was judged by (tolerances.json)
+    temperature: Temperature | None = None  # None: the session has no temperature readings
+    tolerances: dict[str, float] = field(default_factory=dict)  # the limits it was judged by (tolerances.json)
     session: dict[str, Any] = field(default_factory=dict)
     session_sha256: str = ""
     created_utc: str = field(default_factory=utc_now)
@@ -85,9 +85,12 @@ class Calibration:
         from .solver.uncertainty import for_calibration
 
         if self.uncertainty is None:
-            raise SessionError("<calibration>", "uncertainty",
-                               "this calibration carries no uncertainty budget (solved by an older version "
-                               "or by the paper's gradient procedure)")
+            raise SessionError(
+                "<calibration>",
+                "uncertainty",
+                "this calibration carries no uncertainty budget (solved by an older version "
+                "or by the paper's gradient procedure)",
+            )
         return for_calibration(self.uncertainty, self.accel, self.mag, np.atleast_2d(np.asarray(raw, float)))
 
     def nonlinearity_curves(self) -> dict[str, Any]:
@@ -130,19 +133,31 @@ class Calibration:
         if budget is not None:
             want = len(triads["accelerometer"].params) + len(triads["magnetometer"].params) + 2
             if len(budget.parameters) != want:
-                raise SessionError(file, "uncertainty.parameters",
-                                   f"{len(budget.parameters)} parameters, but the coefficients have {want}")
-        return cls(probe=d.get("probe", {}), accel=triads["accelerometer"], mag=triads["magnetometer"],
-                   azimuth_offset_deg=r.number("azimuth_offset_deg"), dip_deg=r.number("dip_deg"),
-                   method=Method.from_json(r.sub("method")), fit=Fit.from_json(r.sub("fit")),
-                   noise=Noise.from_json(r.sub("noise")),
-                   uncertainty=budget,
-                   verification=tuple(VerificationPoint.from_json(v) for v in r.items("verification")),
-                   gate_failures=tuple(GateFailure.from_json(g) for g in r.items("gate_failures")),
-                   notices=_notices(r), temperature=Temperature.from_json(r.sub("temperature")),
-                   tolerances=_tolerances(r),
-                   session=d.get("session", {}), session_sha256=d.get("session_sha256", ""),
-                   created_utc=d.get("created_utc", ""), software=_software(r))
+                raise SessionError(
+                    file,
+                    "uncertainty.parameters",
+                    f"{len(budget.parameters)} parameters, but the coefficients have {want}",
+                )
+        return cls(
+            probe=d.get("probe", {}),
+            accel=triads["accelerometer"],
+            mag=triads["magnetometer"],
+            azimuth_offset_deg=r.number("azimuth_offset_deg"),
+            dip_deg=r.number("dip_deg"),
+            method=Method.from_json(r.sub("method")),
+            fit=Fit.from_json(r.sub("fit")),
+            noise=Noise.from_json(r.sub("noise")),
+            uncertainty=budget,
+            verification=tuple(VerificationPoint.from_json(v) for v in r.items("verification")),
+            gate_failures=tuple(GateFailure.from_json(g) for g in r.items("gate_failures")),
+            notices=_notices(r),
+            temperature=Temperature.from_json(r.sub("temperature")),
+            tolerances=_tolerances(r),
+            session=d.get("session", {}),
+            session_sha256=d.get("session_sha256", ""),
+            created_utc=d.get("created_utc", ""),
+            software=_software(r),
+        )
 
 
 def _notices(r: Reader) -> tuple[Notice, ...]:

@@ -43,13 +43,17 @@ def validate_triad(t: Any, file: str, key: str) -> Layout:
     scale = _numbers(t.get("scale"), file, f"{key}.scale", 3, SCALE_RANGE[1])
     for i, s in enumerate(scale):
         if abs(s) < SCALE_RANGE[0]:
-            raise V.fail(file, f"{key}.scale[{i}]", f"a scale factor of {s:g} cannot be applied "
-                                                     f"(expected |scale| ≥ {SCALE_RANGE[0]:g})")
+            raise V.fail(
+                file,
+                f"{key}.scale[{i}]",
+                f"a scale factor of {s:g} cannot be applied (expected |scale| ≥ {SCALE_RANGE[0]:g})",
+            )
     _numbers(t.get("nonorthogonality"), file, f"{key}.nonorthogonality", 6, MAX_NONORTHOGONALITY)
     nl_path = f"{key}.nonlinearity"
     if "nonlinearity" not in t:
-        raise V.fail(file, nl_path, 'missing; a linear triad says {"form": "none", "degree": 0, "coefficients": '
-                                    '[[], [], []]}')
+        raise V.fail(
+            file, nl_path, 'missing; a linear triad says {"form": "none", "degree": 0, "coefficients": [[], [], []]}'
+        )
     nl = V.obj(t["nonlinearity"], file, nl_path, "an object {form, degree, coefficients}")
     form = nl.get("form")
     if not isinstance(form, str) or form not in FORMS:
@@ -57,15 +61,23 @@ def validate_triad(t: Any, file: str, key: str) -> Layout:
     degree = V.integer(nl.get("degree"), file, f"{nl_path}.degree", 0, MAX_DEGREE)
     layout = Layout(form, degree)
     n = layout.n_terms
-    coef = V.array(nl.get("coefficients"), file, f"{nl_path}.coefficients",
-                   f"3 rows of {n} coefficients each ({layout.describe()})", length=3)
+    coef = V.array(
+        nl.get("coefficients"),
+        file,
+        f"{nl_path}.coefficients",
+        f"3 rows of {n} coefficients each ({layout.describe()})",
+        length=3,
+    )
     for i, row in enumerate(coef):
         _numbers(row, file, f"{nl_path}.coefficients[{i}]", n, MAX_NL_COEFFICIENT)
     if "terms" in nl:
         terms = V.array(nl["terms"], file, f"{nl_path}.terms", "a list of term names", max_len=n + 1)
         if terms != layout.term_names:
-            raise V.fail(file, f"{nl_path}.terms", f"expected {layout.term_names} for {layout.describe()}, "
-                                                   f"got {V.show(terms, 80)}")
+            raise V.fail(
+                file,
+                f"{nl_path}.terms",
+                f"expected {layout.term_names} for {layout.describe()}, got {V.show(terms, 80)}",
+            )
     return layout
 
 
@@ -82,14 +94,14 @@ def validate_calibration(d: Any, file: str, require_coefficients: bool = True) -
     accepted = d.get("accepted")
     if not isinstance(accepted, bool):
         raise V.fail(file, "accepted", f"expected true or false, got {V.show(accepted)}")
-    failures = V.array(d.get("gate_failures", []), file, "gate_failures", "a list of gate failures",
-                       max_len=MAX_GATE_FAILURES)
+    failures = V.array(
+        d.get("gate_failures", []), file, "gate_failures", "a list of gate failures", max_len=MAX_GATE_FAILURES
+    )
     for i, f in enumerate(failures):
         V.obj(f, file, f"gate_failures[{i}]", "an object {gate, message, positions}")
         V.string(f.get("gate"), file, f"gate_failures[{i}].gate")
         V.string(f.get("message"), file, f"gate_failures[{i}].message", V.MAX_TEXT_CHARS)
-        for j, p in enumerate(V.array(f.get("positions", []), file, f"gate_failures[{i}].positions",
-                                      max_len=1000)):
+        for j, p in enumerate(V.array(f.get("positions", []), file, f"gate_failures[{i}].positions", max_len=1000)):
             V.string(p, file, f"gate_failures[{i}].positions[{j}]", 16, "a position id")
         if "code" in f:
             _code(f, file, f"gate_failures[{i}]")

@@ -59,13 +59,13 @@ DIRECTION_MIN_COS = 0.9
 
 @dataclass(frozen=True)
 class Finding:
-    sensor: str                 # "accelerometer" | "magnetometer"
-    kind: str                   # dead | stuck | clipped | magnitude | swapped | flipped
-    code: str                   # core/messages.py: the message in each language
+    sensor: str  # "accelerometer" | "magnetometer"
+    kind: str  # dead | stuck | clipped | magnitude | swapped | flipped
+    code: str  # core/messages.py: the message in each language
     params: dict[str, Any] = field(default_factory=dict, hash=False)
     channels: tuple[str, ...] = ()
     positions: tuple[str, ...] = ()
-    fatal: bool = True          # a gate failure; False: a warning
+    fatal: bool = True  # a gate failure; False: a warning
 
     @property
     def gate(self) -> str:
@@ -89,8 +89,8 @@ class _Triad:
     cols: tuple[int, ...]
     ids: list[str]
     stages: list[str]
-    means: np.ndarray           # (N, 3)
-    samples: list[np.ndarray]   # per position (n, 3)
+    means: np.ndarray  # (N, 3)
+    samples: list[np.ndarray]  # per position (n, 3)
     findings: list[Finding] = field(default_factory=list)
 
     @property
@@ -104,8 +104,9 @@ def _triads(session: Session) -> list[_Triad]:
     for name, cols in SENSORS:
         samples = [p.samples[:, [idx[c] for c in cols]] for p in session.positions]
         means = np.array([s.mean(0) for s in samples]).reshape(-1, 3)
-        out.append(_Triad(name, cols, [p.id for p in session.positions], [p.stage for p in session.positions],
-                          means, samples))
+        out.append(
+            _Triad(name, cols, [p.id for p in session.positions], [p.stage for p in session.positions], means, samples)
+        )
     return out
 
 
@@ -113,15 +114,26 @@ def _dead(t: _Triad) -> set[int]:
     spread = t.means.max(0) - t.means.min(0) if len(t.means) else np.zeros(3)
     widest = float(spread.max()) if spread.size else 0.0
     if widest < MIN_SPREAD:
-        return set()   # nothing moved: the solver's "did the probe move" check says so
+        return set()  # nothing moved: the solver's "did the probe move" check says so
     dead = {k for k in range(3) if spread[k] < DEAD_SHARE * widest}
     for k in sorted(dead):
         v = float(np.median(t.means[:, k]))
-        t.findings.append(Finding(
-            t.name, "dead", "sensor_dead", {"sensor": t.name, "channel": t.channels[k], "value": v,
-                                            "spread": float(spread[k]),
-                                            "widest_channel": t.channels[int(np.argmax(spread))], "widest": widest},
-            (t.channels[k],)))
+        t.findings.append(
+            Finding(
+                t.name,
+                "dead",
+                "sensor_dead",
+                {
+                    "sensor": t.name,
+                    "channel": t.channels[k],
+                    "value": v,
+                    "spread": float(spread[k]),
+                    "widest_channel": t.channels[int(np.argmax(spread))],
+                    "widest": widest,
+                },
+                (t.channels[k],),
+            )
+        )
     return dead
 
 
@@ -141,10 +153,16 @@ def _stuck(t: _Triad, skip: set[int]) -> set[int]:
         if len(ids) < 2:
             continue
         stuck.add(k)
-        t.findings.append(Finding(
-            t.name, "stuck", "sensor_stuck", {"sensor": t.name, "channel": t.channels[k], "count": len(ids),
-                                              "ids": list(ids)},
-            (t.channels[k],), tuple(ids)))
+        t.findings.append(
+            Finding(
+                t.name,
+                "stuck",
+                "sensor_stuck",
+                {"sensor": t.name, "channel": t.channels[k], "count": len(ids), "ids": list(ids)},
+                (t.channels[k],),
+                tuple(ids),
+            )
+        )
     return stuck
 
 
@@ -164,16 +182,26 @@ def _clipped(t: _Triad, skip: set[int]) -> set[int]:
     for k in range(3):
         if k in skip or not t.samples:
             continue
-        for extreme in (max(float(s[:, k].max()) for s in t.samples),
-                        min(float(s[:, k].min()) for s in t.samples)):
+        for extreme in (max(float(s[:, k].max()) for s in t.samples), min(float(s[:, k].min()) for s in t.samples)):
             ids = [pid for pid, s in zip(t.ids, t.samples, strict=True) if _flat_at(s, k, extreme, typical[k])]
             if len(ids) >= CLIP_MIN_POSITIONS:
                 clipped.add(k)
-                t.findings.append(Finding(
-                    t.name, "clipped", "sensor_clipped", {"sensor": t.name, "channel": t.channels[k],
-                                                          "extreme": float(extreme), "count": len(ids),
-                                                          "ids": list(ids)},
-                    (t.channels[k],), tuple(ids)))
+                t.findings.append(
+                    Finding(
+                        t.name,
+                        "clipped",
+                        "sensor_clipped",
+                        {
+                            "sensor": t.name,
+                            "channel": t.channels[k],
+                            "extreme": float(extreme),
+                            "count": len(ids),
+                            "ids": list(ids),
+                        },
+                        (t.channels[k],),
+                        tuple(ids),
+                    )
+                )
     return clipped
 
 
@@ -208,15 +236,27 @@ def _magnitude(t: _Triad, cal: np.ndarray) -> np.ndarray | None:
     dev = m / np.median(m) - 1.0
     ids = [pid for pid, d in zip(np.array(t.ids)[cal], dev, strict=True) if abs(d) > MAGNITUDE_TOLERANCE]
     if len(ids) > MAGNITUDE_MAX_POSITIONS:
-        t.findings.append(Finding(
-            t.name, "magnitude", "accel_magnitude" if t.name == "accelerometer" else "mag_magnitude",
-            {"percent": 100 * float(np.abs(dev).max()), "limit_percent": 100 * MAGNITUDE_TOLERANCE,
-             "count": len(ids), "ids": list(ids)}, (), tuple(ids)))
+        t.findings.append(
+            Finding(
+                t.name,
+                "magnitude",
+                "accel_magnitude" if t.name == "accelerometer" else "mag_magnitude",
+                {
+                    "percent": 100 * float(np.abs(dev).max()),
+                    "limit_percent": 100 * MAGNITUDE_TOLERANCE,
+                    "count": len(ids),
+                    "ids": list(ids),
+                },
+                (),
+                tuple(ids),
+            )
+        )
     return u
 
 
-_SIGNED_PERMS = [(perm, signs) for perm in itertools.permutations(range(3))
-                 for signs in itertools.product((1.0, -1.0), repeat=3)]
+_SIGNED_PERMS = [
+    (perm, signs) for perm in itertools.permutations(range(3)) for signs in itertools.product((1.0, -1.0), repeat=3)
+]
 
 
 def _describe_perm(t: _Triad, perm: tuple[int, ...], signs: tuple[float, ...], relative: bool) -> list[Finding]:
@@ -228,14 +268,27 @@ def _describe_perm(t: _Triad, perm: tuple[int, ...], signs: tuple[float, ...], r
     if list(perm) != [0, 1, 2]:
         moved = [k for k in range(3) if perm[k] != k]
         pairs = [f"{ch[k]} → {'xyz'[perm[k]]}" for k in moved]
-        out.append(Finding(t.name, "swapped", "sensor_swapped",
-                           {"sensor": t.name, "channels": [ch[k] for k in moved], "pairs": pairs},
-                           tuple(ch[k] for k in moved)))
+        out.append(
+            Finding(
+                t.name,
+                "swapped",
+                "sensor_swapped",
+                {"sensor": t.name, "channels": [ch[k] for k in moved], "pairs": pairs},
+                tuple(ch[k] for k in moved),
+            )
+        )
     flipped = [k for k in range(3) if signs[k] < 0]
     if flipped:
-        out.append(Finding(t.name, "flipped", "sensor_flipped",
-                           {"sensor": t.name, "channels": [ch[k] for k in flipped]},
-                           tuple(ch[k] for k in flipped), fatal=False))
+        out.append(
+            Finding(
+                t.name,
+                "flipped",
+                "sensor_flipped",
+                {"sensor": t.name, "channels": [ch[k] for k in flipped]},
+                tuple(ch[k] for k in flipped),
+                fatal=False,
+            )
+        )
     return out
 
 
@@ -251,7 +304,7 @@ def _accel_directions(t: _Triad, u: np.ndarray, expected: np.ndarray) -> tuple[t
     assert best is not None
     score, perm, signs = best
     if score < DIRECTION_MIN_COS:
-        return (0, 1, 2), (1.0, 1.0, 1.0)   # the plan does not describe these positions well enough to tell
+        return (0, 1, 2), (1.0, 1.0, 1.0)  # the plan does not describe these positions well enough to tell
     return perm, signs
 
 
@@ -277,14 +330,16 @@ def diagnose(session: Session, dip_deg: float | None = None) -> list[Finding]:
     us = {}
     for t in (accel, mag):
         bad = _dead(t)
-        bad |= _clipped(t, bad)   # before stuck: a clipped window is flat too
+        bad |= _clipped(t, bad)  # before stuck: a clipped window is flat too
         bad |= _stuck(t, bad)
         us[t.name] = None if bad else _magnitude(t, cal)
     ua, ub = us["accelerometer"], us["magnetometer"]
     if ua is not None:
         ps = [p for p, c in zip(session.positions, cal, strict=True) if c]
         nominal = np.array([[p.nominal["zenith_deg"], p.nominal["azimuth_deg"], p.nominal["toolface_deg"]] for p in ps])
-        g, _ = ang.vectors_from_angles(nominal[:, 0], nominal[:, 1], nominal[:, 2], 72.0 if dip_deg is None else dip_deg)
+        g, _ = ang.vectors_from_angles(
+            nominal[:, 0], nominal[:, 1], nominal[:, 2], 72.0 if dip_deg is None else dip_deg
+        )
         perm, signs = _accel_directions(accel, ua, g)
         accel.findings += _describe_perm(accel, perm, signs, relative=False)
         if ub is not None and perm == (0, 1, 2):

@@ -14,11 +14,13 @@ class InclicalError(Exception):
 class SessionError(InclicalError):
     """A session/recording/calibration file that cannot be used: names the file and JSON path."""
 
-    def __init__(self, file: str, path: str, problem: str, code: str = "", params: dict[str, Any] | None = None) -> None:
+    def __init__(
+        self, file: str, path: str, problem: str, code: str = "", params: dict[str, Any] | None = None
+    ) -> None:
         self.file = str(file)
         self.path = path
         self.problem = problem
-        self.code = code                      # core/messages.py: the problem in any language
+        self.code = code  # core/messages.py: the problem in any language
         self.params = dict(params or {})
         super().__init__(self._where() + problem)
 
@@ -44,12 +46,18 @@ class SolveError(InclicalError):
 
     exit_code = 3
 
-    def __init__(self, gate: str, message: str, positions: list[str] | None = None, code: str = "",
-                 params: dict[str, Any] | None = None) -> None:
+    def __init__(
+        self,
+        gate: str,
+        message: str,
+        positions: list[str] | None = None,
+        code: str = "",
+        params: dict[str, Any] | None = None,
+    ) -> None:
         self.gate = gate
         self.positions = list(positions or [])
         self.message = message
-        self.code = code                      # core/messages.py: the message in any language
+        self.code = code  # core/messages.py: the message in any language
         self.params = dict(params or {})
         super().__init__(f"{gate}: {message}")
 
@@ -80,8 +88,9 @@ class SensorFault(SolveError):
     def __init__(self, failures: list[dict[str, Any]]) -> None:
         self.faults = [dict(f) for f in failures]
         first = self.faults[0]
-        super().__init__(first["gate"], first["message"], first.get("positions"), first.get("code", ""),
-                         first.get("params"))
+        super().__init__(
+            first["gate"], first["message"], first.get("positions"), first.get("code", ""), first.get("params")
+        )
 
     def failures(self) -> list[dict[str, Any]]:
         return [dict(f) for f in self.faults]
@@ -91,7 +100,9 @@ class SolveCancelled(Exception):
     """Raised inside the solver when its cancel flag is set."""
 
 
-def check_format(doc: dict[str, Any], fmt: str, version: int, file: str, prefix: str = "", *, required: bool = True) -> int:
+def check_format(
+    doc: dict[str, Any], fmt: str, version: int, file: str, prefix: str = "", *, required: bool = True
+) -> int:
     """The `format` / `version` rule of formats.md for any of our documents; returns the version.
 
     A wrong format, a non-integer version or one newer than this reader is a SessionError
@@ -100,7 +111,7 @@ def check_format(doc: dict[str, Any], fmt: str, version: int, file: str, prefix:
     program's own; a present one is checked as always.
     """
     if doc.get("format", None if required else fmt) != fmt:
-        raise SessionError(file, f"{prefix}format", f"expected \"{fmt}\", got {doc.get('format')!r}")
+        raise SessionError(file, f"{prefix}format", f'expected "{fmt}", got {doc.get("format")!r}')
     ver = doc.get("version", None if required else version)
     if not isinstance(ver, int) or isinstance(ver, bool) or ver < 1:
         raise SessionError(file, f"{prefix}version", f"expected a positive integer, got {ver!r}")
@@ -119,5 +130,7 @@ class CalibrationRejected(InclicalError):
         self.reasons = list(reasons)
         first = " ".join(reasons[0].split()) if reasons else "no reason recorded"
         more = f" (+{len(reasons) - 1} more)" if len(reasons) > 1 else ""
-        super().__init__(f"{self.file}: this calibration was rejected by its quality gates: {first}{more}; "
-                         "--allow-rejected applies it anyway")
+        super().__init__(
+            f"{self.file}: this calibration was rejected by its quality gates: {first}{more}; "
+            "--allow-rejected applies it anyway"
+        )

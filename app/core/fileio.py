@@ -56,9 +56,13 @@ def describe_os_error(e: OSError) -> str:
     """A short reason for an OSError, with a hint for the ones a user can fix."""
     import errno
 
-    hints = {errno.ENOSPC: "the disk is full", errno.EDQUOT: "the disk quota is exceeded",
-             errno.EROFS: "the file system is read-only", errno.EACCES: "permission denied",
-             errno.EPERM: "permission denied"}
+    hints = {
+        errno.ENOSPC: "the disk is full",
+        errno.EDQUOT: "the disk quota is exceeded",
+        errno.EROFS: "the file system is read-only",
+        errno.EACCES: "permission denied",
+        errno.EPERM: "permission denied",
+    }
     return hints.get(e.errno or -1) or (e.strerror or str(e))
 
 
@@ -69,7 +73,7 @@ def pause_point(path: Path, stage: str) -> None:
         return
     print(f"inclical: paused writing {path} at {stage}", file=sys.stderr, flush=True)
     end = time.monotonic() + PAUSE_SECONDS
-    while time.monotonic() < end:   # a signal ends the pause: raised here, or pending if deferred
+    while time.monotonic() < end:  # a signal ends the pause: raised here, or pending if deferred
         if hasattr(signal, "sigpending") and signal.sigpending() & {signal.SIGTERM, signal.SIGINT}:
             return
         time.sleep(0.02)
@@ -156,8 +160,9 @@ class StagedFile:
     it runs before the rename, so a bad file never takes the target's name.
     """
 
-    def __init__(self, path: str | os.PathLike[str], check: Callable[[Path], None] | None = None, *,
-                 make_folder: bool = True) -> None:
+    def __init__(
+        self, path: str | os.PathLike[str], check: Callable[[Path], None] | None = None, *, make_folder: bool = True
+    ) -> None:
         self.path = Path(path)
         self.check = check
         self.committed = False

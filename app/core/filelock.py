@@ -31,8 +31,10 @@ class SessionLocked(InclicalError):
         self.file = os.fspath(path)
         self.holder = holder
         who = ", ".join(f"{k} {holder[k]}" for k in ("host", "user", "pid", "since") if holder.get(k))
-        super().__init__(f"{self.file}: is open on another workstation ({who or 'holder unknown'}); "
-                         "close it there first, or work on another session file")
+        super().__init__(
+            f"{self.file}: is open on another workstation ({who or 'holder unknown'}); "
+            "close it there first, or work on another session file"
+        )
 
 
 def lock_path(path: str | os.PathLike[str]) -> Path:
@@ -105,8 +107,9 @@ class SessionLock:
             try:
                 fd = os.open(self.lock_file, os.O_RDWR | os.O_CREAT, 0o666)
             except OSError as e:
-                raise InclicalError(f"{self.lock_file}: cannot create the session's lock file "
-                                    f"({e.strerror or e})") from None
+                raise InclicalError(
+                    f"{self.lock_file}: cannot create the session's lock file ({e.strerror or e})"
+                ) from None
             if not _try_lock(fd):
                 holder = _read_holder(fd)
                 os.close(fd)

@@ -26,7 +26,7 @@ TEXTS = ("name", "address", "location", "accreditation", "authorised_by", "autho
 class LabSettings:
     name: str = ""
     address: str = ""
-    location: str = ""              # where the work was done, when not at the address
+    location: str = ""  # where the work was done, when not at the address
     accreditation: str = ""
     authorised_by: str = ""
     authorised_title: str = ""
@@ -34,10 +34,16 @@ class LabSettings:
     source: str = ""
 
     def to_json(self) -> dict[str, Any]:
-        return {"name": self.name, "address": self.address, "location": self.location,
-                "accreditation": self.accreditation, "authorised_by": self.authorised_by,
-                "authorised_title": self.authorised_title,
-                "recalibration_interval_months": self.recalibration_interval_months, "source": self.source}
+        return {
+            "name": self.name,
+            "address": self.address,
+            "location": self.location,
+            "accreditation": self.accreditation,
+            "authorised_by": self.authorised_by,
+            "authorised_title": self.authorised_title,
+            "recalibration_interval_months": self.recalibration_interval_months,
+            "source": self.source,
+        }
 
 
 def _merge(base: dict[str, Any], doc: Any, file: str) -> dict[str, Any]:

@@ -25,15 +25,14 @@ TEMPLATES: dict[str, dict[str, str]] = {
     # -- warnings
     "temperature_range": {
         "en": "board temperature changed by {range_c:.1f} °C during the session (limit {limit_c:.1f} °C): "
-              "coefficients may carry a drift",
+        "coefficients may carry a drift",
         "ru": "температура платы за сеанс изменилась на {range_c:.1f} °C (предел {limit_c:.1f} °C): "
-              "коэффициенты могут содержать дрейф",
+        "коэффициенты могут содержать дрейф",
     },
     "single_sample_noise": {
         "en": "every position has a single sample: the sensor noise cannot be estimated "
-              "(noise is null in calibration.json)",
-        "ru": "в каждом положении один отсчёт: шум датчиков оценить нельзя "
-              "(в calibration.json шум записан как null)",
+        "(noise is null in calibration.json)",
+        "ru": "в каждом положении один отсчёт: шум датчиков оценить нельзя (в calibration.json шум записан как null)",
     },
     "not_estimable": {
         "en": "not estimable from this session (null in calibration.json): {fields}",
@@ -41,30 +40,30 @@ TEMPLATES: dict[str, dict[str, str]] = {
     },
     "site_dip": {
         "en": "site dip {dip:.1f}° differs by {diff:.1f}° from the geomagnetic model's {model_dip:.1f}° "
-              "({model}, latitude {lat:.2f}°, longitude {lon:.2f}° on {date}); check the value entered",
+        "({model}, latitude {lat:.2f}°, longitude {lon:.2f}° on {date}); check the value entered",
         "ru": "наклонение места {dip:.1f}° отличается на {diff:.1f}° от {model_dip:.1f}° по модели "
-              "геомагнитного поля ({model}, широта {lat:.2f}°, долгота {lon:.2f}°, {date}); проверьте введённое значение",
+        "геомагнитного поля ({model}, широта {lat:.2f}°, долгота {lon:.2f}°, {date}); проверьте введённое значение",
     },
     "site_field": {
         "en": "site total field {total:.0f} nT differs by {percent:.0f}% from the geomagnetic model's "
-              "{model_total:.0f} nT ({model}, latitude {lat:.2f}°, longitude {lon:.2f}° on {date}); "
-              "check the value entered",
+        "{model_total:.0f} nT ({model}, latitude {lat:.2f}°, longitude {lon:.2f}° on {date}); "
+        "check the value entered",
         "ru": "модуль поля места {total:.0f} нТл отличается на {percent:.0f}% от {model_total:.0f} нТл по модели "
-              "геомагнитного поля ({model}, широта {lat:.2f}°, долгота {lon:.2f}°, {date}); проверьте введённое значение",
+        "геомагнитного поля ({model}, широта {lat:.2f}°, долгота {lon:.2f}°, {date}); проверьте введённое значение",
     },
     # -- gate failures of the fit
     "slip_zenith": {
         "en": "{id} does not fit plane {plane}: gravity lies {out_deg:.1f}° out of the plane (residual {residual:.2e} g) "
-              "— probably set at the wrong zenith (the tool was not horizontal); redo it",
+        "— probably set at the wrong zenith (the tool was not horizontal); redo it",
         "ru": "{id} не ложится в плоскость {plane}: вектор силы тяжести выходит из плоскости на {out_deg:.1f}° "
-              "(невязка {residual:.2e} g) — вероятно, выставлен неверный зенитный угол (прибор не был "
-              "горизонтален); повторите положение",
+        "(невязка {residual:.2e} g) — вероятно, выставлен неверный зенитный угол (прибор не был "
+        "горизонтален); повторите положение",
     },
     "slip_mark": {
         "en": "{id} does not fit plane {plane}: gravity lies {out_deg:.1f}° out of the plane (residual {residual:.2e} g) "
-              "— probably set at the wrong toolface mark; redo it",
+        "— probably set at the wrong toolface mark; redo it",
         "ru": "{id} не ложится в плоскость {plane}: вектор силы тяжести выходит из плоскости на {out_deg:.1f}° "
-              "(невязка {residual:.2e} g) — вероятно, выставлена неверная метка отклонителя; повторите положение",
+        "(невязка {residual:.2e} g) — вероятно, выставлена неверная метка отклонителя; повторите положение",
     },
     "gravity_magnitude": {
         "en": "{id}: |g| is off by {off:.2e} g — the probe probably moved during the capture; redo it",
@@ -72,15 +71,15 @@ TEMPLATES: dict[str, dict[str, str]] = {
     },
     "limb_misfit": {
         "en": "{id}: azimuth misfit {misfit:.2f}° against the limb — probably the azimuth limb was not "
-              "at the asked setting; redo it",
+        "at the asked setting; redo it",
         "ru": "{id}: расхождение с лимбом по азимуту {misfit:.2f}° — вероятно, азимутальный лимб не был "
-              "установлен на заданный отсчёт; повторите положение",
+        "установлен на заданный отсчёт; повторите положение",
     },
     "field_misfit": {
         "en": "{id}: field magnitude or dip off by {off:.2e} — a magnetic object near the stand "
-              "or a wrong position; redo it",
+        "or a wrong position; redo it",
         "ru": "{id}: модуль поля или наклонение отличаются на {off:.2e} — магнитный предмет рядом со стендом "
-              "или неверное положение; повторите положение",
+        "или неверное положение; повторите положение",
     },
     "too_many_slips": {
         "en": "too many positions do not fit their planes: {ids}",
@@ -112,22 +111,22 @@ TEMPLATES: dict[str, dict[str, str]] = {
     },
     "verification_zenith": {
         "en": "verification {id}: zenith error {zenith_error:+.3f}° beyond ±{zenith_limit:g}° "
-              "(probe model {model}, {source}) — redo {id}",
+        "(probe model {model}, {source}) — redo {id}",
         "ru": "проверка {id}: погрешность зенитного угла {zenith_error:+.3f}° вне ±{zenith_limit:g}° "
-              "(модель прибора {model}, {source}) — повторите {id}",
+        "(модель прибора {model}, {source}) — повторите {id}",
     },
     "verification_azimuth": {
         "en": "verification {id}: azimuth error {azimuth_error:+.3f}° beyond ±{azimuth_limit:g}° "
-              "(probe model {model}, {source}) — redo {id}",
+        "(probe model {model}, {source}) — redo {id}",
         "ru": "проверка {id}: погрешность азимута {azimuth_error:+.3f}° вне ±{azimuth_limit:g}° "
-              "(модель прибора {model}, {source}) — повторите {id}",
+        "(модель прибора {model}, {source}) — повторите {id}",
     },
     "verification_both": {
         "en": "verification {id}: zenith error {zenith_error:+.3f}° beyond ±{zenith_limit:g}° and azimuth error "
-              "{azimuth_error:+.3f}° beyond ±{azimuth_limit:g}° (probe model {model}, {source}) — redo {id}",
+        "{azimuth_error:+.3f}° beyond ±{azimuth_limit:g}° (probe model {model}, {source}) — redo {id}",
         "ru": "проверка {id}: погрешность зенитного угла {zenith_error:+.3f}° вне ±{zenith_limit:g}° и погрешность "
-              "азимута {azimuth_error:+.3f}° вне ±{azimuth_limit:g}° (модель прибора {model}, {source}) — "
-              "повторите {id}",
+        "азимута {azimuth_error:+.3f}° вне ±{azimuth_limit:g}° (модель прибора {model}, {source}) — "
+        "повторите {id}",
     },
     # -- reading a file (SessionError with a code)
     "no_such_file": {"en": "no such file", "ru": "нет такого файла"},
@@ -174,9 +173,9 @@ TEMPLATES: dict[str, dict[str, str]] = {
     # -- what makes a session unusable for the solver (SessionError with a code)
     "saturated": {
         "en": "channel {channel} of {id} is saturated ({value:.0f} counts, limit ±{limit}): the probe or its range "
-              "is not usable there",
+        "is not usable there",
         "ru": "канал {channel} положения {id} в насыщении ({value:.0f} отсч., предел ±{limit}): прибор или его "
-              "диапазон там непригоден",
+        "диапазон там непригоден",
     },
     "plane_incomplete": {
         "en": "stage-1 plane {plane} has {have} of 8 positions (missing {missing}); at least 6 are needed",
@@ -188,58 +187,58 @@ TEMPLATES: dict[str, dict[str, str]] = {
     },
     "site_dip_sign": {
         "en": "entered {dip:+.1f}°, but the geomagnetic model ({model}) gives {model_dip:+.1f}° at latitude "
-              "{lat:.2f}°, longitude {lon:.2f}° on {date}: the sign is wrong (it would turn every azimuth by about "
-              "180°); correct it or leave it empty",
+        "{lat:.2f}°, longitude {lon:.2f}° on {date}: the sign is wrong (it would turn every azimuth by about "
+        "180°); correct it or leave it empty",
         "ru": "введено {dip:+.1f}°, а модель геомагнитного поля ({model}) даёт {model_dip:+.1f}° для широты "
-              "{lat:.2f}°, долготы {lon:.2f}° на {date}: знак неверен (все азимуты повернулись бы примерно на "
-              "180°); исправьте значение или оставьте поле пустым",
+        "{lat:.2f}°, долготы {lon:.2f}° на {date}: знак неверен (все азимуты повернулись бы примерно на "
+        "180°); исправьте значение или оставьте поле пустым",
     },
     # -- sensor faults found before the fit (app.core.diagnose); {sensor} is a SENSORS key
     "sensor_dead": {
         "en": "{sensor} channel {channel} is dead: it reads {value:.0f} counts at every position (moves {spread:.0f} "
-              "counts while {widest_channel} moves {widest:.0f}); check the sensor and its wiring",
+        "counts while {widest_channel} moves {widest:.0f}); check the sensor and its wiring",
         "ru": "канал {channel} ({sensor}) не работает: в каждом положении {value:.0f} отсч. (меняется на {spread:.0f} "
-              "отсч., тогда как {widest_channel} — на {widest:.0f}); проверьте датчик и его подключение",
+        "отсч., тогда как {widest_channel} — на {widest:.0f}); проверьте датчик и его подключение",
     },
     "sensor_stuck": {
         "en": "{sensor} channel {channel} is stuck at {count} positions ({ids}): its samples do not change within "
-              "the window while the other channels show noise",
+        "the window while the other channels show noise",
         "ru": "канал {channel} ({sensor}) залипает в {count} положениях ({ids}): его отсчёты в окне не меняются, "
-              "тогда как у других каналов виден шум",
+        "тогда как у других каналов виден шум",
     },
     "sensor_clipped": {
         "en": "{sensor} channel {channel} is clipped at {extreme:+.0f} counts at {count} positions ({ids}): its "
-              "readings pile up at one value, the sensor's range ends there; these positions cannot be calibrated",
+        "readings pile up at one value, the sensor's range ends there; these positions cannot be calibrated",
         "ru": "канал {channel} ({sensor}) ограничен на {extreme:+.0f} отсч. в {count} положениях ({ids}): отсчёты "
-              "скапливаются на одном значении, там кончается диапазон датчика; эти положения для калибровки непригодны",
+        "скапливаются на одном значении, там кончается диапазон датчика; эти положения для калибровки непригодны",
     },
     "accel_magnitude": {
         "en": "accelerometer: the magnitude of gravity varies by up to {percent:.1f}% between positions (beyond "
-              "±{limit_percent:.0f}% at {count} positions: {ids}), where it should be constant: a faulty "
-              "accelerometer (gain or nonlinearity changing)",
+        "±{limit_percent:.0f}% at {count} positions: {ids}), where it should be constant: a faulty "
+        "accelerometer (gain or nonlinearity changing)",
         "ru": "акселерометры: модуль силы тяжести меняется между положениями до {percent:.1f}% (сверх "
-              "±{limit_percent:.0f}% в {count} положениях: {ids}), хотя должен быть постоянным: неисправен "
-              "акселерометр (меняется усиление или нелинейность)",
+        "±{limit_percent:.0f}% в {count} положениях: {ids}), хотя должен быть постоянным: неисправен "
+        "акселерометр (меняется усиление или нелинейность)",
     },
     "mag_magnitude": {
         "en": "magnetometer: the magnitude of the field varies by up to {percent:.1f}% between positions (beyond "
-              "±{limit_percent:.0f}% at {count} positions: {ids}), where it should be constant: a field that is "
-              "not uniform at the stand (iron nearby) or a faulty magnetometer",
+        "±{limit_percent:.0f}% at {count} positions: {ids}), where it should be constant: a field that is "
+        "not uniform at the stand (iron nearby) or a faulty magnetometer",
         "ru": "магнитометры: модуль поля меняется между положениями до {percent:.1f}% (сверх "
-              "±{limit_percent:.0f}% в {count} положениях: {ids}), хотя должен быть постоянным: поле у стенда "
-              "неоднородно (рядом железо) или неисправен магнитометр",
+        "±{limit_percent:.0f}% в {count} положениях: {ids}), хотя должен быть постоянным: поле у стенда "
+        "неоднородно (рядом железо) или неисправен магнитометр",
     },
     "sensor_swapped": {
         "en": "{sensor} channels {channels} appear swapped (read the axes {pairs}): check the channel order of the probe's "
-              "wiring or its profile",
+        "wiring or its profile",
         "ru": "каналы {channels} ({sensor}), по-видимому, перепутаны (показывают оси {pairs}): проверьте порядок каналов "
-              "в подключении прибора или в его профиле",
+        "в подключении прибора или в его профиле",
     },
     "sensor_flipped": {
         "en": "{sensor} channel {channels} reads with the opposite sign to the tool frame: the calibration absorbs "
-              "it as a negative scale; check the probe's wiring",
+        "it as a negative scale; check the probe's wiring",
         "ru": "канал {channels} ({sensor}) показывает с обратным знаком относительно осей прибора: калибровка "
-              "учтёт это отрицательным масштабом; проверьте подключение прибора",
+        "учтёт это отрицательным масштабом; проверьте подключение прибора",
     },
     # -- the command line's own lines
     "solve_accepted": {
@@ -271,11 +270,11 @@ TEMPLATES: dict[str, dict[str, str]] = {
     "drift_flags": {"en": "; {n} drift flag(s)", "ru": "; отметок дрейфа: {n}"},
     "registration_pending": {
         "en": "{folder}: the calibration and its draft certificate are written; the registration is pending "
-              "(registration-pending.json). When the registry is back run `inclical registry sync {folder}` "
-              "(review of the folder also registers it first).",
+        "(registration-pending.json). When the registry is back run `inclical registry sync {folder}` "
+        "(review of the folder also registers it first).",
         "ru": "{folder}: калибровка и проект сертификата записаны; регистрация отложена "
-              "(registration-pending.json). Когда реестр станет доступен, выполните `inclical registry sync {folder}` "
-              "(проверка папки тоже сначала её регистрирует).",
+        "(registration-pending.json). Когда реестр станет доступен, выполните `inclical registry sync {folder}` "
+        "(проверка папки тоже сначала её регистрирует).",
     },
     "review_unchanged": {
         "en": "{label} (already approved by {by} on {on}; nothing changed)",
@@ -295,9 +294,9 @@ TEMPLATES: dict[str, dict[str, str]] = {
     },
     "replay_short": {
         "en": "the recording ends at t={t:.1f} s (line {line}) with {have} of {total} calibration positions captured; "
-              "next missing: {next}",
+        "next missing: {next}",
         "ru": "запись кончается на t={t:.1f} с (строка {line}): записано {have} из {total} калибровочных положений; "
-              "следующее недостающее: {next}",
+        "следующее недостающее: {next}",
     },
     "replay_done": {
         "en": "replayed {file}: {n} positions captured, session {session}, calibration {calibration} ({verdict})",
@@ -341,8 +340,15 @@ WORDS: dict[str, dict[str, str]] = {
 #: the parameters whose value is one of WORDS
 WORD_PARAMS = frozenset({"sensor"})
 
-FORMS = {"ru": {"none": "линейная", "own-sign": "по знаку собственной проекции", "printed": "как в статье",
-                "blend": "сглаженная", "paper": "форма статьи"}}
+FORMS = {
+    "ru": {
+        "none": "линейная",
+        "own-sign": "по знаку собственной проекции",
+        "printed": "как в статье",
+        "blend": "сглаженная",
+        "paper": "форма статьи",
+    }
+}
 
 AND = {"en": " and ", "ru": " и "}
 MORE = {"en": " and {n} more", "ru": " и ещё {n}"}
@@ -410,9 +416,10 @@ def error_text(e: BaseException, lang: str = "en") -> str:
     return str(e)
 
 
-def failure_line(gate: str, code: str, params: Mapping[str, Any], message: str, positions: Sequence[str],
-                 lang: str = "en") -> str:
-    """"gate: message [positions]" in `lang` (the recorded English message where there is no code)."""
+def failure_line(
+    gate: str, code: str, params: Mapping[str, Any], message: str, positions: Sequence[str], lang: str = "en"
+) -> str:
+    """ "gate: message [positions]" in `lang` (the recorded English message where there is no code)."""
     msg = text(code, params, lang) if code else message
     where = f" [{', '.join(positions)}]" if positions else ""
     return f"{gate_name(gate, lang)}: {msg}{where}"
@@ -422,5 +429,11 @@ def failure_dict_line(f: Mapping[str, Any], lang: str = "en") -> str:
     """failure_line for a gate failure as calibration.json holds it."""
     code = f.get("code") if isinstance(f.get("code"), str) else ""
     params = f.get("params") if isinstance(f.get("params"), dict) else {}
-    return failure_line(str(f.get("gate", "")), code or "", params or {}, str(f.get("message", "")),
-                        [str(p) for p in (f.get("positions") or [])], lang)
+    return failure_line(
+        str(f.get("gate", "")),
+        code or "",
+        params or {},
+        str(f.get("message", "")),
+        [str(p) for p in (f.get("positions") or [])],
+        lang,
+    )

@@ -196,8 +196,11 @@ class TriadModel:
                 else:
                     v[:, PRINTED_SWITCH[ax]] = 0.5 * sgn if PRINTED_SWITCH[ax] != ax else v[:, ax]
                     keep = np.ones(n, bool)
-                corr = (np.sum(basis(v, self.layout) * self.nl_coefficients[None], -1)[:, ax]
-                        if self.layout.n_terms else np.zeros(n))
+                corr = (
+                    np.sum(basis(v, self.layout) * self.nl_coefficients[None], -1)[:, ax]
+                    if self.layout.n_terms
+                    else np.zeros(n)
+                )
                 curves[half] = (s[keep].tolist(), corr[keep].tolist())
             out[name] = curves
         return out
@@ -220,8 +223,14 @@ class TriadModel:
         nl = d.get("nonlinearity", {}) or {}
         layout = Layout(nl.get("form", "none"), int(nl.get("degree", 0)))
         coef = np.asarray(nl.get("coefficients", []), float).reshape(3, layout.n_terms)
-        p = np.concatenate([np.asarray(d["bias"], float), np.asarray(d["scale"], float),
-                            np.asarray(d["nonorthogonality"], float), coef.ravel()])
+        p = np.concatenate(
+            [
+                np.asarray(d["bias"], float),
+                np.asarray(d["scale"], float),
+                np.asarray(d["nonorthogonality"], float),
+                coef.ravel(),
+            ]
+        )
         if p.shape != (layout.n_params,):
             raise ValueError("coefficient counts do not match the nonlinearity layout")
         return cls(layout, p)

@@ -62,8 +62,14 @@ def stage1_position(plane: int, step: int, limb_deg: float = DEFAULT_STAGE1_AZIM
     else:
         raise ValueError(f"plane must be 0, 1 or 2, not {plane}")
     return PlannedPosition(
-        id=f"A{plane}-{step}", stage=STAGE_ACCEL, plane=plane, step=step,
-        zenith_deg=inc, azimuth_deg=_wrap360(az), toolface_deg=_wrap360(tf), dials=dials,
+        id=f"A{plane}-{step}",
+        stage=STAGE_ACCEL,
+        plane=plane,
+        step=step,
+        zenith_deg=inc,
+        azimuth_deg=_wrap360(az),
+        toolface_deg=_wrap360(tf),
+        dials=dials,
     )
 
 
@@ -75,23 +81,41 @@ def stage2_position(k: int) -> PlannedPosition:
     ai, ti = divmod(rest, 2)
     inc, az, tf = MAG_ZENITHS_DEG[zi], MAG_AZIMUTHS_DEG[ai], MAG_TOOLFACES_DEG[ti]
     dials = {"sweep_deg": inc, "toolface_mark_deg": tf, "azimuth_limb_deg": az, "setup": "zenith-plane"}
-    return PlannedPosition(id=f"M-{k}", stage=STAGE_MAG, plane=None, step=k,
-                           zenith_deg=inc, azimuth_deg=az, toolface_deg=tf, dials=dials)
+    return PlannedPosition(
+        id=f"M-{k}", stage=STAGE_MAG, plane=None, step=k, zenith_deg=inc, azimuth_deg=az, toolface_deg=tf, dials=dials
+    )
 
 
 #: Verification attitudes (zenith, limb azimuth, toolface): none is a calibration position.
 VERIFICATION_ATTITUDES = (
-    (20.0, 0.0, 45.0), (20.0, 180.0, 225.0), (35.0, 90.0, 135.0), (35.0, 270.0, 315.0),
-    (50.0, 20.0, 270.0), (75.0, 160.0, 30.0), (90.0, 100.0, 200.0), (90.0, 290.0, 100.0),
-    (105.0, 250.0, 160.0), (135.0, 340.0, 300.0), (150.0, 200.0, 60.0), (165.0, 70.0, 240.0),
+    (20.0, 0.0, 45.0),
+    (20.0, 180.0, 225.0),
+    (35.0, 90.0, 135.0),
+    (35.0, 270.0, 315.0),
+    (50.0, 20.0, 270.0),
+    (75.0, 160.0, 30.0),
+    (90.0, 100.0, 200.0),
+    (90.0, 290.0, 100.0),
+    (105.0, 250.0, 160.0),
+    (135.0, 340.0, 300.0),
+    (150.0, 200.0, 60.0),
+    (165.0, 70.0, 240.0),
 )
 
 
 def verification_position(k: int) -> PlannedPosition:
     inc, az, tf = VERIFICATION_ATTITUDES[k]
     dials = {"sweep_deg": inc, "toolface_mark_deg": tf, "azimuth_limb_deg": az, "setup": "zenith-plane"}
-    return PlannedPosition(id=f"V-{k}", stage=STAGE_VERIFY, plane=None, step=k,
-                           zenith_deg=inc, azimuth_deg=az, toolface_deg=tf, dials=dials)
+    return PlannedPosition(
+        id=f"V-{k}",
+        stage=STAGE_VERIFY,
+        plane=None,
+        step=k,
+        zenith_deg=inc,
+        azimuth_deg=az,
+        toolface_deg=tf,
+        dials=dials,
+    )
 
 
 def calibration_plan(stage1_limb_deg: float = DEFAULT_STAGE1_AZIMUTH_DEG) -> list[PlannedPosition]:
@@ -122,10 +146,13 @@ def prompt(p: PlannedPosition) -> str:
     """One-line operator instruction in English (the GUI translates its own copy)."""
     d = p.dials
     if p.stage == STAGE_ACCEL and p.plane == 0:
-        return (f"Tool horizontal (set with the quadrant), azimuth limb {d['azimuth_limb_deg']:.0f}°; "
-                f"rotate about the tool axis to toolface ≈ {d['sweep_deg']:.0f}°")
+        return (
+            f"Tool horizontal (set with the quadrant), azimuth limb {d['azimuth_limb_deg']:.0f}°; "
+            f"rotate about the tool axis to toolface ≈ {d['sweep_deg']:.0f}°"
+        )
     if p.stage == STAGE_ACCEL:
-        return (f"Toolface mark {d['toolface_mark_deg']:.0f}°, azimuth limb {d['azimuth_limb_deg']:.0f}°; "
-                f"sweep the zenith dial to ≈ {d['sweep_deg']:.0f}°")
-    return (f"Zenith ≈ {p.zenith_deg:.0f}°, azimuth limb exactly {p.azimuth_deg:.0f}°, "
-            f"toolface ≈ {p.toolface_deg:.0f}°")
+        return (
+            f"Toolface mark {d['toolface_mark_deg']:.0f}°, azimuth limb {d['azimuth_limb_deg']:.0f}°; "
+            f"sweep the zenith dial to ≈ {d['sweep_deg']:.0f}°"
+        )
+    return f"Zenith ≈ {p.zenith_deg:.0f}°, azimuth limb exactly {p.azimuth_deg:.0f}°, toolface ≈ {p.toolface_deg:.0f}°"

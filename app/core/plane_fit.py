@@ -32,10 +32,10 @@ MIN_AGREEING = 4
 class PlaneFit:
     """The consensus plane of some raw accelerometer readings (raw counts)."""
 
-    centre: NDArray[np.float64]   # (3,) a point of the plane: the agreeing readings' mean
-    normal: NDArray[np.float64]   # (3,) unit normal
-    radius: float               # the readings' mean distance from the centre, in the plane (~1 g)
-    agreeing: tuple[int, ...]   # indices of the readings that agree with it
+    centre: NDArray[np.float64]  # (3,) a point of the plane: the agreeing readings' mean
+    normal: NDArray[np.float64]  # (3,) unit normal
+    radius: float  # the readings' mean distance from the centre, in the plane (~1 g)
+    agreeing: tuple[int, ...]  # indices of the readings that agree with it
 
     def off_plane_deg(self, raw_accel: NDArray[np.float64]) -> NDArray[np.float64]:
         """Signed angle (degrees) by which each reading (n, 3) or (3,) lies out of the plane."""
@@ -58,8 +58,9 @@ def _radius(points: NDArray[np.float64], centre: NDArray[np.float64], normal: ND
     return float(np.linalg.norm(in_plane, axis=1).mean())
 
 
-def fit_plane(raw_accel: NDArray[np.float64], agree_deg: float = AGREE_DEG,
-              min_agreeing: int = MIN_AGREEING) -> PlaneFit | None:
+def fit_plane(
+    raw_accel: NDArray[np.float64], agree_deg: float = AGREE_DEG, min_agreeing: int = MIN_AGREEING
+) -> PlaneFit | None:
     """The consensus plane of raw accelerometer readings (n, 3) of one stage-1 plane, or
     None while fewer than `min_agreeing` readings agree on one (too few in, or no consensus)."""
     pts = np.asarray(raw_accel, float).reshape(-1, 3)

@@ -37,12 +37,14 @@ class ProbeModelProfile:
     model: str
     verification_zenith_deg: float
     verification_azimuth_deg: float
-    source: str   # the file it was read from, for messages and the calibration record
+    source: str  # the file it was read from, for messages and the calibration record
 
     def to_json(self) -> dict[str, Any]:
-        return {"model": self.model, "source": self.source,
-                "verification": {"zenith_deg": self.verification_zenith_deg,
-                                 "azimuth_deg": self.verification_azimuth_deg}}
+        return {
+            "model": self.model,
+            "source": self.source,
+            "verification": {"zenith_deg": self.verification_zenith_deg, "azimuth_deg": self.verification_azimuth_deg},
+        }
 
 
 def _file_for(root: Traversable, model: str | None) -> Traversable:
@@ -84,10 +86,12 @@ def read_profile(file: Traversable, label: str | None = None) -> ProbeModelProfi
     model = doc.get("model")
     if not isinstance(model, str) or not model:
         raise ProfileError(where, "model", f"expected the model name, got {model!r}")
-    return ProbeModelProfile(model=model,
-                             verification_zenith_deg=_positive(doc, "verification.zenith_deg", where),
-                             verification_azimuth_deg=_positive(doc, "verification.azimuth_deg", where),
-                             source=where)
+    return ProbeModelProfile(
+        model=model,
+        verification_zenith_deg=_positive(doc, "verification.zenith_deg", where),
+        verification_azimuth_deg=_positive(doc, "verification.azimuth_deg", where),
+        source=where,
+    )
 
 
 def _root() -> Traversable:

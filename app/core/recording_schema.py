@@ -50,10 +50,8 @@ def validate_event(ev: Any, file: str, where: str) -> dict[str, Any]:
         ref = ev.get("reference")
         if ref is not None:
             V.obj(ref, file, f"{where}: reference")
-            V.number(ref.get("azimuth_deg"), file, f"{where}: reference.azimuth_deg", *ANGLE_RANGE, "°",
-                     nullable=True)
-            V.number(ref.get("zenith_deg"), file, f"{where}: reference.zenith_deg", *ZENITH_RANGE, "°",
-                     nullable=True)
+            V.number(ref.get("azimuth_deg"), file, f"{where}: reference.azimuth_deg", *ANGLE_RANGE, "°", nullable=True)
+            V.number(ref.get("zenith_deg"), file, f"{where}: reference.zenith_deg", *ZENITH_RANGE, "°", nullable=True)
         V.string(ev.get("override_reason"), file, f"{where}: override_reason", V.MAX_TEXT_CHARS, nullable=True)
     elif ev["event"] == "note":
         V.string(ev.get("text", ""), file, f"{where}: text", V.MAX_TEXT_CHARS)

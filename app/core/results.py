@@ -92,8 +92,11 @@ class Reader:
     def numbers(self, key: str, n: int | None = None, optional: bool = False) -> tuple[float, ...]:
         """A list of numbers (exactly n when given); `optional` lets entries be null (NaN here)."""
         v = self.raw(key)
-        ok = isinstance(v, list) and (n is None or len(v) == n) and all(
-            (optional and x is None) or (isinstance(x, (int, float)) and not isinstance(x, bool)) for x in v)
+        ok = (
+            isinstance(v, list)
+            and (n is None or len(v) == n)
+            and all((optional and x is None) or (isinstance(x, (int, float)) and not isinstance(x, bool)) for x in v)
+        )
         if not ok:
             raise self.coded(key, "expected_numbers", n=n) if n is not None else self.coded(key, "expected_number_list")
         return tuple(math.nan if x is None else float(x) for x in v)
@@ -116,10 +119,12 @@ Params = tuple[tuple[str, Any], ...]
 
 def _params(kw: dict[str, Any]) -> Params:
     """Parameters as an immutable tuple of pairs: lists become tuples, numpy scalars numbers."""
+
     def plain(v: Any) -> Any:
         if isinstance(v, (list, tuple)):
             return tuple(plain(x) for x in v)
         return v.item() if hasattr(v, "item") and not isinstance(v, (str, bytes)) else v
+
     return tuple((k, plain(v)) for k, v in kw.items())
 
 
@@ -160,7 +165,7 @@ class GateFailure:
         return messages.text(self.code, dict(self.params), lang) if self.code else self.message
 
     def line(self, lang: str = "en") -> str:
-        """"gate: why [positions]" in `lang`."""
+        """ "gate: why [positions]" in `lang`."""
         return messages.failure_line(self.gate, self.code, dict(self.params), self.message, self.positions, lang)
 
     def to_json(self) -> JSON:
@@ -206,6 +211,7 @@ class Notice:
 
 # ------------------------------------------------------------------ verification
 
+
 @dataclass(frozen=True)
 class VerificationPoint:
     """One verification position: the stand's reference, the computed angles, the errors,
@@ -223,33 +229,51 @@ class VerificationPoint:
     toolface_deg: float | None
     zenith_error_deg: float | None
     azimuth_error_deg: float | None
-    u_zenith_deg: float | None = None          # U of the reading
+    u_zenith_deg: float | None = None  # U of the reading
     u_azimuth_deg: float | None = None
     u_toolface_deg: float | None = None
-    u_zenith_error_deg: float | None = None    # U of the error: the reading's and the reference's
+    u_zenith_error_deg: float | None = None  # U of the error: the reading's and the reference's
     u_azimuth_error_deg: float | None = None
 
     def to_json(self) -> JSON:
-        return {"id": self.id,
-                "reference": {"zenith_deg": self.reference_zenith_deg, "azimuth_deg": self.reference_azimuth_deg},
-                "computed": {"zenith_deg": self.zenith_deg, "azimuth_deg": self.azimuth_deg,
-                             "toolface_deg": self.toolface_deg},
-                "error": {"zenith_deg": self.zenith_error_deg, "azimuth_deg": self.azimuth_error_deg},
-                "uncertainty": {"zenith_deg": self.u_zenith_deg, "azimuth_deg": self.u_azimuth_deg,
-                                "toolface_deg": self.u_toolface_deg},
-                "error_uncertainty": {"zenith_deg": self.u_zenith_error_deg, "azimuth_deg": self.u_azimuth_error_deg}}
+        return {
+            "id": self.id,
+            "reference": {"zenith_deg": self.reference_zenith_deg, "azimuth_deg": self.reference_azimuth_deg},
+            "computed": {
+                "zenith_deg": self.zenith_deg,
+                "azimuth_deg": self.azimuth_deg,
+                "toolface_deg": self.toolface_deg,
+            },
+            "error": {"zenith_deg": self.zenith_error_deg, "azimuth_deg": self.azimuth_error_deg},
+            "uncertainty": {
+                "zenith_deg": self.u_zenith_deg,
+                "azimuth_deg": self.u_azimuth_deg,
+                "toolface_deg": self.u_toolface_deg,
+            },
+            "error_uncertainty": {"zenith_deg": self.u_zenith_error_deg, "azimuth_deg": self.u_azimuth_error_deg},
+        }
 
     @classmethod
     def from_json(cls, r: Reader) -> VerificationPoint:
         ref, comp, err = r.sub("reference"), r.sub("computed"), r.sub("error")
         u = r.sub("uncertainty") if "uncertainty" in r.d else None
         ue = r.sub("error_uncertainty") if "error_uncertainty" in r.d else None
-        return cls(r.text("id"), ref.opt_number("zenith_deg"), ref.opt_number("azimuth_deg"),
-                   comp.opt_number("zenith_deg"), comp.opt_number("azimuth_deg"), comp.opt_number("toolface_deg"),
-                   err.opt_number("zenith_deg"), err.opt_number("azimuth_deg"),
-                   *((u.opt_number("zenith_deg"), u.opt_number("azimuth_deg"), u.opt_number("toolface_deg"))
-                     if u is not None else (None, None, None)),
-                   *((ue.opt_number("zenith_deg"), ue.opt_number("azimuth_deg")) if ue is not None else (None, None)))
+        return cls(
+            r.text("id"),
+            ref.opt_number("zenith_deg"),
+            ref.opt_number("azimuth_deg"),
+            comp.opt_number("zenith_deg"),
+            comp.opt_number("azimuth_deg"),
+            comp.opt_number("toolface_deg"),
+            err.opt_number("zenith_deg"),
+            err.opt_number("azimuth_deg"),
+            *(
+                (u.opt_number("zenith_deg"), u.opt_number("azimuth_deg"), u.opt_number("toolface_deg"))
+                if u is not None
+                else (None, None, None)
+            ),
+            *((ue.opt_number("zenith_deg"), ue.opt_number("azimuth_deg")) if ue is not None else (None, None)),
+        )
 
 
 def max_abs(values: list[float | None]) -> float | None:
@@ -260,45 +284,66 @@ def max_abs(values: list[float | None]) -> float | None:
 
 # ------------------------------------------------------------------ fit
 
+
 @dataclass(frozen=True)
 class FitPosition:
     """One calibration position's row of the fit table (residuals in units of g / field)."""
 
     id: str
-    stage: str                               # "accelerometer" | "magnetometer"
-    residual: float | None                   # |accelerometer| + |total field| residual
+    stage: str  # "accelerometer" | "magnetometer"
+    residual: float | None  # |accelerometer| + |total field| residual
     accelerometer_residual: float | None
-    azimuth_residual_deg: float | None       # None outside the azimuth band
+    azimuth_residual_deg: float | None  # None outside the azimuth band
     total_field_residual: float | None
     dip_residual_deg: float | None
     zenith_deg: float | None
-    azimuth_deg: float | None                # None outside the azimuth band
-    toolface_deg: float | None               # None where vertical
+    azimuth_deg: float | None  # None outside the azimuth band
+    toolface_deg: float | None  # None where vertical
     limb_deg: float | None
-    suspect: bool                            # named by a quality gate
-    used: bool                               # kept in the final fit
-    noise_counts: tuple[float | None, ...]   # sample standard deviation per channel
+    suspect: bool  # named by a quality gate
+    used: bool  # kept in the final fit
+    noise_counts: tuple[float | None, ...]  # sample standard deviation per channel
     temp_c: float | None
 
     def to_json(self) -> JSON:
         return {
-            "id": self.id, "stage": self.stage, "residual": self.residual,
+            "id": self.id,
+            "stage": self.stage,
+            "residual": self.residual,
             "accelerometer_residual": self.accelerometer_residual,
-            "azimuth_residual_deg": self.azimuth_residual_deg, "total_field_residual": self.total_field_residual,
-            "dip_residual_deg": self.dip_residual_deg, "zenith_deg": self.zenith_deg,
-            "azimuth_deg": self.azimuth_deg, "toolface_deg": self.toolface_deg, "limb_deg": self.limb_deg,
-            "suspect": self.suspect, "used": self.used, "noise_counts": list(self.noise_counts),
+            "azimuth_residual_deg": self.azimuth_residual_deg,
+            "total_field_residual": self.total_field_residual,
+            "dip_residual_deg": self.dip_residual_deg,
+            "zenith_deg": self.zenith_deg,
+            "azimuth_deg": self.azimuth_deg,
+            "toolface_deg": self.toolface_deg,
+            "limb_deg": self.limb_deg,
+            "suspect": self.suspect,
+            "used": self.used,
+            "noise_counts": list(self.noise_counts),
             "temp_c": self.temp_c,
         }
 
     @classmethod
     def from_json(cls, r: Reader) -> FitPosition:
         noise = tuple(_opt_json(x) for x in r.numbers("noise_counts", optional=True))
-        return cls(r.text("id"), r.text("stage"), r.opt_number("residual"), r.opt_number("accelerometer_residual"),
-                   r.opt_number("azimuth_residual_deg"), r.opt_number("total_field_residual"),
-                   r.opt_number("dip_residual_deg"), r.opt_number("zenith_deg"), r.opt_number("azimuth_deg"),
-                   r.opt_number("toolface_deg"), r.opt_number("limb_deg"), r.flag("suspect"), r.flag("used"),
-                   noise, r.opt_number("temp_c"))
+        return cls(
+            r.text("id"),
+            r.text("stage"),
+            r.opt_number("residual"),
+            r.opt_number("accelerometer_residual"),
+            r.opt_number("azimuth_residual_deg"),
+            r.opt_number("total_field_residual"),
+            r.opt_number("dip_residual_deg"),
+            r.opt_number("zenith_deg"),
+            r.opt_number("azimuth_deg"),
+            r.opt_number("toolface_deg"),
+            r.opt_number("limb_deg"),
+            r.flag("suspect"),
+            r.flag("used"),
+            noise,
+            r.opt_number("temp_c"),
+        )
 
 
 @dataclass(frozen=True)
@@ -327,8 +372,11 @@ class MagFit:
     rms_dip_deg: float
 
     def to_json(self) -> JSON:
-        return {"rms_azimuth_deg": self.rms_azimuth_deg, "rms_total_field": self.rms_total_field,
-                "rms_dip_deg": self.rms_dip_deg}
+        return {
+            "rms_azimuth_deg": self.rms_azimuth_deg,
+            "rms_total_field": self.rms_total_field,
+            "rms_dip_deg": self.rms_dip_deg,
+        }
 
     @classmethod
     def from_json(cls, r: Reader) -> MagFit:
@@ -349,16 +397,25 @@ class Fit:
         return [p.id for p in self.positions if p.suspect]
 
     def to_json(self) -> JSON:
-        return {"accelerometer": self.accelerometer.to_json(), "magnetometer": self.magnetometer.to_json(),
-                "positions": [p.to_json() for p in self.positions], "excluded": list(self.excluded)}
+        return {
+            "accelerometer": self.accelerometer.to_json(),
+            "magnetometer": self.magnetometer.to_json(),
+            "positions": [p.to_json() for p in self.positions],
+            "excluded": list(self.excluded),
+        }
 
     @classmethod
     def from_json(cls, r: Reader) -> Fit:
-        return cls(AccelFit.from_json(r.sub("accelerometer")), MagFit.from_json(r.sub("magnetometer")),
-                   tuple(FitPosition.from_json(p) for p in r.items("positions")), r.texts("excluded"))
+        return cls(
+            AccelFit.from_json(r.sub("accelerometer")),
+            MagFit.from_json(r.sub("magnetometer")),
+            tuple(FitPosition.from_json(p) for p in r.items("positions")),
+            r.texts("excluded"),
+        )
 
 
 # ------------------------------------------------------------------ method
+
 
 @dataclass(frozen=True)
 class TriadMethod:
@@ -368,8 +425,8 @@ class TriadMethod:
     degree: int
     ridge: float
     terms: tuple[str, ...]
-    q: float | None = None                        # gradient baseline: weight of eq. 3–4
-    nonlinearity_iterations: int | None = None    # gradient baseline: chosen iteration limit
+    q: float | None = None  # gradient baseline: weight of eq. 3–4
+    nonlinearity_iterations: int | None = None  # gradient baseline: chosen iteration limit
 
     def to_json(self) -> JSON:
         d: JSON = {"form": self.form, "degree": self.degree, "ridge": self.ridge, "terms": list(self.terms)}
@@ -425,8 +482,7 @@ class GradientTrial:
     f_alpha_deg2: float
 
     def to_json(self) -> JSON:
-        return {"q": self.q, "nonlinearity_iterations": self.nonlinearity_iterations,
-                "F_alpha_deg2": self.f_alpha_deg2}
+        return {"q": self.q, "nonlinearity_iterations": self.nonlinearity_iterations, "F_alpha_deg2": self.f_alpha_deg2}
 
     @classmethod
     def from_json(cls, r: Reader) -> GradientTrial:
@@ -468,12 +524,14 @@ class Selection:
 class StandErrors:
     """The stand's errors the accelerometer fit found (nuisance terms, not applied to the probe)."""
 
-    plane_level_deg: tuple[float, float, float]   # gravity's constant tilt out of planes 0, 1, 2
-    toolface_marks_90_error_deg: float            # (180° mark − 90° mark) − 90°
+    plane_level_deg: tuple[float, float, float]  # gravity's constant tilt out of planes 0, 1, 2
+    toolface_marks_90_error_deg: float  # (180° mark − 90° mark) − 90°
 
     def to_json(self) -> JSON:
-        return {"plane_level_deg": list(self.plane_level_deg),
-                "toolface_marks_90_error_deg": self.toolface_marks_90_error_deg}
+        return {
+            "plane_level_deg": list(self.plane_level_deg),
+            "toolface_marks_90_error_deg": self.toolface_marks_90_error_deg,
+        }
 
     @classmethod
     def from_json(cls, r: Reader) -> StandErrors:
@@ -490,8 +548,11 @@ class FieldDrift:
     total_field_per_h: float
 
     def to_json(self) -> JSON:
-        return {"azimuth_offset_deg_per_h": self.azimuth_offset_deg_per_h, "dip_deg_per_h": self.dip_deg_per_h,
-                "total_field_per_h": self.total_field_per_h}
+        return {
+            "azimuth_offset_deg_per_h": self.azimuth_offset_deg_per_h,
+            "dip_deg_per_h": self.dip_deg_per_h,
+            "total_field_per_h": self.total_field_per_h,
+        }
 
     @classmethod
     def from_json(cls, r: Reader) -> FieldDrift:
@@ -508,9 +569,11 @@ class ProbeModelTolerance:
     verification_azimuth_deg: float
 
     def to_json(self) -> JSON:
-        return {"model": self.model, "source": self.source,
-                "verification": {"zenith_deg": self.verification_zenith_deg,
-                                 "azimuth_deg": self.verification_azimuth_deg}}
+        return {
+            "model": self.model,
+            "source": self.source,
+            "verification": {"zenith_deg": self.verification_zenith_deg, "azimuth_deg": self.verification_azimuth_deg},
+        }
 
     @classmethod
     def from_json(cls, r: Reader) -> ProbeModelTolerance:
@@ -522,23 +585,32 @@ class ProbeModelTolerance:
 class Method:
     """Which solver and which models produced the coefficients, and why those models."""
 
-    name: str                                   # "hybrid" | "paper-gradient"
+    name: str  # "hybrid" | "paper-gradient"
     solver: str
     accelerometer: TriadMethod
     magnetometer: TriadMethod
     coupled_refinement: bool
     selection: Selection
     azimuth_band_deg: tuple[float, float]
-    stand_errors: StandErrors | None = None     # written only where fitted
+    stand_errors: StandErrors | None = None  # written only where fitted
     field_drift: FieldDrift | None = None
     probe_model: ProbeModelTolerance | None = None
 
     def to_json(self) -> JSON:
-        out: JSON = {"name": self.name, "solver": self.solver, "accelerometer": self.accelerometer.to_json(),
-                     "magnetometer": self.magnetometer.to_json(), "coupled_refinement": self.coupled_refinement,
-                     "selection": self.selection.to_json(), "azimuth_band_deg": list(self.azimuth_band_deg)}
-        for key, v in (("stand_errors_fitted", self.stand_errors), ("field_drift_fitted", self.field_drift),
-                       ("probe_model_profile", self.probe_model)):
+        out: JSON = {
+            "name": self.name,
+            "solver": self.solver,
+            "accelerometer": self.accelerometer.to_json(),
+            "magnetometer": self.magnetometer.to_json(),
+            "coupled_refinement": self.coupled_refinement,
+            "selection": self.selection.to_json(),
+            "azimuth_band_deg": list(self.azimuth_band_deg),
+        }
+        for key, v in (
+            ("stand_errors_fitted", self.stand_errors),
+            ("field_drift_fitted", self.field_drift),
+            ("probe_model_profile", self.probe_model),
+        ):
             if v is not None:
                 out[key] = v.to_json()
         return out
@@ -546,16 +618,22 @@ class Method:
     @classmethod
     def from_json(cls, r: Reader) -> Method:
         lo, hi = r.numbers("azimuth_band_deg", 2)
-        return cls(r.text("name"), r.text("solver"), TriadMethod.from_json(r.sub("accelerometer")),
-                   TriadMethod.from_json(r.sub("magnetometer")), r.flag("coupled_refinement"),
-                   Selection.from_json(r.sub("selection")), (lo, hi),
-                   StandErrors.from_json(r.sub("stand_errors_fitted")) if "stand_errors_fitted" in r.d else None,
-                   FieldDrift.from_json(r.sub("field_drift_fitted")) if "field_drift_fitted" in r.d else None,
-                   ProbeModelTolerance.from_json(r.sub("probe_model_profile"))
-                   if "probe_model_profile" in r.d else None)
+        return cls(
+            r.text("name"),
+            r.text("solver"),
+            TriadMethod.from_json(r.sub("accelerometer")),
+            TriadMethod.from_json(r.sub("magnetometer")),
+            r.flag("coupled_refinement"),
+            Selection.from_json(r.sub("selection")),
+            (lo, hi),
+            StandErrors.from_json(r.sub("stand_errors_fitted")) if "stand_errors_fitted" in r.d else None,
+            FieldDrift.from_json(r.sub("field_drift_fitted")) if "field_drift_fitted" in r.d else None,
+            ProbeModelTolerance.from_json(r.sub("probe_model_profile")) if "probe_model_profile" in r.d else None,
+        )
 
 
 # ------------------------------------------------------------------ temperature and noise
+
 
 @dataclass(frozen=True)
 class Temperature:
@@ -584,8 +662,10 @@ class Noise:
     magnetometer_counts: tuple[float, float, float]
 
     def to_json(self) -> JSON:
-        return {"accelerometer_counts": _opt_triple(self.accelerometer_counts),
-                "magnetometer_counts": _opt_triple(self.magnetometer_counts)}
+        return {
+            "accelerometer_counts": _opt_triple(self.accelerometer_counts),
+            "magnetometer_counts": _opt_triple(self.magnetometer_counts),
+        }
 
     @classmethod
     def from_json(cls, r: Reader) -> Noise:
@@ -593,4 +673,3 @@ class Noise:
         a = nan3 if r.raw("accelerometer_counts") is None else r.numbers("accelerometer_counts", 3, optional=True)
         m = nan3 if r.raw("magnetometer_counts") is None else r.numbers("magnetometer_counts", 3, optional=True)
         return cls((a[0], a[1], a[2]), (m[0], m[1], m[2]))
-

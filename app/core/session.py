@@ -74,8 +74,9 @@ class Position:
         rows = self.samples.tolist()
         ti = columns.index("temp_c") if columns and "temp_c" in columns else -1
         if ti >= 0:
-            d["samples"] = [[None if k == ti and not math.isfinite(v) else _num(v) for k, v in enumerate(row)]
-                            for row in rows]
+            d["samples"] = [
+                [None if k == ti and not math.isfinite(v) else _num(v) for k, v in enumerate(row)] for row in rows
+            ]
         else:
             d["samples"] = [[_num(v) for v in row] for row in rows]
         return d
@@ -127,9 +128,15 @@ class Session:
         return np.array([p.mean(self.columns) for p in ps]).reshape(-1, 6)
 
     def to_json(self) -> dict[str, Any]:
-        d: dict[str, Any] = {"format": FORMAT, "version": VERSION, "probe": self.probe,
-                             "operator": self.operator, "site": self.site,
-                             "started_utc": self.started_utc, "columns": self.columns}
+        d: dict[str, Any] = {
+            "format": FORMAT,
+            "version": VERSION,
+            "probe": self.probe,
+            "operator": self.operator,
+            "site": self.site,
+            "started_utc": self.started_utc,
+            "columns": self.columns,
+        }
         d.update(self.extra)
         d["positions"] = [p.to_json(self.columns) for p in self.positions]
         return d
@@ -185,10 +192,12 @@ class SessionWriter:
 
     def put(self, pos: Position, superseded: dict[str, Any] | None = None) -> None:
         """Add or replace a position; `superseded` (the replaced capture) is kept in `superseded`."""
+
         def change() -> None:
             if superseded is not None:
                 self.session.extra.setdefault("superseded", []).append(superseded)
             self.session.put(pos)
+
         self._change(change)
 
     def remove(self, pid: str) -> None:
@@ -270,8 +279,9 @@ def validate_site(site: Any, file: str, prefix: str = "") -> dict[str, Any]:
             V.string(site[key], file, f"{prefix}site.{key}", V.MAX_NAME_CHARS, nullable=True)
     V.number(site.get("latitude_deg"), file, f"{prefix}site.latitude_deg", -90, 90, "°", nullable=True)
     V.number(site.get("longitude_deg"), file, f"{prefix}site.longitude_deg", -180, 360, "°", nullable=True)
-    V.number(site.get("total_field_nt"), file, f"{prefix}site.total_field_nt", *TOTAL_FIELD_RANGE_NT, " nT",
-             nullable=True)
+    V.number(
+        site.get("total_field_nt"), file, f"{prefix}site.total_field_nt", *TOTAL_FIELD_RANGE_NT, " nT", nullable=True
+    )
     V.number(site.get("dip_deg"), file, f"{prefix}site.dip_deg", -90, 90, "°", nullable=True)
     return checked
 
@@ -290,7 +300,7 @@ def parse_session(data: Any, file: str = "<session>") -> Session:
     _expect(not missing, file, "columns", f"missing sensor column(s) {', '.join(missing)}")
     _expect(len(set(columns)) == len(columns), file, "columns", "duplicate column names")
     operator = V.string(data.get("operator", ""), file, "operator", V.MAX_NAME_CHARS, "the operator's name")
-    if "customer" in data:   # printed on the certificate, like the operator
+    if "customer" in data:  # printed on the certificate, like the operator
         V.string(data["customer"], file, "customer", V.MAX_NAME_CHARS, "the customer's name", nullable=True)
     started = V.string(data.get("started_utc", ""), file, "started_utc", 64, "an ISO 8601 UTC time string")
     positions = V.array(data.get("positions"), file, "positions", "a list of positions", max_len=MAX_POSITIONS)
@@ -300,8 +310,15 @@ def parse_session(data: Any, file: str = "<session>") -> Session:
         out.append(_parse_position(pd, i, columns, file, seen))
     known = {"format", "version", "probe", "operator", "site", "started_utc", "columns", "positions"}
     extra = {k: v for k, v in data.items() if k not in known}
-    return Session(probe=probe, operator=operator or "", site=site, started_utc=started or "",
-                   columns=list(columns), positions=out, extra=extra)
+    return Session(
+        probe=probe,
+        operator=operator or "",
+        site=site,
+        started_utc=started or "",
+        columns=list(columns),
+        positions=out,
+        extra=extra,
+    )
 
 
 def _column_limits(columns: list[str]) -> list[tuple[float, float, bool]]:
@@ -325,16 +342,23 @@ def _parse_samples(samples: Any, pid: str, base: str, columns: list[str], file: 
     n = len(columns)
     limits = _column_limits(columns)
     for j, row in enumerate(samples):
-        _expect(isinstance(row, list) and len(row) == n, file, f"{base}.samples[{j}]",
-                f"expected a list of {n} numbers ({', '.join(columns)})")
+        _expect(
+            isinstance(row, list) and len(row) == n,
+            file,
+            f"{base}.samples[{j}]",
+            f"expected a list of {n} numbers ({', '.join(columns)})",
+        )
         for k, v in enumerate(row):
             lo, hi, nullable = limits[k]
             if v is None and nullable:
                 continue
             if not (V.is_number(v) and lo <= v <= hi):
-                raise SessionError(file, f"{base}.samples[{j}][{k}]",
-                                   f"expected a finite number{' or null' if nullable else ''} within "
-                                   f"{lo:g}…{hi:g} for {columns[k]}, got {V.show(v)}")
+                raise SessionError(
+                    file,
+                    f"{base}.samples[{j}][{k}]",
+                    f"expected a finite number{' or null' if nullable else ''} within "
+                    f"{lo:g}…{hi:g} for {columns[k]}, got {V.show(v)}",
+                )
     return np.array([[np.nan if v is None else v for v in row] for row in samples], dtype=float)
 
 
@@ -346,34 +370,65 @@ def _parse_position(pd: Any, i: int, columns: list[str], file: str, seen: dict[s
     _expect(pid not in seen, file, f"{base}.id", f"duplicate position id {pid!r} (also positions[{seen.get(pid)}])")
     seen[pid] = i
     stage = pd.get("stage")
-    _expect(isinstance(stage, str) and stage in _ID_PATTERNS, file, f"{base}.stage",
-            f"expected one of accelerometer, magnetometer, verification, got {V.show(stage)}")
+    _expect(
+        isinstance(stage, str) and stage in _ID_PATTERNS,
+        file,
+        f"{base}.stage",
+        f"expected one of accelerometer, magnetometer, verification, got {V.show(stage)}",
+    )
     m = _ID_PATTERNS[stage].match(pid)
     _expect(m is not None, file, f"{base}.id", f"{pid!r} is not a valid id for stage {stage}")
     assert m is not None
     plane = pd.get("plane")
     step = pd.get("step")
     if stage == STAGE_ACCEL:
-        _expect(V.is_number(plane) and isinstance(plane, int) and plane == int(m.group(1)), file, f"{base}.plane",
-                f"expected {m.group(1)} for {pid}, got {V.show(plane)}")
-        _expect(V.is_number(step) and isinstance(step, int) and step == int(m.group(2)), file, f"{base}.step",
-                f"expected {m.group(2)} for {pid}, got {V.show(step)}")
+        _expect(
+            V.is_number(plane) and isinstance(plane, int) and plane == int(m.group(1)),
+            file,
+            f"{base}.plane",
+            f"expected {m.group(1)} for {pid}, got {V.show(plane)}",
+        )
+        _expect(
+            V.is_number(step) and isinstance(step, int) and step == int(m.group(2)),
+            file,
+            f"{base}.step",
+            f"expected {m.group(2)} for {pid}, got {V.show(step)}",
+        )
     nominal = V.obj(pd.get("nominal"), file, f"{base}.nominal", "an object with zenith/azimuth/toolface")
     V.number(nominal.get("zenith_deg"), file, f"{base}.nominal.zenith_deg", *ZENITH_RANGE, "°")
     V.number(nominal.get("azimuth_deg"), file, f"{base}.nominal.azimuth_deg", *ANGLE_RANGE, "°")
     V.number(nominal.get("toolface_deg"), file, f"{base}.nominal.toolface_deg", *ANGLE_RANGE, "°")
     ref = V.obj(pd.get("reference"), file, f"{base}.reference")
     _expect("azimuth_deg" in ref, file, f"{base}.reference.azimuth_deg", "missing (the limb reading)")
-    V.number(ref.get("azimuth_deg"), file, f"{base}.reference.azimuth_deg", *ANGLE_RANGE, "° (the limb reading)",
-             nullable=stage == STAGE_ACCEL)
-    V.number(ref.get("zenith_deg"), file, f"{base}.reference.zenith_deg", *ZENITH_RANGE, "° (the quadrant reading)",
-             nullable=True)
+    V.number(
+        ref.get("azimuth_deg"),
+        file,
+        f"{base}.reference.azimuth_deg",
+        *ANGLE_RANGE,
+        "° (the limb reading)",
+        nullable=stage == STAGE_ACCEL,
+    )
+    V.number(
+        ref.get("zenith_deg"),
+        file,
+        f"{base}.reference.zenith_deg",
+        *ZENITH_RANGE,
+        "° (the quadrant reading)",
+        nullable=True,
+    )
     arr = _parse_samples(pd.get("samples"), pid, base, columns, file)
     known = {"id", "stage", "plane", "step", "nominal", "reference", "samples"}
     extra = {k: v for k, v in pd.items() if k not in known}
-    return Position(id=pid, stage=stage, nominal=dict(nominal), reference=dict(ref), samples=arr,
-                    plane=plane if stage == STAGE_ACCEL else None,
-                    step=step if stage == STAGE_ACCEL else (int(pid.split("-")[1])), extra=extra)
+    return Position(
+        id=pid,
+        stage=stage,
+        nominal=dict(nominal),
+        reference=dict(ref),
+        samples=arr,
+        plane=plane if stage == STAGE_ACCEL else None,
+        step=step if stage == STAGE_ACCEL else (int(pid.split("-")[1])),
+        extra=extra,
+    )
 
 
 def read_session(path: str | os.PathLike[str]) -> Session:

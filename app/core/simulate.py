@@ -70,21 +70,21 @@ class TriadTruth:
     component), p the nonlinearity of each sensor's own projection after it.
     """
 
-    bias: np.ndarray        # (3,) counts
-    scale: np.ndarray       # (3,) counts per normalised unit
-    axes: np.ndarray        # (3, 3) rows: sensitivity directions in the tool frame
-    nl_pos: np.ndarray      # (3, len(NL_POWERS)) coefficients for a positive projection
-    nl_neg: np.ndarray      # (3, len(NL_POWERS)) for a negative projection
-    noise_counts: float     # white noise σ per sample
-    tempco: np.ndarray      # (3,) counts per °C of residual bias drift about 20 °C
-    pre_nl_pos: np.ndarray | None = None   # (3, P) q for a positive tool-frame component
-    pre_nl_neg: np.ndarray | None = None   # (3, P) q for a negative one
-    coupling: np.ndarray | None = None     # (3,) κ: s_i += κ_i · s_j · s_k (cross-axis coupling)
+    bias: np.ndarray  # (3,) counts
+    scale: np.ndarray  # (3,) counts per normalised unit
+    axes: np.ndarray  # (3, 3) rows: sensitivity directions in the tool frame
+    nl_pos: np.ndarray  # (3, len(NL_POWERS)) coefficients for a positive projection
+    nl_neg: np.ndarray  # (3, len(NL_POWERS)) for a negative projection
+    noise_counts: float  # white noise σ per sample
+    tempco: np.ndarray  # (3,) counts per °C of residual bias drift about 20 °C
+    pre_nl_pos: np.ndarray | None = None  # (3, P) q for a positive tool-frame component
+    pre_nl_neg: np.ndarray | None = None  # (3, P) q for a negative one
+    coupling: np.ndarray | None = None  # (3,) κ: s_i += κ_i · s_j · s_k (cross-axis coupling)
     tempco_scale: np.ndarray | None = None  # (3,) relative scale change per °C about 20 °C
 
     @staticmethod
     def _halves(s: np.ndarray, pos: np.ndarray, neg: np.ndarray) -> np.ndarray:
-        pw = np.stack([s**k for k in NL_POWERS], -1)          # (…, 3, P)
+        pw = np.stack([s**k for k in NL_POWERS], -1)  # (…, 3, P)
         c = np.where((s >= 0)[..., None], pos, neg)
         p: NDArray[np.float64] = s + np.sum(pw * c, -1)
         return p
@@ -115,14 +115,24 @@ class TriadTruth:
         s = np.linspace(-1, 1, 401)
         e = np.zeros((401 * 3, 3))
         for ax in range(3):
-            e[ax * 401:(ax + 1) * 401, ax] = s
+            e[ax * 401 : (ax + 1) * 401, ax] = s
         lin = e @ self.axes.T
         return float(np.max(np.abs(self.sensed(e) - lin)))
 
     @classmethod
-    def random(cls, rng: np.random.Generator, *, scale: float, scale_spread: float, bias: float,
-               misalign_deg: float, nl_range: tuple[float, float], asymmetry: float,
-               noise: float, tempco: float) -> TriadTruth:
+    def random(
+        cls,
+        rng: np.random.Generator,
+        *,
+        scale: float,
+        scale_spread: float,
+        bias: float,
+        misalign_deg: float,
+        nl_range: tuple[float, float],
+        asymmetry: float,
+        noise: float,
+        tempco: float,
+    ) -> TriadTruth:
         rot = _rot(rng.normal(size=3), np.radians(rng.normal(0, misalign_deg)))
         axes = np.eye(3) + np.radians(misalign_deg) * rng.normal(size=(3, 3)) * (1 - np.eye(3))
         axes = (axes / np.linalg.norm(axes, axis=1, keepdims=True)) @ rot.T
@@ -135,14 +145,19 @@ class TriadTruth:
         s = np.linspace(0, 1, 201)
         for ax in range(3):
             target = rng.uniform(*nl_range)
-            dev = max(np.max(np.abs(sum(nl[h][ax, i] * (sgn * s) ** k for i, k in enumerate(NL_POWERS))))
-                      for h, sgn in ((0, 1), (1, -1)))
+            dev = max(
+                np.max(np.abs(sum(nl[h][ax, i] * (sgn * s) ** k for i, k in enumerate(NL_POWERS))))
+                for h, sgn in ((0, 1), (1, -1))
+            )
             for h in range(2):
                 nl[h][ax] *= target / dev
         return cls(
             bias=rng.uniform(-bias, bias, 3),
             scale=scale * (1 + rng.uniform(-scale_spread, scale_spread, 3)),
-            axes=axes, nl_pos=nl[0], nl_neg=nl[1], noise_counts=noise,
+            axes=axes,
+            nl_pos=nl[0],
+            nl_neg=nl[1],
+            noise_counts=noise,
             tempco=rng.uniform(-tempco, tempco, 3),
         )
 
@@ -172,11 +187,14 @@ def _half_space_nl(rng: np.random.Generator, nl_range: tuple[float, float]) -> t
             c = rng.normal(size=len(NL_POWERS)) * np.array([1.0, 0.8, 0.5, 0.3])
             c[[k > order for k in NL_POWERS]] = 0.0
             c[NL_POWERS.index(order)] = np.sign(c[NL_POWERS.index(order)]) * max(
-                abs(c[NL_POWERS.index(order)]), 0.5)  # the top power is really there
+                abs(c[NL_POWERS.index(order)]), 0.5
+            )  # the top power is really there
             half[ax] = c
         target = rng.uniform(*nl_range)
-        dev = max(np.max(np.abs(sum(h[ax, i] * (sgn * s) ** k for i, k in enumerate(NL_POWERS))))
-                  for h, sgn in ((pos, 1), (neg, -1)))
+        dev = max(
+            np.max(np.abs(sum(h[ax, i] * (sgn * s) ** k for i, k in enumerate(NL_POWERS))))
+            for h, sgn in ((pos, 1), (neg, -1))
+        )
         pos[ax] *= target / dev
         neg[ax] *= target / dev
     return pos, neg
@@ -193,10 +211,28 @@ class ProbeTruth:
 
     @classmethod
     def random(cls, rng: np.random.Generator, serial: str = "0001") -> ProbeTruth:
-        accel = TriadTruth.random(rng, scale=16000.0, scale_spread=0.04, bias=300.0, misalign_deg=0.4,
-                                  nl_range=(0.002, 0.005), asymmetry=0.5, noise=3.0, tempco=0.3)
-        mag = TriadTruth.random(rng, scale=20000.0, scale_spread=0.06, bias=800.0, misalign_deg=0.5,
-                                nl_range=(0.001, 0.002), asymmetry=0.8, noise=4.0, tempco=0.5)
+        accel = TriadTruth.random(
+            rng,
+            scale=16000.0,
+            scale_spread=0.04,
+            bias=300.0,
+            misalign_deg=0.4,
+            nl_range=(0.002, 0.005),
+            asymmetry=0.5,
+            noise=3.0,
+            tempco=0.3,
+        )
+        mag = TriadTruth.random(
+            rng,
+            scale=20000.0,
+            scale_spread=0.06,
+            bias=800.0,
+            misalign_deg=0.5,
+            nl_range=(0.001, 0.002),
+            asymmetry=0.8,
+            noise=4.0,
+            tempco=0.5,
+        )
         return cls(accel=accel, mag=mag, serial=serial)
 
     @classmethod
@@ -214,8 +250,10 @@ class ProbeTruth:
     def nonlinear(cls, rng: np.random.Generator, serial: str = "0001") -> ProbeTruth:
         """Nonlinearity before and after the axes mix, different orders per half; coupling."""
         probe = cls.random(rng, serial)
-        for triad, post, pre in ((probe.accel, (0.002, 0.005), (0.001, 0.003)),
-                                 (probe.mag, (0.001, 0.003), (0.0005, 0.0015))):
+        for triad, post, pre in (
+            (probe.accel, (0.002, 0.005), (0.001, 0.003)),
+            (probe.mag, (0.001, 0.003), (0.0005, 0.0015)),
+        ):
             triad.nl_pos, triad.nl_neg = _half_space_nl(rng, post)
             triad.pre_nl_pos, triad.pre_nl_neg = _half_space_nl(rng, pre)
             triad.coupling = rng.uniform(-3e-4, 3e-4, 3)
@@ -225,9 +263,9 @@ class ProbeTruth:
     def warming(cls, rng: np.random.Generator, serial: str = "0001") -> ProbeTruth:
         """Temperature coefficients of bias (≈30 µg/°C, ≈0.01 % of the field/°C) and of scale."""
         probe = cls.random(rng, serial)
-        probe.accel.tempco = rng.uniform(-0.5, 0.5, 3)          # counts/°C; 16000 counts = 1 g
+        probe.accel.tempco = rng.uniform(-0.5, 0.5, 3)  # counts/°C; 16000 counts = 1 g
         probe.accel.tempco_scale = rng.uniform(-3e-5, 3e-5, 3)  # 30 ppm/°C
-        probe.mag.tempco = rng.uniform(-2.0, 2.0, 3)            # 20000 counts = the field
+        probe.mag.tempco = rng.uniform(-2.0, 2.0, 3)  # 20000 counts = the field
         probe.mag.tempco_scale = rng.uniform(-5e-5, 5e-5, 3)
         return probe
 
@@ -235,8 +273,9 @@ class ProbeTruth:
         """Raw integer frames (n, 6) for per-sample unit g and normalised b (n, 3)."""
         a = self.accel.counts(g, temp_c)
         m = self.mag.counts(b, temp_c)
-        raw = np.concatenate([a + rng.normal(0, self.accel.noise_counts, a.shape),
-                              m + rng.normal(0, self.mag.noise_counts, m.shape)], -1)
+        raw = np.concatenate(
+            [a + rng.normal(0, self.accel.noise_counts, a.shape), m + rng.normal(0, self.mag.noise_counts, m.shape)], -1
+        )
         frames: NDArray[np.float64] = np.clip(np.rint(raw), -ADC_LIMIT, ADC_LIMIT)
         return frames
 
@@ -247,12 +286,12 @@ class FieldTruth:
 
     dip_deg: float = 72.0
     total_nt: float = 52400.0
-    dec_var_deg: float = 0.03     # amplitude of the declination variation
+    dec_var_deg: float = 0.03  # amplitude of the declination variation
     dip_var_deg: float = 0.01
     total_var_nt: float = 15.0
     phase: float = 0.0
     period_s: float = 86400.0
-    dec_drift_deg_h: float = 0.0   # steady drift during the session (a disturbed day)
+    dec_drift_deg_h: float = 0.0  # steady drift during the session (a disturbed day)
     dip_drift_deg_h: float = 0.0
     total_drift_nt_h: float = 0.0
 
@@ -268,9 +307,14 @@ class FieldTruth:
 
     @classmethod
     def random(cls, rng: np.random.Generator) -> FieldTruth:
-        return cls(dip_deg=rng.uniform(65, 78), total_nt=rng.uniform(48000, 58000),
-                   dec_var_deg=rng.uniform(0.01, 0.05), dip_var_deg=rng.uniform(0.003, 0.015),
-                   total_var_nt=rng.uniform(5, 25), phase=rng.uniform(0, 2 * np.pi))
+        return cls(
+            dip_deg=rng.uniform(65, 78),
+            total_nt=rng.uniform(48000, 58000),
+            dec_var_deg=rng.uniform(0.01, 0.05),
+            dip_var_deg=rng.uniform(0.003, 0.015),
+            total_var_nt=rng.uniform(5, 25),
+            phase=rng.uniform(0, 2 * np.pi),
+        )
 
     @classmethod
     def drifting(cls, rng: np.random.Generator) -> FieldTruth:
@@ -286,29 +330,38 @@ class FieldTruth:
 class StandTruth:
     """The calibration stand and the operator at it."""
 
-    delta_alpha_deg: float = 0.0      # limb zero offset to magnetic north (Δα)
+    delta_alpha_deg: float = 0.0  # limb zero offset to magnetic north (Δα)
     level_horizontal_deg: float = 0.0  # quadrant levelling of the tool for plane 0
-    level_sweep_deg: float = 0.0      # tilt of the zenith sweep axis (planes 1, 2 and stage 2)
-    mark90_deg: float = 0.0           # toolface error of the 90° mark
-    mark180_deg: float = 0.0          # toolface error of the 180° mark
+    level_sweep_deg: float = 0.0  # tilt of the zenith sweep axis (planes 1, 2 and stage 2)
+    mark90_deg: float = 0.0  # toolface error of the 90° mark
+    mark180_deg: float = 0.0  # toolface error of the 180° mark
     limb_noise_deg: float = 0.01
-    operator_deg: float = 2.0         # how far from a nominal zenith/toolface the operator lands
+    operator_deg: float = 2.0  # how far from a nominal zenith/toolface the operator lands
     quadrant_noise_deg: float = 0.01
 
     @classmethod
     def random(cls, rng: np.random.Generator) -> StandTruth:
         m90 = rng.normal(0, 0.005)
-        return cls(delta_alpha_deg=rng.uniform(-3, 3), level_horizontal_deg=rng.normal(0, 0.003),
-                   level_sweep_deg=rng.normal(0, 0.003), mark90_deg=m90,
-                   mark180_deg=m90 + rng.normal(0, 0.005))
+        return cls(
+            delta_alpha_deg=rng.uniform(-3, 3),
+            level_horizontal_deg=rng.normal(0, 0.003),
+            level_sweep_deg=rng.normal(0, 0.003),
+            mark90_deg=m90,
+            mark180_deg=m90 + rng.normal(0, 0.005),
+        )
 
     @classmethod
     def rough(cls, rng: np.random.Generator) -> StandTruth:
         """A worn stand: levelling σ 0.03°, toolface marks σ 0.05° (their 90° σ 0.03°)."""
         m90 = rng.normal(0, 0.05)
-        return cls(delta_alpha_deg=rng.uniform(-3, 3), level_horizontal_deg=rng.normal(0, 0.03),
-                   level_sweep_deg=rng.normal(0, 0.03), mark90_deg=m90,
-                   mark180_deg=m90 + rng.normal(0, 0.03), operator_deg=3.0)
+        return cls(
+            delta_alpha_deg=rng.uniform(-3, 3),
+            level_horizontal_deg=rng.normal(0, 0.03),
+            level_sweep_deg=rng.normal(0, 0.03),
+            mark90_deg=m90,
+            mark180_deg=m90 + rng.normal(0, 0.03),
+            operator_deg=3.0,
+        )
 
     def operator_error(self, rng: np.random.Generator) -> float:
         return float(np.clip(rng.normal(0, self.operator_deg), -2.5 * self.operator_deg, 2.5 * self.operator_deg))
@@ -318,16 +371,20 @@ class StandTruth:
         limb = p.dials.get("azimuth_limb_deg", p.azimuth_deg)
         a_true = limb + self.delta_alpha_deg + rng.normal(0, self.limb_noise_deg)
         if p.stage == STAGE_ACCEL and p.plane == 0:
-            c = ang.tool_to_ned(90.0 + self.level_horizontal_deg, a_true,
-                                p.dials["sweep_deg"] + self.operator_error(rng))
+            c = ang.tool_to_ned(
+                90.0 + self.level_horizontal_deg, a_true, p.dials["sweep_deg"] + self.operator_error(rng)
+            )
             return c, p.azimuth_deg
         if p.stage == STAGE_ACCEL:
             mark = p.dials["toolface_mark_deg"] + (self.mark90_deg if p.plane == 1 else self.mark180_deg)
             psi = p.dials["sweep_deg"] + self.operator_error(rng)
             c = ang.tool_to_ned(psi, a_true, mark)
         else:
-            c = ang.tool_to_ned(p.zenith_deg + self.operator_error(rng), p.azimuth_deg + a_true - limb,
-                                p.toolface_deg + self.operator_error(rng))
+            c = ang.tool_to_ned(
+                p.zenith_deg + self.operator_error(rng),
+                p.azimuth_deg + a_true - limb,
+                p.toolface_deg + self.operator_error(rng),
+            )
         ua = np.array([np.cos(np.radians(a_true)), np.sin(np.radians(a_true)), 0.0])
         return _rot(ua, np.radians(self.level_sweep_deg)) @ c, p.azimuth_deg
 
@@ -391,7 +448,7 @@ class Bench:
     rate_hz: float = 20.0
     window_s: float = 2.0
     temp0_c: float = 22.0
-    temp_rise_c: float = 1.5      # the board warms by this much, approached with time constant
+    temp_rise_c: float = 1.5  # the board warms by this much, approached with time constant
     temp_tau_s: float = 1800.0
     family: str = "standard"
 
@@ -402,13 +459,16 @@ class Bench:
             raise ValueError(f"unknown simulator family {family!r} (known: {', '.join(FAMILIES)})")
         rng = np.random.default_rng(seed)
         serial = f"{seed % 10000:04d}"
-        if family == "standard":   # the draws of the original simulator, unchanged
+        if family == "standard":  # the draws of the original simulator, unchanged
             probe = ProbeTruth.random(rng, serial=serial)
             return cls(probe=probe, field=FieldTruth.random(rng), stand=StandTruth.random(rng), rng=rng)
         # the other families draw from their own stream so the standard one stays as it was
         rng = np.random.default_rng([seed, FAMILIES.index(family)])
-        makers = {"large-offset": ProbeTruth.large_offset, "nonlinear": ProbeTruth.nonlinear,
-                  "drifting": ProbeTruth.warming}
+        makers = {
+            "large-offset": ProbeTruth.large_offset,
+            "nonlinear": ProbeTruth.nonlinear,
+            "drifting": ProbeTruth.warming,
+        }
         probe = makers.get(family, ProbeTruth.random)(rng, serial)
         fld = FieldTruth.drifting(rng) if family == "drifting" else FieldTruth.random(rng)
         stand = StandTruth.rough(rng) if family == "rough-stand" else StandTruth.random(rng)
@@ -441,9 +501,15 @@ class Bench:
         return c.T @ np.array([0.0, 0.0, 1.0]), c.T @ self.field.b_ned(t_s)
 
 
-def simulate_session(seed: int = 1, verification: bool = False, *, step_s: float = 60.0,
-                     bench: Bench | None = None, family: str = "standard",
-                     slips: dict[str, OperatorSlip] | None = None) -> tuple[Session, SimTruth]:
+def simulate_session(
+    seed: int = 1,
+    verification: bool = False,
+    *,
+    step_s: float = 60.0,
+    bench: Bench | None = None,
+    family: str = "standard",
+    slips: dict[str, OperatorSlip] | None = None,
+) -> tuple[Session, SimTruth]:
     """A complete session (48 positions, plus verification ones) and the truth behind it.
 
     slips: positions the operator set wrong (by id); their recorded settings are the plan's.
@@ -454,8 +520,13 @@ def simulate_session(seed: int = 1, verification: bool = False, *, step_s: float
     session = Session(
         probe={"model": bench.probe.model, "serial": bench.probe.serial},
         operator="Simulated operator",
-        site={"name": "Simulated stand", "latitude_deg": 56.86, "longitude_deg": 35.90,
-              "total_field_nt": round(bench.field.total_nt, 1), "dip_deg": round(bench.field.dip_deg, 3)},
+        site={
+            "name": "Simulated stand",
+            "latitude_deg": 56.86,
+            "longitude_deg": 35.90,
+            "total_field_nt": round(bench.field.total_nt, 1),
+            "dip_deg": round(bench.field.dip_deg, 3),
+        },
         started_utc=started.strftime("%Y-%m-%dT%H:%M:%SZ"),
         columns=list(COLUMNS),
         # the standard family's sessions stay byte for byte as before (the shipped demo is one)
@@ -471,14 +542,18 @@ def simulate_session(seed: int = 1, verification: bool = False, *, step_s: float
         if p.stage == "verification":
             inc = float(ang.inclination(c.T @ np.array([0.0, 0.0, 1.0])))
             ref["zenith_deg"] = round(inc + bench.rng.normal(0, bench.stand.quadrant_noise_deg), 3)
-        session.positions.append(Position(id=p.id, stage=p.stage, plane=p.plane,
-                                          step=p.step, nominal=p.nominal, reference=ref, samples=samples))
+        session.positions.append(
+            Position(
+                id=p.id, stage=p.stage, plane=p.plane, step=p.step, nominal=p.nominal, reference=ref, samples=samples
+            )
+        )
         truth.attitudes[p.id] = (c, t0 + bench.window_s / 2)
     return session, truth
 
 
-def random_attitudes(rng: np.random.Generator, n: int, band_deg: tuple[float, float] = ang.AZIMUTH_BAND_DEG
-                     ) -> np.ndarray:
+def random_attitudes(
+    rng: np.random.Generator, n: int, band_deg: tuple[float, float] = ang.AZIMUTH_BAND_DEG
+) -> np.ndarray:
     """n rotations uniform over the sphere of tool axes within the inclination band."""
     lo, hi = np.cos(np.radians(band_deg[0])), np.cos(np.radians(band_deg[1]))
     inc = np.degrees(np.arccos(rng.uniform(hi, lo, n)))

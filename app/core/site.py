@@ -40,8 +40,7 @@ def decimal_year(d: _dt.date) -> float:
     return d.year + (d - start).days / days
 
 
-def site_field(latitude_deg: float, longitude_deg: float, date: _dt.date,
-               altitude_km: float = 0.0) -> SiteField | None:
+def site_field(latitude_deg: float, longitude_deg: float, date: _dt.date, altitude_km: float = 0.0) -> SiteField | None:
     """Total field, dip and declination at the site, or None if no model is available."""
     try:
         from pygeomag import GeoMag
@@ -49,11 +48,17 @@ def site_field(latitude_deg: float, longitude_deg: float, date: _dt.date,
         log.warning("pygeomag is not installed: no field look-up")
         return None
     if not (-90.0 <= latitude_deg <= 90.0 and -180.0 <= longitude_deg <= 360.0):
-        raise ValueError(f"latitude must be within ±90° and longitude between -180° and 360°, "
-                         f"got {latitude_deg}, {longitude_deg}")
+        raise ValueError(
+            f"latitude must be within ±90° and longitude between -180° and 360°, got {latitude_deg}, {longitude_deg}"
+        )
     try:
-        r = GeoMag().calculate(glat=latitude_deg, glon=longitude_deg, alt=altitude_km,
-                               time=decimal_year(date), allow_date_outside_lifespan=True)
+        r = GeoMag().calculate(
+            glat=latitude_deg,
+            glon=longitude_deg,
+            alt=altitude_km,
+            time=decimal_year(date),
+            allow_date_outside_lifespan=True,
+        )
     except Exception:  # noqa: BLE001 - the package's own zone warnings and errors: no value, not a crash
         log.exception("geomagnetic model failed at %s, %s", latitude_deg, longitude_deg)
         return None
@@ -91,11 +96,19 @@ def check_site(site: dict[str, Any], started_utc: str, file: str, simulated: boo
         if abs(model.dip_deg) >= DIP_SIGN_MIN_DEG and dip * model.dip_deg < 0:
             raise SessionError.coded(file, "site.dip_deg", "site_dip_sign", dip=dip, model_dip=model.dip_deg, **where)
         if abs(dip - model.dip_deg) > DIP_WARN_DEG and not simulated:
-            warnings.append(Notice.of("site_dip", dip=dip, diff=abs(dip - model.dip_deg), model_dip=model.dip_deg,
-                                      **where))
+            warnings.append(
+                Notice.of("site_dip", dip=dip, diff=abs(dip - model.dip_deg), model_dip=model.dip_deg, **where)
+            )
     if tot is not None and not simulated:
         tot = float(tot)
         if abs(tot - model.total_field_nt) > FIELD_WARN_FRACTION * model.total_field_nt:
-            warnings.append(Notice.of("site_field", total=tot, percent=100 * abs(tot / model.total_field_nt - 1),
-                                      model_total=model.total_field_nt, **where))
+            warnings.append(
+                Notice.of(
+                    "site_field",
+                    total=tot,
+                    percent=100 * abs(tot / model.total_field_nt - 1),
+                    model_total=model.total_field_nt,
+                    **where,
+                )
+            )
     return warnings

@@ -21,8 +21,16 @@ VERSION = 1
 FILE_NAME = "stand_profile.json"
 DISTRIBUTIONS = {"rectangular": math.sqrt(3.0), "normal": 1.0}
 #: every component the budget uses; a profile must give all of them (the default does)
-COMPONENTS = ("limb_reading_deg", "quadrant_deg", "level_horizontal_deg", "level_sweep_deg", "toolface_mark_deg",
-              "azimuth_zero_deg", "field_change_deg", "temperature_coefficient_per_c")
+COMPONENTS = (
+    "limb_reading_deg",
+    "quadrant_deg",
+    "level_horizontal_deg",
+    "level_sweep_deg",
+    "toolface_mark_deg",
+    "azimuth_zero_deg",
+    "field_change_deg",
+    "temperature_coefficient_per_c",
+)
 
 
 @dataclass(frozen=True)
@@ -56,15 +64,22 @@ class StandProfile:
 
     def scaled(self, factors: dict[str, float], name: str | None = None) -> StandProfile:
         """The same profile with some values multiplied (a worse stand, for the benchmark)."""
-        comps = {k: Component(c.key, c.value * factors.get(k, 1.0), c.distribution, c.description)
-                 for k, c in self.components.items()}
-        return StandProfile(name or self.name, comps, self.stand_certificate, self.quadrant_certificate,
-                            self.sources)
+        comps = {
+            k: Component(c.key, c.value * factors.get(k, 1.0), c.distribution, c.description)
+            for k, c in self.components.items()
+        }
+        return StandProfile(name or self.name, comps, self.stand_certificate, self.quadrant_certificate, self.sources)
 
     def to_json(self) -> dict[str, Any]:
-        return {"format": FORMAT, "version": VERSION, "name": self.name,
-                "stand_certificate": self.stand_certificate, "quadrant_certificate": self.quadrant_certificate,
-                "sources": list(self.sources), "components": {k: c.to_json() for k, c in self.components.items()}}
+        return {
+            "format": FORMAT,
+            "version": VERSION,
+            "name": self.name,
+            "stand_certificate": self.stand_certificate,
+            "quadrant_certificate": self.quadrant_certificate,
+            "sources": list(self.sources),
+            "components": {k: c.to_json() for k, c in self.components.items()},
+        }
 
 
 def _text(doc: dict[str, Any], key: str, file: str) -> str | None:
@@ -80,8 +95,15 @@ def _merge(base: dict[str, Any], doc: Any, file: str, complete: bool) -> dict[st
     if not isinstance(doc, dict):
         raise SessionError(file, "$", "expected a JSON object")
     check_format(doc, FORMAT, VERSION, file, required=False)
-    unknown = set(doc) - {"format", "version", "name", "description", "stand_certificate",
-                          "quadrant_certificate", "components"}
+    unknown = set(doc) - {
+        "format",
+        "version",
+        "name",
+        "description",
+        "stand_certificate",
+        "quadrant_certificate",
+        "components",
+    }
     if unknown:
         raise SessionError(file, sorted(unknown)[0], "unknown field (a typing error?)")
     out = dict(base)
@@ -105,8 +127,9 @@ def _merge(base: dict[str, Any], doc: Any, file: str, complete: bool) -> dict[st
             raise SessionError(file, f"{where}.value", f"expected a finite number ≥ 0, got {value!r}")
         dist = c.get("distribution", prev.distribution if prev else None)
         if dist not in DISTRIBUTIONS:
-            raise SessionError(file, f"{where}.distribution",
-                               f"expected one of {', '.join(DISTRIBUTIONS)}, got {dist!r}")
+            raise SessionError(
+                file, f"{where}.distribution", f"expected one of {', '.join(DISTRIBUTIONS)}, got {dist!r}"
+            )
         desc = c.get("description", prev.description if prev else "")
         if not isinstance(desc, str):
             raise SessionError(file, f"{where}.description", "expected text")
@@ -136,8 +159,17 @@ def load_profile(path: str | Path | None = None) -> StandProfile:
     if path is None and not lab.is_file():
         return base
     doc = read_json_file(lab)
-    m = _merge({"name": base.name, "stand_certificate": base.stand_certificate,
-                "quadrant_certificate": base.quadrant_certificate, "components": base.components},
-               doc, str(lab), complete=True)
-    return StandProfile(m["name"], m["components"], m["stand_certificate"], m["quadrant_certificate"],
-                        base.sources + (str(lab),))
+    m = _merge(
+        {
+            "name": base.name,
+            "stand_certificate": base.stand_certificate,
+            "quadrant_certificate": base.quadrant_certificate,
+            "components": base.components,
+        },
+        doc,
+        str(lab),
+        complete=True,
+    )
+    return StandProfile(
+        m["name"], m["components"], m["stand_certificate"], m["quadrant_certificate"], base.sources + (str(lab),)
+    )

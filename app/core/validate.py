@@ -55,8 +55,9 @@ def obj(v: Any, file: str, path: str, what: str = "a JSON object") -> dict[str, 
     return v
 
 
-def array(v: Any, file: str, path: str, what: str = "a list", max_len: int | None = None,
-          length: int | None = None) -> list[Any]:
+def array(
+    v: Any, file: str, path: str, what: str = "a list", max_len: int | None = None, length: int | None = None
+) -> list[Any]:
     if not isinstance(v, list):
         raise fail(file, path, f"expected {what}, got {show(v)}")
     if length is not None and len(v) != length:
@@ -66,8 +67,15 @@ def array(v: Any, file: str, path: str, what: str = "a list", max_len: int | Non
     return v
 
 
-def number(v: Any, file: str, path: str, lo: float | None = None, hi: float | None = None,
-           unit: str = "", nullable: bool = False) -> float | None:
+def number(
+    v: Any,
+    file: str,
+    path: str,
+    lo: float | None = None,
+    hi: float | None = None,
+    unit: str = "",
+    nullable: bool = False,
+) -> float | None:
     """A finite number (not a bool) within [lo, hi]; None passes only when nullable."""
     if v is None and nullable:
         return None
@@ -94,8 +102,9 @@ def integer(v: Any, file: str, path: str, lo: int | None = None, hi: int | None 
     return int(v)
 
 
-def string(v: Any, file: str, path: str, max_chars: int = MAX_NAME_CHARS, what: str = "a string",
-           nullable: bool = False) -> str | None:
+def string(
+    v: Any, file: str, path: str, max_chars: int = MAX_NAME_CHARS, what: str = "a string", nullable: bool = False
+) -> str | None:
     if v is None and nullable:
         return None
     if not isinstance(v, str):
@@ -134,8 +143,14 @@ def parse_json_text(text: str, file: str, where: str = "", max_depth: int = MAX_
     try:
         doc = json.loads(text, parse_constant=lambda c: _reject_constant(file, where, c))
     except json.JSONDecodeError as e:
-        raise SessionError.coded(file, where, "json_truncated" if e.pos >= len(text.rstrip()) - 1 else "not_json",
-                                 line=e.lineno, column=e.colno, detail=e.msg) from None
+        raise SessionError.coded(
+            file,
+            where,
+            "json_truncated" if e.pos >= len(text.rstrip()) - 1 else "not_json",
+            line=e.lineno,
+            column=e.colno,
+            detail=e.msg,
+        ) from None
     except RecursionError:
         raise SessionError.coded(file, where, "too_deep", levels=max_depth) from None
     check_depth(doc, file, max_depth)
@@ -214,6 +229,25 @@ def finite_or_none(x: Any, ndigits: int | None = None) -> float | None:
     return round(v, ndigits) if ndigits is not None else v
 
 
-__all__ = ["MAX_DEPTH", "MAX_SESSION_BYTES", "MAX_CALIBRATION_BYTES", "MAX_NAME_CHARS", "MAX_TEXT_CHARS",
-           "fail", "show", "is_number", "obj", "array", "number", "integer", "string", "check_depth",
-           "parse_json_text", "read_bounded", "parse_json_bytes", "load_json", "null_nonfinite", "finite_or_none"]
+__all__ = [
+    "MAX_DEPTH",
+    "MAX_SESSION_BYTES",
+    "MAX_CALIBRATION_BYTES",
+    "MAX_NAME_CHARS",
+    "MAX_TEXT_CHARS",
+    "fail",
+    "show",
+    "is_number",
+    "obj",
+    "array",
+    "number",
+    "integer",
+    "string",
+    "check_depth",
+    "parse_json_text",
+    "read_bounded",
+    "parse_json_bytes",
+    "load_json",
+    "null_nonfinite",
+    "finite_or_none",
+]

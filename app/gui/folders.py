@@ -27,12 +27,18 @@ def folder_problem(folder: str | os.PathLike) -> str | None:
 
 
 def unwritable_box(parent: QWidget | None, folder: str | os.PathLike, problem: str) -> QMessageBox:
-    box = QMessageBox(QMessageBox.Icon.Warning, QCoreApplication.translate("Folders", "Folder not writable"),
-                      QCoreApplication.translate(
-                          "Folders", "The workstation cannot write to the folder\n{0}\n\n{1}.\n\nChoose another "
-                          "folder (Browse…), or ask the PC's administrator for write access to this one. Nothing was "
-                          "written.").format(os.fspath(folder), problem),
-                      QMessageBox.StandardButton.Ok, parent)
+    box = QMessageBox(
+        QMessageBox.Icon.Warning,
+        QCoreApplication.translate("Folders", "Folder not writable"),
+        QCoreApplication.translate(
+            "Folders",
+            "The workstation cannot write to the folder\n{0}\n\n{1}.\n\nChoose another "
+            "folder (Browse…), or ask the PC's administrator for write access to this one. Nothing was "
+            "written.",
+        ).format(os.fspath(folder), problem),
+        QMessageBox.StandardButton.Ok,
+        parent,
+    )
     box.setObjectName("unwritable")
     return box
 

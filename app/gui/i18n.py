@@ -34,11 +34,12 @@ def install_translators(app: QCoreApplication, lang: str) -> list[QTranslator]:
     if qt.load(f"qtbase_{lang}", qt_dir):
         app.installTranslator(qt)
         out.append(qt)
-    elif lang != "en":   # English is Qt's source language: nothing to load
+    elif lang != "en":  # English is Qt's source language: nothing to load
         # the bundle keeps qtbase_ru (installer/inclical.spec); without it Qt's dialogs speak English
-        log.warning("Qt's own translations qtbase_%s are not in %s: standard buttons and dialogs stay in English",
-                    lang, qt_dir)
-    out.append(install_catalogue(app, lang))   # installed last: asked first
+        log.warning(
+            "Qt's own translations qtbase_%s are not in %s: standard buttons and dialogs stay in English", lang, qt_dir
+        )
+    out.append(install_catalogue(app, lang))  # installed last: asked first
     # one rule for numbers in the whole UI and the certificate, in both languages: a decimal
     # point and no digit grouping, so what is read off a screen types into a file unchanged
     # (README, "Numbers"); words, dates and Qt's own dialogs still follow `lang`

@@ -36,8 +36,12 @@ def _quit_on_signals(app: QCoreApplication) -> tuple[QTimer, dict]:
 
 def _no_display() -> bool:
     """True where Qt would abort for want of a screen (Linux without X/Wayland, no platform set)."""
-    return (sys.platform.startswith("linux") and not os.environ.get("QT_QPA_PLATFORM")
-            and not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"))
+    return (
+        sys.platform.startswith("linux")
+        and not os.environ.get("QT_QPA_PLATFORM")
+        and not os.environ.get("DISPLAY")
+        and not os.environ.get("WAYLAND_DISPLAY")
+    )
 
 
 # at exit, after the event loop: how long a background job may still take to end
@@ -81,8 +85,10 @@ def _report_first_window(app: QApplication, win: MainWindow, screenshot: str) ->
         # what a standard button of Qt's own dialogs reads: the smoke test checks that the
         # bundle kept Qt's catalogues (qtbase_ru makes it "Отмена")
         box = QMessageBox(QMessageBox.Icon.Question, "", "", QMessageBox.StandardButton.Cancel)
-        print(f"inclical gui: Qt's Cancel button reads {box.button(QMessageBox.StandardButton.Cancel).text()}",
-              file=sys.stderr)
+        print(
+            f"inclical gui: Qt's Cancel button reads {box.button(QMessageBox.StandardButton.Cancel).text()}",
+            file=sys.stderr,
+        )
         QTimer.singleShot(SCREENSHOT_SETTLE_MS, save)
 
     def save() -> None:
@@ -99,17 +105,23 @@ def _report_first_window(app: QApplication, win: MainWindow, screenshot: str) ->
 def _remembered_language(settings: WorkstationSettings) -> str | None:
     lang = settings.language()
     if lang is not None and lang not in LANGUAGES:
-        log.warning("%s: ui/language = %r is not one of %s; the system's language is used", settings.path, lang,
-                    ", ".join(LANGUAGES))
+        log.warning(
+            "%s: ui/language = %r is not one of %s; the system's language is used",
+            settings.path,
+            lang,
+            ", ".join(LANGUAGES),
+        )
         return None
     return lang
 
 
 def run_gui(args: argparse.Namespace) -> int:
     if QApplication.instance() is None and _no_display():
-        print("inclical gui: no display (DISPLAY and WAYLAND_DISPLAY are unset): start it on a desktop or "
-              "under Xvfb, or use the headless commands (inclical solve, inclical replay --headless)",
-              file=sys.stderr)
+        print(
+            "inclical gui: no display (DISPLAY and WAYLAND_DISPLAY are unset): start it on a desktop or "
+            "under Xvfb, or use the headless commands (inclical solve, inclical replay --headless)",
+            file=sys.stderr,
+        )
         return 2
     existing = QApplication.instance()
     app = existing if isinstance(existing, QApplication) else QApplication(sys.argv[:1])
@@ -158,8 +170,11 @@ def run_gui(args: argparse.Namespace) -> int:
 def run_desk(args: argparse.Namespace) -> int:
     """`inclical desk`: the supervisor's window (review page, registry browser)."""
     if QApplication.instance() is None and _no_display():
-        print("inclical desk: no display (DISPLAY and WAYLAND_DISPLAY are unset): start it on a desktop or "
-              "under Xvfb, or use inclical review / inclical registry", file=sys.stderr)
+        print(
+            "inclical desk: no display (DISPLAY and WAYLAND_DISPLAY are unset): start it on a desktop or "
+            "under Xvfb, or use inclical review / inclical registry",
+            file=sys.stderr,
+        )
         return 2
     from .desk_window import DeskWindow
 

@@ -104,8 +104,14 @@ class MainWindow(QMainWindow):
     # False where quitting is not the operator's choice (a signal, --screenshot, a test's teardown)
     ask_before_quit = True
 
-    def __init__(self, ctl: WorkflowController, *, source_factory: SourceFactory | None = None,
-                 work_dir: str | None = None, settings: WorkstationSettings | None = None) -> None:
+    def __init__(
+        self,
+        ctl: WorkflowController,
+        *,
+        source_factory: SourceFactory | None = None,
+        work_dir: str | None = None,
+        settings: WorkstationSettings | None = None,
+    ) -> None:
         super().__init__()
         self.ctl = ctl
         self._factory = source_factory or default_source_factory
@@ -123,9 +129,14 @@ class MainWindow(QMainWindow):
         self.steps.setMinimumWidth(170)
         self.steps.setMaximumWidth(220)
         self.steps.setFocusPolicy(Qt.FocusPolicy.NoFocus)
-        names = {Step.CONNECT: self.tr("1. Probe connection"), Step.DETAILS: self.tr("2. Session details"),
-                 Step.CAPTURE: self.tr("3. Positions"), Step.SOLVE: self.tr("4. Solve"),
-                 Step.RESULTS: self.tr("5. Results"), Step.EXPORT: self.tr("6. Export")}
+        names = {
+            Step.CONNECT: self.tr("1. Probe connection"),
+            Step.DETAILS: self.tr("2. Session details"),
+            Step.CAPTURE: self.tr("3. Positions"),
+            Step.SOLVE: self.tr("4. Solve"),
+            Step.RESULTS: self.tr("5. Results"),
+            Step.EXPORT: self.tr("6. Export"),
+        }
         for s in STEP_ORDER:
             it = QListWidgetItem(names[s])
             it.setFlags(Qt.ItemFlag.ItemIsEnabled)
@@ -138,8 +149,14 @@ class MainWindow(QMainWindow):
         self.results_page = ResultsPage(ctl)
         self.export_page = ExportPage(ctl, calibrations_dir)
         self.pages: dict[Step, Page] = {}
-        for page in (self.connect_page, self.details_page, self.capture_page, self.solve_page,
-                     self.results_page, self.export_page):
+        for page in (
+            self.connect_page,
+            self.details_page,
+            self.capture_page,
+            self.solve_page,
+            self.results_page,
+            self.export_page,
+        ):
             self.stack.addWidget(page)
             self.pages[page.step] = page
         # the pages scroll where a small screen (1280x720, 1366x768 at 150 %) is shorter than
@@ -163,9 +180,11 @@ class MainWindow(QMainWindow):
         dock = QDockWidget(self.tr("Probe link log"), self)
         dock.setObjectName("log")
         dock.setWidget(self.log)
-        dock.setFeatures(QDockWidget.DockWidgetFeature.DockWidgetMovable |
-                         QDockWidget.DockWidgetFeature.DockWidgetFloatable |
-                         QDockWidget.DockWidgetFeature.DockWidgetClosable)
+        dock.setFeatures(
+            QDockWidget.DockWidgetFeature.DockWidgetMovable
+            | QDockWidget.DockWidgetFeature.DockWidgetFloatable
+            | QDockWidget.DockWidgetFeature.DockWidgetClosable
+        )
         self.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, dock)
         self.log_dock = dock
         self._manual: ManualDialog | None = None
@@ -281,12 +300,20 @@ class MainWindow(QMainWindow):
 
     def _about(self) -> None:
         logf = log_file()
-        QMessageBox.about(self, self.tr("About inclical"),
-                          self.tr("inclical {0}\nCalibration workstation for inclinometer probes "
-                                  "(hybrid method).").format(__version__) + "\n\n" +
-                          self.tr("Settings: {0}\nSessions: {1}\nCalibrations: {2}\nLog: {3}").format(
-                              self.settings.path, self.details_page.sessions_dir,
-                              self.export_page.outdir.text(), logf if logf else self.tr("none")))
+        QMessageBox.about(
+            self,
+            self.tr("About inclical"),
+            self.tr("inclical {0}\nCalibration workstation for inclinometer probes (hybrid method).").format(
+                __version__
+            )
+            + "\n\n"
+            + self.tr("Settings: {0}\nSessions: {1}\nCalibrations: {2}\nLog: {3}").format(
+                self.settings.path,
+                self.details_page.sessions_dir,
+                self.export_page.outdir.text(),
+                logf if logf else self.tr("none"),
+            ),
+        )
 
     def show_manual(self) -> ManualDialog:
         """Help ▸ Manual (F1): the operator's manual shipped with the program, in its language."""
@@ -301,8 +328,9 @@ class MainWindow(QMainWindow):
         self.settings.set("ui/language", code)
         self.remember()
         if code != self.ctl.lang:
-            self.statusBar().showMessage(self.tr("The workstation speaks {0} from its next start.").format(
-                LANGUAGE_NAMES[code]), 15000)
+            self.statusBar().showMessage(
+                self.tr("The workstation speaks {0} from its next start.").format(LANGUAGE_NAMES[code]), 15000
+            )
 
     def _fill_recent(self) -> None:
         menu = self.recent_menu
@@ -334,22 +362,33 @@ class MainWindow(QMainWindow):
 
     def _open_dialog(self) -> None:
         fn, _ = QFileDialog.getOpenFileName(
-            self, self.tr("Open a session or recording"), self.details_page.sessions_dir,
-            self.tr("Sessions and recordings (*.session.json *.json *.inclrec);;Sessions (*.session.json *.json);;"
-                    "Recordings (*.inclrec)"))
+            self,
+            self.tr("Open a session or recording"),
+            self.details_page.sessions_dir,
+            self.tr(
+                "Sessions and recordings (*.session.json *.json *.inclrec);;Sessions (*.session.json *.json);;"
+                "Recordings (*.inclrec)"
+            ),
+        )
         if fn:
             self.open_path(fn)
 
     def open_path(self, path: str) -> bool:
         """Open a session (resumed at its first missing position) or replay a recording into a new one."""
         if self.ctl.solve_running or self.ctl.export_running:
-            QMessageBox.information(self, self.tr("Open"), self.tr(
-                "Wait for the solve or export to end (or cancel it) before opening another session."))
+            QMessageBox.information(
+                self,
+                self.tr("Open"),
+                self.tr("Wait for the solve or export to end (or cancel it) before opening another session."),
+            )
             return False
         if not os.path.exists(path):
             self.settings.remove_recent(path)
-            QMessageBox.warning(self, self.tr("Open"), self.tr("{0} is not there any more (moved or deleted); it "
-                                                               "is taken off the recent list.").format(path))
+            QMessageBox.warning(
+                self,
+                self.tr("Open"),
+                self.tr("{0} is not there any more (moved or deleted); it is taken off the recent list.").format(path),
+            )
             return False
         if path.endswith(RECORDING_SUFFIX):
             return self.open_recording(path)
@@ -374,8 +413,11 @@ class MainWindow(QMainWindow):
             QMessageBox.warning(self, self.tr("Cannot open the recording"), messages.error_text(e, self.ctl.lang))
             return False
         probe = rec.header.get("probe") or {}
-        target = new_session_path(self.details_page.sessions_dir, str(probe.get("serial") or "replay"),
-                                  str(rec.header.get("started_utc") or "")[:10])
+        target = new_session_path(
+            self.details_page.sessions_dir,
+            str(probe.get("serial") or "replay"),
+            str(rec.header.get("started_utc") or "")[:10],
+        )
         problem = folder_problem(target.parent)
         if problem:
             tell_unwritable(self, target.parent, problem)
@@ -390,10 +432,15 @@ class MainWindow(QMainWindow):
             return False
         finally:
             QGuiApplication.restoreOverrideCursor()
-            self.ctl.detach_source()   # the recording's stand-in link; connect a probe to capture more
+            self.ctl.detach_source()  # the recording's stand-in link; connect a probe to capture more
         if where:
-            QMessageBox.information(self, self.tr("Recording replayed"), self.tr(
-                "{0}\n\nThe captures so far are in {1}; connect the probe to capture the rest.").format(where, target))
+            QMessageBox.information(
+                self,
+                self.tr("Recording replayed"),
+                self.tr("{0}\n\nThe captures so far are in {1}; connect the probe to capture the rest.").format(
+                    where, target
+                ),
+            )
         else:
             self.statusBar().showMessage(self.tr("Replayed {0} into {1}.").format(path, target), 15000)
         return True
@@ -474,13 +521,18 @@ class MainWindow(QMainWindow):
         ctl = self.ctl
         name = ctl.session_path.name if ctl.session_path is not None else ""
         captured, planned = ctl.positions.captured_count(), len(ctl.plan)
-        question = (self.tr("Quit before the export of the session {0}?").format(name)
-                    if ctl.calibration_complete() else
-                    self.tr("Quit in the middle of the session {0} ({1} of {2} positions captured)?").format(
-                        name, captured, planned))
+        question = (
+            self.tr("Quit before the export of the session {0}?").format(name)
+            if ctl.calibration_complete()
+            else self.tr("Quit in the middle of the session {0} ({1} of {2} positions captured)?").format(
+                name, captured, planned
+            )
+        )
         box = QMessageBox(QMessageBox.Icon.Question, self.tr("Quit inclical?"), question, parent=self)
-        info = self.tr("Every capture is already saved in the session file; File ▸ Open recent resumes it at the "
-                       "first missing position.")
+        info = self.tr(
+            "Every capture is already saved in the session file; File ▸ Open recent resumes it at the "
+            "first missing position."
+        )
         if ctl.solve_running:
             info += " " + self.tr("The solve running now is cancelled; solve again after resuming.")
         elif ctl.export_running:

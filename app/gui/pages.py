@@ -97,32 +97,45 @@ def port_hint(error: str, port: str, platform: str = sys.platform) -> str:
     if os.strerror(errno.EACCES) in error or "Access is denied" in error or "PermissionError" in error:
         if platform.startswith("linux"):
             return QCoreApplication.translate(
-                "ConnectPage", "Your user may not open {0}. On Linux serial ports belong to the dialout group; "
+                "ConnectPage",
+                "Your user may not open {0}. On Linux serial ports belong to the dialout group; "
                 "add yourself to it once with\n    sudo usermod -aG dialout $USER\nthen log out and in again "
-                "(or restart the PC) and press Connect.").format(port)
+                "(or restart the PC) and press Connect.",
+            ).format(port)
         return QCoreApplication.translate(
-            "ConnectPage", "{0} is held by another program (a terminal, another workstation) or your user may not "
-            "open it: close the other program and press Connect.").format(port)
+            "ConnectPage",
+            "{0} is held by another program (a terminal, another workstation) or your user may not "
+            "open it: close the other program and press Connect.",
+        ).format(port)
     if os.strerror(errno.EBUSY) in error:
         return QCoreApplication.translate(
-            "ConnectPage", "{0} is in use by another program: close it and press Connect.").format(port)
+            "ConnectPage", "{0} is in use by another program: close it and press Connect."
+        ).format(port)
     if os.strerror(errno.ENOENT) in error:
         return QCoreApplication.translate(
-            "ConnectPage", "No such port: is the probe's cable plugged in? Press Refresh to list the ports "
-            "present now.")
+            "ConnectPage", "No such port: is the probe's cable plugged in? Press Refresh to list the ports present now."
+        )
     return ""
 
 
 class ConnectPage(Page):
     step = Step.CONNECT
 
-    def __init__(self, ctl: WorkflowController, open_source: Callable[[str, str | None, int], None],
-                 parent: QWidget | None = None) -> None:
+    def __init__(
+        self,
+        ctl: WorkflowController,
+        open_source: Callable[[str, str | None, int], None],
+        parent: QWidget | None = None,
+    ) -> None:
         super().__init__(ctl, parent)
         self._open_source = open_source
         self.title.setText(self.tr("Connect the probe"))
-        intro = QLabel(self.tr("Connect the probe's cable to the workstation, choose its port and press "
-                               "Connect. Without a probe, use the built-in simulator."))
+        intro = QLabel(
+            self.tr(
+                "Connect the probe's cable to the workstation, choose its port and press "
+                "Connect. Without a probe, use the built-in simulator."
+            )
+        )
         intro.setWordWrap(True)
         self.outer.addWidget(intro)
         box = QGroupBox(self.tr("Probe link"))
@@ -213,11 +226,16 @@ class ConnectPage(Page):
         if known is not None:
             self.port_info.setText(known.description if known.description != "n/a" else known.hwid)
         elif not self._ports:
-            self.port_info.setText(self.tr("No serial port found: plug in the probe's adapter and press Refresh, "
-                                           "or type a device path or URL (socket://HOST:PORT)."))
+            self.port_info.setText(
+                self.tr(
+                    "No serial port found: plug in the probe's adapter and press Refresh, "
+                    "or type a device path or URL (socket://HOST:PORT)."
+                )
+            )
         else:
-            self.port_info.setText(self.tr("{0} serial port(s) found; open the list to choose.").format(
-                len(self._ports)))
+            self.port_info.setText(
+                self.tr("{0} serial port(s) found; open the list to choose.").format(len(self._ports))
+            )
 
     def _connect(self) -> None:
         self.show_error("")
@@ -309,8 +327,12 @@ class DetailsPage(Page):
         self.sessions_dir = default_dir
         self._path_chosen = False
         self.path = QLineEdit()
-        self.path.setToolTip(self.tr("Every capture is written to this file at once; a new file per probe and "
-                                     "day (serial, date, counter) unless you choose one"))
+        self.path.setToolTip(
+            self.tr(
+                "Every capture is written to this file at once; a new file per probe and "
+                "day (serial, date, counter) unless you choose one"
+            )
+        )
         browse = QPushButton(self.tr("Browse…"))
         frow.addWidget(QLabel(self.tr("Session file:")))
         frow.addWidget(self.path, 1)
@@ -341,19 +363,40 @@ class DetailsPage(Page):
     def _set_tooltips(self) -> None:
         """What each stand and site value means, and its unit."""
         tips = (
-            (self.limb, self.tr("The azimuth limb's setting for every stage 1 (accelerometer) position, in degrees; "
-                                "the plan's default is 45°")),
+            (
+                self.limb,
+                self.tr(
+                    "The azimuth limb's setting for every stage 1 (accelerometer) position, in degrees; "
+                    "the plan's default is 45°"
+                ),
+            ),
             (self.stand, self.tr("The calibration stand's name or inventory number (printed on the certificate)")),
-            (self.lat, self.tr("The site's geographic latitude in degrees, north positive (for the geomagnetic "
-                               "model)")),
-            (self.lon, self.tr("The site's geographic longitude in degrees, east positive (for the geomagnetic "
-                               "model)")),
-            (self.total, self.tr("Magnitude of the Earth's magnetic field at the stand, in nanotesla (nT); the "
-                                 "magnetometers are scaled to it")),
-            (self.dip, self.tr("Magnetic dip (inclination): the field's angle below the horizontal, in degrees; "
-                               "positive in the northern hemisphere")),
-            (self.decl, self.tr("Magnetic declination: the angle from true north to magnetic north, in degrees, "
-                                "east positive")),
+            (
+                self.lat,
+                self.tr("The site's geographic latitude in degrees, north positive (for the geomagnetic model)"),
+            ),
+            (
+                self.lon,
+                self.tr("The site's geographic longitude in degrees, east positive (for the geomagnetic model)"),
+            ),
+            (
+                self.total,
+                self.tr(
+                    "Magnitude of the Earth's magnetic field at the stand, in nanotesla (nT); the "
+                    "magnetometers are scaled to it"
+                ),
+            ),
+            (
+                self.dip,
+                self.tr(
+                    "Magnetic dip (inclination): the field's angle below the horizontal, in degrees; "
+                    "positive in the northern hemisphere"
+                ),
+            ),
+            (
+                self.decl,
+                self.tr("Magnetic declination: the angle from true north to magnetic north, in degrees, east positive"),
+            ),
         )
         for widget, tip in tips:
             widget.setToolTip(tip)
@@ -384,12 +427,22 @@ class DetailsPage(Page):
     def details(self) -> SessionDetails:
         def opt(w: QDoubleSpinBox) -> float | None:
             return None if w.value() == w.minimum() else float(w.value())
-        return SessionDetails(probe_model=self.model.text(), probe_serial=self.serial.text(),
-                              operator=self.operator.text(), stand=self.stand.text(), site_name=self.site.text(),
-                              latitude_deg=self.lat.value(), longitude_deg=self.lon.value(),
-                              date=self.date.text().strip(), total_field_nt=opt(self.total), dip_deg=opt(self.dip),
-                              declination_deg=opt(self.decl), stage1_limb_deg=self.limb.value(),
-                              verification=self.verify.isChecked())
+
+        return SessionDetails(
+            probe_model=self.model.text(),
+            probe_serial=self.serial.text(),
+            operator=self.operator.text(),
+            stand=self.stand.text(),
+            site_name=self.site.text(),
+            latitude_deg=self.lat.value(),
+            longitude_deg=self.lon.value(),
+            date=self.date.text().strip(),
+            total_field_nt=opt(self.total),
+            dip_deg=opt(self.dip),
+            declination_deg=opt(self.decl),
+            stage1_limb_deg=self.limb.value(),
+            verification=self.verify.isChecked(),
+        )
 
     def lookup(self) -> None:
         try:
@@ -403,14 +456,18 @@ class DetailsPage(Page):
         self.total.setValue(round(f.total_field_nt, 1))
         self.dip.setValue(round(f.dip_deg, 3))
         self.decl.setValue(round(f.declination_deg, 3))
-        self.lookup_note.setText(self.tr("Values from {0} for {1}; edit them if the lab has better ones.")
-                                 .format(f.model, self.date.text().strip()))
+        self.lookup_note.setText(
+            self.tr("Values from {0} for {1}; edit them if the lab has better ones.").format(
+                f.model, self.date.text().strip()
+            )
+        )
 
     def _browse(self) -> None:
-        fn, _ = QFileDialog.getSaveFileName(self, self.tr("Session file"), self.path.text(),
-                                            self.tr("Sessions (*.session.json *.json)"))
+        fn, _ = QFileDialog.getSaveFileName(
+            self, self.tr("Session file"), self.path.text(), self.tr("Sessions (*.session.json *.json)")
+        )
         if fn:
-            self.sessions_dir = os.path.dirname(fn)   # remembered: the next probe's session goes there too
+            self.sessions_dir = os.path.dirname(fn)  # remembered: the next probe's session goes there too
             self.choose_path(fn)
 
     def start(self) -> None:
@@ -420,7 +477,7 @@ class DetailsPage(Page):
         if problems:
             self.show_error("\n".join(problems))
             return
-        self.suggest_path()   # a file of this name may have appeared since (another workstation)
+        self.suggest_path()  # a file of this name may have appeared since (another workstation)
         path = self.path.text().strip()
         folder = os.path.dirname(os.path.abspath(path))
         problem = folder_problem(folder)
@@ -432,7 +489,7 @@ class DetailsPage(Page):
             self.ctl.new_session(d, path)
         except InclicalError as e:
             self.show_error(messages.error_text(e, self.ctl.lang))
-        except OSError as e:   # the folder went away or turned read-only between the check and the write
+        except OSError as e:  # the folder went away or turned read-only between the check and the write
             log.exception("cannot start the session %s", path)
             self.show_error(str(e))
             tell_unwritable(self, folder, e.strerror or str(e))
@@ -445,21 +502,25 @@ class DetailsPage(Page):
             self.show_error(self.tr("Cannot resume: {0}").format(messages.error_text(e, self.ctl.lang)))
 
     def _resume_dialog(self) -> None:
-        fn, _ = QFileDialog.getOpenFileName(self, self.tr("Open a session"), os.path.dirname(self.path.text()),
-                                            self.tr("Sessions (*.session.json *.json)"))
+        fn, _ = QFileDialog.getOpenFileName(
+            self,
+            self.tr("Open a session"),
+            os.path.dirname(self.path.text()),
+            self.tr("Sessions (*.session.json *.json)"),
+        )
         if fn:
             self.resume(fn)
 
     def entered(self) -> None:
         d = self.ctl.details
         if self.dip.value() == self.dip.minimum() and self.total.value() == self.total.minimum():
-            self.lookup()   # prefill from the model; every value stays editable
+            self.lookup()  # prefill from the model; every value stays editable
         if self.ctl.session is not None:
             self.model.setText(d.probe_model)
             self.serial.setText(d.probe_serial)
             self.operator.setText(d.operator)
             if self.ctl.session_path is not None:
-                self.choose_path(str(self.ctl.session_path))   # the open session's file, not a new name
+                self.choose_path(str(self.ctl.session_path))  # the open session's file, not a new name
 
 
 def _spin(lo: float, hi: float, decimals: int, value: float, suffix: str) -> QDoubleSpinBox:
@@ -496,12 +557,24 @@ class CapturePage(Page):
         df.addRow(self.tr("Azimuth limb:"), self.dial_limb)
         df.addRow(self.tr("Toolface mark:"), self.dial_mark)
         dial_tips = (
-            (self.dial_zenith, self.tr("Zenith angle to set on the stand's zenith (sweep) dial, in degrees: 0° is the "
-                                       "probe pointing straight down, 90° horizontal")),
-            (self.dial_limb, self.tr("Azimuth to set on the stand's azimuth limb, in degrees from the limb's zero; set "
-                                     "it precisely — the magnetometer calibration relies on it")),
-            (self.dial_mark, self.tr("Toolface (rotation of the probe about its own axis) to set on the toolface "
-                                     "mark, in degrees")),
+            (
+                self.dial_zenith,
+                self.tr(
+                    "Zenith angle to set on the stand's zenith (sweep) dial, in degrees: 0° is the "
+                    "probe pointing straight down, 90° horizontal"
+                ),
+            ),
+            (
+                self.dial_limb,
+                self.tr(
+                    "Azimuth to set on the stand's azimuth limb, in degrees from the limb's zero; set "
+                    "it precisely — the magnetometer calibration relies on it"
+                ),
+            ),
+            (
+                self.dial_mark,
+                self.tr("Toolface (rotation of the probe about its own axis) to set on the toolface mark, in degrees"),
+            ),
         )
         for widget, tip in dial_tips:
             widget.setToolTip(tip)
@@ -518,13 +591,24 @@ class CapturePage(Page):
         self.live_note = QLabel()
         self.live_note.setWordWrap(True)
         live_rows = (
-            (self.tr("Zenith:"), self.live_zenith,
-             self.tr("The probe's zenith angle now, from its accelerometers, in degrees (0° = vertical, down)")),
-            (self.tr("Azimuth:"), self.live_azimuth,
-             self.tr("The probe's magnetic azimuth now, in degrees clockwise from magnetic north; undefined "
-                     "when the probe is vertical")),
-            (self.tr("Toolface:"), self.live_toolface,
-             self.tr("The probe's rotation about its axis now, in degrees; undefined when the probe is vertical")),
+            (
+                self.tr("Zenith:"),
+                self.live_zenith,
+                self.tr("The probe's zenith angle now, from its accelerometers, in degrees (0° = vertical, down)"),
+            ),
+            (
+                self.tr("Azimuth:"),
+                self.live_azimuth,
+                self.tr(
+                    "The probe's magnetic azimuth now, in degrees clockwise from magnetic north; undefined "
+                    "when the probe is vertical"
+                ),
+            ),
+            (
+                self.tr("Toolface:"),
+                self.live_toolface,
+                self.tr("The probe's rotation about its axis now, in degrees; undefined when the probe is vertical"),
+            ),
             (self.tr("Temperature:"), self.live_temp, self.tr("The probe's internal temperature, in °C")),
         )
         for r, (name, w, tip) in enumerate(live_rows):
@@ -557,8 +641,11 @@ class CapturePage(Page):
         self.quadrant_label = QLabel(self.tr("Zenith on the quadrant:"))
         self.quadrant = _spin(-1, 180, 2, -1, "°")
         self.quadrant.setSpecialValueText(self.tr("enter"))
-        self.quadrant.setToolTip(self.tr("The zenith angle read on the quadrant (the reference level) at this "
-                                         "verification position, in degrees"))
+        self.quadrant.setToolTip(
+            self.tr(
+                "The zenith angle read on the quadrant (the reference level) at this verification position, in degrees"
+            )
+        )
         qrow.addWidget(self.quadrant_label)
         qrow.addWidget(self.quadrant)
         qrow.addStretch(1)
@@ -603,17 +690,25 @@ class CapturePage(Page):
         self.finish_btn.clicked.connect(self._finish)
         self.auto.toggled.connect(lambda on: setattr(ctl, "auto_capture", bool(on)))
         self.quadrant.valueChanged.connect(self._quadrant)
-        self.shortcuts = [sc for button, action in ((self.capture_btn, "capture"), (self.override_btn, "override"),
-                                                    (self.redo_btn, "redo"), (self.skip_btn, "skip"),
-                                                    (self.move_btn, "move"), (self.finish_btn, "finish"))
-                          for sc in bind_keys(self, button, action)]
+        self.shortcuts = [
+            sc
+            for button, action in (
+                (self.capture_btn, "capture"),
+                (self.override_btn, "override"),
+                (self.redo_btn, "redo"),
+                (self.skip_btn, "skip"),
+                (self.move_btn, "move"),
+                (self.finish_btn, "finish"),
+            )
+            for sc in bind_keys(self, button, action)
+        ]
         self.grid.positionClicked.connect(self._cell)
         ctl.positionChanged.connect(lambda _p: self.refresh_position())
         ctl.sessionChanged.connect(self.refresh_position)
         ctl.stillChanged.connect(lambda _s: self.refresh_live())
         ctl.linkStateChanged.connect(lambda _s: self.refresh_live())
         ctl.captured.connect(self._on_captured)
-        ctl.captureFailed.connect(self.show_error)   # an auto-capture whose write failed, too
+        ctl.captureFailed.connect(self.show_error)  # an auto-capture whose write failed, too
 
     # reading the controller ----------------------------------------------------
     def refresh_position(self) -> None:
@@ -625,8 +720,11 @@ class CapturePage(Page):
             return
         same = [q for q in ctl.plan if q.stage == p.stage]
         n = same.index(p) + 1
-        stage = {STAGE_ACCEL: self.tr("Stage 1 — accelerometers"), STAGE_MAG: self.tr("Stage 2 — magnetometers"),
-                 STAGE_VERIFY: self.tr("Verification")}[p.stage]
+        stage = {
+            STAGE_ACCEL: self.tr("Stage 1 — accelerometers"),
+            STAGE_MAG: self.tr("Stage 2 — magnetometers"),
+            STAGE_VERIFY: self.tr("Verification"),
+        }[p.stage]
         self.title.setText(self.tr("{0}: position {1} ({2} of {3})").format(stage, p.id, n, len(same)))
         self.setup.setText(self._setup_text(p))
         d = p.dials
@@ -654,36 +752,48 @@ class CapturePage(Page):
 
     def _setup_text(self, p: PlannedPosition) -> str:
         if p.stage == STAGE_ACCEL and p.plane == 0:
-            return self.tr("Tool horizontal (set it with the quadrant). Rotate the tool about its axis "
-                           "to the toolface below.")
+            return self.tr(
+                "Tool horizontal (set it with the quadrant). Rotate the tool about its axis to the toolface below."
+            )
         if p.stage == STAGE_ACCEL:
-            return self.tr("Toolface mark {0:.0f}°; sweep the zenith dial in the zenith plane to the value below."
-                           ).format(p.dials.get("toolface_mark_deg") or 0.0)
+            return self.tr(
+                "Toolface mark {0:.0f}°; sweep the zenith dial in the zenith plane to the value below."
+            ).format(p.dials.get("toolface_mark_deg") or 0.0)
         if p.stage == STAGE_MAG:
             return self.tr("Set the zenith, then the azimuth limb precisely, then the toolface mark.")
-        return self.tr("A position not used for calibration: set it, then read the zenith on the quadrant "
-                       "and enter it below.")
+        return self.tr(
+            "A position not used for calibration: set it, then read the zenith on the quadrant and enter it below."
+        )
 
     def refresh_live(self) -> None:
         ctl = self.ctl
         lv = ctl.live
         undefined = self.tr("undefined (vertical)")
         self.live_zenith.setText(_fmt_angle(lv.zenith_deg, "—"))
-        self.live_azimuth.setText(undefined if lv.vertical and math.isfinite(lv.zenith_deg)
-                                  else _fmt_angle(lv.azimuth_deg, "—"))
-        self.live_toolface.setText(undefined if lv.vertical and math.isfinite(lv.zenith_deg)
-                                   else _fmt_angle(lv.toolface_deg, "—"))
+        self.live_azimuth.setText(
+            undefined if lv.vertical and math.isfinite(lv.zenith_deg) else _fmt_angle(lv.azimuth_deg, "—")
+        )
+        self.live_toolface.setText(
+            undefined if lv.vertical and math.isfinite(lv.zenith_deg) else _fmt_angle(lv.toolface_deg, "—")
+        )
         self.live_temp.setText("—" if lv.temp_c is None else f"{lv.temp_c:.2f} °C")
-        self.live_note.setText(self.tr("Readout from the preliminary calibration (stage 1).") if lv.basis == "preliminary" else
-                               self.tr("Calibrated readout.") if lv.calibrated else
-                               self.tr("Rough readout (not yet calibrated): a few degrees off is normal."))
+        self.live_note.setText(
+            self.tr("Readout from the preliminary calibration (stage 1).")
+            if lv.basis == "preliminary"
+            else self.tr("Calibrated readout.")
+            if lv.calibrated
+            else self.tr("Rough readout (not yet calibrated): a few degrees off is normal.")
+        )
         p = ctl.current
         asked = (p.zenith_deg, p.azimuth_deg, p.toolface_deg) if p else None
         live = (lv.zenith_deg, lv.azimuth_deg, lv.toolface_deg) if math.isfinite(lv.zenith_deg) else None
         self.view.set_attitudes(asked, live)
         if not ctl.link_ok:
-            self.stability.setText(self.tr("Probe link {0} — capture waits; everything captured is saved.")
-                                   .format(link_state_text(ctl.link_state.value)))
+            self.stability.setText(
+                self.tr("Probe link {0} — capture waits; everything captured is saved.").format(
+                    link_state_text(ctl.link_state.value)
+                )
+            )
             self.stability.setStyleSheet("color:#b00000;")
         elif ctl.detector.still:
             self.stability.setText(self.tr("Still — ready to capture"))
@@ -692,13 +802,13 @@ class CapturePage(Page):
             self.stability.setText(self.tr("Moving — wait until the probe is still"))
             self.stability.setStyleSheet("color:#a05000;")
         self.warning.setText(ctl.check_warning())
-        q = -1.0 if ctl.quadrant_zenith is None else ctl.quadrant_zenith   # the simulator may have read it
+        q = -1.0 if ctl.quadrant_zenith is None else ctl.quadrant_zenith  # the simulator may have read it
         if self.quadrant.isVisible() and abs(self.quadrant.value() - q) > 1e-9 and not self.quadrant.hasFocus():
             self.quadrant.blockSignals(True)
             self.quadrant.setValue(q)
             self.quadrant.blockSignals(False)
         check = ctl.check
-        can = ctl.can_capture() and check is not None   # no check yet: nothing to judge by
+        can = ctl.can_capture() and check is not None  # no check yet: nothing to judge by
         ok = check is not None and check.ok
         self.capture_btn.setEnabled(can and ok)
         self.override_btn.setEnabled(can and not ok)
@@ -714,9 +824,11 @@ class CapturePage(Page):
 
     def capture_override(self, reason: str | None = None) -> None:
         if not reason:
-            reason, ok = QInputDialog.getText(self, self.tr("Capture anyway"),
-                                              self.tr("The position check failed. Why capture anyway? "
-                                                      "(stored with the position)"))
+            reason, ok = QInputDialog.getText(
+                self,
+                self.tr("Capture anyway"),
+                self.tr("The position check failed. Why capture anyway? (stored with the position)"),
+            )
             if not ok:
                 return
         if not (reason or "").strip():
@@ -813,12 +925,14 @@ class SolvePage(Page):
 
     def stage_text(self, message: str) -> str:
         """The solver's stage (it reports in English, as its log does) in the UI's language."""
-        stages = [("initial solution", self.tr("Initial solution")),
-                  ("accelerometer", self.tr("Choosing the accelerometer model")),
-                  ("magnetometer", self.tr("Choosing the magnetometer model")),
-                  ("coupled refinement", self.tr("Coupled refinement of both triads")),
-                  ("fit report", self.tr("Fit report and uncertainty budget")),
-                  ("done", self.tr("Done"))]
+        stages = [
+            ("initial solution", self.tr("Initial solution")),
+            ("accelerometer", self.tr("Choosing the accelerometer model")),
+            ("magnetometer", self.tr("Choosing the magnetometer model")),
+            ("coupled refinement", self.tr("Coupled refinement of both triads")),
+            ("fit report", self.tr("Fit report and uncertainty budget")),
+            ("done", self.tr("Done")),
+        ]
         for prefix, text in stages:
             if message.startswith(prefix):
                 return text
@@ -837,9 +951,13 @@ class SolvePage(Page):
         s = ctl.session
         n = len(s.positions) if s else 0
         nv = len(s.by_stage(STAGE_VERIFY)) if s else 0
-        self.summary.setText(self.tr("{0} positions captured ({1} for verification). The solver fits the "
-                                     "accelerometers, the magnetometers and the stand's azimuth offset Δα; it "
-                                     "runs in the background and can be cancelled.").format(n, nv))
+        self.summary.setText(
+            self.tr(
+                "{0} positions captured ({1} for verification). The solver fits the "
+                "accelerometers, the magnetometers and the stand's azimuth offset Δα; it "
+                "runs in the background and can be cancelled."
+            ).format(n, nv)
+        )
         running = ctl.solve_running
         self.solve_btn.setEnabled(not running and ctl.calibration_complete())
         self.cancel_btn.setEnabled(running)
@@ -857,9 +975,13 @@ class ExportPage(Page):
     def __init__(self, ctl: WorkflowController, default_dir: str, parent: QWidget | None = None) -> None:
         super().__init__(ctl, parent)
         self.title.setText(self.tr("Export"))
-        intro = QLabel(self.tr("Writes calibration.json, the session and, when the calibration is accepted, the "
-                               "draft certificate (certificate.pdf) into a new folder of its own (serial, date, "
-                               "counter) under the folder below, and registers it for the supervisor's review."))
+        intro = QLabel(
+            self.tr(
+                "Writes calibration.json, the session and, when the calibration is accepted, the "
+                "draft certificate (certificate.pdf) into a new folder of its own (serial, date, "
+                "counter) under the folder below, and registers it for the supervisor's review."
+            )
+        )
         intro.setWordWrap(True)
         self.outer.addWidget(intro)
         row = QHBoxLayout()
@@ -936,8 +1058,12 @@ class ExportPage(Page):
             self.status.setText(self.tr("Done: the calibration and its certificate are in {0}.").format(outdir))
             self._register(outdir)
         else:
-            self.status.setText(self.tr("calibration.json is in {0}, marked not accepted; no certificate was "
-                                        "issued (the quality gates failed).").format(outdir))
+            self.status.setText(
+                self.tr(
+                    "calibration.json is in {0}, marked not accepted; no certificate was "
+                    "issued (the quality gates failed)."
+                ).format(outdir)
+            )
         try:
             self.files.setPlainText("\n".join(sorted(os.listdir(outdir))))
         except OSError as e:
@@ -956,8 +1082,12 @@ class ExportPage(Page):
             self.show_error(self.tr("Not registered: {0}").format(str(e)))
             return
         if done.pending:
-            self.show_error(self.tr("The registry is out of reach ({0}); the registration is pending: run "
-                                    "inclical registry sync {1} when it is back.").format(done.reason, outdir))
+            self.show_error(
+                self.tr(
+                    "The registry is out of reach ({0}); the registration is pending: run "
+                    "inclical registry sync {1} when it is back."
+                ).format(done.reason, outdir)
+            )
         else:
             self.status.setText(self.status.text() + " " + self.tr("Registered as pending review."))
         self.registered = done

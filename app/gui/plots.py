@@ -36,13 +36,16 @@ class LivePlots(QWidget):
         # curve and is never cut off by a narrow plot (a legend inside one did both)
         self.channels = pg.PlotWidget(background="w")
         names = ("ax", "ay", "az", "fx", "fy", "fz")
-        self.channels.setTitle(_titled(self.tr("Raw channels (counts)"), zip(names, CHANNEL_COLOURS, strict=True)),
-                               color="k", size="9pt")
-        self.curves = [self.channels.plot(pen=pg.mkPen(c, width=1), name=n)
-                       for c, n in zip(CHANNEL_COLOURS, names, strict=True)]
+        self.channels.setTitle(
+            _titled(self.tr("Raw channels (counts)"), zip(names, CHANNEL_COLOURS, strict=True)), color="k", size="9pt"
+        )
+        self.curves = [
+            self.channels.plot(pen=pg.mkPen(c, width=1), name=n) for c, n in zip(CHANNEL_COLOURS, names, strict=True)
+        ]
         self.magnitudes = pg.PlotWidget(background="w")
-        self.magnitudes.setTitle(_titled(self.tr("|g| and |b| (counts)"), (("|g|", G_COLOUR), ("|b|", B_COLOUR))),
-                                 color="k", size="9pt")
+        self.magnitudes.setTitle(
+            _titled(self.tr("|g| and |b| (counts)"), (("|g|", G_COLOUR), ("|b|", B_COLOUR))), color="k", size="9pt"
+        )
         self.g_curve = self.magnitudes.plot(pen=pg.mkPen(G_COLOUR, width=1), name="|g|")
         self.b_curve = self.magnitudes.plot(pen=pg.mkPen(B_COLOUR, width=1), name="|b|")
         for w in (self.channels, self.magnitudes):

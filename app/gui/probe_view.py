@@ -25,8 +25,7 @@ class ProbeView(QWidget):
         self.setMinimumSize(420, 160)
         self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Preferred)
 
-    def set_attitudes(self, asked: tuple[float, float, float] | None,
-                      live: tuple[float, float, float] | None) -> None:
+    def set_attitudes(self, asked: tuple[float, float, float] | None, live: tuple[float, float, float] | None) -> None:
         if asked != self.asked or live != self.live:
             self.asked, self.live = asked, live
             self.update()
@@ -68,11 +67,11 @@ class ProbeView(QWidget):
         c = QPointF(r.center().x(), r.top() + r.height() * 0.5)
         rad = r.width() * 0.45
         p.setPen(QPen(QColor(200, 200, 200), 1))
-        p.drawLine(QPointF(c.x(), r.top()), QPointF(c.x(), r.bottom()))       # plumb line
-        p.drawLine(QPointF(r.left(), c.y()), QPointF(r.right(), c.y()))       # horizontal
+        p.drawLine(QPointF(c.x(), r.top()), QPointF(c.x(), r.bottom()))  # plumb line
+        p.drawLine(QPointF(r.left(), c.y()), QPointF(r.right(), c.y()))  # horizontal
         for att, col, dashed in self._each():
             z = math.radians(att[0])
-            end = QPointF(c.x() + rad * math.sin(z), c.y() + rad * math.cos(z))   # down is +y on screen
+            end = QPointF(c.x() + rad * math.sin(z), c.y() + rad * math.cos(z))  # down is +y on screen
             p.setPen(self._pen(col, dashed, 6.0 if not dashed else 3.0))
             p.drawLine(c, end)
             p.setBrush(col)
@@ -86,8 +85,10 @@ class ProbeView(QWidget):
         p.drawEllipse(c, rad, rad)
         for deg in range(0, 360, 45):
             a = math.radians(deg)
-            p.drawLine(QPointF(c.x() + 0.9 * rad * math.sin(a), c.y() - 0.9 * rad * math.cos(a)),
-                       QPointF(c.x() + rad * math.sin(a), c.y() - rad * math.cos(a)))
+            p.drawLine(
+                QPointF(c.x() + 0.9 * rad * math.sin(a), c.y() - 0.9 * rad * math.cos(a)),
+                QPointF(c.x() + rad * math.sin(a), c.y() - rad * math.cos(a)),
+            )
         p.setPen(QPen(QColor(90, 90, 90)))
         p.drawText(QRectF(c.x() - 30, c.y() - rad - 2, 60, 14), Qt.AlignmentFlag.AlignCenter, label)
         return c, rad

@@ -32,8 +32,13 @@ class ProgressGrid(QWidget):
         self.cells.clear()
         self._labels = []
         rows = {"A0": 0, "A1": 1, "A2": 2, "M": 3, "V": 6}
-        names = {0: self.tr("A plane 0"), 1: self.tr("A plane 1"), 2: self.tr("A plane 2"),
-                 3: self.tr("Magnetometers"), 6: self.tr("Verification")}
+        names = {
+            0: self.tr("A plane 0"),
+            1: self.tr("A plane 1"),
+            2: self.tr("A plane 2"),
+            3: self.tr("Magnetometers"),
+            6: self.tr("Verification"),
+        }
         for r, text in names.items():
             if r == 6 and not any(i.startswith("V-") for i in ids):
                 continue

@@ -50,9 +50,13 @@ class RegistryBrowser(QWidget):
         self.operator = QLineEdit()
         self.operator.setPlaceholderText(self.tr("operator"))
         self.status = QComboBox()
-        self.statuses = [("", self.tr("any status")), ("pending", self.tr("pending")),
-                         ("approved", self.tr("approved")), ("rejected", self.tr("rejected")),
-                         ("superseded", self.tr("superseded"))]
+        self.statuses = [
+            ("", self.tr("any status")),
+            ("pending", self.tr("pending")),
+            ("approved", self.tr("approved")),
+            ("rejected", self.tr("rejected")),
+            ("superseded", self.tr("superseded")),
+        ]
         for _, text in self.statuses:
             self.status.addItem(text)
         self.search_button = QPushButton(self.tr("Search"))
@@ -94,9 +98,11 @@ class RegistryBrowser(QWidget):
         split.setStretchFactor(1, 1)
         outer.addWidget(split, 1)
         self.group_names = {
-            "accelerometer.bias": self.tr("accelerometer bias"), "accelerometer.scale": self.tr("accelerometer scale"),
+            "accelerometer.bias": self.tr("accelerometer bias"),
+            "accelerometer.scale": self.tr("accelerometer scale"),
             "accelerometer.nonorthogonality": self.tr("accelerometer non-orthogonality"),
-            "magnetometer.bias": self.tr("magnetometer bias"), "magnetometer.scale": self.tr("magnetometer scale"),
+            "magnetometer.bias": self.tr("magnetometer bias"),
+            "magnetometer.scale": self.tr("magnetometer scale"),
             "magnetometer.nonorthogonality": self.tr("magnetometer non-orthogonality"),
             "verification.zenith_deg": self.tr("verification zenith error"),
             "verification.azimuth_deg": self.tr("verification azimuth error"),
@@ -112,29 +118,60 @@ class RegistryBrowser(QWidget):
             return
         status = self.statuses[self.status.currentIndex()][0]
         try:
-            self.rows = browse.search(self.registry, self.serial.text().strip(), status, self.since.text().strip(),
-                                      self.until.text().strip(), self.operator.text().strip())
-            states = {r["calibration_sha256"]: browse.files_state(self.registry, r["calibration_sha256"])
-                      for r in self.rows}
+            self.rows = browse.search(
+                self.registry,
+                self.serial.text().strip(),
+                status,
+                self.since.text().strip(),
+                self.until.text().strip(),
+                self.operator.text().strip(),
+            )
+            states = {
+                r["calibration_sha256"]: browse.files_state(self.registry, r["calibration_sha256"]) for r in self.rows
+            }
         except InclicalError as e:
             log.info("registry browser: %s", e)
             self._error(str(e))
             return
         self._error("")
-        words = {"pending": self.tr("pending"), "approved": self.tr("approved"), "rejected": self.tr("rejected"),
-                 "superseded": self.tr("superseded")}
-        files = {"ok": self.tr("unchanged"), "changed": self.tr("CHANGED: {0}"), "missing": self.tr("missing: {0}"),
-                 "absent": self.tr("not on this workstation")}
-        head = [self.tr("serial"), self.tr("model"), self.tr("status"), self.tr("certificate"),
-                self.tr("calibrated (UTC)"), self.tr("operator"), self.tr("workstation"), self.tr("files")]
+        words = {
+            "pending": self.tr("pending"),
+            "approved": self.tr("approved"),
+            "rejected": self.tr("rejected"),
+            "superseded": self.tr("superseded"),
+        }
+        files = {
+            "ok": self.tr("unchanged"),
+            "changed": self.tr("CHANGED: {0}"),
+            "missing": self.tr("missing: {0}"),
+            "absent": self.tr("not on this workstation"),
+        }
+        head = [
+            self.tr("serial"),
+            self.tr("model"),
+            self.tr("status"),
+            self.tr("certificate"),
+            self.tr("calibrated (UTC)"),
+            self.tr("operator"),
+            self.tr("workstation"),
+            self.tr("files"),
+        ]
         t = self.table
         t.setColumnCount(len(head))
         t.setHorizontalHeaderLabels(head)
         t.setRowCount(len(self.rows))
         for i, r in enumerate(self.rows):
             state, file = states[r["calibration_sha256"]]
-            cells = [r["serial"], r["model"], words.get(r["status"], r["status"]), r["certificate"] or "—",
-                     r["created_utc"], r["operator"], r["workstation"], files[state].format(file)]
+            cells = [
+                r["serial"],
+                r["model"],
+                words.get(r["status"], r["status"]),
+                r["certificate"] or "—",
+                r["created_utc"],
+                r["operator"],
+                r["workstation"],
+                files[state].format(file),
+            ]
             for j, c in enumerate(cells):
                 item = QTableWidgetItem(str(c))
                 if state == "changed" or state == "missing":
@@ -166,14 +203,31 @@ class RegistryBrowser(QWidget):
         self.table_drift.clear()
         if h is None:
             return
-        self.plot.setTitle(self.tr("Drift of probe {0} #{1} over {2} calibrations").format(
-            h.model, h.serial, len(h.records)), color="k", size="10pt")
+        self.plot.setTitle(
+            self.tr("Drift of probe {0} #{1} over {2} calibrations").format(h.model, h.serial, len(h.records)),
+            color="k",
+            size="10pt",
+        )
         x = list(range(1, len(h.records) + 1))
         for colour, g in zip(GROUP_COLOURS, [g for g in GROUPS if g in h.limits], strict=False):
-            self.plot.plot(x, h.ratios(g), pen=pg.mkPen(colour, width=2), symbol="o", symbolSize=6,
-                           symbolBrush=colour, name=self.group_names.get(g, g))
-        self.plot.addItem(pg.InfiniteLine(pos=1.0, angle=0, pen=pg.mkPen("#b00000", width=1, style=Qt.PenStyle.DashLine),
-                                          label=self.tr("limit"), labelOpts={"color": "#b00000", "position": 0.97}))
+            self.plot.plot(
+                x,
+                h.ratios(g),
+                pen=pg.mkPen(colour, width=2),
+                symbol="o",
+                symbolSize=6,
+                symbolBrush=colour,
+                name=self.group_names.get(g, g),
+            )
+        self.plot.addItem(
+            pg.InfiniteLine(
+                pos=1.0,
+                angle=0,
+                pen=pg.mkPen("#b00000", width=1, style=Qt.PenStyle.DashLine),
+                label=self.tr("limit"),
+                labelOpts={"color": "#b00000", "position": 0.97},
+            )
+        )
         ax = self.plot.getAxis("bottom")
         ax.setTicks([[(k, f"{k}: {r.created_utc[:10]}") for k, r in zip(x, h.records, strict=True)]])
         self.plot.setXRange(0.7, len(x) + 0.3)
@@ -182,10 +236,16 @@ class RegistryBrowser(QWidget):
     def _quantity(self, name: str) -> str:
         """`accelerometer.bias.x` in the operator's words: "accelerometers, bias x"."""
         parts = name.split(".")
-        words = {"accelerometer": self.tr("accelerometers"), "magnetometer": self.tr("magnetometers"),
-                 "verification": self.tr("verification error"), "bias": self.tr("bias"), "scale": self.tr("scale"),
-                 "nonorthogonality": self.tr("non-orthogonality"), "zenith_deg": self.tr("zenith, °"),
-                 "azimuth_deg": self.tr("azimuth, °")}
+        words = {
+            "accelerometer": self.tr("accelerometers"),
+            "magnetometer": self.tr("magnetometers"),
+            "verification": self.tr("verification error"),
+            "bias": self.tr("bias"),
+            "scale": self.tr("scale"),
+            "nonorthogonality": self.tr("non-orthogonality"),
+            "zenith_deg": self.tr("zenith, °"),
+            "azimuth_deg": self.tr("azimuth, °"),
+        }
         if not parts or parts[0] not in words:
             return name
         return words[parts[0]] + ", " + " ".join(words.get(p, p) for p in parts[1:])
@@ -196,8 +256,12 @@ class RegistryBrowser(QWidget):
         names = list(h.rows[0]["coefficients"]) + ["verification.zenith_deg", "verification.azimuth_deg"]
         t = self.table_drift
         head = [self.tr("quantity")]
-        words = {"pending": self.tr("pending"), "approved": self.tr("approved"), "rejected": self.tr("rejected"),
-                 "superseded": self.tr("superseded")}
+        words = {
+            "pending": self.tr("pending"),
+            "approved": self.tr("approved"),
+            "rejected": self.tr("rejected"),
+            "superseded": self.tr("superseded"),
+        }
         for k, r in enumerate(h.records, start=1):
             head.append(f"{k}: {r.certificate.label if r.certificate else words.get(r.status, r.status)}")
         t.setColumnCount(len(head))

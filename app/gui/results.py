@@ -41,7 +41,7 @@ def _plot(title: str, xlabel: str, ylabel: str) -> pg.PlotWidget:
     w.setLabel("bottom", xlabel)
     w.setLabel("left", ylabel)
     w.showGrid(x=True, y=True, alpha=0.3)
-    w.getAxis("left").enableAutoSIPrefix(False)   # "0.2 %" reads better than "200 (x0.001)"
+    w.getAxis("left").enableAutoSIPrefix(False)  # "0.2 %" reads better than "200 (x0.001)"
     w.setMinimumHeight(160)
     return w
 
@@ -58,8 +58,12 @@ class ResultsPage(Page):
         f.setBold(True)
         self.verdict.setFont(f)
         self.outer.addWidget(self.verdict)
-        self.stale = QLabel(self.tr("Stale: positions were captured after this solve. These results do not "
-                                    "include them; solve again before the export."))
+        self.stale = QLabel(
+            self.tr(
+                "Stale: positions were captured after this solve. These results do not "
+                "include them; solve again before the export."
+            )
+        )
         self.stale.setWordWrap(True)
         self.stale.setStyleSheet("color:#b00000; font-weight:bold;")
         self.stale.hide()
@@ -84,8 +88,10 @@ class ResultsPage(Page):
         self.tabs.addTab(summary, self.tr("Summary"))
         # nonlinearity
         self.nl_plots: dict[str, dict[str, pg.PlotWidget]] = {}
-        for triad, name in (("accelerometer", self.tr("Accelerometer nonlinearity")),
-                            ("magnetometer", self.tr("Magnetometer nonlinearity"))):
+        for triad, name in (
+            ("accelerometer", self.tr("Accelerometer nonlinearity")),
+            ("magnetometer", self.tr("Magnetometer nonlinearity")),
+        ):
             tab = QWidget()
             grid = QGridLayout(tab)
             self.nl_plots[triad] = {}
@@ -96,8 +102,9 @@ class ResultsPage(Page):
                 self.nl_plots[triad][axis] = w
             self.tabs.addTab(tab, name)
         # residuals
-        self.res_plot = _plot(self.tr("Residual per position"), self.tr("position (plan order)"),
-                              self.tr("residual, normalised units"))
+        self.res_plot = _plot(
+            self.tr("Residual per position"), self.tr("position (plan order)"), self.tr("residual, normalised units")
+        )
         self.tabs.addTab(self.res_plot, self.tr("Residuals"))
         # verification
         ver = QWidget()
@@ -105,8 +112,9 @@ class ResultsPage(Page):
         self.ver_plot = _plot(self.tr("Verification errors"), self.tr("verification position"), self.tr("error, °"))
         self.ver_plot.addLegend(offset=(5, 5))
         self.ver_table = QTableWidget(0, 3)
-        self.ver_table.setHorizontalHeaderLabels([self.tr("Position"), self.tr("Zenith error, °"),
-                                                  self.tr("Azimuth error, °")])
+        self.ver_table.setHorizontalHeaderLabels(
+            [self.tr("Position"), self.tr("Zenith error, °"), self.tr("Azimuth error, °")]
+        )
         vl.addWidget(self.ver_plot, 2)
         vl.addWidget(self.ver_table, 1)
         self.tabs.addTab(ver, self.tr("Verification"))
@@ -151,8 +159,9 @@ class ResultsPage(Page):
         cal = self.ctl.calibration
         if cal is None:
             return
-        self.verdict.setText(self.tr("Calibration accepted") if cal.accepted else
-                             self.tr("The calibration failed its quality gates"))
+        self.verdict.setText(
+            self.tr("Calibration accepted") if cal.accepted else self.tr("The calibration failed its quality gates")
+        )
         self.verdict.setStyleSheet("color:#107010;" if cal.accepted else "color:#b00000;")
         self._summary(cal)
         self.show_stale()
@@ -172,23 +181,34 @@ class ResultsPage(Page):
             self._verification(cal)
 
     def _summary(self, cal: Calibration) -> None:
-        lines = [self.tr("Stand azimuth offset Δα: {0:+.3f}°").format(cal.azimuth_offset_deg),
-                 self.tr("Fitted dip: {0:.3f}°").format(cal.dip_deg)]
+        lines = [
+            self.tr("Stand azimuth offset Δα: {0:+.3f}°").format(cal.azimuth_offset_deg),
+            self.tr("Fitted dip: {0:.3f}°").format(cal.dip_deg),
+        ]
         unc = cal.uncertainty
         if unc is not None:  # None: a solver without a budget (the paper's baseline)
-            for key, name in (("zenith", self.tr("zenith")), ("azimuth", self.tr("azimuth")),
-                              ("toolface", self.tr("toolface"))):
+            for key, name in (
+                ("zenith", self.tr("zenith")),
+                ("azimuth", self.tr("azimuth")),
+                ("toolface", self.tr("toolface")),
+            ):
                 u_rms, _ = unc.spread(key)
                 if u_rms is not None:
-                    lines.append(self.tr("Expanded uncertainty of the {0} (k = 2, rms over attitudes): {1:.3f}°")
-                                 .format(name, float(u_rms)))
+                    lines.append(
+                        self.tr("Expanded uncertainty of the {0} (k = 2, rms over attitudes): {1:.3f}°").format(
+                            name, float(u_rms)
+                        )
+                    )
         ver = cal.verification
         if ver:
             ez = max_abs([v.zenith_error_deg for v in ver])
             ea = max_abs([v.azimuth_error_deg for v in ver])
             if ez is not None and ea is not None:  # else the table below shows which are undefined
-                lines.append(self.tr("Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° "
-                                     "({2} positions)").format(ez, ea, len(ver)))
+                lines.append(
+                    self.tr(
+                        "Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° ({2} positions)"
+                    ).format(ez, ea, len(ver))
+                )
         for w in cal.warning_texts(self.ctl.lang):
             lines.append(self.tr("Warning: {0}").format(w))
         self.figures.setText("\n".join(lines))
@@ -216,8 +236,12 @@ class ResultsPage(Page):
         for axis, w in self.nl_plots[triad].items():
             w.clear()
             for half, (xs, ys) in (curves.get(triad, {}).get(axis, {}) or {}).items():
-                w.plot(np.asarray(xs, float), 100.0 * np.asarray(ys, float),
-                       pen=pg.mkPen(HALF_COLOURS.get(half, "k"), width=2), name=names.get(half, half))
+                w.plot(
+                    np.asarray(xs, float),
+                    100.0 * np.asarray(ys, float),
+                    pen=pg.mkPen(HALF_COLOURS.get(half, "k"), width=2),
+                    name=names.get(half, half),
+                )
 
     def _residuals(self, cal: Calibration) -> None:
         self.res_plot.clear()
@@ -226,8 +250,9 @@ class ResultsPage(Page):
             return
         vals = np.array([np.nan if p.residual is None else abs(p.residual) for p in pos])
         colours = [pg.mkBrush("#f6b26b" if p.suspect else "#6fa8dc") for p in pos]
-        self.res_plot.addItem(pg.BarGraphItem(x=np.arange(len(vals)), height=np.nan_to_num(vals), width=0.8,
-                                              brushes=colours))
+        self.res_plot.addItem(
+            pg.BarGraphItem(x=np.arange(len(vals)), height=np.nan_to_num(vals), width=0.8, brushes=colours)
+        )
         ax = self.res_plot.getAxis("bottom")
         ax.setTicks([[(k, p.id) for k, p in enumerate(pos) if k % 4 == 0]])
 
@@ -241,10 +266,12 @@ class ResultsPage(Page):
         ez = np.array([np.nan if v.zenith_error_deg is None else v.zenith_error_deg for v in ver])
         ea = np.array([np.nan if v.azimuth_error_deg is None else v.azimuth_error_deg for v in ver])
         x = np.arange(len(ver))
-        self.ver_plot.addItem(pg.BarGraphItem(x=x - 0.2, height=np.nan_to_num(ez), width=0.4, brush="#1f77b4",
-                                              name=self.tr("zenith")))
-        self.ver_plot.addItem(pg.BarGraphItem(x=x + 0.2, height=np.nan_to_num(ea), width=0.4, brush="#ff7f0e",
-                                              name=self.tr("azimuth")))
+        self.ver_plot.addItem(
+            pg.BarGraphItem(x=x - 0.2, height=np.nan_to_num(ez), width=0.4, brush="#1f77b4", name=self.tr("zenith"))
+        )
+        self.ver_plot.addItem(
+            pg.BarGraphItem(x=x + 0.2, height=np.nan_to_num(ea), width=0.4, brush="#ff7f0e", name=self.tr("azimuth"))
+        )
         self.ver_plot.getAxis("bottom").setTicks([[(k, v.id) for k, v in enumerate(ver)]])
         for r, v in enumerate(ver):
             self.ver_table.setItem(r, 0, QTableWidgetItem(v.id))

@@ -96,8 +96,11 @@ class ReviewPage(QWidget):
         self.approve_button = QPushButton(self.tr("Approve and number"))
         self.reject_button = QPushButton(self.tr("Reject"))
         self.reissue_button = QPushButton(self.tr("Re-issue with a new number"))
-        for b, slot in ((self.approve_button, self._approve), (self.reject_button, self._reject),
-                        (self.reissue_button, self._reissue)):
+        for b, slot in (
+            (self.approve_button, self._approve),
+            (self.reject_button, self._reject),
+            (self.reissue_button, self._reissue),
+        ):
             b.clicked.connect(slot)
             form.addRow(b)
         self.result = QLabel()
@@ -152,8 +155,7 @@ class ReviewPage(QWidget):
         rec = self.record
         assert rec is not None and self.folder is not None
         cert = rec.certificate
-        words = {"pending": self.tr("Pending review"), "approved": self.tr("Approved"),
-                 "rejected": self.tr("Rejected")}
+        words = {"pending": self.tr("Pending review"), "approved": self.tr("Approved"), "rejected": self.tr("Rejected")}
         text = f"{words.get(rec.status, rec.status)} — {rec.model} #{rec.serial}, {rec.created_utc}"
         if cert is not None:
             text += " — " + self.tr("certificate {0}, approved by {1}").format(cert.label, cert.approved_by)
@@ -176,8 +178,11 @@ class ReviewPage(QWidget):
         rec, folder = self.record, self.folder
         assert rec is not None and folder is not None and self.registry is not None
         a = assess(self.registry, folder.calibration(), folder.read_bytes(SESSION), rec.sha256)
-        return Assessment(a.earlier, rec.as_found if rec.as_found is not None else a.as_found,
-                          list(rec.drift_flags if rec.drift_flags is not None else a.flags))
+        return Assessment(
+            a.earlier,
+            rec.as_found if rec.as_found is not None else a.as_found,
+            list(rec.drift_flags if rec.drift_flags is not None else a.flags),
+        )
 
     def _show_document(self, cal: Calibration, issue) -> None:
         from ..report.certificate import build_document
@@ -185,8 +190,9 @@ class ReviewPage(QWidget):
         from ..report.strings import strings_for
 
         assert self.folder is not None
-        self._document = build_document(cal, strings_for(self.lang), issue or DRAFT,
-                                        source=str(self.folder.file(CALIBRATION)))
+        self._document = build_document(
+            cal, strings_for(self.lang), issue or DRAFT, source=str(self.folder.file(CALIBRATION))
+        )
         self.certificate.setDocument(self._document)
 
     def _show_positions(self, cal: Calibration) -> None:
@@ -202,23 +208,45 @@ class ReviewPage(QWidget):
             return
         fit = {p.id: p for p in cal.fit.positions}
         cols = session.get("columns") or []
-        head = [self.tr("position"), self.tr("stage"), self.tr("zenith (nominal)"), self.tr("limb azimuth"),
-                self.tr("quadrant zenith"), self.tr("frames"), "ax", "ay", "az", "fx", "fy", "fz",
-                self.tr("residual"), self.tr("suspect")]
+        head = [
+            self.tr("position"),
+            self.tr("stage"),
+            self.tr("zenith (nominal)"),
+            self.tr("limb azimuth"),
+            self.tr("quadrant zenith"),
+            self.tr("frames"),
+            "ax",
+            "ay",
+            "az",
+            "fx",
+            "fy",
+            "fz",
+            self.tr("residual"),
+            self.tr("suspect"),
+        ]
         t.setColumnCount(len(head))
         t.setHorizontalHeaderLabels(head)
         rows = session.get("positions") or []
         t.setRowCount(len(rows))
         for i, p in enumerate(rows):
             s = np.asarray(p.get("samples") or [], float)
-            mean = [s[:, cols.index(c)].mean() if len(s) and c in cols else float("nan")
-                    for c in ("ax", "ay", "az", "fx", "fy", "fz")]
+            mean = [
+                s[:, cols.index(c)].mean() if len(s) and c in cols else float("nan")
+                for c in ("ax", "ay", "az", "fx", "fy", "fz")
+            ]
             f = fit.get(p.get("id"))
             ref = p.get("reference") or {}
-            cells = [p.get("id"), p.get("stage"), _num((p.get("nominal") or {}).get("zenith_deg"), ".1f"),
-                     _num(ref.get("azimuth_deg"), ".2f"), _num(ref.get("zenith_deg"), ".3f"), str(len(s)),
-                     *[_num(m, ".1f") for m in mean], _num(f.residual if f else None, ".2e"),
-                     self.tr("yes") if f is not None and f.suspect else ""]
+            cells = [
+                p.get("id"),
+                p.get("stage"),
+                _num((p.get("nominal") or {}).get("zenith_deg"), ".1f"),
+                _num(ref.get("azimuth_deg"), ".2f"),
+                _num(ref.get("zenith_deg"), ".3f"),
+                str(len(s)),
+                *[_num(m, ".1f") for m in mean],
+                _num(f.residual if f else None, ".2e"),
+                self.tr("yes") if f is not None and f.suspect else "",
+            ]
             for j, c in enumerate(cells):
                 t.setItem(i, j, QTableWidgetItem(str(c)))
         t.resizeColumnsToContents()
@@ -255,7 +283,9 @@ class ReviewPage(QWidget):
                     return
                 out = desk.reissue(self.registry, self.folder.path, by, text, self.lang)
                 msg = self.tr("Re-issued: certificate {0} replaces {1}").format(
-                    out.certificate.label if out.certificate else "", out.certificate.supersedes if out.certificate else "")
+                    out.certificate.label if out.certificate else "",
+                    out.certificate.supersedes if out.certificate else "",
+                )
         except InclicalError as e:
             log.info("review page: %s refused: %s", what, e)
             self.result.setText(str(e))

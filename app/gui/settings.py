@@ -97,7 +97,9 @@ class WorkstationSettings:
         status = self._q.status()
         if status == QSettings.Status.NoError:
             return None
-        problem = {QSettings.Status.AccessError: "cannot be written (access denied or no such folder)",
-                   QSettings.Status.FormatError: "is not an INI file"}.get(status, str(status))
+        problem = {
+            QSettings.Status.AccessError: "cannot be written (access denied or no such folder)",
+            QSettings.Status.FormatError: "is not an INI file",
+        }.get(status, str(status))
         log.error("settings %s %s; the workstation's settings are not remembered", self.path, problem)
         return f"{self.path} {problem}"

@@ -30,16 +30,16 @@ class UsageError(InclicalError):
 def _sigterm_as_interrupt() -> None:
     def handler(signum: int, frame: FrameType | None) -> None:
         raise KeyboardInterrupt
+
     try:
         signal.signal(signal.SIGTERM, handler)
-    except ValueError:   # not the main thread (embedded use): Ctrl-C handling is the caller's
+    except ValueError:  # not the main thread (embedded use): Ctrl-C handling is the caller's
         log.debug("SIGTERM not handled here: not the main thread")
 
 
 def _probe_of(args) -> dict:
     """The header's probe object from --model/--serial (what replay names the session after)."""
-    return {k: v for k, v in (("model", getattr(args, "model", None)), ("serial", getattr(args, "serial", None)))
-            if v}
+    return {k: v for k, v in (("model", getattr(args, "model", None)), ("serial", getattr(args, "serial", None))) if v}
 
 
 #: What `record` writes at most: lines per second (a probe sends 10–50 frames/s) and, of
@@ -116,10 +116,11 @@ def cmd_record(args: argparse.Namespace) -> int:
     if not os.path.isdir(out_dir):
         raise UsageError(f"{args.output}: directory {out_dir} does not exist")
     if os.path.lexists(args.output):
-        raise OutputError(args.output, "already exists and is kept; a recording never replaces a file — "
-                                       "choose another name")
+        raise OutputError(
+            args.output, "already exists and is kept; a recording never replaces a file — choose another name"
+        )
     link = SerialLink(args.port, args.baud, stall_timeout=1.0)
-    link.open()   # a missing port is the user's mistake: say so now (PortError, exit 2)
+    link.open()  # a missing port is the user's mistake: say so now (PortError, exit 2)
     feed = _RecordFeed()
     link.protocol.sentence_sink = feed.sentence
     trouble = {LinkState.DISCONNECTED, LinkState.STALLED}
@@ -129,12 +130,14 @@ def cmd_record(args: argparse.Namespace) -> int:
         if state in trouble or (seen_trouble[0] and state is LinkState.STREAMING):
             seen_trouble[0] = True
             feed.put((time.monotonic(), {"event": "link", "state": state.value, "detail": detail}))
+
     link.add_state_listener(on_state)
     try:
-        writer = RecordingWriter(args.output, probe=_probe_of(args), extra={"port": args.port, "baud": args.baud},
-                                 autoflush=False)
+        writer = RecordingWriter(
+            args.output, probe=_probe_of(args), extra={"port": args.port, "baud": args.baud}, autoflush=False
+        )
     except InclicalError:
-        link.stop()   # closes the port opened above
+        link.stop()  # closes the port opened above
         raise
     deadline = math.inf if seconds is None else writer.t0 + seconds
     _sigterm_as_interrupt()
@@ -161,10 +164,15 @@ def cmd_record(args: argparse.Namespace) -> int:
         lost = feed.new_unrecorded() if now - last_note[0] >= 1.0 or until >= deadline else 0
         if lost:
             last_note[0] = now
-            writer.write_event(writer.clock(min(time.monotonic(), deadline)),
-                               {"event": "dropped", "sentences": lost,
-                                "reason": f"more than {RECORD_MAX_REJECTED_PER_S} rejected or "
-                                          f"{RECORD_MAX_LINES_PER_S} sentences per second, or the writer fell behind"})
+            writer.write_event(
+                writer.clock(min(time.monotonic(), deadline)),
+                {
+                    "event": "dropped",
+                    "sentences": lost,
+                    "reason": f"more than {RECORD_MAX_REJECTED_PER_S} rejected or "
+                    f"{RECORD_MAX_LINES_PER_S} sentences per second, or the writer fell behind",
+                },
+            )
         writer.flush()
 
     interrupted = False
@@ -172,7 +180,7 @@ def cmd_record(args: argparse.Namespace) -> int:
     try:
         link.start()
         while (now := time.monotonic()) < deadline:
-            link.poll(timeout=min(0.05, max(0.0, deadline - now)))   # frames are not needed here: keep the queue empty
+            link.poll(timeout=min(0.05, max(0.0, deadline - now)))  # frames are not needed here: keep the queue empty
             drain(min(deadline, time.monotonic() + DRAIN_SLICE_S))
     except KeyboardInterrupt:
         interrupted = True
@@ -183,30 +191,38 @@ def cmd_record(args: argparse.Namespace) -> int:
         try:
             if failure is None:
                 deadline = min(deadline, time.monotonic())
-                drain(deadline + 0.5)   # what the reader queued before the stop, bounded
+                drain(deadline + 0.5)  # what the reader queued before the stop, bounded
             writer.close()
         except OutputError as e:
             failure = failure or e
-    took = time.monotonic() - writer.t0   # from the recording's start to its file closed
+    took = time.monotonic() - writer.t0  # from the recording's start to its file closed
     if failure is not None:
-        raise OutputError(failure.file, f"{failure.problem}; the recording stops here "
-                                        f"({writer.sentences} sentences kept)")
+        raise OutputError(
+            failure.file, f"{failure.problem}; the recording stops here ({writer.sentences} sentences kept)"
+        )
     st = link.stats()
     rej = ", ".join(f"{k} {v}" for k, v in st["rejected"].items() if v) or "none"
     extra = ""
     if feed.unrecorded:
-        extra += (f"; not recorded: {feed.unrecorded} sentences (limits {RECORD_MAX_REJECTED_PER_S} rejected "
-                  f"and {RECORD_MAX_LINES_PER_S} in all per second; {feed.queue_full} behind the writer)")
+        extra += (
+            f"; not recorded: {feed.unrecorded} sentences (limits {RECORD_MAX_REJECTED_PER_S} rejected "
+            f"and {RECORD_MAX_LINES_PER_S} in all per second; {feed.queue_full} behind the writer)"
+        )
     if st["overflow"]:
         extra += f"; {st['overflow']} frames dropped from the link's full queue"
-    print(f"inclical record: {writer.sentences} sentences ({st['frames']} frames; rejected: {rej}; "
-          f"lost {st['lost']}; disconnects {st['disconnects']}) to {args.output} in {took:.2f} s{extra}"
-          + (" (interrupted)" if interrupted else ""), file=sys.stderr)
+    print(
+        f"inclical record: {writer.sentences} sentences ({st['frames']} frames; rejected: {rej}; "
+        f"lost {st['lost']}; disconnects {st['disconnects']}) to {args.output} in {took:.2f} s{extra}"
+        + (" (interrupted)" if interrupted else ""),
+        file=sys.stderr,
+    )
     return 0
 
 
-_SIM_HELP = ("commands on stdin: goto ZENITH AZIMUTH TOOLFACE | fault KIND [SECONDS|COUNT] "
-             f"(KIND: {', '.join(FAULT_KINDS)}) | quit")
+_SIM_HELP = (
+    "commands on stdin: goto ZENITH AZIMUTH TOOLFACE | fault KIND [SECONDS|COUNT] "
+    f"(KIND: {', '.join(FAULT_KINDS)}) | quit"
+)
 
 
 def _sim_command(line: str, probe: SimulatedProbe) -> str | None:
@@ -259,15 +275,19 @@ def cmd_probe_sim(args: argparse.Namespace) -> int:
     try:
         print(port.url, flush=True)
         where = f" ({port.device})" if port.kind == "pty" else ""
-        print(f"inclical probe-sim: probe {probe.truth.model} #{probe.truth.serial}, seed {args.seed}, "
-              f"{rate:g} frames/s on {port.url}{where}; {_SIM_HELP}", file=sys.stderr, flush=True)
+        print(
+            f"inclical probe-sim: probe {probe.truth.model} #{probe.truth.serial}, seed {args.seed}, "
+            f"{rate:g} frames/s on {port.url}{where}; {_SIM_HELP}",
+            file=sys.stderr,
+            flush=True,
+        )
         for line in sys.stdin:
             reply = _sim_command(line, probe)
             if reply is None:
                 return 0
             if reply:
                 print(reply, file=sys.stderr, flush=True)
-        while True:   # stdin closed (run in the background): serve until a signal
+        while True:  # stdin closed (run in the background): serve until a signal
             time.sleep(3600)
     except KeyboardInterrupt:
         return 0

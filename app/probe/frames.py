@@ -24,17 +24,17 @@ class Frame:
 class LinkState(str, enum.Enum):
     CONNECTING = "connecting"
     STREAMING = "streaming"
-    STALLED = "stalled"          # connected, but no frame for the stall timeout
+    STALLED = "stalled"  # connected, but no frame for the stall timeout
     DISCONNECTED = "disconnected"
     RECONNECTING = "reconnecting"
-    CLOSED = "closed"            # stopped by its owner
+    CLOSED = "closed"  # stopped by its owner
 
 
 class FrameSource(Protocol):
     """Anything that yields frames: a serial link, the in-process simulator, a replay."""
 
     def start(self) -> None: ...
-    def stop(self) -> None: ...          # joins every thread it started
+    def stop(self) -> None: ...  # joins every thread it started
     def poll(self, max_frames: int | None = None) -> list[Frame]: ...  # non-blocking drain
     @property
     def state(self) -> LinkState: ...

@@ -47,19 +47,26 @@ class PortInfo:
 
 def list_ports() -> list[PortInfo]:
     """Serial ports present now (pyserial's list_ports), sorted by device name."""
-    return sorted((PortInfo(p.device, p.description or "", p.hwid or "")
-                   for p in serial.tools.list_ports.comports()), key=lambda p: p.device)
+    return sorted(
+        (PortInfo(p.device, p.description or "", p.hwid or "") for p in serial.tools.list_ports.comports()),
+        key=lambda p: p.device,
+    )
 
 
 def open_port(url: str, baudrate: int = 115200, timeout: float = 0.05) -> serial.SerialBase:
     """Open any pyserial URL (8N1) or raise PortError with the reason in one line."""
     try:
-        return serial.serial_for_url(url, baudrate=baudrate, timeout=timeout,
-                                     bytesize=serial.EIGHTBITS, parity=serial.PARITY_NONE,
-                                     stopbits=serial.STOPBITS_ONE)
+        return serial.serial_for_url(
+            url,
+            baudrate=baudrate,
+            timeout=timeout,
+            bytesize=serial.EIGHTBITS,
+            parity=serial.PARITY_NONE,
+            stopbits=serial.STOPBITS_ONE,
+        )
     except (serial.SerialException, OSError, ValueError) as e:
         code = e.args[0] if e.args else None
-        if isinstance(code, int) and code in errno.errorcode:   # pyserial wraps the OS error
+        if isinstance(code, int) and code in errno.errorcode:  # pyserial wraps the OS error
             reason = os.strerror(code)
         else:
             reason = str(e).strip() or type(e).__name__
@@ -80,10 +87,19 @@ class SerialLink(QueuedSource):
 
     thread_name = "probe-link"
 
-    def __init__(self, port: str, baudrate: int = 115200, *, protocol: Protocol | None = None,
-                 stall_timeout: float = 1.0, reconnect: bool = True,
-                 backoff: tuple[float, float] = (0.05, 0.5), read_timeout: float = 0.02,
-                 queue_max: int = 100_000, notify: Callable[[], None] | None = None) -> None:
+    def __init__(
+        self,
+        port: str,
+        baudrate: int = 115200,
+        *,
+        protocol: Protocol | None = None,
+        stall_timeout: float = 1.0,
+        reconnect: bool = True,
+        backoff: tuple[float, float] = (0.05, 0.5),
+        read_timeout: float = 0.02,
+        queue_max: int = 100_000,
+        notify: Callable[[], None] | None = None,
+    ) -> None:
         super().__init__(queue_max=queue_max, notify=notify)
         self.port = port
         self.baudrate = baudrate
@@ -109,8 +125,14 @@ class SerialLink(QueuedSource):
     def stats(self) -> dict:
         """Counters: frames, rejected{reason}, lost, rate_hz, bytes, plus state, overflow, …"""
         s = self.protocol.counters.snapshot(time.monotonic())
-        s.update(state=self.state.value, overflow=self.overflow, disconnects=self.disconnects,
-                 reconnects=self.reconnects, last_error=self.last_error, queued=self.pending())
+        s.update(
+            state=self.state.value,
+            overflow=self.overflow,
+            disconnects=self.disconnects,
+            reconnects=self.reconnects,
+            last_error=self.last_error,
+            queued=self.pending(),
+        )
         return s
 
     # -- reader thread -------------------------------------------------------------------
@@ -201,4 +223,3 @@ class SerialLink(QueuedSource):
                 ser.cancel_read()
             except Exception:  # noqa: BLE001 - not every URL handler supports it; the read timeout is short
                 log.debug("%s: cancel_read unsupported", self.port, exc_info=True)
-

@@ -82,8 +82,8 @@ class ProtocolCounters:
 
     frames: int = 0
     rejected: dict[str, int] = field(default_factory=lambda: {r: 0 for r in REJECT_REASONS})
-    lost: int = 0            # frames missing by sequence gaps
-    seq_backwards: int = 0   # sequence went back (probe restart or duplicate): not counted as lost
+    lost: int = 0  # frames missing by sequence gaps
+    seq_backwards: int = 0  # sequence went back (probe restart or duplicate): not counted as lost
     bytes: int = 0
     rate: RateMeter = field(default_factory=RateMeter)
     _lock: threading.RLock = field(default_factory=threading.RLock, repr=False)
@@ -125,7 +125,7 @@ class SequenceTracker:
         if gap < self.modulo // 2:
             counters.lost += gap
             return gap
-        counters.seq_backwards += 1   # a step back: a restarted probe or a repeated frame, not a loss
+        counters.seq_backwards += 1  # a step back: a restarted probe or a repeated frame, not a loss
         return 0
 
     def reset(self) -> None:
@@ -181,8 +181,9 @@ class IncAsciiV1(Protocol):
         rb"\$INC,(\d+),(-?\d+),(-?\d+),(-?\d+),(-?\d+),(-?\d+),(-?\d+),(-?\d+(?:\.\d+)?)\*([0-9A-Fa-f]{2})\r?\n"
     )
 
-    def __init__(self, count_range: tuple[int, int] = (-32768, 32767),
-                 temp_range: tuple[float, float] = (-100.0, 250.0)) -> None:
+    def __init__(
+        self, count_range: tuple[int, int] = (-32768, 32767), temp_range: tuple[float, float] = (-100.0, 250.0)
+    ) -> None:
         super().__init__()
         self.count_range = count_range
         self.temp_range = temp_range
@@ -223,7 +224,7 @@ class IncAsciiV1(Protocol):
                     self._reject_gap(buf[pos:start], t)
                 pos = m.end()
                 g = m.groups()
-                if int(g[8], 16) != functools.reduce(operator.xor, buf[start + 1:m.start(9) - 1], 0):
+                if int(g[8], 16) != functools.reduce(operator.xor, buf[start + 1 : m.start(9) - 1], 0):
                     c.rejected["checksum"] += 1
                     if sink:
                         sink(t, m.group(0).rstrip(b"\r\n"), None)
@@ -231,8 +232,7 @@ class IncAsciiV1(Protocol):
                 seq = int(g[0])
                 raw = (int(g[1]), int(g[2]), int(g[3]), int(g[4]), int(g[5]), int(g[6]))
                 temp = float(g[7])
-                if (seq > 65535 or not (tlo <= temp <= thi)
-                        or min(raw) < lo or max(raw) > hi):
+                if seq > 65535 or not (tlo <= temp <= thi) or min(raw) < lo or max(raw) > hi:
                     c.rejected["range"] += 1
                     if sink:
                         sink(t, m.group(0).rstrip(b"\r\n"), None)
@@ -245,8 +245,8 @@ class IncAsciiV1(Protocol):
             tail = buf[pos:] if pos else buf
             nl = tail.rfind(b"\n")
             if nl >= 0:
-                self._reject_gap(tail[:nl + 1], t)
-                tail = tail[nl + 1:]
+                self._reject_gap(tail[: nl + 1], t)
+                tail = tail[nl + 1 :]
             d = tail.rfind(b"$")
             if d > 0:
                 self._reject_gap(tail[:d], t)
@@ -269,20 +269,20 @@ class IncAsciiV1(Protocol):
         self._skipping = False
         if d >= 0 and (nl < 0 or d < nl):
             return data[d:]
-        return data[nl + 1:]
+        return data[nl + 1 :]
 
     def _reject_gap(self, gap: bytes, t: float) -> None:
         """Count each candidate in text that holds no valid sentence (one per piece)."""
         for line in gap.split(b"\n"):
             pieces = line.split(b"$")
             if pieces[0].strip():
-                self.counters.rejected["format"] += 1   # noise before any `$`
+                self.counters.rejected["format"] += 1  # noise before any `$`
             sink = self.sentence_sink
             for p in pieces[1:]:
                 if p and p != b"\r":
                     self._reject_candidate(b"$" + p, t)
                     continue
-                self.counters.rejected["format"] += 1   # a lone `$` (a flood of them is cheap to count)
+                self.counters.rejected["format"] += 1  # a lone `$` (a flood of them is cheap to count)
                 if sink:
                     sink(t, b"$", None)
 
@@ -301,7 +301,7 @@ class IncAsciiV1(Protocol):
         if star < 0 or not _HEX2.match(s, star + 1):
             return "format"
         body = s[1:star]
-        if int(s[star + 1:], 16) != inc_checksum(body):
+        if int(s[star + 1 :], 16) != inc_checksum(body):
             return "checksum"
         f = body.split(b",")
         if len(f) != 9 or f[0] != b"INC" or not _NUM_UINT.match(f[1]) or not _NUM_DEC.match(f[8]):

@@ -37,7 +37,7 @@ class RecordedEvent:
 
     t: float
     data: dict
-    line: int = 0                 # where it stands in the file (1 is the header)
+    line: int = 0  # where it stands in the file (1 is the header)
 
     @property
     def kind(self) -> str:
@@ -70,10 +70,10 @@ class Recording:
         file = self.path
         last_t = 0.0
         it = self._lines()
-        next(it, None)                       # the header, checked on opening
+        next(it, None)  # the header, checked on opening
         for i, raw in enumerate(it, start=2):
             self.lines_read = i
-            torn = not raw.endswith(b"\n")   # the writer died mid-line: only the last line can be
+            torn = not raw.endswith(b"\n")  # the writer died mid-line: only the last line can be
             try:
                 line = raw.decode("utf-8").rstrip("\r\n")
             except UnicodeDecodeError:
@@ -111,14 +111,26 @@ class RecordingWriter:
     A failed write (disk full, …) raises OutputError naming the file.
     """
 
-    def __init__(self, path: str | os.PathLike, *, protocol: str = IncAsciiV1.name,
-                 probe: dict | None = None, started_utc: str | None = None,
-                 t0_monotonic: float | None = None, extra: dict | None = None,
-                 autoflush: bool = True) -> None:
+    def __init__(
+        self,
+        path: str | os.PathLike,
+        *,
+        protocol: str = IncAsciiV1.name,
+        probe: dict | None = None,
+        started_utc: str | None = None,
+        t0_monotonic: float | None = None,
+        extra: dict | None = None,
+        autoflush: bool = True,
+    ) -> None:
         self.path = os.fspath(path)
         self.t0 = time.monotonic() if t0_monotonic is None else t0_monotonic
-        header = {"format": FORMAT, "version": VERSION, "protocol": protocol,
-                  "probe": dict(probe or {}), "started_utc": started_utc or utc_now()}
+        header = {
+            "format": FORMAT,
+            "version": VERSION,
+            "protocol": protocol,
+            "probe": dict(probe or {}),
+            "started_utc": started_utc or utc_now(),
+        }
         header.update(extra or {})
         self.header = header
         self.sentences = 0
@@ -128,8 +140,9 @@ class RecordingWriter:
         try:
             self._f: IO[str] | None = open(self.path, "x", encoding="utf-8", newline="\n")
         except FileExistsError:
-            raise OutputError(self.path, "already exists and is kept; a recording never replaces a file — "
-                                         "choose another name") from None
+            raise OutputError(
+                self.path, "already exists and is kept; a recording never replaces a file — choose another name"
+            ) from None
         except OSError as e:
             raise OutputError(self.path, f"cannot write the recording: {describe_os_error(e)}") from None
         self._write(dumps_strict(header, self.path) + "\n")
@@ -140,7 +153,7 @@ class RecordingWriter:
         return t_monotonic - self.t0
 
     def _t(self, t: float) -> str:
-        t = max(t, self._last_t)   # never backwards, whatever the caller's clocks did
+        t = max(t, self._last_t)  # never backwards, whatever the caller's clocks did
         self._last_t = t
         return f"{t:.4f}"
 
@@ -234,6 +247,7 @@ def parse_recording(text: str, file: str = "<recording>") -> Recording:
 
     def lines() -> Iterator[bytes]:
         return iter(data.splitlines(keepends=True))
+
     return _open(file, next(lines(), b""), lines)
 
 
@@ -271,12 +285,16 @@ def read_recording(path: str | os.PathLike) -> Recording:
             raise SessionError(file, "", f"cannot read: {e.strerror or e}") from None
         with f:
             n = 0
-            while raw := f.readline(MAX_LINE_BYTES + 1):   # never more than one bounded line in memory
+            while raw := f.readline(MAX_LINE_BYTES + 1):  # never more than one bounded line in memory
                 n += 1
                 if len(raw) > MAX_LINE_BYTES and not raw.endswith(b"\n"):
-                    raise SessionError(file, f"line {n}", f"longer than {MAX_LINE_BYTES} bytes (a sentence is "
-                                                          "under 100): not a recording line")
+                    raise SessionError(
+                        file,
+                        f"line {n}",
+                        f"longer than {MAX_LINE_BYTES} bytes (a sentence is under 100): not a recording line",
+                    )
                 yield raw
+
     return _open(file, next(lines(), b""), lines)
 
 
@@ -305,9 +323,15 @@ class ReplaySource(QueuedSource):
 
     thread_name = "probe-replay"
 
-    def __init__(self, recording: Recording | str | os.PathLike, *, speed: float | None = 1.0,
-                 protocol: Protocol | None = None, queue_max: int = 10_000,
-                 notify: Callable[[], None] | None = None) -> None:
+    def __init__(
+        self,
+        recording: Recording | str | os.PathLike,
+        *,
+        speed: float | None = 1.0,
+        protocol: Protocol | None = None,
+        queue_max: int = 10_000,
+        notify: Callable[[], None] | None = None,
+    ) -> None:
         super().__init__(queue_max=queue_max, notify=notify, block_when_full=True)
         self.recording = recording if isinstance(recording, Recording) else read_recording(recording)
         self.protocol = protocol or make_protocol(self.recording.header["protocol"])

@@ -35,9 +35,16 @@ class SimPort:
     with the time just before the write (the latency benchmark's clock: an upper bound). `start()` returns once the device exists.
     """
 
-    def __init__(self, probe: SimulatedProbe, kind: str = "pty", *, tcp_port: int = 0,
-                 link_path: str | None = None, speed: float = 1.0,
-                 on_write: Callable[[Emission, float], None] | None = None) -> None:
+    def __init__(
+        self,
+        probe: SimulatedProbe,
+        kind: str = "pty",
+        *,
+        tcp_port: int = 0,
+        link_path: str | None = None,
+        speed: float = 1.0,
+        on_write: Callable[[Emission, float], None] | None = None,
+    ) -> None:
         if kind not in ("pty", "tcp"):
             raise ValueError(f"kind must be 'pty' or 'tcp', not {kind!r}")
         self.probe = probe
@@ -50,9 +57,9 @@ class SimPort:
             self._tmpdir = tempfile.mkdtemp(prefix="inclical-sim-")
             link_path = os.path.join(self._tmpdir, "probe")
         self.link_path = link_path
-        self.device = ""            # the current /dev/pts/N
+        self.device = ""  # the current /dev/pts/N
         self.frames_written = 0
-        self.frames_dropped = 0     # not delivered: device down, buffer full
+        self.frames_dropped = 0  # not delivered: device down, buffer full
         self.disconnects = 0
         self._master: int | None = None
         self._slave: int | None = None

@@ -71,7 +71,7 @@ def _min_jerk(x: float) -> float:
 class _Move:
     t0: float
     c0: np.ndarray
-    rotvec: np.ndarray     # c1 = R(rotvec) @ c0, in NED
+    rotvec: np.ndarray  # c1 = R(rotvec) @ c0, in NED
     duration: float
     c1: np.ndarray
     settle_axis: np.ndarray
@@ -86,20 +86,30 @@ class SimulatedProbe:
     friction) and stops exactly `settle_s` later: from `settled_at` on the probe is still.
     """
 
-    def __init__(self, seed: int = 1, rate_hz: float = 20.0, *,
-                 attitude: tuple[float, float, float] = (90.0, 45.0, 0.0),
-                 truth: ProbeTruth | None = None, field: FieldTruth | None = None,
-                 max_rate_dps: float = 45.0, min_move_s: float = 1.0,
-                 settle_s: float = 2.5, settle_amp_deg: float = 0.8, settle_hz: float = 1.6,
-                 tremor_deg: float = 0.3, temp0_c: float = 22.0,
-                 protocol: Protocol | None = None) -> None:
+    def __init__(
+        self,
+        seed: int = 1,
+        rate_hz: float = 20.0,
+        *,
+        attitude: tuple[float, float, float] = (90.0, 45.0, 0.0),
+        truth: ProbeTruth | None = None,
+        field: FieldTruth | None = None,
+        max_rate_dps: float = 45.0,
+        min_move_s: float = 1.0,
+        settle_s: float = 2.5,
+        settle_amp_deg: float = 0.8,
+        settle_hz: float = 1.6,
+        tremor_deg: float = 0.3,
+        temp0_c: float = 22.0,
+        protocol: Protocol | None = None,
+    ) -> None:
         if rate_hz <= 0:
             raise ValueError("rate_hz must be positive")
         rng = np.random.default_rng(seed)
         self.seed = seed
         self.truth = truth or ProbeTruth.random(rng, serial=f"{seed % 10000:04d}")
         self.field = field or FieldTruth.random(rng)
-        self._rng = np.random.default_rng([seed, 7])   # noise and faults
+        self._rng = np.random.default_rng([seed, 7])  # noise and faults
         self.rate_hz = float(rate_hz)
         self.max_rate_dps = max_rate_dps
         self.min_move_s = min_move_s
@@ -109,7 +119,7 @@ class SimulatedProbe:
         self.tremor_deg = tremor_deg
         self.temp0_c = temp0_c
         self._encoder = IncAsciiV1()
-        self.protocol = protocol or IncAsciiV1()   # for read(): the same parser a port uses
+        self.protocol = protocol or IncAsciiV1()  # for read(): the same parser a port uses
         self._lock = threading.RLock()
         self._k = 0
         self.seq = 0
@@ -203,12 +213,12 @@ class SimulatedProbe:
         jitter = np.zeros(3)
         if m is not None:
             dt = t - m.t0
-            if 0 <= dt < m.duration:   # hand tremor and the push of the hand
+            if 0 <= dt < m.duration:  # hand tremor and the push of the hand
                 ph = m.tremor_phase
                 w = np.sin(2 * np.pi * np.array([4.1, 5.3, 6.7]) * dt + ph[:3])
                 jitter += np.radians(self.tremor_deg) * w * np.sin(np.pi * dt / m.duration)
                 extra += 0.01 * np.sin(2 * np.pi * np.array([3.1, 4.7, 2.3]) * dt + ph[3:])
-            elif m.duration <= dt < m.duration + self.settle_s:   # sway on arrival, decaying
+            elif m.duration <= dt < m.duration + self.settle_s:  # sway on arrival, decaying
                 u = dt - m.duration
                 # viscous decay plus friction that stops it exactly at settle_s
                 k = np.exp(-3.0 * u / self.settle_s) - np.exp(-3.0)
@@ -299,8 +309,9 @@ class SimulatedProbe:
 class Ticker:
     """Runs a SimulatedProbe's ticks on the wall clock in a thread; `emit` handles each one."""
 
-    def __init__(self, probe: SimulatedProbe, emit: Callable[[Emission], None],
-                 stop: threading.Event, speed: float = 1.0) -> None:
+    def __init__(
+        self, probe: SimulatedProbe, emit: Callable[[Emission], None], stop: threading.Event, speed: float = 1.0
+    ) -> None:
         self.probe = probe
         self.emit = emit
         self.stop = stop
@@ -315,7 +326,7 @@ class Ticker:
             if due > now:
                 if self.stop.wait(due - now):
                     break
-            elif now - due > 0.5:   # the machine stalled us: resume the rate, not a burst
+            elif now - due > 0.5:  # the machine stalled us: resume the rate, not a burst
                 start, k = now, 0
             self.emit(self.probe.tick())
             k += 1
@@ -331,9 +342,18 @@ class SimulatedProbeSource(QueuedSource):
 
     thread_name = "probe-sim"
 
-    def __init__(self, probe: SimulatedProbe | None = None, *, seed: int = 1, rate_hz: float = 20.0,
-                 speed: float = 1.0, stall_timeout: float = 1.0, protocol: Protocol | None = None,
-                 queue_max: int = 100_000, notify: Callable[[], None] | None = None) -> None:
+    def __init__(
+        self,
+        probe: SimulatedProbe | None = None,
+        *,
+        seed: int = 1,
+        rate_hz: float = 20.0,
+        speed: float = 1.0,
+        stall_timeout: float = 1.0,
+        protocol: Protocol | None = None,
+        queue_max: int = 100_000,
+        notify: Callable[[], None] | None = None,
+    ) -> None:
         super().__init__(queue_max=queue_max, notify=notify)
         self.probe = probe or SimulatedProbe(seed, rate_hz)
         self.protocol = protocol or IncAsciiV1()
@@ -359,8 +379,13 @@ class SimulatedProbeSource(QueuedSource):
 
     def stats(self) -> dict:
         s = self.protocol.counters.snapshot(time.monotonic())
-        s.update(state=self.state.value, overflow=self.overflow, disconnects=self.disconnects,
-                 last_error=self.last_error, queued=self.pending())
+        s.update(
+            state=self.state.value,
+            overflow=self.overflow,
+            disconnects=self.disconnects,
+            last_error=self.last_error,
+            queued=self.pending(),
+        )
         return s
 
     def _run(self) -> None:
@@ -400,8 +425,15 @@ class SteppedProbeSource:
     what the probe sends meanwhile is lost, as on a real cable.
     """
 
-    def __init__(self, probe: SimulatedProbe | None = None, *, seed: int = 1, rate_hz: float = 20.0,
-                 clock: Callable[[], float] = time.monotonic, protocol: Protocol | None = None) -> None:
+    def __init__(
+        self,
+        probe: SimulatedProbe | None = None,
+        *,
+        seed: int = 1,
+        rate_hz: float = 20.0,
+        clock: Callable[[], float] = time.monotonic,
+        protocol: Protocol | None = None,
+    ) -> None:
         self.probe = probe or SimulatedProbe(seed, rate_hz)
         self.protocol = protocol or IncAsciiV1()
         self._clock = clock

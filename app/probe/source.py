@@ -26,8 +26,9 @@ class QueuedSource:
 
     thread_name = "probe-source"
 
-    def __init__(self, *, queue_max: int = 100_000, notify: Callable[[], None] | None = None,
-                 block_when_full: bool = False) -> None:
+    def __init__(
+        self, *, queue_max: int = 100_000, notify: Callable[[], None] | None = None, block_when_full: bool = False
+    ) -> None:
         self._queue: deque[Any] = deque()
         self._cond = threading.Condition()
         self._queue_max = queue_max

@@ -53,8 +53,8 @@ class Capture:
     """A completed capture: the still frames of the window, and what the detector knew."""
 
     frames: tuple[Frame, ...]
-    noise: tuple[float, ...]      # estimated σ per channel (counts) at the time
-    restarts: int                 # how many times this capture was restarted
+    noise: tuple[float, ...]  # estimated σ per channel (counts) at the time
+    restarts: int  # how many times this capture was restarted
 
     @property
     def t_start(self) -> float:
@@ -95,15 +95,15 @@ class StabilityStatus:
     """
 
     t: float
-    ready: bool                   # enough frames and a noise estimate to judge at all
+    ready: bool  # enough frames and a noise estimate to judge at all
     still: bool
     spread: tuple[float, ...]
     drift: tuple[float, ...]
-    drift_limit: float            # the drift threshold for the current window, in σ
+    drift_limit: float  # the drift threshold for the current window, in σ
     noise: tuple[float, ...]
     reason: str
-    capturing: bool               # armed and waiting/collecting
-    progress: float               # collected share of capture_s, 0…1
+    capturing: bool  # armed and waiting/collecting
+    progress: float  # collected share of capture_s, 0…1
     restarts: int
     capture: Capture | None = None
 
@@ -121,12 +121,24 @@ class StabilityDetector:
     thread (the consumer of a FrameSource).
     """
 
-    def __init__(self, window_s: float = 1.0, capture_s: float = 2.0, *, spread_limit: float = 1.4,
-                 spread_margin: float = 1.1, false_alarm: float = 1e-4,
-                 drift_limit: float = 4.5, noise: Sequence[float] | None = None,
-                 min_noise: float = 0.5, max_noise_rel: float = 2e-3, noise_blocks: int = 30,
-                 quiet_ratio: float = 1.6, block_frames: int = 20,
-                 min_frames: int = 8, max_gap_s: float | None = None) -> None:
+    def __init__(
+        self,
+        window_s: float = 1.0,
+        capture_s: float = 2.0,
+        *,
+        spread_limit: float = 1.4,
+        spread_margin: float = 1.1,
+        false_alarm: float = 1e-4,
+        drift_limit: float = 4.5,
+        noise: Sequence[float] | None = None,
+        min_noise: float = 0.5,
+        max_noise_rel: float = 2e-3,
+        noise_blocks: int = 30,
+        quiet_ratio: float = 1.6,
+        block_frames: int = 20,
+        min_frames: int = 8,
+        max_gap_s: float | None = None,
+    ) -> None:
         if window_s <= 0 or capture_s <= 0:
             raise ValueError("window_s and capture_s must be positive")
         self.window_s = window_s
@@ -149,13 +161,12 @@ class StabilityDetector:
         self._noise: np.ndarray | None = None
         self._armed = False
         self._need_motion = False
-        self._run: list[Frame] = []          # the latest still frames, one capture's worth
+        self._run: list[Frame] = []  # the latest still frames, one capture's worth
         self._cap_from: float | None = None  # where the armed capture's part of the run starts
         self.last_unsteady_t = float("-inf")  # the latest frame judged not still
         self.restarts = 0
         self.last_restart_reason = ""
-        self.status = StabilityStatus(0.0, False, False, _EMPTY, _EMPTY, 0.0, _EMPTY,
-                                      "no frames yet", False, 0.0, 0)
+        self.status = StabilityStatus(0.0, False, False, _EMPTY, _EMPTY, 0.0, _EMPTY, "no frames yet", False, 0.0, 0)
 
     # -- control -------------------------------------------------------------------------
 
@@ -208,7 +219,7 @@ class StabilityDetector:
     def _estimate(self) -> np.ndarray:
         v = np.array([h[0] for h in self._history])
         n = float(np.mean([h[1] for h in self._history]))
-        nu = max((n - 1) / 1.5, 1.0)   # differences of white noise are correlated (ρ = −½)
+        nu = max((n - 1) / 1.5, 1.0)  # differences of white noise are correlated (ρ = −½)
         med = np.median(v, axis=0) / (1 - 2 / (9 * nu)) ** 3
         return np.maximum(np.sqrt(med), self.min_noise)
 
@@ -233,7 +244,7 @@ class StabilityDetector:
 
     def _one(self, f: Frame) -> StabilityStatus:
         win = self._win
-        if win and f.t - win[-1].t > self.max_gap_s:   # a hole: what came before says nothing now
+        if win and f.t - win[-1].t > self.max_gap_s:  # a hole: what came before says nothing now
             gap = f.t - win[-1].t
             win.clear()
             self._block = []
@@ -261,7 +272,7 @@ class StabilityDetector:
         run.append(f)
         cutoff = f.t - self.capture_s
         k = 0
-        while len(run) - k > 2 and run[k + 1].t <= cutoff:   # keep just one capture's worth
+        while len(run) - k > 2 and run[k + 1].t <= cutoff:  # keep just one capture's worth
             k += 1
         if k:
             del run[:k]
@@ -296,14 +307,23 @@ class StabilityDetector:
                 reason = f"moving: {CHANNELS[kd]} drifts {drift[kd]:.0f}σ per window"
             else:
                 reason = f"unsteady: {CHANNELS[ks]} spread {spread[ks]:.1f}σ"
-        return self._status(t, True, still, tuple(spread.tolist()), tuple(drift.tolist()), float(dlim),
-                            noise, reason)
+        return self._status(t, True, still, tuple(spread.tolist()), tuple(drift.tolist()), float(dlim), noise, reason)
 
-    def _status(self, t: float, ready: bool, still: bool, spread: tuple, drift: tuple, dlim: float,
-                noise: np.ndarray | None, reason: str) -> StabilityStatus:
+    def _status(
+        self,
+        t: float,
+        ready: bool,
+        still: bool,
+        spread: tuple,
+        drift: tuple,
+        dlim: float,
+        noise: np.ndarray | None,
+        reason: str,
+    ) -> StabilityStatus:
         nz = _EMPTY if noise is None else tuple(float(v) for v in noise)
-        return StabilityStatus(t, ready, still, spread, drift, dlim, nz, reason, self._armed,
-                               self._progress(), self.restarts)
+        return StabilityStatus(
+            t, ready, still, spread, drift, dlim, nz, reason, self._armed, self._progress(), self.restarts
+        )
 
     def _end_block(self, st: StabilityStatus) -> None:
         """Add the block that just ended to the noise history, if it looks like pure noise."""
@@ -319,12 +339,12 @@ class StabilityDetector:
         r = (resid * resid).sum(axis=0) / (n - 2)
         # white noise has as much variance about a line as its differences say (ratio ≈ 1);
         # motion, sway and settling put far more in the former
-        quiet = np.all(r <= self.quiet_ratio ** 2 * np.maximum(v, 0.25 * self.min_noise ** 2))
+        quiet = np.all(r <= self.quiet_ratio**2 * np.maximum(v, 0.25 * self.min_noise**2))
         mag = np.repeat([np.linalg.norm(x[:, :3].mean(0)), np.linalg.norm(x[:, 3:].mean(0))], 3)
         sane = np.all(np.sqrt(v) <= self.max_noise_rel * np.maximum(mag, 1.0))
         if quiet and sane:
             self._history.append((v, n))
-            self._noise = None   # recomputed on the next use
+            self._noise = None  # recomputed on the next use
 
     def _spread_lim(self, n: int) -> float:
         """Spread threshold (σ) for n frames: a χ² quantile, so short windows are not jumpy."""
@@ -379,15 +399,39 @@ def _spans(frames: Sequence[Frame], seconds: float) -> bool:
     return n >= 2 and (frames[-1].t - frames[0].t) * n / (n - 1) >= seconds - 1e-9
 
 
-def _replace_progress(st: StabilityStatus, progress: float, restarts: int,
-                      capturing: bool | None = None) -> StabilityStatus:
-    return StabilityStatus(st.t, st.ready, st.still, st.spread, st.drift, st.drift_limit, st.noise,
-                           st.reason, st.capturing if capturing is None else capturing, progress, restarts)
+def _replace_progress(
+    st: StabilityStatus, progress: float, restarts: int, capturing: bool | None = None
+) -> StabilityStatus:
+    return StabilityStatus(
+        st.t,
+        st.ready,
+        st.still,
+        st.spread,
+        st.drift,
+        st.drift_limit,
+        st.noise,
+        st.reason,
+        st.capturing if capturing is None else capturing,
+        progress,
+        restarts,
+    )
 
 
 def _with_capture(st: StabilityStatus, cap: Capture) -> StabilityStatus:
-    return StabilityStatus(st.t, st.ready, st.still, st.spread, st.drift, st.drift_limit, st.noise,
-                           st.reason, st.capturing, st.progress, st.restarts, cap)
+    return StabilityStatus(
+        st.t,
+        st.ready,
+        st.still,
+        st.spread,
+        st.drift,
+        st.drift_limit,
+        st.noise,
+        st.reason,
+        st.capturing,
+        st.progress,
+        st.restarts,
+        cap,
+    )
 
 
 # -- position check ----------------------------------------------------------------------
@@ -424,12 +468,19 @@ class PositionCheck:
 
     def to_json(self) -> dict:
         """What a session stores of the check (formats.md addition: position `check`)."""
+
         def r(v: float | None) -> float | None:
-            return None if v is None or not math.isfinite(v) else round(float(v), 2)   # strict JSON
-        return {"ok": self.ok,
-                "measured": {"zenith_deg": r(self.measured[0]), "azimuth_deg": r(self.measured[1]),
-                             "toolface_deg": r(self.measured[2])},
-                "errors_deg": {k: r(v) for k, v in self.errors.items()}}
+            return None if v is None or not math.isfinite(v) else round(float(v), 2)  # strict JSON
+
+        return {
+            "ok": self.ok,
+            "measured": {
+                "zenith_deg": r(self.measured[0]),
+                "azimuth_deg": r(self.measured[1]),
+                "toolface_deg": r(self.measured[2]),
+            },
+            "errors_deg": {k: r(v) for k, v in self.errors.items()},
+        }
 
 
 def _asked(asked: Any) -> tuple[float, float, float]:
@@ -449,10 +500,16 @@ def _looks_like(deg: float) -> str:
     return f"{v % 360:g}°" if v >= 360 else f"{v:g}°"
 
 
-def position_check(measured: Capture | Sequence[float] | np.ndarray, asked: Any, *,
-                   to_angles: Callable[[Sequence[float] | np.ndarray], Angles] = nominal_angles,
-                   zenith_tol_deg: float = 10.0, toolface_tol_deg: float = 15.0,
-                   azimuth_tol_deg: float = 25.0, vertical_deg: float = 5.0) -> PositionCheck:
+def position_check(
+    measured: Capture | Sequence[float] | np.ndarray,
+    asked: Any,
+    *,
+    to_angles: Callable[[Sequence[float] | np.ndarray], Angles] = nominal_angles,
+    zenith_tol_deg: float = 10.0,
+    toolface_tol_deg: float = 15.0,
+    azimuth_tol_deg: float = 25.0,
+    vertical_deg: float = 5.0,
+) -> PositionCheck:
     """Compare a capture (or 6 raw counts, or 3 angles) with the asked attitude.
 
     `asked`: (zenith, azimuth, toolface), a mapping with `zenith_deg`… keys, or a
@@ -477,8 +534,10 @@ def position_check(measured: Capture | Sequence[float] | np.ndarray, asked: Any,
     inclined = vertical_deg < z < 180 - vertical_deg and vertical_deg < m[0] < 180 - vertical_deg
     if inclined:
         s = min(np.sin(np.radians(z)), np.sin(np.radians(m[0])))
-        for name, val, exp, tol, base in (("toolface", m[2], t, toolface_tol_deg, 3.0),
-                                          ("azimuth", m[1], a, azimuth_tol_deg, 5.0)):
+        for name, val, exp, tol, base in (
+            ("toolface", m[2], t, toolface_tol_deg, 3.0),
+            ("azimuth", m[1], a, azimuth_tol_deg, 5.0),
+        ):
             if val is None:
                 continue
             err = float(ang.wrap180(val - exp))

@@ -19,5 +19,14 @@ from .errors import NotRegistered, RegistryError, RegistryTooNew, RegistryUnavai
 from .records import CalibrationRecord, CertificateRecord, Registration
 from .store import Registry
 
-__all__ = ["Registry", "Registration", "CalibrationRecord", "CertificateRecord", "RegistryError",
-           "RegistryUnavailable", "RegistryTooNew", "TamperedError", "NotRegistered"]
+__all__ = [
+    "Registry",
+    "Registration",
+    "CalibrationRecord",
+    "CertificateRecord",
+    "RegistryError",
+    "RegistryUnavailable",
+    "RegistryTooNew",
+    "TamperedError",
+    "NotRegistered",
+]

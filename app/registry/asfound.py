@@ -26,8 +26,11 @@ def _errors(cal: Calibration, session: Session) -> dict[str, dict]:
     for k, p in enumerate(ver):
         rz, ra = p.reference.get("zenith_deg"), p.reference.get("azimuth_deg")
         ez = None if rz is None else round(float(inc[k] - rz), 4)
-        ea = (round(float(ang.wrap180(az[k] - ra - cal.azimuth_offset_deg)), 4)
-              if ra is not None and lo < inc[k] < hi else None)
+        ea = (
+            round(float(ang.wrap180(az[k] - ra - cal.azimuth_offset_deg)), 4)
+            if ra is not None and lo < inc[k] < hi
+            else None
+        )
         out[p.id] = {"zenith_deg": ez, "azimuth_deg": ea}
     return out
 
@@ -37,8 +40,15 @@ def as_found(earlier: Calibration, new: Calibration, session: Session) -> list[d
     before, after = _errors(earlier, session), _errors(new, session)
     rows = []
     for p in session.by_stage("verification"):
-        rows.append({"id": p.id,
-                     "reference": {"zenith_deg": p.reference.get("zenith_deg"),
-                                   "azimuth_deg": p.reference.get("azimuth_deg")},
-                     "as_found": before[p.id], "as_left": after[p.id]})
+        rows.append(
+            {
+                "id": p.id,
+                "reference": {
+                    "zenith_deg": p.reference.get("zenith_deg"),
+                    "azimuth_deg": p.reference.get("azimuth_deg"),
+                },
+                "as_found": before[p.id],
+                "as_left": after[p.id],
+            }
+        )
     return rows

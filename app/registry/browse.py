@@ -15,8 +15,8 @@ from .store import Registry
 class ProbeHistory:
     serial: str
     model: str
-    records: list[CalibrationRecord]     # not rejected, oldest first
-    rows: list[dict]                     # drift.history, one per record
+    records: list[CalibrationRecord]  # not rejected, oldest first
+    rows: list[dict]  # drift.history, one per record
     limits: dict[str, float]
 
     def ratios(self, group: str) -> list[float]:
@@ -25,14 +25,22 @@ class ProbeHistory:
         return [r["ratio"].get(group, 0.0) for r in self.rows]
 
 
-def search(registry: Registry, serial: str = "", status: str = "", since: str = "", until: str = "",
-           operator: str = "") -> list[dict]:
+def search(
+    registry: Registry, serial: str = "", status: str = "", since: str = "", until: str = "", operator: str = ""
+) -> list[dict]:
     """Rows of `registry list` filtered as the browser asks (dates as YYYY-MM-DD, inclusive)."""
-    keep = {c.sha256 for c in registry.calibrations(serial=serial or None, operator=operator or None,
-                                                    since_utc=since or None,
-                                                    until_utc=f"{until}T23:59:59Z" if until else None)}
-    rows = [r for r in registry.list_rows(serial=serial or None, status=status or None)
-            if r["calibration_sha256"] in keep]
+    keep = {
+        c.sha256
+        for c in registry.calibrations(
+            serial=serial or None,
+            operator=operator or None,
+            since_utc=since or None,
+            until_utc=f"{until}T23:59:59Z" if until else None,
+        )
+    }
+    rows = [
+        r for r in registry.list_rows(serial=serial or None, status=status or None) if r["calibration_sha256"] in keep
+    ]
     for r in rows:
         r["files"] = None  # filled lazily by the view (it touches the disk)
     return rows
@@ -46,7 +54,9 @@ def history(registry: Registry, serial: str, model: str | None = None) -> ProbeH
         return None
     model = recs[-1].model
     recs = [c for c in recs if c.model == model]
-    return ProbeHistory(serial, model, recs, drift.history([c.calibration() for c in recs], model), drift.limits_for(model))
+    return ProbeHistory(
+        serial, model, recs, drift.history([c.calibration() for c in recs], model), drift.limits_for(model)
+    )
 
 
 def files_state(registry: Registry, sha256: str) -> tuple[str, str | None]:

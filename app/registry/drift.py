@@ -28,7 +28,9 @@ TRIADS = ("accelerometer", "magnetometer")
 AXES = ("x", "y", "z")
 LIMITS_FILE = "drift_limits.json"
 GROUPS = tuple(f"{t}.{k}" for t in TRIADS for k in ("bias", "scale", "nonorthogonality")) + (
-    "verification.zenith_deg", "verification.azimuth_deg")
+    "verification.zenith_deg",
+    "verification.azimuth_deg",
+)
 
 
 @lru_cache(maxsize=1)
@@ -40,7 +42,9 @@ def _limits_doc() -> dict:
         raise RegistryError(f"{src}: cannot read the drift limits ({e})") from None
     if not isinstance(doc, dict) or not isinstance(doc.get("default"), dict):
         raise RegistryError(f"{src}: default: expected an object of limits")
-    for where, table in [("default", doc["default"])] + [(f"models.{m}", t) for m, t in (doc.get("models") or {}).items()]:
+    for where, table in [("default", doc["default"])] + [
+        (f"models.{m}", t) for m, t in (doc.get("models") or {}).items()
+    ]:
         for k, v in (table or {}).items():
             if not isinstance(v, (int, float)) or isinstance(v, bool) or not v > 0:
                 raise RegistryError(f"{src}: {where}.{k}: expected a positive number, got {v!r}")
@@ -68,8 +72,10 @@ def coefficients(cal: Calibration) -> dict[str, float]:
 
 def max_abs_errors(rows: Sequence[VerificationPoint]) -> dict[str, float | None]:
     """Largest |zenith| and |azimuth| error of the verification positions (None where there are none)."""
-    return {"zenith_deg": max_abs([v.zenith_error_deg for v in rows]),
-            "azimuth_deg": max_abs([v.azimuth_error_deg for v in rows])}
+    return {
+        "zenith_deg": max_abs([v.zenith_error_deg for v in rows]),
+        "azimuth_deg": max_abs([v.azimuth_error_deg for v in rows]),
+    }
 
 
 def max_abs_as_found(rows: Sequence[dict] | None) -> dict[str, float | None]:
@@ -137,14 +143,21 @@ def history(cals: list[Calibration], model: str) -> list[dict[str, Any]]:
     rows = []
     for i, cal in enumerate(cals):
         ch = changes(cals[i - 1], cal) if i else {}
-        rows.append({
-            "created_utc": cal.created_utc,
-            "coefficients": coefficients(cal),
-            "verification": max_abs_errors(cal.verification),
-            "changes": ch,
-            "flags": [f.to_json() for f in flags(cals[i - 1] if i else None, cal, model)],
-            # per limit group, the largest |change| as a fraction of its limit: the plot's y
-            "ratio": {g: max((abs(v) / lim[g] for n, v in ch.items() if group_of(n) == g), default=0.0)
-                      for g in GROUPS if g in lim} if i else {g: 0.0 for g in GROUPS if g in lim},
-        })
+        rows.append(
+            {
+                "created_utc": cal.created_utc,
+                "coefficients": coefficients(cal),
+                "verification": max_abs_errors(cal.verification),
+                "changes": ch,
+                "flags": [f.to_json() for f in flags(cals[i - 1] if i else None, cal, model)],
+                # per limit group, the largest |change| as a fraction of its limit: the plot's y
+                "ratio": {
+                    g: max((abs(v) / lim[g] for n, v in ch.items() if group_of(n) == g), default=0.0)
+                    for g in GROUPS
+                    if g in lim
+                }
+                if i
+                else {g: 0.0 for g in GROUPS if g in lim},
+            }
+        )
     return rows

@@ -27,8 +27,10 @@ class RegistryTooNew(RegistryError):
     def __init__(self, where: str, revision: str) -> None:
         self.where = where
         self.revision = revision
-        super().__init__(f"registry {where}: its schema revision {revision!r} is newer than this program knows; "
-                         f"use the newer inclical (the registry was left untouched)")
+        super().__init__(
+            f"registry {where}: its schema revision {revision!r} is newer than this program knows; "
+            f"use the newer inclical (the registry was left untouched)"
+        )
 
 
 class TamperedError(RegistryError):
@@ -38,8 +40,10 @@ class TamperedError(RegistryError):
         self.file = file
         self.registered = registered
         self.now = now
-        super().__init__(f"{file}: changed since it was registered (SHA-256 {now[:12]}…, registered {registered[:12]}…); "
-                         f"nothing was approved")
+        super().__init__(
+            f"{file}: changed since it was registered (SHA-256 {now[:12]}…, registered {registered[:12]}…); "
+            f"nothing was approved"
+        )
 
 
 class NotRegistered(RegistryError):

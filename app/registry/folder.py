@@ -45,8 +45,9 @@ class CalibrationFolder:
         try:
             return p.read_bytes()
         except FileNotFoundError:
-            raise SessionError(str(p), "", "no such file (is this a calibration folder written by inclical solve?)"
-                               ) from None
+            raise SessionError(
+                str(p), "", "no such file (is this a calibration folder written by inclical solve?)"
+            ) from None
         except OSError as e:
             raise SessionError(str(p), "", f"cannot read: {e.strerror}") from None
 
@@ -80,9 +81,15 @@ class CalibrationFolder:
     # -- pending registration -----------------------------------------------------------
 
     def write_pending(self, reg: Registration, registry: str, reason: str) -> Path:
-        marker = {"format": PENDING_FORMAT, "version": 1, "registry": registry, "reason": reason,
-                  "calibration_sha256": reg.calibration_sha256, "session_sha256": reg.session_sha256,
-                  "written_utc": utc_now()}
+        marker = {
+            "format": PENDING_FORMAT,
+            "version": 1,
+            "registry": registry,
+            "reason": reason,
+            "calibration_sha256": reg.calibration_sha256,
+            "session_sha256": reg.session_sha256,
+            "written_utc": utc_now(),
+        }
         atomic_write_text(self.file(PENDING), json.dumps(marker, indent=1))
         return self.file(PENDING)
 

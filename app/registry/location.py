@@ -74,8 +74,9 @@ def normalise(url: str) -> URL:
     try:
         u = make_url(url)
     except ArgumentError:
-        raise RegistryError(f"registry URL {url!r}: not a database URL (expected sqlite:///PATH or "
-                            f"postgresql://USER@HOST:PORT/DB)") from None
+        raise RegistryError(
+            f"registry URL {url!r}: not a database URL (expected sqlite:///PATH or postgresql://USER@HOST:PORT/DB)"
+        ) from None
     backend = u.get_backend_name()
     if backend in ("postgresql", "postgres"):
         if u.drivername in ("postgresql", "postgres", "postgresql+psycopg2"):

@@ -31,33 +31,46 @@ class Registration:
     """A solved calibration as solve hands it to the registry."""
 
     calibration_sha256: str
-    document: str          # calibration.json, exactly as written
+    document: str  # calibration.json, exactly as written
     session_sha256: str
     model: str
     serial: str
     operator: str
     session_started_utc: str
     site: str
-    session_file: str      # file name inside the calibration folder
+    session_file: str  # file name inside the calibration folder
     positions: int
     created_utc: str
     folder: str
     workstation: str = field(default_factory=workstation)
 
     @classmethod
-    def from_bytes(cls, calibration_bytes: bytes, session_bytes: bytes, session: Session, folder: str | Path,
-                   session_file: str, file: str = "calibration.json") -> Registration:
+    def from_bytes(
+        cls,
+        calibration_bytes: bytes,
+        session_bytes: bytes,
+        session: Session,
+        folder: str | Path,
+        session_file: str,
+        file: str = "calibration.json",
+    ) -> Registration:
         """The registration of calibration.json's exact bytes, read by the one codec
         (SessionError naming `file` and the field where they are not a calibration)."""
         cal = Calibration.from_json(parse_json_bytes(calibration_bytes, file), file)
         site = session.site.get("name")
         return cls(
-            calibration_sha256=sha256_bytes(calibration_bytes), document=calibration_bytes.decode("utf-8"),
-            session_sha256=sha256_bytes(session_bytes), model=str(cal.probe.get("model", "")),
-            serial=str(cal.probe.get("serial", "")), operator=session.operator,
-            session_started_utc=session.started_utc, site=site if isinstance(site, str) else "",
-            session_file=session_file, positions=len(session.positions),
-            created_utc=cal.created_utc, folder=str(Path(folder).resolve()),
+            calibration_sha256=sha256_bytes(calibration_bytes),
+            document=calibration_bytes.decode("utf-8"),
+            session_sha256=sha256_bytes(session_bytes),
+            model=str(cal.probe.get("model", "")),
+            serial=str(cal.probe.get("serial", "")),
+            operator=session.operator,
+            session_started_utc=session.started_utc,
+            site=site if isinstance(site, str) else "",
+            session_file=session_file,
+            positions=len(session.positions),
+            created_utc=cal.created_utc,
+            folder=str(Path(folder).resolve()),
         )
 
 
@@ -69,16 +82,22 @@ class CertificateRecord:
     calibration_id: int
     issued_utc: str
     approved_by: str
-    status: str                 # valid | superseded
-    supersedes: str | None      # label of the certificate this one replaces
+    status: str  # valid | superseded
+    supersedes: str | None  # label of the certificate this one replaces
     superseded_by: str | None
     reason: str | None
     pdf_sha256: str | None
 
     def to_json(self) -> dict[str, Any]:
-        return {"number": self.label, "issued_utc": self.issued_utc, "approved_by": self.approved_by,
-                "status": self.status, "supersedes": self.supersedes, "superseded_by": self.superseded_by,
-                "reason": self.reason}
+        return {
+            "number": self.label,
+            "issued_utc": self.issued_utc,
+            "approved_by": self.approved_by,
+            "status": self.status,
+            "supersedes": self.supersedes,
+            "superseded_by": self.superseded_by,
+            "reason": self.reason,
+        }
 
 
 @dataclass(frozen=True)
@@ -91,8 +110,14 @@ class Decision:
     workstation: str
 
     def to_json(self) -> dict[str, Any]:
-        return {"decision": self.decision, "by": self.by, "comment": self.comment, "decided_utc": self.decided_utc,
-                "certificate": self.certificate, "workstation": self.workstation}
+        return {
+            "decision": self.decision,
+            "by": self.by,
+            "comment": self.comment,
+            "decided_utc": self.decided_utc,
+            "certificate": self.certificate,
+            "workstation": self.workstation,
+        }
 
 
 @dataclass(frozen=True)
@@ -103,7 +128,7 @@ class CalibrationRecord:
     serial: str
     created_utc: str
     registered_utc: str
-    status: str                 # pending | approved | rejected
+    status: str  # pending | approved | rejected
     folder: str
     workstation: str
     operator: str
@@ -129,8 +154,16 @@ class CalibrationRecord:
     def row_json(self) -> dict[str, Any]:
         """The keys of `registry list --json` (formats.md) for this calibration's current state."""
         cert = self.certificate
-        return {"serial": self.serial, "model": self.model, "status": self.status,
-                "certificate": cert.label if cert else None, "calibration_sha256": self.sha256,
-                "session_sha256": self.session_sha256, "created_utc": self.created_utc,
-                "registered_utc": self.registered_utc, "operator": self.operator, "folder": self.folder,
-                "workstation": self.workstation}
+        return {
+            "serial": self.serial,
+            "model": self.model,
+            "status": self.status,
+            "certificate": cert.label if cert else None,
+            "calibration_sha256": self.sha256,
+            "session_sha256": self.session_sha256,
+            "created_utc": self.created_utc,
+            "registered_utc": self.registered_utc,
+            "operator": self.operator,
+            "folder": self.folder,
+            "workstation": self.workstation,
+        }

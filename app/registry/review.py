@@ -40,8 +40,9 @@ class Assessment:
         return f"{cert.label} ({e.created_utc[:10]})" if cert else f"{e.sha256[:12]} ({e.created_utc[:10]})"
 
 
-def assess(registry: Registry, cal: Calibration, session_bytes: bytes, sha256: str = "",
-           file: str = SESSION) -> Assessment:
+def assess(
+    registry: Registry, cal: Calibration, session_bytes: bytes, sha256: str = "", file: str = SESSION
+) -> Assessment:
     """As found / as left and drift flags against the last approved calibration before `cal`."""
     model, serial = str(cal.probe.get("model", "")), str(cal.probe.get("serial", ""))
     earlier = registry.earlier(model, serial, cal.created_utc, sha256)
@@ -101,8 +102,10 @@ def locate(registry: Registry, folder: CalibrationFolder) -> CalibrationRecord:
                 candidates = []
         if candidates:
             raise TamperedError(str(folder.file(CALIBRATION)), candidates[-1].sha256, sha)
-        raise NotRegistered(f"{folder.file(CALIBRATION)}: not in the registry {registry.where}; "
-                            f"register it with `inclical registry sync {folder.path}`")
+        raise NotRegistered(
+            f"{folder.file(CALIBRATION)}: not in the registry {registry.where}; "
+            f"register it with `inclical registry sync {folder.path}`"
+        )
     folder.check(rec.sha256, rec.session_sha256)
     return rec
 

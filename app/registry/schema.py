@@ -8,22 +8,26 @@ migrations in `migrations/versions` build exactly this (a test compares them).
 from __future__ import annotations
 
 from sqlalchemy import (
-                        CheckConstraint,
-                        Column,
-                        ForeignKey,
-                        Integer,
-                        MetaData,
-                        String,
-                        Table,
-                        Text,
-                        UniqueConstraint,
+    CheckConstraint,
+    Column,
+    ForeignKey,
+    Integer,
+    MetaData,
+    String,
+    Table,
+    Text,
+    UniqueConstraint,
 )
 
-metadata = MetaData(naming_convention={
-    "ix": "ix_%(column_0_label)s", "uq": "uq_%(table_name)s_%(column_0_name)s",
-    "ck": "ck_%(table_name)s_%(constraint_name)s", "fk": "fk_%(table_name)s_%(column_0_name)s_%(referred_table_name)s",
-    "pk": "pk_%(table_name)s",
-})
+metadata = MetaData(
+    naming_convention={
+        "ix": "ix_%(column_0_label)s",
+        "uq": "uq_%(table_name)s_%(column_0_name)s",
+        "ck": "ck_%(table_name)s_%(constraint_name)s",
+        "fk": "fk_%(table_name)s_%(column_0_name)s_%(referred_table_name)s",
+        "pk": "pk_%(table_name)s",
+    }
+)
 
 CALIBRATION_STATUSES = ("pending", "approved", "rejected")
 CERTIFICATE_STATUSES = ("valid", "superseded")
@@ -34,7 +38,8 @@ DECISIONS = ("approve", "reject", "reissue")
 COUNTER_CERTIFICATE = "certificate"
 
 probes = Table(
-    "probes", metadata,
+    "probes",
+    metadata,
     Column("id", Integer, primary_key=True),
     Column("model", String(64), nullable=False),
     Column("serial", String(64), nullable=False),
@@ -43,7 +48,8 @@ probes = Table(
 )
 
 sessions = Table(
-    "sessions", metadata,
+    "sessions",
+    metadata,
     Column("id", Integer, primary_key=True),
     Column("sha256", String(64), nullable=False, unique=True),
     Column("probe_id", Integer, ForeignKey("probes.id"), nullable=False),
@@ -56,7 +62,8 @@ sessions = Table(
 )
 
 calibrations = Table(
-    "calibrations", metadata,
+    "calibrations",
+    metadata,
     Column("id", Integer, primary_key=True),
     Column("sha256", String(64), nullable=False, unique=True),
     Column("probe_id", Integer, ForeignKey("probes.id"), nullable=False, index=True),
@@ -68,13 +75,14 @@ calibrations = Table(
     Column("workstation", String(255), nullable=False),
     Column("document", Text, nullable=False),  # the exact calibration.json text
     # revision 0002: what the certificate shows beside the coefficients
-    Column("as_found", Text, nullable=True),     # JSON: verification with the earlier coefficients
+    Column("as_found", Text, nullable=True),  # JSON: verification with the earlier coefficients
     Column("drift_flags", Text, nullable=True),  # JSON list of flags beyond the probe model's limits
     CheckConstraint("status IN ('pending', 'approved', 'rejected')", name="status"),
 )
 
 certificates = Table(
-    "certificates", metadata,
+    "certificates",
+    metadata,
     Column("id", Integer, primary_key=True),
     Column("number", Integer, nullable=False, unique=True),
     Column("label", String(32), nullable=False, unique=True),
@@ -89,7 +97,8 @@ certificates = Table(
 )
 
 decisions = Table(
-    "decisions", metadata,
+    "decisions",
+    metadata,
     Column("id", Integer, primary_key=True),
     Column("calibration_id", Integer, ForeignKey("calibrations.id"), nullable=False, index=True),
     Column("decision", String(16), nullable=False),
@@ -102,7 +111,8 @@ decisions = Table(
 )
 
 counters = Table(
-    "counters", metadata,
+    "counters",
+    metadata,
     Column("name", String(32), primary_key=True),
     Column("value", Integer, nullable=False),
 )

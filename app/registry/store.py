@@ -66,8 +66,9 @@ class Registry:
     def _write(self) -> Iterator[Connection]:
         try:
             with self.engine.begin() as conn:
-                conn.execute(select(counters.c.value).where(counters.c.name == COUNTER_CERTIFICATE)
-                             .with_for_update()).scalar_one()
+                conn.execute(
+                    select(counters.c.value).where(counters.c.name == COUNTER_CERTIFICATE).with_for_update()
+                ).scalar_one()
                 yield conn
         except RegistryError:
             raise
@@ -87,42 +88,78 @@ class Registry:
 
     # -- writing ------------------------------------------------------------------------
 
-    def register(self, reg: Registration, as_found: list | None = None, drift_flags: list | None = None
-                 ) -> tuple[CalibrationRecord, bool]:
+    def register(
+        self, reg: Registration, as_found: list | None = None, drift_flags: list | None = None
+    ) -> tuple[CalibrationRecord, bool]:
         """Record a solved calibration as pending. Registering the same bytes again is a no-op.
 
         Returns (the record, True if it was new)."""
         with self._write() as conn:
-            old = conn.execute(select(calibrations.c.id).where(calibrations.c.sha256 == reg.calibration_sha256)
-                               ).scalar_one_or_none()
+            old = conn.execute(
+                select(calibrations.c.id).where(calibrations.c.sha256 == reg.calibration_sha256)
+            ).scalar_one_or_none()
             if old is not None:
                 return self._calibration(conn, old), False
             now = utc_now()
-            probe_id = conn.execute(select(probes.c.id).where(
-                and_(probes.c.model == reg.model, probes.c.serial == reg.serial))).scalar_one_or_none()
+            probe_id = conn.execute(
+                select(probes.c.id).where(and_(probes.c.model == reg.model, probes.c.serial == reg.serial))
+            ).scalar_one_or_none()
             if probe_id is None:
-                probe_id = conn.execute(insert(probes).values(model=reg.model, serial=reg.serial, first_seen_utc=now)
-                                        .returning(probes.c.id)).scalar_one()
-            session_id = conn.execute(select(sessions.c.id).where(sessions.c.sha256 == reg.session_sha256)
-                                      ).scalar_one_or_none()
+                probe_id = conn.execute(
+                    insert(probes).values(model=reg.model, serial=reg.serial, first_seen_utc=now).returning(probes.c.id)
+                ).scalar_one()
+            session_id = conn.execute(
+                select(sessions.c.id).where(sessions.c.sha256 == reg.session_sha256)
+            ).scalar_one_or_none()
             if session_id is None:
-                session_id = conn.execute(insert(sessions).values(
-                    sha256=reg.session_sha256, probe_id=probe_id, operator=reg.operator,
-                    started_utc=reg.session_started_utc, site=reg.site, file_name=reg.session_file,
-                    positions=reg.positions, registered_utc=now).returning(sessions.c.id)).scalar_one()
-            cal_id = conn.execute(insert(calibrations).values(
-                sha256=reg.calibration_sha256, probe_id=probe_id, session_id=session_id,
-                created_utc=reg.created_utc, registered_utc=now, status="pending", folder=reg.folder,
-                workstation=reg.workstation, document=reg.document,
-                as_found=None if as_found is None else json.dumps(as_found),
-                drift_flags=None if drift_flags is None else json.dumps(drift_flags),
-            ).returning(calibrations.c.id)).scalar_one()
-            log.info("registry %s: registered calibration %s of %s #%s as pending", self.where,
-                     reg.calibration_sha256[:12], reg.model, reg.serial)
+                session_id = conn.execute(
+                    insert(sessions)
+                    .values(
+                        sha256=reg.session_sha256,
+                        probe_id=probe_id,
+                        operator=reg.operator,
+                        started_utc=reg.session_started_utc,
+                        site=reg.site,
+                        file_name=reg.session_file,
+                        positions=reg.positions,
+                        registered_utc=now,
+                    )
+                    .returning(sessions.c.id)
+                ).scalar_one()
+            cal_id = conn.execute(
+                insert(calibrations)
+                .values(
+                    sha256=reg.calibration_sha256,
+                    probe_id=probe_id,
+                    session_id=session_id,
+                    created_utc=reg.created_utc,
+                    registered_utc=now,
+                    status="pending",
+                    folder=reg.folder,
+                    workstation=reg.workstation,
+                    document=reg.document,
+                    as_found=None if as_found is None else json.dumps(as_found),
+                    drift_flags=None if drift_flags is None else json.dumps(drift_flags),
+                )
+                .returning(calibrations.c.id)
+            ).scalar_one()
+            log.info(
+                "registry %s: registered calibration %s of %s #%s as pending",
+                self.where,
+                reg.calibration_sha256[:12],
+                reg.model,
+                reg.serial,
+            )
             return self._calibration(conn, cal_id), True
 
-    def approve(self, sha256: str, by: str, comment: str | None, render: Render | None = None,
-                assessment: tuple[list | None, list] | None = None) -> tuple[CertificateRecord, bool]:
+    def approve(
+        self,
+        sha256: str,
+        by: str,
+        comment: str | None,
+        render: Render | None = None,
+        assessment: tuple[list | None, list] | None = None,
+    ) -> tuple[CertificateRecord, bool]:
         """Number and approve a pending calibration. Already approved: its certificate, unchanged.
 
         `assessment` (as found rows, drift flags) as of now replaces the one made at
@@ -135,12 +172,17 @@ class Registry:
                 assert cert is not None
                 return cert, False
             if cal.status == "rejected":
-                raise RegistryError(f"calibration {sha256[:12]}… of #{cal.serial} was rejected; "
-                                    f"it cannot be approved (solve the session again)")
+                raise RegistryError(
+                    f"calibration {sha256[:12]}… of #{cal.serial} was rejected; "
+                    f"it cannot be approved (solve the session again)"
+                )
             if assessment is not None:
                 found, flags = assessment
-                conn.execute(update(calibrations).where(calibrations.c.id == cal.id).values(
-                    as_found=None if found is None else json.dumps(found), drift_flags=json.dumps(flags)))
+                conn.execute(
+                    update(calibrations)
+                    .where(calibrations.c.id == cal.id)
+                    .values(as_found=None if found is None else json.dumps(found), drift_flags=json.dumps(flags))
+                )
             cert = self._issue(conn, cal, by, supersedes=None, reason=None, render=render)
             conn.execute(update(calibrations).where(calibrations.c.id == cal.id).values(status="approved"))
             self._decide(conn, cal.id, "approve", by, comment, cert.id)
@@ -153,8 +195,10 @@ class Registry:
         with self._write() as conn:
             cal = self._by_sha(conn, sha256)
             if cal.status != "pending":
-                raise RegistryError(f"calibration {sha256[:12]}… of #{cal.serial} is {cal.status}; "
-                                    f"only a pending calibration can be rejected")
+                raise RegistryError(
+                    f"calibration {sha256[:12]}… of #{cal.serial} is {cal.status}; "
+                    f"only a pending calibration can be rejected"
+                )
             conn.execute(update(calibrations).where(calibrations.c.id == cal.id).values(status="rejected"))
             self._decide(conn, cal.id, "reject", by, comment, None)
             log.info("registry %s: %s rejected by %s", self.where, sha256[:12], by)
@@ -168,13 +212,21 @@ class Registry:
             cal = self._by_sha(conn, sha256)
             old = cal.certificate
             if cal.status != "approved" or old is None:
-                raise RegistryError(f"calibration {sha256[:12]}… of #{cal.serial} is {cal.status}; "
-                                    f"only an approved calibration can be re-issued")
+                raise RegistryError(
+                    f"calibration {sha256[:12]}… of #{cal.serial} is {cal.status}; "
+                    f"only an approved calibration can be re-issued"
+                )
             conn.execute(update(certificates).where(certificates.c.id == old.id).values(status="superseded"))
             cert = self._issue(conn, cal, by, supersedes=old, reason=reason, render=render)
             self._decide(conn, cal.id, "reissue", by, reason, cert.id)
-            log.info("registry %s: %s re-issued by %s as %s, superseding %s", self.where, sha256[:12], by,
-                     cert.label, old.label)
+            log.info(
+                "registry %s: %s re-issued by %s as %s, superseding %s",
+                self.where,
+                sha256[:12],
+                by,
+                cert.label,
+                old.label,
+            )
             return self._certificate(conn, cert.id)
 
     def record_pdf(self, label: str, pdf_sha256: str) -> None:
@@ -182,15 +234,32 @@ class Registry:
         with self._write() as conn:
             conn.execute(update(certificates).where(certificates.c.label == label).values(pdf_sha256=pdf_sha256))
 
-    def _issue(self, conn: Connection, cal: CalibrationRecord, by: str, supersedes: CertificateRecord | None,
-               reason: str | None, render: Render | None) -> CertificateRecord:
+    def _issue(
+        self,
+        conn: Connection,
+        cal: CalibrationRecord,
+        by: str,
+        supersedes: CertificateRecord | None,
+        reason: str | None,
+        render: Render | None,
+    ) -> CertificateRecord:
         last = conn.execute(select(counters.c.value).where(counters.c.name == COUNTER_CERTIFICATE)).scalar_one()
         number = last + 1
         conn.execute(update(counters).where(counters.c.name == COUNTER_CERTIFICATE).values(value=number))
-        cid = conn.execute(insert(certificates).values(
-            number=number, label=LABEL_FORMAT.format(number), calibration_id=cal.id, issued_utc=utc_now(),
-            approved_by=by, status="valid", supersedes_id=supersedes.id if supersedes else None, reason=reason,
-        ).returning(certificates.c.id)).scalar_one()
+        cid = conn.execute(
+            insert(certificates)
+            .values(
+                number=number,
+                label=LABEL_FORMAT.format(number),
+                calibration_id=cal.id,
+                issued_utc=utc_now(),
+                approved_by=by,
+                status="valid",
+                supersedes_id=supersedes.id if supersedes else None,
+                reason=reason,
+            )
+            .returning(certificates.c.id)
+        ).scalar_one()
         cert = self._certificate(conn, cid)
         if render is not None:
             pdf = render(cert, self._calibration(conn, cal.id))
@@ -198,11 +267,20 @@ class Registry:
             cert = self._certificate(conn, cid)
         return cert
 
-    def _decide(self, conn: Connection, cal_id: int, what: str, by: str, comment: str | None,
-                cert_id: int | None) -> None:
-        conn.execute(insert(decisions).values(calibration_id=cal_id, decision=what, by=by, comment=comment or None,
-                                              decided_utc=utc_now(), certificate_id=cert_id,
-                                              workstation=workstation()))
+    def _decide(
+        self, conn: Connection, cal_id: int, what: str, by: str, comment: str | None, cert_id: int | None
+    ) -> None:
+        conn.execute(
+            insert(decisions).values(
+                calibration_id=cal_id,
+                decision=what,
+                by=by,
+                comment=comment or None,
+                decided_utc=utc_now(),
+                certificate_id=cert_id,
+                workstation=workstation(),
+            )
+        )
 
     # -- reading ------------------------------------------------------------------------
 
@@ -211,12 +289,20 @@ class Registry:
             cid = conn.execute(select(calibrations.c.id).where(calibrations.c.sha256 == sha256)).scalar_one_or_none()
             return None if cid is None else self._calibration(conn, cid)
 
-    def calibrations(self, serial: str | None = None, status: str | None = None,
-                     since_utc: str | None = None, until_utc: str | None = None,
-                     operator: str | None = None) -> list[CalibrationRecord]:
+    def calibrations(
+        self,
+        serial: str | None = None,
+        status: str | None = None,
+        since_utc: str | None = None,
+        until_utc: str | None = None,
+        operator: str | None = None,
+    ) -> list[CalibrationRecord]:
         """Calibrations oldest first (by calibration time), filtered as the browser asks."""
-        q = (select(calibrations.c.id).join(probes, probes.c.id == calibrations.c.probe_id)
-             .join(sessions, sessions.c.id == calibrations.c.session_id))
+        q = (
+            select(calibrations.c.id)
+            .join(probes, probes.c.id == calibrations.c.probe_id)
+            .join(sessions, sessions.c.id == calibrations.c.session_id)
+        )
         if serial:
             q = q.where(probes.c.serial == serial)
         if status in ("pending", "approved", "rejected"):
@@ -240,16 +326,25 @@ class Registry:
         before `created_utc` (the reference of as found and of the certificate's drift)."""
         recs = self.calibrations(serial=serial)
         me = next((c.id for c in recs if c.sha256 == sha256), float("inf"))  # ties (same second): registered first
-        prior = [c for c in recs if c.model == model and c.status == "approved" and c.sha256 != sha256
-                 and (c.created_utc, c.id) < (created_utc, me)]
+        prior = [
+            c
+            for c in recs
+            if c.model == model
+            and c.status == "approved"
+            and c.sha256 != sha256
+            and (c.created_utc, c.id) < (created_utc, me)
+        ]
         return prior[-1] if prior else None
 
     def decisions(self, sha256: str) -> list[Decision]:
         with self._read() as conn:
             cal = self._by_sha(conn, sha256)
-            rows = conn.execute(select(decisions, certificates.c.label)
-                                .outerjoin(certificates, certificates.c.id == decisions.c.certificate_id)
-                                .where(decisions.c.calibration_id == cal.id).order_by(decisions.c.id)).all()
+            rows = conn.execute(
+                select(decisions, certificates.c.label)
+                .outerjoin(certificates, certificates.c.id == decisions.c.certificate_id)
+                .where(decisions.c.calibration_id == cal.id)
+                .order_by(decisions.c.id)
+            ).all()
         return [Decision(r.decision, r.by, r.comment, r.decided_utc, r.label, r.workstation) for r in rows]
 
     def list_rows(self, serial: str | None = None, status: str | None = None) -> list[dict]:
@@ -261,9 +356,16 @@ class Registry:
             if cal.certificates:
                 for cert in cal.certificates:
                     st = "approved" if cert.status == "valid" else "superseded"
-                    rows.append({**base, "status": st, "certificate": cert.label,
-                                 "approved_by": cert.approved_by, "issued_utc": cert.issued_utc,
-                                 "supersedes": cert.supersedes})
+                    rows.append(
+                        {
+                            **base,
+                            "status": st,
+                            "certificate": cert.label,
+                            "approved_by": cert.approved_by,
+                            "issued_utc": cert.issued_utc,
+                            "supersedes": cert.supersedes,
+                        }
+                    )
             else:
                 rows.append(base)
         if status:
@@ -276,32 +378,73 @@ class Registry:
         cid = conn.execute(select(calibrations.c.id).where(calibrations.c.sha256 == sha256)).scalar_one_or_none()
         if cid is None:
             from .errors import NotRegistered
+
             raise NotRegistered(f"registry {self.where}: no calibration with SHA-256 {sha256[:12]}…")
         return self._calibration(conn, cid)
 
     def _calibration(self, conn: Connection, cid: int) -> CalibrationRecord:
-        r = conn.execute(select(calibrations, probes.c.model, probes.c.serial, sessions.c.operator, sessions.c.site,
-                                sessions.c.sha256.label("session_sha256"), sessions.c.file_name)
-                         .join(probes, probes.c.id == calibrations.c.probe_id)
-                         .join(sessions, sessions.c.id == calibrations.c.session_id)
-                         .where(calibrations.c.id == cid)).one()
-        certs = conn.execute(select(certificates.c.id).where(certificates.c.calibration_id == cid)
-                             .order_by(certificates.c.number)).scalars().all()
+        r = conn.execute(
+            select(
+                calibrations,
+                probes.c.model,
+                probes.c.serial,
+                sessions.c.operator,
+                sessions.c.site,
+                sessions.c.sha256.label("session_sha256"),
+                sessions.c.file_name,
+            )
+            .join(probes, probes.c.id == calibrations.c.probe_id)
+            .join(sessions, sessions.c.id == calibrations.c.session_id)
+            .where(calibrations.c.id == cid)
+        ).one()
+        certs = (
+            conn.execute(
+                select(certificates.c.id).where(certificates.c.calibration_id == cid).order_by(certificates.c.number)
+            )
+            .scalars()
+            .all()
+        )
         return CalibrationRecord(
-            id=r.id, sha256=r.sha256, model=r.model, serial=r.serial, created_utc=r.created_utc,
-            registered_utc=r.registered_utc, status=r.status, folder=r.folder, workstation=r.workstation,
-            operator=r.operator, site=r.site, session_sha256=r.session_sha256, session_file=r.file_name,
-            document=r.document, as_found=_loads(r.as_found), drift_flags=_loads(r.drift_flags),
-            certificates=tuple(self._certificate(conn, c) for c in certs))
+            id=r.id,
+            sha256=r.sha256,
+            model=r.model,
+            serial=r.serial,
+            created_utc=r.created_utc,
+            registered_utc=r.registered_utc,
+            status=r.status,
+            folder=r.folder,
+            workstation=r.workstation,
+            operator=r.operator,
+            site=r.site,
+            session_sha256=r.session_sha256,
+            session_file=r.file_name,
+            document=r.document,
+            as_found=_loads(r.as_found),
+            drift_flags=_loads(r.drift_flags),
+            certificates=tuple(self._certificate(conn, c) for c in certs),
+        )
 
     def _certificate(self, conn: Connection, cid: int) -> CertificateRecord:
         r: Row = conn.execute(select(certificates).where(certificates.c.id == cid)).one()
-        sup = conn.execute(select(certificates.c.label).where(certificates.c.id == r.supersedes_id)
-                           ).scalar_one_or_none() if r.supersedes_id else None
+        sup = (
+            conn.execute(select(certificates.c.label).where(certificates.c.id == r.supersedes_id)).scalar_one_or_none()
+            if r.supersedes_id
+            else None
+        )
         by = conn.execute(select(certificates.c.label).where(certificates.c.supersedes_id == cid)).scalar_one_or_none()
-        return CertificateRecord(id=r.id, number=r.number, label=r.label, calibration_id=r.calibration_id,
-                                 issued_utc=r.issued_utc, approved_by=r.approved_by, status=r.status,
-                                 supersedes=sup, superseded_by=by, reason=r.reason, pdf_sha256=r.pdf_sha256)
+        return CertificateRecord(
+            id=r.id,
+            number=r.number,
+            label=r.label,
+            calibration_id=r.calibration_id,
+            issued_utc=r.issued_utc,
+            approved_by=r.approved_by,
+            status=r.status,
+            supersedes=sup,
+            superseded_by=by,
+            reason=r.reason,
+            pdf_sha256=r.pdf_sha256,
+        )
 
 
 def _loads(text: str | None):

@@ -43,8 +43,14 @@ FOOTER_PT = 16.0
 RESOLUTION_DPI = 600  # the writer's device resolution; layout does not depend on it
 
 
-def write_certificate(calibration: Calibration, path: str | Path, lang: str = "en", issue: Issue = DRAFT,
-                      attachments: dict[str, bytes] | None = None, source: str = "<calibration>") -> None:
+def write_certificate(
+    calibration: Calibration,
+    path: str | Path,
+    lang: str = "en",
+    issue: Issue = DRAFT,
+    attachments: dict[str, bytes] | None = None,
+    source: str = "<calibration>",
+) -> None:
     """Write `calibration` as a PDF certificate at `path`; `source` names its file in errors.
 
     `attachments` (file name → bytes) are embedded in the PDF; by default the calibration.json
@@ -67,8 +73,14 @@ def write_certificate(calibration: Calibration, path: str | Path, lang: str = "e
         staged.discard()
 
 
-def stage_certificate(calibration: Calibration, path: str | Path, lang: str = "en", issue: Issue = DRAFT,
-                      attachments: dict[str, bytes] | None = None, source: str = "<calibration>") -> StagedFile:
+def stage_certificate(
+    calibration: Calibration,
+    path: str | Path,
+    lang: str = "en",
+    issue: Issue = DRAFT,
+    attachments: dict[str, bytes] | None = None,
+    source: str = "<calibration>",
+) -> StagedFile:
     """Render and check the certificate into a temporary sibling of `path`; the caller commits.
 
     For callers that must order several renames (the export: the calibration, then its certificate).
@@ -89,8 +101,14 @@ def stage_certificate(calibration: Calibration, path: str | Path, lang: str = "e
     return staged
 
 
-def render_certificate(facts: Facts, out: Path, s: dict[str, str], issue: Issue = DRAFT,
-                       files: dict[str, bytes] | None = None, where: str | None = None) -> None:
+def render_certificate(
+    facts: Facts,
+    out: Path,
+    s: dict[str, str],
+    issue: Issue = DRAFT,
+    files: dict[str, bytes] | None = None,
+    where: str | None = None,
+) -> None:
     """Paint the certificate into the PDF file `out` and embed `files` (no checks, no rename:
     see write_certificate). `where` names the file in messages (the final name, not the
     temporary one)."""
@@ -99,18 +117,24 @@ def render_certificate(facts: Facts, out: Path, s: dict[str, str], issue: Issue 
     doc = document_of(facts, s, issue, list(files))
     writer = QPdfWriter(str(out))
     writer.setResolution(RESOLUTION_DPI)
-    writer.setPageLayout(QPageLayout(QPageSize(QPageSize.PageSizeId.A4), QPageLayout.Orientation.Portrait,
-                                     MARGINS_MM, QPageLayout.Unit.Millimeter))
+    writer.setPageLayout(
+        QPageLayout(
+            QPageSize(QPageSize.PageSizeId.A4),
+            QPageLayout.Orientation.Portrait,
+            MARGINS_MM,
+            QPageLayout.Unit.Millimeter,
+        )
+    )
     number = issue.number or s["draft_mark"]
-    writer.setTitle(f'{s["title"]} {number}')
+    writer.setTitle(f"{s['title']} {number}")
     writer.setCreator(sections.software(facts))
-    footer = f'{s["cert_no"]} {issue.number or s["draft_number"]} · {sections.software(facts)}'
+    footer = f"{s['cert_no']} {issue.number or s['draft_number']} · {sections.software(facts)}"
     mark = s["not_accepted"] if not facts.cal.accepted else s["draft_mark"] if issue.draft else ""
     name = where or str(out)
     _paint(doc, writer, footer, mark, s, name)
     del writer  # closes the file
     try:
-        check_pdf(out)   # Qt reports no failed write: a cut-short PDF stops here, before pypdf reads it
+        check_pdf(out)  # Qt reports no failed write: a cut-short PDF stops here, before pypdf reads it
         attach(out, files)
     except OutputError as e:
         raise OutputError(name, e.problem) from None
@@ -123,8 +147,11 @@ def default_attachments(f: Facts, out: Path) -> dict[str, bytes]:
     by its codec when its file is not there)."""
     files: dict[str, bytes] = {}
     cal_file = out.parent / "calibration.json"
-    files["calibration.json"] = (cal_file.read_bytes() if cal_file.is_file()
-                                 else json.dumps(f.cal.to_json(), ensure_ascii=False, indent=1).encode("utf-8"))
+    files["calibration.json"] = (
+        cal_file.read_bytes()
+        if cal_file.is_file()
+        else json.dumps(f.cal.to_json(), ensure_ascii=False, indent=1).encode("utf-8")
+    )
     name = f.session.file
     if (out.parent / name).is_file():
         files[name] = (out.parent / name).read_bytes()
@@ -150,11 +177,18 @@ def attach(pdf: Path, files: dict[str, bytes]) -> None:
         tmp.unlink(missing_ok=True)
 
 
-def build_document(cal: Calibration, s: dict[str, str], issue: Issue = DRAFT, lab: LabSettings | None = None,
-                   attached: list[str] | None = None, source: str = "<calibration>") -> QTextDocument:
+def build_document(
+    cal: Calibration,
+    s: dict[str, str],
+    issue: Issue = DRAFT,
+    lab: LabSettings | None = None,
+    attached: list[str] | None = None,
+    source: str = "<calibration>",
+) -> QTextDocument:
     """The whole certificate as one QTextDocument (the review page shows it as is)."""
-    return document_of(read_facts(cal, lab if lab is not None else load_lab_settings(), source), s, issue,
-                       attached or [])
+    return document_of(
+        read_facts(cal, lab if lab is not None else load_lab_settings(), source), s, issue, attached or []
+    )
 
 
 def document_of(f: Facts, s: dict[str, str], issue: Issue = DRAFT, attached: list[str] | None = None) -> QTextDocument:
@@ -179,18 +213,32 @@ def document_of(f: Facts, s: dict[str, str], issue: Issue = DRAFT, attached: lis
     for k, img in images.items():
         doc.addResource(QTextDocument.ResourceType.ImageResource, QUrl(urls[k]), img)
     due = recalibration_due(date_part(f.session.started_utc), f.lab.recalibration_interval_months)
-    html = "".join([
-        sections.header(f, s, issue.number),
-        sections.status(f, s, desk_sections.approval(issue, s) if cal.accepted else ""),
-        iso.laboratory(f, s), iso.item(f, s), iso.method(f, s),
-        iso.verification(f, s), desk_sections.as_found(issue, s),
-        desk_sections.drift(issue, f.probe.model, s),
-        iso.uncertainty_statement(f, s), iso.conditions(f, s), iso.traceability(f, s),
-        sections.warnings(f, s), iso.statements(s, due), iso.signatures(f, s),
-        iso.annex_title(s), sections.coefficients(f, s), sections.fit_quality(f, s), iso.budget(f, s),
-        sections.figures(s, urls, sizes), iso.residual_table(f, s), iso.data_files(f, s, attached or []),
-        iso.end(s),
-    ])
+    html = "".join(
+        [
+            sections.header(f, s, issue.number),
+            sections.status(f, s, desk_sections.approval(issue, s) if cal.accepted else ""),
+            iso.laboratory(f, s),
+            iso.item(f, s),
+            iso.method(f, s),
+            iso.verification(f, s),
+            desk_sections.as_found(issue, s),
+            desk_sections.drift(issue, f.probe.model, s),
+            iso.uncertainty_statement(f, s),
+            iso.conditions(f, s),
+            iso.traceability(f, s),
+            sections.warnings(f, s),
+            iso.statements(s, due),
+            iso.signatures(f, s),
+            iso.annex_title(s),
+            sections.coefficients(f, s),
+            sections.fit_quality(f, s),
+            iso.budget(f, s),
+            sections.figures(s, urls, sizes),
+            iso.residual_table(f, s),
+            iso.data_files(f, s, attached or []),
+            iso.end(s),
+        ]
+    )
     doc.setHtml(f'<html><body style="font-size: 9px;">{html}</body></html>')
     return doc
 
@@ -236,8 +284,11 @@ def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, mark: str, s: di
             painter.setFont(small)
             r = QRectF(0, y + 1.5, page.width(), FOOTER_PT - 5)
             painter.drawText(r, int(Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter), footer)
-            painter.drawText(r, int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter),
-                             s["page"].format(n=n + 1, total=total))
+            painter.drawText(
+                r,
+                int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter),
+                s["page"].format(n=n + 1, total=total),
+            )
             if mark:
                 painter.save()
                 painter.setPen(QColor("#b71c1c"))
@@ -248,4 +299,3 @@ def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, mark: str, s: di
                 painter.restore()
     finally:
         painter.end()
-

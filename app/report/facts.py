@@ -32,7 +32,7 @@ class CertificateDataError(SessionError):
 
     def __init__(self, file: str, path: str, problem: str, code: str = "", params: dict | None = None) -> None:
         super().__init__(file, path, messages.text("cert_needs", {"problem": problem}, "en"))
-        self.inner = (code, dict(params or {}), problem)   # why, as the reader said it (a code where it has one)
+        self.inner = (code, dict(params or {}), problem)  # why, as the reader said it (a code where it has one)
         self.code = "cert_needs"
 
     def text(self, lang: str = "en") -> str:
@@ -45,7 +45,7 @@ class CertificateDataError(SessionError):
 class Probe:
     model: str
     serial: str
-    board: str | None        # "where the probe reports it"
+    board: str | None  # "where the probe reports it"
     firmware: str | None
 
 
@@ -91,7 +91,7 @@ class Component:
     standard_uncertainty: float | None
     unit: str
     entered: str
-    share: tuple[float | None, float | None, float | None]   # zenith, azimuth, toolface
+    share: tuple[float | None, float | None, float | None]  # zenith, azimuth, toolface
 
 
 @dataclass(frozen=True)
@@ -99,7 +99,7 @@ class Traceability:
     name: str
     stand_certificate: str | None
     quadrant_certificate: str | None
-    lab_copy: bool           # a lab's own profile over the shipped default
+    lab_copy: bool  # a lab's own profile over the shipped default
 
 
 @dataclass(frozen=True)
@@ -123,7 +123,7 @@ class Facts:
     session: SessionFacts
     created_utc: str
     session_sha256: str
-    budget: BudgetFacts | None          # None: no budget (the paper's baseline), stated as such
+    budget: BudgetFacts | None  # None: no budget (the paper's baseline), stated as such
     tolerance: ProbeModelTolerance
 
 
@@ -151,25 +151,45 @@ def _utc(r: Reader, key: str) -> str:
 
 def _probe(cal: Calibration, file: str) -> Probe:
     r = Reader(cal.probe, "probe", file)
-    return Probe(_required_text(r, "model"), _required_text(r, "serial"), _opt_text(r, "board"),
-                 _opt_text(r, "firmware"))
+    return Probe(
+        _required_text(r, "model"), _required_text(r, "serial"), _opt_text(r, "board"), _opt_text(r, "firmware")
+    )
 
 
 def _session(cal: Calibration, file: str) -> SessionFacts:
     r = Reader(cal.session, "session", file)
     st = r.sub("site")
-    site = Site(_opt_text(st, "name"), _opt_text(st, "stand"), _opt_num(st, "latitude_deg"),
-                _opt_num(st, "longitude_deg"), _opt_num(st, "total_field_nt"), _opt_num(st, "dip_deg"),
-                _opt_text(st, "field_source"))
-    return SessionFacts(_required_text(r, "file"), _required_text(r, "operator"), _opt_text(r, "customer"),
-                        _utc(r, "started_utc"), r.integer("positions"), site)
+    site = Site(
+        _opt_text(st, "name"),
+        _opt_text(st, "stand"),
+        _opt_num(st, "latitude_deg"),
+        _opt_num(st, "longitude_deg"),
+        _opt_num(st, "total_field_nt"),
+        _opt_num(st, "dip_deg"),
+        _opt_text(st, "field_source"),
+    )
+    return SessionFacts(
+        _required_text(r, "file"),
+        _required_text(r, "operator"),
+        _opt_text(r, "customer"),
+        _utc(r, "started_utc"),
+        r.integer("positions"),
+        site,
+    )
 
 
 def _component(r: Reader) -> Component:
     share = r.sub("contribution_deg")
-    return Component(r.text("key"), r.text("type"), r.opt_number("value"), r.text("distribution"),
-                     r.opt_number("standard_uncertainty"), r.text("unit"), r.text("entered"),
-                     (share.opt_number("zenith"), share.opt_number("azimuth"), share.opt_number("toolface")))
+    return Component(
+        r.text("key"),
+        r.text("type"),
+        r.opt_number("value"),
+        r.text("distribution"),
+        r.opt_number("standard_uncertainty"),
+        r.text("unit"),
+        r.text("entered"),
+        (share.opt_number("zenith"), share.opt_number("azimuth"), share.opt_number("toolface")),
+    )
 
 
 def _budget(cal: Calibration, file: str) -> BudgetFacts | None:
@@ -178,16 +198,27 @@ def _budget(cal: Calibration, file: str) -> BudgetFacts | None:
         return None
     present = {"components": b.components, "stand_profile": b.profile}
     r = Reader({**b.summary, **{k: v for k, v in present.items() if v}}, "uncertainty", file)
-    rows = tuple(ZenithU(z.number("zenith_deg"), z.opt_number("U_zenith_deg"), z.opt_number("U_azimuth_deg"),
-                         z.opt_number("U_toolface_deg")) for z in r.items("by_zenith"))
+    rows = tuple(
+        ZenithU(
+            z.number("zenith_deg"),
+            z.opt_number("U_zenith_deg"),
+            z.opt_number("U_azimuth_deg"),
+            z.opt_number("U_toolface_deg"),
+        )
+        for z in r.items("by_zenith")
+    )
     if not rows:
         raise r.fail("by_zenith", "empty: U is stated per set zenith angle")
     comps = tuple(_component(c) for c in r.items("components"))
     if not comps:
         raise r.fail("components", "empty: the budget lists its components")
     p = r.sub("stand_profile")
-    trace = Traceability(p.text("name"), _opt_text(p, "stand_certificate"),
-                         _opt_text(p, "quadrant_certificate"), len(p.texts("sources")) > 1)
+    trace = Traceability(
+        p.text("name"),
+        _opt_text(p, "stand_certificate"),
+        _opt_text(p, "quadrant_certificate"),
+        len(p.texts("sources")) > 1,
+    )
     return BudgetFacts(b.k, rows, r.number("azimuth_offset_deg"), r.number("dip_deg"), comps, trace)
 
 
@@ -197,11 +228,14 @@ def _check_verification_u(cal: Calibration, file: str) -> None:
     if cal.uncertainty is None:
         return
     for i, v in enumerate(cal.verification):
-        for q, err, u in (("zenith_deg", v.zenith_error_deg, v.u_zenith_error_deg),
-                          ("azimuth_deg", v.azimuth_error_deg, v.u_azimuth_error_deg)):
+        for q, err, u in (
+            ("zenith_deg", v.zenith_error_deg, v.u_zenith_error_deg),
+            ("azimuth_deg", v.azimuth_error_deg, v.u_azimuth_error_deg),
+        ):
             if err is not None and u is None:
-                raise CertificateDataError(file, f"verification[{i}].error_uncertainty.{q}",
-                                           f"missing for the error of {v.id}")
+                raise CertificateDataError(
+                    file, f"verification[{i}].error_uncertainty.{q}", f"missing for the error of {v.id}"
+                )
 
 
 def _tolerance(cal: Calibration, probe: Probe) -> ProbeModelTolerance:
@@ -219,13 +253,23 @@ def read_facts(cal: Calibration, lab: LabSettings, file: str = "<calibration>") 
     """Everything the certificate prints beyond the typed sections; CertificateDataError
     names the first required field that is missing or malformed."""
     # Calibration.from_json reads these two as "" where absent: absent they are, for us
-    top = Reader({k: v for k, v in (("created_utc", cal.created_utc), ("session_sha256", cal.session_sha256)) if v},
-                 "", file)
+    top = Reader(
+        {k: v for k, v in (("created_utc", cal.created_utc), ("session_sha256", cal.session_sha256)) if v}, "", file
+    )
     try:
         probe = _probe(cal, file)
         _check_verification_u(cal, file)
-        return Facts(cal, file, lab, probe, _session(cal, file), _utc(top, "created_utc"),
-                     top.text("session_sha256"), _budget(cal, file), _tolerance(cal, probe))
+        return Facts(
+            cal,
+            file,
+            lab,
+            probe,
+            _session(cal, file),
+            _utc(top, "created_utc"),
+            top.text("session_sha256"),
+            _budget(cal, file),
+            _tolerance(cal, probe),
+        )
     except CertificateDataError:
         raise
     except SessionError as e:

@@ -44,8 +44,10 @@ def nonlinearity_figure(triad_curves: Curves | None, s: dict[str, str], triad: s
     """Three panels (x, y, z) sharing one correction scale so the axes compare at a glance;
     each panel titled with its triad and axis, so a figure read alone says what it shows."""
     img, p = canvas(WIDTH_PT, NL_HEIGHT_PT)
-    curves = {ax: {h: _curve(triad_curves[ax][h] if triad_curves is not None else None) for h in ("positive", "negative")}
-              for ax in "xyz"}
+    curves = {
+        ax: {h: _curve(triad_curves[ax][h] if triad_curves is not None else None) for h in ("positive", "negative")}
+        for ax in "xyz"
+    }
     all_y = [y for ax in curves.values() for _, ys in ax.values() for y in ys]
     yr = padded_range(all_y, symmetric=True, floor=0.01)
     yticks = nice_ticks(*yr, target=4)
@@ -58,8 +60,9 @@ def nonlinearity_figure(triad_curves: Curves | None, s: dict[str, str], triad: s
         a.grid_and_frame(xticks, yticks, size=6.0, ylabels=i == 0)  # shared scale: label it once
         p.setFont(font(7.5, bold=True))
         p.setPen(INK)
-        p.drawText(QRectF(r.left(), 1, r.width(), 12), int(Qt.AlignmentFlag.AlignCenter),
-                   f"{triad}: {ax}" if triad else ax)
+        p.drawText(
+            QRectF(r.left(), 1, r.width(), 12), int(Qt.AlignmentFlag.AlignCenter), f"{triad}: {ax}" if triad else ax
+        )
         pos, neg = curves[ax]["positive"], curves[ax]["negative"]
         if not pos[0] and not neg[0]:
             p.setFont(font(7))
@@ -69,8 +72,12 @@ def nonlinearity_figure(triad_curves: Curves | None, s: dict[str, str], triad: s
         p.setFont(font(6.0))
         p.drawText(QRectF(r.left(), r.bottom() + 10, r.width(), 9), int(Qt.AlignmentFlag.AlignCenter), s["x_proj"])
     rotated_text(p, QPointF(9, top + (NL_HEIGHT_PT - top - bottom) / 2), s["y_corr"], 6.5)
-    legend(p, left, NL_HEIGHT_PT - 6,
-           [(s["half_pos"], pen(POS_COLOR, 1.3)), (s["half_neg"], pen(NEG_COLOR, 1.3, Qt.PenStyle.DashLine))])
+    legend(
+        p,
+        left,
+        NL_HEIGHT_PT - 6,
+        [(s["half_pos"], pen(POS_COLOR, 1.3)), (s["half_neg"], pen(NEG_COLOR, 1.3, Qt.PenStyle.DashLine))],
+    )
     p.end()
     return img
 
@@ -80,15 +87,14 @@ def residuals_figure(rows: Sequence[FitPosition], s: dict[str, str]) -> QImage:
     above, dots of the azimuth residual below; a misplaced position is the odd one out."""
     img, p = canvas(WIDTH_PT, RES_HEIGHT_PT)
     n = max(len(rows), 1)
-    res = [abs(q.residual or 0.0) * 1e3 for q in rows]   # None: not computed there, no bar
+    res = [abs(q.residual or 0.0) * 1e3 for q in rows]  # None: not computed there, no bar
     az = [q.azimuth_residual_deg for q in rows]
     left, right, top, bottom, gap = 44.0, 6.0, 16.0, 30.0, 6.0
     plot_h = RES_HEIGHT_PT - top - bottom - gap
     r_bar = QRectF(left, top, WIDTH_PT - left - right, plot_h * 0.58)
     r_az = QRectF(left, r_bar.bottom() + gap, r_bar.width(), plot_h * 0.42)
     bw = r_bar.width() / n
-    colors = [SUSPECT_COLOR if q.suspect else (MAG_COLOR if q.stage == "magnetometer" else ACC_COLOR)
-              for q in rows]
+    colors = [SUSPECT_COLOR if q.suspect else (MAG_COLOR if q.stage == "magnetometer" else ACC_COLOR) for q in rows]
 
     yr = (0.0, padded_range(res or [1.0], floor=1e-3)[1])
     bars = Axes(p, r_bar, (0.0, float(n)), yr)
@@ -119,10 +125,17 @@ def residuals_figure(rows: Sequence[FitPosition], s: dict[str, str]) -> QImage:
         p.save()
         p.translate(r_az.left() + (i + 0.5) * bw + 1.7, r_az.bottom() + 2)
         p.rotate(-90)
-        p.drawText(QRectF(-26, -4, 26, 8), int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter),
-                   q.id)
+        p.drawText(QRectF(-26, -4, 26, 8), int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter), q.id)
         p.restore()
-    legend(p, left, 7, [(s["stage_acc"], QColor(ACC_COLOR)), (s["stage_mag"], QColor(MAG_COLOR)),
-                        (s["suspect_short"], QColor(SUSPECT_COLOR))])
+    legend(
+        p,
+        left,
+        7,
+        [
+            (s["stage_acc"], QColor(ACC_COLOR)),
+            (s["stage_mag"], QColor(MAG_COLOR)),
+            (s["suspect_short"], QColor(SUSPECT_COLOR)),
+        ],
+    )
     p.end()
     return img

@@ -25,8 +25,10 @@ def _pairs(pairs: list[tuple[str, str]], cols: int = 2) -> str:
     rows = []
     w_k, w_v = (21, 29) if cols == 2 else (30, 70)
     for i in range(0, len(pairs), cols):
-        cells = "".join(f'<td width="{w_k}%" style="color: {KEY_COLOR};">{k}</td><td width="{w_v}%">{v}</td>'
-                        for k, v in pairs[i:i + cols])
+        cells = "".join(
+            f'<td width="{w_k}%" style="color: {KEY_COLOR};">{k}</td><td width="{w_v}%">{v}</td>'
+            for k, v in pairs[i : i + cols]
+        )
         rows.append(f"<tr>{cells}</tr>")
     return TABLE + "".join(rows) + "</table>"
 
@@ -38,24 +40,31 @@ def _p(text: str, size: float = 8.5, extra: str = "") -> str:
 def laboratory(f: Facts, s: dict[str, str]) -> str:
     """§7.8.2.1 b: the laboratory's name and address, and where the work was done."""
     lab, unset = f.lab, s["not_set"]
-    name = f'<b>{esc(lab.name)}</b>' if lab.name.strip() else s["lab_not_set"]   # says where it is set
-    pairs = [(s["lab_name"], name), (s["lab_address"], otext(lab.address, unset)),
-             (s["lab_location"], otext(lab.location or lab.address, unset)),
-             (s["lab_accreditation"], otext(lab.accreditation, unset))]
+    name = f"<b>{esc(lab.name)}</b>" if lab.name.strip() else s["lab_not_set"]  # says where it is set
+    pairs = [
+        (s["lab_name"], name),
+        (s["lab_address"], otext(lab.address, unset)),
+        (s["lab_location"], otext(lab.location or lab.address, unset)),
+        (s["lab_accreditation"], otext(lab.accreditation, unset)),
+    ]
     return _h(s["sec_lab"]) + _pairs(pairs)
 
 
 def item(f: Facts, s: dict[str, str]) -> str:
     """§7.8.2.1 e–h, §7.8.4.1: customer, the item (model, serial, board/firmware), the dates."""
     probe, ses = f.probe, f.session
-    hw = [f'{s["board"]} {esc(probe.board)}' if probe.board else "",
-          f'{s["firmware"]} {esc(probe.firmware)}' if probe.firmware else ""]
+    hw = [
+        f"{s['board']} {esc(probe.board)}" if probe.board else "",
+        f"{s['firmware']} {esc(probe.firmware)}" if probe.firmware else "",
+    ]
     hw_text = ", ".join(h for h in hw if h) or s["not_reported"]
     pairs = [
         (s["customer"], otext(ses.customer, s["not_given"])),
         (s["probe_model"], esc(probe.model)),
-        (s["serial"], f'<b>{esc(probe.serial)}</b>'), (s["board_firmware"], hw_text),
-        (s["cal_date"], date_part(ses.started_utc)), (s["issue_date"], date_part(f.created_utc)),
+        (s["serial"], f"<b>{esc(probe.serial)}</b>"),
+        (s["board_firmware"], hw_text),
+        (s["cal_date"], date_part(ses.started_utc)),
+        (s["issue_date"], date_part(f.created_utc)),
         (s["session_started"], utc_text(ses.started_utc)),
         (s["positions"], fnum(ses.positions, "d")),
     ]
@@ -87,14 +96,15 @@ def method(f: Facts, s: dict[str, str]) -> str:
 
     def model(t: TriadMethod) -> str:
         text = s.get(f"form_{t.form}", esc(t.form))
-        return f'{text}, {s["degree"]} {fnum(t.degree, "d")}, {s["ridge"]} {fnum(t.ridge, "g")}'
+        return f"{text}, {s['degree']} {fnum(t.degree, 'd')}, {s['ridge']} {fnum(t.ridge, 'g')}"
 
     devs = deviations(f)
     dev_text = "; ".join(s[c].format(**p) for c, p in devs) if devs else s["dev_none"]
     pairs = [
         (s["method_name"], described),
         (s["solver"], s["solver_hybrid"] if hybrid else s["solver_gradient"]),
-        (s["accelerometers"], model(m.accelerometer)), (s["magnetometers"], model(m.magnetometer)),
+        (s["accelerometers"], model(m.accelerometer)),
+        (s["magnetometers"], model(m.magnetometer)),
         (s["coupled"], s["yes"] if m.coupled_refinement else s["no"]),
         (s["software"], esc(f"{f.cal.software['name']} {f.cal.software['version']}")),
         (s["deviations"], dev_text),
@@ -116,39 +126,66 @@ def verification(f: Facts, s: dict[str, str]) -> str:
     if not rows:
         return _h(s["sec_results"]) + _p(s["ver_none"])
     z, a, t = s["zenith"], s["azimuth"], s["toolface_short"]
-    u_k2 = s["u_k2"].replace(" = ", "&nbsp;=&nbsp;")   # "U" over "(k = 2)", never "(k =" over "2)"
-    head = (f'<thead><tr>{_th(s["pos_short"], "rowspan=2 align=left")}{_th(z, "colspan=4")}{_th(a, "colspan=4")}'
-            f'{_th(t, "colspan=2")}{_th(s["conformity"], "rowspan=2")}</tr><tr>'
-            + "".join(_th(x) for x in (s["ref_short"], s["meas_short"], s["error"], u_k2) * 2)
-            + _th(s["meas_short"]) + _th(u_k2) + '</tr></thead>')
+    u_k2 = s["u_k2"].replace(" = ", "&nbsp;=&nbsp;")  # "U" over "(k = 2)", never "(k =" over "2)"
+    head = (
+        f"<thead><tr>{_th(s['pos_short'], 'rowspan=2 align=left')}{_th(z, 'colspan=4')}{_th(a, 'colspan=4')}"
+        f"{_th(t, 'colspan=2')}{_th(s['conformity'], 'rowspan=2')}</tr><tr>"
+        + "".join(_th(x) for x in (s["ref_short"], s["meas_short"], s["error"], u_k2) * 2)
+        + _th(s["meas_short"])
+        + _th(u_k2)
+        + "</tr></thead>"
+    )
     body, verdicts = [], []
     for v in rows:
         vz = conformity(v.zenith_error_deg, v.u_zenith_error_deg, tol.verification_zenith_deg)
         va = conformity(v.azimuth_error_deg, v.u_azimuth_error_deg, tol.verification_azimuth_deg)
         verdict = None if vz is None and va is None else ("fail" if "fail" in (vz, va) else "pass")
         verdicts.append(verdict)
-        cells = [onum(v.reference_zenith_deg, s, ".2f", "°"), onum(v.zenith_deg, s, ".2f", "°"),
-                 onum(v.zenith_error_deg, s, "+.3f", "°"), onum(v.u_zenith_error_deg, s, ".3f", "°"),
-                 onum(v.reference_azimuth_deg, s, ".2f", "°"), onum(v.azimuth_deg, s, ".2f", "°"),
-                 onum(v.azimuth_error_deg, s, "+.3f", "°"), onum(v.u_azimuth_error_deg, s, ".3f", "°"),
-                 onum(v.toolface_deg, s, ".2f", "°"), onum(v.u_toolface_deg, s, ".3f", "°")]
+        cells = [
+            onum(v.reference_zenith_deg, s, ".2f", "°"),
+            onum(v.zenith_deg, s, ".2f", "°"),
+            onum(v.zenith_error_deg, s, "+.3f", "°"),
+            onum(v.u_zenith_error_deg, s, ".3f", "°"),
+            onum(v.reference_azimuth_deg, s, ".2f", "°"),
+            onum(v.azimuth_deg, s, ".2f", "°"),
+            onum(v.azimuth_error_deg, s, "+.3f", "°"),
+            onum(v.u_azimuth_error_deg, s, ".3f", "°"),
+            onum(v.toolface_deg, s, ".2f", "°"),
+            onum(v.u_toolface_deg, s, ".3f", "°"),
+        ]
         color = PASS_COLOR if verdict == "pass" else FAIL_COLOR
-        mark = s["n_a"] if verdict is None else f'<span style="color: {color}; font-weight: bold;">{s["v_" + verdict]}</span>'
-        body.append(f'<tr>{_td(esc(v.id), "left")}{"".join(_td(c) for c in cells)}{_td(mark, "center")}</tr>')
+        mark = (
+            s["n_a"]
+            if verdict is None
+            else f'<span style="color: {color}; font-weight: bold;">{s["v_" + verdict]}</span>'
+        )
+        body.append(f"<tr>{_td(esc(v.id), 'left')}{''.join(_td(c) for c in cells)}{_td(mark, 'center')}</tr>")
     ez = max_abs([v.zenith_error_deg for v in rows])
     ea = max_abs([v.azimuth_error_deg for v in rows])
-    mx = _p(f'<b>{s["max_abs"]}:</b> {z} <b>{onum(ez, s, ".3f", "°")}</b>, {a} <b>{onum(ea, s, ".3f", "°")}</b>')
-    note = _p(s["ver_note_u"] + (" " + s["n_a_note"] if any(s["n_a"] in b for b in body) else ""), 7.5,
-              f"color: {KEY_COLOR};")
-    return (_h(s["sec_results"]) + VERIFICATION_TABLE + head + "".join(body) + "</table>" + mx + note
-            + decision_rule(tol, verdicts, s))
+    mx = _p(f"<b>{s['max_abs']}:</b> {z} <b>{onum(ez, s, '.3f', '°')}</b>, {a} <b>{onum(ea, s, '.3f', '°')}</b>")
+    note = _p(
+        s["ver_note_u"] + (" " + s["n_a_note"] if any(s["n_a"] in b for b in body) else ""), 7.5, f"color: {KEY_COLOR};"
+    )
+    return (
+        _h(s["sec_results"])
+        + VERIFICATION_TABLE
+        + head
+        + "".join(body)
+        + "</table>"
+        + mx
+        + note
+        + decision_rule(tol, verdicts, s)
+    )
 
 
 def decision_rule(tol: ProbeModelTolerance, verdicts: list[str | None], s: dict[str, str]) -> str:
     """§7.8.6: the rule behind pass/fail, stated, and the statement of conformity."""
-    rule = s["rule_text"].format(tz=fnum(tol.verification_zenith_deg, "g", "°"),
-                                 ta=fnum(tol.verification_azimuth_deg, "g", "°"),
-                                 model=esc(tol.model), source=esc(tol.source))
+    rule = s["rule_text"].format(
+        tz=fnum(tol.verification_zenith_deg, "g", "°"),
+        ta=fnum(tol.verification_azimuth_deg, "g", "°"),
+        model=esc(tol.model),
+        source=esc(tol.source),
+    )
     decided = [v for v in verdicts if v is not None]
     if not decided:
         verdict = s["conf_none"]
@@ -156,8 +193,11 @@ def decision_rule(tol: ProbeModelTolerance, verdicts: list[str | None], s: dict[
         verdict = f'<b style="color: {PASS_COLOR};">{s["conf_pass"]}</b>'
     else:
         verdict = f'<b style="color: {FAIL_COLOR};">{s["conf_fail"]}</b>'
-    return (f'<h4 style="font-size: 9px; font-weight: bold; margin-top: 5px; margin-bottom: 1px;">{s["sec_rule"]}</h4>'
-            + _p(rule) + _p(verdict))
+    return (
+        f'<h4 style="font-size: 9px; font-weight: bold; margin-top: 5px; margin-bottom: 1px;">{s["sec_rule"]}</h4>'
+        + _p(rule)
+        + _p(verdict)
+    )
 
 
 def uncertainty_statement(f: Facts, s: dict[str, str]) -> str:
@@ -165,32 +205,53 @@ def uncertainty_statement(f: Facts, s: dict[str, str]) -> str:
     u = f.budget
     if u is None:
         return _h(s["sec_unc"]) + _p(s["unc_none"])
-    head = (f'<tr>{_th(s["zenith_set"], "align=left")}'
-            + "".join(_th(fnum(r.zenith_deg, ".0f", "°")) for r in u.by_zenith) + '</tr>')
+    head = (
+        f"<tr>{_th(s['zenith_set'], 'align=left')}"
+        + "".join(_th(fnum(r.zenith_deg, ".0f", "°")) for r in u.by_zenith)
+        + "</tr>"
+    )
     rows = "".join(
-        f'<tr>{_td(f"U, {s[q]}", "left")}' + "".join(_td(onum(getattr(r, q), s, ".3f", "°")) for r in u.by_zenith)
-        + "</tr>" for q in ("zenith", "azimuth", "toolface"))
-    extra = (f'{s["unc_delta_alpha"]} (u): {fnum(u.u_azimuth_offset_deg, ".3f", "°")}; '
-             f'{s["unc_dip"]} (u): {fnum(u.u_dip_deg, ".3f", "°")}')
-    return (_h(s["sec_unc"]) + _p(s["unc_statement"].format(k=fnum(u.k, "g")))
-            + TABLE + head + rows + "</table>" + _p(s["unc_by_zenith_note"], 7.5, f"color: {KEY_COLOR};")
-            + _p(extra, 8))
+        f"<tr>{_td(f'U, {s[q]}', 'left')}"
+        + "".join(_td(onum(getattr(r, q), s, ".3f", "°")) for r in u.by_zenith)
+        + "</tr>"
+        for q in ("zenith", "azimuth", "toolface")
+    )
+    extra = (
+        f"{s['unc_delta_alpha']} (u): {fnum(u.u_azimuth_offset_deg, '.3f', '°')}; "
+        f"{s['unc_dip']} (u): {fnum(u.u_dip_deg, '.3f', '°')}"
+    )
+    return (
+        _h(s["sec_unc"])
+        + _p(s["unc_statement"].format(k=fnum(u.k, "g")))
+        + TABLE
+        + head
+        + rows
+        + "</table>"
+        + _p(s["unc_by_zenith_note"], 7.5, f"color: {KEY_COLOR};")
+        + _p(extra, 8)
+    )
 
 
 def coordinates(lat: float | None, lon: float | None, s: dict[str, str]) -> str:
     if lat is None or lon is None:
         return s["not_given"]
-    return (f"{abs(lat):.4f}° {s['lat_n'] if lat >= 0 else s['lat_s']}, "
-            f"{abs(lon):.4f}° {s['lon_e'] if lon >= 0 else s['lon_w']}")
+    return (
+        f"{abs(lat):.4f}° {s['lat_n'] if lat >= 0 else s['lat_s']}, "
+        f"{abs(lon):.4f}° {s['lon_e'] if lon >= 0 else s['lon_w']}"
+    )
 
 
 def conditions(f: Facts, s: dict[str, str]) -> str:
     """§7.8.4.1 a: the conditions that influence the results."""
     site, t, cal = f.session.site, f.cal.temperature, f.cal
-    temp = (s["temp_none"] if t is None else
-            f'{fnum(t.min_c, ".1f")} … {fnum(t.max_c, ".1f")} °C (Δ {fnum(t.range_c, ".1f")} °C)')
+    temp = (
+        s["temp_none"]
+        if t is None
+        else f"{fnum(t.min_c, '.1f')} … {fnum(t.max_c, '.1f')} °C (Δ {fnum(t.range_c, '.1f')} °C)"
+    )
     pairs = [
-        (s["temperature"], temp), (s["site"], otext(site.stand or site.name, s["not_given"])),
+        (s["temperature"], temp),
+        (s["site"], otext(site.stand or site.name, s["not_given"])),
         (s["total_field"], onum(site.total_field_nt, s, ".0f", " " + s["nt"])),
         (s["dip_site"], onum(site.dip_deg, s, ".2f", "°")),
         (s["field_source"], otext(site.field_source, s["field_source_site"])),
@@ -206,16 +267,18 @@ def traceability(f: Facts, s: dict[str, str]) -> str:
     tr = f.budget.trace if f.budget is not None else None
     missing = s["cert_not_given"]
     # the shipped default's name is in English; a lab's own profile names itself
-    pairs = [(s["stand_profile"], esc(tr.name) if tr is not None and tr.lab_copy else s["profile_default"]),
-             (s["stand_cert"], otext(tr.stand_certificate if tr else None, missing)),
-             (s["quadrant_cert"], otext(tr.quadrant_certificate if tr else None, missing)),
-             (s["field_reference"], s["field_reference_text"])]
+    pairs = [
+        (s["stand_profile"], esc(tr.name) if tr is not None and tr.lab_copy else s["profile_default"]),
+        (s["stand_cert"], otext(tr.stand_certificate if tr else None, missing)),
+        (s["quadrant_cert"], otext(tr.quadrant_certificate if tr else None, missing)),
+        (s["field_reference"], s["field_reference_text"]),
+    ]
     return _h(s["sec_trace"]) + _pairs(pairs, cols=1)
 
 
 def statements(s: dict[str, str], due: str | None) -> str:
     """§7.8.2.1 o (results relate only to the item), §7.8.2.2, §7.8.4.3 (no due date unless asked)."""
-    out = _p(f'<b>{s["only_item"]}</b>') + _p(s["no_partial"])
+    out = _p(f"<b>{s['only_item']}</b>") + _p(s["no_partial"])
     if due:
         out += _p(s["recal_due"].format(date=due))
     return out
@@ -227,15 +290,17 @@ def signatures(f: Facts, s: dict[str, str]) -> str:
     lab = f.lab
     who = otext(lab.authorised_by, s["not_set"])
     title = esc(lab.authorised_title) if lab.authorised_title.strip() else ""
-    return (f'<table width="100%" cellspacing="0" cellpadding="3" style="margin-top: 8px;">'
-            f'<tr><td width="24%">{s["calibrated_by"]}</td><td width="30%">{esc(f.session.operator)}'
-            f'<br/><span style="font-size: 7px;">{s["name"]}</span></td>'
-            f'<td width="26%">{line}<br/><span style="font-size: 7px;">{s["signature"]}</span></td>'
-            f'<td>{"_" * 12}<br/><span style="font-size: 7px;">{s["date"]}</span></td></tr>'
-            f'<tr><td style="padding-top: 12px;">{s["authorised_by"]}</td><td>{who}{"<br/>" + title if title else ""}'
-            f'<br/><span style="font-size: 7px;">{s["name"]}</span></td>'
-            f'<td>{line}<br/><span style="font-size: 7px;">{s["signature"]}</span></td>'
-            f'<td>{"_" * 12}<br/><span style="font-size: 7px;">{s["date"]}</span></td></tr></table>')
+    return (
+        f'<table width="100%" cellspacing="0" cellpadding="3" style="margin-top: 8px;">'
+        f'<tr><td width="24%">{s["calibrated_by"]}</td><td width="30%">{esc(f.session.operator)}'
+        f'<br/><span style="font-size: 7px;">{s["name"]}</span></td>'
+        f'<td width="26%">{line}<br/><span style="font-size: 7px;">{s["signature"]}</span></td>'
+        f'<td>{"_" * 12}<br/><span style="font-size: 7px;">{s["date"]}</span></td></tr>'
+        f'<tr><td style="padding-top: 12px;">{s["authorised_by"]}</td><td>{who}{"<br/>" + title if title else ""}'
+        f'<br/><span style="font-size: 7px;">{s["name"]}</span></td>'
+        f'<td>{line}<br/><span style="font-size: 7px;">{s["signature"]}</span></td>'
+        f'<td>{"_" * 12}<br/><span style="font-size: 7px;">{s["date"]}</span></td></tr></table>'
+    )
 
 
 def annex_title(s: dict[str, str]) -> str:
@@ -247,21 +312,25 @@ def budget(f: Facts, s: dict[str, str]) -> str:
     u = f.budget
     if u is None:
         return _h(s["sec_budget"]) + _p(s["unc_none"])
-    head = (f'<tr>{_th(s["b_component"], "align=left")}{_th(s["b_type"])}{_th(s["b_value"])}'
-            f'{_th(s["b_law"])}{_th(s["b_u"])}{_th(s["b_entered"], "align=left")}'
-            f'{_th(s["b_share_z"])}{_th(s["b_share_a"])}{_th(s["b_share_t"])}</tr>')
+    head = (
+        f"<tr>{_th(s['b_component'], 'align=left')}{_th(s['b_type'])}{_th(s['b_value'])}"
+        f"{_th(s['b_law'])}{_th(s['b_u'])}{_th(s['b_entered'], 'align=left')}"
+        f"{_th(s['b_share_z'])}{_th(s['b_share_a'])}{_th(s['b_share_t'])}</tr>"
+    )
     rows = []
     for c in u.components:
         per_c = c.key.endswith("per_c")
         value_spec = ".1e" if per_c else ".4f"
         unit_text = s["per_c"] if per_c else ("°" if c.unit == "°" else "")
         rows.append(
-            f'<tr>{_td(s.get("c_" + c.key, esc(c.key)), "left")}{_td(esc(c.type), "center")}'
-            f'{_td(onum(c.value, s, value_spec, unit_text))}'
-            f'{_td(s.get("law_" + c.distribution, esc(c.distribution)), "center")}'
-            f'{_td(onum(c.standard_uncertainty, s, value_spec if c.key != "reading_noise" else ".1e", unit_text))}'
-            f'{_td(s.get("how_" + c.entered, esc(c.entered)), "left")}'
-            + "".join(_td(onum(v, s, ".4f", "°")) for v in c.share) + "</tr>")
+            f"<tr>{_td(s.get('c_' + c.key, esc(c.key)), 'left')}{_td(esc(c.type), 'center')}"
+            f"{_td(onum(c.value, s, value_spec, unit_text))}"
+            f"{_td(s.get('law_' + c.distribution, esc(c.distribution)), 'center')}"
+            f"{_td(onum(c.standard_uncertainty, s, value_spec if c.key != 'reading_noise' else '.1e', unit_text))}"
+            f"{_td(s.get('how_' + c.entered, esc(c.entered)), 'left')}"
+            + "".join(_td(onum(v, s, ".4f", "°")) for v in c.share)
+            + "</tr>"
+        )
     note = _p(s["budget_note"].format(k=fnum(u.k, "g")), 7.5, f"color: {KEY_COLOR};")
     return _h(s["sec_budget"]) + '<table class="coef"' + TABLE[6:] + head + "".join(rows) + "</table>" + note
 
@@ -272,31 +341,44 @@ def residual_table(f: Facts, s: dict[str, str]) -> str:
     rows = f.cal.fit.positions
     if not rows:
         return ""
-    head = (f'{_th(s["ver_id"], "align=left")}{_th(s["r_acc"])}{_th(s["r_az"])}{_th(s["r_field"])}'
-            f'{_th(s["r_dip"])}')
+    head = f"{_th(s['ver_id'], 'align=left')}{_th(s['r_acc'])}{_th(s['r_az'])}{_th(s['r_field'])}{_th(s['r_dip'])}"
 
     def cells(p: FitPosition) -> str:
         mark = f' <span style="color: {FAIL_COLOR};">*</span>' if p.suspect else ""
-        return (f'{_td(esc(p.id) + mark, "left")}{_td(onum(p.accelerometer_residual, s, "+.1e"))}'
-                f'{_td(onum(p.azimuth_residual_deg, s, "+.3f", "°"))}{_td(onum(p.total_field_residual, s, "+.1e"))}'
-                f'{_td(onum(p.dip_residual_deg, s, "+.3f", "°"))}')
+        return (
+            f"{_td(esc(p.id) + mark, 'left')}{_td(onum(p.accelerometer_residual, s, '+.1e'))}"
+            f"{_td(onum(p.azimuth_residual_deg, s, '+.3f', '°'))}{_td(onum(p.total_field_residual, s, '+.1e'))}"
+            f"{_td(onum(p.dip_residual_deg, s, '+.3f', '°'))}"
+        )
 
     half = (len(rows) + 1) // 2
-    body = "".join(f'<tr>{cells(rows[i])}<td width="2%"></td>{cells(rows[i + half]) if i + half < len(rows) else ""}</tr>'
-                   for i in range(half))
-    return (_h(s["sec_residuals"]) + '<table class="coef"' + TABLE[6:] + f'<thead><tr>{head}<th></th>{head}</tr></thead>' + body
-            + "</table>" + _p(s["residuals_note"], 7.5, f"color: {KEY_COLOR};"))
+    body = "".join(
+        f'<tr>{cells(rows[i])}<td width="2%"></td>{cells(rows[i + half]) if i + half < len(rows) else ""}</tr>'
+        for i in range(half)
+    )
+    return (
+        _h(s["sec_residuals"])
+        + '<table class="coef"'
+        + TABLE[6:]
+        + f"<thead><tr>{head}<th></th>{head}</tr></thead>"
+        + body
+        + "</table>"
+        + _p(s["residuals_note"], 7.5, f"color: {KEY_COLOR};")
+    )
 
 
 def data_files(f: Facts, s: dict[str, str], attached: list[str]) -> str:
     """The session's SHA-256 and the files attached to this PDF."""
     files = ", ".join(esc(a) for a in attached) if attached else s["none"]
-    mono = f'<span style="font-family: \'DejaVu Sans Mono\'; font-size: 7.5px;">{esc(f.session_sha256)}</span>'
-    return (_h(s["sec_data"]) + _pairs([(s["session_file"], esc(f.session.file)),
-                                        (s["sha"], mono), (s["attached"], files)], cols=1))
+    mono = f"<span style=\"font-family: 'DejaVu Sans Mono'; font-size: 7.5px;\">{esc(f.session_sha256)}</span>"
+    return _h(s["sec_data"]) + _pairs(
+        [(s["session_file"], esc(f.session.file)), (s["sha"], mono), (s["attached"], files)], cols=1
+    )
 
 
 def end(s: dict[str, str]) -> str:
     """A clear end (§7.8.2.1 d)."""
-    return (f'<p align="center" style="font-size: 9px; font-weight: bold; margin-top: 10px;">'
-            f'— {s["end_of_certificate"]} —</p>')
+    return (
+        f'<p align="center" style="font-size: 9px; font-weight: bold; margin-top: 10px;">'
+        f"— {s['end_of_certificate']} —</p>"
+    )

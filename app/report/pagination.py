@@ -38,8 +38,12 @@ def _orphan_heading(doc: QTextDocument) -> QTextBlock | None:
     block = doc.begin()
     while block.isValid():
         nxt = block.next()
-        if (block.blockFormat().headingLevel() > 0 and nxt.isValid() and not _has_break(block)
-                and _page_of(doc, nxt) > _page_of(doc, block)):
+        if (
+            block.blockFormat().headingLevel() > 0
+            and nxt.isValid()
+            and not _has_break(block)
+            and _page_of(doc, nxt) > _page_of(doc, block)
+        ):
             return block
         block = nxt
     return None
@@ -52,8 +56,12 @@ def _straddling_block(doc: QTextDocument) -> tuple[QTextBlock, float] | None:
     block = doc.begin()
     while block.isValid():
         layout = block.layout()
-        if (layout is not None and layout.lineCount() and QTextCursor(block).currentTable() is None
-                and not _has_break(block)):
+        if (
+            layout is not None
+            and layout.lineCount()
+            and QTextCursor(block).currentTable() is None
+            and not _has_break(block)
+        ):
             line = layout.lineAt(0)
             top = lay.blockBoundingRect(block).top() + line.y()
             if int(top // page_h) != int((top + line.height() - 0.5) // page_h):

@@ -94,8 +94,9 @@ class Axes:
         lo, hi = yr or self.yr
         return self.r.bottom() - (y - lo) / (hi - lo) * self.r.height()
 
-    def grid_and_frame(self, xticks: Sequence[float] | None, yticks: Sequence[float], size: float = 6.5,
-                       ylabels: bool = True) -> None:
+    def grid_and_frame(
+        self, xticks: Sequence[float] | None, yticks: Sequence[float], size: float = 6.5, ylabels: bool = True
+    ) -> None:
         """Grid lines, tick labels and the frame; no x grid when xticks is None."""
         p, r = self.p, self.r
         p.setFont(font(size))
@@ -105,20 +106,31 @@ class Axes:
             p.drawLine(QPointF(r.left(), yy), QPointF(r.right(), yy))
             p.setPen(INK)
             if ylabels:
-                p.drawText(QRectF(r.left() - 40, yy - 5, 37, 10),
-                           int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter), tick_text(y, yticks))
+                p.drawText(
+                    QRectF(r.left() - 40, yy - 5, 37, 10),
+                    int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter),
+                    tick_text(y, yticks),
+                )
         for x in xticks or ():
             xx = self.X(x)
             p.setPen(pen(INK if x == 0 else GRID, 0.6 if x == 0 else 0.4))
             p.drawLine(QPointF(xx, r.top()), QPointF(xx, r.bottom()))
             p.setPen(INK)
-            p.drawText(QRectF(xx - 20, r.bottom() + 2, 40, 9), int(Qt.AlignmentFlag.AlignHCenter), tick_text(x, xticks or ()))
+            p.drawText(
+                QRectF(xx - 20, r.bottom() + 2, 40, 9), int(Qt.AlignmentFlag.AlignHCenter), tick_text(x, xticks or ())
+            )
         p.setPen(pen(INK, 0.7))
         p.setBrush(Qt.BrushStyle.NoBrush)
         p.drawRect(r)
 
-    def polyline(self, xs: Sequence[float], ys: Sequence[float], color: str, width: float = 1.2,
-                 style: Qt.PenStyle = Qt.PenStyle.SolidLine) -> None:
+    def polyline(
+        self,
+        xs: Sequence[float],
+        ys: Sequence[float],
+        color: str,
+        width: float = 1.2,
+        style: Qt.PenStyle = Qt.PenStyle.SolidLine,
+    ) -> None:
         """A curve through the finite points, clipped to the plot area."""
         path = QPainterPath()
         started = False

@@ -16,8 +16,10 @@ from .values import date_part, esc, fnum, onum, utc_text
 
 BORDER = "#8a8a8a"
 HEAD_BG = "#eef1f5"
-TABLE = (f'<table width="100%" border="1" cellspacing="0" cellpadding="2" '
-         f'style="border-collapse: collapse; border-color: {BORDER}; border-style: solid;">')
+TABLE = (
+    f'<table width="100%" border="1" cellspacing="0" cellpadding="2" '
+    f'style="border-collapse: collapse; border-color: {BORDER}; border-style: solid;">'
+)
 COEF_TABLE = TABLE.replace("<table ", '<table class="coef" ', 1)
 #: applied by certificate.build_document; the coefficient tables are the densest part
 STYLESHEET = "table.coef td, table.coef th { font-size: 8px; }"
@@ -26,8 +28,10 @@ AXES = ("x", "y", "z")
 
 def _h(text: str) -> str:
     """A section heading: <h3>, so pagination.py keeps it with what follows."""
-    return (f'<h3 style="font-size: 10.5px; font-weight: bold; color: #1d3557; margin-top: 7px; '
-            f'margin-bottom: 3px;">{text}</h3>')
+    return (
+        f'<h3 style="font-size: 10.5px; font-weight: bold; color: #1d3557; margin-top: 7px; '
+        f'margin-bottom: 3px;">{text}</h3>'
+    )
 
 
 def _page_break(block: str) -> str:
@@ -61,7 +65,7 @@ def software(f: Facts) -> str:
 
 def header(f: Facts, s: dict[str, str], number: str | None = None) -> str:
     """Title and the certificate number; a draft (number None) shows DRAFT in its place."""
-    shown = (f'<span style="color: #b71c1c;">{s["draft_number"]}</span>' if number is None else esc(number))
+    shown = f'<span style="color: #b71c1c;">{s["draft_number"]}</span>' if number is None else esc(number)
     return (
         '<table width="100%" cellspacing="0" cellpadding="0" style="border-width: 0;"><tr>'
         f'<td valign="bottom"><p style="font-size: 17px; font-weight: bold; color: #1d3557;">{s["title"]}</p>'
@@ -69,8 +73,8 @@ def header(f: Facts, s: dict[str, str], number: str | None = None) -> str:
         f'<td align="right" valign="bottom"><p style="font-size: 8px; color: #404040;">{s["cert_no"]}</p>'
         f'<p style="font-size: 13px; font-weight: bold;">{shown}</p>'
         f'<p style="font-size: 7.5px; color: #404040;">{s["calibration_id"]} {esc(certificate_id(f))} · '
-        f'{s["issued"]}: {utc_text(f.created_utc)} · {esc(software(f))}</p>'
-        '</td></tr></table><hr/>'
+        f"{s['issued']}: {utc_text(f.created_utc)} · {esc(software(f))}</p>"
+        "</td></tr></table><hr/>"
     )
 
 
@@ -80,19 +84,29 @@ def status(f: Facts, s: dict[str, str], approval: str = "") -> str:
     color, bg = ("#1b5e20", "#e8f5e9") if ok else ("#b71c1c", "#fdecea")
     word = s["accepted"] if ok else s["not_accepted"]
     note = s["accepted_note"] if ok else s["not_accepted_note"]
-    body = [(f'<p style="font-size: 8.5px;"><span style="font-size: 13px; font-weight: bold; color: {color};">'
-             f'{s["status"]}: {word}</span>&nbsp;&nbsp; {note}</p>')]
+    body = [
+        (
+            f'<p style="font-size: 8.5px;"><span style="font-size: 13px; font-weight: bold; color: {color};">'
+            f"{s['status']}: {word}</span>&nbsp;&nbsp; {note}</p>"
+        )
+    ]
     if f.cal.gate_failures:
         items = []
         for g in f.cal.gate_failures:
             pos = [esc(p) for p in g.positions]
-            where = f' ({s["at_positions"]}: <b>{", ".join(pos)}</b>)' if pos else ""
-            items.append(f'<li><b>{esc(messages.gate_name(g.gate, s["lang"]))}</b>: {esc(g.text(s["lang"]))}{where}</li>')
-        body.append(f'<p style="font-size: 8.5px; font-weight: bold; margin-top: 3px; margin-bottom: 0px;">{s["failed_gates"]}:</p>'
-                    f'<ul style="font-size: 8.5px; margin-top: 1px; margin-bottom: 0px; -qt-list-indent: 1;">{"".join(items)}</ul>')
-    return (f'<table width="100%" cellspacing="0" cellpadding="5" border="1" style="margin-top: 8px; '
-            f'border-collapse: collapse; border-color: {color}; border-style: solid;">'
-            f'<tr><td style="background-color: {bg};">{"".join(body)}{approval}</td></tr></table>')
+            where = f" ({s['at_positions']}: <b>{', '.join(pos)}</b>)" if pos else ""
+            items.append(
+                f"<li><b>{esc(messages.gate_name(g.gate, s['lang']))}</b>: {esc(g.text(s['lang']))}{where}</li>"
+            )
+        body.append(
+            f'<p style="font-size: 8.5px; font-weight: bold; margin-top: 3px; margin-bottom: 0px;">{s["failed_gates"]}:</p>'
+            f'<ul style="font-size: 8.5px; margin-top: 1px; margin-bottom: 0px; -qt-list-indent: 1;">{"".join(items)}</ul>'
+        )
+    return (
+        f'<table width="100%" cellspacing="0" cellpadding="5" border="1" style="margin-top: 8px; '
+        f'border-collapse: collapse; border-color: {color}; border-style: solid;">'
+        f'<tr><td style="background-color: {bg};">{"".join(body)}{approval}</td></tr></table>'
+    )
 
 
 def _triad_table(t: TriadModel, title: str, s: dict[str, str]) -> str:
@@ -102,24 +116,30 @@ def _triad_table(t: TriadModel, title: str, s: dict[str, str]) -> str:
     """
     g = [float(x) for x in t.nonorthogonality]
     axes_head = "".join(_th(a, 'width="25%"') for a in AXES)
-    rows = [f'<tr>{_td(s["bias_short"], "left")}{"".join(_td(fnum(float(v), ".2f")) for v in t.bias)}</tr>',
-            f'<tr>{_td(s["scale_short"], "left")}{"".join(_td(fnum(float(v), ".2f")) for v in t.scale)}</tr>']
+    rows = [
+        f"<tr>{_td(s['bias_short'], 'left')}{''.join(_td(fnum(float(v), '.2f')) for v in t.bias)}</tr>",
+        f"<tr>{_td(s['scale_short'], 'left')}{''.join(_td(fnum(float(v), '.2f')) for v in t.scale)}</tr>",
+    ]
     g_rows = "".join(
-        f'<tr>{"".join(_th(f"g{i}") for i in range(k, k + 3))}</tr>'
-        f'<tr>{"".join(_td(fnum(g[i], "+.4e"), "center") for i in range(k, k + 3))}</tr>' for k in (0, 3))
+        f"<tr>{''.join(_th(f'g{i}') for i in range(k, k + 3))}</tr>"
+        f"<tr>{''.join(_td(fnum(g[i], '+.4e'), 'center') for i in range(k, k + 3))}</tr>"
+        for k in (0, 3)
+    )
     coef = t.nl_coefficients
-    nl_rows = [f'<tr>{_td(_term_html(name), "left")}{"".join(_td(fnum(float(coef[a, k]), "+.4e")) for a in range(3))}</tr>'
-               for k, name in enumerate(t.layout.term_names)]
+    nl_rows = [
+        f"<tr>{_td(_term_html(name), 'left')}{''.join(_td(fnum(float(coef[a, k]), '+.4e')) for a in range(3))}</tr>"
+        for k, name in enumerate(t.layout.term_names)
+    ]
     if not nl_rows:
         nl_rows.append(f'<tr><td colspan="4" align="center">{s["no_terms"]}</td></tr>')
     sub = 'style="font-size: 8px; margin-top: 4px; margin-bottom: 1px;"'
     form_text = s.get(f"form_{t.layout.form}", esc(t.layout.form))
     return (
         f'<p style="font-size: 9px; font-weight: bold; margin-bottom: 2px;">{title}</p>'
-        f'{COEF_TABLE}<tr>{_th(s["axis"], "align=left")}{axes_head}</tr>{"".join(rows)}</table>'
-        f'<p {sub}>{s["nonorth"]}</p>{COEF_TABLE}{g_rows}</table>'
-        f'<p {sub}>{s["nonlin"]} ({form_text}, n = {fnum(t.layout.degree, ".0f")})</p>'
-        f'{COEF_TABLE}<tr>{_th(s["term"], "align=left")}{axes_head}</tr>{"".join(nl_rows)}</table>'
+        f"{COEF_TABLE}<tr>{_th(s['axis'], 'align=left')}{axes_head}</tr>{''.join(rows)}</table>"
+        f"<p {sub}>{s['nonorth']}</p>{COEF_TABLE}{g_rows}</table>"
+        f"<p {sub}>{s['nonlin']} ({form_text}, n = {fnum(t.layout.degree, '.0f')})</p>"
+        f"{COEF_TABLE}<tr>{_th(s['term'], 'align=left')}{axes_head}</tr>{''.join(nl_rows)}</table>"
     )
 
 
@@ -131,29 +151,33 @@ def coefficients(f: Facts, s: dict[str, str]) -> str:
         f'<td style="font-size: 7.5px; color: #404040;">{s["delta_alpha_note"]}</td></tr>'
         f'<tr><td>{s["fitted_dip"]}</td><td align="right"><b>{fnum(cal.dip_deg, ".3f", "°")}</b></td>'
         f'<td style="font-size: 7.5px; color: #404040;">({s["site_dip"]}: '
-        f'{onum(f.session.site.dip_deg, s, ".2f", "°")})</td></tr></table>'
+        f"{onum(f.session.site.dip_deg, s, '.2f', '°')})</td></tr></table>"
     )
-    return (_h(s["sec_coef"]) + offset + f'<p style="font-size: 8px; color: #404040; margin-top: 4px;">{s["coef_intro"]}</p>'
-            + '<table width="100%" cellspacing="0" cellpadding="0" style="font-size: 7.5px;"><tr>'
-            + f'<td width="49%" valign="top">{_triad_table(cal.accel, s["accelerometers"], s)}</td>'
-            + '<td width="2%"></td>'
-            + f'<td width="49%" valign="top">{_triad_table(cal.mag, s["magnetometers"], s)}</td>'
-            + '</tr></table>')
+    return (
+        _h(s["sec_coef"])
+        + offset
+        + f'<p style="font-size: 8px; color: #404040; margin-top: 4px;">{s["coef_intro"]}</p>'
+        + '<table width="100%" cellspacing="0" cellpadding="0" style="font-size: 7.5px;"><tr>'
+        + f'<td width="49%" valign="top">{_triad_table(cal.accel, s["accelerometers"], s)}</td>'
+        + '<td width="2%"></td>'
+        + f'<td width="49%" valign="top">{_triad_table(cal.mag, s["magnetometers"], s)}</td>'
+        + "</tr></table>"
+    )
 
 
 def fit_quality(f: Facts, s: dict[str, str]) -> str:
     fa, fm = f.cal.fit.accelerometer, f.cal.fit.magnetometer
     unit = esc(fa.units)
-    planes = " · ".join(f'{s["plane"]} {i}: {fnum(v, ".2e")}' for i, v in enumerate(fa.by_plane))
+    planes = " · ".join(f"{s['plane']} {i}: {fnum(v, '.2e')}" for i, v in enumerate(fa.by_plane))
     noise_a = ", ".join(onum(v, s, ".1f") for v in f.cal.noise.accelerometer_counts)
     noise_m = ", ".join(onum(v, s, ".1f") for v in f.cal.noise.magnetometer_counts)
     suspects = [esc(q) for q in f.cal.fit.suspects]
     rows = [
-        (s["acc_rms"], f'{s["all_planes"]}: <b>{fnum(fa.rms, ".2e")}</b> {unit} ({planes})'),
-        (s["mag_rms_az"], f'<b>{fnum(fm.rms_azimuth_deg, ".3f", "°")}</b>'),
-        (s["mag_rms_field"], f'{fnum(fm.rms_total_field, ".2e")} {s["unit_field"]}'),
+        (s["acc_rms"], f"{s['all_planes']}: <b>{fnum(fa.rms, '.2e')}</b> {unit} ({planes})"),
+        (s["mag_rms_az"], f"<b>{fnum(fm.rms_azimuth_deg, '.3f', '°')}</b>"),
+        (s["mag_rms_field"], f"{fnum(fm.rms_total_field, '.2e')} {s['unit_field']}"),
         (s["mag_rms_dip"], fnum(fm.rms_dip_deg, ".3f", "°")),
-        (s["noise"], f'{s["accelerometers"]}: {noise_a}; {s["magnetometers"]}: {noise_m}'),
+        (s["noise"], f"{s['accelerometers']}: {noise_a}; {s['magnetometers']}: {noise_m}"),
         (s["suspect"], ", ".join(suspects) if suspects else s["none"]),
     ]
     body = "".join(f'<tr><td width="40%" style="color: #404040;">{k}</td><td>{v}</td></tr>' for k, v in rows)
@@ -161,9 +185,12 @@ def fit_quality(f: Facts, s: dict[str, str]) -> str:
 
 
 def warnings(f: Facts, s: dict[str, str]) -> str:
-    items = [esc(w) for w in f.cal.warning_texts(s["lang"]) if w.strip()]   # worded from their codes
-    inner = (f'<ul style="font-size: 8.5px; -qt-list-indent: 1;">{"".join(f"<li>{w}</li>" for w in items)}</ul>' if items
-             else f'<p style="font-size: 8.5px;">{s["none"]}</p>')
+    items = [esc(w) for w in f.cal.warning_texts(s["lang"]) if w.strip()]  # worded from their codes
+    inner = (
+        f'<ul style="font-size: 8.5px; -qt-list-indent: 1;">{"".join(f"<li>{w}</li>" for w in items)}</ul>'
+        if items
+        else f'<p style="font-size: 8.5px;">{s["none"]}</p>'
+    )
     return _h(s["sec_warn"]) + inner
 
 
@@ -172,6 +199,8 @@ def figures(s: dict[str, str], urls: dict[str, str], sizes: dict[str, tuple[floa
     out = [_page_break(_h(s["sec_fig"]))]
     for key, cap in (("acc", "fig_acc"), ("mag", "fig_mag"), ("res", "fig_res")):
         w, h = sizes[key]
-        out.append(f'<p align="center" style="margin-top: 4px;"><img src="{urls[key]}" width="{w:.0f}" height="{h:.0f}"/></p>'
-                   f'<p style="font-size: 7.5px; color: #303030; margin-bottom: 6px;">{s[cap]}</p>')
+        out.append(
+            f'<p align="center" style="margin-top: 4px;"><img src="{urls[key]}" width="{w:.0f}" height="{h:.0f}"/></p>'
+            f'<p style="font-size: 7.5px; color: #303030; margin-bottom: 6px;">{s[cap]}</p>'
+        )
     return "".join(out)

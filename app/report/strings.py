@@ -34,15 +34,14 @@ EN: dict[str, str] = {
     "accepted": "ACCEPTED",
     "not_accepted": "NOT ACCEPTED",
     "accepted_note": "All quality gates passed.",
-    "not_accepted_note": "The calibration failed the quality gates listed below and must not be "
-                         "used for survey work.",
+    "not_accepted_note": "The calibration failed the quality gates listed below and must not be used for survey work.",
     "failed_gates": "Failed quality gates",
     "at_positions": "positions",
     "sec_method": "3. Method",
     "method_name": "Method",
     "method_hybrid": "hybrid (Grinev, Korolev, Sitnikov): accelerometers iteratively from "
-                     "three perpendicular rotation planes, magnetometers by direct measurement "
-                     "at known azimuths",
+    "three perpendicular rotation planes, magnetometers by direct measurement "
+    "at known azimuths",
     "solver": "Solver",
     "accelerometers": "Accelerometers",
     "magnetometers": "Magnetometers",
@@ -61,8 +60,8 @@ EN: dict[str, str] = {
     "form_paper": "the paper's form, all terms k = 0…n",
     "sec_coef": "A.1 Calibration coefficients",
     "coef_intro": "Normalised projection v = M·(raw − b)/s: b bias and s scale of each axis, "
-                  "M the non-orthogonality matrix (unit diagonal, off-diagonal g0…g5 row by row); "
-                  "then the nonlinearity correction v′ = v + Σ c·term(v).",
+    "M the non-orthogonality matrix (unit diagonal, off-diagonal g0…g5 row by row); "
+    "then the nonlinearity correction v′ = v + Σ c·term(v).",
     "axis": "Axis",
     "bias_short": "b, counts",
     "scale_short": "s, counts/unit",
@@ -72,8 +71,7 @@ EN: dict[str, str] = {
     "no_terms": "no nonlinearity terms",
     "offset_dip": "Stand azimuth zero offset and fitted dip",
     "delta_alpha": "Azimuth zero offset of the stand Δα",
-    "delta_alpha_note": "(limb zero error plus the day's field variation; never applied to "
-                        "the probe's output)",
+    "delta_alpha_note": "(limb zero error plus the day's field variation; never applied to the probe's output)",
     "fitted_dip": "Fitted magnetic dip δ",
     "site_dip": "site value",
     "sec_fit": "A.2 Fit quality per stage",
@@ -99,7 +97,7 @@ EN: dict[str, str] = {
     "coverage": "Type of uncertainty",
     "sigma": "standard uncertainty (1σ), from the covariance of the fit",
     "expanded_k2": "expanded uncertainty U (k = 2, about 95 %): the fit (Type A) and the stand profile (Type B), "
-                   "propagated per attitude; RMS and maximum over attitudes with 10° ≤ zenith ≤ 170°",
+    "propagated per attitude; RMS and maximum over attitudes with 10° ≤ zenith ≤ 170°",
     "unc_delta_alpha": "Uncertainty of Δα",
     "unc_dip": "Uncertainty of the fitted dip δ",
     "sec_ver": "5. Verification at positions not used in the calibration",
@@ -109,16 +107,15 @@ EN: dict[str, str] = {
     "error": "Error",
     "ver_none": "No verification positions were recorded.",
     "max_abs": "Maximum absolute error",
-    "ver_note": "Reference zenith from the quadrant, reference azimuth from the stand limb; "
-                "azimuths are magnetic.",
+    "ver_note": "Reference zenith from the quadrant, reference azimuth from the stand limb; azimuths are magnetic.",
     "sec_warn": "8. Warnings",
     "sec_fig": "A.4 Nonlinearity and residuals",
     "fig_acc": "Fig. 1. Accelerometer nonlinearity: correction against the normalised "
-               "projection, one curve per half-space.",
+    "projection, one curve per half-space.",
     "fig_mag": "Fig. 2. Magnetometer nonlinearity: correction against the normalised "
-               "projection, one curve per half-space.",
+    "projection, one curve per half-space.",
     "fig_res": "Fig. 3. Residual per position (top, ×10⁻³ of the unit field) and azimuth "
-               "residual (bottom; none near vertical); suspect positions in red.",
+    "residual (bottom; none near vertical); suspect positions in red.",
     "x_proj": "normalised projection",
     "y_corr": "correction, %",
     "half_pos": "half-space +",
@@ -151,7 +148,7 @@ EN: dict[str, str] = {
     "reissue_note": "This certificate replaces certificate {old}, which is withdrawn. Reason: {reason}",
     "sec_as_found": "Verification as found and as left",
     "as_found_note": "As found: this session's verification positions computed with the coefficients of the "
-                     "earlier calibration {ref}; as left: with the coefficients of this certificate.",
+    "earlier calibration {ref}; as left: with the coefficients of this certificate.",
     "as_found": "as found",
     "as_left": "as left",
     "sec_drift": "Drift since the previous calibration",
@@ -175,7 +172,7 @@ EN: dict[str, str] = {
     "not_reported": "not reported by the probe",
     "board_firmware": "Board / firmware",
     "issue_date": "Date of issue",
-    'method_gradient': "the paper's procedure: steepest descent on the absolute criteria (baseline)",
+    "method_gradient": "the paper's procedure: steepest descent on the absolute criteria (baseline)",
     "solver_hybrid": "Levenberg–Marquardt least squares on signed residuals; model form, degree and regularisation chosen by 6-fold cross-validation over positions",
     "solver_gradient": "steepest descent with a backtracking line search",
     "deviations": "Deviations from the method",
@@ -206,14 +203,14 @@ EN: dict[str, str] = {
     "total_field": "Local total field",
     "dip_site": "Local dip",
     "field_source": "Source of the field values",
-    'field_source_site': "the laboratory's values for the site, entered with the session",
+    "field_source_site": "the laboratory's values for the site, entered with the session",
     "sec_trace": "7. Metrological traceability",
     "stand_profile": "Stand profile",
     "stand_cert": "Calibration certificate of the stand",
     "quadrant_cert": "Calibration certificate of the quadrant",
     "cert_not_given": "not given in the stand profile",
     "field_reference": "Azimuth reference",
-    'field_reference_text': "the stand's azimuth limb, its zero Δα fitted to the local geomagnetic field",
+    "field_reference_text": "the stand's azimuth limb, its zero Δα fitted to the local geomagnetic field",
     "only_item": "The results relate only to the item calibrated.",
     "no_partial": "This certificate shall not be reproduced except in full without the written approval of the laboratory.",
     "recal_due": "Recalibration recommended by the laboratory before {date}.",
@@ -298,14 +295,14 @@ RU: dict[str, str] = {
     "not_accepted": "КАЛИБРОВКА НЕ ПРИНЯТА",
     "accepted_note": "Все критерии качества выполнены.",
     "not_accepted_note": "Калибровка не прошла перечисленные ниже критерии качества; "
-                         "применять её для инклинометрических измерений нельзя.",
+    "применять её для инклинометрических измерений нельзя.",
     "failed_gates": "Невыполненные критерии качества",
     "at_positions": "положения",
     "sec_method": "3. Методика",
     "method_name": "Метод",
     "method_hybrid": "гибридный метод (Гринев, Королев, Ситников): акселерометры — "
-                     "итерационно по трём взаимно перпендикулярным плоскостям вращения, "
-                     "магнитометры — прямыми измерениями при известных азимутах",
+    "итерационно по трём взаимно перпендикулярным плоскостям вращения, "
+    "магнитометры — прямыми измерениями при известных азимутах",
     "solver": "Алгоритм решения",
     "accelerometers": "Акселерометры",
     "magnetometers": "Магнитометры",
@@ -324,9 +321,9 @@ RU: dict[str, str] = {
     "form_paper": "форма статьи, все члены k = 0…n",
     "sec_coef": "П.1 Калибровочные коэффициенты",
     "coef_intro": "Нормированная проекция v = M·(код − b)/s: b — смещение нуля и s — масштабный "
-                  "коэффициент каждой оси, M — матрица неортогональности (единичная диагональ, "
-                  "внедиагональные g0…g5 по строкам); затем поправка на нелинейность "
-                  "v′ = v + Σ c·член(v).",
+    "коэффициент каждой оси, M — матрица неортогональности (единичная диагональ, "
+    "внедиагональные g0…g5 по строкам); затем поправка на нелинейность "
+    "v′ = v + Σ c·член(v).",
     "axis": "Ось",
     "bias_short": "b, отсч.",
     "scale_short": "s, отсч./ед.",
@@ -336,8 +333,7 @@ RU: dict[str, str] = {
     "no_terms": "члены нелинейности отсутствуют",
     "offset_dip": "Сдвиг нуля азимута стенда и подобранное наклонение",
     "delta_alpha": "Сдвиг нуля азимута установки Δα",
-    "delta_alpha_note": "(ошибка нуля лимба и суточная вариация поля; к показаниям прибора "
-                        "не применяется)",
+    "delta_alpha_note": "(ошибка нуля лимба и суточная вариация поля; к показаниям прибора не применяется)",
     "fitted_dip": "Подобранное магнитное наклонение δ",
     "site_dip": "значение для стенда",
     "sec_fit": "П.2 Качество подгонки по этапам",
@@ -363,8 +359,8 @@ RU: dict[str, str] = {
     "coverage": "Вид неопределённости",
     "sigma": "стандартная (1σ), по ковариации параметров подгонки",
     "expanded_k2": "расширенная неопределённость U (k = 2, около 95 %): подгонка (тип A) и профиль стенда "
-                   "(тип B), пересчитанные для каждого положения; СКО и максимум по положениям с зенитным углом "
-                   "от 10° до 170°",
+    "(тип B), пересчитанные для каждого положения; СКО и максимум по положениям с зенитным углом "
+    "от 10° до 170°",
     "unc_delta_alpha": "Неопределённость Δα",
     "unc_dip": "Неопределённость подобранного наклонения δ",
     "sec_ver": "5. Проверка в положениях, не использованных при калибровке",
@@ -374,17 +370,16 @@ RU: dict[str, str] = {
     "error": "Погрешность",
     "ver_none": "Контрольные положения не записывались.",
     "max_abs": "Максимальная абсолютная погрешность",
-    "ver_note": "Эталонный зенитный угол — по квадранту, эталонный азимут — по лимбу стенда; "
-                "азимуты магнитные.",
+    "ver_note": "Эталонный зенитный угол — по квадранту, эталонный азимут — по лимбу стенда; азимуты магнитные.",
     "sec_warn": "8. Предупреждения",
     "sec_fig": "П.4 Нелинейность и невязки",
     "fig_acc": "Рис. 1. Нелинейность акселерометров: поправка в зависимости от нормированной "
-               "проекции, по кривой на каждое полупространство.",
+    "проекции, по кривой на каждое полупространство.",
     "fig_mag": "Рис. 2. Нелинейность магнитометров: поправка в зависимости от нормированной "
-               "проекции, по кривой на каждое полупространство.",
+    "проекции, по кривой на каждое полупространство.",
     "fig_res": "Рис. 3. Невязка по положениям (вверху, ×10⁻³ единичного поля) и азимутальная "
-               "невязка (внизу; около вертикали не определяется); подозрительные положения "
-               "выделены красным.",
+    "невязка (внизу; около вертикали не определяется); подозрительные положения "
+    "выделены красным.",
     "x_proj": "нормированная проекция",
     "y_corr": "поправка, %",
     "half_pos": "полупространство +",
@@ -417,7 +412,7 @@ RU: dict[str, str] = {
     "reissue_note": "Настоящий сертификат заменяет сертификат {old}, который отозван. Причина: {reason}",
     "sec_as_found": "Поверка до и после калибровки",
     "as_found_note": "До калибровки: положения поверки этого сеанса, рассчитанные с коэффициентами "
-                     "предыдущей калибровки {ref}; после: с коэффициентами настоящего сертификата.",
+    "предыдущей калибровки {ref}; после: с коэффициентами настоящего сертификата.",
     "as_found": "до калибровки",
     "as_left": "после калибровки",
     "sec_drift": "Дрейф с предыдущей калибровки",

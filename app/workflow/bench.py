@@ -39,6 +39,7 @@ JobFn = Callable[[Callable[[float, str], None], Callable[[], bool]], BenchResult
 
 def _core_solve(session: Session, progress: Callable[[float, str], None], cancel: Callable[[], bool]) -> Any:
     from ..core.solver import solve  # late: the wizard starts without scipy.optimize
+
     return solve(session, None, progress, cancel)
 
 
@@ -47,14 +48,14 @@ class BenchCalibration:
 
     def __init__(self) -> None:
         self.calibration: Any = None
-        self.basis = ""                  # PRELIMINARY or FULL once solved
-        self.synchronous = False         # solve in line (headless replay) instead of a worker
-        self._started = -1               # the capture revision of the job under way
-        self._revision = -1              # the capture revision of `calibration`
+        self.basis = ""  # PRELIMINARY or FULL once solved
+        self.synchronous = False  # solve in line (headless replay) instead of a worker
+        self._started = -1  # the capture revision of the job under way
+        self._revision = -1  # the capture revision of `calibration`
         self._suspects: dict[str, list[str]] = {}
-        self._session = 0                # which session (counted by reset) the state is of
-        self._solved_from = ""           # digest of the captures `calibration` is solved from
-        self._planes: dict[tuple[int, int, str], PlaneFit | None] = {}   # (revision, plane, left out)
+        self._session = 0  # which session (counted by reset) the state is of
+        self._solved_from = ""  # digest of the captures `calibration` is solved from
+        self._planes: dict[tuple[int, int, str], PlaneFit | None] = {}  # (revision, plane, left out)
 
     def reset(self) -> None:
         """A session was opened (or closed): forget the previous one's calibration."""
@@ -87,8 +88,9 @@ class BenchCalibration:
         off = fit.off_plane_deg(raw)
         return {pid: float(off[k]) for k, pid in enumerate(ids) if k not in fit.agreeing}
 
-    def due(self, session: Session | None, path: Path | None, revision: int,
-            solve_fn: Callable[..., Any] | None = None) -> JobFn | None:
+    def due(
+        self, session: Session | None, path: Path | None, revision: int, solve_fn: Callable[..., Any] | None = None
+    ) -> JobFn | None:
         """The job to run now, or None (nothing new captured, or stage 1 not yet whole)."""
         if session is None or path is None or revision in (self._started, self._revision):
             return None
@@ -110,8 +112,10 @@ class BenchCalibration:
             s = read_session(path)
             if kind == PRELIMINARY:
                 from ..core.solver.preliminary import solve_preliminary
+
                 return kind, solve_preliminary(s, cancel, str(path)), revision, of_session, solved_from
             return kind, full(s, progress, cancel), revision, of_session, solved_from
+
         return job
 
     def started(self, revision: int) -> None:
@@ -132,16 +136,19 @@ class BenchCalibration:
             return []
         self.calibration, self.basis, self._revision, self._solved_from = cal, kind, revision, solved_from
         self._suspects = {}
-        lines = [translate("Workflow", "Preliminary calibration from stage 1: the checks use it from now on.")
-                 if kind == PRELIMINARY else
-                 translate("Workflow", "Calibration from all 48 positions: the verification checks use it.")]
+        lines = [
+            translate("Workflow", "Preliminary calibration from stage 1: the checks use it from now on.")
+            if kind == PRELIMINARY
+            else translate("Workflow", "Calibration from all 48 positions: the verification checks use it.")
+        ]
         for f in getattr(cal, "gate_failures", ()) or ():
             if f.gate == "misplaced position":
                 for pid in f.positions:
                     self._suspects.setdefault(pid, []).append(f"{messages.gate_name(f.gate, lang)}: {f.text(lang)}")
                 lines.append(translate("Workflow", "Bench check: {0}").format(f.text(lang)))
-        log.info("bench calibration (%s) at capture revision %d: %d position(s) named", kind, revision,
-                 len(self._suspects))
+        log.info(
+            "bench calibration (%s) at capture revision %d: %d position(s) named", kind, revision, len(self._suspects)
+        )
         return lines
 
     def suspects(self) -> dict[str, list[str]]:

@@ -51,12 +51,23 @@ def refuse_existing_session(path: Path) -> None:
     try:
         old = read_session(path)
     except SessionError as e:
-        raise SessionError(str(path), "", translate(
-            "Workflow", "exists and is not a session this program can resume ({0}); it is kept as it is — "
-            "choose another file name").format(e.problem)) from None
+        raise SessionError(
+            str(path),
+            "",
+            translate(
+                "Workflow",
+                "exists and is not a session this program can resume ({0}); it is kept as it is — "
+                "choose another file name",
+            ).format(e.problem),
+        ) from None
     if old.positions:
-        raise SessionError(str(path), "", translate("Workflow", "already holds {0} captured positions; open it to resume "
-                                                                "or choose another file").format(len(old.positions)))
+        raise SessionError(
+            str(path),
+            "",
+            translate(
+                "Workflow", "already holds {0} captured positions; open it to resume or choose another file"
+            ).format(len(old.positions)),
+        )
 
 
 def utc_now() -> _dt.datetime:
@@ -97,12 +108,14 @@ class CaptureSession:
             raise SessionError(str(path), "", " ".join(problems))
         path = Path(path)
         refuse_existing_session(path)
-        session = Session(probe={"model": details.probe_model.strip(), "serial": details.probe_serial.strip()},
-                          operator=details.operator.strip(), site=details.site(),
-                          started_utc=started_utc or iso_utc(utc_now()),
-                          columns=list(COLUMNS),
-                          extra={"plan": {"stage1_limb_deg": details.stage1_limb_deg,
-                                          "verification": details.verification}})
+        session = Session(
+            probe={"model": details.probe_model.strip(), "serial": details.probe_serial.strip()},
+            operator=details.operator.strip(),
+            site=details.site(),
+            started_utc=started_utc or iso_utc(utc_now()),
+            columns=list(COLUMNS),
+            extra={"plan": {"stage1_limb_deg": details.stage1_limb_deg, "verification": details.verification}},
+        )
         self._use(session, path, details)
         log.info("new session %s", path)
 
@@ -120,8 +133,8 @@ class CaptureSession:
 
     def _use(self, session: Session, path: Path, details: SessionDetails) -> None:
         if self.path is not None and os.path.abspath(self.path) == os.path.abspath(path):
-            self.close()   # reopening our own file: our lock must not refuse us
-        writer = SessionWriter(session, path, lock=True)   # SessionLocked if another workstation has it
+            self.close()  # reopening our own file: our lock must not refuse us
+        writer = SessionWriter(session, path, lock=True)  # SessionLocked if another workstation has it
         self.close()
         self._writer = writer
         self.details = details
@@ -162,8 +175,11 @@ class CaptureSession:
 
     def require_complete(self) -> None:
         if not self.calibration_complete():
-            raise CaptureRefused(translate("Workflow", "Positions still missing: {0}.").format(
-                ", ".join(self.missing(CALIBRATION_STAGES))))
+            raise CaptureRefused(
+                translate("Workflow", "Positions still missing: {0}.").format(
+                    ", ".join(self.missing(CALIBRATION_STAGES))
+                )
+            )
 
     def status(self, pid: str) -> str:
         """missing, done, redone or suspect (from the last solve)."""
@@ -204,9 +220,17 @@ class CaptureSession:
         return []
 
     # ---------------------------------------------------------------- capture
-    def capture(self, samples: np.ndarray, check: PositionCheck, override_reason: str | None = None, *,
-                reference: dict | None = None, auto: bool = False, replayed: bool = False,
-                captured_utc: str | None = None) -> Position:
+    def capture(
+        self,
+        samples: np.ndarray,
+        check: PositionCheck,
+        override_reason: str | None = None,
+        *,
+        reference: dict | None = None,
+        auto: bool = False,
+        replayed: bool = False,
+        captured_utc: str | None = None,
+    ) -> Position:
         """Store the current position's window (n, 8) and save the session file.
 
         A failed check refuses the capture unless `override_reason` is given (stored with the
@@ -234,14 +258,25 @@ class CaptureSession:
         old = self.session.position(p.id)
         if old is not None:
             extra["redo_count"] = int(old.extra.get("redo_count", 0)) + 1
-        pos = Position(id=p.id, stage=p.stage, nominal=p.nominal, reference=ref, samples=np.array(samples, float),
-                       plane=p.plane, step=p.step, extra=extra)
-        try:   # on disk first; the session in memory changes only when the file did
+        pos = Position(
+            id=p.id,
+            stage=p.stage,
+            nominal=p.nominal,
+            reference=ref,
+            samples=np.array(samples, float),
+            plane=p.plane,
+            step=p.step,
+            extra=extra,
+        )
+        try:  # on disk first; the session in memory changes only when the file did
             self._writer.put(pos, superseded=None if old is None else old.to_json(self.session.columns))
         except OutputError as e:
             log.error("capture of %s not saved: %s", p.id, e)
-            raise CaptureNotSaved(translate("Workflow", "{0} was NOT captured: the session file could not be "
-                                                        "written ({1}).").format(p.id, str(e))) from e
+            raise CaptureNotSaved(
+                translate("Workflow", "{0} was NOT captured: the session file could not be written ({1}).").format(
+                    p.id, str(e)
+                )
+            ) from e
         self.revision += 1
         self.suspects.pop(p.id, None)
         log.info("captured %s (%d frames) into %s", p.id, len(pos.samples), self.path)
@@ -252,7 +287,7 @@ class CaptureSession:
         if self._redo_queue:
             return self._redo_queue.pop(0)
         if after_solve and self.calibration_complete():
-            return None       # a redo after a solve: back to the solve page once the set is whole
+            return None  # a redo after a solve: back to the solve page once the set is whole
         missing = self.missing()
         after = [pid for pid in missing if self.position_index(pid) > self.index]
         if after:

@@ -76,8 +76,9 @@ def calibrated_check(raw: np.ndarray, p: PlannedPosition, cal: Any) -> PositionC
         err = float(ang.wrap180(az - a_exp))
         errors["azimuth"] = err
         if abs(err) > _widened(TIGHT_AZIMUTH_DEG, min(inc, z_exp)):
-            problems.append(f"azimuth {err:+.1f}° off the limb setting (reads {az % 360:.1f}°, "
-                            f"expected {a_exp % 360:.1f}° with Δα)")
+            problems.append(
+                f"azimuth {err:+.1f}° off the limb setting (reads {az % 360:.1f}°, expected {a_exp % 360:.1f}° with Δα)"
+            )
     measured = (inc, az if np.isfinite(az) else None, tf if np.isfinite(tf) else None)
     message = f"{p.id}: " + ("; ".join(problems) if problems else f"position OK (zenith {inc:.2f}°)")
     return PositionCheck(not problems, measured, (z_exp, a_exp, t_exp), errors, tuple(problems), message)
@@ -95,8 +96,7 @@ def plane_check(raw: np.ndarray, p: PlannedPosition, c: PositionCheck, plane: Pl
     return PositionCheck(False, c.measured, c.expected, errors, problems, f"{p.id}: " + "; ".join(problems))
 
 
-def bench_check(raw: np.ndarray, p: PlannedPosition, cal: Any | None,
-                plane: PlaneFit | None = None) -> PositionCheck:
+def bench_check(raw: np.ndarray, p: PlannedPosition, cal: Any | None, plane: PlaneFit | None = None) -> PositionCheck:
     """The check the wizard runs: against the best calibration known, else on raw data; in
     stage 1 also against the rough fit of the position's plane once there is one."""
     c = raw_check(raw, p) if cal is None else calibrated_check(raw, p, cal)

@@ -73,7 +73,7 @@ class WorkflowController(QObject):
     stepChanged = Signal(str)
     positionChanged = Signal(str)
     captured = Signal(str)
-    captureFailed = Signal(str)   # a capture whose session write failed (not counted), the message
+    captureFailed = Signal(str)  # a capture whose session write failed (not counted), the message
     sessionChanged = Signal()
     stillChanged = Signal(bool)
     linkStateChanged = Signal(str)
@@ -86,11 +86,18 @@ class WorkflowController(QObject):
     exportFinished = Signal(str, int)
     exportFailed = Signal(str)
 
-    def __init__(self, parent: QObject | None = None, *, solve_fn: Callable | None = None,
-                 still: StillConfig | None = None, drain_ms: int = 20, lang: str = "en",
-                 plot_capacity: int = 1500) -> None:
+    def __init__(
+        self,
+        parent: QObject | None = None,
+        *,
+        solve_fn: Callable | None = None,
+        still: StillConfig | None = None,
+        drain_ms: int = 20,
+        lang: str = "en",
+        plot_capacity: int = 1500,
+    ) -> None:
         super().__init__(parent)
-        self.solve_fn = solve_fn          # (session, progress, cancel) -> Calibration; None: the core's
+        self.solve_fn = solve_fn  # (session, progress, cancel) -> Calibration; None: the core's
         self.lang = lang
         self.step = Step.CONNECT
         self.detector = StillnessDetector(still)
@@ -255,14 +262,15 @@ class WorkflowController(QObject):
         was = self.detector.still
         self.detector.feed(frames)
         raw = np.array([f.raw for f in frames], float)
-        rows = np.column_stack([[f.t for f in frames], raw, np.linalg.norm(raw[:, :3], axis=1),
-                                np.linalg.norm(raw[:, 3:], axis=1)])
+        rows = np.column_stack(
+            [[f.t for f in frames], raw, np.linalg.norm(raw[:, :3], axis=1), np.linalg.norm(raw[:, 3:], axis=1)]
+        )
         self.ring.extend(rows)
         if self._t_offset is None and self.session is not None:
             started = parse_utc(self.session.started_utc)
             self._t_offset = (utc_now() - started).total_seconds() - frames[0].t if started else -frames[0].t
         cal, basis = self.checking_calibration()
-        self.live.show(raw[-min(len(raw), LIVE_FRAMES):].mean(axis=0), cal, basis)
+        self.live.show(raw[-min(len(raw), LIVE_FRAMES) :].mean(axis=0), cal, basis)
         self.live.temp_c = frames[-1].temp_c
         self.live.frames += 1
         p = self.current
@@ -274,11 +282,16 @@ class WorkflowController(QObject):
         if self.detector.still != was:
             self.stillChanged.emit(self.detector.still)
         self._update_bench()
-        if self.auto_capture and self.detector.moved_since_capture and self.can_capture() \
-                and self.check is not None and self.check.ok:
+        if (
+            self.auto_capture
+            and self.detector.moved_since_capture
+            and self.can_capture()
+            and self.check is not None
+            and self.check.ok
+        ):
             try:
                 self.capture(auto=True)
-            except CaptureNotSaved:   # already shown (captureFailed); do not retry every frame
+            except CaptureNotSaved:  # already shown (captureFailed); do not retry every frame
                 self.auto_capture = False
 
     def checking_calibration(self) -> tuple[Any, str]:
@@ -308,8 +321,9 @@ class WorkflowController(QObject):
         if self.session is None or p.stage != STAGE_ACCEL or p.plane is None:
             return
         for pid, off in self.bench.plane_outliers(self.session, p.plane).items():
-            why = QCoreApplication.translate("Workflow", "{0} lies {1:.1f}° out of plane {2} of the other positions: "
-                                             "redo it.").format(pid, abs(off), p.plane)
+            why = QCoreApplication.translate(
+                "Workflow", "{0} lies {1:.1f}° out of plane {2} of the other positions: redo it."
+            ).format(pid, abs(off), p.plane)
             if why not in self.positions.suspects.get(pid, []):
                 self.positions.suspects.setdefault(pid, []).append(why)
                 self.logMessage.emit(QCoreApplication.translate("Workflow", "Bench check: {0}").format(why))
@@ -333,10 +347,14 @@ class WorkflowController(QObject):
             if self._warned_other_probe != on_link:
                 self._warned_other_probe = on_link
                 log.warning("probe %s on the link, session for %s: checks on raw data", on_link, wanted)
-                self.logMessage.emit(QCoreApplication.translate(
-                    "Workflow", "The probe on the link reports serial {0}, the session is for serial {1}: "
-                    "positions are checked on the raw data only, never against another probe's "
-                    "calibration.").format(on_link, wanted))
+                self.logMessage.emit(
+                    QCoreApplication.translate(
+                        "Workflow",
+                        "The probe on the link reports serial {0}, the session is for serial {1}: "
+                        "positions are checked on the raw data only, never against another probe's "
+                        "calibration.",
+                    ).format(on_link, wanted)
+                )
             return False
         return True
 
@@ -344,8 +362,7 @@ class WorkflowController(QObject):
         """Start the bench calibration the captured positions call for, when none is running."""
         if self._solve_pending or self.step != Step.CAPTURE:
             return
-        job = self.bench.due(self.session, self.session_path, self.positions.revision,
-                             self.solve_fn)
+        job = self.bench.due(self.session, self.session_path, self.positions.revision, self.solve_fn)
         if job is None or self.jobs.running():
             return
         self.bench.started(self.positions.revision)
@@ -373,15 +390,23 @@ class WorkflowController(QObject):
     def _on_bench_failed(self, err: object) -> None:
         log.warning("bench calibration failed: %s", err)
         msg = messages.error_text(err, self.lang) if isinstance(err, BaseException) else str(err)
-        self.logMessage.emit(QCoreApplication.translate("Workflow", "The bench calibration could not be solved: {0}").format(msg))
+        self.logMessage.emit(
+            QCoreApplication.translate("Workflow", "The bench calibration could not be solved: {0}").format(msg)
+        )
 
     # ---------------------------------------------------------------- session
     def lookup_field(self, latitude_deg: float, longitude_deg: float, date: str) -> SiteField | None:
         """Total field, dip and declination from the geomagnetic model (None if unavailable)."""
         return site_field(latitude_deg, longitude_deg, _dt.date.fromisoformat(date))
 
-    def new_session(self, details: SessionDetails, path: str | os.PathLike, *,
-                    started_utc: str | None = None, t_offset: float | None = None) -> None:
+    def new_session(
+        self,
+        details: SessionDetails,
+        path: str | os.PathLike,
+        *,
+        started_utc: str | None = None,
+        t_offset: float | None = None,
+    ) -> None:
         """Start a new session file (refuses to overwrite one that holds captures).
 
         A replay passes the recording's start and t_offset=0, so that samples keep the
@@ -396,15 +421,21 @@ class WorkflowController(QObject):
         """Reopen a session file and resume at its first missing position."""
         self.positions.open(path)
         self._session_opened()
-        self.logMessage.emit(QCoreApplication.translate("Workflow", "Resumed {0}: {1} of {2} positions captured.").format(
-            str(path), self.positions.captured_count(), len(self.plan)))
+        self.logMessage.emit(
+            QCoreApplication.translate("Workflow", "Resumed {0}: {1} of {2} positions captured.").format(
+                str(path), self.positions.captured_count(), len(self.plan)
+            )
+        )
 
     def start_over(self) -> None:
         """File ▸ New: let go of the open session (it stays on disk as last written) and ask for
         the next probe's details (the connection page if no probe is connected)."""
         if self.jobs.running():
-            raise CaptureRefused(QCoreApplication.translate(
-                "Workflow", "Wait for the solve or export to end (or cancel it) before a new session."))
+            raise CaptureRefused(
+                QCoreApplication.translate(
+                    "Workflow", "Wait for the solve or export to end (or cancel it) before a new session."
+                )
+            )
         self.close_session()
         self.positions = CaptureSession()
         self.solved = None
@@ -478,8 +509,11 @@ class WorkflowController(QObject):
         out = []
         if self.current is not None and self.session is not None:
             if not self.link_ok:
-                out.append(QCoreApplication.translate("Workflow", "The probe link is down ({0}); capture waits for it.").format(
-                    link_state_text(self.link_state.value)))
+                out.append(
+                    QCoreApplication.translate(
+                        "Workflow", "The probe link is down ({0}); capture waits for it."
+                    ).format(link_state_text(self.link_state.value))
+                )
             elif not self.detector.still:
                 out.append(QCoreApplication.translate("Workflow", "Waiting for the probe to be still."))
         return out + self.positions.blockers()
@@ -492,8 +526,14 @@ class WorkflowController(QObject):
         p = self.current
         return "" if self.check is None else check_warning(self.check, p.id if p is not None else "")
 
-    def capture(self, override_reason: str | None = None, *, reference: dict | None = None,
-                auto: bool = False, replayed: bool = False) -> Position:
+    def capture(
+        self,
+        override_reason: str | None = None,
+        *,
+        reference: dict | None = None,
+        auto: bool = False,
+        replayed: bool = False,
+    ) -> Position:
         """Capture the current position from the last still window and save the session.
 
         A failed position check refuses the capture unless `override_reason` is given
@@ -511,9 +551,10 @@ class WorkflowController(QObject):
         samples = rows.copy()
         samples[:, T_COLUMN] = np.round(samples[:, T_COLUMN] + (self._t_offset or 0.0), 3)
         try:
-            pos = self.positions.capture(samples, check, override_reason, reference=reference, auto=auto,
-                                         replayed=replayed)
-        except CaptureNotSaved as e:   # shown to the operator; the position stays missing
+            pos = self.positions.capture(
+                samples, check, override_reason, reference=reference, auto=auto, replayed=replayed
+            )
+        except CaptureNotSaved as e:  # shown to the operator; the position stays missing
             self.logMessage.emit(str(e))
             self.captureFailed.emit(str(e))
             raise
@@ -521,10 +562,14 @@ class WorkflowController(QObject):
             self.check = check
             raise CaptureRefused(self.check_warning() + " " + str(e)) from None
         self.detector.mark_captured()
-        self.logMessage.emit(QCoreApplication.translate("Workflow", "Captured {0} ({1} frames).").format(p.id, len(samples)))
+        self.logMessage.emit(
+            QCoreApplication.translate("Workflow", "Captured {0} ({1} frames).").format(p.id, len(samples))
+        )
         self._name_out_of_plane(p)
         if self.solved is not None:
-            self.logMessage.emit(QCoreApplication.translate("Workflow", "The results are stale now: solve again before the export."))
+            self.logMessage.emit(
+                QCoreApplication.translate("Workflow", "The results are stale now: solve again before the export.")
+            )
         self.captured.emit(p.id)
         self.sessionChanged.emit()
         nxt = self.positions.next_after_capture(after_solve=self.solved is not None or bool(self.suspects))
@@ -551,6 +596,7 @@ class WorkflowController(QObject):
         def job(progress: Callable, cancel: Callable) -> tuple[Solved, int]:
             # the worker gets its own copy of the session, from the file, hashed as read
             return solve_file(path, fn, progress, cancel), revision
+
         return job
 
     def start_solve(self) -> None:
@@ -592,8 +638,11 @@ class WorkflowController(QObject):
         assert cal is not None  # a solve without a failure has its calibration
         self.positions.suspects = self._suspects_of(cal)
         ok = cal.accepted
-        self.logMessage.emit(QCoreApplication.translate("Workflow", "Solved: calibration accepted.") if ok else
-                             QCoreApplication.translate("Workflow", "Solved, but the calibration failed its quality gates."))
+        self.logMessage.emit(
+            QCoreApplication.translate("Workflow", "Solved: calibration accepted.")
+            if ok
+            else QCoreApplication.translate("Workflow", "Solved, but the calibration failed its quality gates.")
+        )
         self.sessionChanged.emit()
         self._set_step(Step.RESULTS)
         self.solveFinished.emit(cal)
@@ -604,14 +653,17 @@ class WorkflowController(QObject):
             for pid in gf.positions:
                 out.setdefault(pid, []).append(f"{messages.gate_name(gf.gate, self.lang)}: {gf.text(self.lang)}")
         for pid in cal.fit.suspects:
-            out.setdefault(pid, []).append(QCoreApplication.translate("Workflow", "residual far above the rest (probably misplaced)"))
+            out.setdefault(pid, []).append(
+                QCoreApplication.translate("Workflow", "residual far above the rest (probably misplaced)")
+            )
         return out
 
     def _solve_failed(self, err: object) -> None:
         if isinstance(err, SolveError):
             why = messages.text(err.code, err.params, self.lang) if err.code else err.message
-            self.positions.suspects = {pid: [f"{messages.gate_name(err.gate, self.lang)}: {why}"]
-                                       for pid in err.positions}
+            self.positions.suspects = {
+                pid: [f"{messages.gate_name(err.gate, self.lang)}: {why}"] for pid in err.positions
+            }
             self.sessionChanged.emit()
         msg = messages.error_text(err, self.lang) if isinstance(err, BaseException) else str(err)
         msg = msg or type(err).__name__
@@ -623,8 +675,11 @@ class WorkflowController(QObject):
         if self.solved is None:
             raise CaptureRefused(QCoreApplication.translate("Workflow", "Solve first."))
         if self.results_stale:
-            raise CaptureRefused(QCoreApplication.translate(
-                "Workflow", "The session changed after the solve; solve again before the export."))
+            raise CaptureRefused(
+                QCoreApplication.translate(
+                    "Workflow", "The session changed after the solve; solve again before the export."
+                )
+            )
         return self.solved
 
     def go_export(self) -> None:
@@ -643,7 +698,9 @@ class WorkflowController(QObject):
     def export_blocking(self, outdir: str | os.PathLike) -> int:
         """Export on this thread (headless use); returns 0 accepted, 3 not."""
         code = export(self._require_fresh_results(), outdir, self.lang)
-        self.logMessage.emit(QCoreApplication.translate("Workflow", "Exported to {0} (exit status {1}).").format(str(outdir), code))
+        self.logMessage.emit(
+            QCoreApplication.translate("Workflow", "Exported to {0} (exit status {1}).").format(str(outdir), code)
+        )
         return code
 
     # ------------------------------------------------------------- job events
@@ -661,7 +718,9 @@ class WorkflowController(QObject):
             return
         outdir = self.export_dir or ""
         code = int(result)
-        self.logMessage.emit(QCoreApplication.translate("Workflow", "Exported to {0} (exit status {1}).").format(outdir, code))
+        self.logMessage.emit(
+            QCoreApplication.translate("Workflow", "Exported to {0} (exit status {1}).").format(outdir, code)
+        )
         self.exportFinished.emit(outdir, code)
 
     def _on_job_failed(self, kind: str, err: object) -> None:

@@ -77,14 +77,21 @@ class SessionDetails:
     def from_session(cls, s: Session) -> SessionDetails:
         site = s.site or {}
         plan = s.extra.get("plan", {}) if isinstance(s.extra.get("plan"), dict) else {}
-        return cls(probe_model=str(s.probe.get("model", "")), probe_serial=str(s.probe.get("serial", "")),
-                   operator=s.operator, stand=str(site.get("stand", "")), site_name=str(site.get("name", "")),
-                   latitude_deg=site.get("latitude_deg"), longitude_deg=site.get("longitude_deg"),
-                   date=str(site.get("date", s.started_utc[:10] or _dt.date.today().isoformat())),
-                   total_field_nt=site.get("total_field_nt"), dip_deg=site.get("dip_deg"),
-                   declination_deg=site.get("declination_deg"),
-                   stage1_limb_deg=float(plan.get("stage1_limb_deg", DEFAULT_STAGE1_AZIMUTH_DEG)),
-                   verification=bool(plan.get("verification", True)))
+        return cls(
+            probe_model=str(s.probe.get("model", "")),
+            probe_serial=str(s.probe.get("serial", "")),
+            operator=s.operator,
+            stand=str(site.get("stand", "")),
+            site_name=str(site.get("name", "")),
+            latitude_deg=site.get("latitude_deg"),
+            longitude_deg=site.get("longitude_deg"),
+            date=str(site.get("date", s.started_utc[:10] or _dt.date.today().isoformat())),
+            total_field_nt=site.get("total_field_nt"),
+            dip_deg=site.get("dip_deg"),
+            declination_deg=site.get("declination_deg"),
+            stage1_limb_deg=float(plan.get("stage1_limb_deg", DEFAULT_STAGE1_AZIMUTH_DEG)),
+            verification=bool(plan.get("verification", True)),
+        )
 
 
 SESSION_SUFFIX = ".session.json"

@@ -26,7 +26,7 @@ class JobRunner(QObject):
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self._worker: Worker | None = None
-        self._delivered = True        # the current worker's last signal has been handled
+        self._delivered = True  # the current worker's last signal has been handled
         self.kind = ""
 
     def running(self, kind: str | None = None) -> bool:

@@ -39,14 +39,15 @@ class LinkMonitor(QObject):
     stateChanged = Signal(str)
     logMessage = Signal(str)
 
-    def __init__(self, on_frames: Callable[[list[Frame]], None], drain_ms: int = 20,
-                 parent: QObject | None = None) -> None:
+    def __init__(
+        self, on_frames: Callable[[list[Frame]], None], drain_ms: int = 20, parent: QObject | None = None
+    ) -> None:
         super().__init__(parent)
         self._on_frames = on_frames
         self.source: Any = None
         self.stand_operator: Any = None
         self.state = LinkState.CLOSED
-        self.counters = ProtocolCounters()   # what this consumer saw: sequence gaps
+        self.counters = ProtocolCounters()  # what this consumer saw: sequence gaps
         self._seq = SequenceTracker()
         self._rejected: dict[str, int] = {}
         self._overflow = 0
@@ -96,8 +97,11 @@ class LinkMonitor(QObject):
         if st != self.state:
             old, self.state = self.state, st
             log.info("probe link %s -> %s", old.value, st.value)
-            self.logMessage.emit(QCoreApplication.translate("Workflow", "Probe link: {0} → {1}").format(
-                link_state_text(old.value), link_state_text(st.value)))
+            self.logMessage.emit(
+                QCoreApplication.translate("Workflow", "Probe link: {0} → {1}").format(
+                    link_state_text(old.value), link_state_text(st.value)
+                )
+            )
             self.stateChanged.emit(st.value)
 
     def drain(self) -> int:
@@ -116,8 +120,9 @@ class LinkMonitor(QObject):
         for f in frames:
             lost = self._seq.update(f.seq, self.counters)
             if lost:
-                self.logMessage.emit(QCoreApplication.translate("Workflow", "{0} frame(s) dropped before #{1}.")
-                                     .format(lost, f.seq))
+                self.logMessage.emit(
+                    QCoreApplication.translate("Workflow", "{0} frame(s) dropped before #{1}.").format(lost, f.seq)
+                )
 
     def _log_rejections(self) -> None:
         """Once a second at most: sentences the link's parser rejected since the last look."""
@@ -135,11 +140,17 @@ class LinkMonitor(QObject):
             return
         new = {k: v - self._rejected.get(k, 0) for k, v in rej.items() if v > self._rejected.get(k, 0)}
         self._rejected = rej
-        if overflow > self._overflow:   # the link's bounded queue dropped its oldest frames
-            self.logMessage.emit(QCoreApplication.translate(
-                "Workflow", "{0} frame(s) dropped: the program fell behind the probe.").format(overflow - self._overflow))
+        if overflow > self._overflow:  # the link's bounded queue dropped its oldest frames
+            self.logMessage.emit(
+                QCoreApplication.translate(
+                    "Workflow", "{0} frame(s) dropped: the program fell behind the probe."
+                ).format(overflow - self._overflow)
+            )
             self._overflow = overflow
         if new:
             detail = ", ".join(f"{k} {v}" for k, v in sorted(new.items()))
-            self.logMessage.emit(QCoreApplication.translate("Workflow", "{0} sentence(s) rejected ({1}).")
-                                 .format(sum(new.values()), detail))
+            self.logMessage.emit(
+                QCoreApplication.translate("Workflow", "{0} sentence(s) rejected ({1}).").format(
+                    sum(new.values()), detail
+                )
+            )

@@ -39,24 +39,24 @@ class RingBuffer:
     def extend(self, rows: np.ndarray) -> None:
         rows = np.asarray(rows, float).reshape(-1, self._data.shape[1])
         if len(rows) >= self.capacity:
-            self._data[:] = rows[-self.capacity:]
+            self._data[:] = rows[-self.capacity :]
             self._next, self._count = 0, self.capacity
             return
         end = self._next + len(rows)
         if end <= self.capacity:
-            self._data[self._next:end] = rows
+            self._data[self._next : end] = rows
         else:
             k = self.capacity - self._next
-            self._data[self._next:] = rows[:k]
-            self._data[:end - self.capacity] = rows[k:]
+            self._data[self._next :] = rows[:k]
+            self._data[: end - self.capacity] = rows[k:]
         self._next = end % self.capacity
         self._count = min(self.capacity, self._count + len(rows))
 
     def view(self) -> np.ndarray:
         """The rows, oldest first (a copy)."""
         if self._count < self.capacity:
-            return self._data[:self._count].copy()
-        return np.concatenate([self._data[self._next:], self._data[:self._next]])
+            return self._data[: self._count].copy()
+        return np.concatenate([self._data[self._next :], self._data[: self._next]])
 
     def clear(self) -> None:
         self._next = self._count = 0
@@ -70,7 +70,7 @@ class LiveReadout:
     azimuth_deg: float = float("nan")
     toolface_deg: float = float("nan")
     calibrated: bool = False
-    basis: str = ""          # "preliminary" (stage 1 solved), "full", "calibration" (the solve), "" rough
+    basis: str = ""  # "preliminary" (stage 1 solved), "full", "calibration" (the solve), "" rough
     temp_c: float | None = None
     frames: int = 0
     failed_once: bool = False

@@ -53,25 +53,32 @@ def _details(rec: Recording, verification: bool) -> SessionDetails:
     probe = rec.header.get("probe") or {}
     site = rec.header.get("site") or {}
     return SessionDetails(
-        probe_model=str(probe.get("model") or "unknown"), probe_serial=str(probe.get("serial") or "unknown"),
-        operator=str(rec.header.get("operator") or "replay"), stand=str(site.get("stand", "")),
-        site_name=str(site.get("name", "")), latitude_deg=site.get("latitude_deg"),
-        longitude_deg=site.get("longitude_deg"), total_field_nt=site.get("total_field_nt"),
-        dip_deg=site.get("dip_deg"), verification=verification,
-        date=str(rec.header.get("started_utc", ""))[:10] or SessionDetails().date)
+        probe_model=str(probe.get("model") or "unknown"),
+        probe_serial=str(probe.get("serial") or "unknown"),
+        operator=str(rec.header.get("operator") or "replay"),
+        stand=str(site.get("stand", "")),
+        site_name=str(site.get("name", "")),
+        latitude_deg=site.get("latitude_deg"),
+        longitude_deg=site.get("longitude_deg"),
+        total_field_nt=site.get("total_field_nt"),
+        dip_deg=site.get("dip_deg"),
+        verification=verification,
+        date=str(rec.header.get("started_utc", ""))[:10] or SessionDetails().date,
+    )
 
 
-def replay_to_session(rec: Recording, session_path: Path, controller: WorkflowController | None = None
-                      ) -> tuple[WorkflowController, str | None]:
+def replay_to_session(
+    rec: Recording, session_path: Path, controller: WorkflowController | None = None
+) -> tuple[WorkflowController, str | None]:
     """Drive a controller through the recording; returns it and, if it ended early, where."""
     c = controller or WorkflowController()
-    auto = sum(ev.kind == "capture" for ev in rec.events()) == 0   # reads (and checks) every line
+    auto = sum(ev.kind == "capture" for ev in rec.events()) == 0  # reads (and checks) every line
     details = _details(rec, verification=not auto)
     c.attach_source(_ReplayLink(), timer=False)
     c.connection_done()
     c.new_session(details, session_path, started_utc=rec.header.get("started_utc") or None, t_offset=0.0)
     c.auto_capture = auto
-    c.bench.synchronous = True   # headless: the bench calibration is solved in line, before the next frames
+    c.bench.synchronous = True  # headless: the bench calibration is solved in line, before the next frames
     batch: list[Frame] = []
     last_t = 0.0
     for item in replay_items(rec):
@@ -94,9 +101,11 @@ def replay_to_session(rec: Recording, session_path: Path, controller: WorkflowCo
     missing = c.missing(CALIBRATION_STAGES)
     if missing:
         total = len([p for p in c.plan if p.stage in CALIBRATION_STAGES])
-        where = f"{rec.path}: " + messages.text("replay_short", {
-            "t": last_t, "line": rec.lines_read, "have": total - len(missing), "total": total, "next": missing[0]},
-            c.lang)
+        where = f"{rec.path}: " + messages.text(
+            "replay_short",
+            {"t": last_t, "line": rec.lines_read, "have": total - len(missing), "total": total, "next": missing[0]},
+            c.lang,
+        )
         return c, where
     return c, None
 
@@ -124,8 +133,9 @@ def _replay_capture(c: WorkflowController, rec: Recording, ev: RecordedEvent) ->
 def cmd_replay(args: argparse.Namespace) -> int:
     """The CLI entry: exit 0 accepted, 2 bad recording, 3 gates failed or recording short."""
     if not args.headless:
-        print("inclical replay: only --headless is supported; open the GUI with `inclical gui` instead",
-              file=sys.stderr)
+        print(
+            "inclical replay: only --headless is supported; open the GUI with `inclical gui` instead", file=sys.stderr
+        )
         return 2
     # the export renders the certificate, which needs a QGuiApplication (offscreen headless)
     from ..report.qtapp import ensure_gui_app
@@ -133,14 +143,16 @@ def cmd_replay(args: argparse.Namespace) -> int:
     _app: Any = ensure_gui_app()
     rec = read_recording(args.recording)
     out = Path(args.output)
-    refuse_existing([out / "session.json", out / "calibration.json", out / "certificate.pdf"],
-                    "replay writes a new session and calibration: give it a new or empty folder")
+    refuse_existing(
+        [out / "session.json", out / "calibration.json", out / "certificate.pdf"],
+        "replay writes a new session and calibration: give it a new or empty folder",
+    )
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise OutputError(out, f"cannot create the output folder: {describe_os_error(e)}") from None
     lang = getattr(args, "lang", "en") or "en"
-    catalogue = install_catalogue(_app, lang)   # the workflow's sentences in the chosen language
+    catalogue = install_catalogue(_app, lang)  # the workflow's sentences in the chosen language
     c = WorkflowController(lang=lang)
     try:
         c, where = replay_to_session(rec, out / "session.json", c)
@@ -152,11 +164,19 @@ def cmd_replay(args: argparse.Namespace) -> int:
         code = c.export_blocking(out) if c.solved is not None else export(solved, out, c.lang)
     finally:
         c.shutdown()
-        _app.removeTranslator(catalogue)   # in-process callers (tests) keep their own language
+        _app.removeTranslator(catalogue)  # in-process callers (tests) keep their own language
     n = len(c.session.positions) if c.session else 0
-    print(messages.text("replay_done", {"file": rec.path, "n": n, "session": out / "session.json",
-                                        "calibration": out / "calibration.json",
-                                        "verdict": messages.text("accepted" if code == 0 else "gates_failed", {}, lang)},
-                        lang))
+    print(
+        messages.text(
+            "replay_done",
+            {
+                "file": rec.path,
+                "n": n,
+                "session": out / "session.json",
+                "calibration": out / "calibration.json",
+                "verdict": messages.text("accepted" if code == 0 else "gates_failed", {}, lang),
+            },
+            lang,
+        )
+    )
     return code
-

@@ -48,8 +48,9 @@ class StillnessDetector:
 
     def __init__(self, config: StillConfig | None = None) -> None:
         self.config = config or StillConfig()
-        self._det = StabilityDetector(window_s=self.config.window_s, capture_s=self.config.capture_s,
-                                      **self.config.detector_options)
+        self._det = StabilityDetector(
+            window_s=self.config.window_s, capture_s=self.config.capture_s, **self.config.detector_options
+        )
         self._captured_t: float | None = None  # the last capture's end, in frame time
         self._recent: deque[Frame] = deque()
 
@@ -103,22 +104,32 @@ def check_warning(check: PositionCheck, position_id: str = "") -> str:
     and for each angle off what it reads, what was asked and by how much it is off."""
     if check.ok:
         return ""
-    names = {"zenith": translate("Check", "zenith"), "toolface": translate("Check", "toolface"),
-             "azimuth": translate("Check", "azimuth")}
+    names = {
+        "zenith": translate("Check", "zenith"),
+        "toolface": translate("Check", "toolface"),
+        "azimuth": translate("Check", "azimuth"),
+    }
     parts = []
     for k, idx in (("zenith", 0), ("toolface", 2), ("azimuth", 1)):
         if any(p.startswith(k) for p in check.problems):
             part = translate("Check", "{0} reads ≈ {1:.0f}°, asked {2:.0f}°").format(
-                names[k], float(check.measured[idx] or 0.0) % 360.0, check.expected[idx] % 360.0)
+                names[k], float(check.measured[idx] or 0.0) % 360.0, check.expected[idx] % 360.0
+            )
             err = check.errors.get(k)
             if err is not None:
                 part += " " + translate("Check", "({0:+.1f}° off)").format(err)
             parts.append(part)
     off = check.errors.get("out_of_plane")
     if off is not None and any(p.startswith("out of plane") for p in check.problems):
-        parts.append(translate("Check", "gravity lies {0:.1f}° out of the plane of the other positions "
-                               "(check the zenith in plane 0, the toolface mark in planes 1–2)").format(abs(off)))
+        parts.append(
+            translate(
+                "Check",
+                "gravity lies {0:.1f}° out of the plane of the other positions "
+                "(check the zenith in plane 0, the toolface mark in planes 1–2)",
+            ).format(abs(off))
+        )
     if position_id:
         return translate("Check", "{0}: the probe is not at the asked attitude: {1}.").format(
-            position_id, "; ".join(parts))
+            position_id, "; ".join(parts)
+        )
     return translate("Check", "The probe is not at the asked attitude: {0}.").format("; ".join(parts))

@@ -92,12 +92,17 @@ def _exec(self=None):
 QApplication.exec = _exec
 """
 
-STARTUP_OURS = _SHOWN_HOOK + """
+STARTUP_OURS = (
+    _SHOWN_HOOK
+    + """
 from app.cli import main
 sys.exit(main(["gui", "--lang", "en"]))
 """
+)
 
-STARTUP_FLOOR = _SHOWN_HOOK + """
+STARTUP_FLOOR = (
+    _SHOWN_HOOK
+    + """
 import numpy, scipy.optimize, pyqtgraph
 from PySide6.QtWidgets import QMainWindow, QLabel
 app = QApplication(sys.argv[:1])
@@ -107,6 +112,7 @@ win.resize(1280, 900)
 win.show()
 sys.exit(app.exec())
 """
+)
 
 STARTUP_TARGET = 1.4
 
@@ -117,8 +123,9 @@ def _launch_to_window(code: str, cwd: Path) -> float:
 
     env = {**os.environ, "QT_QPA_PLATFORM": os.environ.get("QT_QPA_PLATFORM", "offscreen")}
     t0 = time.perf_counter()
-    proc = subprocess.Popen([sys.executable, "-c", code], cwd=cwd, env=env, text=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code], cwd=cwd, env=env, text=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE
+    )
     line = proc.stdout.readline().strip()
     el = time.perf_counter() - t0
     _, err = proc.communicate(timeout=60)
@@ -139,14 +146,17 @@ def bench_startup(tmp: Path, runs: int = 5) -> dict:
 
 def print_startup(r: dict) -> bool:
     ok = r["ratio"] <= STARTUP_TARGET
-    print(f"{'start-up: launch to first visible window':48} {'median s':>8} {'min s':>6} {'max s':>6} "
-          f"{'first run s':>11}")
+    print(
+        f"{'start-up: launch to first visible window':48} {'median s':>8} {'min s':>6} {'max s':>6} {'first run s':>11}"
+    )
     names = {"floor": "bare PySide6 + numpy, scipy.optimize, pyqtgraph", "ours": "inclical gui"}
     for k in ("floor", "ours"):
         t = r["times"][k]
         print(f"{names[k]:48} {r['median'][k]:8.2f} {min(t):6.2f} {max(t):6.2f} {r['first'][k]:11.2f}")
-    print(f"{'ratio inclical / floor (medians)':48} {r['ratio']:8.2f}  target ≤{STARTUP_TARGET}  "
-          f"{'PASS' if ok else 'FAIL'}   ({len(r['times']['ours'])} runs each, alternating)")
+    print(
+        f"{'ratio inclical / floor (medians)':48} {r['ratio']:8.2f}  target ≤{STARTUP_TARGET}  "
+        f"{'PASS' if ok else 'FAIL'}   ({len(r['times']['ours'])} runs each, alternating)"
+    )
     return ok
 
 
@@ -168,13 +178,14 @@ def streaming_window(app: QApplication, tmp: Path):
     src = SimulatedProbeSource(seed=2, rate_hz=50.0)
     ctl = WorkflowController()
     win = MainWindow(ctl, source_factory=lambda k, p, b: (src, StandOperator(src)), work_dir=str(tmp))
-    win.ask_before_quit = False   # closed mid-session at the end of the measurement
+    win.ask_before_quit = False  # closed mid-session at the end of the measurement
     win.resize(1280, 900)
     win.show()
     win.open_source("simulator", None, 115200)
     ctl.connection_done()
-    ctl.new_session(SessionDetails(probe_model="SIM-33", probe_serial="0002", operator="bench"),
-                    tmp / "bench.session.json")
+    ctl.new_session(
+        SessionDetails(probe_model="SIM-33", probe_serial="0002", operator="bench"), tmp / "bench.session.json"
+    )
     return win, ctl, src
 
 
@@ -201,10 +212,15 @@ def bench_streaming(app: QApplication, seconds: float, tmp: Path) -> dict:
     ctl.shutdown()
     win.close()
     s = probe.stalls_ms()
-    return {"case": "streaming 50 frames/s + live plots", "seconds": el, "max_stall_ms": float(s.max()),
-            "p99_stall_ms": float(np.percentile(s, 99)), "ticks": len(s),
-            "note": f"{frames_seen / el if el else 0:.0f} frames/s sent, {repaints / el:.1f} plot repaints/s, "
-                    f"drains {ctl.live.frames - n0}, ring {f0}→{len(ctl.ring)}"}
+    return {
+        "case": "streaming 50 frames/s + live plots",
+        "seconds": el,
+        "max_stall_ms": float(s.max()),
+        "p99_stall_ms": float(np.percentile(s, 99)),
+        "ticks": len(s),
+        "note": f"{frames_seen / el if el else 0:.0f} frames/s sent, {repaints / el:.1f} plot repaints/s, "
+        f"drains {ctl.live.frames - n0}, ring {f0}→{len(ctl.ring)}",
+    }
 
 
 def bench_solving(app: QApplication, tmp: Path, solves: int = 5) -> dict:
@@ -215,13 +231,13 @@ def bench_solving(app: QApplication, tmp: Path, solves: int = 5) -> dict:
     session, _ = simulate_session(3, verification=True)
     path = tmp / "complete.session.json"
     write_session(session, path)
-    ctl.open_session(path)            # complete: the wizard is on the solve page
+    ctl.open_session(path)  # complete: the wizard is on the solve page
     pump(app, 1.0)
     probe = TimerProbe()
     probe.start()
     t0 = time.monotonic()
     done = 0
-    for _ in range(solves):          # back to back, streaming all along, results page shown each time
+    for _ in range(solves):  # back to back, streaming all along, results page shown each time
         ctl.solved = None
         ctl.start_solve()
         pump(app, 300.0, until=lambda: not ctl.solve_running and ctl.calibration is not None)
@@ -231,9 +247,15 @@ def bench_solving(app: QApplication, tmp: Path, solves: int = 5) -> dict:
     ctl.shutdown()
     win.close()
     s = probe.stalls_ms()
-    return {"case": "streaming 50 frames/s while the solver runs", "seconds": el, "max_stall_ms": float(s.max()),
-            "p99_stall_ms": float(np.percentile(s, 99)), "ticks": len(s), "complete": done == solves,
-            "note": f"{done} of {solves} solves finished, {el / solves:.1f} s each (worker thread)"}
+    return {
+        "case": "streaming 50 frames/s while the solver runs",
+        "seconds": el,
+        "max_stall_ms": float(s.max()),
+        "p99_stall_ms": float(np.percentile(s, 99)),
+        "ticks": len(s),
+        "complete": done == solves,
+        "note": f"{done} of {solves} solves finished, {el / solves:.1f} s each (worker thread)",
+    }
 
 
 def bench_replay(tmp: Path) -> dict:
@@ -246,9 +268,14 @@ def bench_replay(tmp: Path) -> dict:
     code = cli.main(["replay", str(rec), "--headless", "-o", str(tmp / "replay-out")])
     el = time.perf_counter() - t0
     lines = sum(1 for _ in rec.open())
-    return {"case": "replay --headless, auto mode, full calibration", "seconds": el, "max_stall_ms": float("nan"),
-            "p99_stall_ms": float("nan"), "ticks": 0,
-            "note": f"exit {code}; {lines} recorded lines; through solve and certificate"}
+    return {
+        "case": "replay --headless, auto mode, full calibration",
+        "seconds": el,
+        "max_stall_ms": float("nan"),
+        "p99_stall_ms": float("nan"),
+        "ticks": 0,
+        "note": f"exit {code}; {lines} recorded lines; through solve and certificate",
+    }
 
 
 class _GotoOverStdin:
@@ -261,7 +288,7 @@ class _GotoOverStdin:
     def command_attitude(self, z: float, a: float, t: float) -> None:
         self.proc.stdin.write(f"goto {z:.3f} {a:.3f} {t:.3f}\n")
         self.proc.stdin.flush()
-        reply = self.proc.stderr.readline()           # "moving to …, settled in X s"
+        reply = self.proc.stderr.readline()  # "moving to …, settled in X s"
         self.wait_s = float(reply.rsplit("settled in", 1)[1].split()[0])
 
 
@@ -279,13 +306,20 @@ def bench_probe_sim(tmp: Path, seed: int = 4) -> dict:
     from app.workflow.sources import StandOperator
 
     py = [sys.executable, "-m", "app.cli"]
-    sim = subprocess.Popen(py + ["probe-sim", "--tcp", "0", "--seed", str(seed)], cwd=ROOT, text=True,
-                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    sim = subprocess.Popen(
+        py + ["probe-sim", "--tcp", "0", "--seed", str(seed)],
+        cwd=ROOT,
+        text=True,
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     url = sim.stdout.readline().strip()
-    sim.stderr.readline()                              # its banner
+    sim.stderr.readline()  # its banner
     rec_path = tmp / "probe-sim.inclrec"
-    rec = subprocess.Popen(py + ["record", "--port", url, "-o", str(rec_path)], cwd=ROOT, text=True,
-                           stderr=subprocess.PIPE)
+    rec = subprocess.Popen(
+        py + ["record", "--port", url, "-o", str(rec_path)], cwd=ROOT, text=True, stderr=subprocess.PIPE
+    )
     t0 = time.monotonic()
     try:
         time.sleep(3.0)
@@ -312,10 +346,15 @@ def bench_probe_sim(tmp: Path, seed: int = 4) -> dict:
         bench = Bench.random(seed)
         ez_r, ea_r = _held_out_errors(cal_r, bench.probe, bench.field)
         ez_s, ea_s = _held_out_errors(cal_s, bench.probe, bench.field)
-        note += (f"; held-out max error zenith/azimuth: replay {ez_r:.3f}°/{ea_r:.3f}°, "
-                 f"solve {ez_s:.3f}°/{ea_s:.3f}°")
-    return {"case": "probe-sim → record → replay --headless", "seconds": el, "max_stall_ms": float("nan"),
-            "p99_stall_ms": float("nan"), "ticks": 0, "note": note}
+        note += f"; held-out max error zenith/azimuth: replay {ez_r:.3f}°/{ea_r:.3f}°, solve {ez_s:.3f}°/{ea_s:.3f}°"
+    return {
+        "case": "probe-sim → record → replay --headless",
+        "seconds": el,
+        "max_stall_ms": float("nan"),
+        "p99_stall_ms": float("nan"),
+        "ticks": 0,
+        "note": note,
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -353,10 +392,13 @@ def main(argv: list[str] | None = None) -> int:
             ok = r["seconds"] < 10.0 and "exit 0" in r["note"]
             target = "<10 s "
         ok_all &= ok
-        print(f"{r['case']:48} {r['seconds']:7.1f} {r['max_stall_ms']:13.1f} {r['p99_stall_ms']:7.1f}  {target}  "
-              f"{'PASS' if ok else 'FAIL'}    {r['note']}")
-    print(f"\n(timer probe: {PROBE_MS} ms QTimer on the GUI thread; stall = gap − {PROBE_MS} ms; "
-          f"{os.cpu_count()} cores)")
+        print(
+            f"{r['case']:48} {r['seconds']:7.1f} {r['max_stall_ms']:13.1f} {r['p99_stall_ms']:7.1f}  {target}  "
+            f"{'PASS' if ok else 'FAIL'}    {r['note']}"
+        )
+    print(
+        f"\n(timer probe: {PROBE_MS} ms QTimer on the GUI thread; stall = gap − {PROBE_MS} ms; {os.cpu_count()} cores)"
+    )
     return 0 if ok_all and startup_ok else 1
 
 

@@ -49,7 +49,7 @@ def make_stream(n: int, seed: int = 1, garbage_every: int = 0) -> bytes:
 def bench_parser(n: int, chunk: int = 4096, repeats: int = 3, garbage_every: int = 0) -> tuple[float, int]:
     """Best-of-`repeats` sentences/s for feeding the stream in `chunk`-byte reads."""
     data = make_stream(n, garbage_every=garbage_every)
-    chunks = [data[i:i + chunk] for i in range(0, len(data), chunk)]
+    chunks = [data[i : i + chunk] for i in range(0, len(data), chunk)]
     best = 0.0
     frames = 0
     for _ in range(repeats):
@@ -88,9 +88,9 @@ def bench_latency(seconds: float, rate_hz: float = 50.0) -> dict:
                 if first_seq is None:
                     first_seq = f.seq
                 received.append(f.seq)
-                arrivals.append((f.seq, now))   # matched to write times at the end: no race
+                arrivals.append((f.seq, now))  # matched to write times at the end: no race
     finally:
-        port.stop()        # stop writing first: everything written can still arrive
+        port.stop()  # stop writing first: everything written can still arrive
         time.sleep(0.1)
         link_stats = link.stats()
         tail = link.poll()
@@ -118,6 +118,7 @@ def bench_replay_memory(n: int, tmp: str) -> dict:
     import tracemalloc
 
     from app.probe.recording import RecordingWriter, read_recording, replay_items
+
     enc = IncAsciiV1()
     out = {}
     for k in (n, 2 * n):
@@ -147,6 +148,7 @@ def main(argv: list[str] | None = None) -> int:
     mixed, _ = bench_parser(n, garbage_every=10)
     lat = bench_latency(seconds, a.rate)
     import tempfile
+
     with tempfile.TemporaryDirectory() as tmp:
         mem = bench_replay_memory(20_000 if a.quick else 100_000, tmp)
     (n1, (p1, s1, f1)), (n2, (p2, s2, f2)) = sorted(mem.items())
@@ -156,17 +158,29 @@ def main(argv: list[str] | None = None) -> int:
     rows = [
         ("parser, clean stream", f"{rate:,.0f} sentences/s", "≥ 100,000", rate >= 100_000),
         ("parser, 10% noise lines", f"{mixed:,.0f} sentences/s", "(info)", None),
-        (f"pty latency median ({a.rate:g} Hz, {seconds:g} s)", f"{lat['median_ms']:.2f} ms", "< 5 ms",
-         lat["median_ms"] < 5.0),
+        (
+            f"pty latency median ({a.rate:g} Hz, {seconds:g} s)",
+            f"{lat['median_ms']:.2f} ms",
+            "< 5 ms",
+            lat["median_ms"] < 5.0,
+        ),
         ("pty latency p99", f"{lat['p99_ms']:.2f} ms", "< 20 ms", lat["p99_ms"] < 20.0),
         ("pty latency max", f"{lat['max_ms']:.2f} ms", "(info)", None),
         ("frames written / received", f"{lat['frames_written']} / {lat['frames_received']}", "(info)", None),
         ("frames lost", f"{lat['lost']}", "0", lat["lost"] == 0),
         ("rejected sentences", f"{lat['rejected']}", "0", lat["rejected"] == 0),
-        (f"replay peak memory, {n1:,} lines ({s1 / 1e6:.1f} MB file)", f"{p1 / 1e3:,.0f} kB", "< 256 kB",
-         p1 < 256e3 and f1 == n1),
-        (f"replay peak memory, {n2:,} lines ({s2 / 1e6:.1f} MB file)", f"{p2 / 1e3:,.0f} kB", "< 256 kB",
-         p2 < 256e3 and f2 == n2),
+        (
+            f"replay peak memory, {n1:,} lines ({s1 / 1e6:.1f} MB file)",
+            f"{p1 / 1e3:,.0f} kB",
+            "< 256 kB",
+            p1 < 256e3 and f1 == n1,
+        ),
+        (
+            f"replay peak memory, {n2:,} lines ({s2 / 1e6:.1f} MB file)",
+            f"{p2 / 1e3:,.0f} kB",
+            "< 256 kB",
+            p2 < 256e3 and f2 == n2,
+        ),
     ]
     w0 = max(len(r[0]) for r in rows)
     w1 = max(len(r[1]) for r in rows)

@@ -35,7 +35,7 @@ from simrec import make_recording  # noqa: E402
 from app.probe.recording import read_recording  # noqa: E402
 from app.workflow.replay import replay_to_session  # noqa: E402
 
-SLOPE_LIMIT = 0.05   # extra peak bytes per extra file byte
+SLOPE_LIMIT = 0.05  # extra peak bytes per extra file byte
 
 
 def measure(hold_s: float, tmp: Path) -> dict:
@@ -54,8 +54,14 @@ def measure(hold_s: float, tmp: Path) -> dict:
     frames = sum(p.samples.nbytes for p in c.session.positions)
     n = len(c.session.positions)
     c.shutdown()
-    return {"hold": hold_s, "file": rec_path.stat().st_size, "peak": peak, "frames": frames, "positions": n,
-            "seconds": took}
+    return {
+        "hold": hold_s,
+        "file": rec_path.stat().st_size,
+        "peak": peak,
+        "frames": frames,
+        "positions": n,
+        "seconds": took,
+    }
 
 
 def main() -> int:
@@ -67,8 +73,10 @@ def main() -> int:
     slope = max(0, long["peak"] - short["peak"]) / (long["file"] - short["file"])
     rows = []
     for r in (short, long):
-        what = (f"replay, {r['positions']} positions held {r['hold']:g} s "
-                f"({r['file'] / 1e6:.1f} MB file, {r['seconds']:.0f} s)")
+        what = (
+            f"replay, {r['positions']} positions held {r['hold']:g} s "
+            f"({r['file'] / 1e6:.1f} MB file, {r['seconds']:.0f} s)"
+        )
         rows.append((what, f"peak {r['peak'] / 1e6:.2f} MB", f"captured frames {r['frames'] / 1e6:.2f} MB"))
     ok = slope <= SLOPE_LIMIT
     rows.append(("extra peak per extra file byte", f"{slope:.4f}", f"< {SLOPE_LIMIT} {'ok' if ok else 'MISSED'}"))

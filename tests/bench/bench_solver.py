@@ -94,6 +94,7 @@ def oracle(session, truth, bench, toolface_zero_deg: float = 0.0) -> tuple[Triad
         b0, s = accel.map_fit(raw, vec)
         x0 = np.zeros(lay.n_params)
         x0[:12] = accel.linear_from_map(b0, s)
+
         def fun(p: np.ndarray, raw=raw, vec=vec) -> np.ndarray:
             r = (apply_batch(p, raw, lay) - vec[None]).reshape(len(p), -1)
             return np.concatenate([r, RIDGE * p[:, 12:]], 1)  # the same ridge as our candidates
@@ -103,11 +104,15 @@ def oracle(session, truth, bench, toolface_zero_deg: float = 0.0) -> tuple[Triad
     return out[0], out[1]
 
 
-def run_family(family: str, n_probes: int, n_held: int, gradient: bool, first_seed: int = 101
-               ) -> tuple[bool, dict, dict]:
+def run_family(
+    family: str, n_probes: int, n_held: int, gradient: bool, first_seed: int = 101
+) -> tuple[bool, dict, dict]:
     """One family's table; returns (all targets met, summary row)."""
-    methods = ["uncalibrated (nominal)"] + (["paper gradient descent"] if gradient else []) + \
-              ["ours, linear", "ours, with nonlinearity", "oracle (exact attitudes)", MARKS_ORACLE]
+    methods = (
+        ["uncalibrated (nominal)"]
+        + (["paper gradient descent"] if gradient else [])
+        + ["ours, linear", "ours, with nonlinearity", "oracle (exact attitudes)", MARKS_ORACLE]
+    )
     res: dict[str, list[dict]] = {m: [] for m in methods}
     # CPU seconds of this single-threaded process: "on one core", and not inflated by
     # whatever else the machine runs; wall time is printed beside it
@@ -153,16 +158,26 @@ def run_family(family: str, n_probes: int, n_held: int, gradient: bool, first_se
         marks.append(abs(marks_zero_deg(bench)))
         e = res["ours, with nonlinearity"][-1]
         flags = "" if cal.accepted else "  NOT ACCEPTED: " + "; ".join(f.message for f in cal.gate_failures)
-        print(f"  probe {seed}: ours max zenith {e['zenith'][0]:.3f}° azimuth {e['azimuth'][0]:.3f}° "
-              f"toolface {e['toolface'][0]:.3f}°  ({times['ours'][-1]:.2f} s"
-              + (f", gradient {times['gradient'][-1]:.1f} s)" if gradient else ")") + flags, flush=True)
+        print(
+            f"  probe {seed}: ours max zenith {e['zenith'][0]:.3f}° azimuth {e['azimuth'][0]:.3f}° "
+            f"toolface {e['toolface'][0]:.3f}°  ({times['ours'][-1]:.2f} s"
+            + (f", gradient {times['gradient'][-1]:.1f} s)" if gradient else ")")
+            + flags,
+            flush=True,
+        )
 
     print()
-    print(f"Family {family}: accuracy at {n_held} held-out attitudes per probe, {n_probes} simulated probes "
-          f"(6.5° < I < 173.5°); degrees")
+    print(
+        f"Family {family}: accuracy at {n_held} held-out attitudes per probe, {n_probes} simulated probes "
+        f"(6.5° < I < 173.5°); degrees"
+    )
     print(f"  {PAPER}")
-    hdr = f"{'method':<28}" + "".join(f"{a + ' med-max':>17}" for a in AXES) + \
-          "".join(f"{a + ' worst':>16}" for a in AXES) + f"{'az RMS med':>12}"
+    hdr = (
+        f"{'method':<28}"
+        + "".join(f"{a + ' med-max':>17}" for a in AXES)
+        + "".join(f"{a + ' worst':>16}" for a in AXES)
+        + f"{'az RMS med':>12}"
+    )
     print(hdr)
     print("-" * len(hdr))
     for m in methods:
@@ -170,15 +185,18 @@ def run_family(family: str, n_probes: int, n_held: int, gradient: bool, first_se
         med = [statistics.median(r[a][0] for r in rows) for a in AXES]
         worst = [max(r[a][0] for r in rows) for a in AXES]
         rms = statistics.median(r["azimuth"][1] for r in rows)
-        print(f"{m:<28}" + "".join(f"{v:>17.4f}" for v in med) + "".join(f"{v:>16.4f}" for v in worst)
-              + f"{rms:>12.4f}")
+        print(
+            f"{m:<28}" + "".join(f"{v:>17.4f}" for v in med) + "".join(f"{v:>16.4f}" for v in worst) + f"{rms:>12.4f}"
+        )
     print()
     ours = res["ours, with nonlinearity"]
     orc = res["oracle (exact attitudes)"]
     ok = True
     summary = {}
-    print(f"Targets, family {family} (median of per-probe max; worst probe within twice that; "
-          f"median within {ORACLE_RATIO}× the oracle's):")
+    print(
+        f"Targets, family {family} (median of per-probe max; worst probe within twice that; "
+        f"median within {ORACLE_RATIO}× the oracle's):"
+    )
     for a, lim in TARGETS.items():
         med = statistics.median(r[a][0] for r in ours)
         worst = max(r[a][0] for r in ours)
@@ -187,29 +205,40 @@ def run_family(family: str, n_probes: int, n_held: int, gradient: bool, first_se
         good = med <= lim and worst <= 2 * lim and ratio <= ORACLE_RATIO
         ok &= good
         summary[a] = (med, med_o, ratio, good)
-        print(f"  {a:<9} median {med:.4f}° (≤ {lim}°)  worst {worst:.4f}° (≤ {2 * lim}°)  "
-              f"oracle {med_o:.4f}° → {ratio:.2f}× (≤ {ORACLE_RATIO})  {'MET' if good else 'MISSED'}")
+        print(
+            f"  {a:<9} median {med:.4f}° (≤ {lim}°)  worst {worst:.4f}° (≤ {2 * lim}°)  "
+            f"oracle {med_o:.4f}° → {ratio:.2f}× (≤ {ORACLE_RATIO})  {'MET' if good else 'MISSED'}"
+        )
     # not a target: what is left of the toolface once the marks' common error, which the
     # session cannot show, is the oracle's too
     orm = res[MARKS_ORACLE]
     med_t, med_m = (statistics.median(r["toolface"][0] for r in rows) for rows in (ours, orm))
-    print(f"  (toolface beside the oracle in the marks' frame: {med_t:.4f}° / {med_m:.4f}° → "
-          f"{med_t / med_m if med_m > 0 else float('inf'):.2f}×; the marks' common error, median "
-          f"{statistics.median(marks):.4f}°, turns every calibration's toolface zero)")
+    print(
+        f"  (toolface beside the oracle in the marks' frame: {med_t:.4f}° / {med_m:.4f}° → "
+        f"{med_t / med_m if med_m > 0 else float('inf'):.2f}×; the marks' common error, median "
+        f"{statistics.median(marks):.4f}°, turns every calibration's toolface zero)"
+    )
     print()
     t_ours = statistics.median(times["ours"])
     t_ok = max(times["ours"]) < 1.0
-    print(f"Solve time per 48-position session (CPU s, one thread): ours median {t_ours:.3f} s, "
-          f"max {max(times['ours']):.3f} s  {'MET' if t_ok else 'MISSED'} (< 1 s); "
-          f"wall median {statistics.median(times['ours_wall']):.3f} s")
+    print(
+        f"Solve time per 48-position session (CPU s, one thread): ours median {t_ours:.3f} s, "
+        f"max {max(times['ours']):.3f} s  {'MET' if t_ok else 'MISSED'} (< 1 s); "
+        f"wall median {statistics.median(times['ours_wall']):.3f} s"
+    )
     ok &= t_ok
     if gradient:
         t_gd = statistics.median(times["gradient"])
         ratio = t_gd / t_ours
-        acc_ok = all(statistics.median(r[a][0] for r in ours)
-                     <= statistics.median(r[a][0] for r in res["paper gradient descent"]) for a in TARGETS)
-        print(f"  paper gradient descent median {t_gd:.2f} CPU s → ours is {ratio:.0f}× faster "
-              f"{'MET' if ratio >= 20 and acc_ok else 'MISSED'} (≥ 20× at equal or better accuracy)")
+        acc_ok = all(
+            statistics.median(r[a][0] for r in ours)
+            <= statistics.median(r[a][0] for r in res["paper gradient descent"])
+            for a in TARGETS
+        )
+        print(
+            f"  paper gradient descent median {t_gd:.2f} CPU s → ours is {ratio:.0f}× faster "
+            f"{'MET' if ratio >= 20 and acc_ok else 'MISSED'} (≥ 20× at equal or better accuracy)"
+        )
         ok &= ratio >= 20 and acc_ok
     print()
     return ok, summary, unc
@@ -242,10 +271,15 @@ def main() -> int:
     ap.add_argument("--heldout", type=int, default=200)
     ap.add_argument("--quick", action="store_true", help="4 probes, 100 attitudes per family")
     ap.add_argument("--no-gradient", action="store_true", help="skip the (slow) gradient-descent baseline")
-    ap.add_argument("--first-seed", type=int, default=101,
-                    help="probes are seeds FIRST-SEED, FIRST-SEED+1, …: other seeds check a result on fresh probes")
-    ap.add_argument("--family", action="append", choices=FAMILIES,
-                    help="run only this simulator family (repeatable; default: all)")
+    ap.add_argument(
+        "--first-seed",
+        type=int,
+        default=101,
+        help="probes are seeds FIRST-SEED, FIRST-SEED+1, …: other seeds check a result on fresh probes",
+    )
+    ap.add_argument(
+        "--family", action="append", choices=FAMILIES, help="run only this simulator family (repeatable; default: all)"
+    )
     a = ap.parse_args()
     if a.quick:
         a.probes, a.heldout = 4, 100

@@ -54,8 +54,9 @@ def profile_for(family: str) -> StandProfile:
     if family == "drifting":
         # a field drifting up to 0.3°/h over a two-hour session and use; a board whose axes
         # drift up to 1e-4 of the field per °C
-        return default_profile().scaled({"field_change_deg": 10.0, "temperature_coefficient_per_c": 3.3},
-                                        name="drifting-day profile")
+        return default_profile().scaled(
+            {"field_change_deg": 10.0, "temperature_coefficient_per_c": 3.3}, name="drifting-day profile"
+        )
     return default_profile().scaled({}, name="default profile")
 
 
@@ -69,8 +70,13 @@ def worse_bench(seed: int, family: str = "standard") -> Bench:
     bench = Bench.random(seed, family)
     s = bench.stand
     bench.stand = dataclasses.replace(
-        s, level_horizontal_deg=WORSE * s.level_horizontal_deg, level_sweep_deg=WORSE * s.level_sweep_deg,
-        mark90_deg=WORSE * s.mark90_deg, mark180_deg=WORSE * s.mark180_deg, limb_noise_deg=WORSE * s.limb_noise_deg)
+        s,
+        level_horizontal_deg=WORSE * s.level_horizontal_deg,
+        level_sweep_deg=WORSE * s.level_sweep_deg,
+        mark90_deg=WORSE * s.mark90_deg,
+        mark180_deg=WORSE * s.mark180_deg,
+        limb_noise_deg=WORSE * s.limb_noise_deg,
+    )
     return bench
 
 
@@ -91,8 +97,9 @@ def summary(pairs: list[tuple[np.ndarray, np.ndarray]]) -> dict[str, tuple[float
         ok = np.isfinite(e[:, k]) & np.isfinite(u[:, k])
         cover = float(np.mean(e[ok, k] <= u[ok, k]))
         pad = float(np.median(u[ok, k]) / np.percentile(e[ok, k], 95))
-        worst = min(float(np.mean(pe[:, k][np.isfinite(pu[:, k])] <= pu[:, k][np.isfinite(pu[:, k])]))
-                    for pe, pu in pairs)
+        worst = min(
+            float(np.mean(pe[:, k][np.isfinite(pu[:, k])] <= pu[:, k][np.isfinite(pu[:, k])])) for pe, pu in pairs
+        )
         out[name] = (cover, pad, worst)
     return out
 
@@ -100,9 +107,15 @@ def summary(pairs: list[tuple[np.ndarray, np.ndarray]]) -> dict[str, tuple[float
 def print_table(rows: dict[str, dict[str, tuple[float, float, float]]], n_probes: int, n_held: int) -> bool:
     """The coverage/padding table; True if every target is met."""
     print(f"Stated uncertainty U (k = 2) against the real error at {n_held} held-out attitudes × {n_probes} probes")
-    print(f"  coverage: share of attitudes with |error| ≤ U (target ≥ {COVERAGE_TARGET:.0%}); "
-          f"padding: median U / 95th percentile of |error| (target ≤ {PADDING_TARGET:g})")
-    hdr = f"{'family (stand profile)':<40}" + "".join(f"{a + ' cover':>16}{a + ' pad':>13}" for a in ANGLES) + f"{'worst probe':>13}"
+    print(
+        f"  coverage: share of attitudes with |error| ≤ U (target ≥ {COVERAGE_TARGET:.0%}); "
+        f"padding: median U / 95th percentile of |error| (target ≤ {PADDING_TARGET:g})"
+    )
+    hdr = (
+        f"{'family (stand profile)':<40}"
+        + "".join(f"{a + ' cover':>16}{a + ' pad':>13}" for a in ANGLES)
+        + f"{'worst probe':>13}"
+    )
     print(hdr)
     print("-" * len(hdr))
     ok = True
@@ -143,9 +156,13 @@ def run(families: list[str], n_probes: int, n_held: int, first_seed: int, worse_
                 rows[name].append((e, u))
                 with np.errstate(invalid="ignore"):
                     cover = [float(np.mean((e[:, k] <= u[:, k])[np.isfinite(u[:, k])])) for k in range(3)]
-                if min(cover) < 0.8:   # a probe far outside: say which, so it can be looked at
-                    print(f"    probe {seed}: coverage " + ", ".join(f"{a} {c:.0%}" for a, c in zip(ANGLES, cover, strict=True))
-                          + ("" if cal.accepted else " (not accepted)"), flush=True)
+                if min(cover) < 0.8:  # a probe far outside: say which, so it can be looked at
+                    print(
+                        f"    probe {seed}: coverage "
+                        + ", ".join(f"{a} {c:.0%}" for a, c in zip(ANGLES, cover, strict=True))
+                        + ("" if cal.accepted else " (not accepted)"),
+                        flush=True,
+                    )
             print(f"  {name}: {n_probes} probes done", flush=True)
     print(f"probes of seeds {first_seed}…{first_seed + n_probes - 1}")
     return print_table({k: summary(v) for k, v in rows.items()}, n_probes, n_held)

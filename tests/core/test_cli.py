@@ -41,10 +41,16 @@ def run(*args, cwd=None) -> Result:
 @pytest.mark.slow
 def test_the_exit_status_and_message_reach_the_shell(tmp_path, inclical_command):
     env = {**os.environ, "QT_QPA_PLATFORM": "offscreen"}
-    r = subprocess.run([*inclical_command, "solve", str(tmp_path / "none.json"), "-o", str(tmp_path / "o")],
-                       capture_output=True, text=True, env=env, timeout=120)
+    r = subprocess.run(
+        [*inclical_command, "solve", str(tmp_path / "none.json"), "-o", str(tmp_path / "o")],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
     assert r.returncode == 2 and r.stderr.strip().splitlines() == [
-        f"inclical solve: {tmp_path / 'none.json'}: no such file"], r.stderr
+        f"inclical solve: {tmp_path / 'none.json'}: no such file"
+    ], r.stderr
     r = subprocess.run([*inclical_command, "frobnicate"], capture_output=True, text=True, env=env, timeout=120)
     assert r.returncode == 2 and "invalid choice" in r.stderr
 
@@ -81,11 +87,24 @@ def test_simulate_is_reproducible(tmp_path):
 def test_solve_writes_what_formats_md_lists(solved):
     s, out, r = solved
     cal = json.loads((out / "calibration.json").read_text())
-    for key in ("format", "version", "probe", "method", "accelerometer", "magnetometer", "azimuth_offset_deg",
-                "fit", "uncertainty", "verification", "session_sha256", "software"):
+    for key in (
+        "format",
+        "version",
+        "probe",
+        "method",
+        "accelerometer",
+        "magnetometer",
+        "azimuth_offset_deg",
+        "fit",
+        "uncertainty",
+        "verification",
+        "session_sha256",
+        "software",
+    ):
         assert key in cal, key
     assert cal["format"] == "inclical.calibration" and cal["accepted"] is True
     import hashlib
+
     assert cal["session_sha256"] == hashlib.sha256(s.read_bytes()).hexdigest()
     assert {"degree", "form", "terms"} <= set(cal["method"]["accelerometer"])
     assert (out / "certificate.pdf").read_bytes()[:4] == b"%PDF"
@@ -162,6 +181,7 @@ def _bad_sessions(doc):
         d = json.loads(json.dumps(doc))
         fn(d)
         return json.dumps(d)
+
     text = json.dumps(doc)
     return {
         "truncated": (text[:5000], "not valid JSON"),
@@ -171,8 +191,10 @@ def _bad_sessions(doc):
         "nan": (text.replace("[[", "[[NaN,", 1), "NaN"),
         "empty-position": (m(lambda d: d["positions"][7].update(samples=[])), "no samples"),
         "duplicate": (m(lambda d: d["positions"][3].update(id="A0-2")), "duplicate"),
-        "missing-plane": (m(lambda d: d.update(positions=[p for p in d["positions"] if not p["id"].startswith("A1")])),
-                          "plane 1"),
+        "missing-plane": (
+            m(lambda d: d.update(positions=[p for p in d["positions"] if not p["id"].startswith("A1")])),
+            "plane 1",
+        ),
         "saturated": (m(lambda d: d["positions"][30]["samples"][0].__setitem__(3, -32767)), "saturated"),
         "missing-field": (m(lambda d: d["positions"][1].pop("reference")), "positions[1].reference"),
     }
@@ -209,7 +231,8 @@ def test_failed_gates_exit_3_with_reasons_and_no_certificate(solved, tmp_path):
     cal = json.loads((out / "calibration.json").read_text())
     assert cal["accepted"] is False and cal["gate_failures"][0]["positions"] == ["M-5"]
     from app.core.solver.gates import tolerances
-    assert cal["tolerances"] == tolerances()   # what it was judged by, also when it failed
+
+    assert cal["tolerances"] == tolerances()  # what it was judged by, also when it failed
     assert not (out / "certificate.pdf").exists()
 
 

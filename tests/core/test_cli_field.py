@@ -26,8 +26,14 @@ def test_field_in_the_southern_hemisphere_has_an_upward_dip(capsys: pytest.Captu
     assert float(_values(capsys.readouterr().out)["dip_deg"]) < -50
 
 
-@pytest.mark.parametrize("argv", [["--lat", "91", "--lon", "0"], ["--lat", "0", "--lon", "400"],
-                                  ["--lat", "0", "--lon", "0", "--date", "2026-13-01"]])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["--lat", "91", "--lon", "0"],
+        ["--lat", "0", "--lon", "400"],
+        ["--lat", "0", "--lon", "0", "--date", "2026-13-01"],
+    ],
+)
 def test_field_refuses_an_impossible_site_or_date(argv: list[str], capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["field", *argv]) == 2
     err = capsys.readouterr().err

@@ -12,15 +12,27 @@ from app.core.session import write_session
 from app.core.simulate import OperatorSlip, simulate_session
 
 #: Latin words a Russian line may hold: the program, the file format, symbols and units
-ALLOWED = {"inclical", "solve", "json", "JSON", "calibration", "registry", "sync", "registration", "pending", "WMM",
-           "sqlite", "null"}
+ALLOWED = {
+    "inclical",
+    "solve",
+    "json",
+    "JSON",
+    "calibration",
+    "registry",
+    "sync",
+    "registration",
+    "pending",
+    "WMM",
+    "sqlite",
+    "null",
+}
 
 
 def english(line: str, *known: object) -> list[str]:
     """Latin words of `line` that are not a path or value given to it, nor in ALLOWED."""
     for k in sorted(map(str, known), key=len, reverse=True):
         line = line.replace(k, " ")
-    line = re.sub(r"\b[0-9a-f]{12}…", " ", line)   # a calibration's SHA-256, shortened
+    line = re.sub(r"\b[0-9a-f]{12}…", " ", line)  # a calibration's SHA-256, shortened
     return [w for w in re.findall(r"[A-Za-z]{3,}", line) if w not in ALLOWED]
 
 
@@ -36,7 +48,9 @@ def test_failed_gates_are_printed_in_russian(tmp_path):
     r = run("solve", path, "-o", tmp_path / "out", "--lang", "ru")
     assert r.returncode == 3, r.stderr
     lines = r.stderr.strip().splitlines()
-    assert lines[0].startswith(f"inclical solve: {path}: неверно установленное положение: A0-3 не ложится в плоскость 0")
+    assert lines[0].startswith(
+        f"inclical solve: {path}: неверно установленное положение: A0-3 не ложится в плоскость 0"
+    )
     assert lines[-1] == f"inclical solve: калибровка не принята; см. {tmp_path / 'out' / 'calibration.json'}"
     for line in lines:
         assert english(line, path, tmp_path / "out") == [], line
@@ -64,9 +78,13 @@ def test_warnings_and_the_registration_line_are_russian(tmp_path):
 @pytest.mark.parametrize("case", ["missing", "truncated", "empty", "plane", "dip sign"])
 def test_an_unusable_session_is_one_russian_line(case, tmp_path):
     session, path = _session(tmp_path, case.replace(" ", "_"))
-    want = {"missing": "нет такого файла", "truncated": "не JSON: ошибка в строке", "empty": "файл пуст",
-            "plane": "positions: в плоскости 2 этапа 1 0 положений из 8 (нет A2-0,",
-            "dip sign": "site.dip_deg: введено -70.0°, а модель геомагнитного поля (WMM) даёт +"}[case]
+    want = {
+        "missing": "нет такого файла",
+        "truncated": "не JSON: ошибка в строке",
+        "empty": "файл пуст",
+        "plane": "positions: в плоскости 2 этапа 1 0 положений из 8 (нет A2-0,",
+        "dip sign": "site.dip_deg: введено -70.0°, а модель геомагнитного поля (WMM) даёт +",
+    }[case]
     if case == "plane":
         session.positions = [p for p in session.positions if not p.id.startswith("A2-")]
     if case == "dip sign":
@@ -81,7 +99,7 @@ def test_an_unusable_session_is_one_russian_line(case, tmp_path):
     assert r.returncode == 2
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"inclical solve: {path}: ") and want in lines[0], lines
-    assert english(lines[0], path, ": positions:", "site.dip_deg") == [], lines[0]   # JSON paths name the file's keys
+    assert english(lines[0], path, ": positions:", "site.dip_deg") == [], lines[0]  # JSON paths name the file's keys
     # the same error in English, as before
     r = run("solve", path, "-o", tmp_path / "out")
     assert r.returncode == 2 and not re.search("[а-яА-Я]", r.stderr), r.stderr

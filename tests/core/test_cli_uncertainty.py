@@ -25,8 +25,9 @@ def test_uncertainty_columns_follow_the_angles_and_grow_towards_vertical(solved,
 
     _, out, _ = solved
     cal = read_calibration(out / "calibration.json")
-    g, b = ang.vectors_from_angles(np.array([90.0, 8.0, 0.0]), np.array([40.0, 40.0, 0.0]),
-                                   np.array([30.0, 30.0, 0.0]), cal.dip_deg)
+    g, b = ang.vectors_from_angles(
+        np.array([90.0, 8.0, 0.0]), np.array([40.0, 40.0, 0.0]), np.array([30.0, 30.0, 0.0]), cal.dip_deg
+    )
     rows = np.concatenate([invert(cal.accel.params, cal.accel.layout, g), invert(cal.mag.params, cal.mag.layout, b)], 1)
     r = run("apply", out / "calibration.json", _frames(tmp_path, rows), "--uncertainty")
     assert r.returncode == 0, r.stderr
@@ -41,7 +42,9 @@ def test_uncertainty_columns_follow_the_angles_and_grow_towards_vertical(solved,
     assert vertical["azimuth_deg"] == vertical["u_azimuth_deg"] == ""
     assert vertical["toolface_deg"] == vertical["u_toolface_deg"] == "" and float(vertical["u_zenith_deg"]) > 0
     plain = run("apply", out / "calibration.json", _frames(tmp_path, rows))
-    assert [ln.split(",")[:3] for ln in r.stdout.splitlines()[1:]] == [ln.split(",") for ln in plain.stdout.splitlines()[1:]]
+    assert [ln.split(",")[:3] for ln in r.stdout.splitlines()[1:]] == [
+        ln.split(",") for ln in plain.stdout.splitlines()[1:]
+    ]
 
 
 @pytest.mark.parametrize("text,where,words", BAD_FRAMES)
@@ -54,13 +57,21 @@ def test_apply_with_uncertainty_rejects_bad_frames_in_one_line(solved, tmp_path,
     assert len(r.stderr.strip().splitlines()) == 1 and str(f) in r.stderr and where in r.stderr and words in r.stderr
 
 
-@pytest.mark.parametrize("change,where", [
-    (lambda u: u.pop("covariance"), "uncertainty.covariance"),
-    (lambda u: u.update(covariance=[[0.0]]), "uncertainty.covariance"),
-    (lambda u: u.update(parameters=u["parameters"][:-1], covariance=[r[:-1] for r in u["covariance"][:-1]]),
-     "uncertainty.parameters"),
-    (lambda u: u.update(bias_variance={"accelerometer": "x", "magnetometer": 0}), "uncertainty.bias_variance.accelerometer"),
-])
+@pytest.mark.parametrize(
+    "change,where",
+    [
+        (lambda u: u.pop("covariance"), "uncertainty.covariance"),
+        (lambda u: u.update(covariance=[[0.0]]), "uncertainty.covariance"),
+        (
+            lambda u: u.update(parameters=u["parameters"][:-1], covariance=[r[:-1] for r in u["covariance"][:-1]]),
+            "uncertainty.parameters",
+        ),
+        (
+            lambda u: u.update(bias_variance={"accelerometer": "x", "magnetometer": 0}),
+            "uncertainty.bias_variance.accelerometer",
+        ),
+    ],
+)
 def test_apply_with_uncertainty_rejects_a_calibration_without_a_usable_budget(solved, tmp_path, change, where):  # noqa: F811
     _, out, _ = solved
     doc = json.loads((out / "calibration.json").read_text())
@@ -82,8 +93,14 @@ def test_solve_with_a_malformed_lab_stand_profile_exits_2_naming_file_and_field(
     s, _, _ = solved
     (tmp_path / "stand_profile.json").write_text(json.dumps({"components": {"level_sweep_deg": {"value": "small"}}}))
     env = {**os.environ, "QT_QPA_PLATFORM": "offscreen", "INCLICAL_CONFIG_DIR": str(tmp_path)}
-    r = subprocess.run([sys.executable, "-m", "app.cli", "solve", str(s), "-o", str(tmp_path / "out")],
-                       capture_output=True, text=True, cwd=ROOT, env=env, timeout=300)
+    r = subprocess.run(
+        [sys.executable, "-m", "app.cli", "solve", str(s), "-o", str(tmp_path / "out")],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        env=env,
+        timeout=300,
+    )
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert str(tmp_path / "stand_profile.json") in r.stderr and "components.level_sweep_deg.value" in r.stderr
     assert not (tmp_path / "out" / "calibration.json").exists()

@@ -52,8 +52,9 @@ def test_a_dead_magnetometer_channel_is_named_not_a_traceback(tmp_path, capsys):
 def test_a_magnetometer_fault_is_not_reported_as_an_accelerometer_failure(tmp_path, capsys):
     rng = np.random.default_rng(1)
 
-    def gain_jumps(s):   # the magnetometer's gain changes from position to position
+    def gain_jumps(s):  # the magnetometer's gain changes from position to position
         s[:, 3:6] *= rng.normal(1.0, 0.05)
+
     code, err, cal = _solve(tmp_path, _faulty(gain_jumps), capsys)
     assert code == 3
     gates = [f["gate"] for f in cal["gate_failures"]]
@@ -79,7 +80,7 @@ def test_a_clipped_accelerometer_is_named_not_a_misplaced_position(tmp_path, cap
     code, err, cal = _solve(tmp_path, session, capsys)
     assert code == 3
     gates = [f["gate"] for f in cal["gate_failures"]]
-    assert gates == ["accelerometer clipped", "accelerometer clipped"], gates   # at +14000 and at -14000
+    assert gates == ["accelerometer clipped", "accelerometer clipped"], gates  # at +14000 and at -14000
     assert "accelerometer channel ax is clipped at +14000 counts" in err
     assert "accelerometer channel ax is clipped at -14000 counts" in err
     assert "misplaced" not in err

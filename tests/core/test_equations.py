@@ -11,15 +11,15 @@ from app.core.solver.data import PLANE_AXES
 def test_eq2_normalised_projections_with_unit_diagonal():
     # bias (10, 20, 30), scale (100, 200, 400), g0..g5 = 0.01 … 0.06
     p = np.array([10, 20, 30, 100, 200, 400, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06], float)
-    raw = np.array([[110.0, 420.0, 830.0]])           # u = (1, 2, 2)
+    raw = np.array([[110.0, 420.0, 830.0]])  # u = (1, 2, 2)
     v = apply_batch(p, raw, Layout())[0, 0]
     assert v == pytest.approx([1 + 0.01 * 2 + 0.02 * 2, 0.03 * 1 + 2 + 0.04 * 2, 0.05 * 1 + 0.06 * 2 + 2])
 
 
 def test_eq5_printed_form_switches_x_on_y_and_y_z_on_x():
-    lay = Layout("paper", 2)      # terms v^k·H(±w) for k = 0, 1, 2
+    lay = Layout("paper", 2)  # terms v^k·H(±w) for k = 0, 1, 2
     v = np.array([[0.5, -0.25, 0.8]])
-    b = basis(v, lay)[0]          # (3 axes, 6 terms)
+    b = basis(v, lay)[0]  # (3 axes, 6 terms)
     # x switches on sign(y) < 0: only the H(−w) terms are live
     assert b[0] == pytest.approx([0, 1, 0, 0.5, 0, 0.25])
     # y and z switch on sign(x) > 0: only the H(+w) terms
@@ -85,11 +85,12 @@ def test_eq6_azimuth_misfit_with_offset():
     from app.core import angles as ang
 
     inc, az, tf = np.array([60.0, 90.0]), np.array([45.0, 135.0]), np.array([10.0, 200.0])
-    g, b = ang.vectors_from_angles(inc, az + 1.5, tf, 70.0)        # the stand is 1.5° off north
+    g, b = ang.vectors_from_angles(inc, az + 1.5, tf, 70.0)  # the stand is 1.5° off north
 
     class D:
         rm = b
         ref_az = az
+
     p = np.r_[np.zeros(3), np.ones(3), np.zeros(6), 0.0]
     band = np.ones(2, bool)
     assert gd._falpha(p[None], g, D, Layout(), band)[0] == pytest.approx(2 * 1.5**2)

@@ -26,8 +26,14 @@ def _env(**extra: str) -> dict:
 
 
 def run(*args, **env):
-    return subprocess.run([sys.executable, "-m", "app.cli", *map(str, args)], capture_output=True, text=True,
-                          cwd=ROOT, env=_env(**env), timeout=300)
+    return subprocess.run(
+        [sys.executable, "-m", "app.cli", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        env=_env(**env),
+        timeout=300,
+    )
 
 
 def _temps(folder: Path) -> list[str]:
@@ -58,6 +64,7 @@ def _previous_pair(first: Path, out: Path) -> tuple[bytes, bytes]:
 
 # ------------------------------------------------------------------ strict JSON at the writer
 
+
 def test_a_nan_is_refused_at_the_writer_naming_its_json_path_and_the_old_file_stays(tmp_path):
     p = tmp_path / "calibration.json"
     p.write_text('{"old": true}')
@@ -67,6 +74,7 @@ def test_a_nan_is_refused_at_the_writer_naming_its_json_path_and_the_old_file_st
 
 
 # ------------------------------------------------------------------ failed writes (no disk needed)
+
 
 def test_an_unwritable_folder_is_one_line_naming_the_file_and_the_old_file_stays(tmp_path):
     if os.geteuid() == 0:
@@ -124,6 +132,7 @@ def test_temporary_files_of_a_killed_writer_are_removed_by_the_next_write(tmp_pa
 
 # ------------------------------------------------------------------ outputs of another run are kept
 
+
 def test_solve_keeps_another_sessions_calibration_unless_told_to_replace_it(sessions, tmp_path):
     s1, s2, first = sessions
     out = tmp_path / "out"
@@ -131,7 +140,7 @@ def test_solve_keeps_another_sessions_calibration_unless_told_to_replace_it(sess
     r = run("solve", s2, "-o", out)
     assert r.returncode == 2 and "calibration of another session" in r.stderr and "--replace" in r.stderr
     assert (out / "calibration.json").read_bytes() == cal and (out / "certificate.pdf").read_bytes() == cert
-    r = run("solve", s1, "-o", out)        # the same session again: its own result is made again
+    r = run("solve", s1, "-o", out)  # the same session again: its own result is made again
     assert r.returncode == 0, r.stderr
     r = run("solve", s2, "-o", out, "--replace")
     assert r.returncode == 0, r.stderr
@@ -142,7 +151,7 @@ def test_solve_keeps_a_users_session_json_in_the_output_folder(sessions, tmp_pat
     s1, s2, _ = sessions
     out = tmp_path / "out"
     out.mkdir()
-    (out / "session.json").write_bytes(s2.read_bytes())   # the user keeps another session there
+    (out / "session.json").write_bytes(s2.read_bytes())  # the user keeps another session there
     r = run("solve", s1, "-o", out)
     assert r.returncode == 2 and "session.json: holds another session; it is kept" in r.stderr
     assert (out / "session.json").read_bytes() == s2.read_bytes()
@@ -163,11 +172,12 @@ def test_solve_never_replaces_a_calibration_json_that_is_not_ours(sessions, tmp_
 
 # ------------------------------------------------------------------ full disk (tmpfs, as root)
 
+
 def test_solve_on_a_full_disk_exits_2_naming_the_certificate_and_keeps_the_previous_pair(sessions, small_disk):
     s1, s2, first = sessions
     out = small_disk.path / "out"
     cal, cert = _previous_pair(first, out)
-    small_disk.fill(leave=160_000)   # the new calibration.json (64 kB) fits, its certificate (>500 kB) does not
+    small_disk.fill(leave=160_000)  # the new calibration.json (64 kB) fits, its certificate (>500 kB) does not
     r = run("solve", s2, "-o", out, "--replace")
     assert r.returncode == 2, (r.returncode, r.stdout, r.stderr)
     assert "accepted" not in r.stdout
@@ -185,7 +195,7 @@ def test_solve_on_a_full_disk_with_nothing_before_leaves_no_certificate(sessions
     small_disk.fill(leave=160_000)
     r = run("solve", s2, "-o", out)
     assert r.returncode == 2 and "disk is full" in r.stderr
-    assert sorted(os.listdir(out)) == []   # no cut-short certificate, no calibration without it
+    assert sorted(os.listdir(out)) == []  # no cut-short certificate, no calibration without it
     small_disk.unfill()
     r = run("solve", s2, "-o", out)
     assert r.returncode == 0, r.stderr
@@ -204,10 +214,17 @@ def test_simulate_on_a_full_disk_keeps_the_previous_session(small_disk):
 
 # ------------------------------------------------------------------ SIGTERM / kill at each write
 
+
 def _paused(args: list, at: str, timeout: float = 120.0) -> subprocess.Popen:
     """Start `inclical ARGS` paused inside the write named by `at` (NAME:STAGE)."""
-    p = subprocess.Popen([sys.executable, "-m", "app.cli", *map(str, args)], cwd=ROOT, env=_env(**{PAUSE_ENV: at}),
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen(
+        [sys.executable, "-m", "app.cli", *map(str, args)],
+        cwd=ROOT,
+        env=_env(**{PAUSE_ENV: at}),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     deadline = time.monotonic() + timeout
     assert p.stderr is not None
     line = p.stderr.readline()
@@ -219,9 +236,14 @@ def _paused(args: list, at: str, timeout: float = 120.0) -> subprocess.Popen:
     return p
 
 
-STAGES = ["calibration.json:partial", "certificate.pdf:rendered",    # before the renames
-          "calibration.json:synced", "certificate.pdf:synced",         # among them (signals held back)
-          "calibration.json:committed", "certificate.pdf:committed"]
+STAGES = [
+    "calibration.json:partial",
+    "certificate.pdf:rendered",  # before the renames
+    "calibration.json:synced",
+    "certificate.pdf:synced",  # among them (signals held back)
+    "calibration.json:committed",
+    "certificate.pdf:committed",
+]
 
 
 @pytest.mark.parametrize("at", STAGES)
@@ -236,9 +258,9 @@ def test_sigterm_at_any_stage_of_solve_leaves_the_old_pair_or_the_new_pair(sessi
     cal = (out / "calibration.json").read_bytes()
     cert = (out / "certificate.pdf").read_bytes()
     assert not _temps(out)
-    if at in STAGES[:2]:     # interrupted before the renames: the old pair, whole
+    if at in STAGES[:2]:  # interrupted before the renames: the old pair, whole
         assert (cal, cert) == (old_cal, old_cert)
-    else:                    # the renames finish first: the new pair, whole
+    else:  # the renames finish first: the new pair, whole
         assert json.loads(cal)["session_sha256"] != json.loads(old_cal)["session_sha256"]
         assert cert != old_cert
         check_pdf(out / "certificate.pdf")
@@ -253,7 +275,7 @@ def test_kill_9_inside_a_write_keeps_the_old_file_and_the_next_run_cleans_up(ses
     p.wait(timeout=30)
     assert (out / "calibration.json").read_bytes() == old_cal
     assert (out / "certificate.pdf").read_bytes() == old_cert
-    assert len(_temps(out)) == 2       # the staged calibration and certificate, left by the dead process
+    assert len(_temps(out)) == 2  # the staged calibration and certificate, left by the dead process
     r = run("solve", s2, "-o", out, "--replace")
     assert r.returncode == 0, r.stderr
     assert not _temps(out)

@@ -33,10 +33,36 @@ _DEEP: list = []
 for _ in range(60):
     _DEEP = [_DEEP]
 
-VALUES = st.sampled_from([
-    None, True, False, 0, -1, 1, 0.5, -0.0, 91.0, -91.0, 360.0, 1e300, -1e300, 2**70, -(2**70),
-    "", "x", "90", "NaN", "x" * 100_000, [], {}, [1, 2, 3], [[1, 2], [3]], {"a": {"b": [None]}}, _DEEP,
-])
+VALUES = st.sampled_from(
+    [
+        None,
+        True,
+        False,
+        0,
+        -1,
+        1,
+        0.5,
+        -0.0,
+        91.0,
+        -91.0,
+        360.0,
+        1e300,
+        -1e300,
+        2**70,
+        -(2**70),
+        "",
+        "x",
+        "90",
+        "NaN",
+        "x" * 100_000,
+        [],
+        {},
+        [1, 2, 3],
+        [[1, 2], [3]],
+        {"a": {"b": [None]}},
+        _DEEP,
+    ]
+)
 
 
 def _paths(doc, max_rows: int = 2) -> list[tuple]:
@@ -52,6 +78,7 @@ def _paths(doc, max_rows: int = 2) -> list[tuple]:
             n = len(v) if not (p and p[-1] == "samples") else min(len(v), max_rows)
             for i in range(n):
                 walk(v[i], (*p, i))
+
     walk(doc, ())
     return out
 
@@ -85,8 +112,9 @@ def mutated(draw, doc, paths):
     text = json.dumps(doc)
     if kind == "truncate":
         return text[: draw(st.integers(0, len(text) - 1))]
-    if kind == "constant":   # a number replaced by a non-JSON constant, somewhere
+    if kind == "constant":  # a number replaced by a non-JSON constant, somewhere
         import re
+
         spots = [m.start() for m in re.finditer(r"(?<=[:\[,] )-?\d", text)] or [0]
         at = spots[draw(st.integers(0, len(spots) - 1))]
         end = at + len(re.match(r"-?[\d.eE+-]+", text[at:]).group(0))
@@ -98,8 +126,11 @@ def mutated(draw, doc, paths):
 def _exists(d, path) -> bool:
     try:
         parent = _get(d, path[:-1])
-        return (path[-1] in parent) if isinstance(parent, dict) else (
-            isinstance(parent, list) and isinstance(path[-1], int) and path[-1] < len(parent))
+        return (
+            (path[-1] in parent)
+            if isinstance(parent, dict)
+            else (isinstance(parent, list) and isinstance(path[-1], int) and path[-1] < len(parent))
+        )
     except (KeyError, IndexError, TypeError):
         return False
 
@@ -134,9 +165,13 @@ def corpus(tmp_path_factory, qapp):
     return json.loads(s.read_text()), json.loads((d / "out" / "calibration.json").read_text()), d
 
 
-FUZZ = settings(derandomize=True, deadline=None, database=None, print_blob=True,
-                suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
-                                       HealthCheck.function_scoped_fixture])
+FUZZ = settings(
+    derandomize=True,
+    deadline=None,
+    database=None,
+    print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.function_scoped_fixture],
+)
 
 
 def _check(code: int, err: str, file: Path) -> None:
@@ -160,7 +195,7 @@ def test_fuzzed_sessions_solve_to_0_2_or_3_and_touch_only_the_output_folder(corp
         src.write_text(text, encoding="utf-8")
         out = root / "out"
         before = _snapshot(root, out)
-        code, err = _run(["solve", str(src), "-o", str(out), "--replace"])   # out is ours, each case anew
+        code, err = _run(["solve", str(src), "-o", str(out), "--replace"])  # out is ours, each case anew
         _check(code, err, src)
         assert _snapshot(root, out) == before
         if code in (0, 3):
@@ -169,10 +204,11 @@ def test_fuzzed_sessions_solve_to_0_2_or_3_and_touch_only_the_output_folder(corp
             validate_calibration(doc, "calibration.json", require_coefficients=code == 0)
             assert (out / "certificate.pdf").exists() == (code == 0)
         runs.append(code)
+
     one()
     print(f"fuzz: {len(runs)} sessions solved, exit codes {dict(Counter(runs))}")
     assert len(runs) == SESSION_EXAMPLES
-    assert {0, 2} <= set(runs)   # the mutations reach both sides of the schema
+    assert {0, 2} <= set(runs)  # the mutations reach both sides of the schema
 
 
 def test_fuzzed_calibrations_apply_to_0_2_or_3_only(corpus, tmp_path_factory):
@@ -180,8 +216,7 @@ def test_fuzzed_calibrations_apply_to_0_2_or_3_only(corpus, tmp_path_factory):
     paths = _paths(cal)
     root = tmp_path_factory.mktemp("fuzz-calibrations")
     frames = root / "f.csv"
-    frames.write_text("ax,ay,az,fx,fy,fz,temp_c\n300,-16000,200,5000,-17000,6000,22\n1,2,3,4,5,6,\n",
-                      encoding="utf-8")
+    frames.write_text("ax,ay,az,fx,fy,fz,temp_c\n300,-16000,200,5000,-17000,6000,22\n1,2,3,4,5,6,\n", encoding="utf-8")
     runs = []
 
     @settings(FUZZ, max_examples=CALIBRATION_EXAMPLES)
@@ -194,6 +229,7 @@ def test_fuzzed_calibrations_apply_to_0_2_or_3_only(corpus, tmp_path_factory):
         _check(code, err, src)
         assert _snapshot(root, root / "none") == before
         runs.append(code)
+
     one()
     print(f"fuzz: {len(runs)} calibrations applied, exit codes {dict(Counter(runs))}")
     assert len(runs) == CALIBRATION_EXAMPLES

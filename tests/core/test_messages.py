@@ -20,10 +20,24 @@ PARAMS = {
     "temperature_range": {"range_c": 6.25, "limit_c": 5.0},
     "single_sample_noise": {},
     "not_estimable": {"fields": ["noise.accelerometer_counts", "uncertainty.delta_alpha_deg"]},
-    "site_dip": {"dip": 68.5, "diff": 4.25, "model_dip": 72.75, "model": "WMM", "lat": 56.8612, "lon": 35.9,
-                 "date": "2026-12-12"},
-    "site_field": {"total": 52400.4, "percent": 7.6, "model_total": 48750.6, "model": "WMM", "lat": 56.86,
-                   "lon": 35.9, "date": "2026-12-12"},
+    "site_dip": {
+        "dip": 68.5,
+        "diff": 4.25,
+        "model_dip": 72.75,
+        "model": "WMM",
+        "lat": 56.8612,
+        "lon": 35.9,
+        "date": "2026-12-12",
+    },
+    "site_field": {
+        "total": 52400.4,
+        "percent": 7.6,
+        "model_total": 48750.6,
+        "model": "WMM",
+        "lat": 56.86,
+        "lon": 35.9,
+        "date": "2026-12-12",
+    },
     "slip_zenith": {"id": "A0-3", "plane": 0, "out_deg": 24.8, "residual": 0.0123},
     "slip_mark": {"id": "A1-3", "plane": 1, "out_deg": 44.5, "residual": 0.0312},
     "gravity_magnitude": {"id": "A1-2", "off": 0.00123},
@@ -36,17 +50,49 @@ PARAMS = {
     "azimuth_coverage": {"n": 5, "lo": 10.0, "hi": 170.0, "need": 8},
     "plane_residual": {"plane": 1, "rms": 6.1e-4, "limit": 5e-4},
     "magnetometer_residual": {"rms_deg": 0.7125},
-    "verification_zenith": {"id": "V-3", "zenith_error": 0.1234, "zenith_limit": 0.1, "azimuth_error": None,
-                            "azimuth_limit": 0.5, "model": "SIM-33", "source": "probe_models/SIM-33.json"},
-    "verification_azimuth": {"id": "V-4", "zenith_error": 0.01, "zenith_limit": 0.1, "azimuth_error": -0.61,
-                             "azimuth_limit": 0.5, "model": "SIM-33", "source": "probe_models/SIM-33.json"},
-    "verification_both": {"id": "V-5", "zenith_error": -0.2, "zenith_limit": 0.1, "azimuth_error": 1.5,
-                          "azimuth_limit": 0.5, "model": "SIM-33", "source": "probe_models/SIM-33.json"},
-    "sensor_dead": {"sensor": "magnetometer", "channel": "my", "value": 1203.4, "spread": 3.0,
-                    "widest_channel": "mx", "widest": 24000.0},
+    "verification_zenith": {
+        "id": "V-3",
+        "zenith_error": 0.1234,
+        "zenith_limit": 0.1,
+        "azimuth_error": None,
+        "azimuth_limit": 0.5,
+        "model": "SIM-33",
+        "source": "probe_models/SIM-33.json",
+    },
+    "verification_azimuth": {
+        "id": "V-4",
+        "zenith_error": 0.01,
+        "zenith_limit": 0.1,
+        "azimuth_error": -0.61,
+        "azimuth_limit": 0.5,
+        "model": "SIM-33",
+        "source": "probe_models/SIM-33.json",
+    },
+    "verification_both": {
+        "id": "V-5",
+        "zenith_error": -0.2,
+        "zenith_limit": 0.1,
+        "azimuth_error": 1.5,
+        "azimuth_limit": 0.5,
+        "model": "SIM-33",
+        "source": "probe_models/SIM-33.json",
+    },
+    "sensor_dead": {
+        "sensor": "magnetometer",
+        "channel": "my",
+        "value": 1203.4,
+        "spread": 3.0,
+        "widest_channel": "mx",
+        "widest": 24000.0,
+    },
     "sensor_stuck": {"sensor": "accelerometer", "channel": "ax", "count": 3, "ids": ["A0-1", "A0-2", "A0-3"]},
-    "sensor_clipped": {"sensor": "accelerometer", "channel": "az", "extreme": 32767.0, "count": 2,
-                       "ids": ["A1-1", "A1-5"]},
+    "sensor_clipped": {
+        "sensor": "accelerometer",
+        "channel": "az",
+        "extreme": 32767.0,
+        "count": 2,
+        "ids": ["A1-1", "A1-5"],
+    },
     "accel_magnitude": {"percent": 6.5, "limit_percent": 3.0, "count": 5, "ids": ["A0-1", "A0-2"]},
     "mag_magnitude": {"percent": 12.25, "limit_percent": 3.0, "count": 9, "ids": [f"M1-{k}" for k in range(9)]},
     "sensor_swapped": {"sensor": "magnetometer", "channels": ["mx", "my"], "pairs": ["mx → y", "my → x"]},
@@ -75,8 +121,7 @@ PARAMS = {
     "saturated": {"channel": "ay", "id": "A0-4", "value": 32767.0, "limit": 32767},
     "plane_incomplete": {"plane": 2, "have": 5, "missing": ["A2-1", "A2-4", "A2-6"]},
     "stage2_incomplete": {"have": 10},
-    "site_dip_sign": {"dip": -70.0, "model_dip": 72.3, "model": "WMM", "lat": 56.86, "lon": 35.9,
-                      "date": "2026-12-12"},
+    "site_dip_sign": {"dip": -70.0, "model_dip": 72.3, "model": "WMM", "lat": 56.86, "lon": 35.9, "date": "2026-12-12"},
     "solve_accepted": {"out": "out", "acc": "x", "mag": "y", "dalpha": 1.5},
     "solve_verification": {"ez": 0.01, "ea": 0.02},
     "solve_model": {"form": "own-sign", "degree": 3},
@@ -92,14 +137,35 @@ PARAMS = {
     "review_rejected": {"folder": "out", "sha": "c9cb019d3b13", "by": "Petrov"},
     "review_reissued": {"label": "IC-000002", "old": "IC-000001", "reason": "typo in the serial"},
     "replay_short": {"t": 312.25, "line": 6120, "have": 40, "total": 48, "next": "M-17"},
-    "replay_done": {"file": "r.rec", "n": 60, "session": "out/session.json", "calibration": "out/calibration.json",
-                    "verdict": "…"},
+    "replay_done": {
+        "file": "r.rec",
+        "n": 60,
+        "session": "out/session.json",
+        "calibration": "out/calibration.json",
+        "verdict": "…",
+    },
     "accepted": {},
     "gates_failed": {},
     "text": {"text": "an old file's warning"},
 }
 #: Latin text a Russian message may hold besides its parameters: units, symbols, names
-LATIN_OK = {"g", "UTF", "JSON", "NaN", "true", "false", "calibration", "json", "null", "inclical", "registry", "sync", "registration", "pending", "WMM"}
+LATIN_OK = {
+    "g",
+    "UTF",
+    "JSON",
+    "NaN",
+    "true",
+    "false",
+    "calibration",
+    "json",
+    "null",
+    "inclical",
+    "registry",
+    "sync",
+    "registration",
+    "pending",
+    "WMM",
+}
 
 
 def _latin_words(text: str, given: str) -> set[str]:
@@ -135,7 +201,7 @@ def test_numbers_follow_the_one_rule_in_both_languages():
     for code, templates in messages.TEMPLATES.items():
         for t in templates.values():
             for _, _field, spec, _ in string.Formatter().parse(t):
-                assert not (spec and re.search(r"[,_n]", spec)), (code, spec)   # no grouping, no locale
+                assert not (spec and re.search(r"[,_n]", spec)), (code, spec)  # no grouping, no locale
     for lang in messages.LANGS:
         field = messages.text("site_field", PARAMS["site_field"], lang)
         assert "52400" in field and "48751" in field and "52 400" not in field, field
@@ -166,8 +232,9 @@ def test_every_gate_the_solver_names_has_a_russian_name():
 
 def test_a_coded_failure_and_error_word_themselves_from_their_code():
     f = GateFailure.coded("misplaced position", "limb_misfit", ("M1-4",), id="M1-4", misfit=4.98)
-    assert f.message == ("M1-4: azimuth misfit 4.98° against the limb — probably the azimuth limb was not at "
-                         "the asked setting; redo it")
+    assert f.message == (
+        "M1-4: azimuth misfit 4.98° against the limb — probably the azimuth limb was not at the asked setting; redo it"
+    )
     assert f.line("ru").startswith("неверно установленное положение: M1-4: расхождение с лимбом по азимуту 4.98°")
     assert f.line("ru").endswith("[M1-4]")
     e = SolveError.coded("azimuth coverage", "azimuth_coverage", n=5, lo=10.0, hi=170.0, need=8)
@@ -216,7 +283,7 @@ def test_a_misplaced_position_is_reported_as_a_code_worded_in_russian():
     assert ru.startswith("неверно установленное положение: A0-3 не ложится в плоскость 0") and ru.endswith("[A0-3]")
     back = Calibration.from_json(cal.to_json())
     assert back.gate_failures == cal.gate_failures
-    for f in back.gate_failures:   # every gate failure of the solve has a code
+    for f in back.gate_failures:  # every gate failure of the solve has a code
         assert f.code, f
         assert not _latin_words(f.line("ru"), " ".join(f.positions)), f.line("ru")
 

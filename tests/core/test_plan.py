@@ -12,8 +12,9 @@ def test_plan_has_48_positions_in_order():
     assert [x.id for x in p[24:]] == [f"M-{k}" for k in range(24)]
 
 
-@pytest.mark.parametrize("k,att", [(0, (8, 45, 0)), (1, (8, 45, 90)), (2, (8, 135, 0)), (23, (120, 315, 90)),
-                                   (8, (60, 45, 0))])
+@pytest.mark.parametrize(
+    "k,att", [(0, (8, 45, 0)), (1, (8, 45, 90)), (2, (8, 135, 0)), (23, (120, 315, 90)), (8, (60, 45, 0))]
+)
 def test_stage2_order_zenith_then_azimuth_then_toolface(k, att):
     p = plan.stage2_position(k)
     assert (p.zenith_deg, p.azimuth_deg, p.toolface_deg) == att

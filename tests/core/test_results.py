@@ -26,16 +26,19 @@ def test_reading_back_writes_the_same_document(doc: dict) -> None:
     assert Calibration.from_json(copy.deepcopy(doc)).to_json() == doc
 
 
-@pytest.mark.parametrize("path", [
-    ("fit", "accelerometer", "rms"),
-    ("fit", "positions", 3, "suspect"),
-    ("method", "magnetometer", "terms"),
-    ("verification", 2, "error"),
-    ("uncertainty", "bias_variance", "magnetometer"),
-    ("uncertainty", "covariance"),
-    ("noise", "magnetometer_counts"),
-    ("gate_failures",),
-])
+@pytest.mark.parametrize(
+    "path",
+    [
+        ("fit", "accelerometer", "rms"),
+        ("fit", "positions", 3, "suspect"),
+        ("method", "magnetometer", "terms"),
+        ("verification", 2, "error"),
+        ("uncertainty", "bias_variance", "magnetometer"),
+        ("uncertainty", "covariance"),
+        ("noise", "magnetometer_counts"),
+        ("gate_failures",),
+    ],
+)
 def test_a_missing_required_field_is_named(doc: dict, path: tuple) -> None:
     bad = copy.deepcopy(doc)
     parent = bad
@@ -74,9 +77,18 @@ def test_parameter_slices_tile_the_vectors() -> None:
     for drift in (False, True):
         js = JointSlices.of(lay_a, lay_m, fits_stand=True, fits_drift=drift)
         a = js.accel.triad
-        cover = [a.bias, a.scale, a.nonorthogonality, a.nonlinearity, js.accel.stand,
-                 js.mag.triad.bias, js.mag.triad.scale, js.mag.triad.nonorthogonality, js.mag.triad.nonlinearity,
-                 js.mag.drift]
+        cover = [
+            a.bias,
+            a.scale,
+            a.nonorthogonality,
+            a.nonlinearity,
+            js.accel.stand,
+            js.mag.triad.bias,
+            js.mag.triad.scale,
+            js.mag.triad.nonorthogonality,
+            js.mag.triad.nonlinearity,
+            js.mag.drift,
+        ]
         idx = [i for s in cover for i in range(s.start, s.stop)] + [js.mag.dalpha, js.mag.dip]
         assert idx == list(range(js.size))
         assert js.size == lay_a.n_params + N_STAND + lay_m.n_params + (N_DRIFT if drift else 0) + 2

@@ -51,15 +51,23 @@ BAD = [
     ("version-type", lambda d: d.update(version="1"), "version", "integer"),
     ("no-positions", lambda d: d.pop("positions"), "positions", "list"),
     ("no-samples", lambda d: d["positions"][3].update(samples=[]), "positions[3].samples", "no samples"),
-    ("non-numeric", lambda d: d["positions"][17]["samples"][3].__setitem__(2, "12a"),
-     "positions[17].samples[3][2]", "finite number"),
+    (
+        "non-numeric",
+        lambda d: d["positions"][17]["samples"][3].__setitem__(2, "12a"),
+        "positions[17].samples[3][2]",
+        "finite number",
+    ),
     ("short-row", lambda d: d["positions"][5]["samples"][0].pop(), "positions[5].samples[0]", "8 numbers"),
     ("dup-id", lambda d: d["positions"][9].update(id="A1-0"), "positions[9].id", "duplicate"),
     ("bad-id", lambda d: d["positions"][0].update(id="A7-0"), "positions[0].id", "not a valid id"),
     ("missing-nominal", lambda d: d["positions"][2].pop("nominal"), "positions[2].nominal", "object"),
     ("bad-stage", lambda d: d["positions"][2].update(stage="gyro"), "positions[2].stage", "one of"),
-    ("missing-limb", lambda d: d["positions"][30]["reference"].pop("azimuth_deg"),
-     "positions[30].reference.azimuth_deg", "missing"),
+    (
+        "missing-limb",
+        lambda d: d["positions"][30]["reference"].pop("azimuth_deg"),
+        "positions[30].reference.azimuth_deg",
+        "missing",
+    ),
     ("columns", lambda d: d.update(columns=["ax", "ay", "az", "fx", "fy", "temp_c", "t_s", "q"]), "columns", "fz"),
 ]
 
@@ -109,6 +117,7 @@ def test_missing_plane_and_saturation_are_named(tmp_path, doc):
 
     def saturate(d):
         d["positions"][4]["samples"][2][1] = 32767
+
     s = read_session(_write(tmp_path, _mutate(doc, saturate), "sat.json"))
     with pytest.raises(SessionError, match=r"positions\[4\]\.samples\[2\].*ay of A0-4 is saturated"):
         prepare(s, "sat.json")
@@ -121,19 +130,29 @@ def test_writer_rewrites_after_every_put_and_failed_write_keeps_old_file(tmp_pat
     for p in s.positions[:5]:
         w.put(p)
         assert [x.id for x in read_session(path).positions][-1] == p.id
-    w.put(Position(id="A0-1", stage="accelerometer", plane=0, step=1, nominal=s.positions[1].nominal,
-                   reference=s.positions[1].reference, samples=s.positions[1].samples[:3]))  # a redo
+    w.put(
+        Position(
+            id="A0-1",
+            stage="accelerometer",
+            plane=0,
+            step=1,
+            nominal=s.positions[1].nominal,
+            reference=s.positions[1].reference,
+            samples=s.positions[1].samples[:3],
+        )
+    )  # a redo
     assert len(read_session(path).position("A0-1").samples) == 3
     assert len(read_session(path).positions) == 5
 
     def boom(*a, **k):
         raise OSError(28, "No space left on device")
+
     monkeypatch.setattr(os, "replace", boom)
     with pytest.raises(OutputError, match=r"live\.session\.json: .*the disk is full"):
         w.put(s.positions[5])
     monkeypatch.undo()
-    assert len(read_session(path).positions) == 5          # the old file is whole
-    assert [p.id for p in w.session.positions] == [p.id for p in s.positions[:5]]   # and memory agrees
+    assert len(read_session(path).positions) == 5  # the old file is whole
+    assert [p.id for p in w.session.positions] == [p.id for p in s.positions[:5]]  # and memory agrees
     assert not [f for f in os.listdir(tmp_path) if f.endswith(".tmp")]
 
 
@@ -150,8 +169,12 @@ def test_a_killed_writer_leaves_a_valid_file_with_every_captured_position(tmp_pa
                                                    "stage": "verification", "plane": None}}))
             print(i, flush=True)
     """)
-    proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True,
-                            cwd=os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+    proc = subprocess.Popen(
+        [sys.executable, "-c", script],
+        stdout=subprocess.PIPE,
+        text=True,
+        cwd=os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+    )
     done = -1
     for line in proc.stdout:
         done = int(line)
@@ -160,4 +183,4 @@ def test_a_killed_writer_leaves_a_valid_file_with_every_captured_position(tmp_pa
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     s = read_session(path)
-    assert len(s.positions) >= done + 1   # every position reported as saved is there
+    assert len(s.positions) >= done + 1  # every position reported as saved is there

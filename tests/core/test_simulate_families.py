@@ -27,7 +27,7 @@ def test_a_family_is_reproducible_from_its_seed(family):
 def test_families_differ_from_each_other_for_one_seed():
     raws = {f: _samples(simulate_session(3, family=f)[0])[:, :6] for f in FAMILIES}
     for i, f in enumerate(FAMILIES):
-        for g in FAMILIES[i + 1:]:
+        for g in FAMILIES[i + 1 :]:
             assert not np.allclose(raws[f], raws[g]), (f, g)
 
 
@@ -40,7 +40,7 @@ def test_large_offset_family_reaches_a_quarter_of_the_field_and_2_degrees():
         scale_spread.append(np.ptp(p.mag.scale) / p.mag.scale.mean())
         tilt.append(np.degrees(np.arccos(np.clip(np.diag(p.mag.axes), -1, 1))))
     mag_off, acc_off, tilt = np.array(mag_off), np.array(acc_off), np.array(tilt)
-    assert mag_off.max() <= 0.25 * 1.06 and mag_off.max() > 0.2     # 25 % of the field (scale ±5 %)
+    assert mag_off.max() <= 0.25 * 1.06 and mag_off.max() > 0.2  # 25 % of the field (scale ±5 %)
     assert acc_off.max() <= 0.05 * 1.06 and acc_off.max() > 0.04
     assert max(scale_spread) <= 0.10 and max(scale_spread) > 0.06
     assert tilt.max() <= 2.0 + 1e-9 and tilt.min() >= 0.5 - 1e-9
@@ -95,5 +95,5 @@ def test_simulate_command_writes_the_family(tmp_path, capsys):
     s = read_session(out)
     assert s.extra["simulated"]["family"] == "large-offset"
     assert "family large-offset" in capsys.readouterr().out
-    assert main(["simulate", "-o", str(out), "--family", "bogus"]) == 2   # a usage error: a status, in-process too
+    assert main(["simulate", "-o", str(out), "--family", "bogus"]) == 2  # a usage error: a status, in-process too
     assert "bogus" in capsys.readouterr().err

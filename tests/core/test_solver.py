@@ -21,8 +21,7 @@ def _held_out(bench, n=120, seed=0):
 def _max_errors(cal, raw, gt, bt):
     i, a, t = cal.angles(raw)
     i0, a0, t0 = ang.angles(gt, bt)
-    return (np.nanmax(np.abs(i - i0)), np.nanmax(np.abs(ang.wrap180(a - a0))),
-            np.nanmax(np.abs(ang.wrap180(t - t0))))
+    return (np.nanmax(np.abs(i - i0)), np.nanmax(np.abs(ang.wrap180(a - a0))), np.nanmax(np.abs(ang.wrap180(t - t0))))
 
 
 @pytest.fixture(scope="module", params=[21, 22])
@@ -87,7 +86,11 @@ def test_json_round_trip_gives_the_same_angles(solved):
     # the typed sections read back as they were written: one codec each way
     assert back.to_json() == cal.to_json()
     assert (back.fit, back.method, back.uncertainty, back.verification) == (
-        cal.fit, cal.method, cal.uncertainty, cal.verification)
+        cal.fit,
+        cal.method,
+        cal.uncertainty,
+        cal.verification,
+    )
 
 
 def test_nonlinearity_improves_on_the_linear_model():
@@ -142,6 +145,7 @@ def test_cancel_stops_the_solver():
     def cancel():
         calls.append(1)
         return len(calls) > 20
+
     with pytest.raises(SolveCancelled):
         solve(session, cancel=cancel)
 

@@ -26,11 +26,11 @@ def _solve_with(family, seed, pid, slip):
 
 def _assert_named(cal, named, pid, size_text):
     assert named and named[0] == [pid], named
-    assert len(named) <= 2, named          # the slipped position and at most one other
+    assert len(named) <= 2, named  # the slipped position and at most one other
     first = [f for f in cal.gate_failures if f.positions == (pid,)][0]
-    assert size_text in first.message, first.message   # how large the slip looks
+    assert size_text in first.message, first.message  # how large the slip looks
     assert not cal.accepted
-    assert pid in cal.fit.excluded         # solved without it
+    assert pid in cal.fit.excluded  # solved without it
     row = [r for r in cal.fit.positions if r.id == pid][0]
     assert row.suspect and not row.used
 
@@ -58,9 +58,14 @@ def test_plane1_or_2_toolface_slip_of_45_degrees_is_named(family):
 def test_a_slipped_extreme_point_of_the_initial_solution_is_named(family):
     """j = 0, 2, 4, 6 set the initial solution's biases and scales; none may hide a slip."""
     k = FAMILIES.index(family)
-    cases = [("A0-0", OperatorSlip("zenith", 25.0)), ("A1-2", OperatorSlip("toolface", 45.0)),
-             ("A2-4", OperatorSlip("tilt", 8.0)), ("A0-6", OperatorSlip("zenith", -25.0)),
-             ("A2-0", OperatorSlip("tilt", -8.0)), ("A1-6", OperatorSlip("toolface", -45.0))]
+    cases = [
+        ("A0-0", OperatorSlip("zenith", 25.0)),
+        ("A1-2", OperatorSlip("toolface", 45.0)),
+        ("A2-4", OperatorSlip("tilt", 8.0)),
+        ("A0-6", OperatorSlip("zenith", -25.0)),
+        ("A2-0", OperatorSlip("tilt", -8.0)),
+        ("A1-6", OperatorSlip("toolface", -45.0)),
+    ]
     for pid, slip in (cases[k], cases[(k + 3) % len(cases)]):
         cal, named = _solve_with(family, 420 + k, pid, slip)
         _assert_named(cal, named, pid, "out of the plane")
@@ -70,7 +75,7 @@ def test_a_slipped_extreme_point_of_the_initial_solution_is_named(family):
 @pytest.mark.parametrize("deg", [5.0, -20.0])
 def test_stage2_limb_slip_is_named_with_its_size(family, deg):
     k = FAMILIES.index(family)
-    pid = f"M-{(9, 12, 14, 18, 21)[k]}"       # zenith 60° or 120°: inside the azimuth band
+    pid = f"M-{(9, 12, 14, 18, 21)[k]}"  # zenith 60° or 120°: inside the azimuth band
     cal, named = _solve_with(family, 430 + k, pid, OperatorSlip("limb", deg))
     _assert_named(cal, named, pid, "azimuth misfit")
     msg = [f for f in cal.gate_failures if f.positions == (pid,)][0].message

@@ -21,14 +21,17 @@ def test_the_shipped_file_holds_every_limit():
     assert tol == json.loads(SHIPPED)
 
 
-@pytest.mark.parametrize("edit, field, words", [
-    (lambda d: d.pop("mag_rms_limit"), "mag_rms_limit", "missing"),
-    (lambda d: d.update(mag_rms_limt=0.002), "mag_rms_limt", "unknown tolerance"),
-    (lambda d: d.update(outlier_sigma="10"), "outlier_sigma", "expected a non-negative number, got '10'"),
-    (lambda d: d.update(plane_rms_limit_g=-1e-4), "plane_rms_limit_g", "non-negative"),
-    (lambda d: d.update(max_outliers=2.5), "max_outliers", "whole number"),
-    (lambda d: d.update(temperature_range_warn_c=True), "temperature_range_warn_c", "got True"),
-])
+@pytest.mark.parametrize(
+    "edit, field, words",
+    [
+        (lambda d: d.pop("mag_rms_limit"), "mag_rms_limit", "missing"),
+        (lambda d: d.update(mag_rms_limt=0.002), "mag_rms_limt", "unknown tolerance"),
+        (lambda d: d.update(outlier_sigma="10"), "outlier_sigma", "expected a non-negative number, got '10'"),
+        (lambda d: d.update(plane_rms_limit_g=-1e-4), "plane_rms_limit_g", "non-negative"),
+        (lambda d: d.update(max_outliers=2.5), "max_outliers", "whole number"),
+        (lambda d: d.update(temperature_range_warn_c=True), "temperature_range_warn_c", "got True"),
+    ],
+)
 def test_a_malformed_file_names_the_file_and_the_field(edit, field, words):
     d = json.loads(SHIPPED)
     edit(d)
@@ -70,4 +73,5 @@ def test_calibration_json_records_the_tolerances_it_was_judged_by():
     doc = cal.to_json()
     assert doc["tolerances"] == tolerances()
     from app.core.calibration import Calibration
+
     assert Calibration.from_json(doc).tolerances == doc["tolerances"]

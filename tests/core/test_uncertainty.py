@@ -52,8 +52,9 @@ def test_model_jacobian_matches_finite_differences(data, form, degree):
     assert np.abs(jac.reshape(-1, lay.n_params) - fd).max() <= 1e-5 * np.abs(fd).max()
 
 
-@pytest.mark.parametrize("fa,fm", [(("own-sign", 4), ("own-sign", 3)), (("blend", 3), ("printed", 3)),
-                                   (("none", 0), ("none", 0))])
+@pytest.mark.parametrize(
+    "fa,fm", [(("own-sign", 4), ("own-sign", 3)), (("blend", 3), ("printed", 3)), (("none", 0), ("none", 0))]
+)
 def test_joint_residual_jacobian_matches_finite_differences(data, fa, fm):
     ca, cm = Candidate(Layout(*fa), 0.01), Candidate(Layout(*fm), 0.03)
     xa = accel.split(select.fit_accel(data, ca, accel.initial_solution(data))[0], ca.layout)[0][0]
@@ -79,8 +80,9 @@ def test_joint_residual_jacobian_matches_finite_differences(data, fa, fm):
 def test_angle_jacobians_match_finite_differences(data):
     la, lm = Layout("own-sign", 3), Layout("own-sign", 2)
     pa, pm = _params(la, 16000.0, 1), _params(lm, 20000.0, 2)
-    g, b = ang.vectors_from_angles(np.array([20.0, 85.0, 150.0]), np.array([10.0, 200.0, 300.0]),
-                                   np.array([30.0, 100.0, 250.0]), 70.0)
+    g, b = ang.vectors_from_angles(
+        np.array([20.0, 85.0, 150.0]), np.array([10.0, 200.0, 300.0]), np.array([30.0, 100.0, 250.0]), 70.0
+    )
     raw = np.concatenate([invert(pa, la, g), invert(pm, lm, b)], 1)
     aj = angle_jacobians(pa, la, pm, lm, raw)
     x = np.concatenate([pa, pm, [0.0, 70.0]])
@@ -90,35 +92,48 @@ def test_angle_jacobians_match_finite_differences(data):
     h[[len(pa) + 3, len(pa) + 4, len(pa) + 5]] = 1e-3
 
     def angles_of(q):
-        return np.stack(ang.angles(apply_batch(q[: len(pa)], raw[:, :3], la)[0],
-                                   apply_batch(q[len(pa): len(pa) + len(pm)], raw[:, 3:], lm)[0]), 1)
+        return np.stack(
+            ang.angles(
+                apply_batch(q[: len(pa)], raw[:, :3], la)[0],
+                apply_batch(q[len(pa) : len(pa) + len(pm)], raw[:, 3:], lm)[0],
+            ),
+            1,
+        )
 
     a0 = angles_of(x)
     for k in range(len(x) - 2):
         xk = x.copy()
         xk[k] += h[k]
         fd = ang.wrap180(angles_of(xk) - a0) / h[k]
-        np.testing.assert_allclose(aj.jp[:, :, k], fd, rtol=1e-3, atol=1e-6 * max(1.0, np.abs(fd).max()), err_msg=str(k))
+        np.testing.assert_allclose(
+            aj.jp[:, :, k], fd, rtol=1e-3, atol=1e-6 * max(1.0, np.abs(fd).max()), err_msg=str(k)
+        )
 
 
 def _pair(**stand_error):
     """Sessions from one seed without and with one stand error (same noise draws), reduced."""
+
     def make(**kw):
         bench = Bench.random(41)
-        bench.stand = StandTruth(delta_alpha_deg=bench.stand.delta_alpha_deg, limb_noise_deg=0.0,
-                                 quadrant_noise_deg=0.0, **kw)
+        bench.stand = StandTruth(
+            delta_alpha_deg=bench.stand.delta_alpha_deg, limb_noise_deg=0.0, quadrant_noise_deg=0.0, **kw
+        )
         bench.field = dataclasses.replace(bench.field, dec_var_deg=0.0, dip_var_deg=0.0, total_var_nt=0.0)
         return dataclasses.replace(prepare(simulate_session(41, bench=bench)[0]), time_h=None)
+
     return make(), make(**stand_error)
 
 
-@pytest.mark.parametrize("error,key,rows", [
-    ("level_horizontal_deg", "level_horizontal_deg", "perp"),
-    ("level_sweep_deg", "level_sweep_deg", "perp"),
-    ("level_sweep_deg", "level_sweep_deg", "azimuth"),
-    ("mark90_deg", "toolface_mark_deg:common", "perp"),
-    ("mark180_deg", "toolface_mark_deg:180", "perp"),
-])
+@pytest.mark.parametrize(
+    "error,key,rows",
+    [
+        ("level_horizontal_deg", "level_horizontal_deg", "perp"),
+        ("level_sweep_deg", "level_sweep_deg", "perp"),
+        ("level_sweep_deg", "level_sweep_deg", "azimuth"),
+        ("mark90_deg", "toolface_mark_deg:common", "perp"),
+        ("mark180_deg", "toolface_mark_deg:180", "perp"),
+    ],
+)
 def test_stand_error_sensitivity_predicts_what_the_simulated_stand_does(error, key, rows):
     """Data made with stand error z move the residuals by −N·z at fixed coefficients."""
     d0, d1 = _pair(**{error: 0.02})
@@ -129,8 +144,10 @@ def test_stand_error_sensitivity_predicts_what_the_simulated_stand_does(error, k
     xm, _, _ = select.fit_mag(d0, g, cm, mag.initial(d0, g, d0.dip_deg), band, cd)
     x = np.concatenate([xa, xm])
     _, groups, _ = joint_jacobian(x, d0, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cd)
-    dr = (joint.residuals(x[None], d1, ca, cm, band, cd, fixed_stand=NO_STAND)[0]
-          - joint.residuals(x[None], d0, ca, cm, band, cd, fixed_stand=NO_STAND)[0])
+    dr = (
+        joint.residuals(x[None], d1, ca, cm, band, cd, fixed_stand=NO_STAND)[0]
+        - joint.residuals(x[None], d0, ca, cm, band, cd, fixed_stand=NO_STAND)[0]
+    )
     n = nuisance(d0, groups, x, ca.layout, band, cd)[key][:, 0]
     sel = np.array(groups) == rows
     if error == "mark90_deg":
@@ -145,24 +162,35 @@ def test_default_profile_has_every_component_and_a_lab_copy_overrides_it(tmp_pat
     assert set(base.components) == set(COMPONENTS)
     monkeypatch.setenv("INCLICAL_CONFIG_DIR", str(tmp_path))
     assert load_profile().u("limb_reading_deg") == base.u("limb_reading_deg")
-    (tmp_path / "stand_profile.json").write_text(json.dumps(
-        {"name": "Stand 2", "stand_certificate": "C-17/2026",
-         "components": {"limb_reading_deg": {"value": 0.05, "distribution": "rectangular"}}}))
+    (tmp_path / "stand_profile.json").write_text(
+        json.dumps(
+            {
+                "name": "Stand 2",
+                "stand_certificate": "C-17/2026",
+                "components": {"limb_reading_deg": {"value": 0.05, "distribution": "rectangular"}},
+            }
+        )
+    )
     lab = load_profile()
     assert lab.name == "Stand 2" and lab.stand_certificate == "C-17/2026"
     assert lab.u("limb_reading_deg") == pytest.approx(0.05 / np.sqrt(3))
     assert lab.u("quadrant_deg") == base.u("quadrant_deg")
 
 
-@pytest.mark.parametrize("doc,where", [
-    ("{not json", "line 1"),
-    ({"components": {"limb_reading_deg": {"value": -1}}}, "components.limb_reading_deg.value"),
-    ({"components": {"limb_reading_deg": {"value": 0.1, "distribution": "triangular"}}},
-     "components.limb_reading_deg.distribution"),
-    ({"components": {"limb_readings": {"value": 0.1}}}, "components.limb_readings"),
-    ({"stand_certificate": 17}, "stand_certificate"),
-    ({"format": "something.else"}, "format"),
-])
+@pytest.mark.parametrize(
+    "doc,where",
+    [
+        ("{not json", "line 1"),
+        ({"components": {"limb_reading_deg": {"value": -1}}}, "components.limb_reading_deg.value"),
+        (
+            {"components": {"limb_reading_deg": {"value": 0.1, "distribution": "triangular"}}},
+            "components.limb_reading_deg.distribution",
+        ),
+        ({"components": {"limb_readings": {"value": 0.1}}}, "components.limb_readings"),
+        ({"stand_certificate": 17}, "stand_certificate"),
+        ({"format": "something.else"}, "format"),
+    ],
+)
 def test_malformed_lab_profile_is_an_error_naming_file_and_field(tmp_path, monkeypatch, doc, where):
     monkeypatch.setenv("INCLICAL_CONFIG_DIR", str(tmp_path))
     f = tmp_path / "stand_profile.json"
@@ -224,11 +252,14 @@ def test_verification_rows_carry_the_expanded_uncertainty_of_reading_and_error(s
             assert v.u_azimuth_error_deg > v.u_azimuth_deg
 
 
-@pytest.mark.parametrize("key,bad,where", [
-    ("covariance", [[1.0]], "uncertainty.covariance"),
-    ("parameters", "x", "uncertainty.parameters"),
-    ("azimuth_direct_variance_deg2", -1.0, "uncertainty.azimuth_direct_variance_deg2"),
-])
+@pytest.mark.parametrize(
+    "key,bad,where",
+    [
+        ("covariance", [[1.0]], "uncertainty.covariance"),
+        ("parameters", "x", "uncertainty.parameters"),
+        ("azimuth_direct_variance_deg2", -1.0, "uncertainty.azimuth_direct_variance_deg2"),
+    ],
+)
 def test_malformed_budget_in_a_calibration_file_names_the_field(solved, key, bad, where):
     _, cal = solved
     doc = json.loads(json.dumps(cal.to_json()))
@@ -241,6 +272,7 @@ def test_malformed_budget_in_a_calibration_file_names_the_field(solved, key, bad
 def _solve_capturing_budget_inputs(session, monkeypatch, **opts):
     """Solve and keep the arguments the solver gave uncertainty.build (its optimum and data)."""
     from app.core.solver import uncertainty
+
     seen = []
     real = uncertainty.build
 
@@ -274,6 +306,7 @@ def test_budget_response_to_limb_errors_predicts_a_re_fit():
     re-fitting the session with its limb references shifted changes toolface, zenith and
     azimuth as −E·Δr predicts (E with the residuals' curvature; see estimator)."""
     from app.core.solver import uncertainty
+
     session = _limb_session(102)
     shifted = copy.deepcopy(session)
     rng = np.random.default_rng(5)
@@ -286,18 +319,24 @@ def test_budget_response_to_limb_errors_predicts_a_re_fit():
     x0, held, band, cd = _coupled_fit(d0, ca, cm)
     x1, _, band1, _ = _coupled_fit(d1, ca, cm)
     assert np.array_equal(band, band1)
-    dr = (joint.residuals(x0[None], d1, ca, cm, band, cd, **held)[0]
-          - joint.residuals(x0[None], d0, ca, cm, band, cd, **held)[0])
+    dr = (
+        joint.residuals(x0[None], d1, ca, cm, band, cd, **held)[0]
+        - joint.residuals(x0[None], d0, ca, cm, band, cd, **held)[0]
+    )
     x_aug = np.concatenate([x0, held["fixed_stand"]])
-    dx = -uncertainty.estimator(x_aug, len(x0), d0, ca, cm, band, cd, True)[:len(x0)] @ dr
-    g, b = ang.vectors_from_angles(np.array([15.0, 50.0, 90.0, 130.0]), np.array([0.0, 100.0, 200.0, 300.0]),
-                                   np.array([30.0, 120.0, 210.0, 300.0]), 70.0)
+    dx = -uncertainty.estimator(x_aug, len(x0), d0, ca, cm, band, cd, True)[: len(x0)] @ dr
+    g, b = ang.vectors_from_angles(
+        np.array([15.0, 50.0, 90.0, 130.0]),
+        np.array([0.0, 100.0, 200.0, 300.0]),
+        np.array([30.0, 120.0, 210.0, 300.0]),
+        70.0,
+    )
     na, nml = ca.layout.n_params, cm.layout.n_params
-    raw = np.concatenate([invert(x0[:na], ca.layout, g), invert(x0[na:na + nml], cm.layout, b)], 1)
-    jp = angle_jacobians(x0[:na], ca.layout, x0[na:na + nml], cm.layout, raw).jp
+    raw = np.concatenate([invert(x0[:na], ca.layout, g), invert(x0[na : na + nml], cm.layout, b)], 1)
+    jp = angle_jacobians(x0[:na], ca.layout, x0[na : na + nml], cm.layout, raw).jp
     moved, pred = jp @ (x1 - x0), jp @ dx
     assert np.abs(moved[:, 2]).max() > 3e-4, "the limb shift must move the toolface in a coupled fit"
-    for k in range(3):   # zenith, azimuth, toolface: within 10 % of the largest change of each
+    for k in range(3):  # zenith, azimuth, toolface: within 10 % of the largest change of each
         assert np.abs(pred[:, k] - moved[:, k]).max() <= 0.1 * np.abs(moved[:, k]).max(), (k, pred, moved)
 
 
@@ -306,6 +345,7 @@ def test_a_stand_term_the_fit_estimates_is_not_added_again_as_type_b(monkeypatch
     profile stating it 100× worse leaves U as it is and its component contributes nothing,
     while the sweep tilt, which the azimuth conditions see beyond the fitted terms, still adds."""
     from app.core.solver import uncertainty
+
     session, _ = simulate_session(33)
     cal, (args, kw) = _solve_capturing_budget_inputs(session, monkeypatch)
     base = default_profile()
@@ -340,6 +380,7 @@ def test_a_fitted_field_drift_takes_up_the_change_of_the_field_and_the_verificat
     moment, and the fitted drift takes up the change in the session), while U of the
     verification error — measured against the limb and the session's Δα — grows with it."""
     from app.core.solver import uncertainty
+
     session, _ = simulate_session(501, verification=True, family="drifting")
     cal, (args, kw) = _solve_capturing_budget_inputs(session, monkeypatch)
     assert cal.method.field_drift is not None and kw["fixed"]["fixed_drift"] is not None

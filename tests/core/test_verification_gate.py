@@ -30,14 +30,14 @@ def test_verification_far_beyond_tolerance_fails_and_names_the_position(family):
     assert [f.positions for f in fails] == [(good.id,)]
     msg = fails[0].message
     err = float(msg.split("zenith error ")[1].split("°")[0])
-    assert err == pytest.approx(-0.49, abs=0.03)     # the quadrant read 0.49° high
+    assert err == pytest.approx(-0.49, abs=0.03)  # the quadrant read 0.49° high
     assert "±0.1°" in msg and "SIM-33" in msg
 
 
 def test_redoing_the_verification_position_accepts_the_calibration():
     session, good = _session_with_bad_quadrant()
     assert not solve(session).accepted
-    session.put(good)              # the operator redoes it: the new capture replaces the old
+    session.put(good)  # the operator redoes it: the new capture replaces the old
     cal = solve(session)
     assert cal.accepted, [f.message for f in cal.gate_failures]
     assert cal.to_json()["method"]["probe_model_profile"]["verification"] == {"zenith_deg": 0.1, "azimuth_deg": 0.5}
@@ -63,8 +63,12 @@ def _profile(tmp_path, doc):
     return f
 
 
-GOOD = {"format": "inclical.probe_model", "version": 1, "model": "X-1",
-        "verification": {"zenith_deg": 0.05, "azimuth_deg": 0.3}}
+GOOD = {
+    "format": "inclical.probe_model",
+    "version": 1,
+    "model": "X-1",
+    "verification": {"zenith_deg": 0.05, "azimuth_deg": 0.3},
+}
 
 
 def test_a_profile_is_read_with_its_tolerances(tmp_path):
@@ -72,14 +76,17 @@ def test_a_profile_is_read_with_its_tolerances(tmp_path):
     assert (p.model, p.verification_zenith_deg, p.verification_azimuth_deg) == ("X-1", 0.05, 0.3)
 
 
-@pytest.mark.parametrize("doc, field", [
-    ({**GOOD, "verification": {"zenith_deg": -1, "azimuth_deg": 0.3}}, "verification.zenith_deg"),
-    ({**GOOD, "verification": {"zenith_deg": 0.1}}, "verification.azimuth_deg"),
-    ({**GOOD, "verification": {"zenith_deg": "0.1", "azimuth_deg": 0.3}}, "verification.zenith_deg"),
-    ({**GOOD, "format": "something"}, "format"),
-    ({**GOOD, "model": ""}, "model"),
-    ("{not json", "line 1"),
-])
+@pytest.mark.parametrize(
+    "doc, field",
+    [
+        ({**GOOD, "verification": {"zenith_deg": -1, "azimuth_deg": 0.3}}, "verification.zenith_deg"),
+        ({**GOOD, "verification": {"zenith_deg": 0.1}}, "verification.azimuth_deg"),
+        ({**GOOD, "verification": {"zenith_deg": "0.1", "azimuth_deg": 0.3}}, "verification.zenith_deg"),
+        ({**GOOD, "format": "something"}, "format"),
+        ({**GOOD, "model": ""}, "model"),
+        ("{not json", "line 1"),
+    ],
+)
 def test_a_malformed_profile_names_the_file_and_field(tmp_path, doc, field):
     f = _profile(tmp_path, doc)
     with pytest.raises(ProfileError) as e:

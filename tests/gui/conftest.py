@@ -62,8 +62,9 @@ class Gui:
         self.src = SteppedProbeSource(seed=3, rate_hz=20.0, clock=lambda: self.clock[0])
         self.operator = StandOperator(self.src, seed=11)
         self.ctl = WorkflowController()
-        self.win = MainWindow(self.ctl, source_factory=lambda k, p, b: (self.src, self.operator),
-                              work_dir=str(tmp_path))
+        self.win = MainWindow(
+            self.ctl, source_factory=lambda k, p, b: (self.src, self.operator), work_dir=str(tmp_path)
+        )
         qtbot.addWidget(self.win)
         self.win.show()
 

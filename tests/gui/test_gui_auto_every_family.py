@@ -29,11 +29,15 @@ RATE_HZ = 10.0
 def _auto_calibration(qtbot, tmp_path, family: str, seed: int) -> tuple[WorkflowController, set[str]]:
     bench = Bench.random(seed, family)
     clock = [0.0]
-    src = SteppedProbeSource(SimulatedProbe(seed, RATE_HZ, truth=bench.probe, field=bench.field),
-                             clock=lambda: clock[0])
+    src = SteppedProbeSource(
+        SimulatedProbe(seed, RATE_HZ, truth=bench.probe, field=bench.field), clock=lambda: clock[0]
+    )
     ctl = WorkflowController()
-    win = MainWindow(ctl, source_factory=lambda k, p, b: (src, StandOperator(src, bench=bench, seed=seed + 1)),
-                     work_dir=str(tmp_path))
+    win = MainWindow(
+        ctl,
+        source_factory=lambda k, p, b: (src, StandOperator(src, bench=bench, seed=seed + 1)),
+        work_dir=str(tmp_path),
+    )
     qtbot.addWidget(win)
     win.show()
 
@@ -41,7 +45,7 @@ def _auto_calibration(qtbot, tmp_path, family: str, seed: int) -> tuple[Workflow
         for _ in range(int(round(seconds / dt))):
             clock[0] += dt
             ctl.drain()
-        QCoreApplication.processEvents()        # the bench calibration's result, the pages
+        QCoreApplication.processEvents()  # the bench calibration's result, the pages
 
     win.connect_page.sim.setChecked(True)
     win.connect_page.connect_btn.click()
@@ -55,17 +59,17 @@ def _auto_calibration(qtbot, tmp_path, family: str, seed: int) -> tuple[Workflow
     for k in range(48):
         p = ctl.current
         assert ctl.step == Step.CAPTURE and p is not None and p.stage != STAGE_VERIFY, (family, k)
-        cp.move_btn.click()                      # the operator sets the stand, nothing else
+        cp.move_btn.click()  # the operator sets the stand, nothing else
         if k % 5 == 1:
-            src.probe.inject("drop", count=3)    # frames lost on the wire
+            src.probe.inject("drop", count=3)  # frames lost on the wire
         if k % 7 == 3:
-            src.probe.inject("noise", duration_s=0.5)   # garbage on the line
+            src.probe.inject("noise", duration_s=0.5)  # garbage on the line
         t_end = clock[0] + POSITION_DEADLINE_S
         while ctl.session.position(p.id) is None and clock[0] < t_end:
             run(1.0)
         assert ctl.session.position(p.id) is not None, (family, p.id, ctl.check_warning(), cp.stability.text())
         bases.add(ctl.live.basis)
-        if k == 23:                              # stage 1 in: wait for the preliminary calibration
+        if k == 23:  # stage 1 in: wait for the preliminary calibration
             qtbot.waitUntil(lambda: ctl.bench.basis == "preliminary", timeout=20000)
     cp.refresh_live()
     return ctl, bases
@@ -80,6 +84,6 @@ def test_auto_mode_captures_all_48_positions_of_every_family_without_a_warning(q
         auto = sum(bool(q.extra.get("auto_capture")) for q in cal)
         print(f"{family}, GUI: {auto} of 48 positions captured in auto mode, {len(warned)} with a warning")
         assert len(cal) == 48 and auto == 48 and warned == [] and ctl.suspects == {}
-        assert "preliminary" in bases                # stage 2 checked against stage 1's calibration
+        assert "preliminary" in bases  # stage 2 checked against stage 1's calibration
     finally:
         ctl.shutdown()

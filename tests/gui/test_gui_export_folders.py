@@ -9,8 +9,9 @@ from app.registry import Registry
 from app.registry.folder import new_calibration_folder
 
 
-def test_each_export_gets_a_new_folder_and_an_earlier_one_is_left_as_it_was(gui, qtbot, captured_session,
-                                                                            tmp_path: Path) -> None:
+def test_each_export_gets_a_new_folder_and_an_earlier_one_is_left_as_it_was(
+    gui, qtbot, captured_session, tmp_path: Path
+) -> None:
     gui.resume_captured_session(captured_session)
     with qtbot.waitSignal(gui.ctl.solveFinished, timeout=120000):
         gui.win.solve_page.solve_btn.click()
@@ -28,8 +29,10 @@ def test_each_export_gets_a_new_folder_and_an_earlier_one_is_left_as_it_was(gui,
             first_pdf = (folders[0] / "certificate.pdf").read_bytes()
             assert ep.registered.new and not ep.registered.pending
     serial = json.loads(captured_session.read_text())["probe"]["serial"]
-    assert [f.name for f in folders] == [f"{serial}-{folders[0].name.split('-')[1]}-01",
-                                         f"{serial}-{folders[0].name.split('-')[1]}-02"]
+    assert [f.name for f in folders] == [
+        f"{serial}-{folders[0].name.split('-')[1]}-01",
+        f"{serial}-{folders[0].name.split('-')[1]}-02",
+    ]
     assert (folders[0] / "certificate.pdf").read_bytes() == first_pdf
     assert (folders[1] / "session.json").read_bytes() == captured_session.read_bytes()
     assert not ep.registered.new  # the same calibration bytes: registered once

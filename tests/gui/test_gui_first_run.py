@@ -52,7 +52,7 @@ def test_what_the_operator_set_is_there_at_the_next_start(qtbot, user_dirs, tmp_
     d.set_sessions_dir(str(tmp_path / "my sessions"))
     win.export_page.outdir.setText(str(tmp_path / "my calibrations"))
     win.choose_language("ru")
-    win.resize(720, 540)   # within the offscreen screen (800x600): restoreGeometry keeps a window on its screen
+    win.resize(720, 540)  # within the offscreen screen (800x600): restoreGeometry keeps a window on its screen
     size = win.size()
     _close(win)
     ini = user_dirs["config"] / "workstation.ini"
@@ -194,13 +194,13 @@ def test_the_connect_page_lists_the_ports_and_refresh_finds_a_new_one(qtbot, mon
     win = _window(qtbot)
     c = win.connect_page
     assert [c.port.itemText(i) for i in range(c.port.count())] == ["/dev/ttyS0"]
-    assert c.port_text() == ""   # a board's bare UART is not chosen for the operator
+    assert c.port_text() == ""  # a board's bare UART is not chosen for the operator
     ports.append(_FakePort("/dev/ttyUSB0", "CP2102 USB to UART Bridge Controller", "USB VID:PID=10C4:EA60"))
     c.refresh_ports_btn.click()
     assert [c.port.itemText(i) for i in range(c.port.count())] == ["/dev/ttyS0", "/dev/ttyUSB0"]
-    assert c.port_text() == "/dev/ttyUSB0"   # the one adapter plugged in
+    assert c.port_text() == "/dev/ttyUSB0"  # the one adapter plugged in
     assert "CP2102" in c.port_info.text()
-    c.set_port("loop://")                    # a URL typed by hand still opens
+    c.set_port("loop://")  # a URL typed by hand still opens
     c.refresh_ports_btn.click()
     assert c.port_text() == "loop://"
     c.connect_btn.click()
@@ -227,8 +227,9 @@ def test_permission_denied_explains_the_dialout_group(qtbot, monkeypatch):
     _close(win)
 
 
-@pytest.mark.skipif(not hasattr(os, "geteuid") or os.geteuid() == 0,
-                    reason="root opens any device whatever its permissions")
+@pytest.mark.skipif(
+    not hasattr(os, "geteuid") or os.geteuid() == 0, reason="root opens any device whatever its permissions"
+)
 def test_a_pty_without_permissions_explains_the_dialout_group(qtbot):
     master, slave = os.openpty()
     name = os.ttyname(slave)
@@ -293,7 +294,7 @@ def test_open_a_recording_replays_it_into_a_new_session(qtbot, gui, tmp_path, us
     assert session.parent == tmp_path / "sessions" and session.is_file()
     assert gui.ctl.positions.captured_count() == 3 and gui.ctl.current.id == "A0-3"
     assert "ends at" in seen[0][2] and str(session) in seen[0][2]
-    assert gui.ctl.source is None   # the recording's stand-in link is gone; connect the probe
+    assert gui.ctl.source is None  # the recording's stand-in link is gone; connect the probe
 
 
 def test_f1_opens_the_manual_shipped_with_the_program(gui, qtbot):
@@ -327,8 +328,8 @@ def test_ctrl_q_asks_mid_session_and_cancel_keeps_the_window(gui, qtbot):
     answer_next_dialog(qtbot, "Quit", seen)
     w.quit_action.trigger()
     assert len(seen) == 2 and not w.isVisible()
-    assert gui.ctl.source is None                # shut down in order: the link closed,
-    other = WorkflowController()                 # the session's lock released
+    assert gui.ctl.source is None  # shut down in order: the link closed,
+    other = WorkflowController()  # the session's lock released
     other.open_session(gui.ctl.session_path)
     assert other.positions.captured_count() == 1
     other.shutdown()
@@ -355,8 +356,20 @@ def test_a_signal_closes_without_asking(gui, qtbot):
 def test_the_stand_values_say_what_they_mean_and_their_unit(gui):
     gui.start_session()
     cp, d = gui.win.capture_page, gui.win.details_page
-    for widget in (cp.dial_zenith, cp.dial_limb, cp.dial_mark, cp.live_zenith, cp.live_azimuth,
-                   cp.live_toolface, cp.quadrant, d.limb, d.lat, d.lon, d.dip, d.decl):
+    for widget in (
+        cp.dial_zenith,
+        cp.dial_limb,
+        cp.dial_mark,
+        cp.live_zenith,
+        cp.live_azimuth,
+        cp.live_toolface,
+        cp.quadrant,
+        d.limb,
+        d.lat,
+        d.lon,
+        d.dip,
+        d.decl,
+    ):
         assert "degrees" in widget.toolTip(), widget
     assert "nanotesla (nT)" in d.total.toolTip()
     assert "°C" in cp.live_temp.toolTip()
@@ -401,8 +414,14 @@ def test_every_page_fits_1280x720_logical_at_150_percent(tmp_path, lang):
     """A 1920x1080 screen at 150 % (QT_SCALE_FACTOR=1.5) is 1280x720 logical pixels: every page
     fits it without a scroll bar, in both languages."""
     env = {**os.environ, "QT_SCALE_FACTOR": "1.5", "QT_QPA_PLATFORM": "offscreen"}
-    r = subprocess.run([sys.executable, "-c", SCALED, lang, str(tmp_path)], capture_output=True, text=True, env=env,
-                       cwd=ROOT, timeout=180)
+    r = subprocess.run(
+        [sys.executable, "-c", SCALED, lang, str(tmp_path)],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=ROOT,
+        timeout=180,
+    )
     assert r.returncode == 0, r.stderr
     rows = [line.split() for line in r.stdout.splitlines()]
     assert ["ratio", "1.5"] in rows, r.stdout

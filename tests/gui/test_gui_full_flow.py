@@ -67,8 +67,10 @@ def not_blank(path: Path) -> tuple[bool, str]:
     arr = np.frombuffer(img.constBits(), np.uint32, count=img.bytesPerLine() // 4 * h).reshape(h, -1)[:, :w]
     colours, counts = np.unique(arr, return_counts=True)
     background = counts.max() / arr.size
-    return (w > 200 and h > 200 and len(colours) > 40 and background < 0.9,
-            f"{w}x{h}, {len(colours)} colours, background {background:.0%}")
+    return (
+        w > 200 and h > 200 and len(colours) > 40 and background < 0.9,
+        f"{w}x{h}, {len(colours)} colours, background {background:.0%}",
+    )
 
 
 @pytest.mark.slow
@@ -77,15 +79,14 @@ def test_full_calibration_in_simulator_mode(qtbot, tmp_path):
     shots.mkdir()
     src = SimTime(SimulatedProbeSource(seed=4, rate_hz=20.0, speed=SPEED))
     ctl = WorkflowController()
-    win = MainWindow(ctl, source_factory=lambda k, p, b: (src, StandOperator(src, seed=104)),
-                     work_dir=str(tmp_path))
+    win = MainWindow(ctl, source_factory=lambda k, p, b: (src, StandOperator(src, seed=104)), work_dir=str(tmp_path))
     qtbot.addWidget(win)
     win.resize(1280, 900)
     win.show()
     taken: list[Path] = []
 
     def shot(name: str) -> None:
-        qtbot.wait(120)          # let the plot timer repaint
+        qtbot.wait(120)  # let the plot timer repaint
         p = shots / f"{len(taken):02d}-{name}.png"
         assert win.grab().save(str(p))
         taken.append(p)
@@ -120,6 +121,7 @@ def test_full_calibration_in_simulator_mode(qtbot, tmp_path):
                     verified += 1
                     if verified == 4:
                         cp.finish_btn.click()
+
         capture_until_solve()
         assert ctl.step == Step.SOLVE and win.stack.currentWidget() is win.solve_page
         s = json.loads(ctl.session_path.read_text())
@@ -130,7 +132,7 @@ def test_full_calibration_in_simulator_mode(qtbot, tmp_path):
             sp.solve_btn.click()
             shot("solve-running")
         assert win.stack.currentWidget() is rp
-        if not ctl.calibration.accepted:      # as the operator would: redo what the gates name
+        if not ctl.calibration.accepted:  # as the operator would: redo what the gates name
             redo = [p.id for p in ctl.plan if p.id in ctl.suspects]
             assert redo and rp.reasons.rowCount() >= len(redo)
             rp.redo_btn.click()

@@ -14,7 +14,7 @@ from PySide6.QtWidgets import QMessageBox
 from app.gui.i18n import install_translators, pick_language
 
 ROOT = Path(__file__).resolve().parents[2]
-TRANSLATIONS_DIR = ROOT / "resources" / "translations"   # the sources in this checkout
+TRANSLATIONS_DIR = ROOT / "resources" / "translations"  # the sources in this checkout
 
 
 def _messages(ts: Path) -> dict[tuple[str, str], ET.Element]:
@@ -31,15 +31,20 @@ def test_committed_qm_is_what_lrelease_makes_of_the_ts(lang, tmp_path, pyside_to
     ts = TRANSLATIONS_DIR / f"inclical_{lang}.ts"
     out = tmp_path / f"{lang}.qm"
     subprocess.run([*pyside_tool("lrelease"), str(ts), "-qm", str(out)], check=True, capture_output=True)
-    assert out.read_bytes() == (TRANSLATIONS_DIR / f"inclical_{lang}.qm").read_bytes(), \
+    assert out.read_bytes() == (TRANSLATIONS_DIR / f"inclical_{lang}.qm").read_bytes(), (
         f"inclical_{lang}.qm is stale: run pyside6-lrelease (resources/translations/README.md)"
+    )
 
 
 def test_the_ts_sources_hold_every_string_of_the_code(tmp_path, pyside_tool):
     fresh = tmp_path / "fresh.ts"
     sources = sorted(str(p) for d in ("app/gui", "app/workflow") for p in (ROOT / d).glob("*.py"))
-    subprocess.run([*pyside_tool("lupdate"), "-no-obsolete", "-locations", "none", *sources, "-ts", str(fresh)],
-                   check=True, capture_output=True, cwd=ROOT)
+    subprocess.run(
+        [*pyside_tool("lupdate"), "-no-obsolete", "-locations", "none", *sources, "-ts", str(fresh)],
+        check=True,
+        capture_output=True,
+        cwd=ROOT,
+    )
     in_code = set(_messages(fresh))
     assert len(in_code) > 150
     for lang in ("en", "ru"):
@@ -49,8 +54,11 @@ def test_the_ts_sources_hold_every_string_of_the_code(tmp_path, pyside_tool):
 
 
 def test_every_russian_message_is_translated():
-    untranslated = [src for (ctx, src), tr in _messages(TRANSLATIONS_DIR / "inclical_ru.ts").items()
-                    if not (tr.text or "").strip() or tr.get("type") == "unfinished"]
+    untranslated = [
+        src
+        for (ctx, src), tr in _messages(TRANSLATIONS_DIR / "inclical_ru.ts").items()
+        if not (tr.text or "").strip() or tr.get("type") == "unfinished"
+    ]
     assert untranslated == []
     # the placeholders survive translation
     for (ctx, src), tr in _messages(TRANSLATIONS_DIR / "inclical_ru.ts").items():
@@ -62,6 +70,7 @@ def test_every_russian_message_is_translated():
 def test_russian_for_our_strings_and_qts_standard_buttons(qapp, qtbot):
     from app.gui.main_window import MainWindow
     from app.workflow.controller import WorkflowController
+
     translators = install_translators(qapp, "ru")
     try:
         ctl = WorkflowController()
@@ -69,21 +78,26 @@ def test_russian_for_our_strings_and_qts_standard_buttons(qapp, qtbot):
         qtbot.addWidget(win)
         assert win.windowTitle() == "inclical — калибровка инклинометров"
         assert win.connect_page.connect_btn.text() == "Подключить"
-        assert QCoreApplication.translate("Workflow", "Enter the zenith read on the quadrant.") == \
-            "Введите зенит, снятый по квадранту."
+        assert (
+            QCoreApplication.translate("Workflow", "Enter the zenith read on the quadrant.")
+            == "Введите зенит, снятый по квадранту."
+        )
         assert QCoreApplication.translate("QPlatformTheme", "Cancel") == "Отмена"
         # Qt's own dialogs: a standard button of a real message box
-        box = QMessageBox(QMessageBox.Icon.Question, "?", "?",
-                          QMessageBox.StandardButton.Ok | QMessageBox.StandardButton.Cancel, win)
+        box = QMessageBox(
+            QMessageBox.Icon.Question, "?", "?", QMessageBox.StandardButton.Ok | QMessageBox.StandardButton.Cancel, win
+        )
         assert box.button(QMessageBox.StandardButton.Cancel).text() == "Отмена"
         # units: the total field reads in нТл
         assert win.details_page.total.suffix() == " нТл"
         assert "nT" not in win.details_page.total.text()
         # the solver's progress stages appear on the solve page in Russian
-        for stage, ru in (("initial solution", "Начальное решение"),
-                          ("accelerometer model own-sign, degree 3, ridge 0.01", "Выбор модели акселерометров"),
-                          ("magnetometers (eq. 6), q = 0.5", "Выбор модели магнитометров"),
-                          ("fit report", "Отчёт о подгонке и бюджет неопределённости")):
+        for stage, ru in (
+            ("initial solution", "Начальное решение"),
+            ("accelerometer model own-sign, degree 3, ridge 0.01", "Выбор модели акселерометров"),
+            ("magnetometers (eq. 6), q = 0.5", "Выбор модели магнитометров"),
+            ("fit report", "Отчёт о подгонке и бюджет неопределённости"),
+        ):
             win.solve_page._progress(0.5, stage)
             assert win.solve_page.status.text() == ru, stage
         ctl.shutdown()
@@ -133,7 +147,7 @@ def test_the_results_page_words_gate_failures_and_warnings_in_russian(qapp, qtbo
     from app.workflow.controller import WorkflowController
 
     session, _ = simulate_session(402, slips={"A0-3": OperatorSlip("zenith", 25.0)})
-    for k, p in enumerate(session.positions):   # the board warms by 8 °C: a warning
+    for k, p in enumerate(session.positions):  # the board warms by 8 °C: a warning
         p.samples[:, 6] += 8.0 * k / len(session.positions)
     cal = solve(session)
     assert cal.gate_failures and cal.notices
@@ -151,7 +165,7 @@ def test_the_results_page_words_gate_failures_and_warnings_in_russian(qapp, qtbo
         assert any(r.startswith("неверно установленное положение: A0-3 не ложится в плоскость 0") for r in reasons)
         for text in [summary, *reasons]:
             assert not re.search(r"\b(the|of|is|at|beyond|redo|error|position)\b", text), text
-            assert not re.search(r"\d,\d", text), text   # a decimal point, as everywhere
+            assert not re.search(r"\d,\d", text), text  # a decimal point, as everywhere
         ctl.shutdown()
     finally:
         for t in translators:

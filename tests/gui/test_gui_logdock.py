@@ -16,8 +16,9 @@ def test_a_warning_from_a_worker_thread_appears_in_the_dock(gui, qtbot):
     seen_on: list[QThread] = []
     log.textChanged.connect(lambda: seen_on.append(QThread.currentThread()))
 
-    t = threading.Thread(target=lambda: logging.getLogger("app.probe.link").warning("probe link lost: COM9 gone"),
-                         name="link-thread")
+    t = threading.Thread(
+        target=lambda: logging.getLogger("app.probe.link").warning("probe link lost: COM9 gone"), name="link-thread"
+    )
     t.start()
     t.join(5)
     qtbot.waitUntil(lambda: "probe link lost: COM9 gone" in log.toPlainText(), timeout=5000)

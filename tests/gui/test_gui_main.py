@@ -22,11 +22,13 @@ def windows(monkeypatch, qapp):
     def fake_exec():
         for _ in range(20):
             qapp.processEvents()
-        seen["win"] = next(w for w in QApplication.topLevelWidgets() if w.objectName() == "" and
-                           hasattr(w, "ctl") and w.isVisible())
+        seen["win"] = next(
+            w for w in QApplication.topLevelWidgets() if w.objectName() == "" and hasattr(w, "ctl") and w.isVisible()
+        )
         seen["step"] = seen["win"].ctl.step.value
         seen["win"].close()
         return 0
+
     monkeypatch.setattr(qapp, "exec", fake_exec)
     return seen
 
@@ -34,7 +36,7 @@ def windows(monkeypatch, qapp):
 def test_gui_simulator_starts_on_the_details_page(windows):
     code = gui_main.run_gui(argparse.Namespace(simulator=True, port=None, baud=115200, lang="en", session=None))
     assert code == 0 and windows["step"] == "details"
-    assert windows["win"].ctl.source is None          # closed and joined at the end
+    assert windows["win"].ctl.source is None  # closed and joined at the end
 
 
 def test_gui_session_resumes_it(windows, tmp_path):
@@ -42,8 +44,7 @@ def test_gui_session_resumes_it(windows, tmp_path):
     s.positions = s.positions[:5]
     path = tmp_path / "half.session.json"
     write_session(s, path)
-    code = gui_main.run_gui(argparse.Namespace(simulator=True, port=None, baud=115200, lang="en",
-                                               session=str(path)))
+    code = gui_main.run_gui(argparse.Namespace(simulator=True, port=None, baud=115200, lang="en", session=str(path)))
     assert code == 0 and windows["step"] == "capture"
     assert windows["win"].ctl.current.id == "A0-5"
 
@@ -62,7 +63,13 @@ def test_gui_without_a_display_says_so_instead_of_aborting():
     from pathlib import Path
 
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
-    r = subprocess.run([sys.executable, "-m", "app.cli", "gui", "--simulator"], capture_output=True, text=True,
-                       env=env, cwd=Path(__file__).resolve().parents[2], timeout=120)
+    r = subprocess.run(
+        [sys.executable, "-m", "app.cli", "gui", "--simulator"],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=Path(__file__).resolve().parents[2],
+        timeout=120,
+    )
     assert r.returncode == 2
     assert "no display" in r.stderr and "headless" in r.stderr

@@ -33,9 +33,9 @@ def test_details_page_checks_entries_and_prefills_the_field(gui):
     w.connect_page.next_btn.click()
     d = w.details_page
     assert w.stack.currentWidget() is d
-    if d.lookup_note.text().startswith("Values from"):      # pygeomag present
+    if d.lookup_note.text().startswith("Values from"):  # pygeomag present
         assert 70 < d.dip.value() < 75 and d.total.value() > 40000
-        d.dip.setValue(71.5)                                # and the value stays editable
+        d.dip.setValue(71.5)  # and the value stays editable
         assert d.details().dip_deg == 71.5
     d.operator.setText("")
     d.start_btn.click()
@@ -79,17 +79,21 @@ def test_resume_opens_at_the_first_missing_position(gui, tmp_path, qtbot):
     path = gui.ctl.session_path
     other = WorkflowController()
     from app.gui.main_window import MainWindow
+
     win2 = MainWindow(other, source_factory=lambda k, p, b: (gui.src, gui.operator), work_dir=str(tmp_path))
     qtbot.addWidget(win2)
-    win2.details_page.resume(str(path))           # still open in the first window: refused, named
+    win2.details_page.resume(str(path))  # still open in the first window: refused, named
     assert win2.stack.currentWidget() is not win2.capture_page
     assert "is open on another workstation" in win2.details_page.message.text()
-    gui.ctl.close_session()                       # the first window lets go of it
+    gui.ctl.close_session()  # the first window lets go of it
     win2.details_page.resume(str(path))
     assert win2.stack.currentWidget() is win2.capture_page
     assert other.current.id == "A0-3" and "A0-3" in win2.capture_page.title.text()
-    assert [k for k, b in win2.capture_page.grid.cells.items() if b.property("status") == "done"] == \
-        ["A0-0", "A0-1", "A0-2"]
+    assert [k for k, b in win2.capture_page.grid.cells.items() if b.property("status") == "done"] == [
+        "A0-0",
+        "A0-1",
+        "A0-2",
+    ]
     other.shutdown()
 
 
@@ -111,7 +115,7 @@ def test_cable_pulled_the_page_says_so_and_capture_waits(gui):
 def test_wrong_attitude_warns_and_needs_an_override_reason(gui):
     gui.start_session()
     cp = gui.win.capture_page
-    gui.operator.move_to(gui.ctl.planned("A1-4"))       # vertical up instead of horizontal
+    gui.operator.move_to(gui.ctl.planned("A1-4"))  # vertical up instead of horizontal
     gui.settle()
     assert "not at the asked attitude" in cp.warning.text()
     assert not cp.capture_btn.isEnabled() and cp.override_btn.isEnabled()
@@ -135,6 +139,7 @@ def test_cancel_a_running_solve(gui, qtbot, captured_session):
                 raise SolveCancelled()
             time.sleep(0.01)
         raise AssertionError("never cancelled")
+
     gui.ctl.solve_fn = slow
     gui.resume_captured_session(captured_session)
     sp = gui.win.solve_page
@@ -158,8 +163,12 @@ def _solve_with(gui, qtbot, session_path, cal) -> None:
 
 def test_failed_gates_show_reasons_per_position_and_offer_redo(gui, qtbot, captured_session):
     # the demo session's real calibration, failing a gate at A2-5 and one that names no position
-    cal = solved((GateFailure("outlier", "residual 9σ above the rest", ("A2-5",)),
-                  GateFailure("magnetometer residual", "azimuth residual RMS 0.61° is beyond the limit")))
+    cal = solved(
+        (
+            GateFailure("outlier", "residual 9σ above the rest", ("A2-5",)),
+            GateFailure("magnetometer residual", "azimuth residual RMS 0.61° is beyond the limit"),
+        )
+    )
     _solve_with(gui, qtbot, captured_session, cal)
     rp = gui.win.results_page
     assert gui.win.stack.currentWidget() is rp
@@ -179,7 +188,7 @@ def test_verification_page_asks_for_the_quadrant_reading(gui):
     cp = gui.win.capture_page
     gui.ctl.goto("V-3")
     assert cp.quadrant.isVisible() and "Verification" in cp.title.text()
-    gui.operator.move_to(gui.ctl.current)        # by hand: no simulated quadrant reading
+    gui.operator.move_to(gui.ctl.current)  # by hand: no simulated quadrant reading
     gui.settle()
     assert gui.ctl.detector.still and not cp.capture_btn.isEnabled()
     cp.quadrant.setValue(35.4)
@@ -188,8 +197,8 @@ def test_verification_page_asks_for_the_quadrant_reading(gui):
     cp.capture_btn.click()
     assert read_session(gui.ctl.session_path).position("V-3").reference["zenith_deg"] == 35.4
     gui.ctl.goto("V-4")
-    assert cp.quadrant.value() == cp.quadrant.minimum()     # a fresh position starts empty
-    gui.ctl.move_stand()                                   # the simulator reads the quadrant itself
+    assert cp.quadrant.value() == cp.quadrant.minimum()  # a fresh position starts empty
+    gui.ctl.move_stand()  # the simulator reads the quadrant itself
     cp.refresh_live()
     assert abs(cp.quadrant.value() - gui.ctl.quadrant_zenith) < 1e-9 and gui.ctl.quadrant_zenith > 0
 

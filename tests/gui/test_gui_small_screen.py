@@ -34,7 +34,13 @@ def test_every_page_shows_whole_on_a_small_screen(gui, qtbot, screen):
         gui.run(0.2)
         qtbot.wait(30)  # the layout settles in the event loop
         assert w.page_scroll.horizontalScrollBar().maximum() == 0, step
-        assert w.page_scroll.verticalScrollBar().maximum() == 0, (step, w.stack.minimumSizeHint(), w.stack.size(), w.page_scroll.viewport().size(), [(s, p.minimumSizeHint(), p.sizeHint()) for s, p in w.pages.items()])
+        assert w.page_scroll.verticalScrollBar().maximum() == 0, (
+            step,
+            w.stack.minimumSizeHint(),
+            w.stack.size(),
+            w.page_scroll.viewport().size(),
+            [(s, p.minimumSizeHint(), p.sizeHint()) for s, p in w.pages.items()],
+        )
         viewport = w.page_scroll.viewport().size()
         need = page.minimumSizeHint()
         assert need.width() <= viewport.width(), (step, need, viewport)

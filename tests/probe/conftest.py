@@ -27,4 +27,3 @@ def probe_threads_joined():
     assert not ours, f"threads still running after the test: {ours}"
     leaked = simport.LIVE - ports
     assert not leaked, f"simulated ports left serving: {[p.url for p in leaked]}"
-

@@ -8,8 +8,9 @@ from collections.abc import Callable
 from app.probe.frames import Frame
 
 
-def wait_for(pred: Callable[[], bool], timeout: float = 10.0, poll: Callable[[], object] | None = None,
-             step: float = 0.01) -> bool:
+def wait_for(
+    pred: Callable[[], bool], timeout: float = 10.0, poll: Callable[[], object] | None = None, step: float = 0.01
+) -> bool:
     """Wait until pred() holds, calling poll() meanwhile (e.g. to drain a source)."""
     end = time.monotonic() + timeout
     while time.monotonic() < end:

@@ -22,8 +22,13 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def record(*args: object, timeout: float = 120) -> tuple[subprocess.CompletedProcess, float]:
     t0 = time.monotonic()
-    r = subprocess.run([sys.executable, "-m", "app.cli", "record", *map(str, args)], capture_output=True, text=True,
-                       cwd=ROOT, timeout=timeout)
+    r = subprocess.run(
+        [sys.executable, "-m", "app.cli", "record", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=timeout,
+    )
     return r, time.monotonic() - t0
 
 
@@ -84,9 +89,9 @@ def test_a_dollar_flood_is_counted_not_recorded_and_seconds_hold(tmp_path, dolla
     r, _ = record("--port", dollar_flood.url, "-o", out, "--seconds", seconds)
     err = r.stderr
     assert r.returncode == 0, err
-    took = float(re.search(r" in ([0-9.]+) s", err).group(1))   # start of the recording to its file closed
+    took = float(re.search(r" in ([0-9.]+) s", err).group(1))  # start of the recording to its file closed
     assert seconds <= took < seconds + 1.0, err
-    assert dollar_flood.sent > 1_000_000    # the line really was flooded
+    assert dollar_flood.sent > 1_000_000  # the line really was flooded
     rec = read_recording(out)
     assert max(r.t for r in rec.records()) <= seconds
     size = out.stat().st_size
@@ -110,7 +115,7 @@ def test_a_disk_that_fills_while_recording_stops_with_a_message_and_a_readable_f
     line = r.stderr.strip().splitlines()[-1]
     assert str(out) in line and "disk is full" in line and "the recording stops here" in line
     assert "Traceback" not in r.stderr
-    rec = read_recording(out)              # what was written is a valid recording (torn last line allowed)
+    rec = read_recording(out)  # what was written is a valid recording (torn last line allowed)
     assert len(list(rec.sentences())) > 0
 
 
@@ -137,7 +142,7 @@ def test_an_endless_line_in_a_recording_is_refused_by_line_without_loading_it(tm
         _, peak = tracemalloc.get_traced_memory()
     finally:
         tracemalloc.stop()
-    assert peak < 1_000_000, peak    # one bounded line at a time, not the 8 MB one
+    assert peak < 1_000_000, peak  # one bounded line at a time, not the 8 MB one
 
 
 def test_sigterm_while_recording_leaves_a_whole_recording(tmp_path):
@@ -146,8 +151,12 @@ def test_sigterm_while_recording_leaves_a_whole_recording(tmp_path):
     flood = Flood(IncAsciiV1().encode(7, (1, 2, 3, 4, 5, 6), 20.0) * 500)
     out = tmp_path / "r.inclrec"
     try:
-        p = subprocess.Popen([sys.executable, "-m", "app.cli", "record", "--port", flood.url, "-o", str(out)],
-                             cwd=ROOT, stderr=subprocess.PIPE, text=True)
+        p = subprocess.Popen(
+            [sys.executable, "-m", "app.cli", "record", "--port", flood.url, "-o", str(out)],
+            cwd=ROOT,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
         deadline = time.monotonic() + 60
         while (not out.exists() or out.stat().st_size < 20_000) and time.monotonic() < deadline:
             time.sleep(0.05)
@@ -157,5 +166,5 @@ def test_sigterm_while_recording_leaves_a_whole_recording(tmp_path):
         flood.stop()
     assert p.returncode == 0 and "(interrupted)" in err, err
     data = out.read_bytes()
-    assert data.endswith(b"\n")                   # whole lines only: the last batch was flushed, not torn
+    assert data.endswith(b"\n")  # whole lines only: the last batch was flushed, not torn
     assert len(list(read_recording(out).sentences())) > 100

@@ -42,21 +42,21 @@ class ToyBinary(Protocol):
         while True:
             i = buf.find(SYNC)
             if i < 0:
-                del buf[:max(0, len(buf) - 1)]
+                del buf[: max(0, len(buf) - 1)]
                 return out
             if i:
                 self.counters.rejected["format"] += 1
                 del buf[:i]
             if len(buf) < 2 + BODY.size + 1:
                 return out
-            body = bytes(buf[2:2 + BODY.size])
+            body = bytes(buf[2 : 2 + BODY.size])
             cs = buf[2 + BODY.size]
             if reduce(lambda a, b: a ^ b, body, 0) != cs:
                 self.counters.rejected["checksum"] += 1
                 del buf[:2]
                 continue
             seq, *raw, temp = BODY.unpack(body)
-            del buf[:2 + BODY.size + 1]
+            del buf[: 2 + BODY.size + 1]
             f = Frame(seq, tuple(raw), temp / 100, t)
             self.seq.update(seq, self.counters)
             self.counters.frames += 1
@@ -68,7 +68,7 @@ def test_a_binary_protocol_plugs_into_the_serial_link_unchanged():
     link = SerialLink("loop://", protocol=proto)
     link.open()
     stream = b"".join(proto.encode(k, (k, -k, 3, 4, 5, 6), 21.5) for k in range(5))
-    stream = b"\x00\x01" + stream[:30] + b"\xff" + stream[30:]   # noise and a broken frame
+    stream = b"\x00\x01" + stream[:30] + b"\xff" + stream[30:]  # noise and a broken frame
     link._preopened.write(stream)
     link.start()
     try:

@@ -22,8 +22,9 @@ from app.probe.simprobe import SimulatedProbe
 def sim_pty():
     """A simulated probe at 50 frames/s on a pty; yields the SimPort and the seqs it wrote."""
     written: list[int] = []
-    port = SimPort(SimulatedProbe(seed=3, rate_hz=50.0), "pty",
-                   on_write=lambda e, t: written.append(e.seq) if e.valid else None)
+    port = SimPort(
+        SimulatedProbe(seed=3, rate_hz=50.0), "pty", on_write=lambda e, t: written.append(e.seq) if e.valid else None
+    )
     port.start()
     try:
         yield port, written
@@ -46,8 +47,8 @@ def test_frames_arrive_from_a_pty_without_loss(sim_pty):
         assert wait_for(lambda: len(d.frames) >= 60, poll=d)
         assert link.state is LinkState.STREAMING
         seqs = d.seqs
-        assert seqs == list(range(seqs[0], seqs[0] + len(seqs)))   # contiguous: nothing lost
-        port.stop()   # joins the writer, so `written` is complete
+        assert seqs == list(range(seqs[0], seqs[0] + len(seqs)))  # contiguous: nothing lost
+        port.stop()  # joins the writer, so `written` is complete
         assert set(seqs) <= set(written)
         st = link.stats()
         assert st["lost"] == 0 and st["rejected_total"] == 0
@@ -66,18 +67,18 @@ def test_reconnects_after_the_device_side_closes_and_reopens(sim_pty):
         d = Drain(link)
         assert wait_for(lambda: len(d.frames) >= 10, poll=d)
         old_device = port.device
-        port.unplug(0.5)                     # the cable is pulled…
+        port.unplug(0.5)  # the cable is pulled…
         assert not os.path.exists(port.path)
         assert wait_for(lambda: link.disconnects == 1, poll=d)
         n_before = len(d.frames)
-        assert wait_for(lambda: len(d.frames) >= n_before + 20, poll=d)   # …and plugged again
+        assert wait_for(lambda: len(d.frames) >= n_before + 20, poll=d)  # …and plugged again
         states = [s for _, s in link.state_changes]
         i = states.index(LinkState.DISCONNECTED)
         assert LinkState.RECONNECTING in states[i:]
         assert states[-1] is LinkState.STREAMING
         assert link.reconnects == 1
-        assert link.stats()["lost"] > 0          # the frames of the pull are counted as lost
-        assert port.device   # a fresh pty behind the same path
+        assert link.stats()["lost"] > 0  # the frames of the pull are counted as lost
+        assert port.device  # a fresh pty behind the same path
         assert old_device != "" and os.path.exists(port.path)
     finally:
         link.stop()
@@ -92,7 +93,7 @@ def test_a_stall_is_reported_and_ends_when_frames_return(sim_pty):
         port.probe.inject("stall", duration_s=1.0)
         assert wait_for(lambda: link.state is LinkState.STALLED, poll=d)
         assert wait_for(lambda: link.state is LinkState.STREAMING, poll=d)
-        assert link.stats()["lost"] == 0           # a stall sends nothing, loses nothing
+        assert link.stats()["lost"] == 0  # a stall sends nothing, loses nothing
     finally:
         link.stop()
 
@@ -110,13 +111,13 @@ def test_a_noisy_line_keeps_every_good_frame_and_counts_the_rest(sim_pty):
         assert wait_for(lambda: len(d.frames) >= 120, poll=d)
     finally:
         link.stop()
-    port.stop()   # joins the writer: every on_write has run before we compare
+    port.stop()  # joins the writer: every on_write has run before we compare
     d()
     got = set(d.seqs)
     first = d.seqs[0]
     intact = [s for s in written if s >= first and s <= d.seqs[-1]]
-    assert set(intact) <= got                  # every intact sentence became a frame
-    assert got <= set(written)                 # and nothing else did
+    assert set(intact) <= got  # every intact sentence became a frame
+    assert got <= set(written)  # and nothing else did
     st = link.stats()
     assert st["rejected"]["checksum"] >= 4
     assert st["rejected_total"] > 4
@@ -137,7 +138,7 @@ def test_a_port_that_does_not_exist_is_a_one_line_error(tmp_path):
 def test_started_on_a_missing_port_it_waits_and_connects_when_it_appears(tmp_path):
     path = str(tmp_path / "probe")
     link = SerialLink(path, backoff=(0.02, 0.05))
-    link.start()   # no open(): the GUI case, the device may be plugged in later
+    link.start()  # no open(): the GUI case, the device may be plugged in later
     port = SimPort(SimulatedProbe(seed=1, rate_hz=50.0), "pty", link_path=path)
     try:
         d = Drain(link)
@@ -232,10 +233,11 @@ def test_pyserial_read_errors_become_disconnects(monkeypatch, sim_pty):
 
         def broken(*a, **k):
             raise serial.SerialException("device reports readiness to read but returned no data")
+
         monkeypatch.setattr(ser, "read", broken)
         assert wait_for(lambda: link.disconnects == 1, poll=d)
         n = len(d.frames)
-        assert wait_for(lambda: len(d.frames) > n + 5, poll=d)   # reopened: a fresh Serial
+        assert wait_for(lambda: len(d.frames) > n + 5, poll=d)  # reopened: a fresh Serial
     finally:
         link.stop()
 
@@ -246,8 +248,11 @@ def test_a_pty_made_by_socat_from_the_tcp_simulator(tmp_path):
     port = SimPort(SimulatedProbe(seed=9, rate_hz=50.0), "tcp")
     port.start()
     link_path = str(tmp_path / "ttySOCAT")
-    socat = subprocess.Popen(["socat", f"pty,link={link_path},raw,echo=0", f"tcp:127.0.0.1:{port.tcp_port}"],
-                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    socat = subprocess.Popen(
+        ["socat", f"pty,link={link_path},raw,echo=0", f"tcp:127.0.0.1:{port.tcp_port}"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     try:
         assert wait_for(lambda: os.path.exists(link_path))
         link = open_link(link_path)

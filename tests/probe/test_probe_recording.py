@@ -36,9 +36,8 @@ def write_sample(path, n: int = 50, rate: float = 50.0) -> None:
         for k in range(n):
             w.write_sentence(k / rate, s(k) + "\r\n")
             if k == 10:
-                w.write_event(k / rate, {"event": "capture", "position": "A0-0",
-                                         "reference": {"azimuth_deg": 45.0}})
-        w.write_sentence(n / rate, b"$INC,1,2,3*00")   # a rejected sentence is kept as received
+                w.write_event(k / rate, {"event": "capture", "position": "A0-0", "reference": {"azimuth_deg": 45.0}})
+        w.write_sentence(n / rate, b"$INC,1,2,3*00")  # a rejected sentence is kept as received
 
 
 def test_round_trip(tmp_path):
@@ -66,27 +65,38 @@ def test_replay_items_go_through_the_parser_in_order(tmp_path):
     items = list(replay_items(read_recording(f), proto))
     frames = [x for x in items if isinstance(x, Frame)]
     assert [x.seq for x in frames] == list(range(50))
-    assert frames[5].t == pytest.approx(0.1)        # recorded time, not replay time
+    assert frames[5].t == pytest.approx(0.1)  # recorded time, not replay time
     assert isinstance(items[11], RecordedEvent)
     assert proto.counters.rejected["checksum"] + proto.counters.rejected["format"] == 1
 
 
-@pytest.mark.parametrize("text, where, what", [
-    ("", "line 1", "empty"),
-    ("{nope\n", "line 1", "not valid JSON"),
-    ('{"format": "x", "version": 1, "protocol": "INC ASCII v1"}\n', "line 1: format", "inclical.recording"),
-    ('{"format": "inclical.recording", "version": 2, "protocol": "INC ASCII v1"}\n', "line 1: version", "newer"),
-    ('{"format": "inclical.recording", "version": "1", "protocol": "INC ASCII v1"}\n', "line 1: version", "integer"),
-    ('{"format": "inclical.recording", "version": 1, "protocol": "BIN v9"}\n', "line 1: protocol", "unknown protocol"),
-    (HEADER + "\n0.1 $INC,1\n", "line 2", "<TAB>"),
-    (HEADER + "\nabc\t$INC\n", "line 2", "not a decimal"),
-    (HEADER + "\n-1\t$INC\n", "line 2", "non-negative"),
-    (HEADER + "\nnan\t$INC\n", "line 2", "non-negative"),
-    (HEADER + "\n0.5\t" + s(1) + "\n0.2\t" + s(2) + "\n", "line 3", "backwards"),
-    (HEADER + "\n0.1\t#{bad json}\n", "line 2", "not valid JSON"),
-    (HEADER + '\n0.1\t#{"text": "no event key"}\n', "line 2", '"event"'),
-    (HEADER + "\n0.1\t\n", "line 2", "empty sentence"),
-])
+@pytest.mark.parametrize(
+    "text, where, what",
+    [
+        ("", "line 1", "empty"),
+        ("{nope\n", "line 1", "not valid JSON"),
+        ('{"format": "x", "version": 1, "protocol": "INC ASCII v1"}\n', "line 1: format", "inclical.recording"),
+        ('{"format": "inclical.recording", "version": 2, "protocol": "INC ASCII v1"}\n', "line 1: version", "newer"),
+        (
+            '{"format": "inclical.recording", "version": "1", "protocol": "INC ASCII v1"}\n',
+            "line 1: version",
+            "integer",
+        ),
+        (
+            '{"format": "inclical.recording", "version": 1, "protocol": "BIN v9"}\n',
+            "line 1: protocol",
+            "unknown protocol",
+        ),
+        (HEADER + "\n0.1 $INC,1\n", "line 2", "<TAB>"),
+        (HEADER + "\nabc\t$INC\n", "line 2", "not a decimal"),
+        (HEADER + "\n-1\t$INC\n", "line 2", "non-negative"),
+        (HEADER + "\nnan\t$INC\n", "line 2", "non-negative"),
+        (HEADER + "\n0.5\t" + s(1) + "\n0.2\t" + s(2) + "\n", "line 3", "backwards"),
+        (HEADER + "\n0.1\t#{bad json}\n", "line 2", "not valid JSON"),
+        (HEADER + '\n0.1\t#{"text": "no event key"}\n', "line 2", '"event"'),
+        (HEADER + "\n0.1\t\n", "line 2", "empty sentence"),
+    ],
+)
 def test_malformed_recordings_name_the_line_and_the_problem(text, where, what):
     with pytest.raises(SessionError) as e:
         list(parse_recording(text, "bad.inclrec").records())
@@ -115,12 +125,15 @@ def test_unreadable_and_non_utf8_files(tmp_path):
 def test_replay_source_as_fast_as_possible_keeps_everything(tmp_path):
     f = tmp_path / "a.inclrec"
     write_sample(f, n=3000)
-    src = ReplaySource(f, speed=None, queue_max=100)   # a small queue: the replay must wait, not drop
+    src = ReplaySource(f, speed=None, queue_max=100)  # a small queue: the replay must wait, not drop
     src.start()
     items = []
     try:
-        assert wait_for(lambda: src.finished and not src.pending(), timeout=30,
-                        poll=lambda: items.extend(src.poll_items(timeout=0.02)))
+        assert wait_for(
+            lambda: src.finished and not src.pending(),
+            timeout=30,
+            poll=lambda: items.extend(src.poll_items(timeout=0.02)),
+        )
     finally:
         src.stop()
     assert [x.seq for x in items if isinstance(x, Frame)] == [k % 65536 for k in range(3000)]
@@ -130,7 +143,7 @@ def test_replay_source_as_fast_as_possible_keeps_everything(tmp_path):
 
 def test_replay_source_at_recorded_speed_paces_frames(tmp_path):
     f = tmp_path / "a.inclrec"
-    write_sample(f, n=50, rate=50.0)   # 1 s of recording
+    write_sample(f, n=50, rate=50.0)  # 1 s of recording
     src = ReplaySource(f, speed=4.0)
     frames = []
     t0 = time.monotonic()
@@ -140,7 +153,7 @@ def test_replay_source_at_recorded_speed_paces_frames(tmp_path):
     finally:
         src.stop()
     frames.extend(src.poll())
-    assert time.monotonic() - t0 >= 0.2          # 1 s at 4× cannot be instantaneous
+    assert time.monotonic() - t0 >= 0.2  # 1 s at 4× cannot be instantaneous
     assert len(frames) == 50
     assert len(src.events) == 1 and src.events[0].kind == "capture"
 
@@ -163,14 +176,25 @@ def test_record_refuses_bad_arguments(tmp_path, capsys):
 def test_probe_sim_pty_and_record_make_the_recording_formats_md_describes(tmp_path):
     """The acceptance path: two real processes, a pty between them."""
     env = dict(os.environ, PYTHONUNBUFFERED="1")
-    sim = subprocess.Popen([sys.executable, "-m", "app.cli", "probe-sim", "--pty", "--rate", "20", "--seed", "3"],
-                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    sim = subprocess.Popen(
+        [sys.executable, "-m", "app.cli", "probe-sim", "--pty", "--rate", "20", "--seed", "3"],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
     try:
         path = sim.stdout.readline().strip()
         assert path and os.path.exists(path), sim.stderr.read()
         out = tmp_path / "five.inclrec"
-        r = subprocess.run([sys.executable, "-m", "app.cli", "record", "--port", path, "-o", str(out),
-                            "--seconds", "5"], capture_output=True, text=True, timeout=60, env=env)
+        r = subprocess.run(
+            [sys.executable, "-m", "app.cli", "record", "--port", path, "-o", str(out), "--seconds", "5"],
+            capture_output=True,
+            text=True,
+            timeout=60,
+            env=env,
+        )
         assert r.returncode == 0, r.stderr
         sim.stdin.write("quit\n")
         sim.stdin.flush()
@@ -182,12 +206,12 @@ def test_probe_sim_pty_and_record_make_the_recording_formats_md_describes(tmp_pa
         sim.stdout.close()
         sim.stderr.close()
         sim.stdin.close()
-    assert not os.path.exists(path)            # the simulator cleaned up its device link
+    assert not os.path.exists(path)  # the simulator cleaned up its device link
     rec = read_recording(out)
     assert rec.header["protocol"] == "INC ASCII v1" and rec.header["started_utc"].endswith("Z")
     proto = IncAsciiV1()
     frames = [x for x in replay_items(rec, proto) if isinstance(x, Frame)]
-    assert 98 <= len(frames) <= 101            # 5 s at 20 frames/s
+    assert 98 <= len(frames) <= 101  # 5 s at 20 frames/s
     seqs = [f.seq for f in frames]
     assert seqs == list(range(seqs[0], seqs[0] + len(seqs)))
     assert proto.counters.rejected_total == 0
@@ -197,9 +221,16 @@ def test_probe_sim_pty_and_record_make_the_recording_formats_md_describes(tmp_pa
 
 def test_probe_sim_tcp_serves_and_takes_commands_on_stdin():
     from app.probe.link import SerialLink
+
     env = dict(os.environ, PYTHONUNBUFFERED="1")
-    sim = subprocess.Popen([sys.executable, "-m", "app.cli", "probe-sim", "--tcp", "0", "--rate", "50"],
-                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    sim = subprocess.Popen(
+        [sys.executable, "-m", "app.cli", "probe-sim", "--tcp", "0", "--rate", "50"],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
     try:
         url = sim.stdout.readline().strip()
         assert url.startswith("socket://127.0.0.1:")
@@ -238,6 +269,7 @@ def test_record_rides_through_a_pulled_cable_and_notes_it(tmp_path):
 
     from app.probe.simport import SimPort
     from app.probe.simprobe import SimulatedProbe
+
     port = SimPort(SimulatedProbe(seed=8, rate_hz=50.0), "pty")
     port.start()
     pull = threading.Timer(1.0, port.unplug, args=(0.5,))
@@ -264,9 +296,28 @@ def test_record_writes_the_probe_named_on_the_command_line_into_the_header(tmp_p
     from pathlib import Path
 
     out = tmp_path / "r.inclrec"
-    r = subprocess.run([sys.executable, "-m", "app.cli", "record", "--port", "loop://", "-o", str(out),
-                        "--seconds", "0.3", "--model", "BI-33", "--serial", "0421"],
-                       capture_output=True, text=True, cwd=Path(__file__).resolve().parents[2], timeout=60)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "app.cli",
+            "record",
+            "--port",
+            "loop://",
+            "-o",
+            str(out),
+            "--seconds",
+            "0.3",
+            "--model",
+            "BI-33",
+            "--serial",
+            "0421",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=Path(__file__).resolve().parents[2],
+        timeout=60,
+    )
     assert r.returncode == 0, r.stderr
     header = json.loads(out.read_text().splitlines()[0])
     assert header["probe"] == {"model": "BI-33", "serial": "0421"}

@@ -28,9 +28,9 @@ def test_holds_its_attitude_with_sensor_noise():
     assert len(frames) == 60
     x = np.array([f.raw for f in frames], float)
     sd = x.std(axis=0)
-    assert np.all(sd > 1.0) and np.all(sd < 8.0)      # noise of a few counts, no motion
+    assert np.all(sd > 1.0) and np.all(sd < 8.0)  # noise of a few counts, no motion
     inc, az, tf = mean_angles(frames)
-    assert inc == pytest.approx(60.0, abs=3.0)        # uncalibrated: a few degrees
+    assert inc == pytest.approx(60.0, abs=3.0)  # uncalibrated: a few degrees
     assert float(ang.wrap180(tf - 45.0)) == pytest.approx(0.0, abs=4.0)
     assert float(ang.wrap180(az - 30.0)) == pytest.approx(0.0, abs=8.0)
 
@@ -43,9 +43,12 @@ def test_moves_smoothly_to_a_commanded_attitude_and_settles():
     assert p.is_moving()
     during = p.read(settled - p.t + 0.02)
     g = np.array([f.raw[:3] for f in during], float)
-    step = np.degrees(np.arccos(np.clip(np.sum(g[1:] * g[:-1], 1)
-                                        / np.linalg.norm(g[1:], axis=1) / np.linalg.norm(g[:-1], axis=1), -1, 1)))
-    assert step.max() < 3.0              # per 20 ms: no jumps, a hand's speed
+    step = np.degrees(
+        np.arccos(
+            np.clip(np.sum(g[1:] * g[:-1], 1) / np.linalg.norm(g[1:], axis=1) / np.linalg.norm(g[:-1], axis=1), -1, 1)
+        )
+    )
+    assert step.max() < 3.0  # per 20 ms: no jumps, a hand's speed
     assert not p.is_moving()
     after = p.read(2.0)
     inc, az, tf = mean_angles(after)
@@ -61,7 +64,7 @@ def test_drop_and_bad_checksum_faults_show_in_the_counters():
     p.inject(Fault("bad_checksum", count=3))
     frames = p.read(1.0)
     c = p.protocol.counters
-    assert c.lost == 4 + 3                 # rejected frames also leave gaps in the sequence
+    assert c.lost == 4 + 3  # rejected frames also leave gaps in the sequence
     assert c.rejected["checksum"] == 3
     assert len(frames) == 20 - 7
 

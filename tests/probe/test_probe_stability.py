@@ -36,11 +36,11 @@ def test_captures_only_when_still_and_never_within_the_settling_time(seed, rate)
         d.start_capture(require_motion=True)
         cap, statuses = run_until_capture(p, d, settled + 8.0)
         assert cap is not None, statuses[-1].reason
-        assert cap.t_start >= settled                  # nothing of the move or the sway in it
+        assert cap.t_start >= settled  # nothing of the move or the sway in it
         assert all(not p.is_moving(f.t) for f in cap.frames)
         span = (cap.t_end - cap.t_start) * len(cap.frames) / (len(cap.frames) - 1)
         assert span == pytest.approx(2.0, abs=1.0 / rate)
-        assert any(not s.still for s in statuses)        # it did see the motion
+        assert any(not s.still for s in statuses)  # it did see the motion
         assert position_check(cap, target).ok
 
 
@@ -50,7 +50,7 @@ def test_the_noise_is_estimated_not_configured():
     assert d.noise is None
     d.feed(p.read(2.5))
     assert d.noise is not None
-    for _ in range(3):                                  # motion in between does not spoil it
+    for _ in range(3):  # motion in between does not spoil it
         p.command_attitude(*np.random.default_rng(1).uniform((5, 0, 0), (175, 360, 360)))
         d.feed(p.read(10.0))
     truth = np.array([p.truth.accel.noise_counts] * 3 + [p.truth.mag.noise_counts] * 3)
@@ -81,7 +81,7 @@ def test_vibration_during_a_capture_restarts_it():
     assert not st.still
     cap, _ = run_until_capture(p, d, p.t + 8.0)
     assert cap is not None and cap.restarts >= 1
-    assert cap.t_start >= p.settled_at                   # after the vibration ended
+    assert cap.t_start >= p.settled_at  # after the vibration ended
 
 
 def test_motion_during_a_capture_restarts_it_and_motion_is_named():
@@ -102,7 +102,7 @@ def test_require_motion_does_not_capture_the_old_position_again():
     d.feed(p.read(4.0))
     d.start_capture(require_motion=True)
     cap, _ = run_until_capture(p, d, p.t + 6.0)
-    assert cap is None                                    # still, but never moved
+    assert cap is None  # still, but never moved
     settled = p.command_attitude(45.0, 90.0, 180.0)
     cap, _ = run_until_capture(p, d, settled + 8.0)
     assert cap is not None and cap.t_start >= settled
@@ -140,13 +140,14 @@ def test_capture_samples_are_in_session_column_order():
 
 # -- position check ------------------------------------------------------------------------
 
+
 def captured_mean(attitude, seed=6) -> np.ndarray:
     p = SimulatedProbe(seed, 20.0, attitude=attitude)
     return np.mean([f.raw for f in p.read(2.0)], axis=0)
 
 
 def test_position_check_says_what_the_operator_did_instead():
-    asked = stage1_position(1, 2)                          # zenith 90, toolface mark 90°
+    asked = stage1_position(1, 2)  # zenith 90, toolface mark 90°
     wrong = captured_mean((asked.zenith_deg, asked.azimuth_deg, 180.0))
     r = position_check(wrong, asked)
     assert not r.ok
@@ -163,8 +164,9 @@ def test_position_check_reports_each_wrong_angle():
 
 
 def test_position_check_near_vertical_checks_only_the_zenith():
-    r = position_check(captured_mean((2.0, 300.0, 200.0)), {"zenith_deg": 0.0, "azimuth_deg": 45.0,
-                                                            "toolface_deg": 90.0})
+    r = position_check(
+        captured_mean((2.0, 300.0, 200.0)), {"zenith_deg": 0.0, "azimuth_deg": 45.0, "toolface_deg": 90.0}
+    )
     assert r.ok and r.errors["toolface"] is None and r.errors["azimuth"] is None
     r = position_check(captured_mean((30.0, 45.0, 90.0)), (0.0, 45.0, 90.0))
     assert r.problems == ("zenith looks like 30°, expected 0°",)
@@ -177,6 +179,7 @@ def test_position_check_takes_angles_or_a_custom_transform():
     def to_angles(raw):
         calls.append(raw)
         return nominal_angles(raw)
+
     assert position_check(captured_mean((60.0, 45.0, 90.0)), (60, 45, 90), to_angles=to_angles).ok
     assert len(calls) == 1
 

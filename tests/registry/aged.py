@@ -27,7 +27,9 @@ def aged_session(age: float, seed: int = SEED):
     session, _ = simulate_session(seed, verification=True, bench=bench)
     session.extra["simulated"]["age"] = age
     # calibrated once a year or so: age 1.0 is the simulator's own date, age 0 a year before
-    start = _dt.datetime.strptime(session.started_utc, "%Y-%m-%dT%H:%M:%SZ") - _dt.timedelta(days=round(365 * (1 - age)))
+    start = _dt.datetime.strptime(session.started_utc, "%Y-%m-%dT%H:%M:%SZ") - _dt.timedelta(
+        days=round(365 * (1 - age))
+    )
     session.started_utc = start.strftime("%Y-%m-%dT%H:%M:%SZ")
     return session
 

@@ -49,8 +49,13 @@ def test_flags_name_only_the_changes_beyond_the_limits(solved_folders) -> None:
     cals = _calibrations(solved_folders)
     assert drift.flags(cals[0], cals[1], "SIM-33") == []
     big = {f.quantity for f in drift.flags(cals[1], cals[2], "SIM-33")}
-    assert {"accelerometer.bias.x", "accelerometer.bias.y", "magnetometer.scale.x", "magnetometer.scale.y",
-            "magnetometer.scale.z"} <= big
+    assert {
+        "accelerometer.bias.x",
+        "accelerometer.bias.y",
+        "magnetometer.scale.x",
+        "magnetometer.scale.y",
+        "magnetometer.scale.z",
+    } <= big
     assert not any(q.startswith("accelerometer.scale") for q in big)
 
 
@@ -64,8 +69,9 @@ def test_a_limits_file_entry_that_is_not_a_positive_number_is_an_error(monkeypat
     drift._limits_doc.cache_clear()
 
 
-def test_third_calibration_shows_as_found_and_drift_flags_on_the_certificate(registry_url: str, solved_folders,
-                                                                            tmp_path: Path, capsys) -> None:
+def test_third_calibration_shows_as_found_and_drift_flags_on_the_certificate(
+    registry_url: str, solved_folders, tmp_path: Path, capsys
+) -> None:
     from aged import copy_folder
 
     folders = [copy_folder(f, tmp_path / f"c{k}") for k, f in enumerate(solved_folders)]

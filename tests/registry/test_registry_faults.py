@@ -78,7 +78,8 @@ def test_a_registry_locked_by_another_program_times_out_with_a_message(tmp_path:
 
 @pytest.mark.parametrize("where", ["postgresql-down", "sqlite-corrupt"])
 def test_solve_without_a_registry_keeps_its_outputs_and_sync_registers_them_later(
-        where: str, registry_url: str, tmp_path: Path, capsys) -> None:
+    where: str, registry_url: str, tmp_path: Path, capsys
+) -> None:
     if where == "postgresql-down":
         bad = f"postgresql://postgres@127.0.0.1:{_closed_port()}/registry"
     else:
@@ -90,8 +91,12 @@ def test_solve_without_a_registry_keeps_its_outputs_and_sync_registers_them_late
     assert main(["solve", str(src), "-o", str(out), "--registry", bad]) == 0
     err = capsys.readouterr().err
     assert "registration is pending" in err and f"inclical registry sync {out}" in err
-    assert {p.name for p in out.iterdir()} >= {"calibration.json", "certificate.pdf", "session.json",
-                                               "registration-pending.json"}
+    assert {p.name for p in out.iterdir()} >= {
+        "calibration.json",
+        "certificate.pdf",
+        "session.json",
+        "registration-pending.json",
+    }
     marker = json.loads((out / "registration-pending.json").read_text())
     assert marker["format"] == "inclical.registration-pending"
     # the registry is back (here: another, working one)
@@ -105,8 +110,19 @@ def test_review_of_a_pending_folder_registers_it_first(registry_url: str, tmp_pa
     src = tmp_path / "s.json"
     write_session(aged_session(0.0), src)
     out = tmp_path / "out"
-    assert main(["solve", str(src), "-o", str(out), "--registry",
-                 f"postgresql://postgres@127.0.0.1:{_closed_port()}/registry"]) == 0
+    assert (
+        main(
+            [
+                "solve",
+                str(src),
+                "-o",
+                str(out),
+                "--registry",
+                f"postgresql://postgres@127.0.0.1:{_closed_port()}/registry",
+            ]
+        )
+        == 0
+    )
     capsys.readouterr()
     assert main(["review", str(out), "--approve", "--by", "Petrov", "--registry", registry_url]) == 0
     assert capsys.readouterr().out.strip() == "IC-000001"
@@ -117,8 +133,19 @@ def test_a_pending_folder_edited_meanwhile_is_not_registered(registry_url: str, 
     src = tmp_path / "s.json"
     write_session(aged_session(0.0), src)
     out = tmp_path / "out"
-    assert main(["solve", str(src), "-o", str(out), "--registry",
-                 f"postgresql://postgres@127.0.0.1:{_closed_port()}/registry"]) == 0
+    assert (
+        main(
+            [
+                "solve",
+                str(src),
+                "-o",
+                str(out),
+                "--registry",
+                f"postgresql://postgres@127.0.0.1:{_closed_port()}/registry",
+            ]
+        )
+        == 0
+    )
     doc = json.loads((out / "calibration.json").read_text())
     doc["azimuth_offset_deg"] += 0.5
     (out / "calibration.json").write_text(json.dumps(doc))

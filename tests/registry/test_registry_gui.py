@@ -38,8 +38,9 @@ def _synced(folders, tmp_path: Path, url: str, approve: int = 0) -> list[Path]:
     return out
 
 
-def test_review_page_shows_the_certificate_and_positions_and_approves(desk, solved_folders, tmp_path: Path,
-                                                                      registry_url: str) -> None:
+def test_review_page_shows_the_certificate_and_positions_and_approves(
+    desk, solved_folders, tmp_path: Path, registry_url: str
+) -> None:
     (folder,) = _synced(solved_folders[:1], tmp_path, registry_url)
     page = desk.review
     assert page.open_folder(folder)
@@ -57,8 +58,9 @@ def test_review_page_shows_the_certificate_and_positions_and_approves(desk, solv
         assert [x["certificate"] for x in r.list_rows()] == ["IC-000001"]
 
 
-def test_review_page_refuses_a_calibration_without_a_serial_and_names_the_field(desk, solved_folders,
-                                                                            tmp_path: Path) -> None:
+def test_review_page_refuses_a_calibration_without_a_serial_and_names_the_field(
+    desk, solved_folders, tmp_path: Path
+) -> None:
     """What the certificate must state and the file lacks is said on the page, not printed blank."""
     folder = copy_folder(solved_folders[0], tmp_path / "no-serial")
     cal_file = folder / "calibration.json"
@@ -71,8 +73,9 @@ def test_review_page_refuses_a_calibration_without_a_serial_and_names_the_field(
     assert not page.approve_button.isEnabled()
 
 
-def test_review_page_needs_a_comment_to_reject_and_a_reason_to_reissue(desk, solved_folders, tmp_path: Path,
-                                                                       registry_url: str) -> None:
+def test_review_page_needs_a_comment_to_reject_and_a_reason_to_reissue(
+    desk, solved_folders, tmp_path: Path, registry_url: str
+) -> None:
     (folder,) = _synced(solved_folders[:1], tmp_path, registry_url)
     page = desk.review
     assert page.open_folder(folder)
@@ -87,8 +90,7 @@ def test_review_page_needs_a_comment_to_reject_and_a_reason_to_reissue(desk, sol
     assert not page.approve_button.isEnabled()
 
 
-def test_review_page_refuses_a_hand_edited_calibration(desk, solved_folders, tmp_path: Path,
-                                                       registry_url: str) -> None:
+def test_review_page_refuses_a_hand_edited_calibration(desk, solved_folders, tmp_path: Path, registry_url: str) -> None:
     (folder,) = _synced(solved_folders[:1], tmp_path, registry_url)
     doc = json.loads((folder / "calibration.json").read_text())
     doc["azimuth_offset_deg"] += 1.0
@@ -100,7 +102,8 @@ def test_review_page_refuses_a_hand_edited_calibration(desk, solved_folders, tmp
 
 
 def test_browser_lists_filters_and_plots_the_drift_of_a_probe_calibrated_three_times(
-        desk, solved_folders, tmp_path: Path, registry_url: str) -> None:
+    desk, solved_folders, tmp_path: Path, registry_url: str
+) -> None:
     folders = _synced(solved_folders, tmp_path, registry_url, approve=3)
     b = desk.browser
     b.search()
@@ -145,8 +148,9 @@ def test_the_desk_says_so_when_the_registry_is_out_of_reach(qtbot, tmp_path: Pat
     win.close()
 
 
-def test_the_browser_names_quantities_and_statuses_in_russian(qtbot, solved_folders, tmp_path: Path,
-                                                              registry_url: str) -> None:
+def test_the_browser_names_quantities_and_statuses_in_russian(
+    qtbot, solved_folders, tmp_path: Path, registry_url: str
+) -> None:
     from PySide6.QtCore import QLocale
 
     from app.gui.desk_window import DeskWindow
@@ -163,7 +167,7 @@ def test_the_browser_names_quantities_and_statuses_in_russian(qtbot, solved_fold
         names = [b.table_drift.item(i, 0).text() for i in range(b.table_drift.rowCount())]
         assert "акселерометры, смещение x" in names and "погрешность поверки, зенит, °" in names
         assert b.table_drift.horizontalHeaderItem(1).text() == "1: ожидает"
-        assert not [n for n in names if "." in n.split(",")[0]], names   # no JSON keys left
+        assert not [n for n in names if "." in n.split(",")[0]], names  # no JSON keys left
         win.close()
     finally:
         for t in translators:

@@ -25,8 +25,9 @@ def _list(url: str, capsys, *extra: str) -> list[dict]:
     return json.loads(capsys.readouterr().out)
 
 
-def test_solve_registers_pending_and_writes_a_draft_marked_on_every_page(registry_url: str, tmp_path: Path,
-                                                                         capsys) -> None:
+def test_solve_registers_pending_and_writes_a_draft_marked_on_every_page(
+    registry_url: str, tmp_path: Path, capsys
+) -> None:
     src = tmp_path / "s.json"
     write_session(aged_session(0.0), src)
     out = tmp_path / "out"
@@ -40,8 +41,9 @@ def test_solve_registers_pending_and_writes_a_draft_marked_on_every_page(registr
     assert [(r["serial"], r["status"], r["certificate"]) for r in rows] == [("0007", "pending", None)]
 
 
-def test_approve_renders_the_final_certificate_with_number_and_approver(registry_url: str, folder: Path,
-                                                                        capsys) -> None:
+def test_approve_renders_the_final_certificate_with_number_and_approver(
+    registry_url: str, folder: Path, capsys
+) -> None:
     assert main(["registry", "sync", str(folder), "--registry", registry_url]) == 0
     capsys.readouterr()
     assert _review(folder, registry_url, "--approve", "--by", "Petrov S.", "--comment", "checked") == 0
@@ -60,8 +62,9 @@ def test_approve_renders_the_final_certificate_with_number_and_approver(registry
 
 
 @pytest.mark.parametrize("victim", ["calibration.json", "session.json"])
-def test_a_hand_edited_file_is_refused_naming_it_and_nothing_is_approved(registry_url: str, folder: Path,
-                                                                          victim: str, capsys) -> None:
+def test_a_hand_edited_file_is_refused_naming_it_and_nothing_is_approved(
+    registry_url: str, folder: Path, victim: str, capsys
+) -> None:
     assert main(["registry", "sync", str(folder), "--registry", registry_url]) == 0
     path = folder / victim
     doc = json.loads(path.read_text())
@@ -84,8 +87,9 @@ def test_a_hand_edited_file_is_refused_naming_it_and_nothing_is_approved(registr
     assert files == {"state": "changed", "file": str(path)}  # flagged for the browser too
 
 
-def test_reject_records_the_comment_and_uses_no_number(registry_url: str, solved_folders, tmp_path: Path,
-                                                       capsys) -> None:
+def test_reject_records_the_comment_and_uses_no_number(
+    registry_url: str, solved_folders, tmp_path: Path, capsys
+) -> None:
     from aged import copy_folder
 
     a, b = copy_folder(solved_folders[0], tmp_path / "a"), copy_folder(solved_folders[1], tmp_path / "b")
@@ -102,8 +106,7 @@ def test_reject_records_the_comment_and_uses_no_number(registry_url: str, solved
         assert [(d.decision, d.comment) for d in r.decisions(rec.sha256)] == [("reject", "limb slipped at M-7")]
 
 
-def test_reissue_gives_a_new_number_naming_the_old_one_which_is_kept(registry_url: str, folder: Path,
-                                                                      capsys) -> None:
+def test_reissue_gives_a_new_number_naming_the_old_one_which_is_kept(registry_url: str, folder: Path, capsys) -> None:
     assert main(["registry", "sync", str(folder), "--registry", registry_url]) == 0
     assert _review(folder, registry_url, "--reissue", "--by", "Petrov", "--reason", "x") == 2  # not approved yet
     assert _review(folder, registry_url, "--approve", "--by", "Petrov") == 0
@@ -116,7 +119,9 @@ def test_reissue_gives_a_new_number_naming_the_old_one_which_is_kept(registry_ur
     assert "replaces certificate IC-000001" in text and "operator name misspelt" in text
     rows = _list(registry_url, capsys)
     assert [(r["status"], r["certificate"], r.get("supersedes")) for r in rows] == [
-        ("superseded", "IC-000001", None), ("approved", "IC-000002", "IC-000001")]
+        ("superseded", "IC-000001", None),
+        ("approved", "IC-000002", "IC-000001"),
+    ]
 
 
 def test_review_needs_exactly_one_decision_and_a_name(registry_url: str, folder: Path) -> None:
@@ -125,15 +130,17 @@ def test_review_needs_exactly_one_decision_and_a_name(registry_url: str, folder:
     assert main(["review", str(folder), "--approve", "--registry", registry_url]) == 2
 
 
-def test_a_folder_the_registry_does_not_know_is_named_with_how_to_register_it(registry_url: str, folder: Path,
-                                                                              capsys) -> None:
+def test_a_folder_the_registry_does_not_know_is_named_with_how_to_register_it(
+    registry_url: str, folder: Path, capsys
+) -> None:
     assert _review(folder, registry_url, "--approve", "--by", "Petrov") == 2
     err = capsys.readouterr().err
     assert "not in the registry" in err and f"inclical registry sync {folder}" in err
 
 
-def test_registry_list_and_show_print_words_where_there_is_no_certificate_yet(registry_url: str, folder: Path,
-                                                                             capsys) -> None:
+def test_registry_list_and_show_print_words_where_there_is_no_certificate_yet(
+    registry_url: str, folder: Path, capsys
+) -> None:
     """A pending calibration has no certificate number: the text tables say "none", no dash."""
     assert main(["registry", "sync", str(folder), "--registry", registry_url]) == 0
     capsys.readouterr()
@@ -149,8 +156,7 @@ def test_registry_list_and_show_print_words_where_there_is_no_certificate_yet(re
     assert "—" not in "".join(listed) + shown
 
 
-def test_the_review_lines_are_in_the_chosen_language(registry_url: str, solved_folders, tmp_path: Path,
-                                                     capsys) -> None:
+def test_the_review_lines_are_in_the_chosen_language(registry_url: str, solved_folders, tmp_path: Path, capsys) -> None:
     from aged import copy_folder
 
     a, b = copy_folder(solved_folders[0], tmp_path / "a"), copy_folder(solved_folders[1], tmp_path / "b")

@@ -40,16 +40,28 @@ def test_an_older_registry_is_migrated_and_keeps_its_rows(registry_url: str) -> 
     eng = _engine(registry_url)
     migrate.upgrade_to(eng, "0001")
     with eng.begin() as conn:  # a registry as version 0001 of the program left it
-        pid = conn.execute(text("INSERT INTO probes (model, serial, first_seen_utc) "
-                                "VALUES ('BI-33', '0421', '2026-01-01T00:00:00Z') RETURNING id")).scalar_one()
-        sid = conn.execute(text("INSERT INTO sessions (sha256, probe_id, operator, started_utc, site, file_name, "
-                                "positions, registered_utc) VALUES (:s, :p, 'Ivanov', '2026-01-01T00:00:00Z', "
-                                "'Stand 2', 'session.json', 60, '2026-01-01T00:00:00Z') RETURNING id"),
-                           {"s": "a" * 64, "p": pid}).scalar_one()
-        conn.execute(text("INSERT INTO calibrations (sha256, probe_id, session_id, created_utc, registered_utc, "
-                          "status, folder, workstation, document) VALUES (:c, :p, :s, '2026-01-01T00:00:00Z', "
-                          "'2026-01-01T00:00:00Z', 'pending', '/old/folder', 'bench-1', :d)"),
-                     {"c": "b" * 64, "p": pid, "s": sid, "d": json.dumps({"probe": {"serial": "0421"}})})
+        pid = conn.execute(
+            text(
+                "INSERT INTO probes (model, serial, first_seen_utc) "
+                "VALUES ('BI-33', '0421', '2026-01-01T00:00:00Z') RETURNING id"
+            )
+        ).scalar_one()
+        sid = conn.execute(
+            text(
+                "INSERT INTO sessions (sha256, probe_id, operator, started_utc, site, file_name, "
+                "positions, registered_utc) VALUES (:s, :p, 'Ivanov', '2026-01-01T00:00:00Z', "
+                "'Stand 2', 'session.json', 60, '2026-01-01T00:00:00Z') RETURNING id"
+            ),
+            {"s": "a" * 64, "p": pid},
+        ).scalar_one()
+        conn.execute(
+            text(
+                "INSERT INTO calibrations (sha256, probe_id, session_id, created_utc, registered_utc, "
+                "status, folder, workstation, document) VALUES (:c, :p, :s, '2026-01-01T00:00:00Z', "
+                "'2026-01-01T00:00:00Z', 'pending', '/old/folder', 'bench-1', :d)"
+            ),
+            {"c": "b" * 64, "p": pid, "s": sid, "d": json.dumps({"probe": {"serial": "0421"}})},
+        )
     eng.dispose()
     with Registry(registry_url) as r:
         assert r.found_revision == "0001" and r.revision == migrate.head_revision()
@@ -85,5 +97,6 @@ def test_tables_hold_what_the_issue_names() -> None:
     names = set(metadata.tables)
     assert {"probes", "sessions", "calibrations", "certificates", "decisions"} <= names
     assert {"sha256", "document"} <= set(calibrations.c.keys()) and "sha256" in sessions.c
-    assert ("model", "serial") == tuple(c.name for c in next(iter(
-        u for u in probes.constraints if u.name == "uq_probes_model_serial")).columns)
+    assert ("model", "serial") == tuple(
+        c.name for c in next(iter(u for u in probes.constraints if u.name == "uq_probes_model_serial")).columns
+    )

@@ -17,11 +17,15 @@ from app.registry.review import register_folder
 
 def _reg(n: int, serial: str = "0421", model: str = "BI-33") -> Registration:
     """The demo session's real calibration as probe `serial` calibrated on day n: distinct bytes."""
-    doc = {**calibration_doc(), "probe": {"model": model, "serial": serial},
-           "created_utc": f"2026-12-{10 + n:02d}T08:00:00Z"}
+    doc = {
+        **calibration_doc(),
+        "probe": {"model": model, "serial": serial},
+        "created_utc": f"2026-12-{10 + n:02d}T08:00:00Z",
+    }
     session = dataclasses.replace(read_session(DEMO), operator="Ivanov", site={"name": "Stand 2"})
-    return Registration.from_bytes(json.dumps(doc).encode(), f"session {n}".encode(), session, f"/lab/{n}",
-                                   "session.json")
+    return Registration.from_bytes(
+        json.dumps(doc).encode(), f"session {n}".encode(), session, f"/lab/{n}", "session.json"
+    )
 
 
 def test_registering_the_same_bytes_twice_keeps_one_pending_record(registry_url: str) -> None:
@@ -70,8 +74,10 @@ def test_a_reissue_supersedes_the_old_certificate_and_names_it(registry_url: str
         new = r.reissue(sha, "Sidorov", "site name misspelt")
         assert (new.label, new.supersedes, new.reason) == ("IC-000002", "IC-000001", "site name misspelt")
         rows = r.list_rows()
-        assert [(x["status"], x["certificate"]) for x in rows] == [("superseded", "IC-000001"),
-                                                                   ("approved", "IC-000002")]
+        assert [(x["status"], x["certificate"]) for x in rows] == [
+            ("superseded", "IC-000001"),
+            ("approved", "IC-000002"),
+        ]
         assert r.calibration(sha).certificate.label == "IC-000002"
         assert r.list_rows(status="superseded")[0]["certificate"] == old.label
         again, issued = r.approve(sha, "Petrov", None)

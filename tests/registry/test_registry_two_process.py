@@ -42,16 +42,23 @@ def _wait(paths: list[Path], procs: list[subprocess.Popen], seconds: float) -> N
 
 
 def test_two_processes_registering_and_approving_at_once_lose_and_duplicate_nothing(
-        registry_url: str, tmp_path: Path) -> None:
+    registry_url: str, tmp_path: Path
+) -> None:
     with Registry(registry_url) as r:  # calibrations both supervisors will race to approve
         for i in range(N):
             r.register(registration("shared", i))
     go = tmp_path / "go"
     ready = [tmp_path / "ready-a", tmp_path / "ready-b"]
-    procs = [subprocess.Popen([sys.executable, str(HERE / "two_process_worker.py"), registry_url, tag, str(N),
-                               str(rd), str(go)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                              env=_env(tmp_path))
-             for tag, rd in zip(("a", "b"), ready, strict=True)]
+    procs = [
+        subprocess.Popen(
+            [sys.executable, str(HERE / "two_process_worker.py"), registry_url, tag, str(N), str(rd), str(go)],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+            env=_env(tmp_path),
+        )
+        for tag, rd in zip(("a", "b"), ready, strict=True)
+    ]
     try:
         _wait(ready, procs, 60)
         go.write_text("go")
@@ -70,21 +77,24 @@ def test_two_processes_registering_and_approving_at_once_lose_and_duplicate_noth
     with Registry(registry_url) as r, r.engine.connect() as conn:
         n_cal = conn.execute(select(func.count()).select_from(calibrations)).scalar_one()
         numbers = sorted(conn.execute(select(certificates.c.number)).scalars())
-        per_cal = conn.execute(select(certificates.c.calibration_id, func.count())
-                               .group_by(certificates.c.calibration_id)).all()
+        per_cal = conn.execute(
+            select(certificates.c.calibration_id, func.count()).group_by(certificates.c.calibration_id)
+        ).all()
         n_dec = conn.execute(select(func.count()).select_from(decisions)).scalar_one()
         statuses = set(conn.execute(select(calibrations.c.status)).scalars())
-    report = (f"{r.engine.dialect.name}: {n_cal} calibrations, {len(numbers)} certificates, numbers "
-              f"{numbers[0]}..{numbers[-1]}, {n_dec} decisions")
+    report = (
+        f"{r.engine.dialect.name}: {n_cal} calibrations, {len(numbers)} certificates, numbers "
+        f"{numbers[0]}..{numbers[-1]}, {n_dec} decisions"
+    )
     owner = {int(x[3:]): k for k, s in enumerate(seen) for x in s[0::2]}
     switches = sum(1 for m in range(2, 3 * N + 1) if m in owner and m - 1 in owner and owner[m] != owner[m - 1])
     print(report + f"; own approvals alternated between the processes {switches} times")
-    assert n_cal == 3 * N                                 # 2 × N own + N shared: nothing lost or doubled
-    assert numbers == list(range(1, 3 * N + 1))           # unique, no gap
+    assert n_cal == 3 * N  # 2 × N own + N shared: nothing lost or doubled
+    assert numbers == list(range(1, 3 * N + 1))  # unique, no gap
     assert all(count == 1 for _, count in per_cal) and len(per_cal) == 3 * N
-    assert n_dec == 3 * N and statuses == {"approved"}    # the loser of a race recorded nothing
+    assert n_dec == 3 * N and statuses == {"approved"}  # the loser of a race recorded nothing
     shared_a, shared_b = seen[0][1::2], seen[1][1::2]
-    assert shared_a == shared_b                            # both were told the same number
+    assert shared_a == shared_b  # both were told the same number
     for own in (seen[0][0::2], seen[1][0::2]):
         assert own == sorted(own, key=lambda s: int(s[3:]))  # each one's own numbers increase
 
@@ -101,13 +111,23 @@ def test_two_workstations_solving_and_approving_with_the_cli_at_once(registry_ur
         session.probe["serial"] = f"07{k}"
         write_session(session, src)
         jobs.append((src, tmp_path / f"out{k}"))
-    code = ("import sys; from app.cli import main; s, o, u = sys.argv[1:4]; "
-            "rc = main(['solve', s, '-o', o, '--registry', u]); "
-            "rc = rc or main(['review', o, '--approve', '--by', 'supervisor', '--registry', u]); sys.exit(rc)")
+    code = (
+        "import sys; from app.cli import main; s, o, u = sys.argv[1:4]; "
+        "rc = main(['solve', s, '-o', o, '--registry', u]); "
+        "rc = rc or main(['review', o, '--approve', '--by', 'supervisor', '--registry', u]); sys.exit(rc)"
+    )
     env = _env()
     env["QT_QPA_PLATFORM"] = "offscreen"
-    procs = [subprocess.Popen([sys.executable, "-c", code, str(s), str(o), registry_url], stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, text=True, env=env) for s, o in jobs]
+    procs = [
+        subprocess.Popen(
+            [sys.executable, "-c", code, str(s), str(o), registry_url],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+            env=env,
+        )
+        for s, o in jobs
+    ]
     outs = [p.communicate(timeout=300) for p in procs]
     for p, (_out, err) in zip(procs, outs, strict=True):
         assert p.returncode == 0, err

@@ -35,11 +35,18 @@ def _template() -> tuple[dict, Session]:
 def registration(tag: str, i: int) -> Registration:
     """The demo calibration as probe `tag-(i % 3)` calibrated at its own minute: distinct bytes."""
     doc, session = _template()
-    doc = {**doc, "probe": {"model": "BI-33", "serial": f"{tag}-{i % 3}"},
-           "created_utc": f"2026-12-14T10:{i // 60:02d}:{i % 60:02d}Z"}
-    return Registration.from_bytes(json.dumps(doc).encode(), f"session {tag} {i}".encode(),
-                                   dataclasses.replace(session, operator=f"op {tag}"), f"/bench-{tag}/{i}",
-                                   "session.json")
+    doc = {
+        **doc,
+        "probe": {"model": "BI-33", "serial": f"{tag}-{i % 3}"},
+        "created_utc": f"2026-12-14T10:{i // 60:02d}:{i % 60:02d}Z",
+    }
+    return Registration.from_bytes(
+        json.dumps(doc).encode(),
+        f"session {tag} {i}".encode(),
+        dataclasses.replace(session, operator=f"op {tag}"),
+        f"/bench-{tag}/{i}",
+        "session.json",
+    )
 
 
 def main(url: str, tag: str, n: int, ready: str, go: str) -> None:

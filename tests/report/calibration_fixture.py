@@ -27,7 +27,7 @@ def _solved_doc() -> dict:
 
     solved = solve_file(DEMO)  # what `inclical solve` and the workstation do
     assert solved.calibration is not None
-    return solved.document()   # calibration.json as the export writes it (session file named)
+    return solved.document()  # calibration.json as the export writes it (session file named)
 
 
 def calibration_doc() -> dict:

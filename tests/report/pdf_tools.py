@@ -20,15 +20,17 @@ def need(tool: str) -> str:
 
 def pdf_text(pdf: Path) -> str:
     """The PDF's text with runs of whitespace collapsed, so table cells read as one line."""
-    out = subprocess.run([need("pdftotext"), "-enc", "UTF-8", str(pdf), "-"], check=True,
-                         capture_output=True).stdout.decode("utf-8")
+    out = subprocess.run(
+        [need("pdftotext"), "-enc", "UTF-8", str(pdf), "-"], check=True, capture_output=True
+    ).stdout.decode("utf-8")
     return re.sub(r"\s+", " ", out)
 
 
 def pdf_layout_text(pdf: Path) -> str:
     """The PDF's text as laid out (pdftotext -layout): table cells apart by runs of spaces."""
-    return subprocess.run([need("pdftotext"), "-layout", "-enc", "UTF-8", str(pdf), "-"], check=True,
-                          capture_output=True).stdout.decode("utf-8")
+    return subprocess.run(
+        [need("pdftotext"), "-layout", "-enc", "UTF-8", str(pdf), "-"], check=True, capture_output=True
+    ).stdout.decode("utf-8")
 
 
 def page_count(pdf: Path) -> int:
@@ -39,8 +41,23 @@ def page_count(pdf: Path) -> int:
 def render_page(pdf: Path, page: int, out_dir: Path, dpi: int = 60) -> Path:
     """One page as PNG (pdftoppm), the way a reviewer looks at the certificate."""
     stem = out_dir / f"{pdf.stem}-p{page}"
-    subprocess.run([need("pdftoppm"), "-r", str(dpi), "-png", "-f", str(page), "-l", str(page),
-                    "-singlefile", str(pdf), str(stem)], check=True, capture_output=True)
+    subprocess.run(
+        [
+            need("pdftoppm"),
+            "-r",
+            str(dpi),
+            "-png",
+            "-f",
+            str(page),
+            "-l",
+            str(page),
+            "-singlefile",
+            str(pdf),
+            str(stem),
+        ],
+        check=True,
+        capture_output=True,
+    )
     return stem.with_suffix(".png")
 
 

@@ -54,10 +54,18 @@ def test_pdf_is_written_and_is_a_pdf(pdfs: dict[str, Path]) -> None:
 def test_identity_and_status_are_printed(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["en"])
     site = cal.session["site"]
-    cert_id = f'{cal.probe["serial"]}-{cal.created_utc[:10].replace("-", "")}'
-    for expected in ("Calibration certificate", cert_id, cal.probe["model"], cal.probe["serial"],
-                     cal.session["operator"], site["name"], f'{site["total_field_nt"]:.0f} nT', "Result: ACCEPTED",
-                     f"inclical {__version__}"):
+    cert_id = f"{cal.probe['serial']}-{cal.created_utc[:10].replace('-', '')}"
+    for expected in (
+        "Calibration certificate",
+        cert_id,
+        cal.probe["model"],
+        cal.probe["serial"],
+        cal.session["operator"],
+        site["name"],
+        f"{site['total_field_nt']:.0f} nT",
+        "Result: ACCEPTED",
+        f"inclical {__version__}",
+    ):
         assert expected in text, expected
     assert "NOT ACCEPTED" not in text
 
@@ -86,9 +94,9 @@ def test_offset_dip_fit_and_uncertainty_are_printed(pdfs: dict[str, Path], cal: 
     budget = cal.uncertainty
     assert budget is not None
     at10 = next(r for r in budget.summary["by_zenith"] if r["zenith_deg"] == 10.0)
-    assert f'{at10["U_azimuth_deg"]:.3f}°' in text
-    assert f'Uncertainty of Δα (u): {budget.summary["azimuth_offset_deg"]:.3f}°' in text
-    assert f'Uncertainty of the fitted dip δ (u): {budget.summary["dip_deg"]:.3f}°' in text
+    assert f"{at10['U_azimuth_deg']:.3f}°" in text
+    assert f"Uncertainty of Δα (u): {budget.summary['azimuth_offset_deg']:.3f}°" in text
+    assert f"Uncertainty of the fitted dip δ (u): {budget.summary['dip_deg']:.3f}°" in text
 
 
 def test_verification_table_and_max_errors(pdfs: dict[str, Path], cal: Calibration) -> None:
@@ -104,7 +112,7 @@ def test_verification_table_and_max_errors(pdfs: dict[str, Path], cal: Calibrati
 def test_warnings_sha_and_signature(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["en"])
     assert WARNING in text
-    assert NOTICE.text("ru") in pdf_text(pdfs["ru"])   # worded from its code in each language
+    assert NOTICE.text("ru") in pdf_text(pdfs["ru"])  # worded from its code in each language
     assert cal.session_sha256 in text
     assert "Calibrated by" in text and "Authorised by" in text
     n = page_count(pdfs["en"])
@@ -146,8 +154,7 @@ def test_no_budget_and_no_verification_are_stated_not_left_blank(tmp_path: Path)
     positions, temperature readings or a noise estimate (one sample per position) is certified
     with those facts said in words."""
     nan3 = (math.nan, math.nan, math.nan)
-    bare = dataclasses.replace(solved(), uncertainty=None, verification=(), temperature=None,
-                               noise=Noise(nan3, nan3))
+    bare = dataclasses.replace(solved(), uncertainty=None, verification=(), temperature=None, noise=Noise(nan3, nan3))
     pdf = tmp_path / "bare.pdf"
     write_certificate(bare, pdf)
     text = pdf_text(pdf)
@@ -162,9 +169,17 @@ def test_no_budget_and_no_verification_are_stated_not_left_blank(tmp_path: Path)
 
 def test_russian_certificate_has_russian_labels(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["ru"])
-    for expected in ("Сертификат калибровки", "КАЛИБРОВКА ПРИНЯТА", "Заводской номер", "зенитный угол",
-                     "азимут", "угол установки отклонителя", "Сдвиг нуля азимута установки Δα",
-                     "Калибровку выполнил", "Лист 1 из"):
+    for expected in (
+        "Сертификат калибровки",
+        "КАЛИБРОВКА ПРИНЯТА",
+        "Заводской номер",
+        "зенитный угол",
+        "азимут",
+        "угол установки отклонителя",
+        "Сдвиг нуля азимута установки Δα",
+        "Калибровку выполнил",
+        "Лист 1 из",
+    ):
         assert expected in text, expected
     assert "Calibration certificate" not in text
     assert f"{cal.accel.nonorthogonality[0]:+.4e}" in text and cal.verification[3].id in text

@@ -28,7 +28,7 @@ def _rgb(img: QImage) -> np.ndarray:
 
 
 def _mask(rgb: np.ndarray, hex_color: str, tol: int = 40) -> np.ndarray:
-    c = np.array([int(hex_color[i:i + 2], 16) for i in (1, 3, 5)])
+    c = np.array([int(hex_color[i : i + 2], 16) for i in (1, 3, 5)])
     return np.abs(rgb.astype(int) - c).sum(-1) < tol
 
 
@@ -40,8 +40,11 @@ def _panel_x(rgb: np.ndarray) -> np.ndarray:
 
 def test_nonlinearity_curve_follows_its_data() -> None:
     still = {"positive": [[0.0, 0.5, 1.0], [0.0, 0.0, 0.0]], "negative": [[-1.0, 0.0], [0.0, 0.0]]}
-    ramp = {"x": {"positive": [[0.0, 0.5, 1.0], [0.0, 0.002, 0.004]], "negative": [[-1.0, 0.0], [0.0, 0.0]]},
-            "y": still, "z": still}
+    ramp = {
+        "x": {"positive": [[0.0, 0.5, 1.0], [0.0, 0.002, 0.004]], "negative": [[-1.0, 0.0], [0.0, 0.0]]},
+        "y": still,
+        "z": still,
+    }
     flat = {"x": still, "y": still, "z": still}
     rows_ramp = np.nonzero(_mask(_panel_x(_rgb(figures.nonlinearity_figure(ramp, EN))), figures.POS_COLOR).any(1))[0]
     rows_flat = np.nonzero(_mask(_panel_x(_rgb(figures.nonlinearity_figure(flat, EN))), figures.POS_COLOR).any(1))[0]
@@ -66,8 +69,7 @@ def test_fixture_curves_use_both_half_spaces() -> None:
 def test_residuals_mark_suspect_positions_in_red() -> None:
     positions = solved().fit.positions
     assert not any(p.suspect for p in positions)  # the demo's fit names none: mark one
-    marked = _rgb(figures.residuals_figure(
-        [dataclasses.replace(p, suspect=p.id == "A1-3") for p in positions], EN))
+    marked = _rgb(figures.residuals_figure([dataclasses.replace(p, suspect=p.id == "A1-3") for p in positions], EN))
     clean = _rgb(figures.residuals_figure(positions, EN))
     legend_rows = int(14 * SCALE)  # the legend swatch is red in both
     assert _mask(marked[legend_rows:], figures.SUSPECT_COLOR).sum() > 100

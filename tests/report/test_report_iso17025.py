@@ -14,16 +14,32 @@ import pytest
 from app.core.session import write_session
 from app.core.simulate import simulate_session
 
-pytestmark = [pytest.mark.gui, pytest.mark.slow,
-              pytest.mark.skipif(shutil.which("pdftotext") is None, reason="needs poppler-utils")]
+pytestmark = [
+    pytest.mark.gui,
+    pytest.mark.slow,
+    pytest.mark.skipif(shutil.which("pdftotext") is None, reason="needs poppler-utils"),
+]
 
 LAB = {
-    "en": {"name": "Borehole Instruments Calibration Lab", "address": "12 Survey Road, Tver",
-           "location": "Stand hall 2", "authorised_by": "A. Petrova", "authorised_title": "Head of the laboratory"},
-    "ru": {"name": "Лаборатория калибровки скважинных приборов", "address": "Тверь, ул. Геофизиков, 12",
-           "location": "Зал стендов 2", "authorised_by": "Петрова А. А.", "authorised_title": "Начальник лаборатории"},
+    "en": {
+        "name": "Borehole Instruments Calibration Lab",
+        "address": "12 Survey Road, Tver",
+        "location": "Stand hall 2",
+        "authorised_by": "A. Petrova",
+        "authorised_title": "Head of the laboratory",
+    },
+    "ru": {
+        "name": "Лаборатория калибровки скважинных приборов",
+        "address": "Тверь, ул. Геофизиков, 12",
+        "location": "Зал стендов 2",
+        "authorised_by": "Петрова А. А.",
+        "authorised_title": "Начальник лаборатории",
+    },
 }
-NAMES = {"en": ("J. Smith", "North Drilling Ltd", "Stand 2"), "ru": ("Иванов И. И.", "ООО «Северное бурение»", "Стенд 2")}
+NAMES = {
+    "en": ("J. Smith", "North Drilling Ltd", "Stand 2"),
+    "ru": ("Иванов И. И.", "ООО «Северное бурение»", "Стенд 2"),
+}
 STAND = {"stand_certificate": "СК-0417/2026", "quadrant_certificate": "КВ-112/2025"}
 
 
@@ -43,8 +59,9 @@ def _make(tmp: Path, lang: str, monkeypatch: pytest.MonkeyPatch, interval: int |
 
     cfg = tmp / f"config-{lang}-{interval}"
     cfg.mkdir()
-    (cfg / "lab_settings.json").write_text(json.dumps({**LAB[lang], "recalibration_interval_months": interval}),
-                                           encoding="utf-8")
+    (cfg / "lab_settings.json").write_text(
+        json.dumps({**LAB[lang], "recalibration_interval_months": interval}), encoding="utf-8"
+    )
     name = "Стенд 2 лаборатории" if lang == "ru" else "Stand 2 of the laboratory"
     (cfg / "stand_profile.json").write_text(json.dumps({"name": name, **STAND}), encoding="utf-8")
     monkeypatch.setenv("INCLICAL_CONFIG_DIR", str(cfg))
@@ -85,7 +102,7 @@ def raw(made):
 def _near(t: str, label: str, value: str, window: int = 300) -> bool:
     """`value` printed within `window` characters of `label` (a signature block's row)."""
     i = t.find(label)
-    return i >= 0 and value in t[max(0, i - window): i + window]
+    return i >= 0 and value in t[max(0, i - window) : i + window]
 
 
 def _flat(t: str) -> str:
@@ -140,19 +157,26 @@ def test_verification_table_has_reference_measured_error_and_u_k2_for_each_angle
     cal = json.loads((made[lang] / "calibration.json").read_text())
     t = text[lang]
     assert "U (k = 2)" in t
-    for head in (("zenith angle", "azimuth", "toolface") if lang == "en" else ("зенитный угол", "азимут", "отклонителя")):
+    for head in ("zenith angle", "azimuth", "toolface") if lang == "en" else ("зенитный угол", "азимут", "отклонителя"):
         assert head in t
     for v in cal["verification"]:
         row = next(ln for ln in t.splitlines() if ln.strip().startswith(v["id"] + " "))
-        cells = [f'{v["reference"]["zenith_deg"]:.2f}°', f'{v["computed"]["zenith_deg"]:.2f}°',
-                 f'{v["error"]["zenith_deg"]:+.3f}°', f'{v["error_uncertainty"]["zenith_deg"]:.3f}°',
-                 f'{v["computed"]["toolface_deg"]:.2f}°', f'{v["uncertainty"]["toolface_deg"]:.3f}°']
+        cells = [
+            f"{v['reference']['zenith_deg']:.2f}°",
+            f"{v['computed']['zenith_deg']:.2f}°",
+            f"{v['error']['zenith_deg']:+.3f}°",
+            f"{v['error_uncertainty']['zenith_deg']:.3f}°",
+            f"{v['computed']['toolface_deg']:.2f}°",
+            f"{v['uncertainty']['toolface_deg']:.3f}°",
+        ]
         if v["error"]["azimuth_deg"] is not None:
-            cells += [f'{v["error"]["azimuth_deg"]:+.3f}°', f'{v["error_uncertainty"]["azimuth_deg"]:.3f}°']
+            cells += [f"{v['error']['azimuth_deg']:+.3f}°", f"{v['error_uncertainty']['azimuth_deg']:.3f}°"]
         for c in cells:
             assert c in row, (v["id"], c, row)
     ez = max(abs(v["error"]["zenith_deg"]) for v in cal["verification"])
-    label = "Maximum absolute error: zenith angle" if lang == "en" else "Максимальная абсолютная погрешность: зенитный угол"
+    label = (
+        "Maximum absolute error: zenith angle" if lang == "en" else "Максимальная абсолютная погрешность: зенитный угол"
+    )
     assert f"{label} {ez:.3f}°" in _flat(t)
 
 
@@ -160,10 +184,10 @@ def test_verification_table_has_reference_measured_error_and_u_k2_for_each_angle
 def test_conditions_temperature_field_dip_source_and_delta_alpha(made, text, lang):
     cal = json.loads((made[lang] / "calibration.json").read_text())
     t = _flat(text[lang])
-    assert f'{cal["temperature"]["min_c"]:.1f} … {cal["temperature"]["max_c"]:.1f} °C' in t
-    assert f'{cal["session"]["site"]["total_field_nt"]:.0f} ' + ("nT" if lang == "en" else "нТл") in t
-    assert f'{cal["session"]["site"]["dip_deg"]:.2f}°' in t and "WMM2025, 2026-12-12" in t
-    assert f'{cal["azimuth_offset_deg"]:+.3f}°' in t
+    assert f"{cal['temperature']['min_c']:.1f} … {cal['temperature']['max_c']:.1f} °C" in t
+    assert f"{cal['session']['site']['total_field_nt']:.0f} " + ("nT" if lang == "en" else "нТл") in t
+    assert f"{cal['session']['site']['dip_deg']:.2f}°" in t and "WMM2025, 2026-12-12" in t
+    assert f"{cal['azimuth_offset_deg']:+.3f}°" in t
 
 
 @pytest.mark.parametrize("lang", ["en", "ru"])
@@ -196,11 +220,25 @@ def test_annex_coefficients_fit_budget_curves_residuals_and_sha(made, text, lang
     t = _flat(text[lang])
     for b in cal["accelerometer"]["bias"] + cal["magnetometer"]["bias"]:
         assert f"{b:.2f}" in t
-    words = (("A.1 Calibration coefficients", "A.2 Fit quality per stage", "A.3 Uncertainty budget",
-              "Fig. 1. Accelerometer nonlinearity", "Fig. 2. Magnetometer nonlinearity", "A.5 Residuals per position")
-             if lang == "en" else
-             ("П.1 Калибровочные коэффициенты", "П.2 Качество подгонки по этапам", "П.3 Бюджет неопределённости",
-              "Рис. 1. Нелинейность акселерометров", "Рис. 2. Нелинейность магнитометров", "П.5 Невязки по положениям"))
+    words = (
+        (
+            "A.1 Calibration coefficients",
+            "A.2 Fit quality per stage",
+            "A.3 Uncertainty budget",
+            "Fig. 1. Accelerometer nonlinearity",
+            "Fig. 2. Magnetometer nonlinearity",
+            "A.5 Residuals per position",
+        )
+        if lang == "en"
+        else (
+            "П.1 Калибровочные коэффициенты",
+            "П.2 Качество подгонки по этапам",
+            "П.3 Бюджет неопределённости",
+            "Рис. 1. Нелинейность акселерометров",
+            "Рис. 2. Нелинейность магнитометров",
+            "П.5 Невязки по положениям",
+        )
+    )
     for w in words:
         assert w in t, w
     for pid in ("A0-0", "A2-7", "M-23"):
@@ -237,7 +275,8 @@ def test_no_recalibration_date_unless_the_lab_asks(text):
 #: the software's name, the probe's model, hardware and data identifiers
 ALLOWED_LATIN = re.compile(
     r"UTC|GUM|JCGM|ILAC-G8|SHA-256|WMM\d*|SIM-33|IB-7 rev C|inclical|PDF|"
-    r"[\w.-]+\.json|[\w./-]+\.json|\b[xyzgvcbsHkUunδ]\b|\|[vB]\||v\^?\d|sgn|ppm|rev")
+    r"[\w.-]+\.json|[\w./-]+\.json|\b[xyzgvcbsHkUunδ]\b|\|[vB]\||v\^?\d|sgn|ppm|rev"
+)
 
 
 def _english_phrases(t: str) -> list[str]:

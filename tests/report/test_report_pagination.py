@@ -48,8 +48,10 @@ def _orphaned_heading_doc() -> QTextDocument:
     """Body lines, a heading, then its paragraph: the first count of lines where the heading
     is the last thing on page 1 and its paragraph starts page 2."""
     for n in range(1, 60):
-        doc = _doc(f'{"".join(f"<p>{LINE}</p>" for _ in range(n))}<h3 style="font-size: 10px;">9. Heading</h3>'
-                   f"<p>Its first paragraph.</p>")
+        doc = _doc(
+            f'{"".join(f"<p>{LINE}</p>" for _ in range(n))}<h3 style="font-size: 10px;">9. Heading</h3>'
+            f"<p>Its first paragraph.</p>"
+        )
         h = _heading(doc)
         if _page(doc, h) == 0 and _page(doc, h.next()) == 1:
             return doc
@@ -67,15 +69,19 @@ def test_a_heading_left_at_the_page_foot_moves_to_the_next_page_with_its_text() 
 
 #: warnings of different lengths: each count shifts the sections after "8." down the page,
 #: so across the counts headings and rows fall at every height of a page foot
-WARNINGS = tuple(Notice.of("temperature_range", range_c=5.5 + i, limit_c=5.0) if i % 2 else
-                 Notice.of("not_estimable", fields=", ".join(["noise", "u_reading", "dip drift"][: 1 + i % 3]))
-                 for i in range(6))
+WARNINGS = tuple(
+    Notice.of("temperature_range", range_c=5.5 + i, limit_c=5.0)
+    if i % 2
+    else Notice.of("not_estimable", fields=", ".join(["noise", "u_reading", "dip drift"][: 1 + i % 3]))
+    for i in range(6)
+)
 
 
 def _pages(pdf: Path) -> list[list[str]]:
     """Each page's non-empty lines, the footer (last line) left off."""
-    return [[ln for ln in page.splitlines() if ln.strip()][:-1] for page in pdf_layout_text(pdf).split("\f")
-            if page.strip()]
+    return [
+        [ln for ln in page.splitlines() if ln.strip()][:-1] for page in pdf_layout_text(pdf).split("\f") if page.strip()
+    ]
 
 
 def _headings(s: dict[str, str]) -> set[str]:
@@ -112,7 +118,7 @@ def test_no_page_of_the_certificate_ends_with_a_section_heading(certificates: li
 def test_verification_values_keep_their_degree_sign(certificates: list[tuple[str, Path]]) -> None:
     """Every verification row prints its azimuths whole, e.g. "250.25°", on the row's line."""
     cal = solved()
-    for _lang, pdf in certificates[:1] + certificates[len(WARNINGS) + 1:][:1]:
+    for _lang, pdf in certificates[:1] + certificates[len(WARNINGS) + 1 :][:1]:
         text = pdf_layout_text(pdf)
         for v in cal.verification:
             line = next(ln for ln in text.splitlines() if re.match(rf"\s*{re.escape(v.id)}\s", ln))

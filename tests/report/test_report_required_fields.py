@@ -24,11 +24,17 @@ from app.report.facts import CertificateDataError
 #: reads and registers, and the certificate is refused
 CODEC = [(("uncertainty",), "uncertainty"), (("verification",), "verification")]
 CERTIFICATE = [
-    (("probe", "serial"), "probe.serial"), (("probe", "model"), "probe.model"),
-    (("session", "operator"), "session.operator"), (("session", "started_utc"), "session.started_utc"),
-    (("session", "positions"), "session.positions"), (("session", "file"), "session.file"),
-    (("session", "site"), "session.site"), (("created_utc",), "created_utc"), (("session_sha256",), "session_sha256"),
-    (("uncertainty", "by_zenith"), "uncertainty.by_zenith"), (("uncertainty", "components"), "uncertainty.components"),
+    (("probe", "serial"), "probe.serial"),
+    (("probe", "model"), "probe.model"),
+    (("session", "operator"), "session.operator"),
+    (("session", "started_utc"), "session.started_utc"),
+    (("session", "positions"), "session.positions"),
+    (("session", "file"), "session.file"),
+    (("session", "site"), "session.site"),
+    (("created_utc",), "created_utc"),
+    (("session_sha256",), "session_sha256"),
+    (("uncertainty", "by_zenith"), "uncertainty.by_zenith"),
+    (("uncertainty", "components"), "uncertainty.components"),
     (("uncertainty", "stand_profile"), "uncertainty.stand_profile"),
     (("uncertainty", "azimuth_offset_deg"), "uncertainty.azimuth_offset_deg"),
     (("verification", 0, "error_uncertainty"), "verification[0].error_uncertainty.zenith_deg"),
@@ -51,8 +57,7 @@ def test_a_missing_required_field_is_an_error_naming_it(tmp_path: Path, path: tu
     file = tmp_path / "calibration.json"
     pdf = tmp_path / "certificate.pdf"
     with pytest.raises(SessionError) as err:
-        write_certificate(Calibration.from_json(_without(calibration_doc(), path), str(file)), pdf,
-                          source=str(file))
+        write_certificate(Calibration.from_json(_without(calibration_doc(), path), str(file)), pdf, source=str(file))
     e = err.value
     assert e.path == named and e.file == str(file) and e.exit_code == 2
     assert f"{file}: {named}: " in str(e) and "\n" not in str(e)
@@ -67,13 +72,14 @@ def exported(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
     out = tmp_path_factory.mktemp("exported") / "out"
     assert export(solve_file(DEMO), out) == 0
-    shutil.copyfile(DEMO, out / "session.json")   # what the registry keeps beside it
+    shutil.copyfile(DEMO, out / "session.json")  # what the registry keeps beside it
     return out
 
 
 @pytest.mark.parametrize("path,named", REQUIRED, ids=IDS)
-def test_registering_and_approving_say_which_field_is_missing(exported: Path, tmp_path: Path, capsys,
-                                                             path: tuple, named: str) -> None:
+def test_registering_and_approving_say_which_field_is_missing(
+    exported: Path, tmp_path: Path, capsys, path: tuple, named: str
+) -> None:
     """`registry sync` reads calibration.json by its codec; `review --approve` renders the
     final certificate. Whichever step meets the missing field exits 2 with one line naming
     the file and the field, and nothing is approved."""

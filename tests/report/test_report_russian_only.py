@@ -18,21 +18,43 @@ from app.core.plan import STAGE_VERIFY
 from app.core.simulate import OperatorSlip, simulate_session
 
 #: Latin words the Russian certificate may hold: standards, symbols, the program's name
-ALLOWED = {"UTC", "SHA", "ILAC", "GUM", "JCGM", "WMM", "inclical", "json", "calibration", "session",
-           "stand_profile", "lab_settings", "resources", "probe_models", "null", "PDF"}
+ALLOWED = {
+    "UTC",
+    "SHA",
+    "ILAC",
+    "GUM",
+    "JCGM",
+    "WMM",
+    "inclical",
+    "json",
+    "calibration",
+    "session",
+    "stand_profile",
+    "lab_settings",
+    "resources",
+    "probe_models",
+    "null",
+    "PDF",
+}
 
 
 def _data_words(doc: dict) -> set[str]:
     """What the operator typed and the files named: may be in any script."""
     s = doc.get("session", {})
-    typed = [s.get("operator"), s.get("customer"), (s.get("site") or {}).get("name"), s.get("file"),
-             doc.get("probe", {}).get("model"), doc.get("probe", {}).get("serial")]
+    typed = [
+        s.get("operator"),
+        s.get("customer"),
+        (s.get("site") or {}).get("name"),
+        s.get("file"),
+        doc.get("probe", {}).get("model"),
+        doc.get("probe", {}).get("serial"),
+    ]
     return {w for t in typed if isinstance(t, str) for w in re.findall(r"[A-Za-z_]+", t)}
 
 
 def english_words(text: str, doc: dict) -> list[str]:
     ok = ALLOWED | _data_words(doc)
-    text = re.sub(r"\b[0-9a-f]{12,}\b", " ", text)   # SHA-256 digests
+    text = re.sub(r"\b[0-9a-f]{12,}\b", " ", text)  # SHA-256 digests
     return [w for w in re.findall(r"[A-Za-z][A-Za-z_]{2,}", text) if w not in ok]
 
 
@@ -58,11 +80,14 @@ def warned(tmp_path_factory) -> dict:
     and total field far from the geomagnetic model, and a board that warmed up."""
     session, _ = simulate_session(12, verification=True)
     _warm(session)
-    session.extra.pop("simulated", None)   # a real session's site is checked against the model
+    session.extra.pop("simulated", None)  # a real session's site is checked against the model
     session.site["dip_deg"], session.site["total_field_nt"] = 66.0, 45000.0
     doc = _solved(session, tmp_path_factory)
-    assert doc["accepted"] and {n["code"] for n in doc["warning_codes"]} >= {"site_dip", "site_field",
-                                                                              "temperature_range"}
+    assert doc["accepted"] and {n["code"] for n in doc["warning_codes"]} >= {
+        "site_dip",
+        "site_field",
+        "temperature_range",
+    }
     return doc
 
 

@@ -24,7 +24,9 @@ def bench(qapp, tmp_path: Path):
     ctl.connection_done()
     b = Bench(ctl, src, clock)
     # the session is for the probe on the link (the operator enters its serial)
-    ctl.new_session(details(dip_deg=src.probe.field.dip_deg, probe_serial=src.probe_serial), tmp_path / "s.session.json")
-    b.run(3.0)     # the probe rests on the stand while the operator reads the first prompt
+    ctl.new_session(
+        details(dip_deg=src.probe.field.dip_deg, probe_serial=src.probe_serial), tmp_path / "s.session.json"
+    )
+    b.run(3.0)  # the probe rests on the stand while the operator reads the first prompt
     yield b
     ctl.shutdown()

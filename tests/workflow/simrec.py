@@ -22,10 +22,19 @@ from app.probe.simprobe import SimulatedProbe
 from app.workflow.sources import StandOperator
 
 
-def make_recording(path: Path, seed: int = 5, *, positions: list[PlannedPosition] | None = None,
-                   rate_hz: float = 20.0, hold_s: float = 3.0, events: bool = False,
-                   noise_every: int = 7, family: str | None = None, drop_every: int = 0,
-                   slips: dict[str, OperatorSlip] | None = None) -> Path:
+def make_recording(
+    path: Path,
+    seed: int = 5,
+    *,
+    positions: list[PlannedPosition] | None = None,
+    rate_hz: float = 20.0,
+    hold_s: float = 3.0,
+    events: bool = False,
+    noise_every: int = 7,
+    family: str | None = None,
+    drop_every: int = 0,
+    slips: dict[str, OperatorSlip] | None = None,
+) -> Path:
     """`family` puts a probe, field and stand of that simulator family on the bench (None:
     the probe layer's own draw of `seed`, as before); `drop_every` drops a few frames on the
     wire at every k-th position; `slips` sets those positions wrong (simulate.OperatorSlip)."""
@@ -37,14 +46,19 @@ def make_recording(path: Path, seed: int = 5, *, positions: list[PlannedPosition
         probe = SimulatedProbe(seed, rate_hz)
         op = StandOperator(probe, seed=seed + 100)
     plan = positions if positions is not None else calibration_plan()
-    with RecordingWriter(path, probe={"model": probe.truth.model, "serial": probe.truth.serial},
-                         started_utc="2026-12-12T08:00:00Z",
-                         extra={"site": {"name": "Simulated stand", "dip_deg": round(probe.field.dip_deg, 2)}}) as w:
+    with RecordingWriter(
+        path,
+        probe={"model": probe.truth.model, "serial": probe.truth.serial},
+        started_utc="2026-12-12T08:00:00Z",
+        extra={"site": {"name": "Simulated stand", "dip_deg": round(probe.field.dip_deg, 2)}},
+    ) as w:
+
         def run_until(t_end: float) -> None:
             while probe.t < t_end:
                 e = probe.tick()
                 if e.data:
                     w.write_sentence(e.t, e.data)
+
         run_until(1.0)
         for k, p in enumerate(plan):
             q = op.move_to(p) if not (slips and p.id in slips) else _move_slipped(op, probe, p, slips[p.id])
@@ -68,5 +82,6 @@ def _move_slipped(op: StandOperator, probe: SimulatedProbe, p: PlannedPosition, 
     c, _limb = op.bench.stand.attitude(p, op.rng)
     c = slip.apply(c, p.plane if p.plane is not None else -1)
     g = c.T @ np.array([0.0, 0.0, 1.0])
-    probe.command_attitude(float(ang.inclination(g)), float(np.degrees(np.arctan2(c[1, 2], c[0, 2])) % 360.0),
-                           float(ang.toolface(g)))
+    probe.command_attitude(
+        float(ang.inclination(g)), float(np.degrees(np.arctan2(c[1, 2], c[0, 2])) % 360.0), float(ang.toolface(g))
+    )

@@ -90,9 +90,10 @@ def test_a_second_workstation_is_refused_naming_the_holder_and_nothing_is_lost(b
         bench.set_and_settle()
         c.capture()
     path = c.session_path
-    c.close_session()              # the first workstation closes it; another opens it now
-    holder = subprocess.Popen([sys.executable, "-c", _HOLDER, str(path)], cwd=ROOT, stdin=subprocess.PIPE,
-                              stdout=subprocess.PIPE, text=True)
+    c.close_session()  # the first workstation closes it; another opens it now
+    holder = subprocess.Popen(
+        [sys.executable, "-c", _HOLDER, str(path)], cwd=ROOT, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True
+    )
     try:
         assert holder.stdout.readline().strip() == "open"
         before = path.read_bytes()
@@ -108,7 +109,7 @@ def test_a_second_workstation_is_refused_naming_the_holder_and_nothing_is_lost(b
         assert path.read_bytes() == before
         assert [p.id for p in read_session(path).positions] == ["A0-0", "A0-1"]
     finally:
-        holder.send_signal(signal.SIGKILL)   # a crash: the system lets go of its lock
+        holder.send_signal(signal.SIGKILL)  # a crash: the system lets go of its lock
         holder.wait(timeout=30)
     again = WorkflowController()
     try:
@@ -154,10 +155,10 @@ def test_a_capture_that_cannot_be_written_is_shown_and_not_counted(qapp, small_d
             c.capture()
         assert failures and "A0-1" in failures[0]
         assert [p.id for p in c.session.positions] == ["A0-0"] and c.status("A0-1") == "missing"
-        assert c.current.id == "A0-1"                   # still asking for it
+        assert c.current.id == "A0-1"  # still asking for it
         assert c.session_path.read_bytes() == on_disk
         small_disk.unfill()
-        c.capture()                                     # room again: the same window is captured
+        c.capture()  # room again: the same window is captured
         assert [p.id for p in read_session(c.session_path).positions] == ["A0-0", "A0-1"]
     finally:
         c.shutdown()

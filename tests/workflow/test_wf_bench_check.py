@@ -63,7 +63,7 @@ def test_the_preliminary_calibration_catches_a_5_degree_limb_slip_with_its_size(
     # no false warning at any stage-2 position set right
     bad = [pid for pid in stage2 if not calibrated_check(_measure(bench, pid), PLAN[pid], cal).ok]
     assert bad == []
-    for pid in ("M-9", "M-20"):                         # zenith 60° and 120°
+    for pid in ("M-9", "M-20"):  # zenith 60° and 120°
         c = calibrated_check(_measure(bench, pid, OperatorSlip("limb", 5.0)), PLAN[pid], cal)
         assert not c.ok and pid in c.message
         assert c.errors["azimuth"] == pytest.approx(5.0, abs=0.6)
@@ -98,8 +98,9 @@ def _set_slipped(b: Bench, bench: SimBench, pid: str, slip: OperatorSlip) -> Non
     c, _ = bench.stand.attitude(p, b.operator.rng)
     c = slip.apply(c, -1)
     g = c.T @ np.array([0.0, 0.0, 1.0])
-    b.src.probe.command_attitude(float(ang.inclination(g)), float(np.degrees(np.arctan2(c[1, 2], c[0, 2])) % 360),
-                                 float(ang.toolface(g)))
+    b.src.probe.command_attitude(
+        float(ang.inclination(g)), float(np.degrees(np.arctan2(c[1, 2], c[0, 2])) % 360), float(ang.toolface(g))
+    )
     b.settle()
 
 
@@ -112,11 +113,11 @@ def test_the_wizard_refuses_a_stage2_capture_with_the_limb_5_degrees_off(tmp_pat
         _set_slipped(b, bench, "M-12", OperatorSlip("limb", 5.0))
         assert ctl.check is not None and not ctl.check.ok
         assert "M-12" in ctl.check.message and "azimuth +" in ctl.check.message
-        assert ctl.check.errors["azimuth"] == pytest.approx(5.0, abs=0.6)   # the size of the slip
+        assert ctl.check.errors["azimuth"] == pytest.approx(5.0, abs=0.6)  # the size of the slip
         assert "azimuth" in ctl.check_warning()
         with pytest.raises(Exception, match="azimuth"):
             ctl.capture()
-        b.set_and_settle("M-12")                      # the limb set right: no warning, captured
+        b.set_and_settle("M-12")  # the limb set right: no warning, captured
         assert ctl.check is not None and ctl.check.ok, ctl.check.message
         ctl.capture()
         assert ctl.session.position("M-12") is not None

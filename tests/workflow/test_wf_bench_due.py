@@ -41,16 +41,16 @@ def test_the_preliminary_calibration_is_solved_again_only_when_stage1_changes(tm
     assert _solve(bench, s, path, 1) == PRELIMINARY
     first = bench.calibration
     for k, p in enumerate([p for p in full.positions if p.stage == STAGE_MAG][:23]):
-        s.positions.append(p)                             # (the job would read the file; none starts)
-        assert bench.due(s, path, 2 + k) is None          # a stage-2 capture: it stands
+        s.positions.append(p)  # (the job would read the file; none starts)
+        assert bench.due(s, path, 2 + k) is None  # a stage-2 capture: it stands
     assert bench.calibration is first and bench.basis == PRELIMINARY
     redo = s.positions[3]
     redo.samples = redo.samples + np.r_[np.full(6, 1.0), np.zeros(redo.samples.shape[1] - 6)]
     write_session(s, path)
-    assert _solve(bench, s, path, 40) == PRELIMINARY and bench.calibration is not first   # a stage-1 redo
+    assert _solve(bench, s, path, 40) == PRELIMINARY and bench.calibration is not first  # a stage-1 redo
     s.positions.append([p for p in full.positions if p.stage == STAGE_MAG][23])
     write_session(s, path)
-    assert _solve(bench, s, path, 41) == FULL              # the 48th: the full calibration
+    assert _solve(bench, s, path, 41) == FULL  # the 48th: the full calibration
     bench.reset()
     assert bench.calibration is None and bench.basis == "" and _solve(bench, s, path, 41) == FULL
 
@@ -63,7 +63,7 @@ def test_the_operators_solve_waits_for_a_running_bench_calibration_to_stop(tmp_p
     def slow(session, progress, cancel):
         calls.append("bench" if not calls else "solve")
         t_end = time.monotonic() + 10.0
-        while len(calls) == 1 and time.monotonic() < t_end:   # the bench's: until cancelled
+        while len(calls) == 1 and time.monotonic() < t_end:  # the bench's: until cancelled
             if cancel():
                 raise SolveCancelled()
             time.sleep(0.01)
@@ -81,10 +81,10 @@ def test_the_operators_solve_waits_for_a_running_bench_calibration_to_stop(tmp_p
         write_session(whole, tmp_path / "s.session.json")
         ctl.open_session(tmp_path / "s.session.json")
         b.run(2.0)
-        qtbot.waitUntil(lambda: ctl.bench.basis == "preliminary", timeout=10000)   # stage 1 is in
+        qtbot.waitUntil(lambda: ctl.bench.basis == "preliminary", timeout=10000)  # stage 1 is in
         assert ctl.current is not None and ctl.current.id == "M-23"
         b.set_and_settle()
-        ctl.capture()                                        # the 48th: the full bench calibration
+        ctl.capture()  # the 48th: the full bench calibration
         assert ctl.step == Step.CAPTURE and ctl.current.id == "V-0"
         qtbot.waitUntil(lambda: b.run(0.1) or calls == ["bench"], timeout=5000)
         with qtbot.waitSignal(ctl.solveFinished, timeout=15000):

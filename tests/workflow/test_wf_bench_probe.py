@@ -47,7 +47,7 @@ def test_a_redo_of_the_same_probe_is_checked_against_its_calibration(tmp_path, q
         assert warning.startswith("M-12:") and "azimuth" in warning and "+5." in warning
         with pytest.raises(CaptureRefused, match="M-12"):
             ctl.capture()
-        b.set_and_settle("M-12")                         # set right: captured, no warning
+        b.set_and_settle("M-12")  # set right: captured, no warning
         assert ctl.check is not None and ctl.check.ok, ctl.check.message
         ctl.capture()
         assert ctl.session.position("M-12").extra["check"]["ok"] and ctl.results_stale
@@ -56,9 +56,9 @@ def test_a_redo_of_the_same_probe_is_checked_against_its_calibration(tmp_path, q
 
 
 def test_a_redo_with_another_probe_on_the_link_is_checked_on_raw_data_only(tmp_path, qapp):
-    ctl, b, said = _bench_with(3, qapp)                 # probe 0003 on the link
+    ctl, b, said = _bench_with(3, qapp)  # probe 0003 on the link
     try:
-        ctl.open_session(captured_session(tmp_path / "s.session.json", seed=1))   # probe 0001's session
+        ctl.open_session(captured_session(tmp_path / "s.session.json", seed=1))  # probe 0001's session
         b.run(2.0)
         ctl.solve_blocking()
         assert ctl.calibration is not None and ctl.calibration.accepted
@@ -83,6 +83,6 @@ def test_a_new_session_never_inherits_the_previous_probes_bench_calibration(tmp_
         assert ctl.step == Step.CAPTURE
         assert ctl.bench.calibration is None and ctl.checking_calibration() == (None, "")
         assert ctl.live.basis == "" and not ctl.live.calibrated
-        assert ctl.check is not None and ctl.check.errors["azimuth"] is None   # the raw check
+        assert ctl.check is not None and ctl.check.errors["azimuth"] is None  # the raw check
     finally:
         ctl.shutdown()

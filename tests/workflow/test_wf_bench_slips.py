@@ -31,8 +31,7 @@ from app.workflow.sources import StandOperator
 PLAN = {p.id: p for p in calibration_plan()}
 
 
-def _wizard_with(tmp_path, seed: int, family: str, captured: list[str],
-                 slips: dict[str, OperatorSlip] | None = None):
+def _wizard_with(tmp_path, seed: int, family: str, captured: list[str], slips: dict[str, OperatorSlip] | None = None):
     """The wizard on the probe of (seed, family), its session holding `captured` (stage 1)."""
     bench = SimBench.random(seed, family)
     session, _ = simulate_session(seed, bench=bench, slips=slips)
@@ -40,8 +39,7 @@ def _wizard_with(tmp_path, seed: int, family: str, captured: list[str],
     path = tmp_path / "s.session.json"
     write_session(session, path)
     clock = [0.0]
-    src = SteppedProbeSource(SimulatedProbe(seed, 20.0, truth=bench.probe, field=bench.field),
-                             clock=lambda: clock[0])
+    src = SteppedProbeSource(SimulatedProbe(seed, 20.0, truth=bench.probe, field=bench.field), clock=lambda: clock[0])
     ctl = WorkflowController()
     said: list[str] = []
     ctl.logMessage.connect(said.append)
@@ -50,7 +48,7 @@ def _wizard_with(tmp_path, seed: int, family: str, captured: list[str],
     ctl.open_session(path)
     b = Bench(ctl, src, clock)
     b.operator = StandOperator(src, bench=bench, seed=seed + 1)
-    b.run(2.0)      # the probe rests on the stand while the operator reads the prompt
+    b.run(2.0)  # the probe rests on the stand while the operator reads the prompt
     return ctl, b, bench, said
 
 
@@ -60,8 +58,9 @@ def _set_slipped(b: Bench, bench: SimBench, pid: str, slip: OperatorSlip) -> Non
     c, _ = bench.stand.attitude(p, b.operator.rng)
     c = slip.apply(c, p.plane if p.plane is not None else -1)
     g = c.T @ np.array([0.0, 0.0, 1.0])
-    b.src.probe.command_attitude(float(ang.inclination(g)), float(np.degrees(np.arctan2(c[1, 2], c[0, 2])) % 360),
-                                 float(ang.toolface(g)))
+    b.src.probe.command_attitude(
+        float(ang.inclination(g)), float(np.degrees(np.arctan2(c[1, 2], c[0, 2])) % 360), float(ang.toolface(g))
+    )
     b.settle()
     _until_still(b)
 
@@ -109,13 +108,13 @@ def test_a_stage1_slip_is_refused_at_the_bench_naming_the_position_and_size(tmp_
         assert ctl.check is not None and not ctl.check.ok, (kind, family)
         size = _out_of_plane_deg(pid, slip)
         assert abs(ctl.check.errors["out_of_plane"]) == pytest.approx(size, abs=0.5), (kind, family)
-        warning = ctl.check_warning()                # the position and the size of the slip
+        warning = ctl.check_warning()  # the position and the size of the slip
         said_size = re.search(r"gravity lies (\d+\.\d)° out of the plane", warning)
         assert warning.startswith(f"{pid}:") and said_size, warning
         assert float(said_size.group(1)) == pytest.approx(size, abs=0.5), warning
         with pytest.raises(CaptureRefused, match=pid):
             ctl.capture()
-        b.set_and_settle(pid)                        # set right: no warning, captured
+        b.set_and_settle(pid)  # set right: no warning, captured
         _until_still(b)
         assert ctl.check is not None and ctl.check.ok, ctl.check.message
         ctl.capture()
@@ -129,17 +128,18 @@ def test_a_slip_captured_before_its_plane_had_a_fit_is_named_once_it_has(tmp_pat
     """A0-1 set 4° off in zenith is among the plane's first positions: nothing to judge it
     by yet. As soon as four others of plane 0 agree on a plane, it is named, with its size."""
     seed = 650 + FAMILIES.index(family)
-    ctl, b, _, said = _wizard_with(tmp_path, seed, family, ["A0-0", "A0-1", "A0-2"],
-                                   slips={"A0-1": OperatorSlip("zenith", 4.0)})
+    ctl, b, _, said = _wizard_with(
+        tmp_path, seed, family, ["A0-0", "A0-1", "A0-2"], slips={"A0-1": OperatorSlip("zenith", 4.0)}
+    )
     try:
         assert ctl.current is not None and ctl.current.id == "A0-3"
         b.set_and_settle()
         _until_still(b)
-        ctl.capture()                                # 3 good + the slip: no plane agreed on yet
+        ctl.capture()  # 3 good + the slip: no plane agreed on yet
         assert "A0-1" not in ctl.suspects
         b.set_and_settle()
         _until_still(b)
-        ctl.capture()                                # A0-4: four good ones agree, A0-1 is out
+        ctl.capture()  # A0-4: four good ones agree, A0-1 is out
         assert list(ctl.suspects) == ["A0-1"], ctl.suspects
         named = [m for m in said if m.startswith("Bench check: A0-1 lies")]
         size = re.search(r"lies (\d+\.\d)° out of plane 0", named[0]) if named else None

@@ -17,10 +17,17 @@ from app.probe.stability import PositionCheck
 from app.workflow.capture import CaptureRefused, CaptureSession
 from app.workflow.details import SessionDetails
 
-OK = PositionCheck(True, (90.0, 45.0, 0.0), (90.0, 45.0, 0.0), {"zenith": 0.1, "azimuth": None, "toolface": None},
-                   (), "position OK")
-WRONG = PositionCheck(False, (90.0, 45.0, 180.0), (90.0, 45.0, 0.0), {"zenith": 0.0, "azimuth": 0.0, "toolface": 180.0},
-                      ("toolface looks like 180°, expected 0°",), "toolface looks like 180°, expected 0°")
+OK = PositionCheck(
+    True, (90.0, 45.0, 0.0), (90.0, 45.0, 0.0), {"zenith": 0.1, "azimuth": None, "toolface": None}, (), "position OK"
+)
+WRONG = PositionCheck(
+    False,
+    (90.0, 45.0, 180.0),
+    (90.0, 45.0, 0.0),
+    {"zenith": 0.0, "azimuth": 0.0, "toolface": 180.0},
+    ("toolface looks like 180°, expected 0°",),
+    "toolface looks like 180°, expected 0°",
+)
 
 
 def _details() -> SessionDetails:
@@ -35,8 +42,10 @@ def _window(level: float) -> np.ndarray:
 
 
 def test_the_capture_session_imports_no_qt():
-    code = ("import sys, app.workflow.capture, app.workflow.details, app.workflow.stillness\n"
-            "sys.exit(1 if any(m.startswith('PySide6') for m in sys.modules) else 0)")
+    code = (
+        "import sys, app.workflow.capture, app.workflow.details, app.workflow.stillness\n"
+        "sys.exit(1 if any(m.startswith('PySide6') for m in sys.modules) else 0)"
+    )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
 
@@ -75,7 +84,7 @@ def test_a_redo_keeps_the_old_capture_bumps_the_revision_and_goes_back_to_solve(
     first = s.plan[0].id
     assert s.queue_redo([first, calib[3].id]) == first
     s.capture(_window(2.0), OK)
-    assert s.revision != solved_at                        # a calibration solved before is stale now
+    assert s.revision != solved_at  # a calibration solved before is stale now
     assert s.next_after_capture(after_solve=True) == calib[3].id
     s.goto(calib[3].id)
     s.capture(_window(3.0), OK)
@@ -93,7 +102,7 @@ def test_new_refuses_a_file_that_holds_captures_and_open_resumes_it(tmp_path):
     with pytest.raises(SessionError, match="open it to resume"):
         CaptureSession().new(_details(), tmp_path / "a.json")
     again = CaptureSession()
-    with pytest.raises(SessionLocked):        # still open in `s`
+    with pytest.raises(SessionLocked):  # still open in `s`
         again.open(tmp_path / "a.json")
     s.close()
     again.open(tmp_path / "a.json")

@@ -20,8 +20,14 @@ def test_replay_command_in_a_fresh_process_issues_the_certificate(tmp_path):
     out = tmp_path / "out"
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     env.pop("QT_QPA_PLATFORM", None)  # the command must manage headless Qt by itself
-    r = subprocess.run([sys.executable, "-m", "app.cli", "replay", str(rec), "--headless", "-o", str(out)],
-                       capture_output=True, text=True, cwd=ROOT, env=env, timeout=300)
+    r = subprocess.run(
+        [sys.executable, "-m", "app.cli", "replay", str(rec), "--headless", "-o", str(out)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        env=env,
+        timeout=300,
+    )
     assert r.returncode == 0, r.stderr
     assert "Traceback" not in r.stderr
     cal = json.loads((out / "calibration.json").read_text())

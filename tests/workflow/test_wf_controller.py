@@ -26,7 +26,7 @@ def test_capture_waits_for_still_then_saves_the_window(bench):
     c = bench.ctl
     assert c.step == Step.CAPTURE and c.current.id == "A0-0"
     bench.operator.move_to(c.current)
-    bench.run(0.5)                       # mid-move
+    bench.run(0.5)  # mid-move
     assert not c.detector.still
     assert not c.can_capture()
     with pytest.raises(CaptureRefused, match="still"):
@@ -38,7 +38,7 @@ def test_capture_waits_for_still_then_saves_the_window(bench):
     assert [p["id"] for p in saved] == ["A0-0"]
     assert len(saved[0]["samples"]) == len(pos.samples) >= 0.9 * 2.0 * 20
     assert saved[0]["reference"] == {"azimuth_deg": 45.0, "zenith_deg": None}
-    assert c.current.id == "A0-1"        # on to the next position
+    assert c.current.id == "A0-1"  # on to the next position
 
 
 def test_cable_pulled_mid_position_waits_and_loses_nothing(bench):
@@ -57,7 +57,7 @@ def test_cable_pulled_mid_position_waits_and_loses_nothing(bench):
     assert [p.id for p in read_session(c.session_path).positions] == ["A0-0"]
     bench.src.plug_cable()
     bench.run(0.3)
-    assert c.link_ok and not c.detector.still     # the window starts again after the gap
+    assert c.link_ok and not c.detector.still  # the window starts again after the gap
     bench.run(c.detector.config.settle_s)
     c.capture()
     assert [p.id for p in read_session(c.session_path).positions] == ["A0-0", "A0-1"]
@@ -65,7 +65,7 @@ def test_cable_pulled_mid_position_waits_and_loses_nothing(bench):
 
 def test_wrong_attitude_is_refused_unless_overridden_with_a_reason(bench):
     c = bench.ctl
-    bench.operator.move_to(c.planned("A0-4"))   # toolface 180° instead of 0°
+    bench.operator.move_to(c.planned("A0-4"))  # toolface 180° instead of 0°
     bench.settle()
     assert c.detector.still and c.check is not None and not c.check.ok
     assert "not at the asked attitude" in c.check_warning()
@@ -94,7 +94,7 @@ def test_redo_keeps_the_superseded_capture_and_marks_the_position(bench):
     assert c.status("A0-0") == "redone" and c.status("A0-1") == "done"
     assert [p["id"] for p in doc["superseded"]] == ["A0-0"]
     assert doc["superseded"][0]["samples"] == first.tolist()
-    assert c.current.id == "A0-2"        # back to the first missing one
+    assert c.current.id == "A0-2"  # back to the first missing one
 
 
 def test_back_walks_positions_then_pages(bench):
@@ -115,9 +115,9 @@ def test_killed_application_resumes_at_the_first_missing_position(bench, qapp):
     for _ in range(3):
         bench.set_and_settle()
         c.capture()
-    c.goto("A0-5")              # the operator had wandered on, then the program died
+    c.goto("A0-5")  # the operator had wandered on, then the program died
     path = c.session_path
-    c.close_session()           # (dying lets go of the session's lock; tests/workflow/test_fault_sessions.py kills one)
+    c.close_session()  # (dying lets go of the session's lock; tests/workflow/test_fault_sessions.py kills one)
     again = WorkflowController()
     again.open_session(path)
     assert again.step == Step.CAPTURE and again.current.id == "A0-3"
@@ -162,7 +162,7 @@ def test_auto_capture_takes_each_position_once_per_move(bench):
     c.auto_capture = True
     bench.set_and_settle()
     assert [p.id for p in c.session.positions] == ["A0-0"]
-    bench.run(5.0)                       # still, but not moved to A0-1: nothing more
+    bench.run(5.0)  # still, but not moved to A0-1: nothing more
     assert [p.id for p in c.session.positions] == ["A0-0"]
     bench.set_and_settle()
     assert [p.id for p in c.session.positions] == ["A0-0", "A0-1"]
@@ -187,6 +187,7 @@ def test_solve_in_a_worker_reports_progress_and_result(bench, qtbot):
         # the demo session's real calibration, as if of the probe on the bench (the checks and
         # the readout use only a calibration of that probe)
         return dataclasses.replace(solved(), probe=dict(session.probe))
+
     c = bench.ctl
     c.solve_fn = fake
     with pytest.raises(CaptureRefused, match="missing"):
@@ -215,6 +216,7 @@ def test_cancel_a_running_solve(bench, qtbot):
                 raise SolveCancelled()
             time.sleep(0.01)
         raise AssertionError("cancel was never seen")
+
     c = bench.ctl
     c.solve_fn = slow
     _complete(bench)
@@ -251,8 +253,9 @@ def test_site_field_from_the_geomagnetic_model_or_none(monkeypatch, qapp):
     import datetime as dt
 
     from app.workflow.geomag import site_field
+
     f = site_field(56.86, 35.90, dt.date(2026, 12, 12))
-    if f is not None:   # pygeomag installed: central Russia
+    if f is not None:  # pygeomag installed: central Russia
         assert 70 < f.dip_deg < 75 and 50000 < f.total_field_nt < 56000 and 8 < f.declination_deg < 16
     real_import = builtins.__import__
 
@@ -260,11 +263,12 @@ def test_site_field_from_the_geomagnetic_model_or_none(monkeypatch, qapp):
         if name.startswith("pygeomag"):
             raise ImportError("absent")
         return real_import(name, *a, **k)
+
     monkeypatch.setattr(builtins, "__import__", no_pygeomag)
     assert site_field(56.86, 35.90, dt.date(2026, 12, 12)) is None
 
 
-KILLED = r'''
+KILLED = r"""
 import os, signal, sys
 os.environ["QT_QPA_PLATFORM"] = "offscreen"
 sys.path.insert(0, sys.argv[2])
@@ -287,7 +291,7 @@ for _ in range(3):
 b.operator.move_to(ctl.current)
 b.run(2.0)                      # mid-move on the fourth position, then the program dies
 os.kill(os.getpid(), signal.SIGKILL)
-'''
+"""
 
 
 @pytest.mark.slow
@@ -295,20 +299,26 @@ def test_a_killed_application_resumes_where_it_stopped(tmp_path, qapp):
     import subprocess
     import sys
     from pathlib import Path
+
     path = tmp_path / "killed.session.json"
-    r = subprocess.run([sys.executable, "-c", KILLED, str(path), str(Path(__file__).parent)],
-                       capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [sys.executable, "-c", KILLED, str(path), str(Path(__file__).parent)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == -9, r.stderr
     ctl = WorkflowController()
     ctl.open_session(path)
     assert [p.id for p in ctl.session.positions] == ["A0-0", "A0-1", "A0-2"]
     assert ctl.current.id == "A0-3" and ctl.step == Step.CAPTURE
-    assert not list(tmp_path.glob(".*.tmp"))          # no torn temporary left behind
+    assert not list(tmp_path.glob(".*.tmp"))  # no torn temporary left behind
     ctl.shutdown()
 
 
 def test_link_log_reports_rejected_sentences_and_state_changes(qapp, qtbot, tmp_path):
     from app.probe.simprobe import SimulatedProbeSource
+
     src = SimulatedProbeSource(seed=2, rate_hz=50.0, speed=5.0)
     ctl = WorkflowController(drain_ms=10)
     log = []
@@ -332,9 +342,9 @@ def test_frames_lost_while_the_cable_was_out_are_counted_and_logged(bench):
     c.logMessage.connect(log.append)
     assert c.dropped_frames == 0
     bench.src.pull_cable()
-    seq_out = bench.src.probe.seq          # the next frame the probe sends is lost on the wire
+    seq_out = bench.src.probe.seq  # the next frame the probe sends is lost on the wire
     bench.run(1.0)
-    seq_back = bench.src.probe.seq         # …and so is every one up to here
+    seq_back = bench.src.probe.seq  # …and so is every one up to here
     bench.src.plug_cable()
     bench.run(0.5)
     lost = seq_back - seq_out

@@ -61,7 +61,7 @@ def test_a_redo_after_the_solve_makes_the_results_stale_and_refuses_the_export(b
     bench.set_and_settle()
     c.capture()
     assert c.results_stale and c.step == Step.SOLVE
-    assert hashlib.sha256(path.read_bytes()).hexdigest() != solved_sha     # the file did change
+    assert hashlib.sha256(path.read_bytes()).hexdigest() != solved_sha  # the file did change
     for refused in (c.go_export, lambda: c.start_export(tmp_path / "x"), lambda: c.export_blocking(tmp_path / "x")):
         with pytest.raises(CaptureRefused, match="solve again"):
             refused()

@@ -20,6 +20,7 @@ def _sleeper(seconds: float, ran: list, *, honour_cancel: bool = True):
             time.sleep(0.01)
         progress(1.0, "slept")
         return seconds
+
     return job
 
 
@@ -31,7 +32,7 @@ def test_a_job_runs_in_its_thread_and_its_result_comes_back(qapp, qtbot):
     with qtbot.waitSignal(r.succeeded, timeout=5000):
         assert r.start("solve", _sleeper(0.2, ran))
         assert r.running("solve") and not r.running("export")
-        assert not r.start("export", _sleeper(0.0, ran))    # one at a time
+        assert not r.start("export", _sleeper(0.0, ran))  # one at a time
     assert got == [("solve", 0.2, threading.main_thread())] and ran[0] is not threading.main_thread()
     assert progress == [("solve", 1.0, "slept")] and len(ran) == 1
     qtbot.waitUntil(lambda: not r.running(), timeout=2000)
@@ -55,7 +56,7 @@ def test_shutdown_waits_a_bounded_time_for_a_job_that_ignores_cancel(qapp, qtbot
     qtbot.waitUntil(lambda: bool(ran), timeout=2000)
     t0 = time.monotonic()
     assert r.shutdown(timeout_s=0.1) is False
-    assert time.monotonic() - t0 < 0.6                      # not the job's whole second
+    assert time.monotonic() - t0 < 0.6  # not the job's whole second
     qtbot.waitUntil(lambda: not r.running(), timeout=5000)  # it ends on its own
 
 
@@ -68,7 +69,7 @@ def test_a_result_still_queued_keeps_its_job_running_and_is_never_taken_for_the_
     ran: list = []
     assert r.start("bench", _sleeper(0.0, ran))
     w = r._worker
-    assert w is not None and w.wait(2000)          # the thread is done, its signal still queued
+    assert w is not None and w.wait(2000)  # the thread is done, its signal still queued
     assert r.running("bench") and not r.start("solve", _sleeper(0.0, ran))
     qtbot.waitUntil(lambda: bool(got), timeout=2000)
     assert got == [("bench", 0.0)] and not r.running()

@@ -69,11 +69,14 @@ def test_a_recording_that_ends_early_says_where_and_exits_3(full_recording, tmp_
     assert 10 < len(read_session(tmp_path / "out" / "session.json").positions) < N_CALIBRATION_POSITIONS
 
 
-@pytest.mark.parametrize("text, where", [
-    ("", "line 1"),
-    ('{"format": "something.else", "version": 1, "protocol": "INC ASCII v1"}\n', "format"),
-    ('{"format": "inclical.recording", "version": 1, "protocol": "INC ASCII v1"}\n1.0\t#{"event": 3}\n', "line 2"),
-])
+@pytest.mark.parametrize(
+    "text, where",
+    [
+        ("", "line 1"),
+        ('{"format": "something.else", "version": 1, "protocol": "INC ASCII v1"}\n', "format"),
+        ('{"format": "inclical.recording", "version": 1, "protocol": "INC ASCII v1"}\n1.0\t#{"event": 3}\n', "line 2"),
+    ],
+)
 def test_a_bad_recording_is_exit_2_naming_file_and_place(text, where, tmp_path, capsys, qapp):
     bad = tmp_path / "bad.inclrec"
     bad.write_text(text)
@@ -107,7 +110,7 @@ def _held_out_errors(cal, truth, field) -> tuple[float, float]:
 
 
 def test_replay_is_as_good_as_solve_on_the_equivalent_session(full_recording, tmp_path, qapp):
-    seed = 4     # the recording's probe: SimulatedProbe(4) is Bench.random(4)'s probe and field
+    seed = 4  # the recording's probe: SimulatedProbe(4) is Bench.random(4)'s probe and field
     code = cli.main(["replay", str(full_recording), "--headless", "-o", str(tmp_path / "r")])
     assert code == 0
     cal_replay = solve(read_session(tmp_path / "r" / "session.json"))
@@ -133,6 +136,8 @@ def test_a_russian_replay_says_where_it_ended_in_russian(full_recording, tmp_pat
     code = cli.main(["replay", str(short), "--headless", "-o", str(tmp_path / "out"), "--lang", "ru"])
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 3 and len(err) == 1, err
-    assert err[0].startswith(f"inclical replay: {short}: запись кончается на t=") and "следующее недостающее: " in err[0]
+    assert (
+        err[0].startswith(f"inclical replay: {short}: запись кончается на t=") and "следующее недостающее: " in err[0]
+    )
     # the catalogue was for that command only: this process still speaks English
     assert QCoreApplication.translate("Workflow", "Solve first.") == "Solve first."

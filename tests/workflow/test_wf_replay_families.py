@@ -33,8 +33,10 @@ def test_auto_replay_captures_every_position_without_a_warning(family, tmp_path,
     code, s = _replay(rec, tmp_path / "out")
     cal = [p for p in s.positions if p.stage in ("accelerometer", "magnetometer")]
     warned = [p.id for p in cal if not p.extra["check"]["ok"] or p.extra.get("override_reason")]
-    print(f"{family}: {sum(bool(p.extra.get('auto_capture')) for p in cal)} of {N_CAL} positions captured "
-          f"in auto mode, {len(warned)} with a warning")
+    print(
+        f"{family}: {sum(bool(p.extra.get('auto_capture')) for p in cal)} of {N_CAL} positions captured "
+        f"in auto mode, {len(warned)} with a warning"
+    )
     assert len(cal) == N_CAL and all(p.extra.get("auto_capture") for p in cal)
     assert warned == []
     assert code == 0, capsys.readouterr().err
@@ -44,8 +46,9 @@ def test_auto_replay_captures_every_position_without_a_warning(family, tmp_path,
 
 @pytest.mark.parametrize("family", FAMILIES)
 def test_replay_with_capture_events_calibrates(family, tmp_path, qapp, capsys):
-    rec = make_recording(tmp_path / "r.inclrec", seed=90 + FAMILIES.index(family), family=family, events=True,
-                         drop_every=4)
+    rec = make_recording(
+        tmp_path / "r.inclrec", seed=90 + FAMILIES.index(family), family=family, events=True, drop_every=4
+    )
     code, s = _replay(rec, tmp_path / "out")
     assert code == 0, capsys.readouterr().err
     assert [p.id for p in s.positions][:N_CAL] == [p.id for p in calibration_plan()]
@@ -54,8 +57,9 @@ def test_replay_with_capture_events_calibrates(family, tmp_path, qapp, capsys):
 
 def test_a_recorded_stage2_limb_slip_ends_with_that_position_named(tmp_path, qapp, capsys):
     """Replayed as the operator captured it (events), the solve names the slipped position."""
-    rec = make_recording(tmp_path / "r.inclrec", seed=91, family="large-offset", events=True,
-                         slips={"M-17": OperatorSlip("limb", 5.0)})
+    rec = make_recording(
+        tmp_path / "r.inclrec", seed=91, family="large-offset", events=True, slips={"M-17": OperatorSlip("limb", 5.0)}
+    )
     code, _ = _replay(rec, tmp_path / "out")
     assert code == 3
     doc = json.loads((tmp_path / "out" / "calibration.json").read_text())
@@ -64,8 +68,11 @@ def test_a_recorded_stage2_limb_slip_ends_with_that_position_named(tmp_path, qap
     assert not (tmp_path / "out" / "certificate.pdf").exists()
 
 
-@pytest.mark.parametrize(("pid", "slip"), [("M-10", OperatorSlip("limb", 5.0)), ("A1-6", OperatorSlip("toolface", 6.0))],
-                         ids=["stage-2 limb", "plane-1 toolface mark"])
+@pytest.mark.parametrize(
+    ("pid", "slip"),
+    [("M-10", OperatorSlip("limb", 5.0)), ("A1-6", OperatorSlip("toolface", 6.0))],
+    ids=["stage-2 limb", "plane-1 toolface mark"],
+)
 def test_in_auto_mode_a_slip_is_caught_at_the_bench(pid, slip, tmp_path, qapp, capsys):
     """Without events the wizard's check refuses the slipped position — the preliminary
     calibration at a stage-2 one, the rough fit of its plane at a stage-1 one — so the

@@ -43,8 +43,15 @@ class Bench:
 
 
 def details(**kw) -> SessionDetails:
-    d = SessionDetails(probe_model="SIM-33", probe_serial="0001", operator="Test operator", site_name="Lab",
-                       latitude_deg=56.86, longitude_deg=35.9, dip_deg=None)
+    d = SessionDetails(
+        probe_model="SIM-33",
+        probe_serial="0001",
+        operator="Test operator",
+        site_name="Lab",
+        latitude_deg=56.86,
+        longitude_deg=35.9,
+        dip_deg=None,
+    )
     for k, v in kw.items():
         setattr(d, k, v)
     return d

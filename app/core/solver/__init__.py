@@ -21,17 +21,22 @@ from .data import prepare
 
 @dataclass
 class SolveOptions:
-    solver: str = "hybrid"          # "hybrid" (ours) or "gradient" (the paper's procedure)
-    coupled: bool | None = None     # None: keep the coupled refinement only if validation prefers it
-    nonlinearity: bool = True       # False: the linear model only (for comparisons)
+    solver: str = "hybrid"  # "hybrid" (ours) or "gradient" (the paper's procedure)
+    coupled: bool | None = None  # None: keep the coupled refinement only if validation prefers it
+    nonlinearity: bool = True  # False: the linear model only (for comparisons)
     #: the stand's Type B uncertainties; None: the default profile overridden by the lab's copy
     stand_profile: StandProfile | None = None
 
 
-def solve(session: Session, options: SolveOptions | None = None,
-          progress: Callable[[float, str], None] | None = None,
-          cancel: Callable[[], bool] | None = None, file: str = "<session>", *,
-          created_utc: str | None = None) -> Calibration:
+def solve(
+    session: Session,
+    options: SolveOptions | None = None,
+    progress: Callable[[float, str], None] | None = None,
+    cancel: Callable[[], bool] | None = None,
+    file: str = "<session>",
+    *,
+    created_utc: str | None = None,
+) -> Calibration:
     """Calibrate a session. Raises SessionError (unusable data), SolveError, SolveCancelled.
 
     A solve is a pure function of the session and the options: the same session gives a
@@ -54,22 +59,28 @@ def solve(session: Session, options: SolveOptions | None = None,
         raise SensorFault(faults)
     site_warnings += [f.notice() for f in findings if not f.fatal]
     probe = dict(session.probe)
-    load_profile(probe.get("model"))   # a malformed profile is an error before any work
+    load_profile(probe.get("model"))  # a malformed profile is an error before any work
     if opts.solver == "gradient":
         from .gradient import solve_gradient
+
         cal = solve_gradient(d, probe, prog, cancel)
     elif opts.solver == "hybrid":
         from . import select
         from .hybrid import solve_hybrid
+
         ac = select.ACCEL_CANDIDATES if opts.nonlinearity else select.ACCEL_CANDIDATES[:1]
         mc = select.MAG_CANDIDATES if opts.nonlinearity else select.MAG_CANDIDATES[:1]
         cal = solve_hybrid(d, probe, prog, cancel, opts.coupled, ac, mc, opts.stand_profile)
     else:
         raise ValueError(f"unknown solver {opts.solver!r}")
     cal.notices = tuple(site_warnings) + tuple(cal.notices)
-    cal.session = {"operator": session.operator, "customer": str(session.extra.get("customer") or ""),
-                   "site": session.site, "started_utc": session.started_utc,
-                   "positions": len(session.positions)}
+    cal.session = {
+        "operator": session.operator,
+        "customer": str(session.extra.get("customer") or ""),
+        "site": session.site,
+        "started_utc": session.started_utc,
+        "positions": len(session.positions),
+    }
     cal.created_utc = created_utc if created_utc is not None else data_time(session)
     return cal
 

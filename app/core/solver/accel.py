@@ -63,8 +63,7 @@ def residuals_from_vectors(v: np.ndarray, d: SolveData, stand: np.ndarray | None
 def residual_labels(d: SolveData) -> list[tuple[str, str]]:
     """(position id, kind) of each residual, in residuals_from_vectors order."""
     a, _, _, _, m = _plane_index(d)
-    return ([(d.ids[i], "norm") for i in a] + [(d.ids[i], "perp") for i in a]
-            + [(d.ids[i], "norm") for i in m])
+    return [(d.ids[i], "norm") for i in a] + [(d.ids[i], "perp") for i in a] + [(d.ids[i], "norm") for i in m]
 
 
 def split(params: np.ndarray, layout: Layout) -> tuple[np.ndarray, np.ndarray | None]:
@@ -86,8 +85,10 @@ def stand_errors(stand: np.ndarray | None) -> StandErrors | None:
         return None
     st = np.asarray(stand, float).ravel()
     tilt = np.degrees(np.arcsin(np.clip(st[:3], -1.0, 1.0)))
-    return StandErrors((round(float(tilt[0]), 4), round(float(tilt[1]), 4), round(float(tilt[2]), 4)),
-                       round(float(np.degrees(-2.0 * st[3])), 4))
+    return StandErrors(
+        (round(float(tilt[0]), 4), round(float(tilt[1]), 4), round(float(tilt[2]), 4)),
+        round(float(np.degrees(-2.0 * st[3])), 4),
+    )
 
 
 def steps(layout: Layout, x: np.ndarray) -> np.ndarray:

@@ -22,30 +22,42 @@ class SolveData:
     """Arrays over the calibration positions (stage 1 then stage 2, session order)."""
 
     ids: list[str]
-    stage: np.ndarray          # 'A' / 'M'
-    plane: np.ndarray          # 0, 1, 2 for stage 1, -1 otherwise
-    ra: np.ndarray             # (N, 3) mean accelerometer counts
-    rm: np.ndarray             # (N, 3) mean magnetometer counts
-    ref_az: np.ndarray         # (N,) limb reading, degrees
-    nominal: np.ndarray        # (N, 3) nominal zenith, azimuth, toolface
-    noise: np.ndarray          # (N, 6) sample standard deviation per channel (counts)
-    n_samples: np.ndarray      # (N,)
-    temp: np.ndarray           # (N,) mean board temperature (nan if absent)
-    dip_deg: float | None      # site dip when the session gives one
+    stage: np.ndarray  # 'A' / 'M'
+    plane: np.ndarray  # 0, 1, 2 for stage 1, -1 otherwise
+    ra: np.ndarray  # (N, 3) mean accelerometer counts
+    rm: np.ndarray  # (N, 3) mean magnetometer counts
+    ref_az: np.ndarray  # (N,) limb reading, degrees
+    nominal: np.ndarray  # (N, 3) nominal zenith, azimuth, toolface
+    noise: np.ndarray  # (N, 6) sample standard deviation per channel (counts)
+    n_samples: np.ndarray  # (N,)
+    temp: np.ndarray  # (N,) mean board temperature (nan if absent)
+    dip_deg: float | None  # site dip when the session gives one
     ver_ids: list[str]
-    ver_raw: np.ndarray        # (V, 6) verification mean frames
-    ver_ref: np.ndarray        # (V, 2) reference zenith (quadrant), limb azimuth
-    time_h: np.ndarray | None = None      # (N,) mid-capture time, hours from the calibration's mean
+    ver_raw: np.ndarray  # (V, 6) verification mean frames
+    ver_ref: np.ndarray  # (V, 2) reference zenith (quadrant), limb azimuth
+    time_h: np.ndarray | None = None  # (N,) mid-capture time, hours from the calibration's mean
     ver_time_h: np.ndarray | None = None  # (V,) the same for the verification positions
 
     def subset(self, keep: np.ndarray) -> SolveData:
         k = np.asarray(keep)
         return SolveData(
-            ids=[i for i, m in zip(self.ids, k, strict=True) if m], stage=self.stage[k], plane=self.plane[k],
-            ra=self.ra[k], rm=self.rm[k], ref_az=self.ref_az[k], nominal=self.nominal[k], noise=self.noise[k],
-            n_samples=self.n_samples[k], temp=self.temp[k], dip_deg=self.dip_deg,
-            ver_ids=self.ver_ids, ver_raw=self.ver_raw, ver_ref=self.ver_ref,
-            time_h=None if self.time_h is None else self.time_h[k], ver_time_h=self.ver_time_h)
+            ids=[i for i, m in zip(self.ids, k, strict=True) if m],
+            stage=self.stage[k],
+            plane=self.plane[k],
+            ra=self.ra[k],
+            rm=self.rm[k],
+            ref_az=self.ref_az[k],
+            nominal=self.nominal[k],
+            noise=self.noise[k],
+            n_samples=self.n_samples[k],
+            temp=self.temp[k],
+            dip_deg=self.dip_deg,
+            ver_ids=self.ver_ids,
+            ver_raw=self.ver_raw,
+            ver_ref=self.ver_ref,
+            time_h=None if self.time_h is None else self.time_h[k],
+            ver_time_h=self.ver_time_h,
+        )
 
     @property
     def is_a(self) -> np.ndarray:
@@ -84,8 +96,15 @@ def prepare(session: Session, file: str = "<session>", min_stage2: int = 12) -> 
         sat = np.abs(s) >= ADC_LIMIT
         if sat.any():
             j, c = np.argwhere(sat)[0]
-            raise SessionError.coded(file, f"positions[{i}].samples[{j}]", "saturated", channel=SENSOR_COLUMNS[c],
-                                     id=p.id, value=float(s[j, c]), limit=ADC_LIMIT)
+            raise SessionError.coded(
+                file,
+                f"positions[{i}].samples[{j}]",
+                "saturated",
+                channel=SENSOR_COLUMNS[c],
+                id=p.id,
+                value=float(s[j, c]),
+                limit=ADC_LIMIT,
+            )
         rows.append((i, p, s))
     cal = [(i, p, s) for i, p, s in rows if p.stage in (STAGE_ACCEL, STAGE_MAG)]
     ver = [(i, p, s) for i, p, s in rows if p.stage == STAGE_VERIFY]
@@ -94,8 +113,9 @@ def prepare(session: Session, file: str = "<session>", min_stage2: int = 12) -> 
         have = sorted(p.step for _, p, _ in cal if p.stage == STAGE_ACCEL and p.plane == plane and p.step is not None)
         if len(have) < 6:
             missing = [f"A{plane}-{j}" for j in range(8) if j not in have]
-            raise SessionError.coded(file, "positions", "plane_incomplete", plane=plane, have=len(have),
-                                     missing=list(missing))
+            raise SessionError.coded(
+                file, "positions", "plane_incomplete", plane=plane, have=len(have), missing=list(missing)
+            )
     n_mag = sum(1 for _, p, _ in cal if p.stage == STAGE_MAG)
     if n_mag < min_stage2:
         raise SessionError.coded(file, "positions", "stage2_incomplete", have=n_mag)
@@ -129,16 +149,25 @@ def prepare(session: Session, file: str = "<session>", min_stage2: int = 12) -> 
         ra=np.array([s[:, :3].mean(0) for _, _, s in cal]),
         rm=np.array([s[:, 3:].mean(0) for _, _, s in cal]),
         ref_az=np.array([_limb(p) for _, p, _ in cal]),
-        nominal=np.array([[p.nominal["zenith_deg"], p.nominal["azimuth_deg"], p.nominal["toolface_deg"]]
-                          for _, p, _ in cal]),
+        nominal=np.array(
+            [[p.nominal["zenith_deg"], p.nominal["azimuth_deg"], p.nominal["toolface_deg"]] for _, p, _ in cal]
+        ),
         noise=np.array([s.std(0, ddof=1) if len(s) > 1 else np.full(6, np.nan) for _, _, s in cal]),
         n_samples=np.array([len(s) for _, _, s in cal]),
         temp=np.array([temp_of(p) for _, p, _ in cal]),
         dip_deg=float(site_dip) if site_dip is not None else None,
         ver_ids=[p.id for _, p, _ in ver],
         ver_raw=np.array([s.mean(0) for _, _, s in ver]).reshape(-1, 6),
-        ver_ref=np.array([[np.nan if p.reference.get("zenith_deg") is None else p.reference["zenith_deg"],
-                           p.reference.get("azimuth_deg", np.nan)] for _, p, _ in ver], float).reshape(-1, 2),
+        ver_ref=np.array(
+            [
+                [
+                    np.nan if p.reference.get("zenith_deg") is None else p.reference["zenith_deg"],
+                    p.reference.get("azimuth_deg", np.nan),
+                ]
+                for _, p, _ in ver
+            ],
+            float,
+        ).reshape(-1, 2),
         time_h=t_cal - t0 if times_known else None,
         ver_time_h=np.nan_to_num(t_ver - t0) if times_known else None,
     )

@@ -19,20 +19,27 @@ from ..results import GateFailure
 # Every field tolerances.json must have: the limits live in the file only, and a file that
 # misses one, misspells one or gives a non-number is an error naming the file and the field.
 TOLERANCE_FIELDS: dict[str, type] = {
-    "outlier_sigma": float,             # robust sigmas above which a position is an outlier
-    "accel_outlier_floor_g": float,     # ... and never below these absolute floors
+    "outlier_sigma": float,  # robust sigmas above which a position is an outlier
+    "accel_outlier_floor_g": float,  # ... and never below these absolute floors
     "mag_outlier_floor": float,
     "azimuth_outlier_floor_deg": float,
-    "plane_rms_limit_g": float,         # gates: stage-1 plane residual RMS, magnetometer RMS
+    "plane_rms_limit_g": float,  # gates: stage-1 plane residual RMS, magnetometer RMS
     "mag_rms_limit": float,
-    "max_outliers": int,                # positions the gates may remove before giving up
+    "max_outliers": int,  # positions the gates may remove before giving up
     "temperature_range_warn_c": float,  # warnings
 }
 # verification tolerances belong to the probe model: resources/probe_models/ (app/core/probe_model.py)
 
 
-__all__ = ["GateFailure", "TOLERANCE_FIELDS", "tolerances", "parse_tolerances", "robust_sigma", "worst_position",
-           "per_position_max"]
+__all__ = [
+    "GateFailure",
+    "TOLERANCE_FIELDS",
+    "tolerances",
+    "parse_tolerances",
+    "robust_sigma",
+    "worst_position",
+    "per_position_max",
+]
 
 
 def tolerances() -> dict[str, float]:
@@ -84,8 +91,9 @@ def worst_position(per_position: dict[str, float], floor: float, sigma_mult: flo
     return (ids[k], float(vals[k])) if vals[k] > limit else None
 
 
-def per_position_max(labels: list[tuple[str, str]], resid: np.ndarray, kinds: set[str] | None = None
-                     ) -> dict[str, float]:
+def per_position_max(
+    labels: list[tuple[str, str]], resid: np.ndarray, kinds: set[str] | None = None
+) -> dict[str, float]:
     out: dict[str, float] = {}
     for (pid, kind), r in zip(labels, resid, strict=True):
         if kinds is None or kind in kinds:

@@ -34,14 +34,20 @@ from .report import Solution, finish
 #: and the planes' orientation is lost: 0.6° zenith errors on simulated probes.)
 Q_CHOICES = (1e-2, 1e-3, 1e-4)
 NL_DEGREE = 3
-NL_LIMITS = (500, 2000)     # candidate iteration limits of the nonlinearity step
+NL_LIMITS = (500, 2000)  # candidate iteration limits of the nonlinearity step
 LINEAR_ITER = 3000
-MAG_ITER = (800, 1200)      # linear terms + Δα, then everything
+MAG_ITER = (800, 1200)  # linear terms + Δα, then everything
 
 
-def descend(f: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, scale: np.ndarray, max_iter: int,
-            cancel: Callable[[], bool] | None = None, free: np.ndarray | None = None,
-            checkpoints: tuple[int, ...] = ()) -> tuple[np.ndarray, list[np.ndarray]]:
+def descend(
+    f: Callable[[np.ndarray], np.ndarray],
+    x0: np.ndarray,
+    scale: np.ndarray,
+    max_iter: int,
+    cancel: Callable[[], bool] | None = None,
+    free: np.ndarray | None = None,
+    checkpoints: tuple[int, ...] = (),
+) -> tuple[np.ndarray, list[np.ndarray]]:
     """Steepest descent on f (batched: (B, P) -> (B,)) in scaled coordinates θ = x / scale."""
     x = np.asarray(x0, float).copy()
     free = np.ones_like(x, bool) if free is None else free
@@ -58,7 +64,7 @@ def descend(f: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, scale: np.nda
         pert[len(idx) + np.arange(len(idx)), idx] = -h * scale[idx]
         fv = f(x[None] + pert)
         grad = np.zeros_like(x)
-        grad[idx] = (fv[: len(idx)] - fv[len(idx):]) / (2 * h)      # d f / d θ
+        grad[idx] = (fv[: len(idx)] - fv[len(idx) :]) / (2 * h)  # d f / d θ
         gn = np.linalg.norm(grad)
         if gn == 0 or not np.isfinite(gn):
             break
@@ -142,13 +148,14 @@ def _mag_fit(d: SolveData, g: np.ndarray, cancel: Callable[[], bool] | None) -> 
 
     free = np.ones_like(x, bool)
     free[sl.triad.nonlinearity] = False
-    x, _ = descend(f, x, sc, MAG_ITER[0], cancel, free)                  # linear terms and Δα
-    x, _ = descend(f, x, sc, MAG_ITER[1], cancel)                        # then everything
+    x, _ = descend(f, x, sc, MAG_ITER[0], cancel, free)  # linear terms and Δα
+    x, _ = descend(f, x, sc, MAG_ITER[1], cancel)  # then everything
     return x, float(f(x[None])[0]), band
 
 
-def solve_gradient(d: SolveData, probe: dict[str, Any], progress: Callable[[float, str], None],
-                   cancel: Callable[[], bool] | None) -> Calibration:
+def solve_gradient(
+    d: SolveData, probe: dict[str, Any], progress: Callable[[float, str], None], cancel: Callable[[], bool] | None
+) -> Calibration:
     tol = gates.tolerances()
     lin = Layout()
     lay = Layout("paper", NL_DEGREE)
@@ -166,8 +173,15 @@ def solve_gradient(d: SolveData, probe: dict[str, Any], progress: Callable[[floa
         xa[sa.linear] = xl
         free = np.zeros(sa.size, bool)
         free[sa.nonlinearity] = True
-        _, snaps = descend(functools.partial(_f0, d=d, layout=lay, q=q), xa, _param_scale(lay, xa), max(NL_LIMITS), cancel, free,
-                           checkpoints=NL_LIMITS)
+        _, snaps = descend(
+            functools.partial(_f0, d=d, layout=lay, q=q),
+            xa,
+            _param_scale(lay, xa),
+            max(NL_LIMITS),
+            cancel,
+            free,
+            checkpoints=NL_LIMITS,
+        )
         for li, xa_k in enumerate(snaps):
             progress(0.05 + 0.9 * (qi * len(NL_LIMITS) + li + 1) / n_runs, f"magnetometers (eq. 6), q = {q:g}")
             g = apply_batch(xa_k, d.ra, lay)[0]
@@ -191,8 +205,15 @@ def solve_gradient(d: SolveData, probe: dict[str, Any], progress: Callable[[floa
     g = apply_batch(xa, d.ra, lay)[0]
     b = apply_batch(xm[sm.triad.all], d.rm, lay)[0]
     dip = float(np.median(ang.dip(g, b)))
-    sol = Solution(accel=TriadModel(lay, xa), mag=TriadModel(lay, xm[sm.triad.all]), dalpha_deg=float(xm[sm.dalpha]),
-                   dip_deg=dip, method=method, used=frozenset(d.ids), cos_dip0=float(np.cos(np.radians(dip))))
+    sol = Solution(
+        accel=TriadModel(lay, xa),
+        mag=TriadModel(lay, xm[sm.triad.all]),
+        dalpha_deg=float(xm[sm.dalpha]),
+        dip_deg=dip,
+        method=method,
+        used=frozenset(d.ids),
+        cos_dip0=float(np.cos(np.radians(dip))),
+    )
     cal = finish(d, sol, probe, tol)
     progress(1.0, "done")
     return cal

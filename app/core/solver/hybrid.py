@@ -40,7 +40,9 @@ DRIFT_SIGNIFICANCE = 4.0
 DRIFT_TEST_MODEL = select.Candidate(Layout("own-sign", 3), 0.01)
 
 
-def _prelim_accel(d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] | None) -> tuple[SolveData, list[GateFailure]]:
+def _prelim_accel(
+    d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] | None
+) -> tuple[SolveData, list[GateFailure]]:
     """Fit a flexible model robustly, set aside positions that stand far above the rest.
 
     The model must be flexible enough that a strongly nonlinear probe's extreme points are
@@ -53,8 +55,9 @@ def _prelim_accel(d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] 
     # flexible fit below, started from the extreme points, would blame the neighbours
     gross = robust.gross_slips(d, tol, cancel)
     if len(gross) > int(tol["max_outliers"]):
-        raise SolveError.coded("misplaced positions", "too_many_slips", [s.pid for s in gross],
-                               ids=[s.pid for s in gross])
+        raise SolveError.coded(
+            "misplaced positions", "too_many_slips", [s.pid for s in gross], ids=[s.pid for s in gross]
+        )
     failures += [s.failure() for s in gross]
     if gross:
         slipped = {s.pid for s in gross}
@@ -63,15 +66,18 @@ def _prelim_accel(d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] 
         x0 = accel.initial_solution(d, cancel)
         x, r, _ = select.fit_accel(d, cand, x0, cancel, robust_scale=ROBUST_ACCEL)
         labels = accel.residual_labels(d)
-        worst = gates.worst_position(gates.per_position_max(labels, r[: len(labels)]),
-                                     tol["accel_outlier_floor_g"], tol["outlier_sigma"])
+        worst = gates.worst_position(
+            gates.per_position_max(labels, r[: len(labels)]), tol["accel_outlier_floor_g"], tol["outlier_sigma"]
+        )
         if worst is None:
             return d, failures
         pid, val = worst
         i = d.ids.index(pid)
         if d.stage[i] == "A":
-            g = apply_batch(accel.split(x, cand.layout)[0], d.ra[i:i + 1], cand.layout)[0, 0]
-            failures.append(robust.Slip(pid, int(d.plane[i]), robust.out_of_plane_deg(g, int(d.plane[i])), val).failure())
+            g = apply_batch(accel.split(x, cand.layout)[0], d.ra[i : i + 1], cand.layout)[0, 0]
+            failures.append(
+                robust.Slip(pid, int(d.plane[i]), robust.out_of_plane_deg(g, int(d.plane[i])), val).failure()
+            )
         else:
             failures.append(GateFailure.coded("misplaced position", "gravity_magnitude", (pid,), id=pid, off=val))
         d = d.subset(np.array([i != pid for i in d.ids]))
@@ -79,8 +85,9 @@ def _prelim_accel(d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] 
     raise SolveError.coded("misplaced positions", "too_many_slips", ids, ids=ids)
 
 
-def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict[str, Any], cancel: Callable[[], bool] | None
-                ) -> tuple[np.ndarray, list[gates.GateFailure]]:
+def _prelim_mag(
+    d: SolveData, g: np.ndarray, dip0: float, tol: dict[str, Any], cancel: Callable[[], bool] | None
+) -> tuple[np.ndarray, list[gates.GateFailure]]:
     """Same for the magnetometer conditions; returns a keep-mask over d."""
     cand = select.Candidate(Layout("own-sign", 3), 0.01)
     keep = np.ones(d.n, bool)
@@ -93,7 +100,9 @@ def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict[str, Any], c
         x, r, _ = select.fit_mag(dk, gk, cand, x0, band, cd, cancel, robust_scale=ROBUST_MAG)
         labels = mag.residual_labels(dk, band)
         rr = r[: len(labels)]
-        az_deg = {pid: float(np.degrees(abs(float(v)) / cd)) for (pid, k), v in zip(labels, rr, strict=True) if k == "azimuth"}
+        az_deg = {
+            pid: float(np.degrees(abs(float(v)) / cd)) for (pid, k), v in zip(labels, rr, strict=True) if k == "azimuth"
+        }
         # near vertical the azimuth answers every error of gravity's direction 1/sin I
         # times louder; judge it as if the tool lay at 30° or more, report it as it is
         sin_i = dict(zip(dk.ids, np.sin(np.radians(ang.inclination(gk))), strict=True))
@@ -117,11 +126,16 @@ def _prelim_mag(d: SolveData, g: np.ndarray, dip0: float, tol: dict[str, Any], c
     raise SolveError.coded("misplaced positions", "too_many_limb", ids, ids=ids)
 
 
-def solve_hybrid(d: SolveData, probe: dict[str, Any], progress: Progress, cancel: Callable[[], bool] | None,
-                 coupled: bool | None = None,
-                 accel_candidates: tuple[select.Candidate, ...] = select.ACCEL_CANDIDATES,
-                 mag_candidates: tuple[select.Candidate, ...] = select.MAG_CANDIDATES,
-                 profile: StandProfile | None = None) -> Calibration:
+def solve_hybrid(
+    d: SolveData,
+    probe: dict[str, Any],
+    progress: Progress,
+    cancel: Callable[[], bool] | None,
+    coupled: bool | None = None,
+    accel_candidates: tuple[select.Candidate, ...] = select.ACCEL_CANDIDATES,
+    mag_candidates: tuple[select.Candidate, ...] = select.MAG_CANDIDATES,
+    profile: StandProfile | None = None,
+) -> Calibration:
     tol = gates.tolerances()
     dip0 = d.dip_deg if d.dip_deg is not None else 72.0
     cd = np.cos(np.radians(dip0))
@@ -151,8 +165,14 @@ def solve_hybrid(d: SolveData, probe: dict[str, Any], progress: Progress, cancel
         g_all = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout)[0]
     band = mag.band_mask(g_all)
     if band.sum() < 8:
-        raise SolveError.coded("azimuth coverage", "azimuth_coverage", n=int(band.sum()), lo=ang.AZIMUTH_BAND_DEG[0],
-                               hi=ang.AZIMUTH_BAND_DEG[1], need=8)
+        raise SolveError.coded(
+            "azimuth coverage",
+            "azimuth_coverage",
+            n=int(band.sum()),
+            lo=ang.AZIMUTH_BAND_DEG[0],
+            hi=ang.AZIMUTH_BAND_DEG[1],
+            need=8,
+        )
 
     progress(0.45, "magnetometer model selection")
     m_init = mag.initial(d, g_all, dip0)
@@ -189,13 +209,20 @@ def solve_hybrid(d: SolveData, probe: dict[str, Any], progress: Progress, cancel
     method = Method(
         name="hybrid",
         solver="trust-region (Levenberg–Marquardt type) least squares on signed residuals, "
-               "batched finite-difference Jacobian; analytic Jacobian for the uncertainty budget",
-        accelerometer=ca.method(), magnetometer=cm.method(), coupled_refinement=bool(use_joint),
+        "batched finite-difference Jacobian; analytic Jacobian for the uncertainty budget",
+        accelerometer=ca.method(),
+        magnetometer=cm.method(),
+        coupled_refinement=bool(use_joint),
         selection=Selection(
             criterion=f"{select.N_FOLDS}-fold cross-validation over positions (held-out residual RMS)",
-            accelerometer=tuple(CandidateScore(c.describe(), s) for (s, _, _), c in zip(scores_a, accel_candidates, strict=True)),
-            magnetometer=tuple(CandidateScore(c.describe(), s) for (s, _, _), c in zip(scores_m, mag_candidates, strict=True)),
-            coupled=CoupledScores(score_two, score_joint)),
+            accelerometer=tuple(
+                CandidateScore(c.describe(), s) for (s, _, _), c in zip(scores_a, accel_candidates, strict=True)
+            ),
+            magnetometer=tuple(
+                CandidateScore(c.describe(), s) for (s, _, _), c in zip(scores_m, mag_candidates, strict=True)
+            ),
+            coupled=CoupledScores(score_two, score_joint),
+        ),
         azimuth_band_deg=ang.AZIMUTH_BAND_DEG,
         stand_errors=accel.stand_errors(accel.split(xa, ca.layout)[1]),
         field_drift=mag.field_drift(cm.layout, xm),
@@ -212,14 +239,33 @@ def solve_hybrid(d: SolveData, probe: dict[str, Any], progress: Progress, cancel
     # drift are held at their fitted values there (joint.core_vector)
     tri_a, stand = accel.split(xa, ca.layout)
     drift = xm[ms.drift] if ms.fits_drift else None
-    budget = uncertainty.build(joint.core_vector(ca, cm, xa, xm), d, ca, cm, band, cd,
-                               profile or load_profile(), float(t.max() - t.min()) if t.size else 0.0,
-                               float(xm[ms.dip]), cv_ratio, fixed=joint.fixed_terms(ca, cm, xa, xm),
-                               coupled=use_joint)
-    sol = Solution(accel=TriadModel(ca.layout, tri_a[0]), mag=TriadModel(cm.layout, xm[ms.triad.all]),
-                   dalpha_deg=float(xm[ms.dalpha]), dip_deg=float(xm[ms.dip]), method=method,
-                   used=frozenset(d.ids), failures=tuple(failures), cos_dip0=cd, budget=budget,
-                   stand=None if stand is None else stand[0], drift=drift)
+    budget = uncertainty.build(
+        joint.core_vector(ca, cm, xa, xm),
+        d,
+        ca,
+        cm,
+        band,
+        cd,
+        profile or load_profile(),
+        float(t.max() - t.min()) if t.size else 0.0,
+        float(xm[ms.dip]),
+        cv_ratio,
+        fixed=joint.fixed_terms(ca, cm, xa, xm),
+        coupled=use_joint,
+    )
+    sol = Solution(
+        accel=TriadModel(ca.layout, tri_a[0]),
+        mag=TriadModel(cm.layout, xm[ms.triad.all]),
+        dalpha_deg=float(xm[ms.dalpha]),
+        dip_deg=float(xm[ms.dip]),
+        method=method,
+        used=frozenset(d.ids),
+        failures=tuple(failures),
+        cos_dip0=cd,
+        budget=budget,
+        stand=None if stand is None else stand[0],
+        drift=drift,
+    )
     cal = finish(d_full, sol, probe, tol)
     progress(1.0, "done")
     return cal

@@ -76,7 +76,7 @@ def model_jacobian(params: np.ndarray, raw: np.ndarray, layout: Layout) -> tuple
     c = p[N_LINEAR:].reshape(3, t)
     terms = _basis_derivs(v, layout)
     out = v.copy()
-    d = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()     # ∂v′/∂v
+    d = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()  # ∂v′/∂v
     jn = np.zeros((n, 3, 3 * t))
     sw = list(PRINTED_SWITCH)
     for k, (col, d_own, d_sw) in enumerate(terms):
@@ -89,6 +89,7 @@ def model_jacobian(params: np.ndarray, raw: np.ndarray, layout: Layout) -> tuple
 
 
 # ---- angle gradients (degrees per unit of the vector components) ----
+
 
 def inclination_grad(g: np.ndarray) -> np.ndarray:
     """∂I/∂g (N, 3), degrees."""
@@ -120,8 +121,10 @@ def azimuth_grad(g: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     dden_g = np.stack([2 * bz * gx - gz * bx, 2 * bz * gy - gz * by, -(gx * bx + gy * by)], -1)
     dden_b = np.stack([-gz * gx, -gz * gy, h2], -1)
     q = (num * num + den * den)[:, None]
-    return (DEG * (den[:, None] * dnum_g - num[:, None] * dden_g) / q,
-            DEG * (den[:, None] * dnum_b - num[:, None] * dden_b) / q)
+    return (
+        DEG * (den[:, None] * dnum_g - num[:, None] * dden_g) / q,
+        DEG * (den[:, None] * dnum_b - num[:, None] * dden_b) / q,
+    )
 
 
 def dip_grad(g: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -134,8 +137,17 @@ def dip_grad(g: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 # ---- the joint residuals of joint.residuals, row for row ----
 
-def joint_jacobian(p: np.ndarray, d: SolveData, la: Layout, ridge_a: float, lm: Layout, ridge_m: float,
-                   band: np.ndarray, cos_dip0: float) -> tuple[np.ndarray, list[str], np.ndarray]:
+
+def joint_jacobian(
+    p: np.ndarray,
+    d: SolveData,
+    la: Layout,
+    ridge_a: float,
+    lm: Layout,
+    ridge_m: float,
+    band: np.ndarray,
+    cos_dip0: float,
+) -> tuple[np.ndarray, list[str], np.ndarray]:
     """∂r/∂p (M, P) of joint.residuals (accel rows, mag rows, ridge rows), each row's group and
     the index of the position each row belongs to (−1 for the ridge rows).
 
@@ -181,18 +193,18 @@ def joint_jacobian(p: np.ndarray, d: SolveData, la: Layout, ridge_a: float, lm: 
     r = np.zeros((len(bi), P))
     f = cos_dip0 / DEG
     r[:, :na] = f * np.einsum("nk,nkp->np", dag, jg[bi])
-    r[:, na:na + nml] = f * np.einsum("nk,nkp->np", dab, jb[bi])
+    r[:, na : na + nml] = f * np.einsum("nk,nkp->np", dab, jb[bi])
     r[:, na + nml] = -f
     rows.append(r)
     groups += ["azimuth"] * len(bi)
     r = np.zeros((d.n, P))
-    r[:, na:na + nml] = np.einsum("nk,nkp->np", b / np.linalg.norm(b, axis=1)[:, None], jb)
+    r[:, na : na + nml] = np.einsum("nk,nkp->np", b / np.linalg.norm(b, axis=1)[:, None], jb)
     rows.append(r)
     groups += ["total"] * d.n
     ddg, ddb = dip_grad(g, b)
     r = np.zeros((d.n, P))
     r[:, :na] = np.einsum("nk,nkp->np", ddg, jg)
-    r[:, na:na + nml] = np.einsum("nk,nkp->np", ddb, jb)
+    r[:, na : na + nml] = np.einsum("nk,nkp->np", ddb, jb)
     r[:, na + nml + 1] = -np.cos(np.radians(pm[-1])) / DEG
     rows.append(r)
     groups += ["dip"] * d.n
@@ -202,6 +214,15 @@ def joint_jacobian(p: np.ndarray, d: SolveData, la: Layout, ridge_a: float, lm: 
             r[np.arange(3 * lay.n_terms), off + N_LINEAR + np.arange(3 * lay.n_terms)] = ridge
             rows.append(r)
             groups += ["ridge"] * (3 * lay.n_terms)
-    pos = np.concatenate([a, a, mi, bi, np.arange(d.n), np.arange(d.n),
-                          np.full(len(groups) - 2 * len(a) - len(mi) - len(bi) - 2 * d.n, -1)])
+    pos = np.concatenate(
+        [
+            a,
+            a,
+            mi,
+            bi,
+            np.arange(d.n),
+            np.arange(d.n),
+            np.full(len(groups) - 2 * len(a) - len(mi) - len(bi) - 2 * d.n, -1),
+        ]
+    )
     return np.concatenate(rows, 0), groups, pos

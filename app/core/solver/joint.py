@@ -25,14 +25,23 @@ def slices(d: SolveData, ca: Candidate, cm: Candidate) -> JointSlices:
     return JointSlices.of(ca.layout, cm.layout, fits_stand=True, fits_drift=mag.fits_drift(d))
 
 
-def residuals(p: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float,
-              mag_weight: float = 1.0, fixed_drift: np.ndarray | None = None,
-              fixed_stand: np.ndarray | None = None) -> np.ndarray:
+def residuals(
+    p: np.ndarray,
+    d: SolveData,
+    ca: Candidate,
+    cm: Candidate,
+    band: np.ndarray,
+    cos_dip0: float,
+    mag_weight: float = 1.0,
+    fixed_drift: np.ndarray | None = None,
+    fixed_stand: np.ndarray | None = None,
+) -> np.ndarray:
     """Residuals of joint vectors. A vector carries the stand's terms unless fixed_stand is
     given, and the field's drift where d has times unless fixed_drift is given."""
     p = np.atleast_2d(p)
-    js = JointSlices.of(ca.layout, cm.layout, fits_stand=fixed_stand is None,
-                        fits_drift=fixed_drift is None and mag.fits_drift(d))
+    js = JointSlices.of(
+        ca.layout, cm.layout, fits_stand=fixed_stand is None, fits_drift=fixed_drift is None and mag.fits_drift(d)
+    )
     g = apply_batch(p[:, js.accel.triad.all], d.ra, ca.layout)
     stand = p[:, js.accel.stand] if fixed_stand is None else np.atleast_2d(fixed_stand)
     ra = accel.residuals_from_vectors(g, d, stand)
@@ -58,13 +67,23 @@ def fixed_terms(ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarray) ->
     for its core_vector."""
     _, stand = accel.split(xa, ca.layout)
     sm = mag.of_vector(cm.layout, xm)
-    return {"fixed_stand": np.zeros(N_STAND) if stand is None else stand[0],
-            "fixed_drift": xm[sm.drift] if sm.fits_drift else None}
+    return {
+        "fixed_stand": np.zeros(N_STAND) if stand is None else stand[0],
+        "fixed_drift": xm[sm.drift] if sm.fits_drift else None,
+    }
 
 
-def fit(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarray, band: np.ndarray,
-        cos_dip0: float, cancel: Callable[[], bool] | None = None, max_nfev: int = 60
-        ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def fit(
+    d: SolveData,
+    ca: Candidate,
+    cm: Candidate,
+    xa: np.ndarray,
+    xm: np.ndarray,
+    band: np.ndarray,
+    cos_dip0: float,
+    cancel: Callable[[], bool] | None = None,
+    max_nfev: int = 60,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Both triads together from the two-step solution (xa with the stand's terms, xm of any layout).
 
     The field's drift, where xm carries it, is held at its two-step value: free here it is
@@ -77,8 +96,7 @@ def fit(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarr
     js = JointSlices.of(ca.layout, cm.layout, fits_stand=True, fits_drift=False)
     x0 = js.pack(xa, xm_free)
     step = js.pack(accel.steps(ca.layout, xa), mag.steps(cm.layout, xm_free))
-    x, r, j = lsq.fit(lambda p: residuals(p, d, ca, cm, band, cos_dip0, fixed_drift=fixed), x0, step, cancel,
-                      max_nfev)
+    x, r, j = lsq.fit(lambda p: residuals(p, d, ca, cm, band, cos_dip0, fixed_drift=fixed), x0, step, cancel, max_nfev)
     xm_out = x[js.mag_vector]
     if fixed is not None:
         ms = MagSlices.of(cm.layout)
@@ -86,8 +104,15 @@ def fit(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarr
     return x[js.accel.all], xm_out, r, j
 
 
-def heldout_scores(d: SolveData, ca: Candidate, cm: Candidate, xa: np.ndarray, xm: np.ndarray,
-                   cos_dip0: float, cancel: Callable[[], bool] | None = None) -> tuple[float, float]:
+def heldout_scores(
+    d: SolveData,
+    ca: Candidate,
+    cm: Candidate,
+    xa: np.ndarray,
+    xm: np.ndarray,
+    cos_dip0: float,
+    cancel: Callable[[], bool] | None = None,
+) -> tuple[float, float]:
     """RMS of held-out accel + mag residuals without and with the coupled step.
 
     Both are scored on the same folds; the coupled fit of a fold starts from that fold's

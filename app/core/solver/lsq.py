@@ -21,8 +21,14 @@ from ..errors import SolveCancelled, SolveError
 BatchFun = Callable[[np.ndarray], np.ndarray]  # (B, P) -> (B, M)
 
 
-def fit(fun: BatchFun, x0: np.ndarray, step: np.ndarray, cancel: Callable[[], bool] | None = None,
-        max_nfev: int = 200, robust_scale: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def fit(
+    fun: BatchFun,
+    x0: np.ndarray,
+    step: np.ndarray,
+    cancel: Callable[[], bool] | None = None,
+    max_nfev: int = 200,
+    robust_scale: float | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Minimise ‖fun(x)‖² (or a Cauchy loss beyond robust_scale); returns (x, residuals, Jacobian).
 
     A non-finite start (e.g. a zero scale from data that do not span the axes) is a
@@ -42,15 +48,24 @@ def fit(fun: BatchFun, x0: np.ndarray, step: np.ndarray, cancel: Callable[[], bo
     x0 = np.asarray(x0, float)
     if not np.all(np.isfinite(x0)) or not np.all(np.isfinite(fun(x0[None])[0])):
         raise SolveError.coded("fit", "no_start")
-    res = least_squares(f, x0, jac=jac, method="trf", x_scale="jac", max_nfev=max_nfev,
-                        xtol=1e-10, ftol=1e-12, gtol=1e-12)
+    res = least_squares(
+        f, x0, jac=jac, method="trf", x_scale="jac", max_nfev=max_nfev, xtol=1e-10, ftol=1e-12, gtol=1e-12
+    )
     if robust_scale is not None:
         # graduated: start from the least-squares fit and tighten the Cauchy scale step by
         # step; started cold at a small scale every residual looks like an outlier and the
         # fit stalls far from the answer
         for mult in (30.0, 5.0, 1.0):
-            res = least_squares(f, res.x, jac=jac, method="trf", loss="cauchy", f_scale=robust_scale * mult,
-                                max_nfev=max_nfev, x_scale="jac")
+            res = least_squares(
+                f,
+                res.x,
+                jac=jac,
+                method="trf",
+                loss="cauchy",
+                f_scale=robust_scale * mult,
+                max_nfev=max_nfev,
+                x_scale="jac",
+            )
     return res.x, res.fun, res.jac
 
 

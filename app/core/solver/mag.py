@@ -28,8 +28,16 @@ def band_mask(g: np.ndarray) -> np.ndarray:
     return ang.in_azimuth_band(ang.inclination(g))
 
 
-def residuals_from_vectors(b: np.ndarray, g: np.ndarray, d: SolveData, dalpha: np.ndarray, dip: np.ndarray,
-                           band: np.ndarray, cos_dip0: float, drift: np.ndarray | None = None) -> np.ndarray:
+def residuals_from_vectors(
+    b: np.ndarray,
+    g: np.ndarray,
+    d: SolveData,
+    dalpha: np.ndarray,
+    dip: np.ndarray,
+    band: np.ndarray,
+    cos_dip0: float,
+    drift: np.ndarray | None = None,
+) -> np.ndarray:
     """(B, M): azimuth (band only), total field, dip — for b (B, N, 3) and g (B or 1, N, 3).
 
     drift (B, N_DRIFT): rates of Δα, δ and the total field per hour, about d.time_h = 0.
@@ -52,8 +60,11 @@ def residuals_from_vectors(b: np.ndarray, g: np.ndarray, d: SolveData, dalpha: n
 
 
 def residual_labels(d: SolveData, band: np.ndarray) -> list[tuple[str, str]]:
-    return ([(d.ids[i], "azimuth") for i in np.flatnonzero(band)] + [(i, "total") for i in d.ids]
-            + [(i, "dip") for i in d.ids])
+    return (
+        [(d.ids[i], "azimuth") for i in np.flatnonzero(band)]
+        + [(i, "total") for i in d.ids]
+        + [(i, "dip") for i in d.ids]
+    )
 
 
 def fits_drift(d: SolveData) -> bool:
@@ -75,8 +86,15 @@ def of_vector(layout: Layout, x: np.ndarray) -> MagSlices:
     return with_drift if np.shape(x)[-1] == with_drift.size else MagSlices.of(layout)
 
 
-def residuals(params: np.ndarray, g: np.ndarray, d: SolveData, layout: Layout, band: np.ndarray,
-              cos_dip0: float, fixed_drift: np.ndarray | None = None) -> np.ndarray:
+def residuals(
+    params: np.ndarray,
+    g: np.ndarray,
+    d: SolveData,
+    layout: Layout,
+    band: np.ndarray,
+    cos_dip0: float,
+    fixed_drift: np.ndarray | None = None,
+) -> np.ndarray:
     """Residuals of fit vectors with or without the drift; fixed_drift (N_DRIFT,) applies to those without."""
     p = np.atleast_2d(params)
     sl = of_vector(layout, p)

@@ -141,8 +141,9 @@ class MagSlices:
         """Δα and δ of a magnetometer vector of any layout: they close every one."""
         return slice(len(x) - 2, len(x))
 
-    def pack(self, triad: np.ndarray, dalpha: float, dip: float | None = None,
-             drift: np.ndarray | None = None) -> np.ndarray:
+    def pack(
+        self, triad: np.ndarray, dalpha: float, dip: float | None = None, drift: np.ndarray | None = None
+    ) -> np.ndarray:
         tail = [dalpha] if not self.fits_dip else [dalpha, dip if dip is not None else np.nan]
         rates = np.zeros(N_DRIFT) if drift is None else np.asarray(drift, float)
         return np.concatenate([np.asarray(triad, float), rates if self.fits_drift else [], tail])

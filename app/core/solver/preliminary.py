@@ -31,8 +31,9 @@ PRELIM_MAG = select.Candidate(Layout())
 NAME = "preliminary"
 
 
-def solve_preliminary(session: Session, cancel: Callable[[], bool] | None = None,
-                      file: str = "<session>") -> Calibration:
+def solve_preliminary(
+    session: Session, cancel: Callable[[], bool] | None = None, file: str = "<session>"
+) -> Calibration:
     """Calibrate from the stage-1 positions of a session (any stage-2 ones are ignored).
 
     Raises SessionError where a plane has fewer than 6 positions, SolveError where the
@@ -53,12 +54,24 @@ def solve_preliminary(session: Session, cancel: Callable[[], bool] | None = None
     xm, _, _ = select.fit_mag(d, g, PRELIM_MAG, mag.initial(d, g, dip0), band, cd, cancel, robust_scale=ROBUST_MAG)
     sm = mag.of_vector(PRELIM_MAG.layout, xm)
     method = Method(
-        name=NAME, solver="stage 1 only: the plane conditions, then the limb azimuths of the same 24 attitudes",
-        accelerometer=PRELIM_ACCEL.method(), magnetometer=PRELIM_MAG.method(), coupled_refinement=False,
+        name=NAME,
+        solver="stage 1 only: the plane conditions, then the limb azimuths of the same 24 attitudes",
+        accelerometer=PRELIM_ACCEL.method(),
+        magnetometer=PRELIM_MAG.method(),
+        coupled_refinement=False,
         selection=Selection(criterion="fixed models (a bench check, not a certificate)"),
-        azimuth_band_deg=ang.AZIMUTH_BAND_DEG, stand_errors=accel.stand_errors(stand))
-    sol = Solution(accel=TriadModel(PRELIM_ACCEL.layout, tri_a[0]), mag=TriadModel(PRELIM_MAG.layout, xm[sm.triad.all]),
-                   dalpha_deg=float(xm[sm.dalpha]), dip_deg=float(xm[sm.dip]), method=method,
-                   used=frozenset(d.ids), failures=tuple(failures), cos_dip0=cd,
-                   stand=None if stand is None else stand[0])
+        azimuth_band_deg=ang.AZIMUTH_BAND_DEG,
+        stand_errors=accel.stand_errors(stand),
+    )
+    sol = Solution(
+        accel=TriadModel(PRELIM_ACCEL.layout, tri_a[0]),
+        mag=TriadModel(PRELIM_MAG.layout, xm[sm.triad.all]),
+        dalpha_deg=float(xm[sm.dalpha]),
+        dip_deg=float(xm[sm.dip]),
+        method=method,
+        used=frozenset(d.ids),
+        failures=tuple(failures),
+        cos_dip0=cd,
+        stand=None if stand is None else stand[0],
+    )
     return finish(d_all, sol, dict(session.probe), tol)

@@ -33,13 +33,20 @@ class Slip:
 
     pid: str
     plane: int
-    out_of_plane_deg: float   # angle of gravity out of the rotation plane
-    residual_g: float         # largest residual of the position (g)
+    out_of_plane_deg: float  # angle of gravity out of the rotation plane
+    residual_g: float  # largest residual of the position (g)
 
     def failure(self) -> GateFailure:
         """The gate failure naming this position (plane 0: its zenith; planes 1, 2: the mark)."""
-        return GateFailure.coded("misplaced position", "slip_zenith" if self.plane == 0 else "slip_mark", (self.pid,),
-                                 id=self.pid, plane=self.plane, out_deg=self.out_of_plane_deg, residual=self.residual_g)
+        return GateFailure.coded(
+            "misplaced position",
+            "slip_zenith" if self.plane == 0 else "slip_mark",
+            (self.pid,),
+            id=self.pid,
+            plane=self.plane,
+            out_deg=self.out_of_plane_deg,
+            residual=self.residual_g,
+        )
 
 
 def out_of_plane_deg(g: np.ndarray, plane: int) -> float:

@@ -63,8 +63,14 @@ def _ridge_rows(p: np.ndarray, terms: slice, ridge: float) -> np.ndarray:
     return ridge * p[:, terms]
 
 
-def fit_accel(d: SolveData, cand: Candidate, x0: np.ndarray, cancel: Callable[[], bool] | None = None,
-              max_nfev: int = 200, robust_scale: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def fit_accel(
+    d: SolveData,
+    cand: Candidate,
+    x0: np.ndarray,
+    cancel: Callable[[], bool] | None = None,
+    max_nfev: int = 200,
+    robust_scale: float | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Fit the triad and the stand's terms (AccelSlices); x0 may carry the stand's terms or not."""
     lay = cand.layout
     sl = AccelSlices.of(lay)
@@ -82,16 +88,24 @@ def fit_accel(d: SolveData, cand: Candidate, x0: np.ndarray, cancel: Callable[[]
     return lsq.fit(fun, x, accel.steps(lay, x), cancel, max_nfev, robust_scale)
 
 
-def fit_mag(d: SolveData, g: np.ndarray, cand: Candidate, x0: np.ndarray, band: np.ndarray, cos_dip0: float,
-            cancel: Callable[[], bool] | None = None, max_nfev: int = 200, robust_scale: float | None = None
-            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def fit_mag(
+    d: SolveData,
+    g: np.ndarray,
+    cand: Candidate,
+    x0: np.ndarray,
+    band: np.ndarray,
+    cos_dip0: float,
+    cancel: Callable[[], bool] | None = None,
+    max_nfev: int = 200,
+    robust_scale: float | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Fit the triad, the field's drift where d has times (mag.py), Δα and δ; x0 of any layout."""
     lay = cand.layout
     sl = mag.slices(lay, d)
     x = np.zeros(sl.size)
     x[sl.triad.linear] = x0[sl.triad.linear]
     x[sl.angles] = x0[MagSlices.angles_in(x0)]
-    start = mag.of_vector(Layout(), x0)     # a linear start (mag.initial) may carry the drift
+    start = mag.of_vector(Layout(), x0)  # a linear start (mag.initial) may carry the drift
     if sl.fits_drift and start.fits_drift and len(x0) == start.size:
         x[sl.drift] = x0[start.drift]
     if len(x0) == len(x):
@@ -117,8 +131,15 @@ def cv_accel(d: SolveData, cand: Candidate, x_full: np.ndarray, cancel: Callable
     return float(np.sqrt(np.mean(e**2)))
 
 
-def cv_mag(d: SolveData, g: np.ndarray, cand: Candidate, x_full: np.ndarray, band: np.ndarray, cos_dip0: float,
-           cancel: Callable[[], bool] | None = None) -> float:
+def cv_mag(
+    d: SolveData,
+    g: np.ndarray,
+    cand: Candidate,
+    x_full: np.ndarray,
+    band: np.ndarray,
+    cos_dip0: float,
+    cancel: Callable[[], bool] | None = None,
+) -> float:
     """RMS of held-out azimuth (× cos δ), total-field and dip residuals (units of the field)."""
     errs = []
     for held in folds(d.n):

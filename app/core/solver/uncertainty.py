@@ -66,20 +66,20 @@ BY_ZENITH_DEG = (10.0, 30.0, 60.0, 90.0, 120.0, 150.0, 170.0)
 ENTERED = {
     "fit_covariance": "coefficient covariance of the fit (residual scatter of each kind of condition)",
     "plane0_perpendicular": "perpendicular residuals of plane 0, through the fit — which fits plane 0's levelling "
-                            "and so takes it up; its fitted uncertainty is in the fit covariance",
+    "and so takes it up; its fitted uncertainty is in the fit covariance",
     "sweep_tilt": "perpendicular residuals of planes 1 and 2 (taken up by their fitted levelling) and the azimuth "
-                  "residuals, through the fit",
+    "residuals, through the fit",
     "toolface_marks": "perpendicular residuals of planes 1 and 2 (a roll about the tool axis): once common to "
-                      "both marks (the dial's zero, which no fit can see) and once for the 180° mark alone "
-                      "(taken up by the fitted error of the marks' 90°), through the fit",
+    "both marks (the dial's zero, which no fit can see) and once for the 180° mark alone "
+    "(taken up by the fitted error of the marks' 90°), through the fit",
     "limb_residuals": "each azimuth residual independently, through the fit; and the verification reference azimuth",
     "verification_zenith": "the verification reference zenith only",
     "azimuth_direct": "the azimuth directly (sensitivity 1)",
     "session_drift": "the azimuth conditions as a change of Δα across the session, through the fit (taken up "
-                     "where the fit estimates the field's drift); and the verification reference azimuth",
+    "where the fit estimates the field's drift); and the verification reference azimuth",
     "bias_per_axis": "a bias of each axis of both triads, of a reading averaged as long as a stand position",
     "temperature": "each axis's counts drift with the board temperature during the session (through the fit), "
-                   "and a bias of each axis in use: coefficient × the session's temperature range",
+    "and a bias of each axis in use: coefficient × the session's temperature range",
 }
 
 
@@ -126,14 +126,15 @@ def angle_jacobians(pa: np.ndarray, la: Layout, pm: np.ndarray, lm: Layout, raw:
     jp = np.zeros((n, 3, na + nm + 2))
     jp[:, 0, :na] = np.einsum("nk,nkp->np", di, jg)
     jp[:, 1, :na] = np.einsum("nk,nkp->np", dag, jg)
-    jp[:, 1, na:na + nm] = np.einsum("nk,nkp->np", dab, jb)
+    jp[:, 1, na : na + nm] = np.einsum("nk,nkp->np", dab, jb)
     jp[:, 2, :na] = np.einsum("nk,nkp->np", dt, jg)
     zero = np.zeros_like(di)
     return AngleJacobians(inc, az, tf, jp, np.stack([di, dag, dt], 1), np.stack([zero, dab, zero], 1))
 
 
-def nuisance(d: SolveData, groups: list[str], x: np.ndarray, la: Layout, band: np.ndarray, cos_dip0: float
-             ) -> dict[str, np.ndarray]:
+def nuisance(
+    d: SolveData, groups: list[str], x: np.ndarray, la: Layout, band: np.ndarray, cos_dip0: float
+) -> dict[str, np.ndarray]:
     """Per stand error z (degrees), ∂r/∂z (rows, columns) of the residuals corrected for it.
 
     Data made with a stand error z move the residuals by −N·z at fixed coefficients
@@ -155,9 +156,9 @@ def nuisance(d: SolveData, groups: list[str], x: np.ndarray, la: Layout, band: n
         plane = int(d.plane[i])
         r = perp0 + k
         if plane == 0:
-            lev_h[r, 0] = 1.0 / DEG          # g_z = −ε: tool axis tilted out of the horizontal
+            lev_h[r, 0] = 1.0 / DEG  # g_z = −ε: tool axis tilted out of the horizontal
         else:
-            sweep[r, 0] = -1.0 / DEG         # the sweep axis, perpendicular to g, rises by ε
+            sweep[r, 0] = -1.0 / DEG  # the sweep axis, perpendicular to g, rises by ε
             # a roll μ of the tool about its axis mixes −μ·g_x into g_y (plane 1) and μ·g_y
             # into g_x (plane 2); the marks share the dial's zero (a common roll) and each
             # has its own error
@@ -172,7 +173,9 @@ def nuisance(d: SolveData, groups: list[str], x: np.ndarray, la: Layout, band: n
         over_top = d.stage[i] == "A" and int(d.ids[i].split("-")[1]) > 4
         if d.stage[i] == "M" or (d.stage[i] == "A" and int(d.plane[i]) > 0):
             # a tilt ε about the limb direction moves the true azimuth by −ε·cos I·cos(A−a)/sin I
-            sweep[r, 0] = cd / DEG * np.cos(np.radians(inc[i])) / np.sin(np.radians(inc[i])) * (-1.0 if over_top else 1.0)
+            sweep[r, 0] = (
+                cd / DEG * np.cos(np.radians(inc[i])) / np.sin(np.radians(inc[i])) * (-1.0 if over_top else 1.0)
+            )
         limb[r, k] = -cd / DEG
     out["level_horizontal_deg"] = lev_h
     out["level_sweep_deg"] = sweep
@@ -186,14 +189,15 @@ def nuisance(d: SolveData, groups: list[str], x: np.ndarray, la: Layout, band: n
     span = float(np.ptp(t)) if d.n > 1 else 0.0
     tau = 2.0 * (t - 0.5 * (t.max() + t.min())) / span if span > 0 else np.zeros(d.n)
     ramp = np.zeros((rows, 1))
-    ramp[az0:az0 + len(bi), 0] = -cd / DEG * tau[bi]
+    ramp[az0 : az0 + len(bi), 0] = -cd / DEG * tau[bi]
     out["azimuth_zero_deg"] = ramp
     out["field_change_deg"] = ramp
     return out
 
 
-def fitted_columns(d: SolveData, groups: list[str], x: np.ndarray, la: Layout, band: np.ndarray,
-                   cos_dip0: float, fits_drift: bool) -> np.ndarray:
+def fitted_columns(
+    d: SolveData, groups: list[str], x: np.ndarray, la: Layout, band: np.ndarray, cos_dip0: float, fits_drift: bool
+) -> np.ndarray:
     """∂r/∂(the fit's nuisance terms) (rows, K): the stand's four terms (accel.py: the planes'
     levelling offsets t0, t1, t2 and the marks' β), then the field's three drift rates where
     the solve fitted them (mag.py). The budget carries them as parameters of the fit so that
@@ -211,32 +215,50 @@ def fitted_columns(d: SolveData, groups: list[str], x: np.ndarray, la: Layout, b
         h = d.time_h
         bi = np.flatnonzero(band)
         az0, tot0, dip0 = groups.index("azimuth"), groups.index("total"), groups.index("dip")
-        cols[az0:az0 + len(bi), N_STAND] = -cos_dip0 / DEG * h[bi]
-        cols[tot0:tot0 + d.n, N_STAND + 2] = -h
+        cols[az0 : az0 + len(bi), N_STAND] = -cos_dip0 / DEG * h[bi]
+        cols[tot0 : tot0 + d.n, N_STAND + 2] = -h
         dip = float(x[-1])
-        cols[dip0:dip0 + d.n, N_STAND + 1] = -np.cos(np.radians(dip)) / DEG * h
+        cols[dip0 : dip0 + d.n, N_STAND + 1] = -np.cos(np.radians(dip)) / DEG * h
     return cols
 
 
-def _augmented_jacobian(x_aug: np.ndarray, n_core: int, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float
-                        ) -> tuple[np.ndarray, list[str], np.ndarray]:
+def _augmented_jacobian(
+    x_aug: np.ndarray, n_core: int, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float
+) -> tuple[np.ndarray, list[str], np.ndarray]:
     """(∂r/∂x_aug, groups, row positions) over x_aug = [core vector, stand's terms, drift rates]."""
     jc, groups, pos = joint_jacobian(x_aug[:n_core], d, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cos_dip0)
     cols = fitted_columns(d, groups, x_aug[:n_core], ca.layout, band, cos_dip0, len(x_aug) > n_core + N_STAND)
     return np.concatenate([jc, cols], 1), groups, pos
 
 
-def _residuals(x_aug: np.ndarray, n_core: int, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float
-               ) -> np.ndarray:
-    drift = x_aug[n_core + N_STAND:] if len(x_aug) > n_core + N_STAND else None
+def _residuals(
+    x_aug: np.ndarray, n_core: int, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float
+) -> np.ndarray:
+    drift = x_aug[n_core + N_STAND :] if len(x_aug) > n_core + N_STAND else None
     dd = d if drift is not None else replace(d, time_h=None)
-    r: NDArray[np.float64] = joint.residuals(x_aug[None, :n_core], dd, ca, cm, band, cos_dip0, fixed_drift=drift,
-                                             fixed_stand=x_aug[n_core:n_core + N_STAND])[0]
+    r: NDArray[np.float64] = joint.residuals(
+        x_aug[None, :n_core],
+        dd,
+        ca,
+        cm,
+        band,
+        cos_dip0,
+        fixed_drift=drift,
+        fixed_stand=x_aug[n_core : n_core + N_STAND],
+    )[0]
     return r
 
 
-def estimator(x_aug: np.ndarray, n_core: int, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float,
-              coupled: bool) -> np.ndarray:
+def estimator(
+    x_aug: np.ndarray,
+    n_core: int,
+    d: SolveData,
+    ca: Candidate,
+    cm: Candidate,
+    band: np.ndarray,
+    cos_dip0: float,
+    coupled: bool,
+) -> np.ndarray:
     """E (P_aug, rows): how the solution moves, Δx = −E·Δr, when the data move the residuals
     by Δr — the linear response of the estimator the solve actually used, at its optimum.
 
@@ -260,10 +282,10 @@ def estimator(x_aug: np.ndarray, n_core: int, d: SolveData, ca: Candidate, cm: C
         grp = np.array(groups)
         accel_rows = np.isin(grp, ACCEL_GROUPS)
         ridge = np.flatnonzero(grp == "ridge")
-        accel_rows[ridge[:3 * ca.layout.n_terms]] = True
+        accel_rows[ridge[: 3 * ca.layout.n_terms]] = True
         accel_par = np.zeros(jac.shape[1], bool)
         accel_par[:na] = True
-        accel_par[n_core:n_core + N_STAND] = True
+        accel_par[n_core : n_core + N_STAND] = True
         # accelerometer rows × accelerometer terms, magnetometer rows × the rest
         jm = np.where(np.equal.outer(accel_rows, accel_par), jac, 0.0)
     col = np.linalg.norm(jac, axis=0)
@@ -272,8 +294,9 @@ def estimator(x_aug: np.ndarray, n_core: int, d: SolveData, ca: Candidate, cm: C
     return np.linalg.lstsq(k, (jm / col).T, rcond=1e-13)[0] / col[:, None]
 
 
-def temperature_nuisance(d: SolveData, jac: np.ndarray, row_pos: np.ndarray, x: np.ndarray, na: int
-                         ) -> dict[str, np.ndarray]:
+def temperature_nuisance(
+    d: SolveData, jac: np.ndarray, row_pos: np.ndarray, x: np.ndarray, na: int
+) -> dict[str, np.ndarray]:
     """A residual temperature coefficient z (unit field per °C) on one axis shifts that axis's
     raw counts at position k by z·s·(T_k − T̄): as a bias change, ∂r/∂z = J_bias·s·(T_k − T̄)."""
     t = d.temp
@@ -300,9 +323,20 @@ def reading_noise(d: SolveData, pa: np.ndarray, pm: np.ndarray) -> tuple[float, 
     return out[0], out[1]
 
 
-def build(x: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float, profile: StandProfile,
-          temperature_range_c: float, dip_deg: float, cv_ratio: tuple[float, float] = (1.0, 1.0),
-          fixed: dict[str, np.ndarray | None] | None = None, coupled: bool = True) -> Budget:
+def build(
+    x: np.ndarray,
+    d: SolveData,
+    ca: Candidate,
+    cm: Candidate,
+    band: np.ndarray,
+    cos_dip0: float,
+    profile: StandProfile,
+    temperature_range_c: float,
+    dip_deg: float,
+    cv_ratio: tuple[float, float] = (1.0, 1.0),
+    fixed: dict[str, np.ndarray | None] | None = None,
+    coupled: bool = True,
+) -> Budget:
     """The budget at the final parameters x = [accel, mag, Δα, δ] of the joint residuals.
 
     fixed: the stand's terms and the field's drift the fit found (joint.fixed_terms): the
@@ -343,7 +377,7 @@ def build(x: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.nd
     s2[ridge[:n_ridge_a]] = np.mean(s2[ra])
     s2[ridge[n_ridge_a:]] = np.mean(s2[rm])
     e_full = estimator(x_aug, n_core, d, ca, cm, band, cos_dip0, coupled)
-    e = e_full[:n_core]                                  # (P, rows): Δx = −E·Δr
+    e = e_full[:n_core]  # (P, rows): Δx = −E·Δr
     # Type A: the sandwich E Σ Eᵀ over every row (data and ridge), marginal over the
     # stand's and the drift's terms the fit estimated alongside
     cov_a = (e * s2[None, :]) @ e.T
@@ -361,17 +395,26 @@ def build(x: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.nd
     u_zero, u_field = profile.u("azimuth_zero_deg"), profile.u("field_change_deg")
     direct = 0.0
     u_temp = profile.u("temperature_coefficient_per_c") * max(temperature_range_c, 0.0)
-    noise = reading_noise(d, x[:na], x[na:na + nml])
+    noise = reading_noise(d, x[:na], x[na : na + nml])
     bias = (u_temp**2 + noise[0] ** 2, u_temp**2 + noise[1] ** 2)
-    ref = {"zenith_deg": profile.u("quadrant_deg"),
-           "azimuth_deg": float(np.sqrt(profile.u("limb_reading_deg") ** 2 + u_zero**2 + u_field**2))}
-    budget = Budget(parameter_names(la, lm), cov, direct, bias, ref, profile=profile.to_json(),
-                    temperature_range_c=float(temperature_range_c))
+    ref = {
+        "zenith_deg": profile.u("quadrant_deg"),
+        "azimuth_deg": float(np.sqrt(profile.u("limb_reading_deg") ** 2 + u_zero**2 + u_field**2)),
+    }
+    budget = Budget(
+        parameter_names(la, lm),
+        cov,
+        direct,
+        bias,
+        ref,
+        profile=profile.to_json(),
+        temperature_range_c=float(temperature_range_c),
+    )
 
     # per attitude over a grid, and each component's share of it
     gv, bv = attitude_grid(dip_deg)
-    raw = np.concatenate([invert(x[:na], la, gv), invert(x[na:na + nml], lm, bv)], 1)
-    aj = angle_jacobians(x[:na], la, x[na:na + nml], lm, raw)
+    raw = np.concatenate([invert(x[:na], la, gv), invert(x[na : na + nml], lm, bv)], 1)
+    aj = angle_jacobians(x[:na], la, x[na : na + nml], lm, raw)
     big_u = budget.expanded(aj)
     summary: dict[str, Any] = {}
     for k, name in enumerate(ANGLES):
@@ -379,8 +422,12 @@ def build(x: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.nd
         summary[f"{name}_deg"] = {"U_rms": float(np.sqrt(np.nanmean(col**2))), "U_max": float(np.nanmax(col))}
     inc_grid = np.round(ang.inclination(gv), 6)
     summary["by_zenith"] = [
-        {"zenith_deg": z, **{f"U_{name}_deg": float(np.nanmax(big_u[np.isclose(inc_grid, z), k]))
-                             for k, name in enumerate(ANGLES)}} for z in BY_ZENITH_DEG]
+        {
+            "zenith_deg": z,
+            **{f"U_{name}_deg": float(np.nanmax(big_u[np.isclose(inc_grid, z), k])) for k, name in enumerate(ANGLES)},
+        }
+        for z in BY_ZENITH_DEG
+    ]
     summary["azimuth_offset_deg"] = float(np.sqrt(max(cov[na + nml, na + nml], 0.0)))
     summary["dip_deg"] = float(np.sqrt(max(cov[na + nml + 1, na + nml + 1], 0.0)))
     budget.summary = summary
@@ -388,24 +435,45 @@ def build(x: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.nd
     zero_c = np.zeros_like(cov)
     no_bias = (0.0, 0.0)
 
-    def share(cov_k: np.ndarray | None, direct_k: float = 0.0, bias_k: tuple[float, float] = no_bias) -> dict[str, float]:
+    def share(
+        cov_k: np.ndarray | None, direct_k: float = 0.0, bias_k: tuple[float, float] = no_bias
+    ) -> dict[str, float]:
         v = budget.variances(aj, zero_c if cov_k is None else cov_k, direct_k, bias_k)
         return {name: float(np.sqrt(np.nanmean(v[:, k]))) for k, name in enumerate(ANGLES)}
 
-    comps: list[dict[str, Any]] = [{"key": "fit", "type": "A", "value": None, "distribution": "normal", "standard_uncertainty": None,
-              "unit": "", "entered": "fit_covariance", "contribution_deg": share(cov_a)},
-             {"key": "reading_noise", "type": "A", "value": None, "distribution": "normal",
-              "standard_uncertainty": float(max(noise)), "unit": "of the unit field", "entered": "bias_per_axis",
-              "contribution_deg": share(None, 0.0, (noise[0] ** 2, noise[1] ** 2))}]
+    comps: list[dict[str, Any]] = [
+        {
+            "key": "fit",
+            "type": "A",
+            "value": None,
+            "distribution": "normal",
+            "standard_uncertainty": None,
+            "unit": "",
+            "entered": "fit_covariance",
+            "contribution_deg": share(cov_a),
+        },
+        {
+            "key": "reading_noise",
+            "type": "A",
+            "value": None,
+            "distribution": "normal",
+            "standard_uncertainty": float(max(noise)),
+            "unit": "of the unit field",
+            "entered": "bias_per_axis",
+            "contribution_deg": share(None, 0.0, (noise[0] ** 2, noise[1] ** 2)),
+        },
+    ]
     mark = cov_b["toolface_mark_deg:common"] + cov_b["toolface_mark_deg:180"]
-    entered = {"limb_reading_deg": ("limb_residuals", cov_b["limb_reading_deg"]),
-               "quadrant_deg": ("verification_zenith", None),
-               "level_horizontal_deg": ("plane0_perpendicular", cov_b["level_horizontal_deg"]),
-               "level_sweep_deg": ("sweep_tilt", cov_b["level_sweep_deg"]),
-               "toolface_mark_deg": ("toolface_marks", mark),
-               "azimuth_zero_deg": ("session_drift", cov_b["azimuth_zero_deg"]),
-               "field_change_deg": ("session_drift", cov_b["field_change_deg"]),
-               "temperature_coefficient_per_c": ("temperature", None)}
+    entered = {
+        "limb_reading_deg": ("limb_residuals", cov_b["limb_reading_deg"]),
+        "quadrant_deg": ("verification_zenith", None),
+        "level_horizontal_deg": ("plane0_perpendicular", cov_b["level_horizontal_deg"]),
+        "level_sweep_deg": ("sweep_tilt", cov_b["level_sweep_deg"]),
+        "toolface_mark_deg": ("toolface_marks", mark),
+        "azimuth_zero_deg": ("session_drift", cov_b["azimuth_zero_deg"]),
+        "field_change_deg": ("session_drift", cov_b["field_change_deg"]),
+        "temperature_coefficient_per_c": ("temperature", None),
+    }
     for key, (how, cov_k) in entered.items():
         c = profile.components[key]
         if key == "temperature_coefficient_per_c":
@@ -413,10 +481,18 @@ def build(x: np.ndarray, d: SolveData, ca: Candidate, cm: Candidate, band: np.nd
             contrib = share(cov_t, 0.0, (u_temp**2, u_temp**2))
         else:
             contrib = share(cov_k)
-        comps.append({"key": key, "type": "B", "value": c.value, "distribution": c.distribution,
-                      "standard_uncertainty": c.standard, "unit": "1/°C" if key.endswith("per_c") else "°",
-                      "entered": how,
-                      "contribution_deg": contrib})
+        comps.append(
+            {
+                "key": key,
+                "type": "B",
+                "value": c.value,
+                "distribution": c.distribution,
+                "standard_uncertainty": c.standard,
+                "unit": "1/°C" if key.endswith("per_c") else "°",
+                "entered": how,
+                "contribution_deg": contrib,
+            }
+        )
     budget.components = comps
     return budget
 
@@ -426,8 +502,9 @@ def for_calibration(budget: Budget, accel: TriadModel, mag: TriadModel, raw: np.
     return budget.expanded(angle_jacobians(accel.params, accel.layout, mag.params, mag.layout, raw))
 
 
-def verification_uncertainty(budget: Budget, accel: TriadModel, mag: TriadModel, raw: np.ndarray
-                             ) -> tuple[np.ndarray, np.ndarray]:
+def verification_uncertainty(
+    budget: Budget, accel: TriadModel, mag: TriadModel, raw: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """(U of the measured angles (V, 3), U of the errors against the references (V, 2)).
 
     The azimuth error is measured − limb − Δα, so its derivative carries −1 on Δα and the
