@@ -26,7 +26,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -239,7 +239,7 @@ class StabilityDetector:
             if st.capture is not None:
                 done = st.capture
         if done is not None and self.status.capture is None:
-            self.status = _with_capture(self.status, done)
+            self.status = replace(self.status, capture=done)
         return self.status
 
     def _one(self, f: Frame) -> StabilityStatus:
@@ -365,7 +365,7 @@ class StabilityDetector:
         if not st.still:
             if self._cap_from is not None:
                 self._restart(st.reason or "not still")
-            return _replace_progress(st, self._progress(), self.restarts)
+            return replace(st, progress=self._progress(), restarts=self.restarts, capture=None)
         if self._cap_from is None:
             self._cap_from = f.t
         cap = self._armed_frames()
@@ -373,8 +373,8 @@ class StabilityDetector:
             result = Capture(tuple(cap), st.noise, self.restarts)
             self._armed = False
             self._cap_from = None
-            return _with_capture(_replace_progress(st, 1.0, self.restarts, capturing=False), result)
-        return _replace_progress(st, self._progress(), self.restarts)
+            return replace(st, capturing=False, progress=1.0, restarts=self.restarts, capture=result)
+        return replace(st, progress=self._progress(), restarts=self.restarts, capture=None)
 
     def _armed_frames(self) -> list[Frame]:
         t0 = self._cap_from
@@ -397,41 +397,6 @@ def _spans(frames: Sequence[Frame], seconds: float) -> bool:
     """Do these frames cover `seconds`, counting each frame's own period?"""
     n = len(frames)
     return n >= 2 and (frames[-1].t - frames[0].t) * n / (n - 1) >= seconds - 1e-9
-
-
-def _replace_progress(
-    st: StabilityStatus, progress: float, restarts: int, capturing: bool | None = None
-) -> StabilityStatus:
-    return StabilityStatus(
-        st.t,
-        st.ready,
-        st.still,
-        st.spread,
-        st.drift,
-        st.drift_limit,
-        st.noise,
-        st.reason,
-        st.capturing if capturing is None else capturing,
-        progress,
-        restarts,
-    )
-
-
-def _with_capture(st: StabilityStatus, cap: Capture) -> StabilityStatus:
-    return StabilityStatus(
-        st.t,
-        st.ready,
-        st.still,
-        st.spread,
-        st.drift,
-        st.drift_limit,
-        st.noise,
-        st.reason,
-        st.capturing,
-        st.progress,
-        st.restarts,
-        cap,
-    )
 
 
 # -- position check ----------------------------------------------------------------------
