@@ -51,6 +51,8 @@ class Budget:
         """Equal when they write the same JSON (the covariance compared element by element)."""
         return isinstance(other, Budget) and self.to_json() == other.to_json()
 
+    # equal by value but mutable (numpy covariance inside): unhashable, as a dict is; mypy types
+    # __hash__ as a method, so the None that says so needs the ignore
     __hash__ = None  # type: ignore[assignment]
 
     def spread(self, angle: str) -> tuple[float | None, float | None]:

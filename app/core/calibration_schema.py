@@ -33,7 +33,12 @@ MAX_GATE_FAILURES = 1000
 
 def _numbers(v: Any, file: str, path: str, n: int, bound: float) -> list[float]:
     V.array(v, file, path, f"a list of {n} finite numbers", length=n)
-    return [float(V.number(x, file, f"{path}[{i}]", -bound, bound)) for i, x in enumerate(v)]  # type: ignore[arg-type]
+    out: list[float] = []
+    for i, x in enumerate(v):
+        num = V.number(x, file, f"{path}[{i}]", -bound, bound)
+        assert num is not None  # not nullable: V.number raises on None
+        out.append(num)
+    return out
 
 
 def validate_triad(t: Any, file: str, key: str) -> Layout:
