@@ -21,6 +21,12 @@ os.environ["INCLICAL_LOG_DIR"] = _LOG_DIR
 _USER_DIRS = tempfile.mkdtemp(prefix="inclical-test-user-")
 os.environ["INCLICAL_CONFIG_DIR"] = os.path.join(_USER_DIRS, "config")
 os.environ["INCLICAL_DATA_DIR"] = os.path.join(_USER_DIRS, "data")
+# The command line speaks the language of --lang, INCLICAL_LANG, the settings or the locale
+# (app/cli_lang.py): English unless a test asks for another, whatever the developer's locale.
+os.environ.pop("INCLICAL_LANG", None)
+for _var in ("LC_ALL", "LC_MESSAGES", "LANGUAGE"):
+    os.environ.pop(_var, None)
+os.environ["LANG"] = "C.UTF-8"
 
 
 def pytest_sessionfinish(session, exitstatus):

@@ -14,6 +14,7 @@ is used; tests/core/test_messages.py checks every template for it.
 
 from __future__ import annotations
 
+import errno
 import string
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -302,6 +303,31 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "replayed {file}: {n} positions captured, session {session}, calibration {calibration} ({verdict})",
         "ru": "воспроизведено {file}: записано положений: {n}, сеанс {session}, калибровка {calibration} ({verdict})",
     },
+    "cli_usage_error": {"en": "{prog}: {message} (see {prog} --help)", "ru": "{prog}: {message} (см. {prog} --help)"},
+    "cli_expected_integer": {
+        "en": "expected {what} (an integer), got {got}",
+        "ru": "ожидалось: {what} (целое число), а задано {got}",
+    },
+    "cli_integer_range": {
+        "en": "expected {what} within {lo}…{hi}, got {got}",
+        "ru": "ожидалось: {what} от {lo} до {hi}, а задано {got}",
+    },
+    "cli_expected_number": {
+        "en": "expected {what} (a number), got {got}",
+        "ru": "ожидалось: {what} (число), а задано {got}",
+    },
+    "cli_number_range": {
+        "en": "expected {what} above {lo:g} and at most {hi:g}, got {got}",
+        "ru": "ожидалось: {what} больше {lo:g} и не больше {hi:g}, а задано {got}",
+    },
+    "cli_number_range_closed": {
+        "en": "expected {what} within {lo:g}…{hi:g}, got {got}",
+        "ru": "ожидалось: {what} от {lo:g} до {hi:g}, а задано {got}",
+    },
+    "terminated": {
+        "en": "terminated; files being written were left as they were before",
+        "ru": "прервано сигналом; записывавшиеся файлы оставлены такими, какими были",
+    },
     "accepted": {"en": "accepted", "ru": "принята"},
     "gates_failed": {"en": "gates failed", "ru": "критерии качества не выполнены"},
     # an old file's warning, kept as its text (it has no code): shown as written
@@ -337,6 +363,19 @@ WORDS: dict[str, dict[str, str]] = {
     "accelerometer": {"ru": "акселерометр"},
     "magnetometer": {"ru": "магнитометр"},
 }
+#: what a command-line value should be ("expected {what}"), in Russian
+WORDS.update(
+    {
+        "a seed": {"ru": "начальное число"},
+        "a baud rate": {"ru": "скорость порта"},
+        "a TCP port": {"ru": "номер порта"},
+        "a duration in seconds": {"ru": "длительность в секундах"},
+        "frames per second": {"ru": "кадров в секунду"},
+        "a latitude in degrees": {"ru": "широта в градусах"},
+        "a longitude in degrees": {"ru": "долгота в градусах"},
+        "an altitude in km": {"ru": "высота в км"},
+    }
+)
 #: the parameters whose value is one of WORDS
 WORD_PARAMS = frozenset({"sensor"})
 
@@ -437,3 +476,27 @@ def failure_dict_line(f: Mapping[str, Any], lang: str = "en") -> str:
         [str(p) for p in (f.get("positions") or [])],
         lang,
     )
+
+
+#: what the system says of a file it cannot read or write, in Russian (by errno)
+OS_ERRORS_RU = {
+    errno.ENOENT: "нет такого файла или папки",
+    errno.EACCES: "нет прав доступа",
+    errno.EPERM: "операция не разрешена",
+    errno.ENOSPC: "нет места на диске",
+    errno.EROFS: "файловая система только для чтения",
+    errno.EISDIR: "это папка",
+    errno.ENOTDIR: "не папка",
+    errno.EEXIST: "уже существует",
+    errno.EBUSY: "устройство или файл заняты",
+    errno.EIO: "ошибка ввода-вывода",
+    errno.ENAMETOOLONG: "слишком длинное имя",
+    errno.EDQUOT: "превышена квота диска",
+}
+
+
+def os_error(e: OSError, lang: str = "en") -> str:
+    """The reason of an OSError in `lang` (the system's own words in English, as it says them)."""
+    if lang_of(lang) == "ru" and e.errno in OS_ERRORS_RU:
+        return OS_ERRORS_RU[e.errno]
+    return str(e.strerror or e)

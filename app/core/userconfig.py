@@ -29,6 +29,14 @@ def config_dir() -> Path:
     return Path(user_config_dir("inclical", appauthor=False))
 
 
+#: the workstation's settings file in the configuration folder (app/gui/settings.py writes it)
+WORKSTATION_INI = "workstation.ini"
+
+
+def workstation_ini() -> Path:
+    return config_dir() / WORKSTATION_INI
+
+
 def data_dir() -> Path:
     """Where sessions and calibration folders go unless the operator chose another folder."""
     env = os.environ.get("INCLICAL_DATA_DIR")

@@ -16,16 +16,16 @@ from typing import Any
 
 from PySide6.QtCore import QByteArray, QSettings
 
-from ..core.userconfig import config_dir, data_dir
+from ..core.userconfig import WORKSTATION_INI, data_dir, workstation_ini
 
 log = logging.getLogger(__name__)
 
-SETTINGS_FILE = "workstation.ini"
+SETTINGS_FILE = WORKSTATION_INI
 RECENT_MAX = 8
 
 
 def settings_path() -> Path:
-    return config_dir() / SETTINGS_FILE
+    return workstation_ini()
 
 
 def default_sessions_dir() -> Path:

@@ -144,6 +144,13 @@ PARAMS = {
         "calibration": "out/calibration.json",
         "verdict": "…",
     },
+    "cli_usage_error": {"prog": "inclical solve", "message": "…"},
+    "cli_expected_integer": {"what": "…", "got": "'x'"},
+    "cli_integer_range": {"what": "…", "lo": 50, "hi": 20000000, "got": 7},
+    "cli_expected_number": {"what": "…", "got": "'x'"},
+    "cli_number_range": {"what": "…", "lo": 0.0, "hi": 1000.0, "got": "-1"},
+    "cli_number_range_closed": {"what": "…", "lo": -90.0, "hi": 90.0, "got": "91"},
+    "terminated": {},
     "accepted": {},
     "gates_failed": {},
     "text": {"text": "an old file's warning"},
@@ -169,6 +176,7 @@ LATIN_OK = {
 
 
 def _latin_words(text: str, given: str) -> set[str]:
+    text = re.sub(r"(?<![\w-])--?[A-Za-z][\w-]*", " ", text)  # option names (--help, -o) are typed as they are
     return {w for w in re.findall(r"[A-Za-z]{2,}", text) if w not in given and w not in LATIN_OK}
 
 
