@@ -5,7 +5,6 @@ checks that the solver names that position first (at most one other beside it), 
 far off it looks, and calibrates without it.
 """
 
-import numpy as np
 import pytest
 
 from app.core.errors import SolveError
@@ -101,15 +100,25 @@ def test_two_slips_are_both_named_and_nothing_else():
 
 
 def test_fitted_stand_errors_match_the_rough_stand():
-    """The levelling and the marks' 90° are fitted, not absorbed into the probe's coefficients."""
-    from app.core.simulate import Bench
+    """The levelling and the marks' 90° are fitted, not absorbed into the probe's coefficients.
 
+    The fit holds the stand's terms within what the stand profile states (accel.py), so the
+    lab states this stand as what it is: ten times the default's levelling and marks. One
+    sweep axis serves planes 1 and 2, so both show its tilt."""
+    from app.core.simulate import Bench
+    from app.core.solver import SolveOptions
+    from app.core.stand import default_profile
+
+    rough = default_profile().scaled(
+        {"level_horizontal_deg": 10.0, "level_sweep_deg": 10.0, "toolface_mark_deg": 10.0}, name="rough stand"
+    )
     bench = Bench.random(460, "rough-stand")
     session, _ = simulate_session(460, bench=bench)
-    cal = solve(session)
+    cal = solve(session, SolveOptions(stand_profile=rough))
     st = cal.method.stand_errors
     true_90 = bench.stand.mark180_deg - bench.stand.mark90_deg
     assert st.toolface_marks_90_error_deg == pytest.approx(true_90, abs=0.01)
     assert st.plane_level_deg[0] == pytest.approx(-bench.stand.level_horizontal_deg, abs=0.01)
-    assert np.isfinite(st.plane_level_deg).all()
+    assert st.plane_level_deg[1] == pytest.approx(bench.stand.level_sweep_deg, abs=0.01)
+    assert st.plane_level_deg[2] == pytest.approx(bench.stand.level_sweep_deg, abs=0.01)
     assert cal.to_json()["method"]["stand_errors_fitted"]["plane_level_deg"] == list(st.plane_level_deg)

@@ -16,6 +16,14 @@ fit carries them as four nuisance terms after the triad's (params.AccelSlices):
 
 A common error of both marks is a rotation of the toolface zero and stays unobservable:
 the marks define it.
+
+Free, the levelling terms open a near-null direction of the fit: a bias of an axis, a
+response bent so that the shift is undone wherever that axis is far from zero, and the
+levelling offset of the plane where it is zero together leave every residual as it was —
+the axis's reading about zero (the horizontal zenith, the toolface near vertical) is then
+set by the ridge alone. The stand profile states how far the stand can be off, so each
+term gets a prior row (stand_prior_weights): the fit estimates the stand where the data
+tell it and otherwise keeps it within what the profile allows.
 """
 
 from __future__ import annotations
@@ -27,6 +35,7 @@ from numpy.typing import NDArray
 
 from ..model import Layout, apply_batch
 from ..results import StandErrors
+from ..stand import StandProfile
 from . import lsq
 from .data import SolveData, nominal_vectors
 from .params import AccelSlices, TriadSlices
@@ -58,6 +67,55 @@ def residuals_from_vectors(v: np.ndarray, d: SolveData, stand: np.ndarray | None
         rp = rp - st[:, plane] + st[:, 3:4] * va[:, r, ia] * (plane > 0)
     rm = np.linalg.norm(v[:, m, :], axis=-1) - 1.0
     return np.concatenate([rn, rp, rm], axis=1)
+
+
+def stand_prior_weights(d: SolveData, scale: np.ndarray, profile: StandProfile) -> np.ndarray | None:
+    """Weights (N_STAND,) of the stand terms' prior rows: σ of one position's mean over the
+    profile's σ of the term (a MAP estimate); None where the session gives no sample noise.
+
+    The levelling terms are sin of the tilt (≈ radians) of the quadrant (plane 0) and of
+    the sweep axis (planes 1–2); β is half the error of the 90° between the marks, so its
+    σ is half that of the 180° mark alone.
+    """
+    a = d.is_a
+    per_pos = d.noise[a, :3] / np.sqrt(d.n_samples[a])[:, None] / np.abs(np.asarray(scale, float))[None, :]
+    per_pos = per_pos[np.isfinite(per_pos).all(axis=1)]
+    if not per_pos.size:
+        return None
+    sigma_r = float(np.median(per_pos))
+    sigma_p = np.radians(
+        [
+            profile.u("level_horizontal_deg"),
+            profile.u("level_sweep_deg"),
+            SWEEP_TIE_DEG,
+            profile.u("toolface_mark_deg") / 2.0,
+        ]
+    )
+    if not sigma_r > 0.0 or np.any(sigma_p <= 0.0):
+        return None
+    return sigma_r / sigma_p
+
+
+#: planes 1 and 2 are swept about one axis, so their levelling terms are one tilt: the
+#: prior holds their difference within this (a tie, not a statement about the stand)
+SWEEP_TIE_DEG = 1e-4
+
+
+def sweep_tilt(stand: np.ndarray) -> np.ndarray:
+    """(B,) the zenith sweep axis's tilt (rad) from stand terms (B, N_STAND): planes 1 and 2
+    are swept about the same axis, so both levelling terms are that tilt."""
+    st = np.atleast_2d(stand)
+    return 0.5 * (st[:, 1] + st[:, 2])
+
+
+def stand_prior_rows(stand: np.ndarray, d: SolveData) -> np.ndarray:
+    """(B, N_STAND) prior rows for stand terms (B, N_STAND), or (B, 0) where d carries no prior:
+    plane 0's levelling, the sweep axis's tilt, the difference of planes 1–2's terms (the tie), β."""
+    st = np.atleast_2d(stand)
+    if d.stand_weight is None:
+        return st[:, :0]
+    terms = np.column_stack([st[:, 0], sweep_tilt(st), 0.5 * (st[:, 1] - st[:, 2]), st[:, 3]])
+    return terms * d.stand_weight[None, :]
 
 
 def residual_labels(d: SolveData) -> list[tuple[str, str]]:

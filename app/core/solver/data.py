@@ -37,6 +37,14 @@ class SolveData:
     ver_ref: np.ndarray  # (V, 2) reference zenith (quadrant), limb azimuth
     time_h: np.ndarray | None = None  # (N,) mid-capture time, hours from the calibration's mean
     ver_time_h: np.ndarray | None = None  # (V,) the same for the verification positions
+    #: (N_STAND,) weights of the stand terms' prior rows (accel.stand_prior_rows); None: no prior
+    stand_weight: np.ndarray | None = None
+    #: (N,) how the tilt of the zenith sweep axis turns a position's azimuth (mag.sweep_shift_deg):
+    #: +1 swept with the tool toward the limb's azimuth, −1 over the top, 0 not on the sweep (plane 0)
+    sweep_sign: np.ndarray | None = None
+    #: that tilt (rad) as the accelerometer fit found it (planes 1–2's levelling), for the
+    #: magnetometer fits that take gravity as given
+    sweep_tilt: float = 0.0
 
     def subset(self, keep: np.ndarray) -> SolveData:
         k = np.asarray(keep)
@@ -57,6 +65,9 @@ class SolveData:
             ver_ref=self.ver_ref,
             time_h=None if self.time_h is None else self.time_h[k],
             ver_time_h=self.ver_time_h,
+            stand_weight=self.stand_weight,
+            sweep_sign=None if self.sweep_sign is None else self.sweep_sign[k],
+            sweep_tilt=self.sweep_tilt,
         )
 
     @property
@@ -170,6 +181,7 @@ def prepare(session: Session, file: str = "<session>", min_stage2: int = 12) -> 
         ).reshape(-1, 2),
         time_h=t_cal - t0 if times_known else None,
         ver_time_h=np.nan_to_num(t_ver - t0) if times_known else None,
+        sweep_sign=np.array([_sweep_sign(p) for _, p, _ in cal], float),
     )
 
 
@@ -177,6 +189,16 @@ def _limb(p: Position) -> float:
     """The limb reading of a position; the plan's nominal azimuth where none was entered."""
     az = p.reference.get("azimuth_deg")
     return float(az if az is not None else p.nominal["azimuth_deg"])
+
+
+def _sweep_sign(p: Position) -> float:
+    """SolveData.sweep_sign of a position: plane 0 lies on the quadrant, not on the sweep;
+    planes 1–2 past ψ = 180° point the tool away from the limb's azimuth (conventions.md)."""
+    if p.stage == STAGE_ACCEL:
+        if p.plane == 0:
+            return 0.0
+        return -1.0 if 45.0 * p.step > 180.0 else 1.0
+    return 1.0
 
 
 def nominal_vectors(d: SolveData, dip_deg: float) -> tuple[np.ndarray, np.ndarray]:

@@ -126,6 +126,12 @@ def _prelim_mag(
     raise SolveError.coded("misplaced positions", "too_many_limb", ids, ids=ids)
 
 
+def _with_sweep_tilt(d: SolveData, xa: np.ndarray, ca: select.Candidate) -> SolveData:
+    """d with the sweep axis's tilt the accelerometer fit xa found (mag.sweep_shift_deg)."""
+    stand = accel.split(xa, ca.layout)[1]
+    return d if stand is None else replace(d, sweep_tilt=float(accel.sweep_tilt(stand)[0]))
+
+
 def solve_hybrid(
     d: SolveData,
     probe: dict[str, Any],
@@ -139,11 +145,15 @@ def solve_hybrid(
     tol = gates.tolerances()
     dip0 = d.dip_deg if d.dip_deg is not None else 72.0
     cd = np.cos(np.radians(dip0))
-    d_full = d
     progress(0.02, "initial solution")
     x_init = accel.initial_solution(d, cancel)
     if not np.all(np.isfinite(x_init)) or np.any(np.abs(x_init[TriadSlices(Layout()).scale]) < 1.0):
         raise SolveError.coded("initial solution", "no_span")
+    # the stand's terms are held within what the lab's profile says of its stand (accel.py)
+    d = replace(
+        d, stand_weight=accel.stand_prior_weights(d, x_init[TriadSlices(Layout()).scale], profile or load_profile())
+    )
+    d_full = d
     d, failures = _prelim_accel(d, tol, cancel)
 
     progress(0.08, "accelerometer model selection")
@@ -156,6 +166,7 @@ def solve_hybrid(
     _, ka, xa = min(scores_a, key=lambda s: s[0])
     ca = accel_candidates[ka]
     g_all = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout)[0]
+    d = _with_sweep_tilt(d, xa, ca)
 
     keep, mfail = _prelim_mag(d, g_all, dip0, tol, cancel)
     failures += mfail
@@ -163,6 +174,7 @@ def solve_hybrid(
         d = d.subset(keep)
         xa, _, _ = select.fit_accel(d, ca, xa, cancel)
         g_all = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout)[0]
+        d = _with_sweep_tilt(d, xa, ca)
     band = mag.band_mask(g_all)
     if band.sum() < 8:
         raise SolveError.coded(
@@ -205,6 +217,8 @@ def solve_hybrid(
         use_joint = coupled is True or score_joint < score_two
     if use_joint:
         xa, xm, _, _ = joint.fit(d, ca, cm, xa, xm, band, cd, cancel)
+    # the fit table and the verification take the limb's azimuths as the final fit does
+    d_full = _with_sweep_tilt(d_full, xa, ca)
 
     method = Method(
         name="hybrid",

@@ -9,6 +9,7 @@ where cross-validation says it predicts held-out positions better.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -45,8 +46,13 @@ def residuals(
     g = apply_batch(p[:, js.accel.triad.all], d.ra, ca.layout)
     stand = p[:, js.accel.stand] if fixed_stand is None else np.atleast_2d(fixed_stand)
     ra = accel.residuals_from_vectors(g, d, stand)
-    rm = mag.residuals(p[:, js.mag_vector], g, d, cm.layout, band, cos_dip0, fixed_drift) * mag_weight
+    rm = (
+        mag.residuals(p[:, js.mag_vector], g, d, cm.layout, band, cos_dip0, fixed_drift, accel.sweep_tilt(stand))
+        * mag_weight
+    )
     parts = [ra, rm]
+    if fixed_stand is None:
+        parts.append(accel.stand_prior_rows(stand, d))
     if ca.layout.n_terms:
         parts.append(ca.ridge * p[:, js.accel.triad.nonlinearity])
     if cm.layout.n_terms:
@@ -125,6 +131,7 @@ def heldout_scores(
     for held in folds(d.n, seed=1):
         tr, te = d.subset(~held), d.subset(held)
         a, _, _ = fit_accel(tr, ca, xa, cancel, max_nfev=40)
+        tr = replace(tr, sweep_tilt=float(accel.sweep_tilt(accel.split(a, ca.layout)[1])[0]))
         g = apply_batch(accel.split(a, ca.layout)[0], tr.ra, ca.layout)[0]
         band = mag.band_mask(g)
         m, _, _ = fit_mag(tr, g, cm, xm, band, cos_dip0, cancel, max_nfev=40)
@@ -133,7 +140,15 @@ def heldout_scores(
             tri, stand = accel.split(pa, ca.layout)
             gt = apply_batch(tri, te.ra, ca.layout)
             ra = accel.residuals_from_vectors(gt, te, stand)[0]
-            rm = mag.residuals(pm[None], gt, te, cm.layout, mag.band_mask(gt[0]), cos_dip0)[0]
+            rm = mag.residuals(
+                pm[None],
+                gt,
+                te,
+                cm.layout,
+                mag.band_mask(gt[0]),
+                cos_dip0,
+                sweep_tilt=None if stand is None else accel.sweep_tilt(stand),
+            )[0]
             out.append(np.concatenate([ra, rm]))
 
     def rms(e: list[NDArray[np.float64]]) -> float:

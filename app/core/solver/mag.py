@@ -28,6 +28,18 @@ def band_mask(g: np.ndarray) -> np.ndarray:
     return ang.in_azimuth_band(ang.inclination(g))
 
 
+def sweep_shift_deg(g: np.ndarray, sign: np.ndarray, tilt: np.ndarray | float) -> np.ndarray:
+    """How far (°) a tilt of the zenith sweep axis turns the tool's azimuth from the limb's.
+
+    The stand sweeps the tool about a horizontal axis square to the limb's azimuth; tilted
+    by ε (rad) about that azimuth, it moves the tool axis sideways by ε·cos I, so the true
+    azimuth is the limb's − ε·cot I (+ over the top, where the tool points the other way):
+    0.2° at I = 8° for ε = 0.03°. g (…, N, 3), sign (N,), tilt scalar or (B,).
+    """
+    cot = g[..., 2] / np.maximum(np.hypot(g[..., 0], g[..., 1]), 1e-9)
+    return -np.degrees(np.asarray(tilt, float)).reshape(-1, 1) * sign * cot
+
+
 def residuals_from_vectors(
     b: np.ndarray,
     g: np.ndarray,
@@ -37,10 +49,12 @@ def residuals_from_vectors(
     band: np.ndarray,
     cos_dip0: float,
     drift: np.ndarray | None = None,
+    sweep_tilt: np.ndarray | None = None,
 ) -> np.ndarray:
     """(B, M): azimuth (band only), total field, dip — for b (B, N, 3) and g (B or 1, N, 3).
 
     drift (B, N_DRIFT): rates of Δα, δ and the total field per hour, about d.time_h = 0.
+    sweep_tilt (B,): the sweep axis's tilt (rad); None takes d.sweep_tilt.
     """
     g = np.broadcast_to(g, b.shape)
     da = np.asarray(dalpha, float)[:, None]
@@ -52,7 +66,11 @@ def residuals_from_vectors(
         dp = dp + drift[:, 1:2] * h
         tot = 1.0 + drift[:, 2:3] * h
     az = ang.azimuth(g[:, band], b[:, band])
-    r_az = np.radians(ang.wrap180(az - d.ref_az[None, band] - np.broadcast_to(da, b.shape[:2])[:, band])) * cos_dip0
+    ref = d.ref_az[None, band] + np.broadcast_to(da, b.shape[:2])[:, band]
+    tilt = d.sweep_tilt if sweep_tilt is None else sweep_tilt
+    if d.sweep_sign is not None and np.any(np.asarray(tilt) != 0.0):
+        ref = ref + sweep_shift_deg(g[:, band], d.sweep_sign[band], tilt)
+    r_az = np.radians(ang.wrap180(az - ref)) * cos_dip0
     bn = np.linalg.norm(b, axis=-1)
     r_tot = bn - tot
     r_dip = np.sum(b * g, -1) / (bn * np.linalg.norm(g, axis=-1)) - np.sin(np.radians(dp))
@@ -94,13 +112,14 @@ def residuals(
     band: np.ndarray,
     cos_dip0: float,
     fixed_drift: np.ndarray | None = None,
+    sweep_tilt: np.ndarray | None = None,
 ) -> np.ndarray:
     """Residuals of fit vectors with or without the drift; fixed_drift (N_DRIFT,) applies to those without."""
     p = np.atleast_2d(params)
     sl = of_vector(layout, p)
     b = apply_batch(p[:, sl.triad.all], d.rm, layout)
     drift = p[:, sl.drift] if sl.fits_drift else (None if fixed_drift is None else fixed_drift[None, :])
-    return residuals_from_vectors(b, g, d, p[:, sl.dalpha], p[:, sl.dip], band, cos_dip0, drift)
+    return residuals_from_vectors(b, g, d, p[:, sl.dalpha], p[:, sl.dip], band, cos_dip0, drift, sweep_tilt)
 
 
 def field_drift(layout: Layout, x: np.ndarray) -> FieldDrift | None:

@@ -82,8 +82,10 @@ def fit_accel(
         x[sl.triad.all] = x0
 
     def fun(p: np.ndarray) -> np.ndarray:
-        r = accel.residuals(p, d, lay)
-        return np.concatenate([r, _ridge_rows(p, sl.triad.nonlinearity, cand.ridge)], 1) if lay.n_terms else r
+        parts = [accel.residuals(p, d, lay), accel.stand_prior_rows(p[:, sl.stand], d)]
+        if lay.n_terms:
+            parts.append(_ridge_rows(p, sl.triad.nonlinearity, cand.ridge))
+        return np.concatenate(parts, 1)
 
     return lsq.fit(fun, x, accel.steps(lay, x), cancel, max_nfev, robust_scale)
 
