@@ -6,6 +6,19 @@
 4. magnetometer model chosen the same way on eq. 6 plus total field and dip;
 5. coupled refinement of both triads, kept only if held-out positions say it helps;
 6. covariance, propagated angle uncertainty, per-position fit table, verification.
+
+Board temperature is in every frame (INC ASCII v1 `temp`, the session's `temp_c`) and the
+fit report gives its range (a warning beyond the limit), but the model has no temperature
+term: the method takes the sensors as compensated (method.md); `apply` may be given frames
+without `temp_c` (formats.md), so a calibration with a term would also need the
+temperature it applies at and a rule for frames without one; and in a session the board
+warms with time while the plan walks the planes and zenith groups in order, so a term per
+axis would have to be told apart from the stand's terms and the field's drift. Measured
+on the drifting family (10 probes, board +5…8 °C, seeds 501–510): removing the
+simulator's temperature coefficients takes our median max errors (zenith, azimuth,
+toolface) from 0.022°, 0.132°, 0.075° to 0.015°, 0.084°, 0.047°, and the exact-attitude
+oracle's, which has no term either, from 0.0135°, 0.137°, 0.037° to 0.012°, 0.060°, 0.022°:
+the warming costs any calibration without a term, ours most in the zenith.
 """
 
 from __future__ import annotations
