@@ -211,6 +211,12 @@ def fitted_columns(
         cols[perp0 + k, plane] = -1.0
         if plane > 0:
             cols[perp0 + k, 3] = g[i, PLANE_AXES[plane][0][0]]
+    bi = np.flatnonzero(band)
+    if d.sweep_sign is not None and len(bi):
+        # the sweep axis's tilt (t1 + t2)/2 turns the limb azimuths it sweeps (mag.sweep_shift_deg)
+        az0 = groups.index("azimuth")
+        cot = g[bi, 2] / np.maximum(np.hypot(g[bi, 0], g[bi, 1]), 1e-9)
+        cols[az0 : az0 + len(bi), 1] = cols[az0 : az0 + len(bi), 2] = 0.5 * cos_dip0 * d.sweep_sign[bi] * cot
     if fits_drift and d.time_h is not None:
         h = d.time_h
         bi = np.flatnonzero(band)
