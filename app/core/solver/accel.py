@@ -104,8 +104,9 @@ SWEEP_TIE_DEG = 1e-4
 def sweep_tilt(stand: np.ndarray) -> np.ndarray:
     """(B,) the zenith sweep axis's tilt (rad) from stand terms (B, N_STAND): planes 1 and 2
     are swept about the same axis, so both levelling terms are that tilt."""
-    st = np.atleast_2d(stand)
-    return 0.5 * (st[:, 1] + st[:, 2])
+    st = np.atleast_2d(np.asarray(stand, float))
+    out: np.ndarray = 0.5 * (st[:, 1] + st[:, 2])
+    return out
 
 
 def stand_prior_rows(stand: np.ndarray, d: SolveData) -> np.ndarray:
@@ -115,7 +116,8 @@ def stand_prior_rows(stand: np.ndarray, d: SolveData) -> np.ndarray:
     if d.stand_weight is None:
         return st[:, :0]
     terms = np.column_stack([st[:, 0], sweep_tilt(st), 0.5 * (st[:, 1] - st[:, 2]), st[:, 3]])
-    return terms * d.stand_weight[None, :]
+    rows: np.ndarray = terms * d.stand_weight[None, :]
+    return rows
 
 
 def residual_labels(d: SolveData) -> list[tuple[str, str]]:

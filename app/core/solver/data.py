@@ -197,7 +197,7 @@ def _sweep_sign(p: Position) -> float:
     if p.stage == STAGE_ACCEL:
         if p.plane == 0:
             return 0.0
-        return -1.0 if 45.0 * p.step > 180.0 else 1.0
+        return -1.0 if 45.0 * (p.step or 0) > 180.0 else 1.0
     return 1.0
 
 

@@ -131,7 +131,9 @@ def heldout_scores(
     for held in folds(d.n, seed=1):
         tr, te = d.subset(~held), d.subset(held)
         a, _, _ = fit_accel(tr, ca, xa, cancel, max_nfev=40)
-        tr = replace(tr, sweep_tilt=float(accel.sweep_tilt(accel.split(a, ca.layout)[1])[0]))
+        st_a = accel.split(a, ca.layout)[1]
+        if st_a is not None:
+            tr = replace(tr, sweep_tilt=float(accel.sweep_tilt(st_a)[0]))
         g = apply_batch(accel.split(a, ca.layout)[0], tr.ra, ca.layout)[0]
         band = mag.band_mask(g)
         m, _, _ = fit_mag(tr, g, cm, xm, band, cos_dip0, cancel, max_nfev=40)

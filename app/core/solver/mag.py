@@ -37,7 +37,8 @@ def sweep_shift_deg(g: np.ndarray, sign: np.ndarray, tilt: np.ndarray | float) -
     0.2° at I = 8° for ε = 0.03°. g (…, N, 3), sign (N,), tilt scalar or (B,).
     """
     cot = g[..., 2] / np.maximum(np.hypot(g[..., 0], g[..., 1]), 1e-9)
-    return -np.degrees(np.asarray(tilt, float)).reshape(-1, 1) * sign * cot
+    shift: np.ndarray = -np.degrees(np.asarray(tilt, float)).reshape(-1, 1) * sign * cot
+    return shift
 
 
 def residuals_from_vectors(
