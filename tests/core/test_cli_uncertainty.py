@@ -18,12 +18,38 @@ def _frames(tmp_path, rows):
     return f
 
 
-def test_uncertainty_columns_follow_the_angles_and_grow_towards_vertical(solved, tmp_path):  # noqa: F811
+@pytest.fixture(scope="module")
+def solved_quiet_day(tmp_path_factory, qapp):
+    """The test_cli probe (seed 5) solved with the lab's profile stating the field's change the
+    simulated day has: its declination swings by 0.01–0.05° over 24 h, so by < 0.01° in the
+    session (the default profile allows 0.06°)."""
+    d = tmp_path_factory.mktemp("quiet")
+    (d / "stand_profile.json").write_text(
+        json.dumps(
+            {
+                "format": "inclical.stand-profile",
+                "version": 1,
+                "components": {"field_change_deg": {"value": 0.006, "distribution": "rectangular"}},
+            }
+        )
+    )
+    s = d / "s.session.json"
+    assert run("simulate", "-o", s, "--seed", 5, "--verification").returncode == 0
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("INCLICAL_CONFIG_DIR", str(d))
+        r = run("solve", s, "-o", d / "out")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads((d / "out" / "calibration.json").read_text())
+    assert doc["uncertainty"]["stand_profile"]["components"]["field_change_deg"]["value"] == 0.006
+    return s, d / "out", r
+
+
+def test_uncertainty_columns_follow_the_angles_and_grow_towards_vertical(solved_quiet_day, tmp_path):
     from app.commands import read_calibration
     from app.core import angles as ang
     from app.core.solver.uncertainty import invert
 
-    _, out, _ = solved
+    _, out, _ = solved_quiet_day
     cal = read_calibration(out / "calibration.json")
     g, b = ang.vectors_from_angles(
         np.array([90.0, 8.0, 0.0]), np.array([40.0, 40.0, 0.0]), np.array([30.0, 30.0, 0.0]), cal.dip_deg
@@ -35,7 +61,12 @@ def test_uncertainty_columns_follow_the_angles_and_grow_towards_vertical(solved,
     assert list(got[0]) == ["zenith_deg", "azimuth_deg", "toolface_deg"] + U_COLUMNS and len(got) == 3
     horiz, steep, vertical = got
     assert 0 < float(horiz["u_zenith_deg"]) < 0.05 and 0 < float(horiz["u_azimuth_deg"]) < 0.5
-    # near vertical the azimuth and toolface are barely defined: their U is much larger
+    # near vertical the azimuth and toolface are barely defined: their U is much larger. The
+    # azimuth's growth shows on a profile that states the field's change the day has: the
+    # default profile's 0.06° reaches the azimuth through the magnetometer fit, most at
+    # horizontal (70 % of its variance at this attitude) and not near vertical, and hides it.
+    # Measured on 30 standard probes at these two attitudes: the real azimuth error's RMS
+    # grows 2.0× from horizontal to 8°; U on this profile 1.95× (median of 20 probes).
     assert float(steep["u_azimuth_deg"]) > 1.1 * float(horiz["u_azimuth_deg"])
     assert float(steep["u_toolface_deg"]) > 3 * float(horiz["u_toolface_deg"])
     # at vertical they are undefined: empty, like the angles themselves

@@ -340,28 +340,26 @@ def test_budget_response_to_limb_errors_predicts_a_re_fit():
         assert np.abs(pred[:, k] - moved[:, k]).max() <= 0.1 * np.abs(moved[:, k]).max(), (k, pred, moved)
 
 
-def test_a_stand_term_the_fit_estimates_is_not_added_again_as_type_b(monkeypatch):
-    """Plane 0's levelling is fitted (a constant on plane 0's perpendicular residuals): a
-    profile stating it 100× worse leaves U as it is and its component contributes nothing,
-    while the sweep tilt, which the azimuth conditions see beyond the fitted terms, still adds."""
-    from app.core.solver import uncertainty
-
+def test_a_stand_term_the_fit_estimates_is_not_added_again_as_type_b():
+    """The fit estimates plane 0's levelling and the sweep axis's tilt (accel.py; the limb
+    azimuths are corrected for that tilt too), each held within the profile's value as a
+    prior. A profile stating either 100× worse (0.3°) loosens the prior 100×: U stays within
+    what the looser prior no longer tells the fit (+18 % for the tilt on this probe) and the
+    component itself adds < 0.001° — a Type B of 0.3° added again on top of the fit would add
+    about that much. The error both toolface marks share, which no fit can see, adds in full."""
     session, _ = simulate_session(33)
-    cal, (args, kw) = _solve_capturing_budget_inputs(session, monkeypatch)
-    base = default_profile()
-
-    def budget(profile):
-        return uncertainty.build(*args[:6], profile, *args[7:], **kw)
-
     raw = session.means()[:, :6]
-    u0 = uncertainty.for_calibration(budget(base), cal.accel, cal.mag, raw)
-    b_lev = budget(base.scaled({"level_horizontal_deg": 100.0}))
-    u_lev = uncertainty.for_calibration(b_lev, cal.accel, cal.mag, raw)
-    np.testing.assert_allclose(u_lev, u0, rtol=1e-3)
-    lev = next(c for c in b_lev.components if c["key"] == "level_horizontal_deg")
-    assert max(lev["contribution_deg"].values()) < 1e-4
-    u_sweep = uncertainty.for_calibration(budget(base.scaled({"level_sweep_deg": 100.0})), cal.accel, cal.mag, raw)
-    assert np.nanmedian(u_sweep[:, 1] / u0[:, 1]) > 2.0
+    base = default_profile()
+    u0 = solve(session, SolveOptions(stand_profile=base)).angle_uncertainty(raw)
+    for key in ("level_horizontal_deg", "level_sweep_deg"):
+        cal = solve(session, SolveOptions(stand_profile=base.scaled({key: 100.0})))
+        ratio = np.nanmedian(cal.angle_uncertainty(raw) / u0, axis=0)
+        assert np.all(ratio > 0.8) and np.all(ratio < 1.3), (key, ratio)
+        comp = next(c for c in cal.uncertainty.components if c["key"] == key)
+        assert max(comp["contribution_deg"].values()) < 1e-3, (key, comp)
+    worse_marks = solve(session, SolveOptions(stand_profile=base.scaled({"toolface_mark_deg": 100.0})))
+    u_tf = worse_marks.angle_uncertainty(raw)[:, 2]
+    assert np.nanmedian(u_tf / u0[:, 2]) > 20.0
 
 
 def test_two_step_solution_has_no_limb_term_in_zenith_or_toolface(monkeypatch):
@@ -397,3 +395,45 @@ def test_a_fitted_field_drift_takes_up_the_change_of_the_field_and_the_verificat
     e0, e1 = (uncertainty.verification_uncertainty(b, cal.accel, cal.mag, ver)[1][:, 1] for b in (b0, b1))
     u_field = base.scaled({"field_change_deg": 100.0}).u("field_change_deg")
     assert np.all(e1 >= 2 * u_field) and np.all(e0 < 0.2 * e1)
+
+
+#: a levelling error beyond the profile's 0.003°, small enough for the first-order response
+SHIFT = 0.005
+
+
+@pytest.mark.parametrize("term", ["level_horizontal_deg", "level_sweep_deg"])
+def test_budget_response_to_a_stand_error_predicts_a_re_fit_that_holds_the_term_within_its_prior(term):
+    """The fit holds each stand term within the profile (a prior), so a levelling error is only
+    partly taken up by its term and the rest moves the coefficients. Re-fitting the same probe
+    on a stand levelled SHIFT worse moves the fitted terms and the angles as the budget's
+    estimator says (−E·Δr, the prior's rows in E): the budget's stand components carry what
+    the prior holds back (plane 0's levelling: about a fifth of it on this probe)."""
+    from app.core.solver import uncertainty
+
+    benches = [Bench.random(104), Bench.random(104)]
+    benches[1].stand = dataclasses.replace(benches[1].stand, **{term: getattr(benches[1].stand, term) + SHIFT})
+    d0, d1 = (dataclasses.replace(prepare(simulate_session(104, bench=b)[0]), time_h=None) for b in benches)
+    weight = accel.stand_prior_weights(d0, accel.initial_solution(d0)[3:6], default_profile())
+    d0, d1 = (dataclasses.replace(d, stand_weight=weight) for d in (d0, d1))
+    # the models the solver picks for this session
+    ca, cm = Candidate(Layout("own-sign", 4), 0.01), Candidate(Layout("own-sign", 2), 0.01)
+    x0, held, band, cd = _coupled_fit(d0, ca, cm)
+    x1, held1, band1, _ = _coupled_fit(d1, ca, cm)
+    assert np.array_equal(band, band1)
+    x_aug = np.concatenate([x0, held["fixed_stand"]])
+    n = len(x0)
+    dr = uncertainty._residuals(x_aug, n, d1, ca, cm, band, cd) - uncertainty._residuals(x_aug, n, d0, ca, cm, band, cd)
+    dx = -uncertainty.estimator(x_aug, n, d0, ca, cm, band, cd, True) @ dr
+    np.testing.assert_allclose(dx[n:], held1["fixed_stand"] - held["fixed_stand"], rtol=0.05, atol=2e-8)
+    g, b = ang.vectors_from_angles(
+        np.array([15.0, 50.0, 90.0, 130.0]),
+        np.array([0.0, 100.0, 200.0, 300.0]),
+        np.array([30.0, 120.0, 210.0, 300.0]),
+        70.0,
+    )
+    na, nml = ca.layout.n_params, cm.layout.n_params
+    raw = np.concatenate([invert(x0[:na], ca.layout, g), invert(x0[na : na + nml], cm.layout, b)], 1)
+    jp = angle_jacobians(x0[:na], ca.layout, x0[na : na + nml], cm.layout, raw).jp
+    moved, pred = jp @ (x1 - x0), jp @ dx[:n]
+    for k in range(3):  # zenith, azimuth, toolface: within 10 % of the largest change of each
+        assert np.abs(pred[:, k] - moved[:, k]).max() <= 0.1 * np.abs(moved[:, k]).max(), (k, pred, moved)

@@ -22,18 +22,21 @@ of tests/bench is too). The temperature coefficient times the session's temperat
 enters as a bias of each axis.
 
 Stand terms the fit estimates are not counted twice. The solver fits the planes' levelling
-offsets and the marks' 90° error (accel.py), and the field's drift where it is significant
-(mag.py). Those are parameters of E here: the coefficients' covariance is marginal over them
-(their own fitted uncertainty, and its correlation with the coefficients, is in Type A), and a
-stand error whose effect on the residuals one of them can take up (plane 0's levelling, the
-sweep axis's tilt in planes 1–2, the 180° mark's own error, a steady change of Δα where the
-drift is fitted) moves the coefficients by nothing
-through E. What a stand error still does — the part the fit cannot see: the sweep tilt in the
-azimuth conditions, the error both marks share (the toolface zero) — is what its Type B term
-carries. So the profile's value of a fitted term is the prior the fit corrects, not an error
-added again on top of the fit's own estimate of it (JCGM 100 §3.2.4: a recognised systematic
-effect is corrected, and the uncertainty of the correction is what remains; method.md
-"Uncertainty": the covariance from the Jacobian at the optimum).
+offsets and the marks' 90° error (accel.py; the limb azimuths are corrected for the sweep
+axis's tilt too), and the field's drift where it is significant (mag.py). Those are
+parameters of E here: the coefficients' covariance is marginal over them (their own fitted
+uncertainty, and its correlation with the coefficients, is in Type A). The fit holds each
+stand term within the profile's value, a prior row per term (accel.stand_prior_rows), and E
+carries those rows as the fit did: a stand error is then taken up by its term only in part
+(in full where the data determine the term well, hardly where they do not), and what the
+prior holds back moves the coefficients through E — that is its Type B term (levelling of
+plane 0, sweep tilt, the 180° mark), computed from the profile's value, not an error added
+again on top of the fit's own estimate of it. The prior rows carry no scatter in Type A: the
+stand error they stand for is that Type B. The error both marks share (the toolface zero),
+which no fit can see, and a change of Δα where no drift is fitted, reach the coefficients
+in full (JCGM 100 §3.2.4: a recognised systematic effect is corrected, and the uncertainty
+of the correction is what remains; method.md "Uncertainty": the covariance from the
+Jacobian at the optimum).
 
 All of it is then propagated per attitude through the analytic angle gradients: the
 uncertainty of zenith, azimuth and toolface depends on where the probe points (azimuth and
@@ -52,7 +55,7 @@ from .. import angles as ang
 from ..budget import AngleJacobians, Budget
 from ..model import N_LINEAR, Layout, TriadModel, apply_batch
 from ..stand import StandProfile
-from . import joint
+from . import accel, joint
 from .data import PLANE_AXES, SolveData
 from .jacobian import DEG, azimuth_grad, inclination_grad, joint_jacobian, model_jacobian, toolface_grad
 from .params import N_STAND
@@ -66,12 +69,14 @@ BY_ZENITH_DEG = (10.0, 30.0, 60.0, 90.0, 120.0, 150.0, 170.0)
 ENTERED = {
     "fit_covariance": "coefficient covariance of the fit (residual scatter of each kind of condition)",
     "plane0_perpendicular": "perpendicular residuals of plane 0, through the fit — which fits plane 0's levelling "
-    "and so takes it up; its fitted uncertainty is in the fit covariance",
-    "sweep_tilt": "perpendicular residuals of planes 1 and 2 (taken up by their fitted levelling) and the azimuth "
-    "residuals, through the fit",
+    "held within this value (a prior): the share the prior holds back reaches the coefficients; the fitted "
+    "term's own uncertainty is in the fit covariance",
+    "sweep_tilt": "perpendicular residuals of planes 1 and 2 and the azimuth residuals (the tilt turns the limb "
+    "azimuths), through the fit — which fits the tilt held within this value (a prior): the share the prior holds "
+    "back reaches the coefficients",
     "toolface_marks": "perpendicular residuals of planes 1 and 2 (a roll about the tool axis): once common to "
-    "both marks (the dial's zero, which no fit can see) and once for the 180° mark alone "
-    "(taken up by the fitted error of the marks' 90°), through the fit",
+    "both marks (the dial's zero, which no fit can see), and once for the 180° mark alone (fitted as the error "
+    "of the marks' 90°, held within this value: the share the prior holds back), through the fit",
     "limb_residuals": "each azimuth residual independently, through the fit; and the verification reference azimuth",
     "verification_zenith": "the verification reference zenith only",
     "azimuth_direct": "the azimuth directly (sensitivity 1)",
@@ -234,7 +239,26 @@ def _augmented_jacobian(
     """(∂r/∂x_aug, groups, row positions) over x_aug = [core vector, stand's terms, drift rates]."""
     jc, groups, pos = joint_jacobian(x_aug[:n_core], d, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cos_dip0)
     cols = fitted_columns(d, groups, x_aug[:n_core], ca.layout, band, cos_dip0, len(x_aug) > n_core + N_STAND)
-    return np.concatenate([jc, cols], 1), groups, pos
+    jac = np.concatenate([jc, cols], 1)
+    prior = stand_prior_jacobian(d, jac.shape[1], n_core)
+    if len(prior):
+        jac = np.concatenate([jac, prior], 0)
+        groups = groups + ["stand_prior"] * len(prior)
+        pos = np.concatenate([pos, np.full(len(prior), -1)])
+    return jac, groups, pos
+
+
+def stand_prior_jacobian(d: SolveData, n_cols: int, n_core: int) -> np.ndarray:
+    """∂/∂x_aug (rows, n_cols) of the stand terms' prior rows (accel.stand_prior_rows), which
+    the fit solved with: (0, n_cols) where it had none. They carry no data (no scatter of
+    their own): they make the estimator hold each fitted stand term within the profile, so
+    that a stand error reaches the coefficients by what the prior holds back of it."""
+    if d.stand_weight is None:
+        return np.zeros((0, n_cols))
+    out = np.zeros((N_STAND, n_cols))
+    eye = np.eye(N_STAND)
+    out[:, n_core : n_core + N_STAND] = accel.stand_prior_rows(eye, d).T
+    return out
 
 
 def _residuals(
@@ -252,7 +276,8 @@ def _residuals(
         fixed_drift=drift,
         fixed_stand=x_aug[n_core : n_core + N_STAND],
     )[0]
-    return r
+    prior = accel.stand_prior_rows(x_aug[n_core : n_core + N_STAND], d)[0]
+    return np.concatenate([r, prior])
 
 
 def estimator(
@@ -289,6 +314,7 @@ def estimator(
         accel_rows = np.isin(grp, ACCEL_GROUPS)
         ridge = np.flatnonzero(grp == "ridge")
         accel_rows[ridge[: 3 * ca.layout.n_terms]] = True
+        accel_rows[grp == "stand_prior"] = True  # the accelerometer fit holds the stand's terms
         accel_par = np.zeros(jac.shape[1], bool)
         accel_par[:na] = True
         accel_par[n_core : n_core + N_STAND] = True
@@ -359,7 +385,7 @@ def build(
     r = _residuals(x_aug, n_core, d, ca, cm, band, cos_dip0)
     jac, groups, row_pos = _augmented_jacobian(x_aug, n_core, d, ca, cm, band, cos_dip0)
     grp = np.array(groups)
-    data = grp != "ridge"
+    data = ~np.isin(grp, ("ridge", "stand_prior"))
     # residual variance of each kind of condition, corrected for the degrees of freedom its
     # triad's coefficients take out (accelerometer conditions: accelerometer coefficients)
     s2 = np.zeros(len(grp))
@@ -378,7 +404,7 @@ def build(
     # carries the shrinkage the ridge leaves in the coefficients
     ra = data & np.isin(grp, ACCEL_GROUPS)
     rm = data & ~np.isin(grp, ACCEL_GROUPS)
-    ridge = np.flatnonzero(~data)
+    ridge = np.flatnonzero(grp == "ridge")
     n_ridge_a = 3 * la.n_terms
     s2[ridge[:n_ridge_a]] = np.mean(s2[ra])
     s2[ridge[n_ridge_a:]] = np.mean(s2[rm])
