@@ -794,13 +794,13 @@ class CapturePage(Page):
                     link_state_text(ctl.link_state.value)
                 )
             )
-            self.stability.setStyleSheet("color:#b00000;")
+            self._stability_colour("#b00000")
         elif ctl.detector.still:
             self.stability.setText(self.tr("Still — ready to capture"))
-            self.stability.setStyleSheet("color:#107010;")
+            self._stability_colour("#107010")
         else:
             self.stability.setText(self.tr("Moving — wait until the probe is still"))
-            self.stability.setStyleSheet("color:#a05000;")
+            self._stability_colour("#a05000")
         self.warning.setText(ctl.check_warning())
         q = -1.0 if ctl.quadrant_zenith is None else ctl.quadrant_zenith  # the simulator may have read it
         if self.quadrant.isVisible() and abs(self.quadrant.value() - q) > 1e-9 and not self.quadrant.hasFocus():
@@ -813,6 +813,13 @@ class CapturePage(Page):
         self.capture_btn.setEnabled(can and ok)
         self.override_btn.setEnabled(can and not ok)
         self.plots.refresh(ctl.ring.view())
+
+    def _stability_colour(self, colour: str) -> None:
+        """Restyle the stability line only when its colour changes: the readout refreshes ten
+        times a second, and each style sheet set is parsed and re-polished anew."""
+        css = f"color:{colour};"
+        if self.stability.styleSheet() != css:
+            self.stability.setStyleSheet(css)
 
     # acting on it ----------------------------------------------------------------
     def capture(self) -> None:

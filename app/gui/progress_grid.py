@@ -2,6 +2,10 @@
 
 Missing grey, done green, redone blue, suspect (named by the solver) orange; the current
 position is outlined. Clicking a captured cell asks to redo it.
+
+The colours are one style sheet on the grid keyed by each cell's `status` and `current`
+properties: a refresh re-polishes only the cells whose state changed (restyling every cell on
+every refresh cost some ten thousand style-sheet parses per calibration).
 """
 
 from __future__ import annotations
@@ -10,6 +14,11 @@ from PySide6.QtCore import Signal
 from PySide6.QtWidgets import QGridLayout, QLabel, QPushButton, QWidget
 
 STATUS_COLOURS = {"missing": "#e0e0e0", "done": "#7cc576", "redone": "#6fa8dc", "suspect": "#f6b26b"}
+CELL_STYLE = (
+    "QPushButton { border:1px solid #999; font-size:8pt; }"
+    + "".join(f'QPushButton[status="{st}"] {{ background:{c}; }}' for st, c in STATUS_COLOURS.items())
+    + 'QPushButton[current="true"] { border:2px solid #000; }'
+)
 
 
 class ProgressGrid(QWidget):
@@ -22,6 +31,7 @@ class ProgressGrid(QWidget):
         self._grid.setContentsMargins(0, 0, 0, 0)
         self.cells: dict[str, QPushButton] = {}
         self._labels: list[QLabel] = []
+        self.setStyleSheet(CELL_STYLE)
 
     def set_plan(self, ids: list[str]) -> None:
         if list(self.cells) == ids:
@@ -59,7 +69,10 @@ class ProgressGrid(QWidget):
 
     def set_status(self, statuses: dict[str, str], current: str | None) -> None:
         for pid, b in self.cells.items():
-            st = statuses.get(pid, "missing")
-            border = "2px solid #000" if pid == current else "1px solid #999"
-            b.setStyleSheet(f"background:{STATUS_COLOURS[st]}; border:{border}; font-size:8pt;")
+            st, now = statuses.get(pid, "missing"), pid == current
+            if b.property("status") == st and b.property("current") == now:
+                continue
             b.setProperty("status", st)
+            b.setProperty("current", now)
+            b.style().unpolish(b)  # the grid's style sheet reads the properties anew
+            b.style().polish(b)
