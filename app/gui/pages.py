@@ -43,6 +43,7 @@ from ..workflow.capture import CaptureRefused
 from ..workflow.controller import Step, WorkflowController
 from ..workflow.details import SessionDetails, new_session_path
 from ..workflow.link import link_state_text
+from . import absent
 from .folders import folder_problem, tell_unwritable
 from .keys import bind_keys
 from .plots import LivePlots
@@ -738,7 +739,7 @@ class CapturePage(Page):
         if p.stage == STAGE_ACCEL and p.plane == 0:
             self.dial_mark.setText(self.tr("rotate to ≈ {0:.0f}°").format(p.toolface_deg))
         else:
-            self.dial_mark.setText(f"{mark:.0f}°" if mark is not None else "—")
+            self.dial_mark.setText(f"{mark:.0f}°" if mark is not None else absent.no_mark())
         verify = p.stage == STAGE_VERIFY
         self.quadrant_label.setVisible(verify)
         self.quadrant.setVisible(verify)
@@ -768,15 +769,14 @@ class CapturePage(Page):
     def refresh_live(self) -> None:
         ctl = self.ctl
         lv = ctl.live
-        undefined = self.tr("undefined (vertical)")
-        self.live_zenith.setText(_fmt_angle(lv.zenith_deg, "—"))
-        self.live_azimuth.setText(
-            undefined if lv.vertical and math.isfinite(lv.zenith_deg) else _fmt_angle(lv.azimuth_deg, "—")
-        )
-        self.live_toolface.setText(
-            undefined if lv.vertical and math.isfinite(lv.zenith_deg) else _fmt_angle(lv.toolface_deg, "—")
-        )
-        self.live_temp.setText("—" if lv.temp_c is None else f"{lv.temp_c:.2f} °C")
+        # no zenith: no frames yet; azimuth and toolface of a vertical attitude are undefined
+        missing = absent.no_frames() if not math.isfinite(lv.zenith_deg) else absent.undefined_vertical()
+        vertical = lv.vertical and math.isfinite(lv.zenith_deg)
+        self.live_zenith.setText(_fmt_angle(lv.zenith_deg, missing))
+        self.live_azimuth.setText(missing if vertical else _fmt_angle(lv.azimuth_deg, missing))
+        self.live_toolface.setText(missing if vertical else _fmt_angle(lv.toolface_deg, missing))
+        no_temp = absent.not_reported() if lv.frames else absent.no_frames()
+        self.live_temp.setText(no_temp if lv.temp_c is None else f"{lv.temp_c:.2f} °C")
         self.live_note.setText(
             self.tr("Readout from the preliminary calibration (stage 1).")
             if lv.basis == "preliminary"

@@ -24,6 +24,7 @@ from PySide6.QtWidgets import (
 from ..core.errors import InclicalError
 from ..registry import Registry, browse
 from ..registry.drift import GROUPS
+from . import absent
 
 log = logging.getLogger(__name__)
 
@@ -166,7 +167,8 @@ class RegistryBrowser(QWidget):
                 r["serial"],
                 r["model"],
                 words.get(r["status"], r["status"]),
-                r["certificate"] or "—",
+                r["certificate"]
+                or (absent.certificate_pending() if r["status"] == "pending" else absent.certificate_none()),
                 r["created_utc"],
                 r["operator"],
                 r["workstation"],
@@ -250,6 +252,14 @@ class RegistryBrowser(QWidget):
             return name
         return words[parts[0]] + ", " + " ".join(words.get(p, p) for p in parts[1:])
 
+    @staticmethod
+    def _no_verification(positions: int, quantity: str) -> str:
+        """Why a calibration has no largest verification error: none was verified, or no
+        position had that error defined (no quadrant reading; the azimuth of a vertical one)."""
+        if not positions:
+            return absent.no_verification()
+        return absent.no_quadrant() if quantity == "zenith_deg" else absent.undefined_vertical()
+
     def _drift_table(self, h: browse.ProbeHistory) -> None:
         """Rows: each coefficient and the verification errors; per calibration its value and,
         from the second on, the change (red where beyond the limit)."""
@@ -272,11 +282,12 @@ class RegistryBrowser(QWidget):
             t.setItem(i, 0, QTableWidgetItem(self._quantity(name)))
             for k, row in enumerate(h.rows):
                 if name.startswith("verification."):
-                    v = row["verification"].get(name.split(".", 1)[1])
-                    text = "—" if v is None else f"{v:.3f}°"
+                    quantity = name.split(".", 1)[1]
+                    v = row["verification"].get(quantity)
+                    text = self._no_verification(h.verification[k], quantity) if v is None else f"{v:.3f}°"
                 else:
                     v = row["coefficients"].get(name)
-                    text = "—" if v is None else f"{v:.5g}"
+                    text = absent.not_in_calibration() if v is None else f"{v:.5g}"
                 ch = row["changes"].get(name)
                 if ch is not None:
                     text += f"  (Δ {ch:+.2g})"

@@ -25,10 +25,12 @@ from PySide6.QtWidgets import (
 
 from ..core import messages
 from ..core.calibration import Calibration
-from ..core.results import max_abs
+from ..core.results import VerificationPoint, max_abs
 from ..workflow.capture import CaptureRefused
 from ..workflow.controller import Step, WorkflowController
+from . import absent
 from .pages import Page
+from .tables import fit_columns
 
 log = logging.getLogger(__name__)
 
@@ -84,7 +86,8 @@ class ResultsPage(Page):
         sl.addWidget(self.no_reasons)
         self.redo_btn = QPushButton(self.tr("Redo these positions"))
         sl.addWidget(self.redo_btn)
-        sl.addStretch(1)
+        sl.addStretch(1)  # the room goes to the reasons when there are any (see _summary)
+        self._summary_layout = sl
         self.tabs.addTab(summary, self.tr("Summary"))
         # nonlinearity
         self.nl_plots: dict[str, dict[str, pg.PlotWidget]] = {}
@@ -112,11 +115,14 @@ class ResultsPage(Page):
         self.ver_plot = _plot(self.tr("Verification errors"), self.tr("verification position"), self.tr("error, °"))
         self.ver_plot.addLegend(offset=(5, 5))
         self.ver_table = QTableWidget(0, 3)
+        self.ver_table.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)
+        # two lines each: a header as wide as its numbers, in Russian too
         self.ver_table.setHorizontalHeaderLabels(
-            [self.tr("Position"), self.tr("Zenith error, °"), self.tr("Azimuth error, °")]
+            [self.tr("Position"), self.tr("Zenith\nerror, °"), self.tr("Azimuth\nerror, °")]
         )
-        vl.addWidget(self.ver_plot, 2)
-        vl.addWidget(self.ver_table, 1)
+        fit_columns(self.ver_table)
+        vl.addWidget(self.ver_plot, 1)
+        vl.addWidget(self.ver_table)
         self.tabs.addTab(ver, self.tr("Verification"))
         row = QHBoxLayout()
         self.back_btn = QPushButton(self.tr("Back"))
@@ -203,12 +209,14 @@ class ResultsPage(Page):
         if ver:
             ez = max_abs([v.zenith_error_deg for v in ver])
             ea = max_abs([v.azimuth_error_deg for v in ver])
-            if ez is not None and ea is not None:  # else the table below shows which are undefined
-                lines.append(
-                    self.tr(
-                        "Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° ({2} positions)"
-                    ).format(ez, ea, len(ver))
+            no_limb = all(v.reference_azimuth_deg is None for v in ver)
+            lines.append(
+                self.tr("Verification: max |zenith error| {0}, max |azimuth error| {1} ({2} positions)").format(
+                    absent.no_quadrant() if ez is None else f"{ez:.3f}°",
+                    (absent.no_limb() if no_limb else absent.undefined_vertical()) if ea is None else f"{ea:.3f}°",
+                    len(ver),
                 )
+            )
         for w in cal.warning_texts(self.ctl.lang):
             lines.append(self.tr("Warning: {0}").format(w))
         self.figures.setText("\n".join(lines))
@@ -216,15 +224,23 @@ class ResultsPage(Page):
         rows = [(pid, r) for pid in [p.id for p in self.ctl.plan] if pid in sus for r in sus[pid]]
         for g in cal.gate_failures:
             if not g.positions:
-                rows.append(("—", f"{messages.gate_name(g.gate, self.ctl.lang)}: {g.text(self.ctl.lang)}"))
+                rows.append(
+                    (
+                        absent.whole_calibration(),
+                        f"{messages.gate_name(g.gate, self.ctl.lang)}: {g.text(self.ctl.lang)}",
+                    )
+                )
         self.reasons.setRowCount(len(rows))
         for r, (pid, text) in enumerate(rows):
             self.reasons.setItem(r, 0, QTableWidgetItem(pid))
             self.reasons.setItem(r, 1, QTableWidgetItem(text))
+        self.reasons.resizeColumnToContents(0)  # "whole calibration" on one line
         self.redo_btn.setEnabled(bool(sus))
         self.reasons.setVisible(bool(rows))
         self.redo_btn.setVisible(bool(rows))
         self.no_reasons.setVisible(not rows)
+        sl = self._summary_layout
+        sl.setStretch(sl.count() - 1, 0 if rows else 1)
 
     def _nonlinearity(self, cal: Calibration, triad: str) -> None:
         try:
@@ -267,13 +283,27 @@ class ResultsPage(Page):
         ea = np.array([np.nan if v.azimuth_error_deg is None else v.azimuth_error_deg for v in ver])
         x = np.arange(len(ver))
         self.ver_plot.addItem(
-            pg.BarGraphItem(x=x - 0.2, height=np.nan_to_num(ez), width=0.4, brush="#1f77b4", name=self.tr("zenith"))
+            pg.BarGraphItem(
+                x=x - 0.2, height=np.nan_to_num(ez), width=0.4, brush="#1f77b4", name=self.tr("zenith", "plot legend")
+            )
         )
         self.ver_plot.addItem(
-            pg.BarGraphItem(x=x + 0.2, height=np.nan_to_num(ea), width=0.4, brush="#ff7f0e", name=self.tr("azimuth"))
+            pg.BarGraphItem(
+                x=x + 0.2, height=np.nan_to_num(ea), width=0.4, brush="#ff7f0e", name=self.tr("azimuth", "plot legend")
+            )
         )
         self.ver_plot.getAxis("bottom").setTicks([[(k, v.id) for k, v in enumerate(ver)]])
         for r, v in enumerate(ver):
             self.ver_table.setItem(r, 0, QTableWidgetItem(v.id))
-            self.ver_table.setItem(r, 1, QTableWidgetItem("—" if not np.isfinite(ez[r]) else f"{ez[r]:+.3f}"))
-            self.ver_table.setItem(r, 2, QTableWidgetItem("—" if not np.isfinite(ea[r]) else f"{ea[r]:+.3f}"))
+            self.ver_table.setItem(r, 1, QTableWidgetItem(_error_text(v.zenith_error_deg, absent.no_quadrant())))
+            self.ver_table.setItem(r, 2, QTableWidgetItem(_error_text(v.azimuth_error_deg, _why_no_azimuth_error(v))))
+        fit_columns(self.ver_table)
+
+
+def _error_text(error: float | None, why_not: str) -> str:
+    return why_not if error is None else f"{error:+.3f}"
+
+
+def _why_no_azimuth_error(v: VerificationPoint) -> str:
+    """No limb reading, or (the usual case) an attitude outside the azimuth band: vertical."""
+    return absent.no_limb() if v.reference_azimuth_deg is None else absent.undefined_vertical()

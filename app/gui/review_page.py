@@ -37,6 +37,7 @@ from ..core.errors import InclicalError
 from ..registry import Registry
 from ..registry.folder import CALIBRATION, SESSION, CalibrationFolder
 from ..registry.records import CalibrationRecord
+from . import absent
 
 log = logging.getLogger(__name__)
 
@@ -226,6 +227,11 @@ class ReviewPage(QWidget):
         ]
         t.setColumnCount(len(head))
         t.setHorizontalHeaderLabels(head)
+        stages = {
+            "accelerometer": self.tr("accelerometers"),
+            "magnetometer": self.tr("magnetometers"),
+            "verification": self.tr("verification"),
+        }
         rows = session.get("positions") or []
         t.setRowCount(len(rows))
         for i, p in enumerate(rows):
@@ -236,16 +242,17 @@ class ReviewPage(QWidget):
             ]
             f = fit.get(p.get("id"))
             ref = p.get("reference") or {}
+            no_channel = absent.no_frames() if not len(s) else absent.not_recorded()
             cells = [
-                p.get("id"),
-                p.get("stage"),
-                _num((p.get("nominal") or {}).get("zenith_deg"), ".1f"),
-                _num(ref.get("azimuth_deg"), ".2f"),
-                _num(ref.get("zenith_deg"), ".3f"),
+                p.get("id") or absent.not_given(),
+                stages.get(p.get("stage"), p.get("stage") or absent.not_given()),
+                _num((p.get("nominal") or {}).get("zenith_deg"), ".1f", absent.not_given()),
+                _num(ref.get("azimuth_deg"), ".2f", absent.not_read()),
+                _num(ref.get("zenith_deg"), ".3f", absent.not_read()),
                 str(len(s)),
-                *[_num(m, ".1f") for m in mean],
-                _num(f.residual if f else None, ".2e"),
-                self.tr("yes") if f is not None and f.suspect else "",
+                *[_num(m, ".1f", no_channel) for m in mean],
+                _num(f.residual if f else None, ".2e", absent.not_fitted()),
+                self.tr("yes") if f is not None and f.suspect else self.tr("no"),
             ]
             for j, c in enumerate(cells):
                 t.setItem(i, j, QTableWidgetItem(str(c)))
@@ -307,12 +314,13 @@ class ReviewPage(QWidget):
         self._decide("reissue")
 
 
-def _num(v, spec: str) -> str:
+def _num(v, spec: str, why_not: str) -> str:
+    """A number as `spec` formats it, or `why_not` (words saying why there is none)."""
     try:
         x = float(v)
     except (TypeError, ValueError):
-        return "—"
-    return "—" if not np.isfinite(x) else format(x, spec)
+        return why_not
+    return why_not if not np.isfinite(x) else format(x, spec)
 
 
 __all__ = ["ReviewPage", "CALIBRATION"]

@@ -18,6 +18,7 @@ class ProbeHistory:
     records: list[CalibrationRecord]  # not rejected, oldest first
     rows: list[dict]  # drift.history, one per record
     limits: dict[str, float]
+    verification: list[int]  # verification positions per record (0: nothing was verified)
 
     def ratios(self, group: str) -> list[float]:
         """The plot's y for one limit group: largest |change| since the previous calibration
@@ -54,8 +55,14 @@ def history(registry: Registry, serial: str, model: str | None = None) -> ProbeH
         return None
     model = recs[-1].model
     recs = [c for c in recs if c.model == model]
+    cals = [c.calibration() for c in recs]
     return ProbeHistory(
-        serial, model, recs, drift.history([c.calibration() for c in recs], model), drift.limits_for(model)
+        serial,
+        model,
+        recs,
+        drift.history(cals, model),
+        drift.limits_for(model),
+        [len(c.verification) for c in cals],
     )
 
 

@@ -2,6 +2,69 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>Absent</name>
+    <message>
+        <source>not given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not reported by the probe</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no frames yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>undefined (vertical)</source>
+        <translation type="unfinished">undefined (vertical)</translation>
+    </message>
+    <message>
+        <source>not read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no quadrant reading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no limb reading</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not in the fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no verification</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not in this calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>whole calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not issued yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not issued</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no mark</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>CapturePage</name>
     <message>
         <source>Set the stand</source>
@@ -158,10 +221,6 @@
     <message>
         <source>A position not used for calibration: set it, then read the zenith on the quadrant and enter it below.</source>
         <translation>A position not used for calibration: set it, then read the zenith on the quadrant and enter it below.</translation>
-    </message>
-    <message>
-        <source>undefined (vertical)</source>
-        <translation>undefined (vertical)</translation>
     </message>
     <message>
         <source>Readout from the preliminary calibration (stage 1).</source>
@@ -1152,12 +1211,28 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
         <translation>error, °</translation>
     </message>
     <message>
-        <source>Zenith error, °</source>
-        <translation>Zenith error, °</translation>
+        <source>Zenith
+error, °</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Azimuth error, °</source>
-        <translation>Azimuth error, °</translation>
+        <source>Azimuth
+error, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Verification: max |zenith error| {0}, max |azimuth error| {1} ({2} positions)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>zenith</source>
+        <comment>plot legend</comment>
+        <translation type="unfinished">zenith</translation>
+    </message>
+    <message>
+        <source>azimuth</source>
+        <comment>plot legend</comment>
+        <translation type="unfinished">azimuth</translation>
     </message>
     <message>
         <source>Verification</source>
@@ -1202,10 +1277,6 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
     <message>
         <source>Expanded uncertainty of the {0} (k = 2, rms over attitudes): {1:.3f}°</source>
         <translation>Expanded uncertainty of the {0} (k = 2, rms over attitudes): {1:.3f}°</translation>
-    </message>
-    <message>
-        <source>Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° ({2} positions)</source>
-        <translation>Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° ({2} positions)</translation>
     </message>
     <message>
         <source>Warning: {0}</source>
@@ -1335,8 +1406,24 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
         <translation>suspect</translation>
     </message>
     <message>
+        <source>accelerometers</source>
+        <translation type="unfinished">accelerometers</translation>
+    </message>
+    <message>
+        <source>magnetometers</source>
+        <translation type="unfinished">magnetometers</translation>
+    </message>
+    <message>
+        <source>verification</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>yes</source>
         <translation>yes</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Approved: certificate {0}</source>

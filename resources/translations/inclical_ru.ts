@@ -2,6 +2,69 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ru_RU">
 <context>
+    <name>Absent</name>
+    <message>
+        <source>not given</source>
+        <translation>не указано</translation>
+    </message>
+    <message>
+        <source>not reported by the probe</source>
+        <translation>прибор не сообщает</translation>
+    </message>
+    <message>
+        <source>no frames yet</source>
+        <translation>кадров ещё нет</translation>
+    </message>
+    <message>
+        <source>undefined (vertical)</source>
+        <translation>не определён (вертикаль)</translation>
+    </message>
+    <message>
+        <source>not read</source>
+        <translation>не снят</translation>
+    </message>
+    <message>
+        <source>no quadrant reading</source>
+        <translation>нет отсчёта квадранта</translation>
+    </message>
+    <message>
+        <source>no limb reading</source>
+        <translation>нет отсчёта лимба</translation>
+    </message>
+    <message>
+        <source>not in the fit</source>
+        <translation>не входит в подгонку</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>не записано</translation>
+    </message>
+    <message>
+        <source>no verification</source>
+        <translation>проверки не было</translation>
+    </message>
+    <message>
+        <source>not in this calibration</source>
+        <translation>нет в этой калибровке</translation>
+    </message>
+    <message>
+        <source>whole calibration</source>
+        <translation>вся калибровка</translation>
+    </message>
+    <message>
+        <source>not issued yet</source>
+        <translation>ещё не выдан</translation>
+    </message>
+    <message>
+        <source>not issued</source>
+        <translation>не выдан</translation>
+    </message>
+    <message>
+        <source>no mark</source>
+        <translation>без метки</translation>
+    </message>
+</context>
+<context>
     <name>CapturePage</name>
     <message>
         <source>Set the stand</source>
@@ -158,10 +221,6 @@
     <message>
         <source>A position not used for calibration: set it, then read the zenith on the quadrant and enter it below.</source>
         <translation>Положение, не участвующее в калибровке: установите его, снимите зенит по квадранту и введите ниже.</translation>
-    </message>
-    <message>
-        <source>undefined (vertical)</source>
-        <translation>не определён (вертикаль)</translation>
     </message>
     <message>
         <source>Readout from the preliminary calibration (stage 1).</source>
@@ -1152,12 +1211,30 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
         <translation>погрешность, °</translation>
     </message>
     <message>
-        <source>Zenith error, °</source>
-        <translation>Погрешность зенита, °</translation>
+        <source>Zenith
+error, °</source>
+        <translation>Погрешность
+зенита, °</translation>
     </message>
     <message>
-        <source>Azimuth error, °</source>
-        <translation>Погрешность азимута, °</translation>
+        <source>Azimuth
+error, °</source>
+        <translation>Погрешность
+азимута, °</translation>
+    </message>
+    <message>
+        <source>Verification: max |zenith error| {0}, max |azimuth error| {1} ({2} positions)</source>
+        <translation>Проверка: макс. |погрешность зенита| {0}, макс. |погрешность азимута| {1} ({2} положений)</translation>
+    </message>
+    <message>
+        <source>zenith</source>
+        <comment>plot legend</comment>
+        <translation>зенит</translation>
+    </message>
+    <message>
+        <source>azimuth</source>
+        <comment>plot legend</comment>
+        <translation>азимут</translation>
     </message>
     <message>
         <source>Verification</source>
@@ -1202,10 +1279,6 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
     <message>
         <source>Expanded uncertainty of the {0} (k = 2, rms over attitudes): {1:.3f}°</source>
         <translation>Расширенная неопределённость: {0} (k = 2, СКО по положениям): {1:.3f}°</translation>
-    </message>
-    <message>
-        <source>Verification: max |zenith error| {0:.3f}°, max |azimuth error| {1:.3f}° ({2} positions)</source>
-        <translation>Проверка: макс. |погрешность зенита| {0:.3f}°, макс. |погрешность азимута| {1:.3f}° ({2} положений)</translation>
     </message>
     <message>
         <source>Warning: {0}</source>
@@ -1335,8 +1408,24 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
         <translation>подозрительное</translation>
     </message>
     <message>
+        <source>accelerometers</source>
+        <translation>акселерометры</translation>
+    </message>
+    <message>
+        <source>magnetometers</source>
+        <translation>магнитометры</translation>
+    </message>
+    <message>
+        <source>verification</source>
+        <translation>проверка</translation>
+    </message>
+    <message>
         <source>yes</source>
         <translation>да</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>нет</translation>
     </message>
     <message>
         <source>Approved: certificate {0}</source>

@@ -175,7 +175,7 @@ def test_failed_gates_show_reasons_per_position_and_offer_redo(gui, qtbot, captu
     assert "failed" in rp.verdict.text()
     assert rp.reasons.rowCount() == 2 and rp.reasons.item(0, 0).text() == "A2-5"
     assert "9σ" in rp.reasons.item(0, 1).text()
-    assert rp.reasons.item(1, 0).text() == "—" and "0.61°" in rp.reasons.item(1, 1).text()
+    assert rp.reasons.item(1, 0).text() == "whole calibration" and "0.61°" in rp.reasons.item(1, 1).text()
     summary = rp.figures.text()
     assert f"{cal.azimuth_offset_deg:+.3f}°" in summary and "(12 positions)" in summary
     rp.redo_btn.click()
