@@ -237,6 +237,8 @@ class RegistryBrowser(QWidget):
 
     def _quantity(self, name: str) -> str:
         """`accelerometer.bias.x` in the operator's words: "accelerometers, bias x"."""
+        if name == "azimuth_offset_deg":
+            return self.tr("stand azimuth offset Δα, °")
         parts = name.split(".")
         words = {
             "accelerometer": self.tr("accelerometers"),

@@ -1096,6 +1096,10 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
         <translation>limit</translation>
     </message>
     <message>
+        <source>stand azimuth offset Δα, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>accelerometers</source>
         <translation>accelerometers</translation>
     </message>

@@ -1096,6 +1096,10 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
         <translation>предел</translation>
     </message>
     <message>
+        <source>stand azimuth offset Δα, °</source>
+        <translation>смещение нуля азимута стенда Δα, °</translation>
+    </message>
+    <message>
         <source>accelerometers</source>
         <translation>акселерометры</translation>
     </message>

@@ -272,6 +272,8 @@ def test_registry_browser_says_which_certificate_and_verification_is_missing(des
     d = b.table_drift
     quantities = [d.item(r, 0).text() for r in range(d.rowCount())]
     assert d.columnCount() == 3  # the quantity, then the two calibrations not rejected
+    assert {"en": "stand azimuth offset Δα, °", "ru": "смещение нуля азимута стенда Δα, °"}[lang] in quantities
+    assert not [q for q in quantities if "_" in q]  # no key of the file in place of words
     last_two_rows = [quantities.index(q) for q in quantities[-2:]]  # the verification errors
     order = [rec.sha256 for rec in b.history.records]
     unverified = 1 + order.index(next(r.sha256 for r in b.history.records if r.status == "pending"))
