@@ -19,7 +19,7 @@ import numpy as np
 
 from .core import messages
 from .core.calibration import Calibration
-from .core.calibration_schema import rejection_reasons, validate_calibration
+from .core.calibration_schema import validate_calibration
 from .core.errors import CalibrationRejected, InclicalError, SessionError
 from .core.session import RAW_LIMIT, load_json, write_session
 from .core.simulate import simulate_session
@@ -38,8 +38,18 @@ def cmd_simulate(args) -> int:
     session, _ = simulate_session(args.seed, verification=args.verification, family=family)
     write_session(session, args.output)
     print(
-        f"{args.output}: {len(session.positions)} positions, probe {session.probe['model']} "
-        f"#{session.probe['serial']} (seed {args.seed}, family {family})"
+        messages.text(
+            "simulate_done",
+            {
+                "file": args.output,
+                "n": len(session.positions),
+                "model": session.probe["model"],
+                "serial": session.probe["serial"],
+                "seed": args.seed,
+                "family": family,
+            },
+            getattr(args, "lang", "en"),
+        )
     )
     return 0
 
@@ -137,7 +147,7 @@ def read_calibration(path: str | os.PathLike, allow_rejected: bool = True) -> Ca
     doc = load_json(path, MAX_CALIBRATION_BYTES)
     validate_calibration(doc, str(path), require_coefficients=False)
     if not doc["accepted"] and not allow_rejected:
-        raise CalibrationRejected(str(path), rejection_reasons(doc))
+        raise CalibrationRejected(str(path), list(doc.get("gate_failures") or []))
     return Calibration.from_json(doc, str(path))
 
 
@@ -147,42 +157,40 @@ def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
     try:
         text = read_bounded(path, MAX_FRAMES_BYTES).decode("utf-8-sig")
     except UnicodeDecodeError:
-        raise SessionError(p, "", "not UTF-8 text") from None
+        raise SessionError.coded(p, "", "not_utf8_text") from None
     try:
         rows = list(csv.reader(io.StringIO(text)))
     except csv.Error as e:  # a field beyond the csv module's limit, a NUL byte
-        raise SessionError(p, "", f"not a CSV file of frames ({e})") from None
+        raise SessionError.coded(p, "", "csv_unreadable", detail=str(e)) from None
     if not rows:
-        raise SessionError(p, "line 1", f"empty file; expected the header {','.join(APPLY_COLUMNS)}")
+        raise SessionError.coded(p, "line 1", "csv_empty", header=",".join(APPLY_COLUMNS))
     header = [h.strip() for h in rows[0]]
     if header[:6] != APPLY_COLUMNS[:6] or header[6:] not in ([], ["temp_c"]):
-        raise SessionError(p, "line 1", f"expected the header {','.join(APPLY_COLUMNS)}, got {','.join(header)}")
+        raise SessionError.coded(p, "line 1", "csv_header", header=",".join(APPLY_COLUMNS), got=",".join(header))
     out = []
     for n, row in enumerate(rows[1:], start=2):
         if not row or all(not c.strip() for c in row):
             continue
         if len(row) != len(header):
-            raise SessionError(p, f"line {n}", f"expected {len(header)} fields, got {len(row)}")
+            raise SessionError.coded(p, f"line {n}", "csv_fields", want=len(header), n=len(row))
         vals = []
         for col, cell in zip(header[:6], row[:6], strict=True):
             try:
                 v = float(cell)
             except ValueError:
-                raise SessionError(p, f"line {n} column {col}", f"expected a number, got {cell.strip()!r}") from None
+                raise SessionError.coded(
+                    p, f"line {n} column {col}", "expected_number", got=repr(cell.strip())
+                ) from None
             if not (math.isfinite(v) and abs(v) <= RAW_LIMIT):
-                raise SessionError(
-                    p,
-                    f"line {n} column {col}",
-                    f"expected a finite raw count within ±{RAW_LIMIT}, got {cell.strip()[:40]!r}",
+                raise SessionError.coded(
+                    p, f"line {n} column {col}", "csv_raw", limit=RAW_LIMIT, got=repr(cell.strip()[:40])
                 )
             vals.append(v)
         if len(row) > 6 and row[6].strip():
             try:
                 float(row[6])
             except ValueError:
-                raise SessionError(
-                    p, f"line {n} column temp_c", f"expected a number or empty, got {row[6]!r}"
-                ) from None
+                raise SessionError.coded(p, f"line {n} column temp_c", "csv_temp", got=repr(row[6])) from None
         out.append(vals)
     return np.array(out, float).reshape(-1, 6)
 
@@ -195,12 +203,7 @@ def cmd_apply(args) -> int:
     cal = read_calibration(args.calibration, allow_rejected=getattr(args, "allow_rejected", False))
     with_u = bool(getattr(args, "uncertainty", False))
     if with_u and cal.uncertainty is None:
-        raise SessionError(
-            str(args.calibration),
-            "uncertainty",
-            "this calibration carries no uncertainty budget (solved by an older version or by the "
-            "paper's gradient procedure); solve it again to use --uncertainty",
-        )
+        raise SessionError.coded(str(args.calibration), "uncertainty", "apply_no_budget")
     raw = read_frames_csv(args.frames)
     out = sys.stdout
     out.write(
@@ -221,10 +224,9 @@ def cmd_apply(args) -> int:
             )
             out.write(",".join(_fmt(c) for c in cells) + "\n")
     if not cal.accepted:
-        print(
-            f"warning: {args.calibration}: applied although it was rejected by its quality gates (--allow-rejected)",
-            file=sys.stderr,
-        )
+        lang = getattr(args, "lang", "en")
+        said = messages.text("apply_rejected_applied", {"file": args.calibration}, lang)
+        print(messages.text("warning", {"text": said}, lang), file=sys.stderr)
     return 0
 
 
@@ -248,16 +250,12 @@ def cmd_field(args) -> int:
     try:
         day = _dt.date.fromisoformat(args.date) if args.date else _dt.date.today()
     except ValueError:
-        raise SessionError("--date", "", f"expected YYYY-MM-DD, got {args.date!r}") from None
+        raise SessionError.coded("--date", "", "field_bad_date", got=repr(args.date)) from None
     if not (-90.0 <= args.lat <= 90.0 and -180.0 <= args.lon <= 360.0):
-        raise SessionError(
-            "--lat/--lon",
-            "",
-            f"expected latitude within ±90° and longitude within -180…360°, got {args.lat}, {args.lon}",
-        )
+        raise SessionError.coded("--lat/--lon", "", "field_bad_site", lat=args.lat, lon=args.lon)
     f = site_field(args.lat, args.lon, day, altitude_km=args.altitude_km)
     if f is None:
-        raise SessionError("field", "", "no geomagnetic model is available (pygeomag missing or failed; see the log)")
+        raise SessionError.coded("field", "", "field_no_model")
     print(
         f"total_field_nt={f.total_field_nt:.1f}\ndip_deg={f.dip_deg:.3f}\ndeclination_deg={f.declination_deg:.3f}\n"
         f"model={f.model}\ndate={day.isoformat()}"

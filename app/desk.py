@@ -234,7 +234,7 @@ def reissue(registry: Registry, outdir: str | os.PathLike, by: str, reason: str,
 def cmd_review(args) -> int:
     actions = [n for n in ("approve", "reject", "reissue") if getattr(args, n)]
     if len(actions) != 1:
-        raise RegistryError("review: give exactly one of --approve, --reject, --reissue")
+        raise RegistryError.said("review_one_action")
     with Registry(args.registry) as registry:
         if args.approve:
             out = approve(registry, args.outdir, args.by, args.comment, args.lang)
@@ -243,12 +243,12 @@ def cmd_review(args) -> int:
                 print(f"inclical review: {out.text(args.lang)}", file=sys.stderr)
         elif args.reject:
             if not args.comment:
-                raise RegistryError("review --reject: --comment TEXT is required (say why)")
+                raise RegistryError.said("review_needs_comment")
             out = reject(registry, args.outdir, args.by, args.comment)
             print(out.text(args.lang))
         else:
             if not args.reason:
-                raise RegistryError("review --reissue: --reason TEXT is required (ISO/IEC 17025 §7.8.8)")
+                raise RegistryError.said("review_needs_reason")
             out = reissue(registry, args.outdir, args.by, args.reason, args.lang)
             print(out.certificate.label if out.certificate else "")
             print(f"inclical review: {out.text(args.lang)}", file=sys.stderr)
@@ -263,7 +263,7 @@ def show_json(registry: Registry, serial: str) -> dict:
     verification errors, changes since the previous one and drift flags."""
     cals = [c for c in registry.calibrations(serial=serial)]
     if not cals:
-        raise RegistryError(f"registry {registry.where}: no calibration of a probe with serial {serial!r}")
+        raise RegistryError.said("no_probe", where=registry.where, serial=repr(serial))
     out = []
     by_model: dict[str, list[CalibrationRecord]] = {}
     for c in cals:
@@ -303,6 +303,14 @@ def _merge_flags(a: list, b: list) -> list:
 
 
 def cmd_registry(args) -> int:
+    lang = getattr(args, "lang", "en")
+
+    def say(code: str, **params) -> str:
+        return messages.text(code, params, lang)
+
+    # the status column as wide as its longest word in this language
+    sw = max(10, *(len(messages.word(x, lang)) for x in ("pending", "approved", "rejected", "superseded")))
+
     if args.registry_command == "sync":
         with Registry(args.registry) as registry:
             for outdir in args.outdirs:
@@ -312,9 +320,11 @@ def cmd_registry(args) -> int:
                     rec, new, _ = register_folder(registry, folder)
                 else:
                     rec, new, _ = done
+                what = say("registered_pending" if new else "registered_already")
                 print(
-                    f"{outdir}: {'registered as pending' if new else 'already registered'} in {registry.where} "
-                    f"(calibration {rec.sha256[:12]}…, {rec.status})"
+                    say(
+                        "synced", folder=outdir, what=what, where=registry.where, sha=rec.sha256[:12], status=rec.status
+                    )
                 )
         return 0
     with Registry(args.registry) as registry:
@@ -323,13 +333,12 @@ def cmd_registry(args) -> int:
             if args.json:
                 print(json.dumps(rows, ensure_ascii=False, indent=1))
             else:
-                print(
-                    f"{'serial':<10} {'model':<8} {'status':<10} {'certificate':<11} {'created (UTC)':<20} "
-                    f"{'operator':<20} sha256"
-                )
+                head = say("list_columns").split("|")
+                print(f"{head[0]:<10} {head[1]:<8} {head[2]:<{sw}} {head[3]:<11} {head[4]:<20} {head[5]:<20} {head[6]}")
                 for r in rows:
                     print(
-                        f"{r['serial']:<10} {r['model']:<8} {r['status']:<10} {r['certificate'] or 'none':<11} "
+                        f"{r['serial']:<10} {r['model']:<8} {messages.word(r['status'], lang):<{sw}} "
+                        f"{r['certificate'] or say('none'):<11} "
                         f"{r['created_utc']:<20} {r['operator'][:20]:<20} {r['calibration_sha256'][:12]}"
                     )
             return 0
@@ -337,20 +346,24 @@ def cmd_registry(args) -> int:
     if args.json:
         print(json.dumps(doc, ensure_ascii=False, indent=1))
         return 0
-    print(f"probe #{doc['serial']} ({', '.join(doc['models'])}): {len(doc['calibrations'])} calibration(s)")
+    print(say("show_probe", serial=doc["serial"], models=", ".join(doc["models"]), n=len(doc["calibrations"])))
     for c in doc["calibrations"]:
-        flags = ", ".join(f["quantity"] for f in c["drift_flags"]) or "none"
-        print(
-            f"  {c['created_utc']}  {c['status']:<10} {c['certificate'] or 'none':<11} "
-            f"ver. max |err| zenith {_deg(c['verification']['zenith_deg'])}, azimuth "
-            f"{_deg(c['verification']['azimuth_deg'])}  drift flags: {flags}  files: {c['files']['state']}"
+        flags = ", ".join(f["quantity"] for f in c["drift_flags"]) or say("none")
+        row = say(
+            "show_row",
+            zenith=_deg(c["verification"]["zenith_deg"], lang),
+            azimuth=_deg(c["verification"]["azimuth_deg"], lang),
+            flags=flags,
+            files=c["files"]["state"],
         )
+        status = messages.word(c["status"], lang)
+        print(f"  {c['created_utc']}  {status:<{sw}} {c['certificate'] or say('none'):<11} {row}")
     return 0
 
 
-def _deg(x: float | None) -> str:
+def _deg(x: float | None, lang: str = "en") -> str:
     """A verification error in degrees; "none" where the calibration has no verification."""
-    return "none" if x is None else f"{x:.3f}°"
+    return messages.text("none", {}, lang) if x is None else f"{x:.3f}°"
 
 
 __all__ = [

@@ -117,9 +117,9 @@ def _writable_dir(outdir: Path) -> None:
     try:
         outdir.mkdir(parents=True, exist_ok=True)
     except OSError as e:
-        raise SessionError(str(outdir), "", f"cannot create the output folder: {describe_os_error(e)}") from None
+        raise SessionError.coded(str(outdir), "", "output_cannot_create", reason=describe_os_error(e)) from None
     if not os.access(outdir, os.W_OK):
-        raise SessionError(str(outdir), "", "the output folder is not writable")
+        raise SessionError.coded(str(outdir), "", "output_not_writable")
 
 
 def export(solved: Solved, folder: str | os.PathLike, lang: str = "en", replace: bool = False) -> int:

@@ -48,21 +48,15 @@ def validate_triad(t: Any, file: str, key: str) -> Layout:
     scale = _numbers(t.get("scale"), file, f"{key}.scale", 3, SCALE_RANGE[1])
     for i, s in enumerate(scale):
         if abs(s) < SCALE_RANGE[0]:
-            raise V.fail(
-                file,
-                f"{key}.scale[{i}]",
-                f"a scale factor of {s:g} cannot be applied (expected |scale| ≥ {SCALE_RANGE[0]:g})",
-            )
+            raise V.expected(file, f"{key}.scale[{i}]", "scale_too_small", scale=s, least=SCALE_RANGE[0])
     _numbers(t.get("nonorthogonality"), file, f"{key}.nonorthogonality", 6, MAX_NONORTHOGONALITY)
     nl_path = f"{key}.nonlinearity"
     if "nonlinearity" not in t:
-        raise V.fail(
-            file, nl_path, 'missing; a linear triad says {"form": "none", "degree": 0, "coefficients": [[], [], []]}'
-        )
+        raise V.expected(file, nl_path, "nonlinearity_missing")
     nl = V.obj(t["nonlinearity"], file, nl_path, "an object {form, degree, coefficients}")
     form = nl.get("form")
     if not isinstance(form, str) or form not in FORMS:
-        raise V.fail(file, f"{nl_path}.form", f"expected one of {', '.join(FORMS)}, got {V.show(form)}")
+        raise V.expected(file, f"{nl_path}.form", "expected_one_of", choices=", ".join(FORMS), got=V.show(form))
     degree = V.integer(nl.get("degree"), file, f"{nl_path}.degree", 0, MAX_DEGREE)
     layout = Layout(form, degree)
     n = layout.n_terms
@@ -98,7 +92,7 @@ def validate_calibration(d: Any, file: str, require_coefficients: bool = True) -
     check_format(d, FORMAT, VERSION, file)
     accepted = d.get("accepted")
     if not isinstance(accepted, bool):
-        raise V.fail(file, "accepted", f"expected true or false, got {V.show(accepted)}")
+        raise V.expected(file, "accepted", "expected_flag", got=V.show(accepted))
     failures = V.array(
         d.get("gate_failures", []), file, "gate_failures", "a list of gate failures", max_len=MAX_GATE_FAILURES
     )
@@ -111,7 +105,7 @@ def validate_calibration(d: Any, file: str, require_coefficients: bool = True) -
         if "code" in f:
             _code(f, file, f"gate_failures[{i}]")
     if accepted and failures:
-        raise V.fail(file, "accepted", f"true, but gate_failures lists {len(failures)} failure(s)")
+        raise V.expected(file, "accepted", "accepted_with_failures", n=len(failures))
     for i, w in enumerate(V.array(d.get("warnings", []), file, "warnings", max_len=1000)):
         V.string(w, file, f"warnings[{i}]", V.MAX_TEXT_CHARS)
     for i, n in enumerate(V.array(d.get("warning_codes", []), file, "warning_codes", max_len=1000)):

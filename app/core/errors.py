@@ -2,13 +2,34 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Self
 
 
 class InclicalError(Exception):
-    """Base of every error the command line turns into a one-line message."""
+    """Base of every error the command line turns into a one-line message.
+
+    One made by `said(code, **params)` carries a code of core/messages.py, so each view words
+    it in its own language (`text(lang)`); str() is always the English line (the log's).
+    """
 
     exit_code = 2
+    code: str = ""
+    params: dict[str, Any]
+
+    @classmethod
+    def said(cls, code: str, **params: Any) -> Self:
+        """An error of a class built from one message, worded from `code` (English in str())."""
+        from . import messages
+
+        e = cls(messages.text(code, params, "en"))
+        e.code, e.params = code, dict(params)
+        return e
+
+    def text(self, lang: str = "en") -> str:
+        """The line in `lang` where the error has a code, else as it is."""
+        from . import messages
+
+        return messages.text(self.code, getattr(self, "params", {}), lang) if self.code else str(self)
 
 
 class SessionError(InclicalError):
@@ -24,8 +45,11 @@ class SessionError(InclicalError):
         self.params = dict(params or {})
         super().__init__(self._where() + problem)
 
-    def _where(self) -> str:
-        return f"{self.file}: {self.path}: " if self.path else f"{self.file}: "
+    def _where(self, lang: str = "en") -> str:
+        from . import messages
+
+        path = messages.location(self.path, lang)
+        return f"{self.file}: {path}: " if path else f"{self.file}: "
 
     @classmethod
     def coded(cls, file: str, path: str, code: str, **params: Any) -> SessionError:
@@ -38,7 +62,7 @@ class SessionError(InclicalError):
         """The line in `lang` where the problem has a code (file and JSON path as they are)."""
         from . import messages
 
-        return self._where() + (messages.text(self.code, self.params, lang) if self.code else self.problem)
+        return self._where(lang) + (messages.text(self.code, self.params, lang) if self.code else self.problem)
 
 
 class SolveError(InclicalError):
@@ -111,12 +135,12 @@ def check_format(
     program's own; a present one is checked as always.
     """
     if doc.get("format", None if required else fmt) != fmt:
-        raise SessionError(file, f"{prefix}format", f'expected "{fmt}", got {doc.get("format")!r}')
+        raise SessionError.coded(file, f"{prefix}format", "expected_format", format=fmt, got=repr(doc.get("format")))
     ver = doc.get("version", None if required else version)
     if not isinstance(ver, int) or isinstance(ver, bool) or ver < 1:
-        raise SessionError(file, f"{prefix}version", f"expected a positive integer, got {ver!r}")
+        raise SessionError.coded(file, f"{prefix}version", "expected_positive_integer", got=repr(ver))
     if ver > version:
-        raise SessionError(file, f"{prefix}version", f"version {ver} is newer than this program reads ({version})")
+        raise SessionError.coded(file, f"{prefix}version", "version_too_new", version=ver, reads=version)
     return ver
 
 
@@ -125,12 +149,23 @@ class CalibrationRejected(InclicalError):
 
     exit_code = 3
 
-    def __init__(self, file: str, reasons: list[str]) -> None:
+    def __init__(self, file: str, failures: list[dict[str, Any]]) -> None:
         self.file = str(file)
-        self.reasons = list(reasons)
-        first = " ".join(reasons[0].split()) if reasons else "no reason recorded"
-        more = f" (+{len(reasons) - 1} more)" if len(reasons) > 1 else ""
-        super().__init__(
-            f"{self.file}: this calibration was rejected by its quality gates: {first}{more}; "
-            "--allow-rejected applies it anyway"
-        )
+        self.failures = [dict(f) for f in failures]
+        self.code = "apply_rejected"
+        self.params = {}
+        super().__init__(self.text("en"))
+
+    @property
+    def reasons(self) -> list[str]:
+        from . import messages
+
+        return [messages.failure_dict_line(f, "en") for f in self.failures]
+
+    def text(self, lang: str = "en") -> str:
+        from . import messages
+
+        lines = [" ".join(messages.failure_dict_line(f, lang).split()) for f in self.failures]
+        first = lines[0] if lines else messages.text("no_reason", {}, lang)
+        more = messages.text("more_reasons", {"n": len(lines) - 1}, lang) if len(lines) > 1 else ""
+        return f"{self.file}: " + messages.text("apply_rejected", {"first": first, "more": more}, lang)

@@ -46,10 +46,29 @@ _HOST = re.sub(r"[^A-Za-z0-9]", "", socket.gethostname())[:16] or "host"
 class OutputError(InclicalError):
     """A file that could not be written (the previous one, if any, is left as it was)."""
 
-    def __init__(self, file: str | os.PathLike[str], problem: str) -> None:
+    def __init__(
+        self, file: str | os.PathLike[str], problem: str, code: str = "", params: dict[str, Any] | None = None
+    ) -> None:
         self.file = os.fspath(file)
         self.problem = problem
+        self.code = code  # core/messages.py: the problem in any language
+        self.params = dict(params or {})
         super().__init__(f"{self.file}: {problem}")
+
+    @classmethod
+    def coded(cls, file: str | os.PathLike[str], code: str, **params: Any) -> OutputError:
+        """An error whose English problem is made from its code (core/messages.py)."""
+        from . import messages
+
+        return cls(file, messages.text(code, params, "en"), code, params)
+
+    def problem_text(self, lang: str = "en") -> str:
+        from . import messages
+
+        return messages.text(self.code, self.params, lang) if self.code else self.problem
+
+    def text(self, lang: str = "en") -> str:
+        return f"{self.file}: {self.problem_text(lang)}"
 
 
 def describe_os_error(e: OSError) -> str:
@@ -168,20 +187,20 @@ class StagedFile:
         self.committed = False
         folder = self.path.parent
         if self.path.is_dir():
-            raise OutputError(self.path, "is a folder, not a file name")
+            raise OutputError.coded(self.path, "output_is_folder")
         if not make_folder and not folder.is_dir():
-            raise OutputError(self.path, f"the folder {folder} does not exist")
+            raise OutputError.coded(self.path, "output_no_folder", folder=str(folder))
         try:
             folder.mkdir(parents=True, exist_ok=True)
         except OSError as e:
-            raise OutputError(folder, f"cannot create the folder: {describe_os_error(e)}") from None
+            raise OutputError.coded(folder, "cannot_create_folder", reason=describe_os_error(e)) from None
         remove_stale_temps(self.path)
         self.tmp = _temp_name(self.path)
         try:
             fd = os.open(self.tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666 & ~_umask())
             os.close(fd)
         except OSError as e:
-            raise OutputError(self.path, f"cannot write: {describe_os_error(e)}") from None
+            raise OutputError.coded(self.path, "cannot_write", reason=describe_os_error(e)) from None
 
     def write_bytes(self, data: bytes) -> None:
         """Write all of `data` to the temporary file and sync it."""
@@ -197,7 +216,7 @@ class StagedFile:
                 os.fsync(f.fileno())
         except OSError as e:
             self.discard()
-            raise OutputError(self.path, f"cannot write: {describe_os_error(e)}") from None
+            raise OutputError.coded(self.path, "cannot_write", reason=describe_os_error(e)) from None
         except BaseException:
             self.discard()
             raise
@@ -212,7 +231,7 @@ class StagedFile:
                 os.close(fd)
         except OSError as e:
             self.discard()
-            raise OutputError(self.path, f"cannot write: {describe_os_error(e)}") from None
+            raise OutputError.coded(self.path, "cannot_write", reason=describe_os_error(e)) from None
 
     def verify(self) -> None:
         """Run the content check (if any) on the temporary file; discards it on failure."""
@@ -235,7 +254,7 @@ class StagedFile:
             os.replace(self.tmp, self.path)
         except OSError as e:
             self.discard()
-            raise OutputError(self.path, f"cannot replace the file: {describe_os_error(e)}") from None
+            raise OutputError.coded(self.path, "cannot_replace", reason=describe_os_error(e)) from None
         except BaseException:
             self.discard()
             raise
@@ -290,10 +309,12 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
 
 
 def refuse_existing(paths: list[Path], hint: str) -> None:
-    """OutputError for the first of `paths` that exists: we keep what this run did not write."""
+    """OutputError for the first of `paths` that exists: we keep what this run did not write.
+
+    `hint`, what to do instead, is a code of core/messages.py."""
     for p in paths:
         if os.path.lexists(p):
-            raise OutputError(p, f"already exists and is kept (not written by this run); {hint}")
+            raise OutputError.coded(p, "output_kept", hint=hint)
 
 
 def nonfinite_path(doc: Any, where: str = "$") -> str | None:

@@ -14,7 +14,7 @@ is used; tests/core/test_messages.py checks every template for it.
 
 from __future__ import annotations
 
-import errno
+import re
 import string
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -167,6 +167,112 @@ TEMPLATES: dict[str, dict[str, str]] = {
     "expected_strings": {"en": "expected a list of strings", "ru": "ожидался список строк"},
     "expected_numbers": {"en": "expected a list of {n} numbers", "ru": "ожидался список из {n} чисел"},
     "expected_number_list": {"en": "expected a list of numbers", "ru": "ожидался список чисел"},
+    # -- schema checks of every format (app/core/validate.py), {what} worded through PHRASES
+    "expected_what": {"en": "expected {what}, got {got}", "ru": "ожидалось: {what}; записано {got}"},
+    "expected_what_items": {
+        "en": "expected {what}, got {n} item(s)",
+        "ru": "ожидалось: {what}; записано элементов: {n}",
+    },
+    "expected_what_max_items": {
+        "en": "expected {what} of at most {max} items, got {n}",
+        "ru": "ожидалось: {what}, не больше {max} элементов; записано {n}",
+    },
+    "expected_what_chars": {
+        "en": "expected {what} of at most {max} characters, got {n}",
+        "ru": "ожидалось: {what}, не больше {max} символов; записано {n}",
+    },
+    "expected_integer_within": {
+        "en": "expected an integer within {lo}…{hi}, got {got}",
+        "ru": "ожидалось целое число от {lo} до {hi}; записано {got}",
+    },
+    "expected_finite": {
+        "en": "expected a finite number{or_null}, got {got}",
+        "ru": "ожидалось конечное число{or_null}; записано {got}",
+    },
+    "expected_finite_within": {
+        "en": "expected a finite number within {lo:g}…{hi:g}{unit}{or_null}, got {got}",
+        "ru": "ожидалось конечное число от {lo:g} до {hi:g}{unit}{or_null}; записано {got}",
+    },
+    "expected_finite_min": {
+        "en": "expected a finite number ≥ {lo:g}{unit}{or_null}, got {got}",
+        "ru": "ожидалось конечное число ≥ {lo:g}{unit}{or_null}; записано {got}",
+    },
+    "expected_finite_max": {
+        "en": "expected a finite number ≤ {hi:g}{unit}{or_null}, got {got}",
+        "ru": "ожидалось конечное число ≤ {hi:g}{unit}{or_null}; записано {got}",
+    },
+    "expected_one_of": {
+        "en": "expected one of {choices}, got {got}",
+        "ru": "ожидалось одно из: {choices}; записано {got}",
+    },
+    "expected_format": {"en": 'expected "{format}", got {got}', "ru": 'ожидалось "{format}"; записано {got}'},
+    "expected_positive_integer": {
+        "en": "expected a positive integer, got {got}",
+        "ru": "ожидалось целое положительное число; записано {got}",
+    },
+    "version_too_new": {
+        "en": "version {version} is newer than this program reads ({reads})",
+        "ru": "версия {version} новее той, что читает эта программа ({reads})",
+    },
+    "expected_row": {
+        "en": "expected a list of {n} numbers ({columns})",
+        "ru": "ожидался список из {n} чисел ({columns})",
+    },
+    "expected_sample": {
+        "en": "expected a finite number{or_null} within {lo:g}…{hi:g} for {column}, got {got}",
+        "ru": "ожидалось конечное число{or_null} от {lo:g} до {hi:g} для {column}; записано {got}",
+    },
+    "scale_too_small": {
+        "en": "a scale factor of {scale:g} cannot be applied (expected |scale| ≥ {least:g})",
+        "ru": "масштабный коэффициент {scale:g} применить нельзя (ожидалось |масштаб| ≥ {least:g})",
+    },
+    "nonlinearity_missing": {
+        "en": 'missing; a linear triad says {{"form": "none", "degree": 0, "coefficients": [[], [], []]}}',
+        "ru": 'отсутствует; у линейной триады записано {{"form": "none", "degree": 0, "coefficients": [[], [], []]}}',
+    },
+    "accepted_with_failures": {
+        "en": "true, but gate_failures lists {n} failure(s)",
+        "ru": "true, но в gate_failures записано нарушений: {n}",
+    },
+    "json_line_too_long": {
+        "en": "{n} characters of JSON, more than the {max} allowed",
+        "ru": "{n} символов JSON — больше допустимых {max}",
+    },
+    "event_not_object": {
+        "en": 'an event must be a JSON object with a string "event"',
+        "ru": 'событие должно быть объектом JSON со строкой "event"',
+    },
+    "missing_columns": {"en": "missing sensor column(s) {columns}", "ru": "нет столбцов датчиков: {columns}"},
+    "duplicate_columns": {"en": "duplicate column names", "ru": "имена столбцов повторяются"},
+    "no_samples": {"en": "position {id} has no samples", "ru": "в положении {id} нет отсчётов"},
+    "duplicate_id": {
+        "en": "duplicate position id {id} (also positions[{other}])",
+        "ru": "обозначение положения {id} повторяется (также positions[{other}])",
+    },
+    "bad_id_for_stage": {
+        "en": "{id} is not a valid id for stage {stage}",
+        "ru": "{id} — недопустимое обозначение для этапа {stage}",
+    },
+    "expected_value_for": {
+        "en": "expected {want} for {id}, got {got}",
+        "ru": "для {id} ожидалось {want}; записано {got}",
+    },
+    "missing_limb": {"en": "missing (the limb reading)", "ru": "отсутствует (отсчёт лимба)"},
+    "cannot_read": {"en": "cannot read: {reason}", "ru": "не читается: {reason}"},
+    "not_utf8_text": {"en": "not UTF-8 text", "ru": "текст не в кодировке UTF-8"},
+    # -- the frames `apply` reads (CSV)
+    "csv_unreadable": {"en": "not a CSV file of frames ({detail})", "ru": "не файл CSV с кадрами"},
+    "csv_empty": {"en": "empty file; expected the header {header}", "ru": "файл пуст; ожидался заголовок {header}"},
+    "csv_header": {
+        "en": "expected the header {header}, got {got}",
+        "ru": "ожидался заголовок {header}; записано {got}",
+    },
+    "csv_fields": {"en": "expected {want} fields, got {n}", "ru": "ожидалось полей: {want}; записано {n}"},
+    "csv_raw": {
+        "en": "expected a finite raw count within ±{limit}, got {got}",
+        "ru": "ожидался конечный отсчёт датчика в пределах ±{limit}; записано {got}",
+    },
+    "csv_temp": {"en": "expected a number or empty, got {got}", "ru": "ожидалось число или пусто; записано {got}"},
     "cert_needs": {
         "en": "{problem} — the certificate cannot be issued without it",
         "ru": "{problem} — без этого сертификат выпустить нельзя",
@@ -328,6 +434,215 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "terminated; files being written were left as they were before",
         "ru": "прервано сигналом; записывавшиеся файлы оставлены такими, какими были",
     },
+    # -- files the program writes (app/core/fileio.py) and reads
+    "output_is_folder": {"en": "is a folder, not a file name", "ru": "это папка, а не имя файла"},
+    "output_no_folder": {"en": "the folder {folder} does not exist", "ru": "папки {folder} нет"},
+    "cannot_create_folder": {"en": "cannot create the folder: {reason}", "ru": "папка не создаётся: {reason}"},
+    "cannot_write": {"en": "cannot write: {reason}", "ru": "не записывается: {reason}"},
+    "cannot_replace": {"en": "cannot replace the file: {reason}", "ru": "файл не заменяется: {reason}"},
+    "output_kept": {
+        "en": "already exists and is kept (not written by this run); {hint}",
+        "ru": "уже существует и сохранён (записан не этим запуском); {hint}",
+    },
+    "hint_replay_new_folder": {
+        "en": "replay writes a new session and calibration: give it a new or empty folder",
+        "ru": "replay пишет новый сеанс и калибровку: укажите новую или пустую папку",
+    },
+    "not_a_calibration_folder": {
+        "en": "no such file (is this a calibration folder written by inclical solve?)",
+        "ru": "нет такого файла (это папка калибровки, записанная inclical solve?)",
+    },
+    "folders_full": {
+        "en": "999 calibrations of #{serial} on {day} already; choose another folder",
+        "ru": "у прибора № {serial} за {day} уже 999 калибровок; выберите другую папку",
+    },
+    "output_not_writable": {"en": "the output folder is not writable", "ru": "в папку результатов нельзя писать"},
+    "output_cannot_create": {
+        "en": "cannot create the output folder: {reason}",
+        "ru": "папка результатов не создаётся: {reason}",
+    },
+    # -- apply
+    "apply_rejected": {
+        "en": "this calibration was rejected by its quality gates: {first}{more}; --allow-rejected applies it anyway",
+        "ru": "калибровка отклонена по критериям качества: {first}{more}; --allow-rejected применяет её всё же",
+    },
+    "more_reasons": {"en": " (+{n} more)", "ru": " (и ещё {n})"},
+    "no_reason": {"en": "no reason recorded", "ru": "причина не записана"},
+    "apply_no_budget": {
+        "en": "this calibration carries no uncertainty budget (solved by an older version or by the "
+        "paper's gradient procedure); solve it again to use --uncertainty",
+        "ru": "в калибровке нет бюджета неопределённости (рассчитана старой версией или градиентным "
+        "методом статьи); рассчитайте её заново, чтобы использовать --uncertainty",
+    },
+    "apply_rejected_applied": {
+        "en": "{file}: applied although it was rejected by its quality gates (--allow-rejected)",
+        "ru": "{file}: применена, хотя отклонена по критериям качества (--allow-rejected)",
+    },
+    # -- simulate, field
+    "simulate_done": {
+        "en": "{file}: {n} positions, probe {model} #{serial} (seed {seed}, family {family})",
+        "ru": "{file}: положений: {n}, прибор {model} № {serial} (начальное число {seed}, семейство {family})",
+    },
+    "field_bad_date": {"en": "expected YYYY-MM-DD, got {got}", "ru": "ожидалась дата ГГГГ-ММ-ДД; задано {got}"},
+    "field_bad_site": {
+        "en": "expected latitude within ±90° and longitude within -180…360°, got {lat}, {lon}",
+        "ru": "ожидались широта в пределах ±90° и долгота от -180 до 360°; задано {lat}, {lon}",
+    },
+    "field_no_model": {
+        "en": "no geomagnetic model is available (pygeomag missing or failed; see the log)",
+        "ru": "модель геомагнитного поля недоступна (пакета pygeomag нет или он дал сбой; см. журнал)",
+    },
+    # -- record, probe-sim
+    "record_bad_seconds": {
+        "en": "--seconds must be a positive number, not {got}",
+        "ru": "--seconds должно быть положительным числом, а не {got}",
+    },
+    "record_no_folder": {"en": "directory {folder} does not exist", "ru": "папки {folder} нет"},
+    "record_exists": {
+        "en": "already exists and is kept; a recording never replaces a file — choose another name",
+        "ru": "уже существует и сохранён; запись никогда не заменяет файл — выберите другое имя",
+    },
+    "record_stops": {
+        "en": "{problem}; the recording stops here ({n} sentences kept)",
+        "ru": "{problem}; запись остановлена ({n} сообщений сохранено)",
+    },
+    "record_done": {
+        "en": "{n} sentences ({frames} frames; rejected: {rejected}; lost {lost}; disconnects {disconnects}) "
+        "to {file} in {seconds:.2f} s{extra}",
+        "ru": "сообщений: {n} (кадров: {frames}; отброшено: {rejected}; потеряно: {lost}; обрывов связи: "
+        "{disconnects}) в {file} за {seconds:.2f} с{extra}",
+    },
+    "record_none_rejected": {"en": "none", "ru": "нет"},
+    "record_unrecorded": {
+        "en": "; not recorded: {n} sentences (limits {rejected} rejected and {lines} in all per second; "
+        "{behind} behind the writer)",
+        "ru": "; не записано сообщений: {n} (пределы в секунду: {rejected} отброшенных и {lines} всего; "
+        "отстало от записи: {behind})",
+    },
+    "record_overflow": {
+        "en": "; {n} frames dropped from the link's full queue",
+        "ru": "; кадров выброшено из переполненной очереди связи: {n}",
+    },
+    "record_interrupted": {"en": " (interrupted)", "ru": " (прервано)"},
+    "port_cannot_open": {"en": "cannot open port {port}: {reason}", "ru": "порт {port} не открывается: {reason}"},
+    "sim_bad_rate": {
+        "en": "--rate must be within (0, 1000] frames/s, not {got}",
+        "ru": "--rate должно быть больше 0 и не больше 1000 кадров/с, а не {got}",
+    },
+    "sim_bad_tcp": {
+        "en": "--tcp must be a TCP port number (0…65535), not {got}",
+        "ru": "--tcp должно быть номером порта (0…65535), а не {got}",
+    },
+    "sim_cannot_serve": {
+        "en": "cannot serve the simulated probe: {reason}",
+        "ru": "имитатор прибора не запускается: {reason}",
+    },
+    "sim_serving": {
+        "en": "probe {model} #{serial}, seed {seed}, {rate:g} frames/s on {url}{where}; {help}",
+        "ru": "прибор {model} № {serial}, начальное число {seed}, {rate:g} кадров/с на {url}{where}; {help}",
+    },
+    "sim_help": {
+        "en": "commands on stdin: goto ZENITH AZIMUTH TOOLFACE | fault KIND [SECONDS|COUNT] (KIND: {kinds}) | quit",
+        "ru": "команды на стандартном вводе: goto ЗЕНИТ АЗИМУТ ОТКЛОНИТЕЛЬ | fault ВИД [СЕКУНДЫ|ЧИСЛО] "
+        "(ВИД: {kinds}) | quit",
+    },
+    "sim_moving": {
+        "en": "moving to {zenith:g}/{azimuth:g}/{toolface:g}, settled in {seconds:.1f} s",
+        "ru": "поворот в {zenith:g}/{azimuth:g}/{toolface:g}, успокоится через {seconds:.1f} с",
+    },
+    "sim_unknown_fault": {"en": "unknown fault {kind}; {help}", "ru": "неизвестная неисправность {kind}; {help}"},
+    "sim_injected": {"en": "injected {kind}", "ru": "внесена неисправность {kind}"},
+    "sim_bad_command": {"en": "bad command {line}: {reason}", "ru": "неверная команда {line}: нужны числа"},
+    # -- replay, gui, desk
+    "replay_headless_only": {
+        "en": "only --headless is supported; open the GUI with `inclical gui` instead",
+        "ru": "поддерживается только --headless; для работы в окне запустите `inclical gui`",
+    },
+    "no_display": {
+        "en": "no display (DISPLAY and WAYLAND_DISPLAY are unset): start it on a desktop or under Xvfb, "
+        "or use the headless commands ({commands})",
+        "ru": "нет дисплея (DISPLAY и WAYLAND_DISPLAY не заданы): запустите на рабочем столе или под Xvfb "
+        "либо используйте команды без окон ({commands})",
+    },
+    # -- review and the registry
+    "review_one_action": {
+        "en": "review: give exactly one of --approve, --reject, --reissue",
+        "ru": "review: укажите ровно одно из --approve, --reject, --reissue",
+    },
+    "review_needs_comment": {
+        "en": "review --reject: --comment TEXT is required (say why)",
+        "ru": "review --reject: нужен --comment ТЕКСТ (почему отклонена)",
+    },
+    "review_needs_reason": {
+        "en": "review --reissue: --reason TEXT is required (ISO/IEC 17025 §7.8.8)",
+        "ru": "review --reissue: нужен --reason ТЕКСТ (ГОСТ ISO/IEC 17025 §7.8.8)",
+    },
+    "option_empty": {
+        "en": "{option}: required and must not be empty",
+        "ru": "{option}: обязателен и не может быть пустым",
+    },
+    "not_registered": {
+        "en": "{file}: not in the registry {where}; register it with `inclical registry sync {folder}`",
+        "ru": "{file}: нет в реестре {where}; зарегистрируйте: `inclical registry sync {folder}`",
+    },
+    "no_such_sha": {
+        "en": "registry {where}: no calibration with SHA-256 {sha}…",
+        "ru": "реестр {where}: нет калибровки с SHA-256 {sha}…",
+    },
+    "tampered": {
+        "en": "{file}: changed since it was registered (SHA-256 {now}…, registered {registered}…); nothing was approved",
+        "ru": "{file}: изменён после регистрации (SHA-256 {now}…, зарегистрирован {registered}…); ничего не утверждено",
+    },
+    "registry_unavailable": {"en": "registry {where}: {reason}", "ru": "реестр {where}: {reason}"},
+    "registry_too_new": {
+        "en": "registry {where}: its schema revision {revision} is newer than this program knows; "
+        "use the newer inclical (the registry was left untouched)",
+        "ru": "реестр {where}: версия его схемы {revision} новее, чем знает эта программа; "
+        "используйте более новый inclical (реестр не тронут)",
+    },
+    "cannot_approve_rejected": {
+        "en": "calibration {sha}… of #{serial} was rejected; it cannot be approved (solve the session again)",
+        "ru": "калибровка {sha}… прибора № {serial} отклонена; утвердить её нельзя (рассчитайте сеанс заново)",
+    },
+    "cannot_reject": {
+        "en": "calibration {sha}… of #{serial} is {status}; only a pending calibration can be rejected",
+        "ru": "калибровка {sha}… прибора № {serial} — {status}; отклонить можно только ожидающую утверждения",
+    },
+    "cannot_reissue": {
+        "en": "calibration {sha}… of #{serial} is {status}; only an approved calibration can be re-issued",
+        "ru": "калибровка {sha}… прибора № {serial} — {status}; переиздать можно только утверждённую",
+    },
+    "registry_bad_url": {
+        "en": "registry URL {url}: not a database URL (expected sqlite:///PATH or postgresql://USER@HOST:PORT/DB)",
+        "ru": "адрес реестра {url}: не адрес базы данных (ожидалось sqlite:///PATH или postgresql://USER@HOST:PORT/DB)",
+    },
+    "registry_bad_backend": {
+        "en": "registry URL {url}: unsupported database {backend} (sqlite or postgresql)",
+        "ru": "адрес реестра {url}: база {backend} не поддерживается (sqlite или postgresql)",
+    },
+    "no_probe": {
+        "en": "registry {where}: no calibration of a probe with serial {serial}",
+        "ru": "реестр {where}: нет калибровок прибора с заводским номером {serial}",
+    },
+    "synced": {
+        "en": "{folder}: {what} in {where} (calibration {sha}…, {status})",
+        "ru": "{folder}: {what} в {where} (калибровка {sha}…, {status})",
+    },
+    "registered_pending": {"en": "registered as pending", "ru": "зарегистрирована как ожидающая утверждения"},
+    "registered_already": {"en": "already registered", "ru": "уже зарегистрирована"},
+    "show_probe": {
+        "en": "probe #{serial} ({models}): {n} calibration(s)",
+        "ru": "прибор № {serial} ({models}): калибровок: {n}",
+    },
+    "show_row": {
+        "en": "ver. max |err| zenith {zenith}, azimuth {azimuth}  drift flags: {flags}  files: {files}",
+        "ru": "проверка: макс. |погр.| зенит {zenith}, азимут {azimuth}  дрейф: {flags}  файлы: {files}",
+    },
+    "none": {"en": "none", "ru": "нет"},
+    "list_columns": {
+        "en": "serial|model|status|certificate|created (UTC)|operator|sha256",
+        "ru": "номер|модель|состояние|сертификат|создана (UTC)|оператор|SHA-256",
+    },
     "accepted": {"en": "accepted", "ru": "принята"},
     "gates_failed": {"en": "gates failed", "ru": "критерии качества не выполнены"},
     # an old file's warning, kept as its text (it has no code): shown as written
@@ -376,8 +691,90 @@ WORDS.update(
         "an altitude in km": {"ru": "высота в км"},
     }
 )
+#: what a value of a file should be (validate.py's `what`), in Russian; a phrase not here shows in English
+PHRASES: dict[str, str] = {
+    "a JSON object": "объект JSON",
+    "a list": "список",
+    "a string": "строка",
+    "text": "текст",
+    "a SHA-256 in hex": "SHA-256 шестнадцатеричными цифрами",
+    "a UTC time string": "время UTC строкой",
+    "an ISO 8601 UTC time string": "время UTC по ISO 8601 строкой",
+    "a column name": "имя столбца",
+    "a list of column names": "список имён столбцов",
+    "a list of frames": "список кадров",
+    "a list of positions": "список положений",
+    "a list of term names": "список имён членов",
+    "a list of gate failures": "список нарушенных критериев",
+    "a message code": "код сообщения",
+    "a position id string": "обозначение положения строкой",
+    "a position id": "обозначение положения",
+    "an event name": "имя события",
+    "an object of named parameters": "объект с именованными параметрами",
+    "an object with model and serial": "объект с model и serial",
+    "an object with the triad's coefficients": "объект с коэффициентами триады",
+    "an object with zenith/azimuth/toolface": "объект с zenith/azimuth/toolface",
+    "an object {gate, message, positions}": "объект {gate, message, positions}",
+    "an object {form, degree, coefficients}": "объект {form, degree, coefficients}",
+    "an object {code, params}": "объект {code, params}",
+    "the customer's name": "имя заказчика",
+    "the operator's name": "имя оператора",
+}
+#: phrases with a number in them: (English pattern, Russian with {0})
+PHRASE_PATTERNS: list[tuple[str, str]] = [
+    (r"a list of (\d+) finite numbers", "список из {0} конечных чисел"),
+    (r"a list of (\d+) numbers", "список из {0} чисел"),
+    (r"a row of (\d+) numbers", "строка из {0} чисел"),
+]
+#: units a range is given in, in Russian
+UNITS = {
+    "° (the limb reading)": "° (отсчёт лимба)",
+    "° (the quadrant reading)": "° (отсчёт квадранта)",
+    " nT": " нТл",
+    " s": " с",
+    " °C": " °C",
+    "°": "°",
+    " g": " g",
+    " Hz": " Гц",
+    " %": " %",
+}
+#: what the system says of a file or a port (strerror) and our hints, in Russian
+REASONS = {
+    "No such file or directory": "нет такого файла или папки",
+    "Permission denied": "нет прав доступа",
+    "permission denied": "нет прав доступа",
+    "Operation not permitted": "операция не разрешена",
+    "No space left on device": "нет места на диске",
+    "the disk is full": "диск заполнен",
+    "Disk quota exceeded": "превышена квота диска",
+    "the disk quota is exceeded": "превышена квота диска",
+    "Read-only file system": "файловая система только для чтения",
+    "the file system is read-only": "файловая система только для чтения",
+    "Is a directory": "это папка",
+    "Not a directory": "не папка",
+    "File exists": "уже существует",
+    "Device or resource busy": "устройство или файл заняты",
+    "Input/output error": "ошибка ввода-вывода",
+    "File name too long": "слишком длинное имя",
+    "No such device": "нет такого устройства",
+    "Connection refused": "в соединении отказано",
+}
+#: the states of a calibration in the registry and of its files, in Russian (human output only)
+WORDS.update(
+    {
+        "pending": {"ru": "ожидает утверждения"},
+        "approved": {"ru": "утверждена"},
+        "rejected": {"ru": "отклонена"},
+        "superseded": {"ru": "заменена"},
+        "ok": {"ru": "в порядке"},
+        "changed": {"ru": "изменены"},
+        "missing": {"ru": "файла нет"},
+        "absent": {"ru": "папки нет"},
+        " or null": {"ru": " или null"},
+    }
+)
 #: the parameters whose value is one of WORDS
-WORD_PARAMS = frozenset({"sensor"})
+WORD_PARAMS = frozenset({"sensor", "status", "files", "or_null"})
 
 FORMS = {
     "ru": {
@@ -420,11 +817,49 @@ def listing(items: Sequence[Any], lang: str = "en", n: int = LIST_ITEMS) -> str:
     return shown + (MORE[lang_of(lang)].format(n=len(items) - n) if len(items) > n else "")
 
 
+def phrase(what: str, lang: str = "en") -> str:
+    """What a value should be ("a list of 3 numbers") in `lang`; an unknown phrase as it is."""
+    if lang_of(lang) == "en":
+        return what
+    if what in PHRASES:
+        return PHRASES[what]
+    for pattern, ru in PHRASE_PATTERNS:
+        m = re.fullmatch(pattern, what)
+        if m:
+            return ru.format(*m.groups())
+    return what
+
+
+def reason(text: str, lang: str = "en") -> str:
+    """What the system said (strerror) or our hint, in `lang` where it is known."""
+    return REASONS.get(text, text) if lang_of(lang) == "ru" else text
+
+
+def location(path: str, lang: str = "en") -> str:
+    """A place in a file as SessionError names it: JSON paths as they are, "line 3 column ax" worded."""
+    if lang_of(lang) != "ru" or not path:
+        return path
+    path = re.sub(r"\bline (\d+)", r"строка \1", path)
+    return re.sub(r" column (\S+)", r", столбец \1", path)
+
+
 def _value(key: str, v: Any, lang: str) -> Any:
+    if callable(getattr(v, "problem_text", None)):  # an OutputError inside another's message
+        return v.problem_text(lang)
     if isinstance(v, (list, tuple)):
         return listing([word(str(x), lang) for x in v], lang)
-    if key in WORD_PARAMS and isinstance(v, str):
+    if not isinstance(v, str):
+        return v
+    if key in WORD_PARAMS:
         return word(v, lang)
+    if key == "what":
+        return phrase(v, lang)
+    if key == "reason":
+        return reason(v, lang)
+    if key == "hint" and v in TEMPLATES:
+        return text(v, {}, lang)
+    if key == "unit" and lang_of(lang) == "ru":
+        return UNITS.get(v, v)
     return v
 
 
@@ -478,25 +913,6 @@ def failure_dict_line(f: Mapping[str, Any], lang: str = "en") -> str:
     )
 
 
-#: what the system says of a file it cannot read or write, in Russian (by errno)
-OS_ERRORS_RU = {
-    errno.ENOENT: "нет такого файла или папки",
-    errno.EACCES: "нет прав доступа",
-    errno.EPERM: "операция не разрешена",
-    errno.ENOSPC: "нет места на диске",
-    errno.EROFS: "файловая система только для чтения",
-    errno.EISDIR: "это папка",
-    errno.ENOTDIR: "не папка",
-    errno.EEXIST: "уже существует",
-    errno.EBUSY: "устройство или файл заняты",
-    errno.EIO: "ошибка ввода-вывода",
-    errno.ENAMETOOLONG: "слишком длинное имя",
-    errno.EDQUOT: "превышена квота диска",
-}
-
-
 def os_error(e: OSError, lang: str = "en") -> str:
-    """The reason of an OSError in `lang` (the system's own words in English, as it says them)."""
-    if lang_of(lang) == "ru" and e.errno in OS_ERRORS_RU:
-        return OS_ERRORS_RU[e.errno]
-    return str(e.strerror or e)
+    """The reason of an OSError in `lang` (the system's own words where none is known)."""
+    return reason(str(e.strerror or e), lang)

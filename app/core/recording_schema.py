@@ -20,7 +20,7 @@ MAX_JSON_LINE_CHARS = 64 * 1024
 def parse_json_line(text: str, file: str, where: str) -> Any:
     """Strict, bounded JSON of one header or event line."""
     if len(text) > MAX_JSON_LINE_CHARS:
-        raise V.fail(file, where, f"{len(text)} characters of JSON, more than the {MAX_JSON_LINE_CHARS} allowed")
+        raise V.expected(file, where, "json_line_too_long", n=len(text), max=MAX_JSON_LINE_CHARS)
     return V.parse_json_text(text, file, where)
 
 
@@ -43,7 +43,7 @@ def validate_header_fields(h: dict[str, Any], file: str) -> None:
 def validate_event(ev: Any, file: str, where: str) -> dict[str, Any]:
     """An operator event: {"event": str, ...}; capture and note events field by field."""
     if not isinstance(ev, dict) or not isinstance(ev.get("event"), str):
-        raise V.fail(file, where, 'an event must be a JSON object with a string "event"')
+        raise V.expected(file, where, "event_not_object")
     V.string(ev["event"], file, f"{where}: event", 32, "an event name")
     if ev["event"] == "capture":
         V.string(ev.get("position"), file, f"{where}: position", 16, "a position id")

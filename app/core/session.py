@@ -234,9 +234,10 @@ ZENITH_RANGE = (0.0, 180.0)
 ANGLE_RANGE = (-360.0, 720.0)
 
 
-def _expect(cond: bool, file: str, path: str, problem: str) -> None:
+def _expect(cond: bool, file: str, path: str, code: str, **params: Any) -> None:
+    """SessionError worded from `code` (core/messages.py) unless `cond` holds."""
     if not cond:
-        raise SessionError(file, path, problem)
+        raise SessionError.coded(file, path, code, **params)
 
 
 def _finite_number(v: Any) -> bool:
@@ -297,8 +298,8 @@ def parse_session(data: Any, file: str = "<session>") -> Session:
     for k, c in enumerate(columns):
         V.string(c, file, f"columns[{k}]", 32, "a column name")
     missing = [c for c in SENSOR_COLUMNS if c not in columns]
-    _expect(not missing, file, "columns", f"missing sensor column(s) {', '.join(missing)}")
-    _expect(len(set(columns)) == len(columns), file, "columns", "duplicate column names")
+    _expect(not missing, file, "columns", "missing_columns", columns=", ".join(missing))
+    _expect(len(set(columns)) == len(columns), file, "columns", "duplicate_columns")
     operator = V.string(data.get("operator", ""), file, "operator", V.MAX_NAME_CHARS, "the operator's name")
     if "customer" in data:  # printed on the certificate, like the operator
         V.string(data["customer"], file, "customer", V.MAX_NAME_CHARS, "the customer's name", nullable=True)
@@ -338,26 +339,26 @@ def _column_limits(columns: list[str]) -> list[tuple[float, float, bool]]:
 
 def _parse_samples(samples: Any, pid: str, base: str, columns: list[str], file: str) -> np.ndarray:
     V.array(samples, file, f"{base}.samples", "a list of frames", max_len=MAX_SAMPLES)
-    _expect(len(samples) > 0, file, f"{base}.samples", f"position {pid} has no samples")
+    _expect(len(samples) > 0, file, f"{base}.samples", "no_samples", id=pid)
     n = len(columns)
     limits = _column_limits(columns)
     for j, row in enumerate(samples):
-        _expect(
-            isinstance(row, list) and len(row) == n,
-            file,
-            f"{base}.samples[{j}]",
-            f"expected a list of {n} numbers ({', '.join(columns)})",
-        )
+        if not (isinstance(row, list) and len(row) == n):
+            raise SessionError.coded(file, f"{base}.samples[{j}]", "expected_row", n=n, columns=", ".join(columns))
         for k, v in enumerate(row):
             lo, hi, nullable = limits[k]
             if v is None and nullable:
                 continue
             if not (V.is_number(v) and lo <= v <= hi):
-                raise SessionError(
+                raise SessionError.coded(
                     file,
                     f"{base}.samples[{j}][{k}]",
-                    f"expected a finite number{' or null' if nullable else ''} within "
-                    f"{lo:g}…{hi:g} for {columns[k]}, got {V.show(v)}",
+                    "expected_sample",
+                    or_null=" or null" if nullable else "",
+                    lo=lo,
+                    hi=hi,
+                    column=columns[k],
+                    got=V.show(v),
                 )
     return np.array([[np.nan if v is None else v for v in row] for row in samples], dtype=float)
 
@@ -367,17 +368,19 @@ def _parse_position(pd: Any, i: int, columns: list[str], file: str, seen: dict[s
     V.obj(pd, file, base)
     pid = V.string(pd.get("id"), file, f"{base}.id", 16, "a position id string")
     assert pid is not None
-    _expect(pid not in seen, file, f"{base}.id", f"duplicate position id {pid!r} (also positions[{seen.get(pid)}])")
+    _expect(pid not in seen, file, f"{base}.id", "duplicate_id", id=repr(pid), other=seen.get(pid))
     seen[pid] = i
     stage = pd.get("stage")
     _expect(
         isinstance(stage, str) and stage in _ID_PATTERNS,
         file,
         f"{base}.stage",
-        f"expected one of accelerometer, magnetometer, verification, got {V.show(stage)}",
+        "expected_one_of",
+        choices="accelerometer, magnetometer, verification",
+        got=V.show(stage),
     )
     m = _ID_PATTERNS[stage].match(pid)
-    _expect(m is not None, file, f"{base}.id", f"{pid!r} is not a valid id for stage {stage}")
+    _expect(m is not None, file, f"{base}.id", "bad_id_for_stage", id=repr(pid), stage=stage)
     assert m is not None
     plane = pd.get("plane")
     step = pd.get("step")
@@ -386,20 +389,26 @@ def _parse_position(pd: Any, i: int, columns: list[str], file: str, seen: dict[s
             V.is_number(plane) and isinstance(plane, int) and plane == int(m.group(1)),
             file,
             f"{base}.plane",
-            f"expected {m.group(1)} for {pid}, got {V.show(plane)}",
+            "expected_value_for",
+            want=m.group(1),
+            id=pid,
+            got=V.show(plane),
         )
         _expect(
             V.is_number(step) and isinstance(step, int) and step == int(m.group(2)),
             file,
             f"{base}.step",
-            f"expected {m.group(2)} for {pid}, got {V.show(step)}",
+            "expected_value_for",
+            want=m.group(2),
+            id=pid,
+            got=V.show(step),
         )
     nominal = V.obj(pd.get("nominal"), file, f"{base}.nominal", "an object with zenith/azimuth/toolface")
     V.number(nominal.get("zenith_deg"), file, f"{base}.nominal.zenith_deg", *ZENITH_RANGE, "°")
     V.number(nominal.get("azimuth_deg"), file, f"{base}.nominal.azimuth_deg", *ANGLE_RANGE, "°")
     V.number(nominal.get("toolface_deg"), file, f"{base}.nominal.toolface_deg", *ANGLE_RANGE, "°")
     ref = V.obj(pd.get("reference"), file, f"{base}.reference")
-    _expect("azimuth_deg" in ref, file, f"{base}.reference.azimuth_deg", "missing (the limb reading)")
+    _expect("azimuth_deg" in ref, file, f"{base}.reference.azimuth_deg", "missing_limb")
     V.number(
         ref.get("azimuth_deg"),
         file,

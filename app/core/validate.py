@@ -36,6 +36,11 @@ def fail(file: str, path: str, problem: str) -> SessionError:
     return SessionError(file, path, problem)
 
 
+def expected(file: str, path: str, code: str, **params: Any) -> SessionError:
+    """A failed check worded from its code (core/messages.py): "expected …, got …" in any language."""
+    return SessionError.coded(file, path, code, **params)
+
+
 def show(v: Any, limit: int = 40) -> str:
     """A short printable form of a bad value (a 1 MB string is not echoed whole)."""
     try:
@@ -51,7 +56,7 @@ def is_number(v: Any) -> bool:
 
 def obj(v: Any, file: str, path: str, what: str = "a JSON object") -> dict[str, Any]:
     if not isinstance(v, dict):
-        raise fail(file, path, f"expected {what}, got {show(v)}")
+        raise expected(file, path, "expected_what", what=what, got=show(v))
     return v
 
 
@@ -59,11 +64,11 @@ def array(
     v: Any, file: str, path: str, what: str = "a list", max_len: int | None = None, length: int | None = None
 ) -> list[Any]:
     if not isinstance(v, list):
-        raise fail(file, path, f"expected {what}, got {show(v)}")
+        raise expected(file, path, "expected_what", what=what, got=show(v))
     if length is not None and len(v) != length:
-        raise fail(file, path, f"expected {what}, got {len(v)} item{'s' if len(v) != 1 else ''}")
+        raise expected(file, path, "expected_what_items", what=what, n=len(v))
     if max_len is not None and len(v) > max_len:
-        raise fail(file, path, f"expected {what} of at most {max_len} items, got {len(v)}")
+        raise expected(file, path, "expected_what_max_items", what=what, max=max_len, n=len(v))
     return v
 
 
@@ -79,26 +84,25 @@ def number(
     """A finite number (not a bool) within [lo, hi]; None passes only when nullable."""
     if v is None and nullable:
         return None
-    rng = ""
-    if lo is not None and hi is not None:
-        rng = f" within {lo:g}…{hi:g}{unit}"
-    elif lo is not None:
-        rng = f" ≥ {lo:g}{unit}"
-    elif hi is not None:
-        rng = f" ≤ {hi:g}{unit}"
-    what = f"a finite number{rng}" + (" or null" if nullable else "")
-    if not is_number(v):
-        raise fail(file, path, f"expected {what}, got {show(v)}")
-    if (lo is not None and v < lo) or (hi is not None and v > hi):
-        raise fail(file, path, f"expected {what}, got {show(v)}")
+    if not is_number(v) or (lo is not None and v < lo) or (hi is not None and v > hi):
+        code = {
+            (True, True): "expected_finite_within",
+            (True, False): "expected_finite_min",
+            (False, True): "expected_finite_max",
+            (False, False): "expected_finite",
+        }[(lo is not None, hi is not None)]
+        bounds = {k: x for k, x in (("lo", lo), ("hi", hi)) if x is not None}
+        or_null = " or null" if nullable else ""
+        raise expected(file, path, code, **bounds, unit=unit, or_null=or_null, got=show(v))
     return float(v)
 
 
 def integer(v: Any, file: str, path: str, lo: int | None = None, hi: int | None = None) -> int:
     ok = isinstance(v, int) and not isinstance(v, bool)
     if not ok or (lo is not None and v < lo) or (hi is not None and v > hi):
-        rng = f" within {lo}…{hi}" if lo is not None and hi is not None else ""
-        raise fail(file, path, f"expected an integer{rng}, got {show(v)}")
+        if lo is not None and hi is not None:
+            raise expected(file, path, "expected_integer_within", lo=lo, hi=hi, got=show(v))
+        raise expected(file, path, "expected_integer", got=show(v))
     return int(v)
 
 
@@ -108,9 +112,9 @@ def string(
     if v is None and nullable:
         return None
     if not isinstance(v, str):
-        raise fail(file, path, f"expected {what}, got {show(v)}")
+        raise expected(file, path, "expected_what", what=what, got=show(v))
     if len(v) > max_chars:
-        raise fail(file, path, f"expected {what} of at most {max_chars} characters, got {len(v)}")
+        raise expected(file, path, "expected_what_chars", what=what, max=max_chars, n=len(v))
     return v
 
 
@@ -171,7 +175,7 @@ def read_bounded(path: str | os.PathLike[str], max_bytes: int) -> bytes:
     except IsADirectoryError:
         raise SessionError.coded(p, "", "is_folder") from None
     except OSError as e:
-        raise fail(p, "", f"cannot read: {e.strerror or e}") from None
+        raise SessionError.coded(p, "", "cannot_read", reason=str(e.strerror or e)) from None
     if len(raw) > max_bytes:  # a pipe or special file that reported no size
         raise SessionError.coded(p, "", "too_large_stream", limit_mb=max_bytes / 2**20)
     return raw

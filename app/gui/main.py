@@ -115,13 +115,17 @@ def _remembered_language(settings: WorkstationSettings) -> str | None:
     return lang
 
 
+def _no_display_text(args: argparse.Namespace, commands: str) -> str:
+    """Why the window cannot open, in the command line's language (core's catalogue: no Qt needed)."""
+    from ..core import messages
+
+    return messages.text("no_display", {"commands": commands}, getattr(args, "lang", None) or "en")
+
+
 def run_gui(args: argparse.Namespace) -> int:
     if QApplication.instance() is None and _no_display():
-        print(
-            "inclical gui: no display (DISPLAY and WAYLAND_DISPLAY are unset): start it on a desktop or "
-            "under Xvfb, or use the headless commands (inclical solve, inclical replay --headless)",
-            file=sys.stderr,
-        )
+        commands = "inclical solve, inclical replay --headless"
+        print("inclical gui: " + _no_display_text(args, commands), file=sys.stderr)
         return 2
     existing = QApplication.instance()
     app = existing if isinstance(existing, QApplication) else QApplication(sys.argv[:1])
@@ -170,11 +174,7 @@ def run_gui(args: argparse.Namespace) -> int:
 def run_desk(args: argparse.Namespace) -> int:
     """`inclical desk`: the supervisor's window (review page, registry browser)."""
     if QApplication.instance() is None and _no_display():
-        print(
-            "inclical desk: no display (DISPLAY and WAYLAND_DISPLAY are unset): start it on a desktop or "
-            "under Xvfb, or use inclical review / inclical registry",
-            file=sys.stderr,
-        )
+        print("inclical desk: " + _no_display_text(args, "inclical review, inclical registry"), file=sys.stderr)
         return 2
     from .desk_window import DeskWindow
 

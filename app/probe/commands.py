@@ -14,6 +14,7 @@ from types import FrameType
 
 from ..core.errors import InclicalError
 from ..core.fileio import OutputError
+from ..core.messages import text
 from .frames import LinkState
 from .link import SerialLink
 from .recording import RecordingWriter
@@ -111,14 +112,12 @@ def cmd_record(args: argparse.Namespace) -> int:
     """Capture a live stream to a recording until --seconds elapse or Ctrl-C / SIGTERM."""
     seconds = args.seconds
     if seconds is not None and not (math.isfinite(seconds) and seconds > 0):
-        raise UsageError(f"--seconds must be a positive number, not {seconds:g}")
+        raise UsageError.said("record_bad_seconds", got=f"{seconds:g}")
     out_dir = os.path.dirname(os.path.abspath(args.output))
     if not os.path.isdir(out_dir):
-        raise UsageError(f"{args.output}: directory {out_dir} does not exist")
+        raise OutputError.coded(args.output, "record_no_folder", folder=out_dir)
     if os.path.lexists(args.output):
-        raise OutputError(
-            args.output, "already exists and is kept; a recording never replaces a file — choose another name"
-        )
+        raise OutputError.coded(args.output, "record_exists")
     link = SerialLink(args.port, args.baud, stall_timeout=1.0)
     link.open()  # a missing port is the user's mistake: say so now (PortError, exit 2)
     feed = _RecordFeed()
@@ -197,36 +196,46 @@ def cmd_record(args: argparse.Namespace) -> int:
             failure = failure or e
     took = time.monotonic() - writer.t0  # from the recording's start to its file closed
     if failure is not None:
-        raise OutputError(
-            failure.file, f"{failure.problem}; the recording stops here ({writer.sentences} sentences kept)"
-        )
+        raise OutputError.coded(failure.file, "record_stops", problem=failure, n=writer.sentences)
     st = link.stats()
-    rej = ", ".join(f"{k} {v}" for k, v in st["rejected"].items() if v) or "none"
+    lang = getattr(args, "lang", "en")
+    rej = ", ".join(f"{k} {v}" for k, v in st["rejected"].items() if v) or text("record_none_rejected", {}, lang)
     extra = ""
     if feed.unrecorded:
-        extra += (
-            f"; not recorded: {feed.unrecorded} sentences (limits {RECORD_MAX_REJECTED_PER_S} rejected "
-            f"and {RECORD_MAX_LINES_PER_S} in all per second; {feed.queue_full} behind the writer)"
+        extra += text(
+            "record_unrecorded",
+            {
+                "n": feed.unrecorded,
+                "rejected": RECORD_MAX_REJECTED_PER_S,
+                "lines": RECORD_MAX_LINES_PER_S,
+                "behind": feed.queue_full,
+            },
+            lang,
         )
     if st["overflow"]:
-        extra += f"; {st['overflow']} frames dropped from the link's full queue"
-    print(
-        f"inclical record: {writer.sentences} sentences ({st['frames']} frames; rejected: {rej}; "
-        f"lost {st['lost']}; disconnects {st['disconnects']}) to {args.output} in {took:.2f} s{extra}"
-        + (" (interrupted)" if interrupted else ""),
-        file=sys.stderr,
-    )
+        extra += text("record_overflow", {"n": st["overflow"]}, lang)
+    if interrupted:
+        extra += text("record_interrupted", {}, lang)
+    summary = {
+        "n": writer.sentences,
+        "frames": st["frames"],
+        "rejected": rej,
+        "lost": st["lost"],
+        "disconnects": st["disconnects"],
+        "file": args.output,
+        "seconds": took,
+        "extra": extra,
+    }
+    print("inclical record: " + text("record_done", summary, lang), file=sys.stderr)
     return 0
 
 
-_SIM_HELP = (
-    "commands on stdin: goto ZENITH AZIMUTH TOOLFACE | fault KIND [SECONDS|COUNT] "
-    f"(KIND: {', '.join(FAULT_KINDS)}) | quit"
-)
+def _sim_help(lang: str) -> str:
+    return text("sim_help", {"kinds": ", ".join(FAULT_KINDS)}, lang)
 
 
-def _sim_command(line: str, probe: SimulatedProbe) -> str | None:
-    """Run one stdin command; returns a reply line, or None to quit."""
+def _sim_command(line: str, probe: SimulatedProbe, lang: str = "en") -> str | None:
+    """Run one stdin command; returns a reply line in `lang`, or None to quit."""
     words = line.split()
     if not words:
         return ""
@@ -237,52 +246,58 @@ def _sim_command(line: str, probe: SimulatedProbe) -> str | None:
         if cmd == "goto" and len(rest) == 3:
             z, a, t = (float(w) for w in rest)
             settled = probe.command_attitude(z, a, t)
-            return f"moving to {z:g}/{a:g}/{t:g}, settled in {settled - probe.t:.1f} s"
+            moved = {"zenith": z, "azimuth": a, "toolface": t, "seconds": settled - probe.t}
+            return text("sim_moving", moved, lang)
         if cmd == "fault" and 1 <= len(rest) <= 2:
             kind = rest[0]
             if kind not in FAULT_KINDS:
-                return f"unknown fault {kind!r}; {_SIM_HELP}"
+                return text("sim_unknown_fault", {"kind": repr(kind), "help": _sim_help(lang)}, lang)
             if len(rest) == 2:
                 v = float(rest[1])
                 f = Fault(kind, count=int(v)) if kind in ("bad_checksum", "drop") else Fault(kind, duration_s=v)
             else:
                 f = Fault(kind)
             probe.inject(f)
-            return f"injected {kind}"
+            return text("sim_injected", {"kind": kind}, lang)
     except ValueError as e:
         log.info("simulated probe: bad command %r: %s", line.strip(), e)
-        return f"bad command {line.strip()!r}: {e}"
-    return _SIM_HELP
+        return text("sim_bad_command", {"line": repr(line.strip()), "reason": str(e)}, lang)
+    return _sim_help(lang)
 
 
 def cmd_probe_sim(args: argparse.Namespace) -> int:
     """Serve the simulated probe on a pty (prints its path) or a loopback TCP port (prints the URL)."""
     rate = float(args.rate)
     if not (math.isfinite(rate) and 0 < rate <= 1000):
-        raise UsageError(f"--rate must be within (0, 1000] frames/s, not {rate:g}")
+        raise UsageError.said("sim_bad_rate", got=f"{rate:g}")
     probe = SimulatedProbe(args.seed, rate)
+    lang = getattr(args, "lang", "en")
     if args.pty:
         port = SimPort(probe, "pty")
     else:
         if not 0 <= args.tcp <= 65535:
-            raise UsageError(f"--tcp must be a TCP port number (0…65535), not {args.tcp}")
+            raise UsageError.said("sim_bad_tcp", got=args.tcp)
         port = SimPort(probe, "tcp", tcp_port=args.tcp)
     try:
         port.start()
     except OSError as e:
-        raise UsageError(f"cannot serve the simulated probe: {e.strerror or e}") from None
+        raise UsageError.said("sim_cannot_serve", reason=str(e.strerror or e)) from None
     _sigterm_as_interrupt()
     try:
         print(port.url, flush=True)
         where = f" ({port.device})" if port.kind == "pty" else ""
-        print(
-            f"inclical probe-sim: probe {probe.truth.model} #{probe.truth.serial}, seed {args.seed}, "
-            f"{rate:g} frames/s on {port.url}{where}; {_SIM_HELP}",
-            file=sys.stderr,
-            flush=True,
-        )
+        serving = {
+            "model": probe.truth.model,
+            "serial": probe.truth.serial,
+            "seed": args.seed,
+            "rate": rate,
+            "url": port.url,
+            "where": where,
+            "help": _sim_help(lang),
+        }
+        print("inclical probe-sim: " + text("sim_serving", serving, lang), file=sys.stderr, flush=True)
         for line in sys.stdin:
-            reply = _sim_command(line, probe)
+            reply = _sim_command(line, probe, lang)
             if reply is None:
                 return 0
             if reply:

@@ -70,7 +70,7 @@ def open_port(url: str, baudrate: int = 115200, timeout: float = 0.05) -> serial
             reason = os.strerror(code)
         else:
             reason = str(e).strip() or type(e).__name__
-        raise PortError(f"cannot open port {url!r}: {reason}") from None
+        raise PortError.said("port_cannot_open", port=repr(url), reason=reason) from None
 
 
 class SerialLink(QueuedSource):

@@ -18,6 +18,7 @@ class RegistryUnavailable(RegistryError):
     def __init__(self, where: str, reason: str) -> None:
         self.where = where
         self.reason = reason
+        self.code, self.params = "registry_unavailable", {"where": where, "reason": reason}
         super().__init__(f"registry {where}: {reason}")
 
 
@@ -27,6 +28,7 @@ class RegistryTooNew(RegistryError):
     def __init__(self, where: str, revision: str) -> None:
         self.where = where
         self.revision = revision
+        self.code, self.params = "registry_too_new", {"where": where, "revision": repr(revision)}
         super().__init__(
             f"registry {where}: its schema revision {revision!r} is newer than this program knows; "
             f"use the newer inclical (the registry was left untouched)"
@@ -40,6 +42,7 @@ class TamperedError(RegistryError):
         self.file = file
         self.registered = registered
         self.now = now
+        self.code, self.params = "tampered", {"file": file, "now": now[:12], "registered": registered[:12]}
         super().__init__(
             f"{file}: changed since it was registered (SHA-256 {now[:12]}…, registered {registered[:12]}…); "
             f"nothing was approved"

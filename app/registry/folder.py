@@ -45,11 +45,9 @@ class CalibrationFolder:
         try:
             return p.read_bytes()
         except FileNotFoundError:
-            raise SessionError(
-                str(p), "", "no such file (is this a calibration folder written by inclical solve?)"
-            ) from None
+            raise SessionError.coded(str(p), "", "not_a_calibration_folder") from None
         except OSError as e:
-            raise SessionError(str(p), "", f"cannot read: {e.strerror}") from None
+            raise SessionError.coded(str(p), "", "cannot_read", reason=str(e.strerror or e)) from None
 
     def sha256(self, name: str) -> str:
         return sha256_bytes(self.read_bytes(name))
@@ -126,7 +124,7 @@ def new_calibration_folder(root: str | os.PathLike, serial: str, created_utc: st
     try:
         base.mkdir(parents=True, exist_ok=True)
     except OSError as e:
-        raise SessionError(str(base), "", f"cannot create the folder: {e.strerror}") from None
+        raise SessionError.coded(str(base), "", "cannot_create_folder", reason=str(e.strerror or e)) from None
     for n in range(1, 1000):
         p = base / f"{safe}-{day}-{n:02d}"
         try:
@@ -134,6 +132,6 @@ def new_calibration_folder(root: str | os.PathLike, serial: str, created_utc: st
         except FileExistsError:
             continue
         except OSError as e:
-            raise SessionError(str(p), "", f"cannot create the folder: {e.strerror}") from None
+            raise SessionError.coded(str(p), "", "cannot_create_folder", reason=str(e.strerror or e)) from None
         return p
-    raise SessionError(str(base), "", f"999 calibrations of #{serial} on {day} already; choose another folder")
+    raise SessionError.coded(str(base), "", "folders_full", serial=serial, day=day)

@@ -74,15 +74,13 @@ def normalise(url: str) -> URL:
     try:
         u = make_url(url)
     except ArgumentError:
-        raise RegistryError(
-            f"registry URL {url!r}: not a database URL (expected sqlite:///PATH or postgresql://USER@HOST:PORT/DB)"
-        ) from None
+        raise RegistryError.said("registry_bad_url", url=repr(url)) from None
     backend = u.get_backend_name()
     if backend in ("postgresql", "postgres"):
         if u.drivername in ("postgresql", "postgres", "postgresql+psycopg2"):
             u = u.set(drivername="postgresql+psycopg")
     elif backend != "sqlite":
-        raise RegistryError(f"registry URL {redact(u)}: unsupported database {backend!r} (sqlite or postgresql)")
+        raise RegistryError.said("registry_bad_backend", url=redact(u), backend=repr(backend))
     return u
 
 

@@ -102,9 +102,8 @@ def locate(registry: Registry, folder: CalibrationFolder) -> CalibrationRecord:
                 candidates = []
         if candidates:
             raise TamperedError(str(folder.file(CALIBRATION)), candidates[-1].sha256, sha)
-        raise NotRegistered(
-            f"{folder.file(CALIBRATION)}: not in the registry {registry.where}; "
-            f"register it with `inclical registry sync {folder.path}`"
+        raise NotRegistered.said(
+            "not_registered", file=str(folder.file(CALIBRATION)), where=registry.where, folder=str(folder.path)
         )
     folder.check(rec.sha256, rec.session_sha256)
     return rec

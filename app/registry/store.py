@@ -172,10 +172,7 @@ class Registry:
                 assert cert is not None
                 return cert, False
             if cal.status == "rejected":
-                raise RegistryError(
-                    f"calibration {sha256[:12]}… of #{cal.serial} was rejected; "
-                    f"it cannot be approved (solve the session again)"
-                )
+                raise RegistryError.said("cannot_approve_rejected", sha=sha256[:12], serial=cal.serial)
             if assessment is not None:
                 found, flags = assessment
                 conn.execute(
@@ -195,10 +192,7 @@ class Registry:
         with self._write() as conn:
             cal = self._by_sha(conn, sha256)
             if cal.status != "pending":
-                raise RegistryError(
-                    f"calibration {sha256[:12]}… of #{cal.serial} is {cal.status}; "
-                    f"only a pending calibration can be rejected"
-                )
+                raise RegistryError.said("cannot_reject", sha=sha256[:12], serial=cal.serial, status=cal.status)
             conn.execute(update(calibrations).where(calibrations.c.id == cal.id).values(status="rejected"))
             self._decide(conn, cal.id, "reject", by, comment, None)
             log.info("registry %s: %s rejected by %s", self.where, sha256[:12], by)
@@ -212,10 +206,7 @@ class Registry:
             cal = self._by_sha(conn, sha256)
             old = cal.certificate
             if cal.status != "approved" or old is None:
-                raise RegistryError(
-                    f"calibration {sha256[:12]}… of #{cal.serial} is {cal.status}; "
-                    f"only an approved calibration can be re-issued"
-                )
+                raise RegistryError.said("cannot_reissue", sha=sha256[:12], serial=cal.serial, status=cal.status)
             conn.execute(update(certificates).where(certificates.c.id == old.id).values(status="superseded"))
             cert = self._issue(conn, cal, by, supersedes=old, reason=reason, render=render)
             self._decide(conn, cal.id, "reissue", by, reason, cert.id)
@@ -379,7 +370,7 @@ class Registry:
         if cid is None:
             from .errors import NotRegistered
 
-            raise NotRegistered(f"registry {self.where}: no calibration with SHA-256 {sha256[:12]}…")
+            raise NotRegistered.said("no_such_sha", where=self.where, sha=sha256[:12])
         return self._calibration(conn, cid)
 
     def _calibration(self, conn: Connection, cid: int) -> CalibrationRecord:
@@ -453,4 +444,4 @@ def _loads(text: str | None):
 
 def _need(value: str | None, option: str) -> None:
     if not value or not value.strip():
-        raise RegistryError(f"{option}: required and must not be empty")
+        raise RegistryError.said("option_empty", option=option)

@@ -133,9 +133,8 @@ def _replay_capture(c: WorkflowController, rec: Recording, ev: RecordedEvent) ->
 def cmd_replay(args: argparse.Namespace) -> int:
     """The CLI entry: exit 0 accepted, 2 bad recording, 3 gates failed or recording short."""
     if not args.headless:
-        print(
-            "inclical replay: only --headless is supported; open the GUI with `inclical gui` instead", file=sys.stderr
-        )
+        lang = getattr(args, "lang", "en") or "en"
+        print("inclical replay: " + messages.text("replay_headless_only", {}, lang), file=sys.stderr)
         return 2
     # the export renders the certificate, which needs a QGuiApplication (offscreen headless)
     from ..report.qtapp import ensure_gui_app
@@ -145,12 +144,12 @@ def cmd_replay(args: argparse.Namespace) -> int:
     out = Path(args.output)
     refuse_existing(
         [out / "session.json", out / "calibration.json", out / "certificate.pdf"],
-        "replay writes a new session and calibration: give it a new or empty folder",
+        "hint_replay_new_folder",
     )
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
-        raise OutputError(out, f"cannot create the output folder: {describe_os_error(e)}") from None
+        raise OutputError.coded(out, "output_cannot_create", reason=describe_os_error(e)) from None
     lang = getattr(args, "lang", "en") or "en"
     catalogue = install_catalogue(_app, lang)  # the workflow's sentences in the chosen language
     c = WorkflowController(lang=lang)

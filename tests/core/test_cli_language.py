@@ -52,9 +52,9 @@ TYPED = (
 def latin_words(text: str, *given: object) -> list[str]:
     """Latin words of `text` that are not typed names: options, metavars, paths, variables, ids."""
     for g in sorted(map(str, given), key=len, reverse=True):
-        if len(g) > 2:
-            text = text.replace(g, " ")
+        text = re.sub(rf"(?<![\w-]){re.escape(g)}(?![\w-])", " ", text)
     text = re.sub(r"\{[^}]*\}", " ", text)  # {en,ru}: the choices
+    text = re.sub(r"\b[0-9a-f]{12}…", " ", text)  # a SHA-256, shortened
     text = re.sub(r"(?<![\w-])--?[A-Za-z][\w-]*", " ", text)  # option names
     text = re.sub(r"\S*[/.]\S*[A-Za-z]\S*|\S*_\S*", " ", text)  # paths, URLs, file and column names
     text = re.sub(r"\$[A-Z_]+|\b[A-Z][A-Z_0-9]+\b", " ", text)  # $VARIABLES, METAVARS, CSV, JSON

@@ -6,9 +6,11 @@ from __future__ import annotations
 import copy
 import json
 import math
+import re
 from pathlib import Path
 
 import pytest
+from test_cli_language import latin_words
 
 from app.cli import main
 from app.core.session import read_session
@@ -44,6 +46,29 @@ def _solve(tmp_path, doc, capsys) -> tuple[int, str]:
     err = capsys.readouterr().err
     assert "Traceback" not in err
     return code, err
+
+
+#: names a file holds and a message quotes: JSON literals, columns, stages, nonlinearity forms
+TYPED_VALUES = (
+    "true",
+    "false",
+    "null",
+    "NaN",
+    "Infinity",
+    *"ax ay az fx fy fz temp_c".split(),
+    *"accelerometer magnetometer verification".split(),
+    *"none own-sign printed blend paper".split(),
+)
+
+
+def _in_russian(argv: list[str], capsys, *given: object) -> str:
+    """The same refusal with --lang ru: one line, the same place named, no English word in it."""
+    code = main([*argv, "--lang", "ru"])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1, err
+    echoed = re.sub(r"'[^']*'|\"[^\"]*\"", " ", err)  # values quoted from the file, as they were
+    assert latin_words(echoed, *argv, *given, *TYPED_VALUES) == [], err
+    return err
 
 
 def _mutated(doc, fn):
@@ -140,6 +165,8 @@ def test_wrong_json_types_are_refused_naming_the_path(base, tmp_path, capsys, mu
     code, err = _solve(tmp_path, _mutated(session, mutate), capsys)
     assert code == 2, err
     assert f": {path}: " in err and err.count("\n") == 1
+    ru = _in_russian(["solve", str(tmp_path / "x.session.json"), "-o", str(tmp_path / "out")], capsys, path)
+    assert f": {path}: " in ru
 
 
 def test_deep_nesting_is_refused_not_a_recursion_error(base, tmp_path, capsys):
@@ -266,6 +293,8 @@ def test_apply_refuses_a_calibration_that_does_not_validate(base, tmp_path, caps
     code, out, err = _apply(tmp_path, _mutated(cal, mutate), capsys)
     assert code == 2 and out == "", err
     assert f": {path}: " in err and err.count("\n") == 1
+    ru = _in_russian(["apply", str(tmp_path / "cal.json"), str(tmp_path / "f.csv")], capsys, path)
+    assert f": {path}: " in ru
 
 
 def test_apply_refuses_nan_in_a_calibration(base, tmp_path, capsys):
@@ -343,6 +372,8 @@ def test_odd_command_line_values_give_exit_2_and_one_line(tmp_path, capsys, argv
     code = main([a.replace("{tmp}", str(tmp_path)) for a in argv])
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and "Traceback" not in err
+    if "--lang" not in argv:
+        _in_russian([a.replace("{tmp}", str(tmp_path)) for a in argv], capsys, "nan", "inf", "fast")
 
 
 def test_paths_the_program_may_not_write_give_exit_2(base, tmp_path, capsys):
@@ -372,3 +403,4 @@ def test_apply_refuses_frames_it_cannot_read_with_the_line(base, tmp_path, capsy
     assert main(["apply", str(c), str(f)]) == 2
     out, err = capsys.readouterr()
     assert out == "" and err.count("\n") == 1 and f"{f}: {where}" in err and "Traceback" not in err
+    _in_russian(["apply", str(c), str(f)], capsys, "temp_c")

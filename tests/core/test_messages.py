@@ -151,6 +151,121 @@ PARAMS = {
     "cli_number_range": {"what": "…", "lo": 0.0, "hi": 1000.0, "got": "-1"},
     "cli_number_range_closed": {"what": "…", "lo": -90.0, "hi": 90.0, "got": "91"},
     "terminated": {},
+    "expected_what": {"what": "a list of positions", "got": "12"},
+    "expected_what_items": {"what": "a list of 3 finite numbers", "n": 2},
+    "expected_what_max_items": {"what": "a list of frames", "max": 100000, "n": 100001},
+    "expected_what_chars": {"what": "the operator's name", "max": 256, "n": 1000000},
+    "expected_integer_within": {"lo": 0, "hi": 12, "got": "13"},
+    "expected_finite": {"or_null": "", "got": '"abc"'},
+    "expected_finite_within": {"lo": 20000.0, "hi": 70000.0, "unit": " nT", "or_null": " or null", "got": "5"},
+    "expected_finite_min": {"lo": 0.0, "unit": "°", "or_null": "", "got": "-1"},
+    "expected_finite_max": {"hi": 90.0, "unit": "°", "or_null": " or null", "got": "91"},
+    "expected_one_of": {"choices": "none, own-sign", "got": '"cubic"'},
+    "expected_format": {"format": "inclical-session", "got": "'other'"},
+    "expected_positive_integer": {"got": "0"},
+    "version_too_new": {"version": 9, "reads": 1},
+    "expected_row": {"n": 7, "columns": "ax, ay, az, fx, fy, fz, temp_c"},
+    "expected_sample": {"or_null": " or null", "lo": -100.0, "hi": 200.0, "column": "temp_c", "got": "900"},
+    "scale_too_small": {"scale": 1e-9, "least": 1e-6},
+    "nonlinearity_missing": {},
+    "accepted_with_failures": {"n": 2},
+    "json_line_too_long": {"n": 70000, "max": 65536},
+    "event_not_object": {},
+    "missing_columns": {"columns": "fx, fy"},
+    "duplicate_columns": {},
+    "no_samples": {"id": "A0-1"},
+    "duplicate_id": {"id": "'A0-1'", "other": 0},
+    "bad_id_for_stage": {"id": "'A9-1'", "stage": "accelerometer"},
+    "expected_value_for": {"want": "0", "id": "A0-1", "got": "2"},
+    "missing_limb": {},
+    "cannot_read": {"reason": "Permission denied"},
+    "not_utf8_text": {},
+    "csv_unreadable": {"detail": "line contains NUL"},
+    "csv_empty": {"header": "ax,ay,az,fx,fy,fz,temp_c"},
+    "csv_header": {"header": "ax,ay,az,fx,fy,fz,temp_c", "got": "a,b"},
+    "csv_fields": {"want": 7, "n": 3},
+    "csv_raw": {"limit": 2147483648, "got": "'1e99'"},
+    "csv_temp": {"got": "'warm'"},
+    "output_is_folder": {},
+    "output_no_folder": {"folder": "/no/such"},
+    "cannot_create_folder": {"reason": "Read-only file system"},
+    "cannot_write": {"reason": "the disk is full"},
+    "cannot_replace": {"reason": "permission denied"},
+    "output_kept": {"hint": "hint_replay_new_folder"},
+    "hint_replay_new_folder": {},
+    "not_a_calibration_folder": {},
+    "folders_full": {"serial": "0001", "day": "20261214"},
+    "output_not_writable": {},
+    "output_cannot_create": {"reason": "No space left on device"},
+    "apply_rejected": {"first": "…", "more": ""},
+    "more_reasons": {"n": 2},
+    "no_reason": {},
+    "apply_no_budget": {},
+    "apply_rejected_applied": {"file": "cal.json"},
+    "simulate_done": {"file": "s.json", "n": 48, "model": "SIM-33", "serial": "0001", "seed": 1, "family": "standard"},
+    "field_bad_date": {"got": "'2026-13-01'"},
+    "field_bad_site": {"lat": 91.0, "lon": 0.0},
+    "field_no_model": {},
+    "record_bad_seconds": {"got": "-1"},
+    "record_no_folder": {"folder": "/no/such"},
+    "record_exists": {},
+    "record_stops": {"problem": "…", "n": 120},
+    "record_done": {
+        "n": 120,
+        "frames": 118,
+        "rejected": "checksum 2",
+        "lost": 0,
+        "disconnects": 0,
+        "file": "r.inclrec",
+        "seconds": 6.25,
+        "extra": "",
+    },
+    "record_none_rejected": {},
+    "record_unrecorded": {"n": 5000, "rejected": 100, "lines": 1000, "behind": 0},
+    "record_overflow": {"n": 3},
+    "record_interrupted": {},
+    "port_cannot_open": {"port": "'/dev/ttyUSB9'", "reason": "No such file or directory"},
+    "sim_bad_rate": {"got": "0"},
+    "sim_bad_tcp": {"got": 70000},
+    "sim_cannot_serve": {"reason": "Permission denied"},
+    "sim_serving": {
+        "model": "SIM-33",
+        "serial": "0001",
+        "seed": 1,
+        "rate": 20.0,
+        "url": "socket://127.0.0.1:7000",
+        "where": "",
+        "help": "…",
+    },
+    "sim_help": {"kinds": "bad_checksum, drop"},
+    "sim_moving": {"zenith": 90.0, "azimuth": 0.0, "toolface": 45.0, "seconds": 1.5},
+    "sim_unknown_fault": {"kind": "'smoke'", "help": "…"},
+    "sim_injected": {"kind": "drop"},
+    "sim_bad_command": {"line": "'goto x y z'", "reason": "could not convert string to float: 'x'"},
+    "replay_headless_only": {},
+    "no_display": {"commands": "inclical review, inclical registry"},
+    "review_one_action": {},
+    "review_needs_comment": {},
+    "review_needs_reason": {},
+    "option_empty": {"option": "--by"},
+    "not_registered": {"file": "out/calibration.json", "where": "sqlite:///r.sqlite", "folder": "out"},
+    "no_such_sha": {"where": "sqlite:///r.sqlite", "sha": "c9cb019d3b13"},
+    "tampered": {"file": "out/session.json", "now": "c9cb019d3b13", "registered": "0a1b2c3d4e5f"},
+    "registry_unavailable": {"where": "sqlite:///r.sqlite", "reason": "database is locked"},
+    "registry_too_new": {"where": "sqlite:///r.sqlite", "revision": "'0099'"},
+    "cannot_approve_rejected": {"sha": "c9cb019d3b13", "serial": "0001"},
+    "cannot_reject": {"sha": "c9cb019d3b13", "serial": "0001", "status": "approved"},
+    "cannot_reissue": {"sha": "c9cb019d3b13", "serial": "0001", "status": "pending"},
+    "registry_bad_url": {"url": "'ftp://x'"},
+    "registry_bad_backend": {"url": "mysql://h/db", "backend": "'mysql'"},
+    "no_probe": {"where": "sqlite:///r.sqlite", "serial": "'9999'"},
+    "synced": {"folder": "out", "what": "…", "where": "sqlite:///r.sqlite", "sha": "c9cb019d3b13", "status": "pending"},
+    "registered_pending": {},
+    "registered_already": {},
+    "show_probe": {"serial": "0001", "models": "SIM-33", "n": 2},
+    "show_row": {"zenith": "0.012°", "azimuth": "0.200°", "flags": "…", "files": "ok"},
+    "none": {},
+    "list_columns": {},
     "accepted": {},
     "gates_failed": {},
     "text": {"text": "an old file's warning"},
@@ -172,16 +287,61 @@ LATIN_OK = {
     "registration",
     "pending",
     "WMM",
+    # the command line: typed command words, environment variables, tools and formats by their names
+    "gui",
+    "solve",
+    "replay",
+    "review",
+    "goto",
+    "fault",
+    "quit",
+    "DISPLAY",
+    "WAYLAND",
+    "Xvfb",
+    "pygeomag",
+    "CSV",
+    "UTC",
+    "SHA",
+    "ISO",
+    "IEC",
+    "sqlite",
+    "postgresql",
+    "PATH",
+    "USER",
+    "HOST",
+    "PORT",
+    "DB",
+    "model",
+    "serial",
+    "zenith",
+    "azimuth",
+    "toolface",
+    "gate",
+    "message",
+    "positions",
+    "form",
+    "degree",
+    "coefficients",
+    "code",
+    "params",
+    "none",
+    "event",
 }
 
 
 def _latin_words(text: str, given: str) -> set[str]:
     text = re.sub(r"(?<![\w-])--?[A-Za-z][\w-]*", " ", text)  # option names (--help, -o) are typed as they are
+    text = re.sub(r"\b[A-Za-z]+(?:_[A-Za-z0-9]+)+\b", " ", text)  # JSON keys and columns (gate_failures, temp_c)
     return {w for w in re.findall(r"[A-Za-z]{2,}", text) if w not in given and w not in LATIN_OK}
 
 
 #: codes whose Russian text leaves out a parameter that is English itself (json's own reason)
-ENGLISH_PARAMS = {"not_json": {"detail"}, "json_truncated": {"detail"}}
+ENGLISH_PARAMS = {
+    "not_json": {"detail"},
+    "json_truncated": {"detail"},
+    "csv_unreadable": {"detail"},
+    "sim_bad_command": {"reason"},  # Python's own words on a number that is not one
+}
 
 
 def test_every_code_has_both_languages_with_the_same_parameters():
@@ -308,3 +468,28 @@ def test_verification_beyond_tolerance_is_a_code_with_its_numbers():
     p = dict(ver[0].params)
     assert abs(p["zenith_error"]) > p["zenith_limit"] and p["model"] == cal.method.probe_model.model
     assert "погрешность зенитного угла" in ver[0].text("ru") and "zenith error" in ver[0].message
+
+
+def test_every_phrase_a_schema_check_names_has_russian():
+    """What a value should be ("expected {what}, got …") reads in Russian for every check in app/."""
+    import ast
+    from pathlib import Path
+
+    phrases = set()
+    for path in (Path(__file__).resolve().parents[2] / "app").rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if not isinstance(node, ast.Call):
+                continue
+            name = getattr(node.func, "attr", None) or getattr(node.func, "id", None)
+            what = [k.value for k in node.keywords if k.arg == "what"]
+            if name in ("obj", "array") and len(node.args) >= 4:
+                what.append(node.args[3])
+            if name == "string" and len(node.args) >= 5:
+                what.append(node.args[4])
+            phrases |= {w.value for w in what if isinstance(w, ast.Constant) and isinstance(w.value, str)}
+    assert len(phrases) > 20, phrases
+    missing = sorted(p for p in phrases if messages.phrase(p, "ru") == p)
+    assert not missing, missing
+    assert messages.phrase("a list of 3 finite numbers", "ru") == "список из 3 конечных чисел"
+    for p in phrases:
+        assert not _latin_words(messages.phrase(p, "ru"), ""), p
