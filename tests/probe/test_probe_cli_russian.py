@@ -27,7 +27,10 @@ def test_record_in_russian(tmp_path, capsys):
     missing = tmp_path / "ttyNONE"
     assert main(["record", "--port", str(missing), "-o", str(tmp_path / "r.inclrec"), "--lang", "ru"]) == 2
     err = capsys.readouterr().err
-    assert err == f"inclical record: порт '{missing}' не открывается: нет такого файла или папки\n"
+    prefix = f"inclical record: порт '{missing}' не открывается: "
+    assert err.startswith(prefix) and err.count("\n") == 1, err
+    # the system's reason: ours in Russian, or the C library's own once Qt has set the locale
+    assert err[len(prefix) :].strip().lower() in ("нет такого файла или папки", "нет такого файла или каталога"), err
     out = tmp_path / "r.inclrec"
     assert main(["record", "--port", "loop://", "-o", str(out), "--seconds", "0.3", "--lang", "ru"]) == 0
     err = capsys.readouterr().err
