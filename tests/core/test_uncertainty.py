@@ -210,13 +210,15 @@ def test_budget_lists_each_component_with_value_and_how_it_entered(solved):
     _, cal = solved
     u = cal.to_json()["uncertainty"]
     keys = [c["key"] for c in u["components"]]
-    assert keys[:2] == ["fit", "reading_noise"] and set(keys[2:]) == set(COMPONENTS)
+    assert keys[:3] == ["fit", "reading_noise", "model_choice"] and set(keys[3:]) == set(COMPONENTS)
     prof = default_profile()
     for c in u["components"]:
         assert c["type"] in ("A", "B") and c["entered"]
         assert all(v >= 0 for v in c["contribution_deg"].values())
-        if c["type"] == "B":
-            assert c["value"] == prof.components[c["key"]].value
+        if c["key"] in COMPONENTS:  # the stand profile's: its value as the profile states it
+            assert c["type"] == "B" and c["value"] == prof.components[c["key"]].value
+        elif c["key"] == "model_choice":  # evaluated from the candidates' fits, not stated
+            assert c["type"] == "B" and c["value"] is None and c["standard_uncertainty"] >= 0
     assert u["coverage_factor"] == 2.0
     # azimuth uncertainty grows towards vertical; the expanded U is reported per zenith
     by = {r["zenith_deg"]: r for r in u["by_zenith"]}
@@ -340,13 +342,18 @@ def test_budget_response_to_limb_errors_predicts_a_re_fit():
         assert np.abs(pred[:, k] - moved[:, k]).max() <= 0.1 * np.abs(moved[:, k]).max(), (k, pred, moved)
 
 
-def test_a_stand_term_the_fit_estimates_is_not_added_again_as_type_b():
+def test_a_stand_term_the_fit_estimates_is_not_added_again_as_type_b(monkeypatch):
     """The fit estimates plane 0's levelling and the sweep axis's tilt (accel.py; the limb
     azimuths are corrected for that tilt too), each held within the profile's value as a
     prior. A profile stating either 100× worse (0.3°) loosens the prior 100×: U stays within
     what the looser prior no longer tells the fit (+18 % for the tilt on this probe) and the
     component itself adds < 0.001° — a Type B of 0.3° added again on top of the fit would add
-    about that much. The error both toolface marks share, which no fit can see, adds in full."""
+    about that much. The error both toolface marks share, which no fit can see, adds in full.
+    The model-choice share is left out of the comparison: it follows which candidates tie,
+    and a looser prior changes their scores."""
+    from app.core.solver import hybrid
+
+    monkeypatch.setattr(hybrid, "_model_choice", lambda *a, **k: (0.0, 0.0))
     session, _ = simulate_session(33)
     raw = session.means()[:, :6]
     base = default_profile()
@@ -437,3 +444,40 @@ def test_budget_response_to_a_stand_error_predicts_a_re_fit_that_holds_the_term_
     moved, pred = jp @ (x1 - x0), jp @ dx[:n]
     for k in range(3):  # zenith, azimuth, toolface: within 10 % of the largest change of each
         assert np.abs(pred[:, k] - moved[:, k]).max() <= 0.1 * np.abs(moved[:, k]).max(), (k, pred, moved)
+
+
+def test_candidates_within_one_standard_error_of_the_best_score_are_tied():
+    from app.core.solver import modelchoice
+
+    # 144 held-out residuals: the RMS's standard error is 1/√288 ≈ 5.9 % of it
+    assert modelchoice.tied([1.2, 1.0, 1.04, 1.07], 144) == [1, 2]
+    assert modelchoice.tied([1.0, 1.2], 144) == [0]
+
+
+def test_model_choice_variance_is_the_tied_candidates_difference_over_the_sphere():
+    from app.core.solver import modelchoice
+
+    lay = Layout()
+    p = _params(lay, 1000.0)
+    raw = invert(p, lay, modelchoice.sphere())
+    assert modelchoice.spread_variance((lay, p), [(lay, p.copy())], raw) == pytest.approx(0.0, abs=1e-20)
+    shifted = p.copy()
+    shifted[0] += 0.5  # the x bias half a count off: x reads 0.5/scale_x lower everywhere
+    var = modelchoice.spread_variance((lay, p), [(lay, p.copy()), (lay, shifted)], raw)
+    assert var == pytest.approx((0.5 / p[3]) ** 2 / 3, rel=1e-3)
+
+
+def test_a_probe_whose_candidates_tie_states_the_model_choice_in_its_budget(monkeypatch):
+    """A nonlinear-family probe (seed 115) on which degree 3 and 4 score alike: the budget
+    has a model-choice share, it is in U, and without it U would be smaller."""
+    from app.core.solver import uncertainty
+
+    session, _ = simulate_session(115, family="nonlinear")
+    cal, (args, kw) = _solve_capturing_budget_inputs(session, monkeypatch)
+    mc = next(c for c in cal.uncertainty.components if c["key"] == "model_choice")
+    assert mc["standard_uncertainty"] > 0 and mc["contribution_deg"]["zenith"] > 0
+    raw = session.means()[:, :6]
+    without = uncertainty.build(*args, **{**kw, "model_choice": (0.0, 0.0)})
+    u0 = uncertainty.for_calibration(without, cal.accel, cal.mag, raw)
+    assert np.all(np.nan_to_num(cal.angle_uncertainty(raw)) >= np.nan_to_num(u0))
+    assert np.nanmedian(cal.angle_uncertainty(raw)[:, 0] / u0[:, 0]) > 1.05

@@ -36,7 +36,7 @@ from ..errors import SolveError
 from ..model import Layout, TriadModel, apply_batch
 from ..results import CandidateScore, CoupledScores, GateFailure, Method, Selection
 from ..stand import StandProfile, load_profile
-from . import accel, gates, joint, lsq, mag, robust, select, uncertainty
+from . import accel, gates, joint, lsq, mag, modelchoice, robust, select, uncertainty
 from .data import SolveData
 from .params import TriadSlices
 from .report import Solution, finish
@@ -145,6 +145,40 @@ def _with_sweep_tilt(d: SolveData, xa: np.ndarray, ca: select.Candidate) -> Solv
     return d if stand is None else replace(d, sweep_tilt=float(accel.sweep_tilt(stand)[0]))
 
 
+def _model_choice(
+    d: SolveData,
+    g_all: np.ndarray,
+    band: np.ndarray,
+    cd: float,
+    accel_candidates: tuple[select.Candidate, ...],
+    scores_a: list[tuple[float, int, np.ndarray]],
+    ka: int,
+    mag_candidates: tuple[select.Candidate, ...],
+    scores_m: list[tuple[float, int, np.ndarray]],
+    km: int,
+) -> tuple[float, float]:
+    """Per-axis variance of each triad's model choice (modelchoice.py), from the candidates'
+    fits to the same data (the selection's own)."""
+    sphere = modelchoice.sphere()
+    tri_a = [accel.split(x, c.layout)[0][0] for (_, _, x), c in zip(scores_a, accel_candidates, strict=True)]
+    n_a = accel.residuals(scores_a[ka][2][None], d, accel_candidates[ka].layout).shape[1]
+    raw_a = uncertainty.invert(tri_a[ka], accel_candidates[ka].layout, sphere)
+    var_a, ties_a = modelchoice.triad_term(accel_candidates, [s for s, _, _ in scores_a], tri_a, ka, n_a, raw_a)
+    tri_m = [x[mag.of_vector(c.layout, x).triad.all] for (_, _, x), c in zip(scores_m, mag_candidates, strict=True)]
+    xm = scores_m[km][2]
+    n_m = mag.residuals(xm[None], g_all[None], d, mag_candidates[km].layout, band, cd).shape[1]
+    raw_m = uncertainty.invert(tri_m[km], mag_candidates[km].layout, sphere)
+    var_m, ties_m = modelchoice.triad_term(mag_candidates, [s for s, _, _ in scores_m], tri_m, km, n_m, raw_m)
+    log.info(
+        "model choice: accelerometer ties %s (u %.2g), magnetometer ties %s (u %.2g)",
+        [accel_candidates[k].describe() for k in ties_a],
+        np.sqrt(var_a),
+        [mag_candidates[k].describe() for k in ties_m],
+        np.sqrt(var_m),
+    )
+    return var_a, var_m
+
+
 def solve_hybrid(
     d: SolveData,
     probe: dict[str, Any],
@@ -220,6 +254,7 @@ def solve_hybrid(
         progress(0.45 + 0.3 * (k + 1) / len(mag_candidates), f"magnetometer model {cand.describe()}")
     _, km, xm = min(scores_m, key=lambda s: s[0])
     cm = mag_candidates[km]
+    model_choice = _model_choice(d, g_all, band, cd, accel_candidates, scores_a, ka, mag_candidates, scores_m, km)
 
     xa_two, xm_two, g_two = xa, xm, g_all
     progress(0.78, "coupled refinement")
@@ -279,6 +314,7 @@ def solve_hybrid(
         cv_ratio,
         fixed=joint.fixed_terms(ca, cm, xa, xm),
         coupled=use_joint,
+        model_choice=model_choice,
     )
     sol = Solution(
         accel=TriadModel(ca.layout, tri_a[0]),

@@ -83,6 +83,9 @@ ENTERED = {
     "session_drift": "the azimuth conditions as a change of Δα across the session, through the fit (taken up "
     "where the fit estimates the field's drift); and the verification reference azimuth",
     "bias_per_axis": "a bias of each axis of both triads, of a reading averaged as long as a stand position",
+    "model_choice": "a bias of each axis of a triad: how far the vectors of the model candidates that the "
+    "cross-validation cannot tell apart from the chosen one (within one standard error of its score) lie from "
+    "the chosen one's, RMS over the sphere",
     "temperature": "each axis's counts drift with the board temperature during the session (through the fit), "
     "and a bias of each axis in use: coefficient × the session's temperature range",
 }
@@ -368,13 +371,15 @@ def build(
     cv_ratio: tuple[float, float] = (1.0, 1.0),
     fixed: dict[str, np.ndarray | None] | None = None,
     coupled: bool = True,
+    model_choice: tuple[float, float] = (0.0, 0.0),
 ) -> Budget:
     """The budget at the final parameters x = [accel, mag, Δα, δ] of the joint residuals.
 
     fixed: the stand's terms and the field's drift the fit found (joint.fixed_terms): the
     budget carries them as parameters of the fit (see the module's docstring); without them
     the stand's terms are taken as zero and no drift. coupled: whether the solution is the
-    coupled refinement's (one fit of both triads) or the two-step one.
+    coupled refinement's (one fit of both triads) or the two-step one. model_choice: the
+    per-axis variance (unit field²) of each triad's model choice (modelchoice.py).
     """
     la, lm = ca.layout, cm.layout
     na, nml = la.n_params, lm.n_params
@@ -428,7 +433,8 @@ def build(
     direct = 0.0
     u_temp = profile.u("temperature_coefficient_per_c") * max(temperature_range_c, 0.0)
     noise = reading_noise(d, x[:na], x[na : na + nml])
-    bias = (u_temp**2 + noise[0] ** 2, u_temp**2 + noise[1] ** 2)
+    mc = (max(float(model_choice[0]), 0.0), max(float(model_choice[1]), 0.0))
+    bias = (u_temp**2 + noise[0] ** 2 + mc[0], u_temp**2 + noise[1] ** 2 + mc[1])
     ref = {
         "zenith_deg": profile.u("quadrant_deg"),
         "azimuth_deg": float(np.sqrt(profile.u("limb_reading_deg") ** 2 + u_zero**2 + u_field**2)),
@@ -493,6 +499,16 @@ def build(
             "unit": "of the unit field",
             "entered": "bias_per_axis",
             "contribution_deg": share(None, 0.0, (noise[0] ** 2, noise[1] ** 2)),
+        },
+        {
+            "key": "model_choice",
+            "type": "B",
+            "value": None,
+            "distribution": "normal",
+            "standard_uncertainty": float(np.sqrt(max(mc))),
+            "unit": "of the unit field",
+            "entered": "model_choice",
+            "contribution_deg": share(None, 0.0, mc),
         },
     ]
     mark = cov_b["toolface_mark_deg:common"] + cov_b["toolface_mark_deg:180"]
