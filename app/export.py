@@ -224,8 +224,8 @@ def write_outputs(doc: dict, outdir: Path, lang: str = "en", session_file: str |
             except FileNotFoundError:
                 pass
             except OSError as e:
-                raise SessionError(
-                    str(cert), "", f"cannot remove the previous certificate: {describe_os_error(e)}"
+                raise SessionError.coded(
+                    str(cert), "", "cannot_remove_certificate", reason=describe_os_error(e)
                 ) from None
             for f in staged:
                 f.commit()

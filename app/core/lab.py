@@ -48,7 +48,7 @@ class LabSettings:
 
 def _merge(base: dict[str, Any], doc: Any, file: str) -> dict[str, Any]:
     if not isinstance(doc, dict):
-        raise SessionError(file, "$", "expected a JSON object")
+        raise SessionError.coded(file, "$", "expected_object")
     check_format(doc, FORMAT, VERSION, file, required=False)
     out = dict(base)
     for key, v in doc.items():
@@ -56,14 +56,16 @@ def _merge(base: dict[str, Any], doc: Any, file: str) -> dict[str, Any]:
             continue
         if key in TEXTS:
             if not isinstance(v, str):
-                raise SessionError(file, key, f"expected text, got {v!r}")
+                raise SessionError.coded(file, key, "expected_what", what="text", got=repr(v))
             out[key] = v
         elif key == "recalibration_interval_months":
             if v is not None and (isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= 120):
-                raise SessionError(file, key, f"expected null or a whole number of months 1…120, got {v!r}")
+                raise SessionError.coded(file, key, "expected_months", got=repr(v))
             out[key] = v
         else:
-            raise SessionError(file, key, f"unknown field; known: {', '.join(TEXTS)}, recalibration_interval_months")
+            raise SessionError.coded(
+                file, key, "unknown_name", known=", ".join([*TEXTS, "recalibration_interval_months"])
+            )
     return out
 
 
@@ -73,7 +75,7 @@ def load_lab_settings(path: str | Path | None = None) -> LabSettings:
     try:
         base = _merge({}, json.loads(text), where)
     except json.JSONDecodeError as e:
-        raise SessionError(where, f"line {e.lineno}", f"not valid JSON ({e.msg})") from None
+        raise SessionError.coded(where, f"line {e.lineno}", "not_json_here", detail=e.msg) from None
     lab = Path(path) if path is not None else config_dir() / FILE_NAME
     sources = [where]
     if path is not None or lab.is_file():

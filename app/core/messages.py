@@ -258,8 +258,54 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "ru": "для {id} ожидалось {want}; записано {got}",
     },
     "missing_limb": {"en": "missing (the limb reading)", "ru": "отсутствует (отсчёт лимба)"},
+    "not_json_here": {"en": "not valid JSON ({detail})", "ru": "ошибка JSON"},
+    "unknown_field": {"en": "unknown field (a typing error?)", "ru": "неизвестное поле (опечатка?)"},
+    "unknown_name": {"en": "unknown field; known: {known}", "ru": "неизвестное поле; известны: {known}"},
+    "unknown_component": {
+        "en": "unknown component; known: {known}",
+        "ru": "неизвестная составляющая; известны: {known}",
+    },
+    "missing_names": {"en": "missing component(s): {names}", "ru": "не хватает составляющих: {names}"},
+    "expected_months": {
+        "en": "expected null or a whole number of months 1…120, got {got}",
+        "ru": "ожидалось null или целое число месяцев от 1 до 120; записано {got}",
+    },
     "cannot_read": {"en": "cannot read: {reason}", "ru": "не читается: {reason}"},
     "not_utf8_text": {"en": "not UTF-8 text", "ru": "текст не в кодировке UTF-8"},
+    # -- recordings (*.inclrec)
+    "rec_header_object": {"en": "the header must be a JSON object", "ru": "заголовок должен быть объектом JSON"},
+    "rec_protocol_name": {"en": "expected a protocol name, got {got}", "ru": "ожидалось имя протокола; записано {got}"},
+    "rec_unknown_protocol": {
+        "en": "unknown protocol {protocol} (known: {known})",
+        "ru": "неизвестный протокол {protocol} (известны: {known})",
+    },
+    "rec_empty": {"en": "empty file: expected a JSON header", "ru": "файл пуст: ожидался заголовок JSON"},
+    "rec_line_shape": {
+        "en": "expected '<t><TAB><sentence>' or '<t><TAB>#<json>'",
+        "ru": "ожидалось «время<TAB>сообщение» или «время<TAB>#<JSON>»",
+    },
+    "rec_time_not_number": {"en": "time {time} is not a decimal number", "ru": "время {time} — не десятичное число"},
+    "rec_time_negative": {
+        "en": "time {time} is not a non-negative decimal number",
+        "ru": "время {time} — не неотрицательное десятичное число",
+    },
+    "rec_time_backwards": {
+        "en": "time goes backwards ({time} after {last:g})",
+        "ru": "время идёт назад ({time} после {last:g})",
+    },
+    "rec_empty_sentence": {"en": "empty sentence", "ru": "пустое сообщение"},
+    "rec_line_too_long": {
+        "en": "longer than {max} bytes (a sentence is under 100): not a recording line",
+        "ru": "длиннее {max} байт (сообщение короче 100): не строка записи",
+    },
+    "rec_unknown_position": {
+        "en": "capture event names an unknown position {id}",
+        "ru": "событие съёма называет неизвестное положение {id}",
+    },
+    "cannot_remove_certificate": {
+        "en": "cannot remove the previous certificate: {reason}",
+        "ru": "прежний сертификат не удаляется: {reason}",
+    },
     # -- the frames `apply` reads (CSV)
     "csv_unreadable": {"en": "not a CSV file of frames ({detail})", "ru": "не файл CSV с кадрами"},
     "csv_empty": {"en": "empty file; expected the header {header}", "ru": "файл пуст; ожидался заголовок {header}"},
@@ -719,6 +765,8 @@ PHRASES: dict[str, str] = {
     "an object {code, params}": "объект {code, params}",
     "the customer's name": "имя заказчика",
     "the operator's name": "имя оператора",
+    "an object of components": "объект с составляющими",
+    "an object with value and distribution": "объект с value и distribution",
 }
 #: phrases with a number in them: (English pattern, Russian with {0})
 PHRASE_PATTERNS: list[tuple[str, str]] = [

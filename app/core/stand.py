@@ -87,13 +87,13 @@ def _text(doc: dict[str, Any], key: str, file: str) -> str | None:
     if v is None:
         return None
     if not isinstance(v, str):
-        raise SessionError(file, key, f"expected text, got {v!r}")
+        raise SessionError.coded(file, key, "expected_what", what="text", got=repr(v))
     return v
 
 
 def _merge(base: dict[str, Any], doc: Any, file: str, complete: bool) -> dict[str, Any]:
     if not isinstance(doc, dict):
-        raise SessionError(file, "$", "expected a JSON object")
+        raise SessionError.coded(file, "$", "expected_object")
     check_format(doc, FORMAT, VERSION, file, required=False)
     unknown = set(doc) - {
         "format",
@@ -105,7 +105,7 @@ def _merge(base: dict[str, Any], doc: Any, file: str, complete: bool) -> dict[st
         "components",
     }
     if unknown:
-        raise SessionError(file, sorted(unknown)[0], "unknown field (a typing error?)")
+        raise SessionError.coded(file, sorted(unknown)[0], "unknown_field")
     out = dict(base)
     for key in ("name", "stand_certificate", "quadrant_certificate"):
         v = _text(doc, key, file)
@@ -113,31 +113,35 @@ def _merge(base: dict[str, Any], doc: Any, file: str, complete: bool) -> dict[st
             out[key] = v
     comps = doc.get("components", {})
     if not isinstance(comps, dict):
-        raise SessionError(file, "components", "expected an object of components")
+        raise SessionError.coded(file, "components", "expected_what", what="an object of components", got=repr(comps))
     merged = dict(out.get("components", {}))
     for key, c in comps.items():
         where = f"components.{key}"
         if key not in COMPONENTS:
-            raise SessionError(file, where, f"unknown component; known: {', '.join(COMPONENTS)}")
+            raise SessionError.coded(file, where, "unknown_component", known=", ".join(COMPONENTS))
         if not isinstance(c, dict):
-            raise SessionError(file, where, "expected an object with value and distribution")
+            raise SessionError.coded(
+                file, where, "expected_what", what="an object with value and distribution", got=repr(c)
+            )
         prev = merged.get(key)
         value = c.get("value", prev.value if prev else None)
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
-            raise SessionError(file, f"{where}.value", f"expected a finite number ≥ 0, got {value!r}")
+            raise SessionError.coded(
+                file, f"{where}.value", "expected_finite_min", lo=0, unit="", or_null="", got=repr(value)
+            )
         dist = c.get("distribution", prev.distribution if prev else None)
         if dist not in DISTRIBUTIONS:
-            raise SessionError(
-                file, f"{where}.distribution", f"expected one of {', '.join(DISTRIBUTIONS)}, got {dist!r}"
+            raise SessionError.coded(
+                file, f"{where}.distribution", "expected_one_of", choices=", ".join(DISTRIBUTIONS), got=repr(dist)
             )
         desc = c.get("description", prev.description if prev else "")
         if not isinstance(desc, str):
-            raise SessionError(file, f"{where}.description", "expected text")
+            raise SessionError.coded(file, f"{where}.description", "expected_what", what="text", got=repr(desc))
         merged[key] = Component(key, float(value), dist, desc)
     if complete:
         missing = [k for k in COMPONENTS if k not in merged]
         if missing:
-            raise SessionError(file, "components", f"missing component(s): {', '.join(missing)}")
+            raise SessionError.coded(file, "components", "missing_names", names=", ".join(missing))
     out["components"] = merged
     return out
 
@@ -147,7 +151,7 @@ def default_profile() -> StandProfile:
     try:
         doc = json.loads(text)
     except json.JSONDecodeError as e:
-        raise SessionError(where, f"line {e.lineno}", f"not valid JSON ({e.msg})") from None
+        raise SessionError.coded(where, f"line {e.lineno}", "not_json_here", detail=e.msg) from None
     m = _merge({"name": "", "stand_certificate": "", "quadrant_certificate": ""}, doc, where, complete=True)
     return StandProfile(m["name"], m["components"], m["stand_certificate"], m["quadrant_certificate"], (where,))
 

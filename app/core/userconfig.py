@@ -58,8 +58,8 @@ def read_json_file(path: Path) -> Any:
     try:
         return json.loads(path.read_text(encoding="utf-8"))
     except UnicodeDecodeError:
-        raise SessionError(str(path), "", "not UTF-8 text") from None
+        raise SessionError.coded(str(path), "", "not_utf8_text") from None
     except json.JSONDecodeError as e:
-        raise SessionError(str(path), f"line {e.lineno}", f"not valid JSON ({e.msg})") from None
+        raise SessionError.coded(str(path), f"line {e.lineno}", "not_json_here", detail=e.msg) from None
     except OSError as e:
-        raise SessionError(str(path), "", f"cannot read: {e.strerror}") from None
+        raise SessionError.coded(str(path), "", "cannot_read", reason=str(e.strerror or e)) from None

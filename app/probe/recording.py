@@ -79,7 +79,7 @@ class Recording:
             except UnicodeDecodeError:
                 if torn:
                     return
-                raise SessionError(file, f"line {i}", "not UTF-8 text") from None
+                raise SessionError.coded(file, f"line {i}", "not_utf8_text") from None
             try:
                 t, data = _parse_line(line, file, i, last_t)
             except SessionError:
@@ -213,30 +213,31 @@ class RecordingWriter:
         self.close()
 
 
-def _bad(file: str, where: str, problem: str) -> SessionError:
-    return SessionError(file, where, problem)
+def _bad(file: str, where: str, code: str, **params: Any) -> SessionError:
+    """A malformed recording, worded from `code` (core/messages.py)."""
+    return SessionError.coded(file, where, code, **params)
 
 
 def _check_header(h: Any, file: str) -> dict:
     if not isinstance(h, dict):
-        raise _bad(file, "line 1", "the header must be a JSON object")
+        raise _bad(file, "line 1", "rec_header_object")
     check_format(h, FORMAT, VERSION, file, "line 1: ")
     p = h.get("protocol")
     if not isinstance(p, str):
-        raise _bad(file, "line 1: protocol", f"expected a protocol name, got {json.dumps(p)}")
+        raise _bad(file, "line 1: protocol", "rec_protocol_name", got=json.dumps(p))
     if p not in PROTOCOLS:
-        raise _bad(file, "line 1: protocol", f"unknown protocol {p!r} (known: {', '.join(PROTOCOLS)})")
+        raise _bad(file, "line 1: protocol", "rec_unknown_protocol", protocol=repr(p), known=", ".join(PROTOCOLS))
     validate_header_fields(h, file)
     return h
 
 
 def _open(file: str, header_line: bytes, lines: Callable[[], Iterator[bytes]]) -> Recording:
     if not header_line.strip():
-        raise _bad(file, "line 1", "empty file: expected a JSON header")
+        raise _bad(file, "line 1", "rec_empty")
     try:
         text = header_line.decode("utf-8")
     except UnicodeDecodeError:
-        raise _bad(file, "line 1", "not UTF-8 text") from None
+        raise _bad(file, "line 1", "not_utf8_text") from None
     header = parse_json_line(text.rstrip("\r\n"), file, "line 1")
     return Recording(file, _check_header(header, file), lines)
 
@@ -255,19 +256,19 @@ def _parse_line(line: str, file: str, i: int, last_t: float) -> tuple[float, str
     where = f"line {i}"
     ts, tab, rest = line.partition("\t")
     if not tab:
-        raise _bad(file, where, "expected '<t><TAB><sentence>' or '<t><TAB>#<json>'")
+        raise _bad(file, where, "rec_line_shape")
     try:
         t = float(ts)
     except ValueError:
-        raise _bad(file, where, f"time {ts!r} is not a decimal number") from None
+        raise _bad(file, where, "rec_time_not_number", time=repr(ts)) from None
     if not math.isfinite(t) or t < 0 or ts.strip() != ts or not ts:
-        raise _bad(file, where, f"time {ts!r} is not a non-negative decimal number")
+        raise _bad(file, where, "rec_time_negative", time=repr(ts))
     if t < last_t:
-        raise _bad(file, where, f"time goes backwards ({ts} after {last_t:g})")
+        raise _bad(file, where, "rec_time_backwards", time=ts, last=last_t)
     if rest.startswith("#"):
         return t, validate_event(parse_json_line(rest[1:], file, where), file, where)
     if not rest:
-        raise _bad(file, where, "empty sentence")
+        raise _bad(file, where, "rec_empty_sentence")
     return t, rest
 
 
@@ -282,17 +283,13 @@ def read_recording(path: str | os.PathLike) -> Recording:
         try:
             f = open(file, "rb")
         except OSError as e:
-            raise SessionError(file, "", f"cannot read: {e.strerror or e}") from None
+            raise SessionError.coded(file, "", "cannot_read", reason=str(e.strerror or e)) from None
         with f:
             n = 0
             while raw := f.readline(MAX_LINE_BYTES + 1):  # never more than one bounded line in memory
                 n += 1
                 if len(raw) > MAX_LINE_BYTES and not raw.endswith(b"\n"):
-                    raise SessionError(
-                        file,
-                        f"line {n}",
-                        f"longer than {MAX_LINE_BYTES} bytes (a sentence is under 100): not a recording line",
-                    )
+                    raise SessionError.coded(file, f"line {n}", "rec_line_too_long", max=MAX_LINE_BYTES)
                 yield raw
 
     return _open(file, next(lines(), b""), lines)

@@ -116,10 +116,10 @@ def _replay_capture(c: WorkflowController, rec: Recording, ev: RecordedEvent) ->
     try:
         c.planned(str(pid))
     except KeyError:
-        raise SessionError(str(rec.path), f"line {line}", f"capture event names an unknown position {pid!r}") from None
+        raise SessionError.coded(str(rec.path), f"line {line}", "rec_unknown_position", id=repr(pid)) from None
     ref = ev.data.get("reference")
     if ref is not None and not isinstance(ref, dict):
-        raise SessionError(str(rec.path), f"line {line}.reference", "expected an object")
+        raise SessionError.coded(str(rec.path), f"line {line}.reference", "expected_object")
     if c.current is None or c.current.id != pid or c.step != Step.CAPTURE:
         c.goto(str(pid))
     if ref and ref.get("zenith_deg") is not None:

@@ -210,3 +210,26 @@ def test_gui_and_desk_without_a_display_say_so_in_russian(cmd):
     assert r.returncode == 2
     assert r.stderr.startswith(f"inclical {cmd}: нет дисплея (DISPLAY и WAYLAND_DISPLAY не заданы)")
     russian(r.stderr, "Xvfb")
+
+
+@pytest.mark.parametrize(
+    "name, text, said",
+    [
+        ("lab_settings.json", '{"name": 5}', "name: ожидалось: текст; записано 5"),
+        ("lab_settings.json", '{"nmae": "Lab"}', "nmae: неизвестное поле; известны: "),
+        ("lab_settings.json", "{", "строка 1: ошибка JSON"),
+        (
+            "stand_profile.json",
+            '{"components": {"quadrant_deg": {"value": -1}}}',
+            "components.quadrant_deg.value: ожидалось конечное число ≥ 0; записано -1",
+        ),
+    ],
+)
+def test_a_broken_lab_file_is_named_in_russian(solved, tmp_path, monkeypatch, name, text, said):
+    _, session, _ = solved
+    monkeypatch.setenv("INCLICAL_CONFIG_DIR", str(tmp_path))
+    (tmp_path / name).write_text(text, encoding="utf-8")
+    r = run("solve", session, "-o", tmp_path / "out", "--lang", "ru")
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith(f"inclical solve: {tmp_path / name}: ") and said in r.stderr, r.stderr
+    russian(r.stderr, tmp_path / name, "nmae", "name", "address", "location", "accreditation")

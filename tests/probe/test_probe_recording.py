@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -104,6 +105,11 @@ def test_malformed_recordings_name_the_line_and_the_problem(text, where, what):
     assert e.value.path == where
     assert what in e.value.problem
     assert "\n" not in str(e.value)
+    ru = e.value.text("ru")  # the same refusal in Russian: the place worded, no English word left
+    place = "bad.inclrec: " + where.replace("line", "строка") + ": "
+    assert ru.startswith(place) and re.search("[а-яА-Я]{4}", ru[len(place) :]), ru
+    shown = re.sub(r"'[^']*'|\"[^\"]*\"|\b[A-Z]+\b", " ", ru[len(place) :])  # values quoted, INC, JSON, TAB
+    assert not re.findall(r"[A-Za-z]{3,}", shown), ru
 
 
 def test_a_torn_last_line_is_ignored_but_not_a_torn_middle_one():
