@@ -1037,11 +1037,11 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
     </message>
     <message>
         <source>verification zenith error</source>
-        <translation>погрешность поверки по зениту</translation>
+        <translation>погрешность проверки по зениту</translation>
     </message>
     <message>
         <source>verification azimuth error</source>
-        <translation>погрешность поверки по азимуту</translation>
+        <translation>погрешность проверки по азимуту</translation>
     </message>
     <message>
         <source>No registry is open.</source>
@@ -1089,7 +1089,7 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
     </message>
     <message>
         <source>Drift of probe {0} #{1} over {2} calibrations</source>
-        <translation>Дрейф зонда {0} № {1} за {2} калибровки</translation>
+        <translation>Дрейф прибора {0} № {1}, калибровок: {2}</translation>
     </message>
     <message>
         <source>limit</source>
@@ -1109,7 +1109,7 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
     </message>
     <message>
         <source>verification error</source>
-        <translation>погрешность поверки</translation>
+        <translation>погрешность проверки</translation>
     </message>
     <message>
         <source>bias</source>
@@ -1282,7 +1282,7 @@ error, °</source>
     </message>
     <message>
         <source>Expanded uncertainty of the {0} (k = 2, rms over attitudes): {1:.3f}°</source>
-        <translation>Расширенная неопределённость: {0} (k = 2, СКО по положениям): {1:.3f}°</translation>
+        <translation>Расширенная неопределённость {0} (k = 2, СКО по положениям): {1:.3f}°</translation>
     </message>
     <message>
         <source>Warning: {0}</source>
@@ -1377,7 +1377,7 @@ error, °</source>
     </message>
     <message>
         <source>Beyond the probe model&apos;s limits: {0}</source>
-        <translation>Сверх пределов модели зонда: {0}</translation>
+        <translation>Сверх пределов модели прибора: {0}</translation>
     </message>
     <message>
         <source>position</source>
@@ -1583,7 +1583,7 @@ error, °</source>
     </message>
     <message>
         <source>{0} frame(s) dropped: the program fell behind the probe.</source>
-        <translation>{0} кадр(ов) потеряно: программа не успевала за зондом.</translation>
+        <translation>{0} кадр(ов) потеряно: программа не успевала за прибором.</translation>
     </message>
     <message>
         <source>is a folder; choose a file name</source>

@@ -165,7 +165,7 @@ def test_the_browser_names_quantities_and_statuses_in_russian(
         b.search()
         assert b.table.item(0, 2).text() == "ожидает"
         names = [b.table_drift.item(i, 0).text() for i in range(b.table_drift.rowCount())]
-        assert "акселерометры, смещение x" in names and "погрешность поверки, зенит, °" in names
+        assert "акселерометры, смещение x" in names and "погрешность проверки, зенит, °" in names
         assert b.table_drift.horizontalHeaderItem(1).text() == "1: ожидает"
         assert not [n for n in names if "." in n.split(",")[0]], names  # no JSON keys left
         win.close()
