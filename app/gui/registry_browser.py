@@ -85,7 +85,7 @@ class RegistryBrowser(QWidget):
         self.plot.setLabel("left", self.tr("change since the previous calibration / limit"))
         self.plot.setLabel("bottom", self.tr("calibration"))
         self.plot.showGrid(x=True, y=True, alpha=0.3)
-        self.plot.addLegend(offset=(5, 5))
+        self.plot.addLegend(offset=(5, 5), labelTextColor="k")
         self.plot.setMinimumHeight(200)
         self.table_drift = QTableWidget()
         self.table_drift.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)

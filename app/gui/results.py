@@ -100,7 +100,7 @@ class ResultsPage(Page):
             self.nl_plots[triad] = {}
             for k, axis in enumerate("xyz"):
                 w = _plot(self.tr("{0} axis").format(axis), self.tr("projection"), self.tr("deviation, % of range"))
-                w.addLegend(offset=(5, 5))
+                w.addLegend(offset=(5, 5), labelTextColor="k")
                 grid.addWidget(w, 0, k)
                 self.nl_plots[triad][axis] = w
             self.tabs.addTab(tab, name)
@@ -113,7 +113,7 @@ class ResultsPage(Page):
         ver = QWidget()
         vl = QHBoxLayout(ver)
         self.ver_plot = _plot(self.tr("Verification errors"), self.tr("verification position"), self.tr("error, °"))
-        self.ver_plot.addLegend(offset=(5, 5))
+        self.ver_plot.addLegend(offset=(5, 5), labelTextColor="k")
         self.ver_table = QTableWidget(0, 3)
         self.ver_table.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)
         # two lines each: a header as wide as its numbers, in Russian too
@@ -282,16 +282,14 @@ class ResultsPage(Page):
         ez = np.array([np.nan if v.zenith_error_deg is None else v.zenith_error_deg for v in ver])
         ea = np.array([np.nan if v.azimuth_error_deg is None else v.azimuth_error_deg for v in ver])
         x = np.arange(len(ver))
-        self.ver_plot.addItem(
-            pg.BarGraphItem(
-                x=x - 0.2, height=np.nan_to_num(ez), width=0.4, brush="#1f77b4", name=self.tr("zenith", "plot legend")
-            )
-        )
-        self.ver_plot.addItem(
-            pg.BarGraphItem(
-                x=x + 0.2, height=np.nan_to_num(ea), width=0.4, brush="#ff7f0e", name=self.tr("azimuth", "plot legend")
-            )
-        )
+        for dx, errors, colour, name in (
+            (-0.2, ez, "#1f77b4", self.tr("zenith", "plot legend")),
+            (0.2, ea, "#ff7f0e", self.tr("azimuth", "plot legend")),
+        ):
+            defined = np.isfinite(errors)  # no bar where the error is undefined (a zero bar would claim 0°)
+            self.ver_plot.addItem(pg.BarGraphItem(x=x[defined] + dx, height=errors[defined], width=0.4, brush=colour))
+            # the legend gets a plain swatch: a bar item's own sample is drawn over its label
+            self.ver_plot.plot([], [], pen=pg.mkPen(colour, width=8), name=name)
         self.ver_plot.getAxis("bottom").setTicks([[(k, v.id) for k, v in enumerate(ver)]])
         for r, v in enumerate(ver):
             self.ver_table.setItem(r, 0, QTableWidgetItem(v.id))

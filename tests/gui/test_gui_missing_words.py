@@ -15,6 +15,7 @@ import shutil
 from pathlib import Path
 
 import numpy as np
+import pyqtgraph as pg
 import pytest
 from PySide6.QtCore import QLocale, QRect
 from PySide6.QtGui import QFontMetrics
@@ -167,6 +168,10 @@ def test_results_page_says_why_a_verification_error_is_missing(qtbot, lang):
         assert_no_placeholder(t)
         assert_headers_fit(t)
         assert_columns_shown(t)
+        # the plot draws no bar (a claimed 0°) for an undefined error
+        bars = [i for i in rp.ver_plot.getPlotItem().items if isinstance(i, pg.BarGraphItem)]
+        defined = sum(e is not None for p in cal.verification for e in (p.zenith_error_deg, p.azimuth_error_deg))
+        assert sum(len(b.opts["x"]) for b in bars) == defined == 2 * len(cal.verification) - 2
         assert f"({len(cal.verification)} " in rp.figures.text()  # the summary's verification line
         _shot(win, f"results-verification-{lang}")
     finally:
