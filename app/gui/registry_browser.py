@@ -179,6 +179,7 @@ class RegistryBrowser(QWidget):
                 if state == "changed" or state == "missing":
                     item.setBackground(QBrush(FLAG_BG))
                 t.setItem(i, j, item)
+        t.horizontalHeader().setStretchLastSection(False)  # else a second search leaves it as wide as its text
         t.resizeColumnsToContents()
         t.horizontalHeader().setStretchLastSection(True)
         if self.rows:
