@@ -177,7 +177,9 @@ def test_solve_on_a_full_disk_exits_2_naming_the_certificate_and_keeps_the_previ
     s1, s2, first = sessions
     out = small_disk.path / "out"
     cal, cert = _previous_pair(first, out)
-    small_disk.fill(leave=160_000)  # the new calibration.json (64 kB) fits, its certificate (>500 kB) does not
+    # room for a new calibration.json the size of the previous one (≈ 160–190 kB, by the
+    # model's degree) twice over, not for its certificate (> 500 kB)
+    small_disk.fill(leave=2 * len(cal))
     r = run("solve", s2, "-o", out, "--replace")
     assert r.returncode == 2, (r.returncode, r.stdout, r.stderr)
     assert "accepted" not in r.stdout

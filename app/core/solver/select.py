@@ -32,13 +32,26 @@ class Candidate:
         return TriadMethod(self.layout.form, self.layout.degree, self.ridge, tuple(self.layout.term_names))
 
 
+#: the accelerometer's own-sign ridge. Cross-validation cannot judge a ridge weight: every
+#: held-out position sits at projections the others share (each axis at 0, ±0.71, ±1 in
+#: stage 1), and the plane and norm conditions see an axis's error only along g, never
+#: across it. A weak ridge fits those projections closer, so it wins the CV, and leaves
+#: the curve free to bend between them. That bend is an error across g, so it is a
+#: toolface error (measured: the two-step fit of seed 119 at ridge 0.01 read x 5.6e-4 g
+#: high at x = −0.3 and right at 0, −0.7 and −1; toolface 0.11° at I = 170°). So the
+#: ridge is fixed here and CV picks only the degree. Degree 2 is not offered for the same reason: with |v| and the
+#: scale, a quadratic per half matches any curve at ±0.71 and ±1, so CV cannot tell it
+#: from a cubic (where it chose it, seed 118, toolface 0.11° against 0.04° at 3–5).
+#: Measured at bench_solver's held-out attitudes on seeds 101–120 and 901–920 (median of
+#: the per-probe max over 40 probes, ours / oracle): toolface standard 1.55× → 1.45×,
+#: nonlinear 1.50× → 1.42×; at degree 4 ridges of 0.05 and 0.1, and the old candidates at
+#: a third or a tenth of their ridges, were all worse than 0.03 on seeds 101–120.
+ACCEL_RIDGE = 0.03
 ACCEL_CANDIDATES = (
     Candidate(Layout()),
-    Candidate(Layout("own-sign", 2), 0.01),
-    Candidate(Layout("own-sign", 3), 0.01),
-    Candidate(Layout("own-sign", 3), 0.03),
-    Candidate(Layout("own-sign", 4), 0.01),
-    Candidate(Layout("own-sign", 4), 0.03),
+    Candidate(Layout("own-sign", 3), ACCEL_RIDGE),
+    Candidate(Layout("own-sign", 4), ACCEL_RIDGE),
+    Candidate(Layout("own-sign", 5), ACCEL_RIDGE),
     Candidate(Layout("printed", 3), 0.01),
     Candidate(Layout("blend", 3), 0.01),
 )
