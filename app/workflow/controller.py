@@ -651,19 +651,23 @@ class WorkflowController(QObject):
         out: dict[str, list[str]] = {}
         for gf in cal.gate_failures:
             for pid in gf.positions:
-                out.setdefault(pid, []).append(f"{messages.gate_name(gf.gate, self.lang)}: {gf.text(self.lang)}")
+                out.setdefault(pid, []).append(self._reason(gf.gate, gf.text(self.lang)))
         for pid in cal.fit.suspects:
             out.setdefault(pid, []).append(
                 QCoreApplication.translate("Workflow", "residual far above the rest (probably misplaced)")
             )
         return out
 
+    def _reason(self, gate: str, text: str) -> str:
+        """'gate: text', unless the text already opens with the gate's name ("verification V-7: …"
+        would otherwise read "verification: verification V-7: …")."""
+        name = messages.gate_name(gate, self.lang)
+        return text if text.casefold().startswith(name.casefold()) else f"{name}: {text}"
+
     def _solve_failed(self, err: object) -> None:
         if isinstance(err, SolveError):
             why = messages.text(err.code, err.params, self.lang) if err.code else err.message
-            self.positions.suspects = {
-                pid: [f"{messages.gate_name(err.gate, self.lang)}: {why}"] for pid in err.positions
-            }
+            self.positions.suspects = {pid: [self._reason(err.gate, why)] for pid in err.positions}
             self.sessionChanged.emit()
         msg = messages.error_text(err, self.lang) if isinstance(err, BaseException) else str(err)
         msg = msg or type(err).__name__

@@ -11,6 +11,7 @@ import pytest
 from calibration_fixture import solved
 from wf_bench import captured_session, details
 
+from app.core import messages
 from app.core.errors import SessionError, SolveCancelled
 from app.core.results import GateFailure
 from app.core.session import read_session
@@ -350,3 +351,30 @@ def test_frames_lost_while_the_cable_was_out_are_counted_and_logged(bench):
     lost = seq_back - seq_out
     assert lost >= 19 and c.dropped_frames == lost
     assert f"{lost} frame(s) dropped before #{seq_back}." in log
+
+
+@pytest.mark.parametrize("lang", ["en", "ru"])
+def test_a_verification_failure_names_its_gate_once(bench, qtbot, lang):
+    fail = GateFailure.coded(
+        "verification",
+        "verification_zenith",
+        ("V-2",),
+        id="V-2",
+        zenith_error=-0.49,
+        zenith_limit=0.1,
+        model="SIM-33",
+        source="probe model profile",
+    )
+    resid = GateFailure.coded("plane residual", "plane_residual", ("A1-3",), plane=1, rms=0.01, limit=0.005)
+    c = bench.ctl
+    c.lang = lang
+    c.solve_fn = lambda s, p, k: solved((fail, resid))
+    _complete(bench)
+    with qtbot.waitSignal(c.solveFinished, timeout=10000):
+        c.start_solve()
+    (why,) = c.suspects["V-2"]
+    word = "verification" if lang == "en" else "проверка"
+    assert why.startswith(f"{word} V-2: ") and why.count(word) == 1, why
+    (other,) = c.suspects["A1-3"]
+    gate = messages.gate_name("plane residual", lang)
+    assert other.startswith(f"{gate}: "), other  # a text that does not open with its gate keeps the prefix
