@@ -46,6 +46,10 @@ class Budget:
     profile: dict[str, Any] = field(default_factory=dict)
     temperature_range_c: float = 0.0
     k: float = K
+    #: (accelerometer, magnetometer) bias variance, unit field², added for a frame whose board
+    #: temperature is unknown where the calibration has temperature terms: it is then taken at
+    #: the reference, and the fitted drift over the session's range is left uncorrected
+    temperature_bias_var: tuple[float, float] = (0.0, 0.0)
 
     def __eq__(self, other: object) -> bool:
         """Equal when they write the same JSON (the covariance compared element by element)."""
@@ -66,19 +70,27 @@ class Budget:
         cov: np.ndarray | None = None,
         direct: float | None = None,
         bias: tuple[float, float] | None = None,
+        unknown_temp: np.ndarray | None = None,
     ) -> np.ndarray:
-        """Variance (N, 3) of zenith, azimuth, toolface; NaN where the angle is undefined."""
+        """Variance (N, 3) of zenith, azimuth, toolface; NaN where the angle is undefined.
+
+        unknown_temp (N,): frames without a board temperature (temperature_bias_var added).
+        """
         c = self.covariance if cov is None else cov
         var = np.einsum("nap,pq,naq->na", aj.jp, c, aj.jp)
         ba, bm = self.bias_var if bias is None else bias
         var = var + ba * np.sum(aj.dg**2, -1) + bm * np.sum(aj.db**2, -1)
+        if unknown_temp is not None and any(self.temperature_bias_var):
+            ta, tm = self.temperature_bias_var
+            extra = ta * np.sum(aj.dg**2, -1) + tm * np.sum(aj.db**2, -1)
+            var = var + np.where(np.asarray(unknown_temp, bool)[:, None], extra, 0.0)
         var[:, 1] += self.direct_azimuth_var if direct is None else direct
         defined = np.stack([np.isfinite(aj.inc), np.isfinite(aj.az), np.isfinite(aj.tf)], 1)
         return np.where(defined & np.isfinite(var), np.maximum(var, 0.0), np.nan)
 
-    def expanded(self, aj: AngleJacobians) -> np.ndarray:
+    def expanded(self, aj: AngleJacobians, unknown_temp: np.ndarray | None = None) -> np.ndarray:
         """Expanded uncertainty U = k·u (N, 3), degrees; NaN where the angle is undefined."""
-        u: NDArray[np.float64] = self.k * np.sqrt(self.variances(aj))
+        u: NDArray[np.float64] = self.k * np.sqrt(self.variances(aj, unknown_temp=unknown_temp))
         return u
 
     def to_json(self) -> dict[str, Any]:
@@ -95,6 +107,10 @@ class Budget:
             "covariance": self.covariance.tolist(),
             "azimuth_direct_variance_deg2": self.direct_azimuth_var,
             "bias_variance": {"accelerometer": self.bias_var[0], "magnetometer": self.bias_var[1]},
+            "temperature_bias_variance": {
+                "accelerometer": self.temperature_bias_var[0],
+                "magnetometer": self.temperature_bias_var[1],
+            },
         }
 
     @classmethod
@@ -120,6 +136,9 @@ class Budget:
 
         bias = r.sub("bias_variance")
         ref = r.sub("reference_standard_deg")
+        # absent in files written before the temperature terms: nothing to add
+        tb = r.sub("temperature_bias_variance") if "temperature_bias_variance" in d else None
+        t_bias = (num(tb, "accelerometer"), num(tb, "magnetometer")) if tb is not None else (0.0, 0.0)
         summary: dict[str, Any] = {
             k: d[k]
             for k in ("zenith_deg", "azimuth_deg", "toolface_deg", "by_zenith", "azimuth_offset_deg", "dip_deg")
@@ -136,4 +155,5 @@ class Budget:
             profile=d.get("stand_profile") or {},
             temperature_range_c=num(r, "temperature_range_c"),
             k=num(r, "coverage_factor"),
+            temperature_bias_var=t_bias,
         )

@@ -69,19 +69,37 @@ class Calibration:
         """The warnings in `lang` (core/messages.py)."""
         return tuple(n.text(lang) for n in self.notices)
 
-    def vectors(self, raw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Normalised gravity and field (N, 3) for raw frames (N, 6)."""
-        raw = np.atleast_2d(np.asarray(raw, float))
-        return self.accel.apply(raw[:, :3]), self.mag.apply(raw[:, 3:6])
+    @property
+    def temperature_terms(self) -> bool:
+        """Whether either triad corrects its bias/scale for the board temperature (model.py)."""
+        return bool(self.accel.layout.n_temp or self.mag.layout.n_temp)
 
-    def angles(self, raw: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    @property
+    def reference_temperature_c(self) -> float | None:
+        """T₀ the temperature terms are about (the frames without a temperature are taken at it)."""
+        for t in (self.accel, self.mag):
+            if t.layout.n_temp:
+                return t.reference_c
+        return None
+
+    def vectors(self, raw: np.ndarray, temp_c: np.ndarray | float | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Normalised gravity and field (N, 3) for raw frames (N, 6) at board temperatures
+        temp_c (°C, (N,) or one for all); None or NaN: unknown, taken at the reference
+        temperature (no temperature correction)."""
+        raw = np.atleast_2d(np.asarray(raw, float))
+        return self.accel.apply(raw[:, :3], temp_c), self.mag.apply(raw[:, 3:6], temp_c)
+
+    def angles(
+        self, raw: np.ndarray, temp_c: np.ndarray | float | None = None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Zenith, magnetic azimuth, toolface (degrees; NaN where vertical) for raw frames."""
-        g, b = self.vectors(raw)
+        g, b = self.vectors(raw, temp_c)
         return ang.angles(g, b)
 
-    def angle_uncertainty(self, raw: np.ndarray) -> np.ndarray:
+    def angle_uncertainty(self, raw: np.ndarray, temp_c: np.ndarray | float | None = None) -> np.ndarray:
         """Expanded uncertainty U (k = 2), degrees (N, 3) of zenith, azimuth, toolface for raw
-        frames (N, 6); NaN where the angle is undefined. SessionError if there is no budget."""
+        frames (N, 6); NaN where the angle is undefined. SessionError if there is no budget.
+        A frame without a temperature carries the uncorrected temperature drift as well."""
         from .solver.uncertainty import for_calibration
 
         if self.uncertainty is None:
@@ -91,7 +109,9 @@ class Calibration:
                 "this calibration carries no uncertainty budget (solved by an older version "
                 "or by the paper's gradient procedure)",
             )
-        return for_calibration(self.uncertainty, self.accel, self.mag, np.atleast_2d(np.asarray(raw, float)))
+        raw = np.atleast_2d(np.asarray(raw, float))
+        t = None if temp_c is None else np.broadcast_to(np.asarray(temp_c, float), (len(raw),))
+        return for_calibration(self.uncertainty, self.accel, self.mag, raw, t)
 
     def nonlinearity_curves(self) -> dict[str, Any]:
         return {"accelerometer": self.accel.nonlinearity_curves(), "magnetometer": self.mag.nonlinearity_curves()}

@@ -2,7 +2,9 @@
 
 formats.md: every triad holds bias (3), scale (3, none zero), nonorthogonality (6) and a
 `nonlinearity` section {form, degree, coefficients (3 rows of the layout's term count)};
-a linear triad says so explicitly (form "none", degree 0). A missing section, a null or
+a linear triad says so explicitly (form "none", degree 0). A triad with temperature terms
+has a `temperature` section {model, reference_c, bias_per_c (3), scale_per_c (3)}; one
+without has none (files written before the terms never do). A missing section, a null or
 boolean coefficient, NaN, a degree beyond MAX_DEGREE, or counts that do not match the
 layout are refused with the file, the JSON path and what was expected.
 
@@ -16,7 +18,7 @@ from typing import Any
 
 from . import validate as V
 from .errors import check_format
-from .model import FORMS, Layout
+from .model import FORMS, TEMPERATURE_FORMS, Layout
 
 FORMAT = "inclical.calibration"
 VERSION = 1
@@ -29,6 +31,10 @@ SCALE_RANGE = (1e-6, 2.0**31)
 MAX_NONORTHOGONALITY = 1.0
 MAX_NL_COEFFICIENT = 1e3
 MAX_GATE_FAILURES = 1000
+#: counts per °C of a bias, relative scale per °C, and a board temperature (°C)
+MAX_BIAS_PER_C = 1e6
+MAX_SCALE_PER_C = 0.1
+TEMPERATURE_RANGE_C = (-100.0, 300.0)
 
 
 def _numbers(v: Any, file: str, path: str, n: int, bound: float) -> list[float]:
@@ -58,7 +64,8 @@ def validate_triad(t: Any, file: str, key: str) -> Layout:
     if not isinstance(form, str) or form not in FORMS:
         raise V.expected(file, f"{nl_path}.form", "expected_one_of", choices=", ".join(FORMS), got=V.show(form))
     degree = V.integer(nl.get("degree"), file, f"{nl_path}.degree", 0, MAX_DEGREE)
-    layout = Layout(form, degree)
+    temperature = _temperature(t, file, key)
+    layout = Layout(form, degree, temperature)
     n = layout.n_terms
     coef = V.array(
         nl.get("coefficients"),
@@ -78,6 +85,21 @@ def validate_triad(t: Any, file: str, key: str) -> Layout:
                 f"expected {layout.term_names} for {layout.describe()}, got {V.show(terms, 80)}",
             )
     return layout
+
+
+def _temperature(t: dict[str, Any], file: str, key: str) -> str:
+    """The triad's temperature model ("none" where the section is absent), its section checked."""
+    if "temperature" not in t:
+        return "none"
+    path = f"{key}.temperature"
+    tc = V.obj(t["temperature"], file, path, "an object {model, reference_c, bias_per_c, scale_per_c}")
+    model = tc.get("model")
+    if not isinstance(model, str) or model not in TEMPERATURE_FORMS[1:]:
+        raise V.fail(file, f"{path}.model", f"expected one of {', '.join(TEMPERATURE_FORMS[1:])}, got {V.show(model)}")
+    V.number(tc.get("reference_c"), file, f"{path}.reference_c", *TEMPERATURE_RANGE_C, "°C")
+    _numbers(tc.get("bias_per_c"), file, f"{path}.bias_per_c", 3, MAX_BIAS_PER_C)
+    _numbers(tc.get("scale_per_c"), file, f"{path}.scale_per_c", 3, MAX_SCALE_PER_C)
+    return model
 
 
 def _code(d: dict[str, Any], file: str, path: str) -> None:

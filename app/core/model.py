@@ -14,6 +14,12 @@ then the nonlinearity correction (eq. 5) v' = v + N(v). N has one of these forms
 - ``paper``     the printed form exactly, every k = 0…n in both half-spaces (the
                 gradient-descent baseline, which starts from zero and is not identifiable).
 
+Optionally (``Layout.temperature``) the triad's bias and scale follow the board temperature
+about a reference T₀ the calibration records: bias + k_b·(T − T₀) per axis ("bias"), and
+scale·(1 + k_s·(T − T₀)) as well ("bias+scale") — the first-order drift a board that warms
+during the session shows (simulate.py's ``drifting`` family). A frame without a temperature
+is taken at T₀ (no correction).
+
 All evaluation is vectorised over a batch of parameter vectors (B, P) so that Jacobians
 and gradients cost one numpy call.
 """
@@ -32,6 +38,8 @@ BLEND_BAND = 0.02
 #: the axis whose sign picks the half-space in the printed form: x←y, y←x, z←x
 PRINTED_SWITCH = (1, 0, 0)
 N_LINEAR = 12  # bias 3, scale 3, non-orthogonality 6
+#: temperature terms per axis: none, the bias's (counts/°C), the bias's and the scale's (1/°C)
+TEMPERATURE_FORMS = ("none", "bias", "bias+scale")
 
 
 @dataclass(frozen=True)
@@ -40,10 +48,13 @@ class Layout:
 
     form: str = "none"
     degree: int = 0
+    temperature: str = "none"  # TEMPERATURE_FORMS
 
     def __post_init__(self) -> None:
         if self.form not in FORMS:
             raise ValueError(f"unknown nonlinearity form {self.form!r}")
+        if self.temperature not in TEMPERATURE_FORMS:
+            raise ValueError(f"unknown temperature model {self.temperature!r}")
 
     @property
     def term_names(self) -> list[str]:
@@ -61,11 +72,20 @@ class Layout:
         return _n_terms(self.form, self.degree)
 
     @property
+    def n_temp(self) -> int:
+        """Temperature coefficients per axis (after the nonlinearity's in the vector)."""
+        return TEMPERATURE_FORMS.index(self.temperature)
+
+    @property
     def n_params(self) -> int:
-        return N_LINEAR + 3 * self.n_terms
+        return N_LINEAR + 3 * self.n_terms + 3 * self.n_temp
 
     def describe(self) -> str:
-        return "linear" if self.n_terms == 0 else f"{self.form}, degree {self.degree}"
+        base = "linear" if self.n_terms == 0 else f"{self.form}, degree {self.degree}"
+        return base if self.n_temp == 0 else f"{base}, temperature {self.temperature}"
+
+    def with_temperature(self, temperature: str) -> Layout:
+        return Layout(self.form, self.degree, temperature)
 
 
 @functools.cache
@@ -122,19 +142,31 @@ def basis(v: np.ndarray, layout: Layout) -> np.ndarray:
     return np.stack(cols, -1)
 
 
-def apply_batch(params: np.ndarray, raw: np.ndarray, layout: Layout) -> NDArray[np.float64]:
-    """Calibrated vectors (B, N, 3) for parameter vectors (B, P) and raw counts (N, 3)."""
+def apply_batch(
+    params: np.ndarray, raw: np.ndarray, layout: Layout, dt: np.ndarray | None = None
+) -> NDArray[np.float64]:
+    """Calibrated vectors (B, N, 3) for parameter vectors (B, P) and raw counts (N, 3).
+
+    dt (N,): each frame's temperature minus the reference (0 where unknown); None: all at
+    the reference. Only a layout with temperature terms uses it.
+    """
     p = np.atleast_2d(params)
     bias, scale, g = p[:, None, 0:3], p[:, None, 3:6], p[:, 6:12]
+    t = layout.n_terms
+    if layout.n_temp and dt is not None:
+        h = np.asarray(dt, float)[None, :, None]
+        k0 = N_LINEAR + 3 * t
+        bias = bias + p[:, None, k0 : k0 + 3] * h
+        if layout.n_temp > 1:
+            scale = scale * (1.0 + p[:, None, k0 + 3 : k0 + 6] * h)
     u = (raw[None, :, :] - bias) / scale
     u0, u1, u2 = u[..., 0], u[..., 1], u[..., 2]
     v: NDArray[np.float64] = np.empty_like(u)
     v[..., 0] = u0 + g[:, 0, None] * u1 + g[:, 1, None] * u2
     v[..., 1] = g[:, 2, None] * u0 + u1 + g[:, 3, None] * u2
     v[..., 2] = g[:, 4, None] * u0 + g[:, 5, None] * u1 + u2
-    t = layout.n_terms
     if t:
-        c = p[:, N_LINEAR:].reshape(-1, 1, 3, t)
+        c = p[:, N_LINEAR : N_LINEAR + 3 * t].reshape(-1, 1, 3, t)
         out = v.copy()
         for k, col in enumerate(_columns(v, layout)):
             out += col * c[..., k]
@@ -144,11 +176,16 @@ def apply_batch(params: np.ndarray, raw: np.ndarray, layout: Layout) -> NDArray[
 
 @dataclass
 class TriadModel:
-    """A fitted triad: the parameter vector and its layout, with JSON I/O."""
+    """A fitted triad: the parameter vector and its layout, with JSON I/O.
+
+    reference_c: the board temperature its bias and scale hold at (the temperature terms'
+    T₀); None where the layout has no temperature terms.
+    """
 
     layout: Layout
     params: np.ndarray
     covariance: np.ndarray | None = field(default=None, repr=False)
+    reference_c: float | None = None
 
     @classmethod
     def nominal(cls, scale: float, layout: Layout = Layout()) -> TriadModel:
@@ -170,12 +207,35 @@ class TriadModel:
 
     @property
     def nl_coefficients(self) -> np.ndarray:
-        return self.params[N_LINEAR:].reshape(3, self.layout.n_terms)
+        t = self.layout.n_terms
+        return self.params[N_LINEAR : N_LINEAR + 3 * t].reshape(3, t)
 
-    def apply(self, raw: np.ndarray) -> np.ndarray:
-        """Normalised projections (N, 3) of raw counts (N, 3)."""
+    @property
+    def bias_per_c(self) -> np.ndarray:
+        """d bias / dT per axis, counts/°C (zeros without temperature terms)."""
+        k0 = N_LINEAR + 3 * self.layout.n_terms
+        return self.params[k0 : k0 + 3] if self.layout.n_temp else np.zeros(3)
+
+    @property
+    def scale_per_c(self) -> np.ndarray:
+        """Relative scale change per °C per axis (zeros unless the layout has it)."""
+        k0 = N_LINEAR + 3 * self.layout.n_terms + 3
+        return self.params[k0 : k0 + 3] if self.layout.n_temp > 1 else np.zeros(3)
+
+    def temperature_offsets(self, temp_c: np.ndarray | float | None, n: int) -> np.ndarray | None:
+        """T − T₀ of n frames (0 where the temperature is unknown); None without temperature terms."""
+        if not self.layout.n_temp or temp_c is None:
+            return None
+        t = np.broadcast_to(np.asarray(temp_c, float), (n,))
+        dt: NDArray[np.float64] = np.where(np.isfinite(t), t - float(self.reference_c or 0.0), 0.0)
+        return dt
+
+    def apply(self, raw: np.ndarray, temp_c: np.ndarray | float | None = None) -> np.ndarray:
+        """Normalised projections (N, 3) of raw counts (N, 3) at board temperatures temp_c
+        (°C, NaN or None: unknown, taken at the reference — no temperature correction)."""
         raw = np.atleast_2d(np.asarray(raw, float))
-        v: NDArray[np.float64] = apply_batch(self.params, raw, self.layout)[0]
+        dt = self.temperature_offsets(temp_c, len(raw))
+        v: NDArray[np.float64] = apply_batch(self.params, raw, self.layout, dt)[0]
         return v
 
     def nonlinearity_curves(self, n: int = 101) -> dict[str, Any]:
@@ -206,7 +266,7 @@ class TriadModel:
         return out
 
     def to_json(self) -> dict[str, Any]:
-        return {
+        out: dict[str, Any] = {
             "bias": self.bias.tolist(),
             "scale": self.scale.tolist(),
             "nonorthogonality": self.nonorthogonality.tolist(),
@@ -217,20 +277,32 @@ class TriadModel:
                 "coefficients": self.nl_coefficients.tolist(),
             },
         }
+        if self.layout.n_temp:
+            # absent for a triad without temperature terms (and in files written before them)
+            out["temperature"] = {
+                "model": self.layout.temperature,
+                "reference_c": self.reference_c,
+                "bias_per_c": self.bias_per_c.tolist(),
+                "scale_per_c": self.scale_per_c.tolist(),
+            }
+        return out
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> TriadModel:
         nl = d.get("nonlinearity", {}) or {}
-        layout = Layout(nl.get("form", "none"), int(nl.get("degree", 0)))
+        tc = d.get("temperature") or {}
+        layout = Layout(nl.get("form", "none"), int(nl.get("degree", 0)), tc.get("model", "none"))
         coef = np.asarray(nl.get("coefficients", []), float).reshape(3, layout.n_terms)
+        temp = [np.asarray(tc[k], float) for k in ("bias_per_c", "scale_per_c")[: layout.n_temp]]
         p = np.concatenate(
             [
                 np.asarray(d["bias"], float),
                 np.asarray(d["scale"], float),
                 np.asarray(d["nonorthogonality"], float),
                 coef.ravel(),
+                *temp,
             ]
         )
         if p.shape != (layout.n_params,):
             raise ValueError("coefficient counts do not match the nonlinearity layout")
-        return cls(layout, p)
+        return cls(layout, p, reference_c=float(tc["reference_c"]) if layout.n_temp else None)

@@ -427,9 +427,11 @@ class TriadMethod:
     terms: tuple[str, ...]
     q: float | None = None  # gradient baseline: weight of eq. 3–4
     nonlinearity_iterations: int | None = None  # gradient baseline: chosen iteration limit
+    temperature: str = "none"  # the temperature terms (model.TEMPERATURE_FORMS)
 
     def to_json(self) -> JSON:
         d: JSON = {"form": self.form, "degree": self.degree, "ridge": self.ridge, "terms": list(self.terms)}
+        d["temperature"] = self.temperature
         if self.q is not None:
             d["q"] = self.q
         if self.nonlinearity_iterations is not None:
@@ -440,7 +442,25 @@ class TriadMethod:
     def from_json(cls, r: Reader) -> TriadMethod:
         q = r.number("q") if "q" in r.d else None
         it = r.integer("nonlinearity_iterations") if "nonlinearity_iterations" in r.d else None
-        return cls(r.text("form"), r.integer("degree"), r.number("ridge"), r.texts("terms"), q, it)
+        temp = r.text("temperature") if "temperature" in r.d else "none"  # files from before the terms
+        return cls(r.text("form"), r.integer("degree"), r.number("ridge"), r.texts("terms"), q, it, temp)
+
+
+@dataclass(frozen=True)
+class TemperatureTrial:
+    """A triad's chosen model without or with a temperature term: the fit's residual sum of
+    squares and, for a term, the F-test's p-value against the model without (None there)."""
+
+    model: str
+    rss: float
+    p_value: float | None
+
+    def to_json(self) -> JSON:
+        return {"model": self.model, "rss": self.rss, "p_value": self.p_value}
+
+    @classmethod
+    def from_json(cls, r: Reader) -> TemperatureTrial:
+        return cls(r.text("model"), r.number("rss"), r.number("p_value") if r.raw("p_value") is not None else None)
 
 
 @dataclass(frozen=True)
@@ -498,6 +518,8 @@ class Selection:
     magnetometer: tuple[CandidateScore, ...] = ()
     coupled: CoupledScores | None = None
     trials: tuple[GradientTrial, ...] = ()
+    #: per triad, the chosen model without and with temperature terms, where they were tried
+    temperature: tuple[tuple[str, TemperatureTrial], ...] = ()
 
     def to_json(self) -> JSON:
         d: JSON = {"criterion": self.criterion}
@@ -506,6 +528,8 @@ class Selection:
             d["magnetometer"] = [c.to_json() for c in self.magnetometer]
         if self.coupled is not None:
             d["coupled"] = self.coupled.to_json()
+        if self.temperature:
+            d["temperature"] = [{"triad": triad, **t.to_json()} for triad, t in self.temperature]
         if self.trials:
             d["trials"] = [t.to_json() for t in self.trials]
         return d
@@ -517,7 +541,8 @@ class Selection:
 
         coupled = CoupledScores.from_json(r.sub("coupled")) if "coupled" in r.d else None
         trials = tuple(GradientTrial.from_json(x) for x in r.items("trials")) if "trials" in r.d else ()
-        return cls(r.text("criterion"), scores("accelerometer"), scores("magnetometer"), coupled, trials)
+        temp = tuple((x.text("triad"), TemperatureTrial.from_json(x)) for x in r.items("temperature")) if "temperature" in r.d else ()
+        return cls(r.text("criterion"), scores("accelerometer"), scores("magnetometer"), coupled, trials, temp)
 
 
 @dataclass(frozen=True)

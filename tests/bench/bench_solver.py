@@ -7,6 +7,12 @@ with the truth. Methods: uncalibrated nominal coefficients, the paper's gradient
 ours without and with nonlinearity, and an oracle fitted to the exact attitudes of the
 same 48 positions (the floor of the model class).
 
+The held-out frames carry their board temperature, as `apply` gets it in temp_c; ours is
+also shown on the same frames without it (taken at the reference temperature). Where ours
+fits temperature terms (model.py; selected per probe and triad), the oracle of that probe
+fits the same terms to the exact attitudes: "oracle (exact attitudes)" is that oracle, the
+one the ratio uses; "oracle, no temperature terms" is the oracle without them.
+
 Every simulator family (app/core/simulate.py FAMILIES) is run; each family's table puts
 ours beside that family's oracle, and the targets hold per family: the absolute ones and
 ours within ORACLE_RATIO of the oracle (median of per-probe max errors).
@@ -39,6 +45,7 @@ from app.core.model import Layout, TriadModel, apply_batch  # noqa: E402
 from app.core.simulate import FAMILIES, Bench, random_attitudes, simulate_session  # noqa: E402
 from app.core.solver import SolveOptions, accel, lsq, solve  # noqa: E402
 from app.core.solver.data import prepare  # noqa: E402
+from app.core.solver.params import TriadSlices  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import uncertainty_check as uc  # noqa: E402
@@ -48,20 +55,26 @@ ORACLE_RATIO = 1.6
 AXES = ("zenith", "azimuth", "toolface")
 RIDGE = 0.01
 MARKS_ORACLE = "oracle, marks' toolface zero"
+ORACLE = "oracle (exact attitudes)"
+NO_TEMP_ORACLE = "oracle, no temperature terms"
+NO_TEMP_C = "ours, frames without temp_c"
 PAPER = "paper (10 real BI-33): max zenith 0.053–0.151°, max azimuth 0.57–0.96°"
 
 
-def held_out(bench: Bench, n: int, seed: int, t0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def held_out(bench: Bench, n: int, seed: int, t0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(mean raw frames (n, 6), true g, true b, mean board temperature (n,)) at n attitudes."""
     rng = np.random.default_rng(10_000 + seed)
     att = random_attitudes(rng, n)
-    raw, gt, bt = [], [], []
+    raw, gt, bt, temp = [], [], [], []
     for k, c in enumerate(att):
         t = t0 + 15.0 * k
-        raw.append(bench.measure(c, t))
+        w = bench.capture(c, t)  # the draws of bench.measure, and the window's temperature
+        raw.append(w[:, :6].mean(axis=0))
+        temp.append(w[:, 6].mean())
         g, b = bench.true_vectors(c, t)
         gt.append(g)
         bt.append(b)
-    return np.array(raw), np.array(gt), np.array(bt)
+    return np.array(raw), np.array(gt), np.array(bt), np.array(temp)
 
 
 def errors(g: np.ndarray, b: np.ndarray, gt: np.ndarray, bt: np.ndarray) -> dict:
@@ -77,30 +90,35 @@ def marks_zero_deg(bench: Bench) -> float:
     return 0.5 * (bench.stand.mark90_deg + bench.stand.mark180_deg)
 
 
-def oracle(session, truth, bench, toolface_zero_deg: float = 0.0) -> tuple[TriadModel, TriadModel]:
+def oracle(
+    session, truth, bench, toolface_zero_deg: float = 0.0, temperature: tuple[str, str] = ("none", "none")
+) -> tuple[TriadModel, TriadModel]:
     """Fit each triad to the exact vectors of the 48 positions (what perfect dials would give).
 
     toolface_zero_deg: the vectors as a tool frame turned by that much about its axis would
     see them (the frame the stand's marks define, marks_zero_deg), for the second oracle.
+    temperature: the temperature terms (model.TEMPERATURE_FORMS) of the accelerometer and the
+    magnetometer oracle, about the same reference temperature as ours.
     """
     d = prepare(session)
     a = np.radians(toolface_zero_deg)
     rz = np.array([[np.cos(a), -np.sin(a), 0.0], [np.sin(a), np.cos(a), 0.0], [0.0, 0.0, 1.0]])
     gt = np.array([rz @ truth.attitudes[i][0].T @ [0.0, 0.0, 1.0] for i in d.ids])
     bt = np.array([rz @ truth.attitudes[i][0].T @ bench.field.b_ned(truth.attitudes[i][1]) for i in d.ids])
-    lay = Layout("own-sign", 3)
     out = []
-    for raw, vec in ((d.ra, gt), (d.rm, bt)):
+    for raw, vec, temp in ((d.ra, gt, temperature[0]), (d.rm, bt, temperature[1])):
+        lay = Layout("own-sign", 3, temp)
         b0, s = accel.map_fit(raw, vec)
         x0 = np.zeros(lay.n_params)
         x0[:12] = accel.linear_from_map(b0, s)
+        nl = TriadSlices(lay).nonlinearity
 
-        def fun(p: np.ndarray, raw=raw, vec=vec) -> np.ndarray:
-            r = (apply_batch(p, raw, lay) - vec[None]).reshape(len(p), -1)
-            return np.concatenate([r, RIDGE * p[:, 12:]], 1)  # the same ridge as our candidates
+        def fun(p: np.ndarray, raw=raw, vec=vec, lay=lay, nl=nl) -> np.ndarray:
+            r = (apply_batch(p, raw, lay, d.dtemp) - vec[None]).reshape(len(p), -1)
+            return np.concatenate([r, RIDGE * p[:, nl]], 1)  # the same ridge as our candidates
 
         x, _, _ = lsq.fit(fun, x0, accel.steps(lay, x0))
-        out.append(TriadModel(lay, x))
+        out.append(TriadModel(lay, x, reference_c=d.temp_ref if lay.n_temp else None))
     return out[0], out[1]
 
 
@@ -111,7 +129,7 @@ def run_family(
     methods = (
         ["uncalibrated (nominal)"]
         + (["paper gradient descent"] if gradient else [])
-        + ["ours, linear", "ours, with nonlinearity", "oracle (exact attitudes)", MARKS_ORACLE]
+        + ["ours, linear", "ours, with nonlinearity", NO_TEMP_C, ORACLE, NO_TEMP_ORACLE, MARKS_ORACLE]
     )
     res: dict[str, list[dict]] = {m: [] for m in methods}
     # CPU seconds of this single-threaded process: "on one core", and not inflated by
@@ -125,39 +143,47 @@ def run_family(
     if family == "standard":
         unc[f"standard ({uc.worse_profile().name})"] = []
     marks: list[float] = []
+    with_terms: list[bool] = []
     for k in range(n_probes):
         seed = first_seed + k
         bench = Bench.random(seed, family)
         session, truth = simulate_session(seed, bench=bench)
-        raw, gt, bt = held_out(bench, n_held, seed, t0=48 * 60.0 + 600.0)
+        raw, gt, bt, temp = held_out(bench, n_held, seed, t0=48 * 60.0 + 600.0)
         nominal = (TriadModel.nominal(16000.0), TriadModel.nominal(20000.0))
         res["uncalibrated (nominal)"].append(errors(nominal[0].apply(raw[:, :3]), nominal[1].apply(raw[:, 3:]), gt, bt))
         t, w = time.process_time(), time.perf_counter()
         cal = solve(session, SolveOptions(stand_profile=profile))
         times["ours"].append(time.process_time() - t)
         times["ours_wall"].append(time.perf_counter() - w)
-        res["ours, with nonlinearity"].append(errors(*cal.vectors(raw), gt, bt))
-        unc[f"{family} ({profile.name})"].append(uc.errors_and_u(cal, raw, gt, bt))
+        res["ours, with nonlinearity"].append(errors(*cal.vectors(raw, temp), gt, bt))
+        res[NO_TEMP_C].append(errors(*cal.vectors(raw), gt, bt))
+        unc[f"{family} ({profile.name})"].append(uc.errors_and_u(cal, raw, gt, bt, temp))
         if family == "standard":
             worse = uc.worse_bench(seed)
             w_session, _ = simulate_session(seed, bench=worse)
-            w_raw, w_gt, w_bt = held_out(worse, n_held, seed, t0=48 * 60.0 + 600.0)
+            w_raw, w_gt, w_bt, w_temp = held_out(worse, n_held, seed, t0=48 * 60.0 + 600.0)
             w_cal = solve(w_session, SolveOptions(stand_profile=uc.worse_profile()))
-            unc[f"standard ({uc.worse_profile().name})"].append(uc.errors_and_u(w_cal, w_raw, w_gt, w_bt))
+            unc[f"standard ({uc.worse_profile().name})"].append(uc.errors_and_u(w_cal, w_raw, w_gt, w_bt, w_temp))
         lin = solve(session, SolveOptions(nonlinearity=False))
-        res["ours, linear"].append(errors(*lin.vectors(raw), gt, bt))
+        res["ours, linear"].append(errors(*lin.vectors(raw, temp), gt, bt))
         if gradient:
             t = time.process_time()
             gd = solve(session, SolveOptions(solver="gradient"))
             times["gradient"].append(time.process_time() - t)
-            res["paper gradient descent"].append(errors(*gd.vectors(raw), gt, bt))
-        oa, om = oracle(session, truth, bench)
-        res["oracle (exact attitudes)"].append(errors(oa.apply(raw[:, :3]), om.apply(raw[:, 3:]), gt, bt))
-        oa, om = oracle(session, truth, bench, marks_zero_deg(bench))
-        res[MARKS_ORACLE].append(errors(oa.apply(raw[:, :3]), om.apply(raw[:, 3:]), gt, bt))
+            res["paper gradient descent"].append(errors(*gd.vectors(raw, temp), gt, bt))
+        # the oracle's model class follows ours: the temperature terms ours fitted, per triad
+        terms = (cal.accel.layout.temperature, cal.mag.layout.temperature)
+        with_terms.append(terms != ("none", "none"))
+        for name, kind in ((ORACLE, terms), (NO_TEMP_ORACLE, ("none", "none"))):
+            oa, om = oracle(session, truth, bench, temperature=kind)
+            res[name].append(errors(oa.apply(raw[:, :3], temp), om.apply(raw[:, 3:], temp), gt, bt))
+        oa, om = oracle(session, truth, bench, marks_zero_deg(bench), temperature=terms)
+        res[MARKS_ORACLE].append(errors(oa.apply(raw[:, :3], temp), om.apply(raw[:, 3:], temp), gt, bt))
         marks.append(abs(marks_zero_deg(bench)))
         e = res["ours, with nonlinearity"][-1]
         flags = "" if cal.accepted else "  NOT ACCEPTED: " + "; ".join(f.message for f in cal.gate_failures)
+        if with_terms[-1]:
+            flags += f"  temperature terms: accelerometer {terms[0]}, magnetometer {terms[1]}"
         print(
             f"  probe {seed}: ours max zenith {e['zenith'][0]:.3f}° azimuth {e['azimuth'][0]:.3f}° "
             f"toolface {e['toolface'][0]:.3f}°  ({times['ours'][-1]:.2f} s"
@@ -189,8 +215,12 @@ def run_family(
             f"{m:<28}" + "".join(f"{v:>17.4f}" for v in med) + "".join(f"{v:>16.4f}" for v in worst) + f"{rms:>12.4f}"
         )
     print()
+    print(
+        f"  temperature terms fitted on {sum(with_terms)} of {n_probes} probes; the ratios below are "
+        f"against '{ORACLE}' (with the terms ours fitted, per probe and triad)"
+    )
     ours = res["ours, with nonlinearity"]
-    orc = res["oracle (exact attitudes)"]
+    orc = res[ORACLE]
     ok = True
     summary = {}
     print(

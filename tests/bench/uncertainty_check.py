@@ -80,12 +80,15 @@ def worse_bench(seed: int, family: str = "standard") -> Bench:
     return bench
 
 
-def errors_and_u(cal, raw: np.ndarray, gt: np.ndarray, bt: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """|error| and U (N, 3) of zenith, azimuth, toolface at the held-out frames."""
-    i, a, t = cal.angles(raw)
+def errors_and_u(
+    cal, raw: np.ndarray, gt: np.ndarray, bt: np.ndarray, temp_c: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """|error| and U (N, 3) of zenith, azimuth, toolface at the held-out frames (at their
+    board temperatures temp_c, as `apply` gets them in temp_c; None: without)."""
+    i, a, t = cal.angles(raw, temp_c)
     i0, a0, t0 = ang.angles(gt, bt)
     e = np.abs(np.stack([i - i0, ang.wrap180(a - a0), ang.wrap180(t - t0)], 1))
-    return e, cal.angle_uncertainty(raw)
+    return e, cal.angle_uncertainty(raw, temp_c)
 
 
 def summary(pairs: list[tuple[np.ndarray, np.ndarray]]) -> dict[str, tuple[float, float, float]]:
@@ -150,9 +153,9 @@ def run(families: list[str], n_probes: int, n_held: int, first_seed: int, worse_
             for seed in range(first_seed, first_seed + n_probes):
                 bench = make(seed)
                 session, _ = simulate_session(seed, bench=bench)
-                raw, gt, bt = held_out(bench, n_held, seed, t0=48 * 60.0 + 600.0)
+                raw, gt, bt, temp = held_out(bench, n_held, seed, t0=48 * 60.0 + 600.0)
                 cal = solve(session, SolveOptions(stand_profile=profile))
-                e, u = errors_and_u(cal, raw, gt, bt)
+                e, u = errors_and_u(cal, raw, gt, bt, temp)
                 rows[name].append((e, u))
                 with np.errstate(invalid="ignore"):
                     cover = [float(np.mean((e[:, k] <= u[:, k])[np.isfinite(u[:, k])])) for k in range(3)]

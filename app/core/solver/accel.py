@@ -136,7 +136,7 @@ def split(params: np.ndarray, layout: Layout) -> tuple[np.ndarray, np.ndarray | 
 def residuals(params: np.ndarray, d: SolveData, layout: Layout) -> np.ndarray:
     """Residuals for fit vectors with (n_params) or without (layout.n_params) the stand's terms."""
     tri, stand = split(params, layout)
-    return residuals_from_vectors(apply_batch(tri, d.ra, layout), d, stand)
+    return residuals_from_vectors(apply_batch(tri, d.ra, layout, d.dtemp), d, stand)
 
 
 def stand_errors(stand: np.ndarray | None) -> StandErrors | None:
@@ -157,6 +157,7 @@ def steps(layout: Layout, x: np.ndarray) -> np.ndarray:
     s = np.full(len(x), 1e-7)
     s[sl.bias] = 1e-3
     s[sl.scale] = np.maximum(np.abs(x[sl.scale]), 1.0) * 1e-7
+    s[sl.temperature][:3] = 1e-4  # counts/°C of the bias (a frame is a few °C from T₀)
     return s
 
 

@@ -45,6 +45,10 @@ class SolveData:
     #: that tilt (rad) as the accelerometer fit found it (planes 1–2's levelling), for the
     #: magnetometer fits that take gravity as given
     sweep_tilt: float = 0.0
+    #: the temperature terms' reference T₀ (°C): the mean over the calibration positions; None
+    #: where no position has a temperature
+    temp_ref: float | None = None
+    ver_temp: np.ndarray | None = None  # (V,) mean board temperature of the verification positions
 
     def subset(self, keep: np.ndarray) -> SolveData:
         k = np.asarray(keep)
@@ -68,6 +72,8 @@ class SolveData:
             stand_weight=self.stand_weight,
             sweep_sign=None if self.sweep_sign is None else self.sweep_sign[k],
             sweep_tilt=self.sweep_tilt,
+            temp_ref=self.temp_ref,
+            ver_temp=self.ver_temp,
         )
 
     @property
@@ -88,6 +94,24 @@ class SolveData:
     @property
     def n(self) -> int:
         return len(self.ids)
+
+    @property
+    def dtemp(self) -> np.ndarray:
+        """(N,) T − T₀ of each position, 0 where it has no temperature (the temperature terms')."""
+        return _offsets(self.temp, self.temp_ref)
+
+    @property
+    def ver_dtemp(self) -> np.ndarray:
+        """(V,) the same for the verification positions."""
+        t = self.ver_temp if self.ver_temp is not None else np.full(len(self.ver_ids), np.nan)
+        return _offsets(t, self.temp_ref)
+
+
+def _offsets(t: np.ndarray, ref: float | None) -> NDArray[np.float64]:
+    if ref is None:
+        return np.zeros(len(t))
+    out: NDArray[np.float64] = np.where(np.isfinite(t), t - ref, 0.0)
+    return out
 
 
 def prepare(session: Session, file: str = "<session>", min_stage2: int = 12) -> SolveData:
@@ -148,6 +172,7 @@ def prepare(session: Session, file: str = "<session>", min_stage2: int = 12) -> 
         t = t[np.isfinite(t)]
         return float(t.mean()) if t.size else float("nan")
 
+    temps = np.array([temp_of(p) for _, p, _ in cal])
     t_cal = np.array([time_of(p) for _, p, _ in cal]) / 3600.0
     t_ver = np.array([time_of(p) for _, p, _ in ver]) / 3600.0
     # the field's drift is fitted only where every position has a time (hours from their mean)
@@ -165,7 +190,7 @@ def prepare(session: Session, file: str = "<session>", min_stage2: int = 12) -> 
         ),
         noise=np.array([s.std(0, ddof=1) if len(s) > 1 else np.full(6, np.nan) for _, _, s in cal]),
         n_samples=np.array([len(s) for _, _, s in cal]),
-        temp=np.array([temp_of(p) for _, p, _ in cal]),
+        temp=temps,
         dip_deg=float(site_dip) if site_dip is not None else None,
         ver_ids=[p.id for _, p, _ in ver],
         ver_raw=np.array([s.mean(0) for _, _, s in ver]).reshape(-1, 6),
@@ -182,6 +207,8 @@ def prepare(session: Session, file: str = "<session>", min_stage2: int = 12) -> 
         time_h=t_cal - t0 if times_known else None,
         ver_time_h=np.nan_to_num(t_ver - t0) if times_known else None,
         sweep_sign=np.array([_sweep_sign(p) for _, p, _ in cal], float),
+        temp_ref=round(float(np.mean(temps[np.isfinite(temps)])), 2) if np.isfinite(temps).any() else None,
+        ver_temp=np.array([temp_of(p) for _, p, _ in ver]),
     )
 
 

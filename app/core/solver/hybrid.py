@@ -7,18 +7,18 @@
 5. coupled refinement of both triads, kept only if held-out positions say it helps;
 6. covariance, propagated angle uncertainty, per-position fit table, verification.
 
-Board temperature is in every frame (INC ASCII v1 `temp`, the session's `temp_c`) and the
-fit report gives its range (a warning beyond the limit), but the model has no temperature
-term: the method takes the sensors as compensated (method.md); `apply` may be given frames
-without `temp_c` (formats.md), so a calibration with a term would also need the
-temperature it applies at and a rule for frames without one; and in a session the board
-warms with time while the plan walks the planes and zenith groups in order, so a term per
-axis would have to be told apart from the stand's terms and the field's drift. Measured
-on the drifting family (10 probes, board +5…8 °C, seeds 501–510): removing the
-simulator's temperature coefficients takes our median max errors (zenith, azimuth,
-toolface) from 0.022°, 0.132°, 0.075° to 0.015°, 0.084°, 0.047°, and the exact-attitude
-oracle's, which has no term either, from 0.0135°, 0.137°, 0.037° to 0.012°, 0.060°, 0.022°:
-the warming costs any calibration without a term, ours most in the zenith.
+Board temperature is in every frame (INC ASCII v1 `temp`, the session's `temp_c`). The
+method takes the sensors as compensated (method.md), but a board that warms during the
+session drifts: measured on the drifting family (10 probes, board +5…8 °C, seeds 501–510),
+removing the simulator's temperature coefficients takes our median max errors (zenith,
+azimuth, toolface) from 0.022°, 0.132°, 0.075° to 0.015°, 0.084°, 0.047°. So after steps 3
+and 4 each triad's chosen model is fitted again with temperature terms (bias and scale per
+axis about the positions' mean temperature, model.py) where the positions span enough
+temperature, and kept only where an F-test says they lower the residuals beyond chance
+(select.temperature_trials). The warming follows the plan's order, so the planes'
+levelling terms and the field's drift take up part of it: the test is on the fit itself,
+not on held-out plane conditions, which the levelling terms make blind to it. A frame
+without a temperature is taken at the reference (formats.md: `temp_c` may be empty).
 """
 
 from __future__ import annotations
@@ -210,9 +210,18 @@ def solve_hybrid(
         x, _, _ = select.fit_accel(d, cand, x_init, cancel)
         scores_a.append((select.cv_accel(d, cand, x, cancel), k, x))
         progress(0.08 + 0.35 * (k + 1) / len(accel_candidates), f"accelerometer model {cand.describe()}")
-    _, ka, xa = min(scores_a, key=lambda s: s[0])
+    score_a, ka, xa = min(scores_a, key=lambda s: s[0])
     ca = accel_candidates[ka]
-    g_all = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout)[0]
+
+    def trial_a(c: select.Candidate) -> tuple[np.ndarray, np.ndarray]:
+        x, r, _ = select.fit_accel(d, c, xa, cancel)
+        return x, r
+
+    kt, temp_a, xs = select.temperature_trials(d, ca, trial_a(ca), trial_a)
+    if kt:
+        ca, xa = select.with_temperature(ca, select.TEMPERATURE_TRIALS[kt - 1]), xs[kt]
+    log.info("accelerometer temperature terms: %s", "; ".join(f"{t.model} p={t.p_value}" for t in temp_a))
+    g_all = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout, d.dtemp)[0]
     d = _with_sweep_tilt(d, xa, ca)
 
     keep, mfail = _prelim_mag(d, g_all, dip0, tol, cancel)
@@ -220,7 +229,7 @@ def solve_hybrid(
     if not keep.all():
         d = d.subset(keep)
         xa, _, _ = select.fit_accel(d, ca, xa, cancel)
-        g_all = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout)[0]
+        g_all = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout, d.dtemp)[0]
         d = _with_sweep_tilt(d, xa, ca)
     band = mag.band_mask(g_all)
     if band.sum() < 8:
@@ -252,9 +261,18 @@ def solve_hybrid(
         x, _, _ = select.fit_mag(d, g_all, cand, m_init, band, cd, cancel)
         scores_m.append((select.cv_mag(d, g_all, cand, x, band, cd, cancel), k, x))
         progress(0.45 + 0.3 * (k + 1) / len(mag_candidates), f"magnetometer model {cand.describe()}")
-    _, km, xm = min(scores_m, key=lambda s: s[0])
+    score_m, km, xm = min(scores_m, key=lambda s: s[0])
     cm = mag_candidates[km]
     model_choice = _model_choice(d, g_all, band, cd, accel_candidates, scores_a, ka, mag_candidates, scores_m, km)
+
+    def trial_m(c: select.Candidate) -> tuple[np.ndarray, np.ndarray]:
+        x, r, _ = select.fit_mag(d, g_all, c, xm, band, cd, cancel)
+        return x, r
+
+    kt, temp_m, xs = select.temperature_trials(d, cm, trial_m(cm), trial_m)
+    if kt:
+        cm, xm = select.with_temperature(cm, select.TEMPERATURE_TRIALS[kt - 1]), xs[kt]
+    log.info("magnetometer temperature terms: %s", "; ".join(f"{t.model} p={t.p_value}" for t in temp_m))
 
     xa_two, xm_two, g_two = xa, xm, g_all
     progress(0.78, "coupled refinement")
@@ -284,6 +302,12 @@ def solve_hybrid(
                 CandidateScore(c.describe(), s) for (s, _, _), c in zip(scores_m, mag_candidates, strict=True)
             ),
             coupled=CoupledScores(score_two, score_joint),
+            temperature=tuple(
+                (triad, t)
+                for triad, trials in (("accelerometer", temp_a), ("magnetometer", temp_m))
+                if len(trials) > 1
+                for t in trials
+            ),
         ),
         azimuth_band_deg=ang.AZIMUTH_BAND_DEG,
         stand_errors=accel.stand_errors(accel.split(xa, ca.layout)[1]),
@@ -296,7 +320,7 @@ def solve_hybrid(
     # Type A scatter of each triad is taken from its cross-validated residual RMS where larger
     fit_a = float(np.sqrt(np.mean(accel.residuals(xa_two[None], d, ca.layout)[0] ** 2)))
     fit_m = float(np.sqrt(np.mean(mag.residuals(xm_two[None], g_two[None], d, cm.layout, band, cd)[0] ** 2)))
-    cv_ratio = (max(1.0, min(sc for sc, _, _ in scores_a) / fit_a), max(1.0, min(sc for sc, _, _ in scores_m) / fit_m))
+    cv_ratio = (max(1.0, score_a / fit_a), max(1.0, score_m / fit_m))
     # the budget is over the calibration's own terms; the stand's terms and the field's
     # drift are held at their fitted values there (joint.core_vector)
     tri_a, stand = accel.split(xa, ca.layout)
@@ -317,8 +341,8 @@ def solve_hybrid(
         model_choice=model_choice,
     )
     sol = Solution(
-        accel=TriadModel(ca.layout, tri_a[0]),
-        mag=TriadModel(cm.layout, xm[ms.triad.all]),
+        accel=TriadModel(ca.layout, tri_a[0], reference_c=d.temp_ref if ca.layout.n_temp else None),
+        mag=TriadModel(cm.layout, xm[ms.triad.all], reference_c=d.temp_ref if cm.layout.n_temp else None),
         dalpha_deg=float(xm[ms.dalpha]),
         dip_deg=float(xm[ms.dip]),
         method=method,

@@ -55,25 +55,43 @@ def _basis_derivs(v: np.ndarray, layout: Layout) -> list[tuple[np.ndarray, np.nd
     return out
 
 
-def model_jacobian(params: np.ndarray, raw: np.ndarray, layout: Layout) -> tuple[np.ndarray, np.ndarray]:
-    """Calibrated vectors v′ (N, 3) and ∂v′/∂params (N, 3, P) for one parameter vector."""
+def model_jacobian(
+    params: np.ndarray, raw: np.ndarray, layout: Layout, dt: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Calibrated vectors v′ (N, 3) and ∂v′/∂params (N, 3, P) for one parameter vector.
+
+    dt (N,): the frames' temperatures minus the reference (model.apply_batch); None: at it.
+    """
     p = np.asarray(params, float)
     raw = np.atleast_2d(np.asarray(raw, float))
     n = len(raw)
-    bias, scale, g = p[0:3], p[3:6], p[6:12]
+    t = layout.n_terms
+    nt = layout.n_temp
+    h = np.zeros(n) if dt is None else np.asarray(dt, float)
+    k0 = N_LINEAR + 3 * t
+    kb = p[k0 : k0 + 3] if nt else np.zeros(3)
+    ks = p[k0 + 3 : k0 + 6] if nt > 1 else np.zeros(3)
+    g = p[6:12]
+    bias = p[0:3] + kb * h[:, None]  # (N, 3): the bias and scale at each frame's temperature
+    grow = 1.0 + ks * h[:, None]
+    scale = p[3:6] * grow
     m = np.array([[1.0, g[0], g[1]], [g[2], 1.0, g[3]], [g[4], g[5], 1.0]])
     u = (raw - bias) / scale
     v = u @ m.T
     jl = np.zeros((n, 3, N_LINEAR))
-    jl[:, :, 0:3] = -m[None, :, :] / scale[None, None, :]
-    jl[:, :, 3:6] = -m[None, :, :] * (u / scale)[:, None, :]
+    jl[:, :, 0:3] = -m[None, :, :] / scale[:, None, :]
+    jl[:, :, 3:6] = -m[None, :, :] * (u / p[3:6])[:, None, :]
     jl[:, 0, 6], jl[:, 0, 7] = u[:, 1], u[:, 2]
     jl[:, 1, 8], jl[:, 1, 9] = u[:, 0], u[:, 2]
     jl[:, 2, 10], jl[:, 2, 11] = u[:, 0], u[:, 1]
-    t = layout.n_terms
+    # ∂/∂k_b = ∂/∂bias · (T − T₀); ∂/∂k_s: the scale grows by s·(T − T₀), ∂u/∂k_s = −u·h/(1 + k_s·h)
+    jt = [jl[:, :, 0:3] * h[:, None, None]][:nt]
+    if nt > 1:
+        jt.append(-m[None, :, :] * (u * h[:, None] / grow)[:, None, :])
+    jlt = np.concatenate([jl, *jt], axis=2) if jt else jl
     if t == 0:
-        return v, jl
-    c = p[N_LINEAR:].reshape(3, t)
+        return v, jlt
+    c = p[N_LINEAR:k0].reshape(3, t)
     terms = _basis_derivs(v, layout)
     out = v.copy()
     d = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()  # ∂v′/∂v
@@ -85,7 +103,8 @@ def model_jacobian(params: np.ndarray, raw: np.ndarray, layout: Layout) -> tuple
             d[:, a, a] += c[a, k] * d_own[:, a]
             d[:, a, sw[a]] += c[a, k] * d_sw[:, a]
             jn[:, a, a * t + k] = col[:, a]
-    return out, np.concatenate([np.einsum("nab,nbp->nap", d, jl), jn], axis=2)
+    chained = np.einsum("nab,nbp->nap", d, jlt)
+    return out, np.concatenate([chained[:, :, :N_LINEAR], jn, chained[:, :, N_LINEAR:]], axis=2)
 
 
 # ---- angle gradients (degrees per unit of the vector components) ----
@@ -156,8 +175,8 @@ def joint_jacobian(
     """
     na, nml = la.n_params, lm.n_params
     pa, pm = p[:na], p[na:]
-    g, jg = model_jacobian(pa, d.ra, la)
-    b, jb = model_jacobian(pm[:nml], d.rm, lm)
+    g, jg = model_jacobian(pa, d.ra, la, d.dtemp)
+    b, jb = model_jacobian(pm[:nml], d.rm, lm, d.dtemp)
     P = len(p)
     a = np.flatnonzero(d.is_a)
     mi = np.flatnonzero(~d.is_a)

@@ -43,7 +43,7 @@ def residuals(
     js = JointSlices.of(
         ca.layout, cm.layout, fits_stand=fixed_stand is None, fits_drift=fixed_drift is None and mag.fits_drift(d)
     )
-    g = apply_batch(p[:, js.accel.triad.all], d.ra, ca.layout)
+    g = apply_batch(p[:, js.accel.triad.all], d.ra, ca.layout, d.dtemp)
     stand = p[:, js.accel.stand] if fixed_stand is None else np.atleast_2d(fixed_stand)
     ra = accel.residuals_from_vectors(g, d, stand)
     rm = (
@@ -134,13 +134,13 @@ def heldout_scores(
         st_a = accel.split(a, ca.layout)[1]
         if st_a is not None:
             tr = replace(tr, sweep_tilt=float(accel.sweep_tilt(st_a)[0]))
-        g = apply_batch(accel.split(a, ca.layout)[0], tr.ra, ca.layout)[0]
+        g = apply_batch(accel.split(a, ca.layout)[0], tr.ra, ca.layout, tr.dtemp)[0]
         band = mag.band_mask(g)
         m, _, _ = fit_mag(tr, g, cm, xm, band, cos_dip0, cancel, max_nfev=40)
         ja, jm, _, _ = fit(tr, ca, cm, a, m, band, cos_dip0, cancel, max_nfev=30)
         for (pa, pm), out in (((a, m), two), ((ja, jm), coupled)):
             tri, stand = accel.split(pa, ca.layout)
-            gt = apply_batch(tri, te.ra, ca.layout)
+            gt = apply_batch(tri, te.ra, ca.layout, te.dtemp)
             ra = accel.residuals_from_vectors(gt, te, stand)[0]
             rm = mag.residuals(
                 pm[None],

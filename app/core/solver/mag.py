@@ -118,7 +118,7 @@ def residuals(
     """Residuals of fit vectors with or without the drift; fixed_drift (N_DRIFT,) applies to those without."""
     p = np.atleast_2d(params)
     sl = of_vector(layout, p)
-    b = apply_batch(p[:, sl.triad.all], d.rm, layout)
+    b = apply_batch(p[:, sl.triad.all], d.rm, layout, d.dtemp)
     drift = p[:, sl.drift] if sl.fits_drift else (None if fixed_drift is None else fixed_drift[None, :])
     return residuals_from_vectors(b, g, d, p[:, sl.dalpha], p[:, sl.dip], band, cos_dip0, drift, sweep_tilt)
 
@@ -136,6 +136,7 @@ def steps(layout: Layout, x: np.ndarray) -> np.ndarray:
     s = np.full(sl.size, 1e-7)
     s[sl.triad.bias] = 1e-3
     s[sl.triad.scale] = np.maximum(np.abs(x[sl.triad.scale]), 1.0) * 1e-7
+    s[sl.triad.temperature][:3] = 1e-4  # counts/°C of the bias
     s[sl.angles] = 1e-5
     return s
 

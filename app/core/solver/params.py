@@ -1,7 +1,8 @@
 """Where each coefficient sits in a least-squares parameter vector: named slices, not indices.
 
 A triad's block follows model.py (eq. 2 and 5): bias (3), scale (3), non-orthogonality
-g0…g5 (6), then the nonlinearity coefficients (3 × terms). The magnetometer fit appends
+g0…g5 (6), then the nonlinearity coefficients (3 × terms), then the temperature
+coefficients (3 × 0, 1 or 2). The magnetometer fit appends
 the stand's azimuth offset Δα (eq. 6) and, in our solver, the dip δ; the coupled
 refinement (method.md note 7) puts the accelerometer block first and the magnetometer
 vector after it. `pack` and the slices are the only places that know the order.
@@ -59,7 +60,12 @@ class TriadSlices:
 
     @property
     def nonlinearity(self) -> slice:
-        return slice(self.start + N_LINEAR, self.end)
+        return slice(self.start + N_LINEAR, self.start + N_LINEAR + 3 * self.layout.n_terms)
+
+    @property
+    def temperature(self) -> slice:
+        """The temperature coefficients (model.py): d bias/dT per axis, then d scale/dT / scale."""
+        return slice(self.nonlinearity.stop, self.end)
 
 
 #: the stand's terms: levelling offsets of planes 0, 1, 2 (g), then β, half the marks' 90° error (rad)

@@ -88,8 +88,8 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
     am, mm, dalpha, dip, used = sol.accel, sol.mag, sol.dalpha_deg, sol.dip_deg, sol.used
     cos_dip0, budget = sol.cos_dip0, sol.budget
     failures = list(sol.failures)  # the gates below add theirs
-    g = am.apply(d.ra)
-    b = mm.apply(d.rm)
+    g = am.apply(d.ra, d.temp)
+    b = mm.apply(d.rm, d.temp)
     inc, az, tf = ang.angles(g, b)
     lo, hi = ang.AZIMUTH_BAND_DEG
     rows = []
@@ -168,9 +168,10 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
 
     ver = []
     if len(d.ver_ids):
-        vi, va, vt = ang.angles(am.apply(d.ver_raw[:, :3]), mm.apply(d.ver_raw[:, 3:]))
+        vt_c = d.ver_temp
+        vi, va, vt = ang.angles(am.apply(d.ver_raw[:, :3], vt_c), mm.apply(d.ver_raw[:, 3:], vt_c))
         if budget is not None:
-            u_meas, u_err = uncertainty.verification_uncertainty(budget, am, mm, d.ver_raw)
+            u_meas, u_err = uncertainty.verification_uncertainty(budget, am, mm, d.ver_raw, vt_c)
         else:
             u_meas, u_err = np.full((len(d.ver_ids), 3), np.nan), np.full((len(d.ver_ids), 2), np.nan)
         for k, pid in enumerate(d.ver_ids):

@@ -12,8 +12,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from scipy import stats
+
 from ..model import Layout
-from ..results import TriadMethod
+from ..results import TemperatureTrial, TriadMethod
 from . import accel, lsq, mag
 from .data import SolveData
 from .params import AccelSlices, MagSlices
@@ -29,7 +31,13 @@ class Candidate:
 
     def method(self) -> TriadMethod:
         """How calibration.json's `method` records this choice."""
-        return TriadMethod(self.layout.form, self.layout.degree, self.ridge, tuple(self.layout.term_names))
+        return TriadMethod(
+            self.layout.form,
+            self.layout.degree,
+            self.ridge,
+            tuple(self.layout.term_names),
+            temperature=self.layout.temperature,
+        )
 
 
 #: the accelerometer's own-sign ridge. Cross-validation cannot judge a ridge weight: every
@@ -63,6 +71,29 @@ MAG_CANDIDATES = (
     Candidate(Layout("printed", 3), 0.01),
 )
 N_FOLDS = 6
+#: the temperature terms tried on the chosen model of each triad (model.TEMPERATURE_FORMS).
+#: Bias and scale together: on the drifting family (20 probes, seeds 101–120) trying the
+#: bias term alone as well kept it where the scale's mattered too, and the angles were worse
+#: (median max zenith 0.0193° against 0.0176°, toolface 0.060° against 0.056°)
+TEMPERATURE_TRIALS = ("bias+scale",)
+#: a temperature term is tried only where the positions' board temperatures span this much:
+#: over less, a coefficient of the size real boards have (≲ 1 count/°C) moves a position's
+#: mean by less than its noise, and it would only soak up the stand's terms and the drift
+TEMPERATURE_MIN_SPAN_C = 2.0
+#: and kept only where it lowers the fit's residual sum of squares beyond chance: the
+#: F-test of the nested models (the term's coefficients all zero) at this p-value. Not by
+#: cross-validation over positions: the planes' levelling terms take up most of a drift in
+#: the held-out plane conditions (a plane's positions are captured one after another), so
+#: the held-out RMS barely tells the term, while the angles of a warmer board do (measured:
+#: tests/bench/bench_solver.py, family drifting; a term kept by held-out RMS was dropped on
+#: half of the probes where it paid)
+TEMPERATURE_P = 1e-3
+
+
+def temperature_identifiable(d: SolveData) -> bool:
+    """Whether the positions' board temperatures span enough to fit a temperature term."""
+    t = d.temp[np.isfinite(d.temp)]
+    return d.temp_ref is not None and t.size == d.n and float(np.ptp(t)) >= TEMPERATURE_MIN_SPAN_C
 
 
 def folds(n: int, k: int = N_FOLDS, seed: int = 0) -> list[np.ndarray]:
@@ -89,10 +120,16 @@ def fit_accel(
     sl = AccelSlices.of(lay)
     x = np.zeros(sl.size)
     x[sl.triad.linear] = x0[sl.triad.linear]
+    base = AccelSlices.of(lay.with_temperature("none"))
     if len(x0) == sl.size:
         x = x0.copy()
     elif len(x0) == sl.triad.size:
         x[sl.triad.all] = x0
+    elif lay.n_temp and len(x0) in (base.size, base.triad.size):
+        # the same model's fit without temperature terms: they start at zero
+        x[base.triad.all] = x0[base.triad.all]
+        if len(x0) == base.size:
+            x[sl.stand] = x0[base.stand]
 
     def fun(p: np.ndarray) -> np.ndarray:
         parts = [accel.residuals(p, d, lay), accel.stand_prior_rows(p[:, sl.stand], d)]
@@ -125,6 +162,11 @@ def fit_mag(
         x[sl.drift] = x0[start.drift]
     if len(x0) == len(x):
         x = x0.copy()
+    elif lay.n_temp and len(x0) == mag.slices(lay.with_temperature("none"), d).size:
+        # the same model's fit without temperature terms: they start at zero
+        base = mag.slices(lay.with_temperature("none"), d)
+        x[: base.triad.end] = x0[: base.triad.end]
+        x[sl.triad.end :] = x0[base.triad.end :]
     g1 = g[None]
 
     def fun(p: np.ndarray) -> np.ndarray:
@@ -162,3 +204,39 @@ def cv_mag(
         errs.append(mag.residuals(x[None], g[held][None], d.subset(held), cand.layout, band[held], cos_dip0)[0])
     e = np.concatenate(errs)
     return float(np.sqrt(np.mean(e**2)))
+
+
+def with_temperature(cand: Candidate, temperature: str) -> Candidate:
+    return Candidate(cand.layout.with_temperature(temperature), cand.ridge)
+
+
+def temperature_trials(
+    d: SolveData,
+    base: Candidate,
+    base_fit: tuple[np.ndarray, np.ndarray],
+    fit: Callable[[Candidate], tuple[np.ndarray, np.ndarray]],
+) -> tuple[int, list[TemperatureTrial], list[np.ndarray]]:
+    """The chosen model without and with each temperature term: (index of the kept one,
+    the trials, their fit vectors). base_fit and fit(candidate) give (fit vector, residuals).
+
+    A term is kept where the F-test says its coefficients lower the residuals beyond chance
+    (p < TEMPERATURE_P); of two such, the more significant. The base (index 0) otherwise.
+    """
+    x0, r0 = base_fit
+    rss0 = float(r0 @ r0)
+    trials = [TemperatureTrial(base.describe(), rss0, None)]
+    xs = [x0]
+    if not temperature_identifiable(d):
+        return 0, trials, xs
+    for form in TEMPERATURE_TRIALS:
+        cand = with_temperature(base, form)
+        x, r = fit(cand)
+        rss = float(r @ r)
+        q = len(x) - len(x0)
+        dof = len(r) - len(x)
+        f = ((rss0 - rss) / q) / (rss / dof) if rss > 0 and dof > 0 else 0.0
+        trials.append(TemperatureTrial(cand.describe(), rss, float(stats.f.sf(max(f, 0.0), q, max(dof, 1)))))
+        xs.append(x)
+    p = [t.p_value if t.p_value is not None else 1.0 for t in trials]
+    best = min(range(1, len(trials)), key=lambda k: p[k])
+    return (best if p[best] < TEMPERATURE_P else 0), trials, xs

@@ -117,14 +117,23 @@ def parameter_names(la: Layout, lm: Layout) -> list[str]:
         out += [f"{triad}.bias.{a}" for a in "xyz"] + [f"{triad}.scale.{a}" for a in "xyz"]
         out += [f"{triad}.g{i}" for i in range(6)]
         out += [f"{triad}.c.{a}.{t}" for a in "xyz" for t in lay.term_names]
+        out += [f"{triad}.{k}.{a}" for k in ("bias_per_c", "scale_per_c")[: lay.n_temp] for a in "xyz"]
     return out + ["azimuth_offset_deg", "dip_deg"]
 
 
-def angle_jacobians(pa: np.ndarray, la: Layout, pm: np.ndarray, lm: Layout, raw: np.ndarray) -> AngleJacobians:
-    """Angles and their analytic derivatives for raw frames (N, 6)."""
+def angle_jacobians(
+    pa: np.ndarray,
+    la: Layout,
+    pm: np.ndarray,
+    lm: Layout,
+    raw: np.ndarray,
+    dt: tuple[np.ndarray | None, np.ndarray | None] = (None, None),
+) -> AngleJacobians:
+    """Angles and their analytic derivatives for raw frames (N, 6); dt: each triad's T − T₀
+    of the frames (None: at the reference — model.apply_batch)."""
     raw = np.atleast_2d(raw)
-    g, jg = model_jacobian(pa, raw[:, :3], la)
-    b, jb = model_jacobian(pm, raw[:, 3:6], lm)
+    g, jg = model_jacobian(pa, raw[:, :3], la, dt[0])
+    b, jb = model_jacobian(pm, raw[:, 3:6], lm, dt[1])
     inc, az, tf = ang.angles(g, b)
     with np.errstate(divide="ignore", invalid="ignore"):
         di, dt = inclination_grad(g), toolface_grad(g)
@@ -148,7 +157,7 @@ def nuisance(
     Data made with a stand error z move the residuals by −N·z at fixed coefficients
     (tests/core/test_uncertainty.py checks this against the simulator's stand).
     """
-    g = apply_batch(x[: la.n_params], d.ra, la)[0]
+    g = apply_batch(x[: la.n_params], d.ra, la, d.dtemp)[0]
     rows = len(groups)
     a = np.flatnonzero(d.is_a)
     perp0 = groups.index("perp")
@@ -210,7 +219,7 @@ def fitted_columns(
     levelling offsets t0, t1, t2 and the marks' β), then the field's three drift rates where
     the solve fitted them (mag.py). The budget carries them as parameters of the fit so that
     the coefficients' covariance is marginal over them, as in the fit that estimated them."""
-    g = apply_batch(x[: la.n_params], d.ra, la)[0]
+    g = apply_batch(x[: la.n_params], d.ra, la, d.dtemp)[0]
     a = np.flatnonzero(d.is_a)
     perp0 = groups.index("perp")
     cols = np.zeros((len(groups), N_STAND + (3 if fits_drift else 0)))
@@ -330,21 +339,45 @@ def estimator(
 
 
 def temperature_nuisance(
-    d: SolveData, jac: np.ndarray, row_pos: np.ndarray, x: np.ndarray, na: int
+    d: SolveData,
+    jac: np.ndarray,
+    row_pos: np.ndarray,
+    x: np.ndarray,
+    na: int,
+    fitted: tuple[bool, bool] = (False, False),
 ) -> dict[str, np.ndarray]:
     """A residual temperature coefficient z (unit field per °C) on one axis shifts that axis's
-    raw counts at position k by z·s·(T_k − T̄): as a bias change, ∂r/∂z = J_bias·s·(T_k − T̄)."""
+    raw counts at position k by z·s·(T_k − T̄): as a bias change, ∂r/∂z = J_bias·s·(T_k − T̄).
+
+    fitted: whether the accelerometer / magnetometer carry temperature terms. There the
+    fitted coefficient d bias/dT takes such a drift up whole (its column is this one over s):
+    what is left of it is the coefficient's own uncertainty, in the fit covariance, so the
+    triad has no entry here.
+    """
     t = d.temp
     if not np.isfinite(t).any():
         return {}
     dt = np.where(row_pos >= 0, t[np.clip(row_pos, 0, None)] - np.nanmean(t), 0.0)
     dt = np.nan_to_num(dt)
     out = {}
-    for triad, off in (("a", 0), ("m", na)):
+    for triad, off, has_terms in (("a", 0, fitted[0]), ("m", na, fitted[1])):
+        if has_terms:
+            continue
         for ax in range(3):
             col = off + ax
             out[f"temperature_coefficient_per_c:{triad}{ax}"] = (jac[:, col] * x[off + 3 + ax] * dt)[:, None]
     return out
+
+
+def fitted_drift_var(params: np.ndarray, layout: Layout, span_c: float) -> float:
+    """Variance (unit field², mean over the axes) of the drift a triad's fitted temperature
+    terms would correct, for a frame whose temperature is unknown: anywhere within the
+    session's range of T₀ (rectangular, half-width span_c). 0 without temperature terms."""
+    if not layout.n_temp:
+        return 0.0
+    m = TriadModel(layout, params)
+    per_c = np.hypot(m.bias_per_c / np.abs(m.scale), m.scale_per_c)
+    return float(np.mean(per_c**2)) * span_c**2 / 3.0
 
 
 def reading_noise(d: SolveData, pa: np.ndarray, pm: np.ndarray) -> tuple[float, float]:
@@ -419,7 +452,7 @@ def build(
     # stand's and the drift's terms the fit estimated alongside
     cov_a = (e * s2[None, :]) @ e.T
     nuis = nuisance(d, groups, x, la, band, cos_dip0)
-    nuis.update(temperature_nuisance(d, jac[:, :n_core], row_pos, x, na))
+    nuis.update(temperature_nuisance(d, jac[:, :n_core], row_pos, x, na, (la.n_temp > 0, lm.n_temp > 0)))
     cov_b: dict[str, np.ndarray] = {}
     for key, nmat in nuis.items():
         comp = key.split(":")[0]
@@ -431,10 +464,20 @@ def build(
     # against the limb and the session's Δα, so there it adds in full (reference_u)
     u_zero, u_field = profile.u("azimuth_zero_deg"), profile.u("field_change_deg")
     direct = 0.0
-    u_temp = profile.u("temperature_coefficient_per_c") * max(temperature_range_c, 0.0)
+    # in use, a residual coefficient of the profile's size drifts each axis by up to the
+    # session's range; a triad with temperature terms corrects the drift of a frame whose
+    # temperature is given (what is left is its coefficients' covariance, through the frame's
+    # T − T₀) and, for a frame without one, leaves the fitted drift over that range uncorrected
+    span = max(temperature_range_c, 0.0)
+    u_temp = profile.u("temperature_coefficient_per_c") * span
+    u_fix = tuple(0.0 if lay.n_temp else u_temp for lay in (la, lm))
     noise = reading_noise(d, x[:na], x[na : na + nml])
     mc = (max(float(model_choice[0]), 0.0), max(float(model_choice[1]), 0.0))
-    bias = (u_temp**2 + noise[0] ** 2 + mc[0], u_temp**2 + noise[1] ** 2 + mc[1])
+    bias = (u_fix[0] ** 2 + noise[0] ** 2 + mc[0], u_fix[1] ** 2 + noise[1] ** 2 + mc[1])
+    t_bias = (
+        fitted_drift_var(x[:na], la, span),
+        fitted_drift_var(x[na : na + nml], lm, span),
+    )
     ref = {
         "zenith_deg": profile.u("quadrant_deg"),
         "azimuth_deg": float(np.sqrt(profile.u("limb_reading_deg") ** 2 + u_zero**2 + u_field**2)),
@@ -447,6 +490,7 @@ def build(
         ref,
         profile=profile.to_json(),
         temperature_range_c=float(temperature_range_c),
+        temperature_bias_var=t_bias,
     )
 
     # per attitude over a grid, and each component's share of it
@@ -526,7 +570,7 @@ def build(
         c = profile.components[key]
         if key == "temperature_coefficient_per_c":
             cov_t = sum((v for kk, v in cov_b.items() if kk.startswith(key)), zero_c)
-            contrib = share(cov_t, 0.0, (u_temp**2, u_temp**2))
+            contrib = share(cov_t, 0.0, (u_fix[0] ** 2, u_fix[1] ** 2))
         else:
             contrib = share(cov_k)
         comps.append(
@@ -545,20 +589,40 @@ def build(
     return budget
 
 
-def for_calibration(budget: Budget, accel: TriadModel, mag: TriadModel, raw: np.ndarray) -> np.ndarray:
-    """Expanded U (N, 3) of zenith, azimuth, toolface for raw frames (N, 6)."""
-    return budget.expanded(angle_jacobians(accel.params, accel.layout, mag.params, mag.layout, raw))
+def _frame_jacobians(
+    accel: TriadModel, mag: TriadModel, raw: np.ndarray, temp_c: np.ndarray | None
+) -> AngleJacobians:
+    raw = np.atleast_2d(raw)
+    n = len(raw)
+    dt = (accel.temperature_offsets(temp_c, n), mag.temperature_offsets(temp_c, n))
+    return angle_jacobians(accel.params, accel.layout, mag.params, mag.layout, raw, dt)
+
+
+def for_calibration(
+    budget: Budget, accel: TriadModel, mag: TriadModel, raw: np.ndarray, temp_c: np.ndarray | None = None
+) -> np.ndarray:
+    """Expanded U (N, 3) of zenith, azimuth, toolface for raw frames (N, 6) at temperatures
+    temp_c (N,) (None or NaN: unknown — see Budget.variances for what that adds)."""
+    return budget.expanded(_frame_jacobians(accel, mag, raw, temp_c), _unknown_temp(raw, temp_c))
+
+
+def _unknown_temp(raw: np.ndarray, temp_c: np.ndarray | None) -> np.ndarray:
+    n = len(np.atleast_2d(raw))
+    if temp_c is None:
+        return np.ones(n, bool)
+    out: NDArray[np.bool_] = ~np.isfinite(np.broadcast_to(np.asarray(temp_c, float), (n,)))
+    return out
 
 
 def verification_uncertainty(
-    budget: Budget, accel: TriadModel, mag: TriadModel, raw: np.ndarray
+    budget: Budget, accel: TriadModel, mag: TriadModel, raw: np.ndarray, temp_c: np.ndarray | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """(U of the measured angles (V, 3), U of the errors against the references (V, 2)).
 
     The azimuth error is measured − limb − Δα, so its derivative carries −1 on Δα and the
     limb reading's own uncertainty; the zenith error carries the quadrant's.
     """
-    aj = angle_jacobians(accel.params, accel.layout, mag.params, mag.layout, raw)
+    aj = _frame_jacobians(accel, mag, raw, temp_c)
     var = budget.variances(aj)
     ia = budget.parameters.index("azimuth_offset_deg")
     aj.jp[:, 1, ia] = -1.0
