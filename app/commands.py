@@ -27,6 +27,8 @@ from .core.validate import MAX_CALIBRATION_BYTES, read_bounded
 from .export import core_solve, export, solve_file
 
 log = logging.getLogger(__name__)
+#: a board temperature `apply` accepts in temp_c (°C); beyond it the column is not temperatures
+TEMP_LIMIT_C = 500.0
 
 #: frames given to `apply` (a few million rows)
 MAX_FRAMES_BYTES = 256 * 1024 * 1024
@@ -153,6 +155,11 @@ def read_calibration(path: str | os.PathLike, allow_rejected: bool = True) -> Ca
 
 def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
     """Raw frames (N, 6) from an `apply` CSV; SessionError names the line and column."""
+    return read_frames_and_temperatures(path)[0]
+
+
+def read_frames_and_temperatures(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
+    """(raw frames (N, 6), board temperature °C (N,), NaN where temp_c is empty or absent)."""
     p = str(path)
     try:
         text = read_bounded(path, MAX_FRAMES_BYTES).decode("utf-8-sig")
@@ -168,6 +175,7 @@ def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
     if header[:6] != APPLY_COLUMNS[:6] or header[6:] not in ([], ["temp_c"]):
         raise SessionError.coded(p, "line 1", "csv_header", header=",".join(APPLY_COLUMNS), got=",".join(header))
     out = []
+    temps: list[float] = []
     for n, row in enumerate(rows[1:], start=2):
         if not row or all(not c.strip() for c in row):
             continue
@@ -186,13 +194,17 @@ def read_frames_csv(path: str | os.PathLike) -> np.ndarray:
                     p, f"line {n} column {col}", "csv_raw", limit=RAW_LIMIT, got=repr(cell.strip()[:40])
                 )
             vals.append(v)
+        temp = math.nan
         if len(row) > 6 and row[6].strip():
             try:
-                float(row[6])
+                temp = float(row[6])
             except ValueError:
                 raise SessionError.coded(p, f"line {n} column temp_c", "csv_temp", got=repr(row[6])) from None
+            if not (math.isfinite(temp) and abs(temp) <= TEMP_LIMIT_C):
+                raise SessionError.coded(p, f"line {n} column temp_c", "csv_temp_range", limit=TEMP_LIMIT_C, got=repr(temp))
         out.append(vals)
-    return np.array(out, float).reshape(-1, 6)
+        temps.append(temp)
+    return np.array(out, float).reshape(-1, 6), np.array(temps, float)
 
 
 def _fmt(x: float) -> str:
@@ -204,14 +216,20 @@ def cmd_apply(args) -> int:
     with_u = bool(getattr(args, "uncertainty", False))
     if with_u and cal.uncertainty is None:
         raise SessionError.coded(str(args.calibration), "uncertainty", "apply_no_budget")
-    raw = read_frames_csv(args.frames)
+    raw, temp = read_frames_and_temperatures(args.frames)
+    missing = int(np.sum(~np.isfinite(temp)))
+    if cal.temperature_terms and missing:
+        # said once: those frames are taken at the calibration's reference temperature
+        params = {"file": args.frames, "n": missing, "total": len(temp), "ref": cal.reference_temperature_c}
+        log.info(messages.text("apply_no_temperature", params, "en"))
+        print(messages.text("apply_no_temperature", params, getattr(args, "lang", "en")), file=sys.stderr)
     out = sys.stdout
     out.write(
         "zenith_deg,azimuth_deg,toolface_deg" + (",u_zenith_deg,u_azimuth_deg,u_toolface_deg" if with_u else "") + "\n"
     )
     if len(raw):
-        inc, az, tf = cal.angles(raw)
-        u = cal.angle_uncertainty(raw) if with_u else None
+        inc, az, tf = cal.angles(raw, temp)
+        u = cal.angle_uncertainty(raw, temp) if with_u else None
         for k, (i, a, t) in enumerate(zip(inc, az, tf, strict=True)):
             cells = [i, a, t] + (
                 []

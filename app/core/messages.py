@@ -319,6 +319,10 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "ru": "ожидался конечный отсчёт датчика в пределах ±{limit}; записано {got}",
     },
     "csv_temp": {"en": "expected a number or empty, got {got}", "ru": "ожидалось число или пусто; записано {got}"},
+    "csv_temp_range": {
+        "en": "expected a board temperature within ±{limit:g} °C, got {got}",
+        "ru": "ожидалась температура платы в пределах ±{limit:g} °C; записано {got}",
+    },
     "cert_needs": {
         "en": "{problem} — the certificate cannot be issued without it",
         "ru": "{problem} — без этого сертификат выпустить нельзя",
@@ -519,6 +523,12 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "paper's gradient procedure); solve it again to use --uncertainty",
         "ru": "в калибровке нет бюджета неопределённости (рассчитана старой версией или градиентным "
         "методом статьи); рассчитайте её заново, чтобы использовать --uncertainty",
+    },
+    "apply_no_temperature": {
+        "en": "note: {file}: {n} of {total} frames have no temp_c; they are taken at the calibration's "
+        "reference temperature {ref:.2f} °C (no temperature correction)",
+        "ru": "примечание: {file}: у {n} из {total} кадров нет temp_c; они взяты при опорной температуре "
+        "калибровки {ref:.2f} °C (без температурной поправки)",
     },
     "apply_rejected_applied": {
         "en": "{file}: applied although it was rejected by its quality gates (--allow-rejected)",

@@ -541,7 +541,11 @@ class Selection:
 
         coupled = CoupledScores.from_json(r.sub("coupled")) if "coupled" in r.d else None
         trials = tuple(GradientTrial.from_json(x) for x in r.items("trials")) if "trials" in r.d else ()
-        temp = tuple((x.text("triad"), TemperatureTrial.from_json(x)) for x in r.items("temperature")) if "temperature" in r.d else ()
+        temp = (
+            tuple((x.text("triad"), TemperatureTrial.from_json(x)) for x in r.items("temperature"))
+            if "temperature" in r.d
+            else ()
+        )
         return cls(r.text("criterion"), scores("accelerometer"), scores("magnetometer"), coupled, trials, temp)
 
 

@@ -270,7 +270,10 @@ class WorkflowController(QObject):
             started = parse_utc(self.session.started_utc)
             self._t_offset = (utc_now() - started).total_seconds() - frames[0].t if started else -frames[0].t
         cal, basis = self.checking_calibration()
-        self.live.show(raw[-min(len(raw), LIVE_FRAMES) :].mean(axis=0), cal, basis)
+        recent = frames[-min(len(raw), LIVE_FRAMES) :]
+        temps = [f.temp_c for f in recent if f.temp_c is not None and np.isfinite(f.temp_c)]
+        # the readout's board temperature: the calibration's temperature terms correct for it
+        self.live.show(raw[-len(recent) :].mean(axis=0), cal, basis, float(np.mean(temps)) if temps else None)
         self.live.temp_c = frames[-1].temp_c
         self.live.frames += 1
         p = self.current

@@ -80,13 +80,17 @@ class LiveReadout:
         """Azimuth and toolface mean nothing here (outside the band the solver uses them in)."""
         return not bool(in_azimuth_band(self.zenith_deg))
 
-    def show(self, mean_raw: np.ndarray, calibration: Any = None, basis: str = "calibration") -> None:
+    def show(
+        self, mean_raw: np.ndarray, calibration: Any = None, basis: str = "calibration", temp_c: float | None = None
+    ) -> None:
         """Angles from the mean of the latest raw frames: calibrated when a calibration can,
         otherwise the probe layer's rough (normalised, uncalibrated) attitude. `basis` names
-        the calibration (the preliminary one from stage 1, or a full one)."""
+        the calibration (the preliminary one from stage 1, or a full one); temp_c, the frames'
+        board temperature, is what its temperature terms (if any) correct for (None: at the
+        calibration's reference temperature)."""
         if calibration is not None:
             try:
-                inc, az, tf = calibration.angles(np.asarray(mean_raw, float).reshape(1, 6))
+                inc, az, tf = calibration.angles(np.asarray(mean_raw, float).reshape(1, 6), temp_c)
                 self.zenith_deg, self.azimuth_deg, self.toolface_deg = float(inc[0]), float(az[0]), float(tf[0])
                 self.calibrated = True
                 self.basis = basis

@@ -234,7 +234,8 @@ def run_family(
         ratio = med / med_o if med_o > 0 else float("inf")
         good = med <= lim and worst <= 2 * lim and ratio <= ORACLE_RATIO
         ok &= good
-        summary[a] = (med, med_o, ratio, good)
+        med_nt = statistics.median(r[a][0] for r in res[NO_TEMP_ORACLE])
+        summary[a] = (med, med_o, ratio, good, med_nt)
         print(
             f"  {a:<9} median {med:.4f}° (≤ {lim}°)  worst {worst:.4f}° (≤ {2 * lim}°)  "
             f"oracle {med_o:.4f}° → {ratio:.2f}× (≤ {ORACLE_RATIO})  {'MET' if good else 'MISSED'}"
@@ -288,8 +289,12 @@ def run(families: list[str], n_probes: int, n_held: int, gradient: bool, first_s
     print(hdr)
     print("-" * len(hdr))
     for fam, sm in summaries.items():
-        cells = "".join(f"{f'{m:.4f} / {o:.4f} ({r:.2f}×)':>26}" for m, o, r, _ in (sm[a] for a in AXES))
+        cells = "".join(f"{f'{m:.4f} / {o:.4f} ({r:.2f}×)':>26}" for m, o, r, _, _ in (sm[a] for a in AXES))
         print(f"{fam:<14}" + cells + ("  MET" if all(sm[a][3] for a in AXES) else "  MISSED"))
+    print(f"  the oracle above has the temperature terms ours fitted; '{NO_TEMP_ORACLE}', ours / that oracle:")
+    for fam, sm in summaries.items():
+        cells = "".join(f"{f'{m:.4f} / {o:.4f} ({m / o:.2f}×)':>26}" for m, _, _, _, o in (sm[a] for a in AXES))
+        print(f"  {fam:<12}" + cells)
     print()
     ok &= uc.print_table({k: uc.summary(v) for k, v in coverage.items()}, n_probes, n_held)
     return 0 if ok else 1

@@ -204,6 +204,8 @@ PARAMS = {
     "csv_fields": {"want": 7, "n": 3},
     "csv_raw": {"limit": 2147483648, "got": "'1e99'"},
     "csv_temp": {"got": "'warm'"},
+    "csv_temp_range": {"limit": 500.0, "got": "900.0"},
+    "apply_no_temperature": {"file": "frames.csv", "n": 3, "total": 12, "ref": 24.8},
     "output_is_folder": {},
     "output_no_folder": {"folder": "/no/such"},
     "cannot_create_folder": {"reason": "Read-only file system"},

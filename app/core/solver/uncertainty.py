@@ -127,13 +127,13 @@ def angle_jacobians(
     pm: np.ndarray,
     lm: Layout,
     raw: np.ndarray,
-    dt: tuple[np.ndarray | None, np.ndarray | None] = (None, None),
+    temp_offsets: tuple[np.ndarray | None, np.ndarray | None] = (None, None),
 ) -> AngleJacobians:
-    """Angles and their analytic derivatives for raw frames (N, 6); dt: each triad's T − T₀
-    of the frames (None: at the reference — model.apply_batch)."""
+    """Angles and their analytic derivatives for raw frames (N, 6); temp_offsets: each triad's
+    T − T₀ of the frames (None: at the reference — model.apply_batch)."""
     raw = np.atleast_2d(raw)
-    g, jg = model_jacobian(pa, raw[:, :3], la, dt[0])
-    b, jb = model_jacobian(pm, raw[:, 3:6], lm, dt[1])
+    g, jg = model_jacobian(pa, raw[:, :3], la, temp_offsets[0])
+    b, jb = model_jacobian(pm, raw[:, 3:6], lm, temp_offsets[1])
     inc, az, tf = ang.angles(g, b)
     with np.errstate(divide="ignore", invalid="ignore"):
         di, dt = inclination_grad(g), toolface_grad(g)
@@ -589,9 +589,7 @@ def build(
     return budget
 
 
-def _frame_jacobians(
-    accel: TriadModel, mag: TriadModel, raw: np.ndarray, temp_c: np.ndarray | None
-) -> AngleJacobians:
+def _frame_jacobians(accel: TriadModel, mag: TriadModel, raw: np.ndarray, temp_c: np.ndarray | None) -> AngleJacobians:
     raw = np.atleast_2d(raw)
     n = len(raw)
     dt = (accel.temperature_offsets(temp_c, n), mag.temperature_offsets(temp_c, n))
