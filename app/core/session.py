@@ -61,6 +61,14 @@ class Position:
         frame: NDArray[np.float64] = self.samples[:, idx].mean(axis=0)
         return frame
 
+    def mean_temperature(self, columns: list[str]) -> float:
+        """Mean board temperature over the window, °C; NaN where the session has none."""
+        if "temp_c" not in columns:
+            return float("nan")
+        t = self.samples[:, columns.index("temp_c")]
+        t = t[np.isfinite(t)]
+        return float(t.mean()) if t.size else float("nan")
+
     def to_json(self, columns: list[str] | None = None) -> dict[str, Any]:
         """The position as formats.md has it; a missing temperature (NaN in `samples`) is null."""
         d: dict[str, Any] = {"id": self.id, "stage": self.stage}

@@ -20,7 +20,8 @@ def _errors(cal: Calibration, session: Session) -> dict[str, dict]:
     if not ver:
         return {}
     raw = np.array([p.mean(session.columns) for p in ver]).reshape(-1, 6)
-    inc, az, _ = cal.angles(raw)
+    # at each position's board temperature, for a calibration with temperature terms
+    inc, az, _ = cal.angles(raw, np.array([p.mean_temperature(session.columns) for p in ver]))
     lo, hi = ang.AZIMUTH_BAND_DEG
     out = {}
     for k, p in enumerate(ver):
