@@ -196,3 +196,19 @@ def test_the_analytic_jacobian_carries_the_temperature_terms(form):
         f"accelerometer.{'scale' if form == 'bias+scale' else 'bias'}_per_c.{a}" for a in "xyz"
     ]
     assert TriadModel(lay, p, reference_c=20.0).bias_per_c.tolist() == p[k0 : k0 + 3].tolist()
+
+
+@pytest.mark.parametrize("lang", ["en", "ru"])
+def test_the_certificate_lists_the_temperature_coefficients_and_their_reference(warming, lang):
+    from app.report.sections import _triad_table
+    from app.report.strings import STRINGS
+
+    _, _, cal = warming
+    s = STRINGS[lang]
+    html = _triad_table(cal.mag, "magnetometer", s)
+    assert s["bias_per_c_short"] in html and s["scale_per_c_short"] in html
+    assert f"{cal.mag.bias_per_c[0]:+.3f}" in html and f"{cal.mag.scale_per_c[1] * 1e6:+.1f}" in html
+    assert f"{cal.mag.reference_c:.2f} °C" in html
+    session, _ = simulate_session(2)
+    plain = _triad_table(solve(session).mag, "magnetometer", s)  # no terms: no such rows
+    assert s["bias_per_c_short"] not in plain
