@@ -201,7 +201,9 @@ def read_frames_and_temperatures(path: str | os.PathLike) -> tuple[np.ndarray, n
             except ValueError:
                 raise SessionError.coded(p, f"line {n} column temp_c", "csv_temp", got=repr(row[6])) from None
             if not (math.isfinite(temp) and abs(temp) <= TEMP_LIMIT_C):
-                raise SessionError.coded(p, f"line {n} column temp_c", "csv_temp_range", limit=TEMP_LIMIT_C, got=repr(temp))
+                raise SessionError.coded(
+                    p, f"line {n} column temp_c", "csv_temp_range", limit=TEMP_LIMIT_C, got=repr(temp)
+                )
         out.append(vals)
         temps.append(temp)
     return np.array(out, float).reshape(-1, 6), np.array(temps, float)

@@ -65,7 +65,7 @@ def validate_triad(t: Any, file: str, key: str) -> Layout:
         raise V.expected(file, f"{nl_path}.form", "expected_one_of", choices=", ".join(FORMS), got=V.show(form))
     degree = V.integer(nl.get("degree"), file, f"{nl_path}.degree", 0, MAX_DEGREE)
     temperature = _temperature(t, file, key)
-    layout = Layout(form, degree, temperature)
+    layout = Layout(form, degree)  # the nonlinearity's; the temperature terms are checked above
     n = layout.n_terms
     coef = V.array(
         nl.get("coefficients"),
@@ -84,7 +84,7 @@ def validate_triad(t: Any, file: str, key: str) -> Layout:
                 f"{nl_path}.terms",
                 f"expected {layout.term_names} for {layout.describe()}, got {V.show(terms, 80)}",
             )
-    return layout
+    return Layout(form, degree, temperature)
 
 
 def _temperature(t: dict[str, Any], file: str, key: str) -> str:
@@ -95,7 +95,9 @@ def _temperature(t: dict[str, Any], file: str, key: str) -> str:
     tc = V.obj(t["temperature"], file, path, "an object {model, reference_c, bias_per_c, scale_per_c}")
     model = tc.get("model")
     if not isinstance(model, str) or model not in TEMPERATURE_FORMS[1:]:
-        raise V.fail(file, f"{path}.model", f"expected one of {', '.join(TEMPERATURE_FORMS[1:])}, got {V.show(model)}")
+        raise V.expected(
+            file, f"{path}.model", "expected_one_of", choices=", ".join(TEMPERATURE_FORMS[1:]), got=V.show(model)
+        )
     V.number(tc.get("reference_c"), file, f"{path}.reference_c", *TEMPERATURE_RANGE_C, "°C")
     _numbers(tc.get("bias_per_c"), file, f"{path}.bias_per_c", 3, MAX_BIAS_PER_C)
     _numbers(tc.get("scale_per_c"), file, f"{path}.scale_per_c", 3, MAX_SCALE_PER_C)

@@ -772,6 +772,7 @@ PHRASES: dict[str, str] = {
     "an object with zenith/azimuth/toolface": "объект с zenith/azimuth/toolface",
     "an object {gate, message, positions}": "объект {gate, message, positions}",
     "an object {form, degree, coefficients}": "объект {form, degree, coefficients}",
+    "an object {model, reference_c, bias_per_c, scale_per_c}": "объект {model, reference_c, bias_per_c, scale_per_c}",
     "an object {code, params}": "объект {code, params}",
     "the customer's name": "имя заказчика",
     "the operator's name": "имя оператора",

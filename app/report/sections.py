@@ -123,10 +123,14 @@ def _triad_table(t: TriadModel, title: str, s: dict[str, str]) -> str:
     if t.layout.n_temp:  # the temperature terms (model.py), about the calibration's reference
         rows += [
             f"<tr>{_td(s['bias_per_c_short'], 'left')}{''.join(_td(fnum(float(v), '+.3f')) for v in t.bias_per_c)}</tr>",
-            f"<tr>{_td(s['scale_per_c_short'], 'left')}"
-            f"{''.join(_td(fnum(float(v) * 1e6, '+.1f')) for v in t.scale_per_c)}</tr>",
-            f'<tr><td colspan="4" style="font-size: 7px;">'
-            f"{esc(s['reference_temp'].format(t=fnum(float(t.reference_c or 0.0), '.2f')))}</td></tr>",
+            (
+                f"<tr>{_td(s['scale_per_c_short'], 'left')}"
+                f"{''.join(_td(fnum(float(v) * 1e6, '+.1f')) for v in t.scale_per_c)}</tr>"
+            ),
+            (
+                f'<tr><td colspan="4" style="font-size: 7px;">'
+                f"{esc(s['reference_temp'].format(t=fnum(float(t.reference_c or 0.0), '.2f')))}</td></tr>"
+            ),
         ]
     g_rows = "".join(
         f"<tr>{''.join(_th(f'g{i}') for i in range(k, k + 3))}</tr>"
