@@ -50,9 +50,9 @@ def test_a_warming_probe_gets_temperature_terms_that_recover_the_simulators_coef
             sd_s = _sd(cal, f"{triad}.scale_per_c.{a}")
             assert abs(model.bias_per_c[k] - truth.tempco[k]) <= 2.5 * sd_b, (triad, a)
             assert abs(model.scale_per_c[k] - truth.tempco_scale[k]) <= 2.5 * sd_s, (triad, a)
-    # the magnetometer's bias coefficients of this probe (1.7 counts/°C on x and y) are found, not zero
-    for k, a in enumerate("xy"):
-        assert abs(cal.mag.bias_per_c[k]) > 2.0 * _sd(cal, f"magnetometer.bias_per_c.{a}")
+    # the magnetometer's bias coefficients of this probe (±1.7 counts/°C on x and y) are found, not zero
+    for k in range(2):
+        assert abs(cal.mag.bias_per_c[k] - bench.probe.mag.tempco[k]) < 0.5 * abs(bench.probe.mag.tempco[k])
     # the reference is the calibration positions' mean board temperature
     assert cal.reference_temperature_c == pytest.approx(
         np.mean([p.samples[:, 6].mean() for p in warming[1].positions if p.stage != "verification"]), abs=0.01
