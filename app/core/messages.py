@@ -30,6 +30,18 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "ru": "температура платы за сеанс изменилась на {range_c:.1f} °C (предел {limit_c:.1f} °C): "
         "коэффициенты могут содержать дрейф",
     },
+    "temperature_range_accelerometer": {
+        "en": "board temperature changed by {range_c:.1f} °C during the session (limit {limit_c:.1f} °C) and "
+        "the accelerometers kept no temperature term: their coefficients may carry a drift",
+        "ru": "температура платы за сеанс изменилась на {range_c:.1f} °C (предел {limit_c:.1f} °C), а в модели "
+        "акселерометров температурных членов нет: их коэффициенты могут содержать дрейф",
+    },
+    "temperature_range_magnetometer": {
+        "en": "board temperature changed by {range_c:.1f} °C during the session (limit {limit_c:.1f} °C) and "
+        "the magnetometers kept no temperature term: their coefficients may carry a drift",
+        "ru": "температура платы за сеанс изменилась на {range_c:.1f} °C (предел {limit_c:.1f} °C), а в модели "
+        "магнитометров температурных членов нет: их коэффициенты могут содержать дрейф",
+    },
     "single_sample_noise": {
         "en": "every position has a single sample: the sensor noise cannot be estimated "
         "(noise is null in calibration.json)",

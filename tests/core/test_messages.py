@@ -18,6 +18,8 @@ from app.core.solver import solve
 #: sample parameters of every code; numbers above 1000 and below 0.01 on purpose (the one rule)
 PARAMS = {
     "temperature_range": {"range_c": 6.25, "limit_c": 5.0},
+    "temperature_range_accelerometer": {"range_c": 6.25, "limit_c": 5.0},
+    "temperature_range_magnetometer": {"range_c": 6.25, "limit_c": 5.0},
     "single_sample_noise": {},
     "not_estimable": {"fields": ["noise.accelerometer_counts", "uncertainty.delta_alpha_deg"]},
     "site_dip": {

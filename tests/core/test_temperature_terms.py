@@ -212,3 +212,28 @@ def test_the_certificate_lists_the_temperature_coefficients_and_their_reference(
     session, _ = simulate_session(2)
     plain = _triad_table(solve(session).mag, "magnetometer", s)  # no terms: no such rows
     assert s["bias_per_c_short"] not in plain
+
+
+def _codes(cal: Calibration) -> list[str]:
+    return [n.code for n in cal.notices if n.code.startswith("temperature_range")]
+
+
+def test_a_warming_beyond_the_limit_is_no_warning_where_both_triads_model_it():
+    session, _ = simulate_session(WARM_SEED, verification=True, family="drifting")
+    cal = solve(session)
+    assert cal.temperature is not None and cal.temperature.range_c > 5.0  # beyond the default 5 °C
+    assert cal.accel.layout.n_temp and cal.mag.layout.n_temp
+    assert _codes(cal) == []
+
+
+def test_a_warming_no_triad_models_is_still_a_warning():
+    """The same swing on a probe with no temperature coefficient: no term is kept, and the
+    session's range beyond the limit is said."""
+    session, _ = simulate_session(7)
+    for k, p in enumerate(session.positions):
+        for row in p.samples:
+            row[6] += 6.0 * k / (len(session.positions) - 1)  # the board reads 6 °C warmer by the end
+    cal = solve(session)
+    assert not cal.accel.layout.n_temp and not cal.mag.layout.n_temp
+    assert _codes(cal) == ["temperature_range"]
+    assert "may carry a drift" in cal.warnings[[n.code for n in cal.notices].index("temperature_range")]

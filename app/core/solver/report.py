@@ -204,9 +204,12 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
     if t.size:
         temp = Temperature(float(t.min()), float(t.max()), float(t.max() - t.min()))
         if temp.range_c > tol["temperature_range_warn_c"]:
-            notices.append(
-                Notice.of("temperature_range", range_c=temp.range_c, limit_c=tol["temperature_range_warn_c"])
-            )
+            # a triad with temperature terms has the drift in its model (the certificate shows
+            # db/dT and ds/dT): the warning names only a triad without them
+            bare = [name for name, m in (("accelerometer", am), ("magnetometer", mm)) if not m.layout.n_temp]
+            code = "temperature_range" if len(bare) == 2 else f"temperature_range_{bare[0]}" if bare else ""
+            if code:
+                notices.append(Notice.of(code, range_c=temp.range_c, limit_c=tol["temperature_range_warn_c"]))
     # verification beyond the probe model's tolerance fails the calibration (no certificate)
     # until the operator redoes that position; the tolerance is the model's, not ours
     prof = load_profile(probe.get("model") if isinstance(probe, dict) else None)
