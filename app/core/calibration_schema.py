@@ -153,12 +153,3 @@ def validate_calibration(d: Any, file: str, require_coefficients: bool = True) -
         V.number(d.get("azimuth_offset_deg"), file, "azimuth_offset_deg", -360, 360, "°")
         V.number(d.get("dip_deg"), file, "dip_deg", -90, 90, "°", nullable=True)
     return doc
-
-
-def rejection_reasons(d: dict[str, Any]) -> list[str]:
-    """One line per failed gate of a validated, rejected calibration."""
-    out = []
-    for f in d.get("gate_failures", []):
-        where = f" [{', '.join(f['positions'])}]" if f.get("positions") else ""
-        out.append(f"{f.get('gate')}: {f.get('message')}{where}")
-    return out
