@@ -7,6 +7,17 @@ with the truth. Methods: uncalibrated nominal coefficients, the paper's gradient
 ours without and with nonlinearity, and an oracle fitted to the exact attitudes of the
 same 48 positions (the floor of the model class).
 
+The toolface zero has one reference in a session: the stand's two toolface marks. An error
+both marks share turns the tool frame the calibration defines, and no position shows it:
+tests/core/test_toolface_zero.py proves that such a session is bit for bit the session of
+a probe turned by that error in its housing on a stand with exact marks, so any solver
+reads the toolface of one of the two off by it. The oracle fitted to the exact attitudes
+does not have that error; the table therefore also shows "oracle in the marks' frame",
+the same oracle fitted to the vectors as the frame the marks define sees them (turned by
+their common error, marks_zero_deg), and scored against the truth like every other row.
+Where the marks are off (rough-stand: σ 0.05°), the toolface ratio against that oracle is
+the fair one; the target ratio is still stated against the oracle of exact attitudes.
+
 The held-out frames carry their board temperature, as `apply` gets it in temp_c; ours is
 also shown on the same frames without it (taken at the reference temperature). Where ours
 fits temperature terms (model.py; selected per probe and triad), the oracle of that probe
@@ -54,7 +65,7 @@ TARGETS = {"zenith": 0.03, "azimuth": 0.15, "toolface": 0.1}
 ORACLE_RATIO = 1.6
 AXES = ("zenith", "azimuth", "toolface")
 RIDGE = 0.01
-MARKS_ORACLE = "oracle, marks' toolface zero"
+MARKS_ORACLE = "oracle in the marks' frame"
 ORACLE = "oracle (exact attitudes)"
 NO_TEMP_ORACLE = "oracle, no temperature terms"
 NO_TEMP_C = "ours, frames without temp_c"
@@ -86,7 +97,7 @@ def errors(g: np.ndarray, b: np.ndarray, gt: np.ndarray, bt: np.ndarray) -> dict
 
 def marks_zero_deg(bench: Bench) -> float:
     """The error both toolface marks share: it turns the toolface zero that planes 1-2 define,
-    and no position of a session shows it (accel.py) — the marks are the reference."""
+    and no position of a session shows it (the proof: tests/core/test_toolface_zero.py)."""
     return 0.5 * (bench.stand.mark90_deg + bench.stand.mark180_deg)
 
 
@@ -240,14 +251,15 @@ def run_family(
             f"  {a:<9} median {med:.4f}° (≤ {lim}°)  worst {worst:.4f}° (≤ {2 * lim}°)  "
             f"oracle {med_o:.4f}° → {ratio:.2f}× (≤ {ORACLE_RATIO})  {'MET' if good else 'MISSED'}"
         )
-    # not a target: what is left of the toolface once the marks' common error, which the
-    # session cannot show, is the oracle's too
+    # the fair toolface comparison where the marks are off: both sides carry the marks'
+    # common error, which no session shows (tests/core/test_toolface_zero.py); not a target
     orm = res[MARKS_ORACLE]
     med_t, med_m = (statistics.median(r["toolface"][0] for r in rows) for rows in (ours, orm))
+    ratio_m = med_t / med_m if med_m > 0 else float("inf")
+    summary["toolface_marks"] = (med_t, med_m, ratio_m)
     print(
-        f"  (toolface beside the oracle in the marks' frame: {med_t:.4f}° / {med_m:.4f}° → "
-        f"{med_t / med_m if med_m > 0 else float('inf'):.2f}×; the marks' common error, median "
-        f"{statistics.median(marks):.4f}°, turns every calibration's toolface zero)"
+        f"  toolface against '{MARKS_ORACLE}' (the oracle with the marks' common error, median "
+        f"{statistics.median(marks):.4f}°, that no session shows): {med_t:.4f}° / {med_m:.4f}° → {ratio_m:.2f}×"
     )
     print()
     t_ours = statistics.median(times["ours"])
@@ -295,6 +307,10 @@ def run(families: list[str], n_probes: int, n_held: int, gradient: bool, first_s
     for fam, sm in summaries.items():
         cells = "".join(f"{f'{m:.4f} / {o:.4f} ({m / o:.2f}×)':>26}" for m, _, _, _, o in (sm[a] for a in AXES))
         print(f"  {fam:<12}" + cells)
+    print(f"  toolface, ours / '{MARKS_ORACLE}' (its toolface zero turned by the marks' common error):")
+    for fam, sm in summaries.items():
+        m, o, r = sm["toolface_marks"]
+        print(f"  {fam:<12}" + " " * 52 + f"{f'{m:.4f} / {o:.4f} ({r:.2f}×)':>26}")
     print()
     ok &= uc.print_table({k: uc.summary(v) for k, v in coverage.items()}, n_probes, n_held)
     return 0 if ok else 1
