@@ -16,6 +16,7 @@ from pathlib import Path
 
 from .core import messages
 from .core.calibration import Calibration
+from .core.errors import InclicalError
 from .registry import Registry, RegistryError, RegistryTooNew, RegistryUnavailable, drift
 from .registry.folder import CALIBRATION, CERTIFICATE, SESSION, CalibrationFolder
 from .registry.records import CalibrationRecord, CertificateRecord, sha256_bytes
@@ -73,17 +74,22 @@ class Registered:
     folder: str
     pending: bool  # True: the registry was out of reach, registration-pending.json left
     where: str
-    reason: str = ""
+    reason: str = ""  # why it is pending, in English (the log's, the marker file's)
     new: bool = False
     sha256: str = ""
     earlier: str | None = None
     flags: int = 0
+    error: InclicalError | None = None  # the registry's error: `reason` in any language
+
+    def reason_text(self, lang: str = "en") -> str:
+        """Why the registration is pending, in `lang`."""
+        return messages.error_text(self.error, lang) if self.error is not None else self.reason
 
     def text(self, lang: str = "en") -> str:
         if self.pending:
             warn = messages.TEMPLATES["warning"][messages.lang_of(lang)]
             return (
-                warn.format(text=self.reason)
+                warn.format(text=self.reason_text(lang))
                 + "\n"
                 + warn.format(text=messages.text("registration_pending", {"folder": self.folder}, lang))
             )
@@ -114,7 +120,7 @@ def register_after_solve(
         log.warning("%s: registration pending: %s", outdir, e)
         where = getattr(e, "where", url or "")
         folder.write_pending(folder.registration(), where, str(e))
-        return Registered(str(outdir), True, where, str(e))
+        return Registered(str(outdir), True, where, str(e), error=e)
     if a.earlier is not None or a.flags:
         tmp = render(folder, folder.calibration(), lang, issue_for(None, a))
         os.replace(tmp, folder.file(CERTIFICATE))

@@ -661,7 +661,114 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "{file}: changed since it was registered (SHA-256 {now}…, registered {registered}…); nothing was approved",
         "ru": "{file}: изменён после регистрации (SHA-256 {now}…, зарегистрирован {registered}…); ничего не утверждено",
     },
-    "registry_unavailable": {"en": "registry {where}: {reason}", "ru": "реестр {where}: {reason}"},
+    # the registry out of reach: our sentence ({why}, one of the registry_* reasons below)
+    # and, where the driver said something, its own words in brackets (foreign data)
+    "registry_unavailable": {"en": "registry {where}: {why}", "ru": "реестр {where}: {why}"},
+    "registry_unavailable_said": {
+        "en": "registry {where}: {why} (the database said: {said})",
+        "ru": "реестр {where}: {why} (сообщение базы данных: {said})",
+    },
+    "registry_locked": {
+        "en": "locked by another program for more than {seconds:g} s; try again when it is done",
+        "ru": "занят другой программой дольше {seconds:g} с; повторите, когда она закончит",
+    },
+    "registry_read_only": {
+        "en": "cannot be written: the database file or its folder is read-only for this user",
+        "ru": "запись невозможна: файл базы данных или его папка доступны этому пользователю только для чтения",
+    },
+    "registry_corrupt": {
+        "en": "the file is not a usable SQLite database (corrupt, or another kind of file); it was left as it is",
+        "ru": "файл не является исправной базой данных SQLite (повреждён или это файл другого рода); он не тронут",
+    },
+    "registry_cannot_open": {
+        "en": "cannot open the database file: does its folder exist, and may this user write there?",
+        "ru": "файл базы данных не открывается: существует ли его папка и может ли этот пользователь писать в неё?",
+    },
+    "registry_auth": {
+        "en": "the database server did not accept the user name or password",
+        "ru": "сервер базы данных не принял имя пользователя или пароль",
+    },
+    "registry_no_database": {
+        "en": "the database server has no database of that name",
+        "ru": "на сервере базы данных нет базы с таким именем",
+    },
+    "registry_refused": {
+        "en": "the server refused the connection: is the database server running, and are the host and port right?",
+        "ru": "сервер отказал в соединении: запущен ли сервер базы данных, верны ли адрес и порт?",
+    },
+    "registry_unknown_host": {
+        "en": "the server's host name is not known: check the address",
+        "ru": "имя сервера не найдено: проверьте адрес",
+    },
+    "registry_timeout": {
+        "en": "no answer from the database server within {seconds:g} s",
+        "ru": "сервер базы данных не ответил за {seconds:g} с",
+    },
+    "registry_cannot_connect": {
+        "en": "cannot connect to the database server",
+        "ru": "не удаётся подключиться к серверу базы данных",
+    },
+    "registry_driver_error": {
+        "en": "the database reported an error",
+        "ru": "база данных сообщила об ошибке",
+    },
+    "registry_no_revision": {
+        "en": "registry {where}: has registry tables but no schema revision; it was not touched",
+        "ru": "реестр {where}: таблицы реестра есть, а версии схемы нет; реестр не тронут",
+    },
+    "registry_integrity": {
+        "en": "registry {where}: the database refused the change: it contradicts what the registry holds "
+        "(the database said: {said})",
+        "ru": "реестр {where}: база данных отклонила изменение: оно противоречит содержимому реестра "
+        "(сообщение базы данных: {said})",
+    },
+    # the registry setting in the user's settings (app/registry/location.py)
+    "settings_unreadable": {
+        "en": "{file}: cannot read the settings: {reason}",
+        "ru": "{file}: настройки не читаются: {reason}",
+    },
+    "settings_not_object": {
+        "en": "{file}: {where}: expected a JSON object",
+        "ru": "{file}: {where}: ожидался объект JSON",
+    },
+    "settings_registry_url": {
+        "en": "{file}: {where}: expected a database URL (sqlite:///PATH or postgresql://USER@HOST:PORT/DB), got {got}",
+        "ru": "{file}: {where}: ожидался адрес базы данных (sqlite:///PATH или postgresql://USER@HOST:PORT/DB), "
+        "а записано {got}",
+    },
+    # resources/drift_limits.json
+    "drift_limits_unreadable": {
+        "en": "{file}: cannot read the drift limits: {reason}",
+        "ru": "{file}: пределы дрейфа не читаются: {reason}",
+    },
+    "drift_limits_table": {
+        "en": "{file}: {where}: expected an object of limits (name: largest change not flagged)",
+        "ru": "{file}: {where}: ожидался объект пределов (имя: наибольшее изменение без отметки)",
+    },
+    "drift_limits_models": {
+        "en": "{file}: {where}: expected an object with one table of limits per probe model",
+        "ru": "{file}: {where}: ожидался объект с таблицей пределов для каждой модели прибора",
+    },
+    "drift_limit_unknown": {
+        "en": "{file}: {where}: unknown limit (a typing error?); known: {known}",
+        "ru": "{file}: {where}: неизвестный предел (опечатка?); известны: {known}",
+    },
+    "drift_limit_value": {
+        "en": "{file}: {where}: expected a positive number, got {got}",
+        "ru": "{file}: {where}: ожидалось положительное число, а записано {got}",
+    },
+    "file_not_json": {
+        "en": "{file}: line {line}: not valid JSON ({detail})",
+        "ru": "{file}: строка {line}: ошибка JSON",
+    },
+    "pending_unreadable": {
+        "en": "cannot read the pending registration: {reason}",
+        "ru": "файл отложенной регистрации не читается: {reason}",
+    },
+    "registry_folder": {
+        "en": "cannot create the folder {folder}: {reason}",
+        "ru": "не удаётся создать папку {folder}: {reason}",
+    },
     "registry_too_new": {
         "en": "registry {where}: its schema revision {revision} is newer than this program knows; "
         "use the newer inclical (the registry was left untouched)",
@@ -939,8 +1046,12 @@ def text(code: str, params: Mapping[str, Any], lang: str = "en") -> str:
     t = TEMPLATES.get(code, {}).get(lang_of(lang))
     if t is None:
         return f"{code} {dict(params)}"
+    values = {k: _value(k, v, lang) for k, v in params.items()}
+    why = params.get("why")
+    if isinstance(why, str) and why in TEMPLATES and why != code:  # our sentence, worded from its own code
+        values["why"] = text(why, {k: v for k, v in params.items() if k != "why"}, lang)
     try:
-        return t.format(**{k: _value(k, v, lang) for k, v in params.items()})
+        return t.format(**values)
     except (KeyError, ValueError, IndexError, TypeError):
         return f"{code} {dict(params)}"
 

@@ -7,6 +7,7 @@ import logging
 
 from PySide6.QtWidgets import QLabel, QMainWindow, QTabWidget, QWidget
 
+from ..core import messages
 from ..core.errors import InclicalError
 from ..registry import Registry
 from .registry_browser import RegistryBrowser
@@ -26,10 +27,10 @@ class DeskWindow(QMainWindow):
             where.setText(self.tr("Registry: {0}").format(self.registry.where))
         except InclicalError as e:
             log.warning("desk: %s", e)
-            where.setText(str(e))
+            where.setText(messages.error_text(e, lang))
             where.setStyleSheet("color:#b00000;")
         self.review = ReviewPage(self.registry, lang)
-        self.browser = RegistryBrowser(self.registry)
+        self.browser = RegistryBrowser(self.registry, lang)
         self.tabs = QTabWidget()
         self.tabs.addTab(self.review, self.tr("Review"))
         self.tabs.addTab(self.browser, self.tr("Registry"))

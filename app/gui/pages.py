@@ -492,8 +492,9 @@ class DetailsPage(Page):
             self.show_error(messages.error_text(e, self.ctl.lang))
         except OSError as e:  # the folder went away or turned read-only between the check and the write
             log.exception("cannot start the session %s", path)
-            self.show_error(str(e))
-            tell_unwritable(self, folder, e.strerror or str(e))
+            problem = messages.os_error(e, self.ctl.lang)
+            self.show_error(self.tr("Cannot write the session file: {0}").format(problem))
+            tell_unwritable(self, folder, problem)
 
     def resume(self, path: str) -> None:
         self.show_error("")
@@ -1086,14 +1087,14 @@ class ExportPage(Page):
             done = register_after_solve(outdir, self.ctl.session_path, None, self.ctl.lang)
         except InclicalError as e:
             log.warning("export: %s not registered: %s", outdir, e)
-            self.show_error(self.tr("Not registered: {0}").format(str(e)))
+            self.show_error(self.tr("Not registered: {0}").format(messages.error_text(e, self.ctl.lang)))
             return
         if done.pending:
             self.show_error(
                 self.tr(
                     "The registry is out of reach ({0}); the registration is pending: run "
                     "inclical registry sync {1} when it is back."
-                ).format(done.reason, outdir)
+                ).format(done.reason_text(self.ctl.lang), outdir)
             )
         else:
             self.status.setText(self.status.text() + " " + self.tr("Registered as pending review."))

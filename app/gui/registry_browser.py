@@ -4,6 +4,7 @@ the drift table and the drift plot. Thin over app.registry.browse (no Qt there).
 from __future__ import annotations
 
 import logging
+import math
 
 import pyqtgraph as pg
 from PySide6.QtCore import Qt, Signal
@@ -21,6 +22,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..core import messages
 from ..core.errors import InclicalError
 from ..registry import Registry, browse
 from ..registry.drift import GROUPS
@@ -35,11 +37,13 @@ FLAG_BG = QColor("#fdecea")
 class RegistryBrowser(QWidget):
     openFolder = Signal(str)  # a calibration folder to review (double-click)
 
-    def __init__(self, registry: Registry | None, parent: QWidget | None = None) -> None:
+    def __init__(self, registry: Registry | None, lang: str = "en", parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.registry = registry
+        self.lang = lang  # the language errors of the registry are worded in
         self.rows: list[dict] = []
         self.history: browse.ProbeHistory | None = None
+        self.gap_labels: list[pg.TextItem] = []  # the plot's notes where a point is missing
         outer = QVBoxLayout(self)
         bar = QHBoxLayout()
         self.serial = QLineEdit()
@@ -132,7 +136,7 @@ class RegistryBrowser(QWidget):
             }
         except InclicalError as e:
             log.info("registry browser: %s", e)
-            self._error(str(e))
+            self._error(messages.error_text(e, self.lang))
             return
         self._error("")
         words = {
@@ -200,7 +204,7 @@ class RegistryBrowser(QWidget):
         try:
             self.history = h = browse.history(self.registry, serial, model)
         except InclicalError as e:
-            self._error(str(e))
+            self._error(messages.error_text(e, self.lang))
             return
         self.plot.clear()
         self.table_drift.clear()
@@ -212,16 +216,30 @@ class RegistryBrowser(QWidget):
             size="10pt",
         )
         x = list(range(1, len(h.records) + 1))
+        gaps: dict[int, list[str]] = {}  # calibration number -> why a group has no point there
         for colour, g in zip(GROUP_COLOURS, [g for g in GROUPS if g in h.limits], strict=False):
+            ys = [math.nan if v is None else v for v in h.ratios(g)]
             self.plot.plot(
                 x,
-                h.ratios(g),
+                ys,
                 pen=pg.mkPen(colour, width=2),
                 symbol="o",
                 symbolSize=6,
                 symbolBrush=colour,
                 name=self.group_names.get(g, g),
+                connect="finite",  # a missing point is a gap in the line, never a 0 ("no change")
             )
+            for k, why in zip(x, h.missing(g), strict=True):
+                if why is not None and self._gap_reason(why) not in gaps.setdefault(k, []):
+                    gaps[k].append(self._gap_reason(why))
+        self.gap_labels = []
+        for k, reasons in sorted(gaps.items()):
+            if not reasons:
+                continue
+            label = pg.TextItem("× " + "; ".join(reasons), color="#606060", anchor=(0.5, 1.0))
+            label.setPos(k, 0.0)
+            self.plot.addItem(label)
+            self.gap_labels.append(label)
         self.plot.addItem(
             pg.InfiniteLine(
                 pos=1.0,
@@ -254,6 +272,15 @@ class RegistryBrowser(QWidget):
         if not parts or parts[0] not in words:
             return name
         return words[parts[0]] + ", " + " ".join(words.get(p, p) for p in parts[1:])
+
+    def _gap_reason(self, why: str) -> str:
+        """Why the verification curves have no point at a calibration (drift.history's `missing`)."""
+        return {
+            "no_verification": absent.no_verification(),
+            "previous_no_verification": self.tr("previous calibration without verification"),
+            "not_defined": self.tr("no verification error defined"),
+            "previous_not_defined": self.tr("previous calibration: no verification error defined"),
+        }.get(why, why)
 
     @staticmethod
     def _no_verification(positions: int, quantity: str) -> str:

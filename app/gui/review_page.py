@@ -205,7 +205,7 @@ class ReviewPage(QWidget):
             session = json.loads(self.folder.read_bytes(SESSION).decode("utf-8"))
         except (InclicalError, UnicodeDecodeError, json.JSONDecodeError) as e:
             t.setRowCount(0)
-            self.result.setText(str(e))
+            self.result.setText(messages.error_text(e, self.lang))
             return
         fit = {p.id: p for p in cal.fit.positions}
         cols = session.get("columns") or []
@@ -295,7 +295,7 @@ class ReviewPage(QWidget):
                 )
         except InclicalError as e:
             log.info("review page: %s refused: %s", what, e)
-            self.result.setText(str(e))
+            self.result.setText(messages.error_text(e, self.lang))
             self.result.setStyleSheet(RED)
             return
         self.result.setText(msg)

@@ -20,10 +20,15 @@ class ProbeHistory:
     limits: dict[str, float]
     verification: list[int]  # verification positions per record (0: nothing was verified)
 
-    def ratios(self, group: str) -> list[float]:
+    def ratios(self, group: str) -> list[float | None]:
         """The plot's y for one limit group: largest |change| since the previous calibration
-        as a fraction of the limit (1.0 = at the limit)."""
-        return [r["ratio"].get(group, 0.0) for r in self.rows]
+        as a fraction of the limit (1.0 = at the limit); None where there is nothing to
+        compare (a calibration without verification positions): a gap, not "no change"."""
+        return [r["ratio"].get(group) for r in self.rows]
+
+    def missing(self, group: str) -> list[str | None]:
+        """Why each calibration has no ratio for `group` (drift.history's `missing`), None where it has one."""
+        return [r.get("missing", {}).get(group) for r in self.rows]
 
 
 def search(

@@ -33,22 +33,49 @@ GROUPS = tuple(f"{t}.{k}" for t in TRIADS for k in ("bias", "scale", "nonorthogo
 )
 
 
+#: the names a limits table may hold: each group's change, and the largest error as found
+LIMIT_NAMES = GROUPS + ("as_found.zenith_deg", "as_found.azimuth_deg")
+
+
 @lru_cache(maxsize=1)
 def _limits_doc() -> dict:
     src = resource(LIMITS_FILE)
     try:
         doc = json.loads(src.read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError) as e:
-        raise RegistryError(f"{src}: cannot read the drift limits ({e})") from None
-    if not isinstance(doc, dict) or not isinstance(doc.get("default"), dict):
-        raise RegistryError(f"{src}: default: expected an object of limits")
-    for where, table in [("default", doc["default"])] + [
-        (f"models.{m}", t) for m, t in (doc.get("models") or {}).items()
-    ]:
-        for k, v in (table or {}).items():
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or not v > 0:
-                raise RegistryError(f"{src}: {where}.{k}: expected a positive number, got {v!r}")
+    except FileNotFoundError:
+        raise RegistryError.said("drift_limits_unreadable", file=str(src), reason="No such file or directory") from None
+    except OSError as e:
+        raise RegistryError.said("drift_limits_unreadable", file=str(src), reason=str(e.strerror or e)) from None
+    except UnicodeDecodeError:
+        raise RegistryError.said("drift_limits_unreadable", file=str(src), reason="not UTF-8 text") from None
+    except json.JSONDecodeError as e:
+        raise RegistryError.said("file_not_json", file=str(src), line=e.lineno, detail=e.msg) from None
+    _check_limits(doc, str(src))
     return doc
+
+
+def _check_limits(doc: object, src: str) -> None:
+    """RegistryError naming the file and the entry of a limits document that cannot be used."""
+    if not isinstance(doc, dict):
+        raise RegistryError.said("drift_limits_table", file=src, where="$")
+    if not isinstance(doc.get("default"), dict):
+        raise RegistryError.said("drift_limits_table", file=src, where="default")
+    models = doc.get("models")
+    if models is not None and not isinstance(models, dict):
+        raise RegistryError.said("drift_limits_models", file=src, where="models")
+    tables = [("default", doc["default"])] + [(f"models.{m}", t) for m, t in (models or {}).items()]
+    for where, table in tables:
+        if table is None:
+            continue
+        if not isinstance(table, dict):
+            raise RegistryError.said("drift_limits_table", file=src, where=where)
+        for k, v in table.items():
+            if k not in LIMIT_NAMES:
+                raise RegistryError.said(
+                    "drift_limit_unknown", file=src, where=f"{where}.{k}", known=", ".join(LIMIT_NAMES)
+                )
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not v > 0 or not math.isfinite(v):
+                raise RegistryError.said("drift_limit_value", file=src, where=f"{where}.{k}", got=repr(v))
 
 
 def limits_for(model: str) -> dict[str, float]:
@@ -136,13 +163,47 @@ def flags(prev: Calibration | None, cal: Calibration, model: str, as_found: list
     return out
 
 
+def _verification_ratio(
+    i: int, cals: list[Calibration], group: str, ch: dict[str, float], limit: float
+) -> tuple[float | None, str | None]:
+    """The plot's y of a verification group and, where there is none, why: a calibration
+    recorded without verification positions has no error to compare, which is not a change of 0."""
+    quantity = group.split(".", 1)[1]
+    here = max_abs_errors(cals[i].verification)[quantity]
+    if here is None:
+        return None, "no_verification" if not cals[i].verification else "not_defined"
+    if i == 0:
+        return 0.0, None
+    if max_abs_errors(cals[i - 1].verification)[quantity] is None:
+        return None, "previous_no_verification" if not cals[i - 1].verification else "previous_not_defined"
+    return abs(ch[group]) / limit, None
+
+
 def history(cals: list[Calibration], model: str) -> list[dict[str, Any]]:
     """One row per calibration, oldest first: its coefficients, its verification errors, the
-    changes since the one before and the flags among them (the drift table)."""
+    changes since the one before and the flags among them (the drift table).
+
+    `ratio` is the drift plot's y per limit group: the largest |change| as a fraction of its
+    limit (0 for the first calibration, the reference). A verification group's ratio is None
+    where this calibration or the one before has no verification error to compare, with the
+    reason in `missing` (no_verification, previous_no_verification, not_defined,
+    previous_not_defined): the plot shows a gap there, not a 0 that would read "no change".
+    """
     lim = limits_for(model)
     rows = []
     for i, cal in enumerate(cals):
         ch = changes(cals[i - 1], cal) if i else {}
+        ratio: dict[str, float | None] = {}
+        missing: dict[str, str] = {}
+        for g in GROUPS:
+            if g not in lim:
+                continue
+            if g.startswith("verification."):
+                ratio[g], why = _verification_ratio(i, cals, g, ch, lim[g])
+                if why is not None:
+                    missing[g] = why
+            else:
+                ratio[g] = max((abs(v) / lim[g] for n, v in ch.items() if group_of(n) == g), default=0.0)
         rows.append(
             {
                 "created_utc": cal.created_utc,
@@ -150,14 +211,8 @@ def history(cals: list[Calibration], model: str) -> list[dict[str, Any]]:
                 "verification": max_abs_errors(cal.verification),
                 "changes": ch,
                 "flags": [f.to_json() for f in flags(cals[i - 1] if i else None, cal, model)],
-                # per limit group, the largest |change| as a fraction of its limit: the plot's y
-                "ratio": {
-                    g: max((abs(v) / lim[g] for n, v in ch.items() if group_of(n) == g), default=0.0)
-                    for g in GROUPS
-                    if g in lim
-                }
-                if i
-                else {g: 0.0 for g in GROUPS if g in lim},
+                "ratio": ratio,
+                "missing": missing,
             }
         )
     return rows

@@ -9,6 +9,7 @@ PostgreSQL: psycopg 3; writers lock the counter row with SELECT … FOR UPDATE (
 from __future__ import annotations
 
 import logging
+import re
 from pathlib import Path
 
 from sqlalchemy import create_engine, event
@@ -38,7 +39,9 @@ def _sqlite_engine(url: URL) -> Engine:
         try:
             parent.mkdir(parents=True, exist_ok=True)
         except OSError as e:
-            raise RegistryUnavailable(redact(url), f"cannot create the folder {parent}: {e.strerror}") from None
+            raise RegistryUnavailable(
+                redact(url), "registry_folder", folder=str(parent), reason=str(e.strerror or e)
+            ) from None
     engine = create_engine(url, connect_args={"timeout": LOCK_TIMEOUT_S})
 
     @event.listens_for(engine, "connect")
@@ -56,20 +59,34 @@ def _sqlite_engine(url: URL) -> Engine:
     return engine
 
 
+#: (pattern in the driver's message, our code for it): the common failures of SQLite and
+#: PostgreSQL (psycopg), the first match wins; the driver's own line is kept beside our words
+DRIVER_FAILURES: tuple[tuple[str, str], ...] = (
+    (r"locked|busy", "registry_locked"),
+    (r"readonly|read-only|read only", "registry_read_only"),
+    (r"not a database|malformed|corrupt", "registry_corrupt"),
+    (r"unable to open", "registry_cannot_open"),
+    (r"authentication failed|no password supplied|role \S+ does not exist", "registry_auth"),
+    (r"database \S+ does not exist", "registry_no_database"),
+    (r"connection refused", "registry_refused"),
+    (r"translate host name|resolve host|name or service not known|nodename nor servname", "registry_unknown_host"),
+    (r"timeout|timed out", "registry_timeout"),
+)
+
+
+def failure_code(message: str) -> str | None:
+    """Our code for a driver's message (DRIVER_FAILURES), None where none is known."""
+    low = message.lower()
+    return next((code for pattern, code in DRIVER_FAILURES if re.search(pattern, low)), None)
+
+
 def unavailable(url: URL, e: SQLAlchemyError) -> RegistryUnavailable:
-    """The driver's error in words a supervisor can act on."""
+    """The driver's error in words a supervisor can act on: our sentence for the common
+    failures, the driver's own first line kept beside it (it is foreign data, English)."""
     text = str(getattr(e, "orig", None) or e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
-    low = text.lower()
-    if "locked" in low or "busy" in low:
-        why = f"locked by another program for more than {LOCK_TIMEOUT_S:g} s ({text})"
-    elif "readonly" in low or "read-only" in low or "read only" in low:
-        why = f"read-only ({text})"
-    elif "not a database" in low or "malformed" in low or "corrupt" in low:
-        why = f"the file is not a usable SQLite database — corrupt? ({text})"
-    elif "unable to open" in low:
-        why = f"cannot open the file ({text})"
-    elif isinstance(e, DBAPIError) and e.connection_invalidated or "connect" in low or "timeout" in low:
-        why = f"cannot connect ({text})"
-    else:
-        why = text
-    return RegistryUnavailable(redact(url), why)
+    code = failure_code(text)
+    if code is None:
+        connecting = isinstance(e, DBAPIError) and e.connection_invalidated or "connect" in text.lower()
+        code = "registry_cannot_connect" if connecting else "registry_driver_error"
+    seconds = LOCK_TIMEOUT_S if code == "registry_locked" else CONNECT_TIMEOUT_S
+    return RegistryUnavailable(redact(url), code, text, seconds=seconds)

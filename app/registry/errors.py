@@ -12,14 +12,21 @@ class RegistryError(InclicalError):
 class RegistryUnavailable(RegistryError):
     """The registry cannot be reached or written now (down, locked, read-only, corrupt).
 
-    Solve keeps its outputs and leaves the registration pending (see app.registry.pending).
+    `why` is our own words for the problem, a code of core/messages.py (its parameters in
+    `params`); `driver_said` is what the database driver said, kept as it is (foreign data, shown
+    in brackets after our sentence). Solve keeps its outputs and leaves the registration
+    pending (see app.registry.pending).
     """
 
-    def __init__(self, where: str, reason: str) -> None:
+    def __init__(self, where: str, why: str, said: str = "", **params: object) -> None:
+        from app.core import messages
+
         self.where = where
-        self.reason = reason
-        self.code, self.params = "registry_unavailable", {"where": where, "reason": reason}
-        super().__init__(f"registry {where}: {reason}")
+        self.why = why
+        self.driver_said = said
+        self.code = "registry_unavailable_said" if said else "registry_unavailable"
+        self.params = {**params, "where": where, "why": why, "said": said}
+        super().__init__(messages.text(self.code, self.params, "en"))
 
 
 class RegistryTooNew(RegistryError):

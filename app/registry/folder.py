@@ -97,10 +97,18 @@ class CalibrationFolder:
             return None
         try:
             doc = json.loads(p.read_text(encoding="utf-8"))
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
-            raise SessionError(str(p), "", f"cannot read the pending registration ({e})") from None
-        if not isinstance(doc, dict) or doc.get("format") != PENDING_FORMAT:
-            raise SessionError(str(p), "format", f'expected "{PENDING_FORMAT}"')
+        except OSError as e:
+            raise SessionError.coded(str(p), "", "pending_unreadable", reason=str(e.strerror or e)) from None
+        except UnicodeDecodeError:
+            raise SessionError.coded(str(p), "", "not_utf8_text") from None
+        except json.JSONDecodeError as e:
+            raise SessionError.coded(str(p), f"line {e.lineno}", "not_json_here", detail=e.msg) from None
+        if not isinstance(doc, dict):
+            raise SessionError.coded(str(p), "$", "expected_object")
+        if doc.get("format") != PENDING_FORMAT:
+            raise SessionError.coded(
+                str(p), "format", "expected_format", format=PENDING_FORMAT, got=repr(doc.get("format"))
+            )
         return doc
 
     def clear_pending(self) -> None:

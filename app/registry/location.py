@@ -49,15 +49,19 @@ def _from_settings() -> str | None:
         return None
     try:
         doc = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
-        raise RegistryError(f"{path}: cannot read the settings ({e})") from None
+    except OSError as e:
+        raise RegistryError.said("settings_unreadable", file=str(path), reason=str(e.strerror or e)) from None
+    except UnicodeDecodeError:
+        raise RegistryError.said("settings_unreadable", file=str(path), reason="not UTF-8 text") from None
+    except json.JSONDecodeError as e:
+        raise RegistryError.said("file_not_json", file=str(path), line=e.lineno, detail=e.msg) from None
     if not isinstance(doc, dict):
-        raise RegistryError(f"{path}: $: expected a JSON object")
+        raise RegistryError.said("settings_not_object", file=str(path), where="$")
     value = doc.get(SETTINGS_KEY)
     if value is None:
         return None
     if not isinstance(value, str) or not value.strip():
-        raise RegistryError(f"{path}: {SETTINGS_KEY}: expected a database URL string")
+        raise RegistryError.said("settings_registry_url", file=str(path), where=SETTINGS_KEY, got=repr(value))
     return value
 
 

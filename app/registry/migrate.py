@@ -60,7 +60,7 @@ def _check_known(conn: Connection, script: ScriptDirectory, where: str) -> str |
     if rev is None:
         ours = {"probes", "calibrations", "certificates"}
         if ours & set(inspect(conn).get_table_names()):
-            raise RegistryError(f"registry {where}: has registry tables but no schema revision; not touched")
+            raise RegistryError.said("registry_no_revision", where=where)
         return None
     try:
         script.get_revision(rev)

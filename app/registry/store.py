@@ -74,7 +74,8 @@ class Registry:
             raise
         except IntegrityError as e:
             log.exception("registry %s: integrity error", self.where)
-            raise RegistryError(f"registry {self.where}: refused by the database ({e.orig})") from None
+            said = str(e.orig).strip().splitlines()[0] if str(e.orig).strip() else type(e.orig).__name__
+            raise RegistryError.said("registry_integrity", where=self.where, said=said) from None
         except SQLAlchemyError as e:
             raise unavailable(self._url, e) from None
 

@@ -1132,6 +1132,18 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
         <translation>azimuth, °</translation>
     </message>
     <message>
+        <source>previous calibration without verification</source>
+        <translation>previous calibration without verification</translation>
+    </message>
+    <message>
+        <source>no verification error defined</source>
+        <translation>no verification error defined</translation>
+    </message>
+    <message>
+        <source>previous calibration: no verification error defined</source>
+        <translation>previous calibration: no verification error defined</translation>
+    </message>
+    <message>
         <source>quantity</source>
         <translation>quantity</translation>
     </message>

@@ -1132,6 +1132,18 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
         <translation>азимут, °</translation>
     </message>
     <message>
+        <source>previous calibration without verification</source>
+        <translation>предыдущая калибровка без проверки</translation>
+    </message>
+    <message>
+        <source>no verification error defined</source>
+        <translation>погрешность проверки не определена</translation>
+    </message>
+    <message>
+        <source>previous calibration: no verification error defined</source>
+        <translation>предыдущая калибровка: погрешность проверки не определена</translation>
+    </message>
+    <message>
         <source>quantity</source>
         <translation>величина</translation>
     </message>

@@ -20,11 +20,11 @@ ACC_BIAS_STEP = np.array([60.0, -40.0, 30.0])
 MAG_SCALE_STEP = 0.008
 
 
-def aged_session(age: float, seed: int = SEED):
+def aged_session(age: float, seed: int = SEED, verification: bool = True):
     bench = Bench.random(seed)
     bench.probe.accel.bias = bench.probe.accel.bias + age * ACC_BIAS_STEP
     bench.probe.mag.scale = bench.probe.mag.scale * (1 + age * MAG_SCALE_STEP)
-    session, _ = simulate_session(seed, verification=True, bench=bench)
+    session, _ = simulate_session(seed, verification=verification, bench=bench)
     session.extra["simulated"]["age"] = age
     # calibrated once a year or so: age 1.0 is the simulator's own date, age 0 a year before
     start = _dt.datetime.strptime(session.started_utc, "%Y-%m-%dT%H:%M:%SZ") - _dt.timedelta(
@@ -34,14 +34,14 @@ def aged_session(age: float, seed: int = SEED):
     return session
 
 
-def solve_aged(outdir: Path, age: float) -> Path:
+def solve_aged(outdir: Path, age: float, verification: bool = True) -> Path:
     """Solve the aged session into `outdir` (calibration.json, draft certificate, session.json)."""
     from app.commands import solve_to_dir
     from app.registry.folder import CalibrationFolder
 
     outdir.mkdir(parents=True)
     src = outdir.parent / f"{outdir.name}.session.json"
-    write_session(aged_session(age), src)
+    write_session(aged_session(age, verification=verification), src)
     doc, code = solve_to_dir(src, outdir)
     assert code == 0, json.dumps(doc.get("gate_failures"))
     CalibrationFolder(outdir).adopt_session(src)

@@ -102,3 +102,52 @@ def test_third_calibration_shows_as_found_and_drift_flags_on_the_certificate(
     found = max(abs(r["as_found"]["zenith_deg"]) for r in c[2]["as_found"])
     left = max(abs(r["as_left"]["zenith_deg"]) for r in c[2]["as_found"])
     assert found > 3 * left
+
+
+@pytest.mark.parametrize(
+    ("doc", "english", "russian"),
+    [
+        (
+            {"default": {"acelerometer.bias": 0.002}},
+            "default.acelerometer.bias: unknown limit (a typing error?)",
+            "default.acelerometer.bias: неизвестный предел (опечатка?)",
+        ),
+        (
+            {"default": {"magnetometer.bias": -0.004}},
+            "default.magnetometer.bias: expected a positive number, got -0.004",
+            "default.magnetometer.bias: ожидалось положительное число, а записано -0.004",
+        ),
+        ({"default": {}, "models": ["SIM-33"]}, "models: expected an object", "models: ожидался объект"),
+        ({"default": {}, "models": {"SIM-33": [0.1]}}, "models.SIM-33: expected an object", "models.SIM-33: ожидался"),
+        ({"default": 0.002}, "default: expected an object of limits", "default: ожидался объект пределов"),
+    ],
+)
+def test_a_bad_limits_file_names_the_entry_in_each_language(doc, english: str, russian: str) -> None:
+    from app.core import messages
+    from app.registry import RegistryError
+
+    with pytest.raises(RegistryError) as info:
+        drift._check_limits(doc, "drift_limits.json")
+    assert english in messages.error_text(info.value, "en")
+    ru = messages.error_text(info.value, "ru")
+    assert ru.startswith("drift_limits.json: ") and russian in ru, ru
+
+
+def test_a_missing_limits_file_is_named_in_russian(monkeypatch) -> None:
+    from app.core import messages
+    from app.registry import RegistryError
+
+    drift._limits_doc.cache_clear()
+    monkeypatch.setattr(drift, "LIMITS_FILE", "no_such_limits.json")
+    try:
+        with pytest.raises(RegistryError) as info:
+            drift.limits_for("SIM-33")
+    finally:
+        drift._limits_doc.cache_clear()
+    assert messages.error_text(info.value, "ru").endswith("пределы дрейфа не читаются: нет такого файла или папки")
+
+
+def test_the_shipped_limits_pass_their_own_check() -> None:
+    doc = json.loads((Path(__file__).resolve().parents[2] / "resources" / "drift_limits.json").read_text())
+    drift._check_limits(doc, "drift_limits.json")
+    assert set(doc["default"]) == set(drift.LIMIT_NAMES)

@@ -26,7 +26,7 @@ def _closed_port() -> int:
 
 
 def test_postgresql_down_is_named_as_such() -> None:
-    with pytest.raises(RegistryUnavailable, match="cannot connect"):
+    with pytest.raises(RegistryUnavailable, match="the server refused the connection"):
         Registry(f"postgresql://postgres@127.0.0.1:{_closed_port()}/registry")
 
 
