@@ -77,7 +77,9 @@ class Budget:
         unknown_temp (N,): frames without a board temperature (temperature_bias_var added).
         """
         c = self.covariance if cov is None else cov
-        var = np.einsum("nap,pq,naq->na", aj.jp, c, aj.jp)
+        # Jᵀ C J per frame and angle through one matrix product: the three-operand einsum
+        # loops over both parameter indices in C without BLAS (a tenth of a solve's time)
+        var = np.sum((aj.jp @ c) * aj.jp, -1)
         ba, bm = self.bias_var if bias is None else bias
         var = var + ba * np.sum(aj.dg**2, -1) + bm * np.sum(aj.db**2, -1)
         if unknown_temp is not None and any(self.temperature_bias_var):

@@ -54,36 +54,43 @@ DRIFT_TEST_MODEL = select.Candidate(Layout("own-sign", 3), 0.01)
 
 
 def _prelim_accel(
-    d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] | None
-) -> tuple[SolveData, list[GateFailure]]:
+    d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] | None, x_init: np.ndarray | None = None
+) -> tuple[SolveData, list[GateFailure], np.ndarray]:
     """Fit a flexible model robustly, set aside positions that stand far above the rest.
 
     The model must be flexible enough that a strongly nonlinear probe's extreme points are
     not mistaken for misplaced ones (0.5 % nonlinearity of high order leaves ~1.5e-3 g at
-    ±1 under a degree-2 model).
+    ±1 under a degree-2 model). x_init: d's initial solution (accel.initial_solution) if the
+    caller has it; returned is that of the positions kept, made again only where some were
+    set aside (each costs ~30 evaluations from the extreme points).
     """
     cand = select.Candidate(Layout("own-sign", 4), 0.01)
     failures: list[GateFailure] = []
     # gross slips first, judged by a fit that trusts no single position (robust.py): the
     # flexible fit below, started from the extreme points, would blame the neighbours
-    gross = robust.gross_slips(d, tol, cancel)
+    if x_init is None:
+        x_init = accel.initial_solution(d, cancel)
+    gross = robust.gross_slips(d, tol, cancel, x_init)
     if len(gross) > int(tol["max_outliers"]):
         raise SolveError.coded(
             "misplaced positions", "too_many_slips", [s.pid for s in gross], ids=[s.pid for s in gross]
         )
     failures += [s.failure() for s in gross]
+    x0: np.ndarray | None = x_init
     if gross:
         slipped = {s.pid for s in gross}
         d = d.subset(np.array([i not in slipped for i in d.ids]))
+        x0 = None
     for _ in range(int(tol["max_outliers"]) + 1 - len(gross)):
-        x0 = accel.initial_solution(d, cancel)
+        if x0 is None:  # the initial solution of the positions left
+            x0 = accel.initial_solution(d, cancel)
         x, r, _ = select.fit_accel(d, cand, x0, cancel, robust_scale=ROBUST_ACCEL)
         labels = accel.residual_labels(d)
         worst = gates.worst_position(
             gates.per_position_max(labels, r[: len(labels)]), tol["accel_outlier_floor_g"], tol["outlier_sigma"]
         )
         if worst is None:
-            return d, failures
+            return d, failures, x0
         pid, val = worst
         i = d.ids.index(pid)
         if d.stage[i] == "A":
@@ -94,6 +101,7 @@ def _prelim_accel(
         else:
             failures.append(GateFailure.coded("misplaced position", "gravity_magnitude", (pid,), id=pid, off=val))
         d = d.subset(np.array([i != pid for i in d.ids]))
+        x0 = None
     ids = [f.positions[0] for f in failures]
     raise SolveError.coded("misplaced positions", "too_many_slips", ids, ids=ids)
 
@@ -201,11 +209,10 @@ def solve_hybrid(
         d, stand_weight=accel.stand_prior_weights(d, x_init[TriadSlices(Layout()).scale], profile or load_profile())
     )
     d_full = d
-    d, failures = _prelim_accel(d, tol, cancel)
+    d, failures, x_init = _prelim_accel(d, tol, cancel, x_init)
 
     progress(0.08, "accelerometer model selection")
     scores_a = []
-    x_init = accel.initial_solution(d, cancel)
     for k, cand in enumerate(accel_candidates):
         x, _, _ = select.fit_accel(d, cand, x_init, cancel)
         scores_a.append((select.cv_accel(d, cand, x, cancel), k, x))

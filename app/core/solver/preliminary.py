@@ -46,8 +46,8 @@ def solve_preliminary(
     dip0 = d.dip_deg if d.dip_deg is not None else 72.0
     cd = float(np.cos(np.radians(dip0)))
     d_all = d
-    d, failures = _prelim_accel(d, tol, cancel)
-    xa, _, _ = select.fit_accel(d, PRELIM_ACCEL, accel.initial_solution(d, cancel), cancel)
+    d, failures, x_init = _prelim_accel(d, tol, cancel)
+    xa, _, _ = select.fit_accel(d, PRELIM_ACCEL, x_init, cancel)
     tri_a, stand = accel.split(xa, PRELIM_ACCEL.layout)
     g = apply_batch(tri_a, d.ra, PRELIM_ACCEL.layout)[0]
     band = mag.band_mask(g)

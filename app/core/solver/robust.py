@@ -55,10 +55,15 @@ def out_of_plane_deg(g: np.ndarray, plane: int) -> float:
     return float(np.degrees(np.arcsin(min(1.0, abs(g[perp]) / max(np.linalg.norm(g), 1e-12)))))
 
 
-def consensus_fit(d: SolveData, cancel: Callable[[], bool] | None = None) -> np.ndarray:
-    """The leave-one-out linear fit (accel.n_params) whose own residuals are smallest."""
+def consensus_fit(
+    d: SolveData, cancel: Callable[[], bool] | None = None, x0: np.ndarray | None = None
+) -> np.ndarray:
+    """The leave-one-out linear fit (accel.n_params) whose own residuals are smallest.
+
+    x0: d's initial solution (accel.initial_solution) where the caller has it already."""
     cand = select.Candidate(Layout())
-    x0 = accel.initial_solution(d, cancel)
+    if x0 is None:
+        x0 = accel.initial_solution(d, cancel)
     best: tuple[float, np.ndarray] | None = None
     for k in np.flatnonzero(d.is_a):
         keep = np.ones(d.n, bool)
@@ -71,10 +76,13 @@ def consensus_fit(d: SolveData, cancel: Callable[[], bool] | None = None) -> np.
     return best[1]
 
 
-def gross_slips(d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] | None = None) -> list[Slip]:
-    """Stage-1 positions the consensus fit cannot place in their plane, worst first."""
+def gross_slips(
+    d: SolveData, tol: dict[str, Any], cancel: Callable[[], bool] | None = None, x0: np.ndarray | None = None
+) -> list[Slip]:
+    """Stage-1 positions the consensus fit cannot place in their plane, worst first (x0 as
+    consensus_fit takes it)."""
     lay = Layout()
-    x = consensus_fit(d, cancel)
+    x = consensus_fit(d, cancel, x0)
     r = accel.residuals(x[None], d, lay)[0]
     per = gates.per_position_max(accel.residual_labels(d), r)
     vals = np.array(list(per.values()))

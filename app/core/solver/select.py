@@ -11,7 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
+from scipy import special
 
 from ..model import Layout
 from ..results import TemperatureTrial, TriadMethod
@@ -234,7 +234,9 @@ def temperature_trials(
         q = len(x) - len(x0)
         dof = len(r) - len(x)
         f = ((rss0 - rss) / q) / (rss / dof) if rss > 0 and dof > 0 else 0.0
-        trials.append(TemperatureTrial(cand.describe(), rss, float(stats.f.sf(max(f, 0.0), q, max(dof, 1)))))
+        # the F distribution's survival function from scipy.special: scipy.stats' import
+        # alone cost the first solve of a process about half a second
+        trials.append(TemperatureTrial(cand.describe(), rss, float(special.fdtrc(q, max(dof, 1), max(f, 0.0)))))
         xs.append(x)
     p = [t.p_value if t.p_value is not None else 1.0 for t in trials]
     best = min(range(1, len(trials)), key=lambda k: p[k])
