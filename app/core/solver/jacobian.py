@@ -28,9 +28,11 @@ def _basis_derivs(v: np.ndarray, layout: Layout) -> list[tuple[np.ndarray, np.nd
     if f == "own-sign":
         vp, vn = np.maximum(v, 0.0), np.minimum(v, 0.0)
         out = [(vp - vn, np.sign(v), zero)]
+        pp, pn = vp, vn  # the powers k − 1, multiplied up as model._columns does
         for k in range(2, n + 1):
-            out.append((vp**k, k * vp ** (k - 1), zero))
-            out.append((vn**k, k * vn ** (k - 1), zero))
+            out.append((pp * vp, k * pp, zero))
+            out.append((pn * vn, k * pn, zero))
+            pp, pn = out[-2][0], out[-1][0]
         return out
     w = v[:, list(PRINTED_SWITCH)]
     if f == "blend":
@@ -94,17 +96,21 @@ def model_jacobian(
     c = p[N_LINEAR:k0].reshape(3, t)
     terms = _basis_derivs(v, layout)
     out = v.copy()
-    d = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()  # ∂v′/∂v
-    jn = np.zeros((n, 3, 3 * t))
-    sw = list(PRINTED_SWITCH)
-    for k, (col, d_own, d_sw) in enumerate(terms):
+    for k, (col, _, _) in enumerate(terms):
         out += col * c[:, k]
-        for a in range(3):
-            d[:, a, a] += c[a, k] * d_own[:, a]
-            d[:, a, sw[a]] += c[a, k] * d_sw[:, a]
-            jn[:, a, a * t + k] = col[:, a]
-    chained = np.einsum("nab,nbp->nap", d, jlt)
-    return out, np.concatenate([chained[:, :, :N_LINEAR], jn, chained[:, :, N_LINEAR:]], axis=2)
+    cols = np.stack([col for col, _, _ in terms], -1)  # (N, 3, T)
+    # ∂v′/∂v is the identity plus, per axis a, its own term's slope on the diagonal and the
+    # switching axis's (printed, blend) at (a, PRINTED_SWITCH[a]): applied row by row, not
+    # as an (N, 3, 3) product (the fits evaluate this at every iteration)
+    own = np.sum(np.stack([d_own for _, d_own, _ in terms], -1) * c, -1)  # (N, 3)
+    chained = jlt * (1.0 + own)[:, :, None]
+    if layout.form != "own-sign":
+        sw = np.sum(np.stack([d_sw for _, _, d_sw in terms], -1) * c, -1)
+        chained = chained + sw[:, :, None] * jlt[:, list(PRINTED_SWITCH), :]
+    jn = np.zeros((n, 3, 3, t))
+    axes = np.arange(3)
+    jn[:, axes, axes, :] = cols  # ∂v′_a/∂c[a, k] = column k of axis a
+    return out, np.concatenate([chained[:, :, :N_LINEAR], jn.reshape(n, 3, 3 * t), chained[:, :, N_LINEAR:]], axis=2)
 
 
 # ---- angle gradients (degrees per unit of the vector components) ----

@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..model import apply_batch
-from . import accel, lsq, mag
+from . import accel, fitjac, lsq, mag
 from .data import SolveData
 from .params import N_STAND, JointSlices, MagSlices
 from .select import Candidate, folds
@@ -102,7 +102,18 @@ def fit(
     js = JointSlices.of(ca.layout, cm.layout, fits_stand=True, fits_drift=False)
     x0 = js.pack(xa, xm_free)
     step = js.pack(accel.steps(ca.layout, xa), mag.steps(cm.layout, xm_free))
-    x, r, j = lsq.fit(lambda p: residuals(p, d, ca, cm, band, cos_dip0, fixed_drift=fixed), x0, step, cancel, max_nfev)
+    x, r, j = lsq.fit(
+        lambda p: residuals(p, d, ca, cm, band, cos_dip0, fixed_drift=fixed),
+        x0,
+        step,
+        cancel,
+        max_nfev,
+        analytic=fitjac.analytic(
+            lambda p: fitjac.joint_fit(p, d, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cos_dip0, fixed),
+            ca.layout,
+            cm.layout,
+        ),
+    )
     xm_out = x[js.mag_vector]
     if fixed is not None:
         ms = MagSlices.of(cm.layout)

@@ -1,4 +1,5 @@
-"""Least squares with a batched forward-difference Jacobian (one numpy call per Jacobian).
+"""Least squares with an analytic Jacobian where the fit has one (fitjac.py), else a batched
+forward-difference one (one numpy call per Jacobian).
 
 The fits use scipy's trust-region method ("trf", steps scaled by the Jacobian's columns,
 as MINPACK's Levenberg–Marquardt scales them) rather than its MINPACK wrapper ("lm"): with
@@ -28,11 +29,14 @@ def fit(
     cancel: Callable[[], bool] | None = None,
     max_nfev: int = 200,
     robust_scale: float | None = None,
+    analytic: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Minimise ‖fun(x)‖² (or a Cauchy loss beyond robust_scale); returns (x, residuals, Jacobian).
 
-    A non-finite start (e.g. a zero scale from data that do not span the axes) is a
-    SolveError rather than a numerical exception.
+    analytic: x (P,) → ∂fun/∂x (M, P), where the caller has it (fitjac.py); otherwise the
+    Jacobian is forward differences with the given steps. A non-finite start (e.g. a zero
+    scale from data that do not span the axes) is a SolveError rather than a numerical
+    exception.
     """
     step = np.asarray(step, float)
 
@@ -43,7 +47,7 @@ def fit(
         return row
 
     def jac(x: np.ndarray) -> np.ndarray:
-        return jacobian(fun, x, step)
+        return jacobian(fun, x, step) if analytic is None else analytic(x)
 
     x0 = np.asarray(x0, float)
     if not np.all(np.isfinite(x0)) or not np.all(np.isfinite(fun(x0[None])[0])):

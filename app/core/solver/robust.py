@@ -55,9 +55,7 @@ def out_of_plane_deg(g: np.ndarray, plane: int) -> float:
     return float(np.degrees(np.arcsin(min(1.0, abs(g[perp]) / max(np.linalg.norm(g), 1e-12)))))
 
 
-def consensus_fit(
-    d: SolveData, cancel: Callable[[], bool] | None = None, x0: np.ndarray | None = None
-) -> np.ndarray:
+def consensus_fit(d: SolveData, cancel: Callable[[], bool] | None = None, x0: np.ndarray | None = None) -> np.ndarray:
     """The leave-one-out linear fit (accel.n_params) whose own residuals are smallest.
 
     x0: d's initial solution (accel.initial_solution) where the caller has it already."""

@@ -15,7 +15,7 @@ from scipy import special
 
 from ..model import Layout
 from ..results import TemperatureTrial, TriadMethod
-from . import accel, lsq, mag
+from . import accel, fitjac, lsq, mag
 from .data import SolveData
 from .params import AccelSlices, MagSlices
 
@@ -136,7 +136,10 @@ def fit_accel(
             parts.append(_ridge_rows(p, sl.triad.nonlinearity, cand.ridge))
         return np.concatenate(parts, 1)
 
-    return lsq.fit(fun, x, accel.steps(lay, x), cancel, max_nfev, robust_scale)
+    def jac(p: np.ndarray) -> np.ndarray:
+        return fitjac.accel_fit(p, d, lay, cand.ridge)
+
+    return lsq.fit(fun, x, accel.steps(lay, x), cancel, max_nfev, robust_scale, fitjac.analytic(jac, lay))
 
 
 def fit_mag(
@@ -174,7 +177,10 @@ def fit_mag(
             parts.append(_ridge_rows(p, sl.triad.nonlinearity, cand.ridge))
         return np.concatenate(parts, 1) if len(parts) > 1 else parts[0]
 
-    return lsq.fit(fun, x, mag.steps(lay, x), cancel, max_nfev, robust_scale)
+    def jac(p: np.ndarray) -> np.ndarray:
+        return fitjac.mag_fit(p, g, d, lay, cand.ridge, band, cos_dip0)
+
+    return lsq.fit(fun, x, mag.steps(lay, x), cancel, max_nfev, robust_scale, fitjac.analytic(jac, lay))
 
 
 def cv_accel(d: SolveData, cand: Candidate, x_full: np.ndarray, cancel: Callable[[], bool] | None = None) -> float:
