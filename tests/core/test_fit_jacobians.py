@@ -47,8 +47,15 @@ def _captured(monkeypatch: pytest.MonkeyPatch, call) -> tuple:
     monkeypatch.setattr(lsq, "fit", fake)
     call()
     monkeypatch.undo()
-    assert seen["analytic"] is not None, "the fit uses finite differences"
     return seen["fun"], seen["x0"], seen["analytic"]
+
+
+def _smooth(analytic, *layouts) -> bool:
+    """Whether the fit has an analytic Jacobian to check: every model but the printed form's
+    (fitjac.py), which keeps the finite differences its fits were made with."""
+    printed = any(lay.form == "printed" for lay in layouts)
+    assert (analytic is None) == printed, "printed: finite differences; the others: analytic"
+    return not printed
 
 
 def _central(fun, x: np.ndarray, step: np.ndarray) -> np.ndarray:
@@ -90,6 +97,8 @@ def test_accelerometer_fit_jacobian_matches_central_differences(sessions, monkey
         cand = select.with_temperature(cand, "bias+scale")
     x_init = accel.initial_solution(d)
     fun, x0, analytic = _captured(monkeypatch, lambda: select.fit_accel(d, cand, x_init))
+    if not _smooth(analytic, cand.layout):
+        return
     step = accel.steps(cand.layout, x0)
     x0[-4:] = [2e-4, -3e-4, 1e-4, 5e-4]  # stand terms away from zero: β couples x into y
     for x in (x0, _away(x0, accel.steps(cand.layout, x0), 1)):
@@ -113,6 +122,8 @@ def test_magnetometer_fit_jacobian_matches_central_differences(sessions, monkeyp
     band = mag.band_mask(g)
     cd = float(np.cos(np.radians(72.0)))
     fun, x0, analytic = _captured(monkeypatch, lambda: select.fit_mag(d, g, cand, mag.initial(d, g, 72.0), band, cd))
+    if not _smooth(analytic, cand.layout):
+        return
     assert mag.of_vector(cand.layout, x0).fits_drift == (name == "drifting")
     step = mag.steps(cand.layout, x0)
     for x in (x0, _away(x0, mag.steps(cand.layout, x0), 2)):
@@ -141,6 +152,8 @@ def test_coupled_fit_jacobian_matches_central_differences(sessions, monkeypatch,
     cd = float(np.cos(np.radians(72.0)))
     xm, _, _ = select.fit_mag(d, g, cm, mag.initial(d, g, 72.0), band, cd)
     fun, x0, analytic = _captured(monkeypatch, lambda: joint.fit(d, ca, cm, xa, xm, band, cd))
+    if not _smooth(analytic, ca.layout, cm.layout):
+        return
     step = np.concatenate([accel.steps(ca.layout, xa), mag.steps(cm.layout, x0[len(xa) :])])
     for x in (x0, _away(x0, step, 3)):
         _compare(fun, analytic, x, step)
