@@ -295,8 +295,9 @@ def solve_hybrid(
 
     method = Method(
         name="hybrid",
-        solver="trust-region (Levenberg–Marquardt type) least squares on signed residuals, "
-        "batched finite-difference Jacobian; analytic Jacobian for the uncertainty budget",
+        solver="Levenberg–Marquardt least squares on signed residuals with analytic Jacobians (the robust "
+        "preliminary fits: trust-region; the printed form: trust-region, batched finite-difference Jacobian); "
+        "analytic Jacobian for the uncertainty budget",
         accelerometer=ca.method(),
         magnetometer=cm.method(),
         coupled_refinement=bool(use_joint),
