@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import sys
 
 from PySide6.QtCore import QCoreApplication
 from PySide6.QtGui import QGuiApplication
@@ -15,6 +16,12 @@ def ensure_gui_app() -> QCoreApplication:
 
     A plain QCoreApplication cannot render fonts or images, so that case is an error rather
     than a crash inside Qt.
+
+    Qt allows one application object per process, and widgets need a QApplication. So where
+    the process has already loaded QtWidgets (an in-process `inclical gui` after a solve, the
+    test runner with pytest-qt) the new one is a QApplication: a QGuiApplication made here would
+    stay for the whole process and make every later window fail. `inclical solve` never loads
+    QtWidgets and keeps the lighter QGuiApplication.
     """
     global _app
     app = QCoreApplication.instance()
@@ -24,5 +31,6 @@ def ensure_gui_app() -> QCoreApplication:
         return app
     if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-    _app = QGuiApplication(["inclical-report"])
+    widgets = sys.modules.get("PySide6.QtWidgets")  # used only when loaded already: the report never loads it
+    _app = widgets.QApplication(["inclical-report"]) if widgets is not None else QGuiApplication(["inclical-report"])
     return _app

@@ -35,25 +35,6 @@ def no_quit_question(monkeypatch):
     monkeypatch.setattr(MainWindow, "ask_before_quit", False)
 
 
-def answer_next_dialog(qtbot, button_text: str | None = None, seen: list | None = None) -> None:
-    """Answer the next modal dialog when it opens: press the button with this text (the default
-    button if None), after noting the dialog's text in `seen`."""
-    from PySide6.QtCore import QTimer
-    from PySide6.QtWidgets import QApplication, QMessageBox
-
-    def answer() -> None:
-        box = QApplication.activeModalWidget()
-        if not isinstance(box, QMessageBox):
-            QTimer.singleShot(10, answer)
-            return
-        if seen is not None:
-            seen.append((box.objectName(), box.windowTitle(), box.text(), box.informativeText()))
-        buttons = [b for b in box.buttons() if button_text is None or b.text().replace("&", "") == button_text]
-        (box.defaultButton() if button_text is None and box.defaultButton() else buttons[0]).click()
-
-    QTimer.singleShot(0, answer)
-
-
 class Gui:
     """The main window on a simulated probe whose clock the test turns."""
 

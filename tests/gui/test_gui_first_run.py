@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 import serial
-from conftest import answer_next_dialog
+from gui_dialogs import answer_next_dialog
 from PySide6.QtCore import QPoint, QRect, Qt
 
 from app.gui import main as gui_main
@@ -280,8 +280,8 @@ def test_open_recent_resumes_a_session_and_drops_a_vanished_one(qtbot, gui, tmp_
     _close(win)
 
 
-def test_open_a_recording_replays_it_into_a_new_session(qtbot, gui, tmp_path, user_dirs):
-    sys.path.insert(0, str(ROOT / "tests" / "workflow"))
+def test_open_a_recording_replays_it_into_a_new_session(qtbot, gui, tmp_path, user_dirs, monkeypatch):
+    monkeypatch.syspath_prepend(str(ROOT / "tests" / "workflow"))
     from simrec import make_recording
 
     from app.core.plan import calibration_plan

@@ -12,11 +12,6 @@ from app.cli import main
 from app.registry import Registry
 
 pytest.importorskip("pytestqt")
-from PySide6.QtWidgets import QApplication  # noqa: E402
-
-# made at collection, before any test of this folder renders a certificate: the report would
-# otherwise start a QGuiApplication, on which no widget can be created
-_APP = QApplication.instance() or QApplication(["inclical-tests"])
 
 
 @pytest.fixture
@@ -149,7 +144,7 @@ def test_the_desk_says_so_when_the_registry_is_out_of_reach(qtbot, tmp_path: Pat
 
 
 def test_the_browser_names_quantities_and_statuses_in_russian(
-    qtbot, solved_folders, tmp_path: Path, registry_url: str
+    qapp, qtbot, solved_folders, tmp_path: Path, registry_url: str
 ) -> None:
     from PySide6.QtCore import QLocale
 
@@ -157,7 +152,8 @@ def test_the_browser_names_quantities_and_statuses_in_russian(
     from app.gui.i18n import install_translators
 
     _synced(solved_folders[:1], tmp_path, registry_url)
-    translators = install_translators(_APP, "ru")
+    locale_before = QLocale()  # the locale the test run had: put back, not a fixed one
+    translators = install_translators(qapp, "ru")
     try:
         win = DeskWindow(registry_url, "ru")
         qtbot.addWidget(win)
@@ -171,5 +167,5 @@ def test_the_browser_names_quantities_and_statuses_in_russian(
         win.close()
     finally:
         for t in translators:
-            _APP.removeTranslator(t)
-        QLocale.setDefault(QLocale(QLocale.Language.English))
+            qapp.removeTranslator(t)
+        QLocale.setDefault(locale_before)
