@@ -8,6 +8,8 @@ both languages load the same way.
 from __future__ import annotations
 
 import logging
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
 
@@ -47,3 +49,22 @@ def install_translators(app: QCoreApplication, lang: str) -> list[QTranslator]:
     numbers.setNumberOptions(QLocale.NumberOption.OmitGroupSeparator | QLocale.NumberOption.RejectGroupSeparator)
     QLocale.setDefault(numbers)
     return out
+
+
+@contextmanager
+def ui_language(app: QCoreApplication, lang: str) -> Iterator[list[QTranslator]]:
+    """The application in `lang` while a window runs, then as it was before.
+
+    The catalogues are children of the application and the number locale is process-wide, so
+    without this an in-process caller of `inclical gui` or `desk` (the tests, a program embedding
+    the window) would keep the last window's language for every later window and text.
+    """
+    locale = QLocale()
+    translators = install_translators(app, lang)
+    try:
+        yield translators
+    finally:
+        for t in translators:
+            app.removeTranslator(t)
+            t.deleteLater()
+        QLocale.setDefault(locale)

@@ -15,7 +15,7 @@ from PySide6.QtWidgets import QApplication, QMessageBox
 from ..core.errors import InclicalError
 from ..resources import resource
 from ..workflow.controller import WorkflowController
-from .i18n import LANGUAGES, install_translators, pick_language
+from .i18n import LANGUAGES, pick_language, ui_language
 from .main_window import MainWindow, close_without_asking
 from .settings import WorkstationSettings
 
@@ -132,7 +132,12 @@ def run_gui(args: argparse.Namespace) -> int:
     app.setWindowIcon(_app_icon())
     settings = WorkstationSettings()
     lang = pick_language(getattr(args, "lang", None) or _remembered_language(settings))
-    _keep = install_translators(app, lang)
+    with ui_language(app, lang):
+        return _open_workstation(app, args, settings, lang)
+
+
+def _open_workstation(app: QApplication, args: argparse.Namespace, settings: WorkstationSettings, lang: str) -> int:
+    """The workstation's window on `app`, in `lang`, until it closes."""
     ctl = WorkflowController(lang=lang)
     win = MainWindow(ctl, settings=settings)
     try:
@@ -153,6 +158,8 @@ def run_gui(args: argparse.Namespace) -> int:
                 win.details_page.choose_path(session)
     except InclicalError:
         ctl.shutdown()
+        win.close()  # never shown: its log-dock handler leaves the package logger now, not at exit
+        win.deleteLater()
         raise
     app.aboutToQuit.connect(ctl.shutdown)
     tick, old = _quit_on_signals(app)
@@ -176,11 +183,16 @@ def run_desk(args: argparse.Namespace) -> int:
     if QApplication.instance() is None and _no_display():
         print("inclical desk: " + _no_display_text(args, "inclical review, inclical registry"), file=sys.stderr)
         return 2
-    from .desk_window import DeskWindow
-
     app = QApplication.instance() or QApplication(sys.argv[:1])
     lang = pick_language(getattr(args, "lang", None))
-    _keep = install_translators(app, lang)
+    with ui_language(app, lang):
+        return _open_desk(app, args, lang)
+
+
+def _open_desk(app: QCoreApplication, args: argparse.Namespace, lang: str) -> int:
+    """The supervisor's window on `app`, in `lang`, until it closes."""
+    from .desk_window import DeskWindow
+
     win = DeskWindow(getattr(args, "registry", None), lang)
     if getattr(args, "outdir", None):
         win.open_folder(args.outdir)

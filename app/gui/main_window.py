@@ -556,6 +556,8 @@ class MainWindow(QMainWindow):
         if self._manual is not None:
             self._manual.close()
         self.ctl.shutdown()
+        if self._current is not None:
+            self._current.left()  # its live refresh stops: a closed window a caller keeps must not go on ticking
         detach(self._log_handler)
         super().closeEvent(event)
 

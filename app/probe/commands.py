@@ -10,6 +10,7 @@ import queue
 import signal
 import sys
 import time
+from collections.abc import Callable
 from types import FrameType
 
 from ..core.errors import InclicalError
@@ -28,14 +29,24 @@ class UsageError(InclicalError):
     """A command-line value that cannot be used."""
 
 
-def _sigterm_as_interrupt() -> None:
+def _sigterm_as_interrupt() -> Callable[[], None]:
+    """SIGTERM ends the command as Ctrl-C does, until the returned function puts the previous
+    handler back: the handler is process-wide, and an in-process caller (the tests, a program
+    embedding the command) must get its own back when the command returns."""
+
     def handler(signum: int, frame: FrameType | None) -> None:
         raise KeyboardInterrupt
 
     try:
-        signal.signal(signal.SIGTERM, handler)
+        previous = signal.signal(signal.SIGTERM, handler)
     except ValueError:  # not the main thread (embedded use): Ctrl-C handling is the caller's
         log.debug("SIGTERM not handled here: not the main thread")
+        return lambda: None
+
+    def restore() -> None:
+        signal.signal(signal.SIGTERM, signal.SIG_DFL if previous is None else previous)
+
+    return restore
 
 
 def _probe_of(args) -> dict:
@@ -139,7 +150,7 @@ def cmd_record(args: argparse.Namespace) -> int:
         link.stop()  # closes the port opened above
         raise
     deadline = math.inf if seconds is None else writer.t0 + seconds
-    _sigterm_as_interrupt()
+    restore_sigterm = _sigterm_as_interrupt()
 
     last_note = [0.0]
 
@@ -194,6 +205,8 @@ def cmd_record(args: argparse.Namespace) -> int:
             writer.close()
         except OutputError as e:
             failure = failure or e
+        finally:
+            restore_sigterm()
     took = time.monotonic() - writer.t0  # from the recording's start to its file closed
     if failure is not None:
         raise OutputError.coded(failure.file, "record_stops", problem=failure, n=writer.sentences)
@@ -282,7 +295,7 @@ def cmd_probe_sim(args: argparse.Namespace) -> int:
         port.start()
     except OSError as e:
         raise UsageError.said("sim_cannot_serve", reason=str(e.strerror or e)) from None
-    _sigterm_as_interrupt()
+    restore_sigterm = _sigterm_as_interrupt()
     try:
         print(port.url, flush=True)
         where = f" ({port.device})" if port.kind == "pty" else ""
@@ -308,3 +321,4 @@ def cmd_probe_sim(args: argparse.Namespace) -> int:
         return 0
     finally:
         port.stop()
+        restore_sigterm()

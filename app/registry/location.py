@@ -15,6 +15,8 @@ from pathlib import Path
 from sqlalchemy.engine import URL, make_url
 from sqlalchemy.exc import ArgumentError
 
+from app.core import userconfig
+
 from .errors import RegistryError
 
 log = logging.getLogger(__name__)
@@ -24,15 +26,16 @@ SETTINGS_KEY = "registry_url"
 
 
 def config_dir() -> Path:
-    import platformdirs
-
-    return Path(platformdirs.user_config_dir("inclical", appauthor=False))
+    """The settings file's folder: the program's one configuration folder
+    ($INCLICAL_CONFIG_DIR, else the platform's), not a second lookup that would ignore it."""
+    return userconfig.config_dir()
 
 
 def data_dir() -> Path:
-    import platformdirs
-
-    return Path(platformdirs.user_data_dir("inclical", appauthor=False))
+    """The default registry's folder: the program's data folder ($INCLICAL_DATA_DIR, else the
+    platform's). Looking up the platform's folder here directly made `solve` register into the
+    user's home even where INCLICAL_DATA_DIR named another data folder."""
+    return userconfig.data_dir()
 
 
 def settings_file() -> Path:

@@ -50,3 +50,15 @@ def test_an_unsupported_or_malformed_url_is_refused_with_its_text() -> None:
 
 def test_passwords_never_reach_messages() -> None:
     assert "s3cret" not in location.redact(location.normalise("postgresql://lab:s3cret@db:5432/reg"))
+
+
+def test_the_default_registry_and_its_settings_follow_the_programs_folders(tmp_path: Path, monkeypatch) -> None:
+    """INCLICAL_DATA_DIR / INCLICAL_CONFIG_DIR move the registry's default and its settings file
+    with the rest of the program's files: `solve` must not register into the user's home then."""
+    monkeypatch.delenv(location.ENV_VAR, raising=False)
+    monkeypatch.setenv("INCLICAL_DATA_DIR", str(tmp_path / "lab-data"))
+    monkeypatch.setenv("INCLICAL_CONFIG_DIR", str(tmp_path / "lab-config"))
+    assert location.resolve(None) == f"sqlite:///{(tmp_path / 'lab-data' / 'registry.sqlite').as_posix()}"
+    (tmp_path / "lab-config").mkdir()
+    (tmp_path / "lab-config" / "settings.json").write_text(json.dumps({"registry_url": "sqlite:////lab.sqlite"}))
+    assert location.resolve(None) == "sqlite:////lab.sqlite"
