@@ -17,6 +17,7 @@ def log_dir(tmp_path, monkeypatch):
     d = tmp_path / "logs"
     monkeypatch.setenv(logs.LOG_DIR_ENV, str(d))
     yield d
+    monkeypatch.undo()  # INCLICAL_LOG_DIR is the session's again: the file goes back there
     logs.setup_logging()  # back onto the session's own folder (tests/conftest.py), off tmp_path
 
 

@@ -40,18 +40,24 @@ def _run(cmd: list[str], cwd: Path, env: dict[str, str], timeout: float = 600) -
 
 
 @pytest.fixture(scope="module")
-def installed(tmp_path_factory):
+def installed(tmp_path_factory, developer_env):
     tmp = tmp_path_factory.mktemp("wheel")
     src, dist, venv = tmp / "src", tmp / "dist", tmp / "venv"
     _copy_sources(src)
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
     env["QT_QPA_PLATFORM"] = "offscreen"
     env["INCLICAL_REGISTRY"] = f"sqlite:///{tmp / 'registry.sqlite'}"  # solve registers; a registry of its own
-    _run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(dist), str(src)], tmp, env)
+    # pip with the developer's configuration (index, find-links, cache): the XDG folders the
+    # tests redirect hold it
+    pip_env = {**env, **{k: v for k, v in developer_env.items() if k.startswith("XDG_")}}
+    for k in ("XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_STATE_HOME"):
+        if k not in developer_env:
+            pip_env.pop(k, None)
+    _run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(dist), str(src)], tmp, pip_env)
     (wheel,) = dist.glob("inclical-*.whl")
     _run([sys.executable, "-m", "venv", "--without-pip", str(venv)], tmp, env)
     py = venv / "bin" / "python"
-    _run([sys.executable, "-m", "pip", "--python", str(py), "install", "-q", str(wheel)], tmp, env)
+    _run([sys.executable, "-m", "pip", "--python", str(py), "install", "-q", str(wheel)], tmp, pip_env)
     work = tmp / "work"  # not the source tree: nothing may be imported from a checkout
     work.mkdir()
     yield {"py": py, "inclical": venv / "bin" / "inclical", "work": work, "env": env, "venv": venv}

@@ -1,4 +1,5 @@
-"""GUI tests run offscreen; the root conftest fails a test that leaves a thread; a window on a hand-turned simulator."""
+"""GUI tests run offscreen; the root conftest gives each test its own folders and fails one that
+leaves a thread, window or timer; here: a window on a hand-turned simulator."""
 
 from __future__ import annotations
 
@@ -16,16 +17,6 @@ from app.gui.main_window import MainWindow  # noqa: E402
 from app.probe.simprobe import SteppedProbeSource  # noqa: E402
 from app.workflow.controller import WorkflowController  # noqa: E402
 from app.workflow.sources import StandOperator  # noqa: E402
-
-
-@pytest.fixture(autouse=True)
-def user_dirs(tmp_path, monkeypatch) -> dict[str, Path]:
-    """Each GUI test its own settings file and data folder: what one test's window remembers
-    never reaches the next one (nor the user's own)."""
-    dirs = {"config": tmp_path / "user-config", "data": tmp_path / "user-data"}
-    monkeypatch.setenv("INCLICAL_CONFIG_DIR", str(dirs["config"]))
-    monkeypatch.setenv("INCLICAL_DATA_DIR", str(dirs["data"]))
-    return dirs
 
 
 @pytest.fixture(autouse=True)

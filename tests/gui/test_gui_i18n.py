@@ -71,6 +71,7 @@ def test_russian_for_our_strings_and_qts_standard_buttons(qapp, qtbot):
     from app.gui.main_window import MainWindow
     from app.workflow.controller import WorkflowController
 
+    locale_before = QLocale()  # the locale the test run had: put back, not a fixed one
     translators = install_translators(qapp, "ru")
     try:
         ctl = WorkflowController()
@@ -104,7 +105,7 @@ def test_russian_for_our_strings_and_qts_standard_buttons(qapp, qtbot):
     finally:
         for t in translators:
             qapp.removeTranslator(t)
-        QLocale.setDefault(QLocale(QLocale.Language.English))
+        QLocale.setDefault(locale_before)
     assert QCoreApplication.translate("QPlatformTheme", "Cancel") == "Cancel"
 
 
@@ -121,6 +122,7 @@ def test_numbers_take_a_decimal_point_in_both_languages(qapp, qtbot):
     from PySide6.QtWidgets import QDoubleSpinBox
 
     for lang in ("ru", "en"):
+        locale_before = QLocale()  # the locale the test run had: put back, not a fixed one
         translators = install_translators(qapp, lang)
         try:
             box = QDoubleSpinBox()
@@ -133,7 +135,7 @@ def test_numbers_take_a_decimal_point_in_both_languages(qapp, qtbot):
         finally:
             for t in translators:
                 qapp.removeTranslator(t)
-            QLocale.setDefault(QLocale(QLocale.Language.English))
+            QLocale.setDefault(locale_before)
 
 
 def test_the_results_page_words_gate_failures_and_warnings_in_russian(qapp, qtbot):
@@ -151,6 +153,7 @@ def test_the_results_page_words_gate_failures_and_warnings_in_russian(qapp, qtbo
         p.samples[:, 6] += 8.0 * k / len(session.positions)
     cal = solve(session)
     assert cal.gate_failures and cal.notices
+    locale_before = QLocale()  # the locale the test run had: put back, not a fixed one
     translators = install_translators(qapp, "ru")
     try:
         ctl = WorkflowController(lang="ru")
@@ -170,4 +173,4 @@ def test_the_results_page_words_gate_failures_and_warnings_in_russian(qapp, qtbo
     finally:
         for t in translators:
             qapp.removeTranslator(t)
-        QLocale.setDefault(QLocale(QLocale.Language.English))
+        QLocale.setDefault(locale_before)

@@ -57,11 +57,12 @@ WORDS = {
 
 @pytest.fixture(params=LANGS)
 def lang(request, qapp):
+    locale_before = QLocale()  # the locale the test run had: put back, not a fixed one
     translators = install_translators(qapp, request.param)
     yield request.param
     for t in translators:
         qapp.removeTranslator(t)
-    QLocale.setDefault(QLocale(QLocale.Language.English))
+    QLocale.setDefault(locale_before)
 
 
 def awkward_session():
