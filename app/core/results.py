@@ -590,24 +590,36 @@ class FieldDrift:
 
 @dataclass(frozen=True)
 class ProbeModelTolerance:
-    """Which probe-model profile set the verification tolerances (app/core/probe_model.py)."""
+    """Which probe-model profile set the verification tolerances (app/core/probe_model.py),
+    and the spread of the temperature coefficients it stated (the solver's prior on them)."""
 
     model: str
     source: str
     verification_zenith_deg: float
     verification_azimuth_deg: float
+    #: per triad: (bias ppm of the unit field per °C, scale ppm per °C), 1σ; None: not stated
+    temperature: tuple[tuple[str, float, float], ...] | None = None
 
     def to_json(self) -> JSON:
-        return {
+        d: JSON = {
             "model": self.model,
             "source": self.source,
             "verification": {"zenith_deg": self.verification_zenith_deg, "azimuth_deg": self.verification_azimuth_deg},
         }
+        if self.temperature is not None:
+            d["temperature"] = {t: {"bias_ppm_per_c": b, "scale_ppm_per_c": s} for t, b, s in self.temperature}
+        return d
 
     @classmethod
     def from_json(cls, r: Reader) -> ProbeModelTolerance:
         v = r.sub("verification")
-        return cls(r.text("model"), r.text("source"), v.number("zenith_deg"), v.number("azimuth_deg"))
+        temp = None
+        if "temperature" in r.d:  # absent in files from before the prior, and where none was stated
+            t = r.sub("temperature")
+            temp = tuple(
+                (k, t.sub(k).number("bias_ppm_per_c"), t.sub(k).number("scale_ppm_per_c")) for k in sorted(t.d)
+            )
+        return cls(r.text("model"), r.text("source"), v.number("zenith_deg"), v.number("azimuth_deg"), temp)
 
 
 @dataclass(frozen=True)

@@ -22,6 +22,7 @@ import numpy as np
 from ..core import angles as ang
 from ..core.plan import STAGE_ACCEL, PlannedPosition
 from ..core.plane_fit import AGREE_DEG, PlaneFit
+from ..core.session import COLUMNS
 from ..probe.stability import PositionCheck, position_check
 
 #: tight tolerances with a calibration (degrees at 30° or more from vertical; wider nearer it)
@@ -35,6 +36,8 @@ ROUGH_TOOLFACE_DEG = 15.0
 VERTICAL_DEG = 5.0
 #: a stage-1 reading further out of its plane's rough fit is a slip (degrees)
 PLANE_TOL_DEG = AGREE_DEG
+#: the board temperature's column in a capture window
+TEMP_COLUMN = COLUMNS.index("temp_c")
 
 
 def raw_check(raw: np.ndarray, p: PlannedPosition) -> PositionCheck:
@@ -52,9 +55,22 @@ def _widened(tol: float, zenith_deg: float) -> float:
     return min(90.0, max(tol, tol * 0.5 / s))
 
 
-def calibrated_check(raw: np.ndarray, p: PlannedPosition, cal: Any) -> PositionCheck:
-    """The check against a (preliminary or full) calibration: tight where the stand is precise."""
-    inc, az, tf = (float(v[0]) for v in cal.angles(np.asarray(raw, float).reshape(1, 6)))
+def window_temperature(rows: np.ndarray) -> float | None:
+    """The mean board temperature (°C) of a window (n, 8) in session column order; None where
+    no frame of it carries one."""
+    if not len(rows):
+        return None
+    t = np.asarray(rows, float)[:, TEMP_COLUMN]
+    t = t[np.isfinite(t)]
+    return float(t.mean()) if t.size else None
+
+
+def calibrated_check(raw: np.ndarray, p: PlannedPosition, cal: Any, temp_c: float | None = None) -> PositionCheck:
+    """The check against a (preliminary or full) calibration: tight where the stand is precise.
+
+    temp_c: the board temperature of the reading (°C), for a calibration's temperature terms;
+    None: unknown, taken at the calibration's reference temperature."""
+    inc, az, tf = (float(v[0]) for v in cal.angles(np.asarray(raw, float).reshape(1, 6), temp_c))
     z_exp, t_exp = float(p.zenith_deg), float(p.toolface_deg)
     # the limb reads magnetic azimuth − Δα: compare like with like
     a_exp = float(p.azimuth_deg) + float(getattr(cal, "azimuth_offset_deg", 0.0) or 0.0)
@@ -96,13 +112,16 @@ def plane_check(raw: np.ndarray, p: PlannedPosition, c: PositionCheck, plane: Pl
     return PositionCheck(False, c.measured, c.expected, errors, problems, f"{p.id}: " + "; ".join(problems))
 
 
-def bench_check(raw: np.ndarray, p: PlannedPosition, cal: Any | None, plane: PlaneFit | None = None) -> PositionCheck:
-    """The check the wizard runs: against the best calibration known, else on raw data; in
-    stage 1 also against the rough fit of the position's plane once there is one."""
-    c = raw_check(raw, p) if cal is None else calibrated_check(raw, p, cal)
+def bench_check(
+    raw: np.ndarray, p: PlannedPosition, cal: Any | None, plane: PlaneFit | None = None, temp_c: float | None = None
+) -> PositionCheck:
+    """The check the wizard runs: against the best calibration known (at the reading's board
+    temperature temp_c, where given), else on raw data; in stage 1 also against the rough
+    fit of the position's plane once there is one."""
+    c = raw_check(raw, p) if cal is None else calibrated_check(raw, p, cal, temp_c)
     if plane is not None and p.stage == STAGE_ACCEL:
         c = plane_check(raw, p, c, plane)
     return c
 
 
-__all__ = ["PLANE_TOL_DEG", "bench_check", "calibrated_check", "plane_check", "raw_check"]
+__all__ = ["PLANE_TOL_DEG", "bench_check", "calibrated_check", "plane_check", "raw_check", "window_temperature"]

@@ -34,7 +34,7 @@ from ..probe.frames import Frame, LinkState
 from ..probe.stability import PositionCheck
 from .bench import BenchCalibration
 from .capture import T_COLUMN, CaptureNotSaved, CaptureRefused, CaptureSession, parse_utc, utc_now
-from .checks import bench_check
+from .checks import bench_check, window_temperature
 from .details import SessionDetails
 from .geomag import SiteField, site_field
 from .jobs import JobRunner
@@ -279,7 +279,10 @@ class WorkflowController(QObject):
         p = self.current
         if self.step == Step.CAPTURE and p is not None:
             win = self.detector.window()
-            self.check = bench_check(win[:, :6].mean(axis=0) if len(win) else raw[-1], p, cal, self._plane_of(p))
+            if len(win):
+                self.check = bench_check(win[:, :6].mean(axis=0), p, cal, self._plane_of(p), window_temperature(win))
+            else:
+                self.check = bench_check(raw[-1], p, cal, self._plane_of(p), frames[-1].temp_c)
         else:
             self.check = None
         if self.detector.still != was:
@@ -550,7 +553,9 @@ class WorkflowController(QObject):
             raise CaptureRefused(" ".join(blockers))
         p = self.current
         assert p is not None
-        check = bench_check(rows[:, :6].mean(axis=0), p, self.checking_calibration()[0], self._plane_of(p))
+        check = bench_check(
+            rows[:, :6].mean(axis=0), p, self.checking_calibration()[0], self._plane_of(p), window_temperature(rows)
+        )
         samples = rows.copy()
         samples[:, T_COLUMN] = np.round(samples[:, T_COLUMN] + (self._t_offset or 0.0), 3)
         try:

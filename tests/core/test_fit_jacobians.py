@@ -13,9 +13,10 @@ import dataclasses
 import numpy as np
 import pytest
 
+from app.core import probe_model
 from app.core.model import apply_batch
 from app.core.simulate import Bench, simulate_session
-from app.core.solver import accel, joint, lsq, mag, select
+from app.core.solver import accel, joint, lsq, mag, select, tprior
 from app.core.solver.data import SolveData, prepare
 from app.core.stand import load_profile
 
@@ -25,6 +26,14 @@ def _data(family: str, seed: int, drift: bool) -> SolveData:
     d = prepare(session)
     x0 = accel.initial_solution(d)
     d = dataclasses.replace(d, stand_weight=accel.stand_prior_weights(d, x0[3:6], load_profile()))
+    if family == "drifting":  # the temperature coefficients held by the probe model's prior (tprior.py)
+        spread = probe_model.load_profile("SIM-33").temperature
+        assert spread is not None
+        d = dataclasses.replace(
+            d,
+            temp_prior_a=tprior.prior(d, x0[3:6], spread["accelerometer"], "accelerometer"),
+            temp_prior_m=tprior.prior(d, np.full(3, 20000.0), spread["magnetometer"], "magnetometer"),
+        )
     return d if drift else dataclasses.replace(d, time_h=None, ver_time_h=None)
 
 
@@ -145,6 +154,8 @@ def test_coupled_fit_jacobian_matches_central_differences(sessions, monkeypatch,
     """The coupled fit's magnetometer rows depend on gravity (azimuth, dip) and on the
     sweep axis's tilt, which turns the limb azimuths (mag.sweep_shift_deg)."""
     d = sessions[name]
+    if name == "drifting":  # temperature terms and their prior rows in both triads
+        ca, cm = select.with_temperature(ca, "bias+scale"), select.with_temperature(cm, "bias+scale")
     xa, _, _ = select.fit_accel(d, ca, accel.initial_solution(d))
     xa[-3:-1] = [6e-4, 5e-4]  # a sweep tilt of ~0.03°: the limb azimuths turn with it
     g = apply_batch(accel.split(xa, ca.layout)[0], d.ra, ca.layout, d.dtemp)[0]

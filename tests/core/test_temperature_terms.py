@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import dataclasses
 import io
 import json
 
@@ -14,8 +15,9 @@ import pytest
 from app.cli import main
 from app.core.calibration import Calibration
 from app.core.model import Layout, TriadModel, apply_batch
+from app.core.probe_model import load_profile
 from app.core.simulate import Bench, simulate_session
-from app.core.solver import lsq, solve, uncertainty
+from app.core.solver import SolveOptions, lsq, solve, uncertainty
 from app.core.solver.accel import steps
 from app.core.solver.jacobian import model_jacobian
 
@@ -227,13 +229,26 @@ def test_a_warming_beyond_the_limit_is_no_warning_where_both_triads_model_it():
 
 
 def test_a_warming_no_triad_models_is_still_a_warning():
-    """The same swing on a probe with no temperature coefficient: no term is kept, and the
-    session's range beyond the limit is said."""
+    """The same swing on a probe with no temperature coefficient: without the probe model's
+    prior no term is kept, and the session's range beyond the limit is said. Held by the
+    prior, a term kept at its looser level (select.TEMPERATURE_P_PRIOR) stays within the
+    class's spread, and the warning names the triad that has none."""
     session, _ = simulate_session(7)
     for k, p in enumerate(session.positions):
         for row in p.samples:
             row[6] += 6.0 * k / (len(session.positions) - 1)  # the board reads 6 °C warmer by the end
-    cal = solve(session)
+    shipped = load_profile("SIM-33")
+    cal = solve(session, SolveOptions(probe_profile=dataclasses.replace(shipped, temperature=None)))
     assert not cal.accel.layout.n_temp and not cal.mag.layout.n_temp
     assert _codes(cal) == ["temperature_range"]
     assert "may carry a drift" in cal.warnings[[n.code for n in cal.notices].index("temperature_range")]
+    held = solve(session)
+    assert held.method.probe_model.temperature is not None
+    bare = [name for name, m in (("accelerometer", held.accel), ("magnetometer", held.mag)) if not m.layout.n_temp]
+    assert bare  # measured: the magnetometer keeps a term (p = 0.002), the accelerometer none (p = 0.49)
+    assert _codes(held) == ["temperature_range" if len(bare) == 2 else f"temperature_range_{bare[0]}"]
+    for name, m in (("accelerometer", held.accel), ("magnetometer", held.mag)):
+        if m.layout.n_temp:
+            spread = shipped.temperature[name]
+            assert np.all(np.abs(m.scale_per_c) < spread.scale_ppm_per_c * 1e-6), (name, m.scale_per_c)
+            assert np.all(np.abs(m.bias_per_c) < spread.bias_ppm_per_c * 1e-6 * np.abs(m.scale)), (name, m.bias_per_c)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from ..calibration import Calibration
 from ..diagnose import diagnose
 from ..errors import SensorFault
-from ..probe_model import load_profile
+from ..probe_model import ProbeModelProfile, load_profile
 from ..session import Session, data_time
 from ..site import check_site
 from ..stand import StandProfile
@@ -26,6 +26,9 @@ class SolveOptions:
     nonlinearity: bool = True  # False: the linear model only (for comparisons)
     #: the stand's Type B uncertainties; None: the default profile overridden by the lab's copy
     stand_profile: StandProfile | None = None
+    #: the probe model's profile (tolerances, temperature coefficients' spread); None: the
+    #: shipped one of the session's probe model (probe_model.load_profile)
+    probe_profile: ProbeModelProfile | None = None
 
 
 def solve(
@@ -59,7 +62,8 @@ def solve(
         raise SensorFault(faults)
     site_warnings += [f.notice() for f in findings if not f.fatal]
     probe = dict(session.probe)
-    load_profile(probe.get("model"))  # a malformed profile is an error before any work
+    # a malformed profile is an error before any work
+    prof = opts.probe_profile or load_profile(probe.get("model"))
     if opts.solver == "gradient":
         from .gradient import solve_gradient
 
@@ -70,7 +74,7 @@ def solve(
 
         ac = select.ACCEL_CANDIDATES if opts.nonlinearity else select.ACCEL_CANDIDATES[:1]
         mc = select.MAG_CANDIDATES if opts.nonlinearity else select.MAG_CANDIDATES[:1]
-        cal = solve_hybrid(d, probe, prog, cancel, opts.coupled, ac, mc, opts.stand_profile)
+        cal = solve_hybrid(d, probe, prog, cancel, opts.coupled, ac, mc, opts.stand_profile, prof)
     else:
         raise ValueError(f"unknown solver {opts.solver!r}")
     cal.notices = tuple(site_warnings) + tuple(cal.notices)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -12,6 +13,9 @@ from .. import angles as ang
 from ..errors import SessionError
 from ..plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY
 from ..session import ADC_LIMIT, SENSOR_COLUMNS, Position, Session
+
+if TYPE_CHECKING:
+    from .tprior import Prior
 
 #: stage-1 plane p: (in-plane axes, axis perpendicular to g)
 PLANE_AXES = {0: ((0, 1), 2), 1: ((0, 2), 1), 2: ((1, 2), 0)}
@@ -49,6 +53,9 @@ class SolveData:
     #: where no position has a temperature
     temp_ref: float | None = None
     ver_temp: np.ndarray | None = None  # (V,) mean board temperature of the verification positions
+    #: each triad's temperature-coefficient prior (tprior.Prior); None: no prior
+    temp_prior_a: Prior | None = None
+    temp_prior_m: Prior | None = None
 
     def subset(self, keep: np.ndarray) -> SolveData:
         k = np.asarray(keep)
@@ -74,6 +81,8 @@ class SolveData:
             sweep_tilt=self.sweep_tilt,
             temp_ref=self.temp_ref,
             ver_temp=self.ver_temp,
+            temp_prior_a=self.temp_prior_a,
+            temp_prior_m=self.temp_prior_m,
         )
 
     @property

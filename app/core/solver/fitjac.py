@@ -22,7 +22,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ..model import Layout
-from . import accel, mag
+from . import accel, mag, tprior
 from .data import SolveData
 from .jacobian import DEG, azimuth_grad, dip_grad, model_jacobian
 from .params import N_STAND, AccelSlices, JointSlices
@@ -51,18 +51,22 @@ def _prior_block(d: SolveData) -> np.ndarray:
 
 
 def accel_fit(x: np.ndarray, d: SolveData, layout: Layout, ridge: float) -> np.ndarray:
-    """∂r/∂x (M, P) of select.fit_accel's residuals: plane conditions, stand prior, ridge."""
+    """∂r/∂x (M, P) of select.fit_accel's residuals: plane conditions, stand prior, ridge,
+    temperature prior."""
     sl = AccelSlices.of(layout)
     v, jv = model_jacobian(x[sl.triad.all], d.ra, layout, d.dtemp)
     tri, st = _accel_rows(v, jv, x[sl.stand], d)
     prior = _prior_block(d)
     nr = 3 * layout.n_terms
-    out = np.zeros((len(tri) + len(prior) + nr, sl.size))
+    tp = tprior.jacobian(layout, d.temp_prior_a)
+    out = np.zeros((len(tri) + len(prior) + nr + len(tp), sl.size))
     out[: len(tri), sl.triad.all] = tri
     out[: len(tri), sl.stand] = st
     out[len(tri) : len(tri) + len(prior), sl.stand] = prior
     if nr:
         out[len(tri) + len(prior) + np.arange(nr), sl.triad.nonlinearity.start + np.arange(nr)] = ridge
+    if len(tp):
+        out[len(tri) + len(prior) + nr :, sl.triad.temperature] = tp
     return out
 
 
@@ -109,13 +113,16 @@ def mag_fit(
     drift = x[sl.drift] if sl.fits_drift else None
     tri, ang, rates = _mag_rows(b, jb, g, d, band, cos_dip0, float(x[sl.dip]), drift)
     nr = 3 * layout.n_terms
-    out = np.zeros((len(tri) + nr, sl.size))
+    tp = tprior.jacobian(layout, d.temp_prior_m)
+    out = np.zeros((len(tri) + nr + len(tp), sl.size))
     out[: len(tri), sl.triad.all] = tri
     out[: len(tri), sl.angles] = ang
     if sl.fits_drift:
         out[: len(tri), sl.drift] = rates
     if nr:
         out[len(tri) + np.arange(nr), sl.triad.nonlinearity.start + np.arange(nr)] = ridge
+    if len(tp):
+        out[len(tri) + nr :, sl.triad.temperature] = tp
     return out
 
 
@@ -133,7 +140,7 @@ def joint_fit(
     """∂r/∂x (M, P) of joint.residuals with the stand's terms in the vector (mag_weight 1):
     the accelerometer rows, the magnetometer rows at the accelerometers' gravity (which the
     azimuth, the dip and the sweep tilt's turn of the limb azimuths depend on), the stand
-    prior and both ridges."""
+    prior, both ridges and both triads' temperature priors."""
     js = JointSlices.of(la, lm, fits_stand=True, fits_drift=fixed_drift is None and mag.fits_drift(d))
     g, jg = model_jacobian(x[js.accel.triad.all], d.ra, la, d.dtemp)
     b, jb = model_jacobian(x[js.mag.triad.all], d.rm, lm, d.dtemp)
@@ -172,7 +179,8 @@ def joint_fit(
     prior = _prior_block(d)
     rows_a, rows_m = len(tri_a), len(tri_m)
     nra, nrm = 3 * la.n_terms, 3 * lm.n_terms
-    out = np.zeros((rows_a + rows_m + len(prior) + nra + nrm, js.size))
+    tpa, tpm = tprior.jacobian(la, d.temp_prior_a), tprior.jacobian(lm, d.temp_prior_m)
+    out = np.zeros((rows_a + rows_m + len(prior) + nra + nrm + len(tpa) + len(tpm), js.size))
     out[:rows_a, js.accel.triad.all] = tri_a
     out[:rows_a, js.accel.stand] = st_a
     m0 = rows_a
@@ -189,6 +197,11 @@ def joint_fit(
         out[r0 + np.arange(nra), js.accel.triad.nonlinearity.start + np.arange(nra)] = ridge_a
     if nrm:
         out[r0 + nra + np.arange(nrm), js.mag.triad.nonlinearity.start + np.arange(nrm)] = ridge_m
+    r0 += nra + nrm
+    if len(tpa):  # the temperature coefficients' prior rows (tprior.py)
+        out[r0 : r0 + len(tpa), js.accel.triad.temperature] = tpa
+    if len(tpm):
+        out[r0 + len(tpa) :, js.mag.triad.temperature] = tpm
     return out
 
 

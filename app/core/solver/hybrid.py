@@ -15,10 +15,13 @@ azimuth, toolface) from 0.022°, 0.132°, 0.075° to 0.015°, 0.084°, 0.047°. 
 and 4 each triad's chosen model is fitted again with temperature terms (bias and scale per
 axis about the positions' mean temperature, model.py) where the positions span enough
 temperature, and kept only where an F-test says they lower the residuals beyond chance
-(select.temperature_trials). The warming follows the plan's order, so the planes'
+(select.temperature_trials; a looser level where a prior holds them, below). The warming follows the plan's order, so the planes'
 levelling terms and the field's drift take up part of it: the test is on the fit itself,
 not on held-out plane conditions, which the levelling terms make blind to it. A frame
 without a temperature is taken at the reference (formats.md: `temp_c` may be empty).
+Where the probe model's profile states the class's spread of the coefficients, the kept
+terms are held within it (tprior.py): 48 positions over a few °C determine the scale's
+coefficients poorly, and one fitted loosely turns the toolface of a warmer frame.
 """
 
 from __future__ import annotations
@@ -34,9 +37,11 @@ from .. import angles as ang
 from ..calibration import Calibration
 from ..errors import SolveError
 from ..model import Layout, TriadModel, apply_batch
+from ..probe_model import ProbeModelProfile
+from ..probe_model import load_profile as load_probe_profile
 from ..results import CandidateScore, CoupledScores, GateFailure, Method, Selection
 from ..stand import StandProfile, load_profile
-from . import accel, gates, joint, lsq, mag, modelchoice, robust, select, uncertainty
+from . import accel, gates, joint, lsq, mag, modelchoice, robust, select, tprior, uncertainty
 from .data import SolveData
 from .params import TriadSlices
 from .report import Solution, finish
@@ -196,17 +201,27 @@ def solve_hybrid(
     accel_candidates: tuple[select.Candidate, ...] = select.ACCEL_CANDIDATES,
     mag_candidates: tuple[select.Candidate, ...] = select.MAG_CANDIDATES,
     profile: StandProfile | None = None,
+    probe_profile: ProbeModelProfile | None = None,
 ) -> Calibration:
+    """Our calibration of d. profile: the stand's (None: the default one); probe_profile: the
+    probe model's (None: the shipped one of probe["model"]) — its tolerances judge the
+    verification, its temperature section (if any) holds the temperature coefficients."""
     tol = gates.tolerances()
+    probe_prof = probe_profile or load_probe_profile(probe.get("model"))
+    temperature = probe_prof.temperature or {}
     dip0 = d.dip_deg if d.dip_deg is not None else 72.0
     cd = np.cos(np.radians(dip0))
     progress(0.02, "initial solution")
     x_init = accel.initial_solution(d, cancel)
     if not np.all(np.isfinite(x_init)) or np.any(np.abs(x_init[TriadSlices(Layout()).scale]) < 1.0):
         raise SolveError.coded("initial solution", "no_span")
-    # the stand's terms are held within what the lab's profile says of its stand (accel.py)
+    # the stand's terms are held within what the lab's profile says of its stand (accel.py),
+    # the temperature coefficients within what the probe model's says of its class (tprior.py)
+    scale_a = x_init[TriadSlices(Layout()).scale]
     d = replace(
-        d, stand_weight=accel.stand_prior_weights(d, x_init[TriadSlices(Layout()).scale], profile or load_profile())
+        d,
+        stand_weight=accel.stand_prior_weights(d, scale_a, profile or load_profile()),
+        temp_prior_a=tprior.prior(d, scale_a, temperature.get("accelerometer"), "accelerometer"),
     )
     d_full = d
     d, failures, x_init = _prelim_accel(d, tol, cancel, x_init)
@@ -220,11 +235,11 @@ def solve_hybrid(
     score_a, ka, xa = min(scores_a, key=lambda s: s[0])
     ca = accel_candidates[ka]
 
-    def trial_a(c: select.Candidate) -> tuple[np.ndarray, np.ndarray]:
-        x, r, _ = select.fit_accel(d, c, xa, cancel)
+    def trial_a(c: select.Candidate, with_prior: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        x, r, _ = select.fit_accel(d if with_prior else replace(d, temp_prior_a=None), c, xa, cancel)
         return x, r
 
-    kt, temp_a, xs = select.temperature_trials(d, ca, trial_a(ca), trial_a)
+    kt, temp_a, xs = select.temperature_trials(d, ca, trial_a(ca), trial_a, d.temp_prior_a is not None)
     if kt:
         ca, xa = select.with_temperature(ca, select.TEMPERATURE_TRIALS[kt - 1]), xs[kt]
     log.info("accelerometer temperature terms: %s", "; ".join(f"{t.model} p={t.p_value}" for t in temp_a))
@@ -263,6 +278,12 @@ def solve_hybrid(
         if not np.any(z >= DRIFT_SIGNIFICANCE):
             d = replace(d, time_h=None, ver_time_h=None)
             m_init = mag.initial(d, g_all, dip0)
+    d = replace(
+        d,
+        temp_prior_m=tprior.prior(
+            d, m_init[TriadSlices(Layout()).scale], temperature.get("magnetometer"), "magnetometer"
+        ),
+    )
     scores_m = []
     for k, cand in enumerate(mag_candidates):
         x, _, _ = select.fit_mag(d, g_all, cand, m_init, band, cd, cancel)
@@ -272,11 +293,11 @@ def solve_hybrid(
     cm = mag_candidates[km]
     model_choice = _model_choice(d, g_all, band, cd, accel_candidates, scores_a, ka, mag_candidates, scores_m, km)
 
-    def trial_m(c: select.Candidate) -> tuple[np.ndarray, np.ndarray]:
-        x, r, _ = select.fit_mag(d, g_all, c, xm, band, cd, cancel)
+    def trial_m(c: select.Candidate, with_prior: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        x, r, _ = select.fit_mag(d if with_prior else replace(d, temp_prior_m=None), g_all, c, xm, band, cd, cancel)
         return x, r
 
-    kt, temp_m, xs = select.temperature_trials(d, cm, trial_m(cm), trial_m)
+    kt, temp_m, xs = select.temperature_trials(d, cm, trial_m(cm), trial_m, d.temp_prior_m is not None)
     if kt:
         cm, xm = select.with_temperature(cm, select.TEMPERATURE_TRIALS[kt - 1]), xs[kt]
     log.info("magnetometer temperature terms: %s", "; ".join(f"{t.model} p={t.p_value}" for t in temp_m))
@@ -361,6 +382,6 @@ def solve_hybrid(
         stand=None if stand is None else stand[0],
         drift=drift,
     )
-    cal = finish(d_full, sol, probe, tol)
+    cal = finish(d_full, sol, probe, tol, probe_prof)
     progress(1.0, "done")
     return cal

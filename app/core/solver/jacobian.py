@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..model import BLEND_BAND, N_LINEAR, PRINTED_SWITCH, Layout
+from . import tprior
 from .data import PLANE_AXES, SolveData
 
 DEG = 180.0 / np.pi
@@ -173,11 +174,14 @@ def joint_jacobian(
     band: np.ndarray,
     cos_dip0: float,
 ) -> tuple[np.ndarray, list[str], np.ndarray]:
-    """∂r/∂p (M, P) of joint.residuals (accel rows, mag rows, ridge rows), each row's group and
-    the index of the position each row belongs to (−1 for the ridge rows).
+    """∂r/∂p (M, P) of joint.residuals (accel rows, mag rows, ridge rows, temperature prior rows),
+    each row's group and the index of the position each row belongs to (−1 for the rows
+    that carry no data).
 
     Groups: 'norm', 'perp', 'sphere' (accelerometer), 'azimuth', 'total', 'dip'
-    (magnetometer), 'ridge' (the regularisation rows, which carry no data).
+    (magnetometer), 'ridge' (the regularisation rows, which carry no data),
+    'temperature_prior_a' and 'temperature_prior_m' (each triad's temperature coefficients
+    held within the probe model's spread, tprior.py).
     """
     na, nml = la.n_params, lm.n_params
     pa, pm = p[:na], p[na:]
@@ -239,6 +243,14 @@ def joint_jacobian(
             r[np.arange(3 * lay.n_terms), off + N_LINEAR + np.arange(3 * lay.n_terms)] = ridge
             rows.append(r)
             groups += ["ridge"] * (3 * lay.n_terms)
+    for lay, w, off, name in ((la, d.temp_prior_a, 0, "a"), (lm, d.temp_prior_m, na, "m")):
+        jt = tprior.jacobian(lay, w)
+        if len(jt):
+            r = np.zeros((len(jt), P))
+            k0 = off + N_LINEAR + 3 * lay.n_terms
+            r[:, k0 : k0 + len(jt)] = jt
+            rows.append(r)
+            groups += [f"temperature_prior_{name}"] * len(jt)
     pos = np.concatenate(
         [
             a,

@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..model import apply_batch
-from . import accel, fitjac, lsq, mag
+from . import accel, fitjac, lsq, mag, tprior
 from .data import SolveData
 from .params import N_STAND, JointSlices, MagSlices
 from .select import Candidate, folds
@@ -57,6 +57,8 @@ def residuals(
         parts.append(ca.ridge * p[:, js.accel.triad.nonlinearity])
     if cm.layout.n_terms:
         parts.append(cm.ridge * p[:, js.mag.triad.nonlinearity])
+    parts.append(tprior.rows(p, js.accel.triad.temperature, ca.layout, d.temp_prior_a))
+    parts.append(tprior.rows(p, js.mag.triad.temperature, cm.layout, d.temp_prior_m))
     return np.concatenate(parts, 1)
 
 

@@ -12,7 +12,7 @@ from .. import angles as ang
 from ..budget import Budget
 from ..calibration import Calibration
 from ..model import TriadModel
-from ..probe_model import load_profile
+from ..probe_model import ProbeModelProfile, load_profile
 from ..results import (
     AccelFit,
     Fit,
@@ -83,8 +83,16 @@ def noise_summary(noise: np.ndarray) -> Noise:
     return Noise(med(noise[:, :3]), med(noise[:, 3:]))
 
 
-def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, Any]) -> Calibration:
-    """The Calibration of a solution: fit table, remaining gates, uncertainty, verification."""
+def finish(
+    d: SolveData,
+    sol: Solution,
+    probe: dict[str, Any],
+    tol: dict[str, Any],
+    probe_profile: ProbeModelProfile | None = None,
+) -> Calibration:
+    """The Calibration of a solution: fit table, remaining gates, uncertainty, verification.
+
+    probe_profile: the probe model's tolerances (None: the shipped profile of probe["model"])."""
     am, mm, dalpha, dip, used = sol.accel, sol.mag, sol.dalpha_deg, sol.dip_deg, sol.used
     cos_dip0, budget = sol.cos_dip0, sol.budget
     failures = list(sol.failures)  # the gates below add theirs
@@ -212,11 +220,17 @@ def finish(d: SolveData, sol: Solution, probe: dict[str, Any], tol: dict[str, An
                 notices.append(Notice.of(code, range_c=temp.range_c, limit_c=tol["temperature_range_warn_c"]))
     # verification beyond the probe model's tolerance fails the calibration (no certificate)
     # until the operator redoes that position; the tolerance is the model's, not ours
-    prof = load_profile(probe.get("model") if isinstance(probe, dict) else None)
+    prof = probe_profile or load_profile(probe.get("model") if isinstance(probe, dict) else None)
     method = replace(
         sol.method,
         probe_model=ProbeModelTolerance(
-            prof.model, prof.source, prof.verification_zenith_deg, prof.verification_azimuth_deg
+            prof.model,
+            prof.source,
+            prof.verification_zenith_deg,
+            prof.verification_azimuth_deg,
+            None
+            if prof.temperature is None
+            else tuple((k, v.bias_ppm_per_c, v.scale_ppm_per_c) for k, v in prof.temperature.items()),
         ),
     )
     for v in ver:

@@ -15,7 +15,7 @@ from scipy import special
 
 from ..model import Layout
 from ..results import TemperatureTrial, TriadMethod
-from . import accel, fitjac, lsq, mag
+from . import accel, fitjac, lsq, mag, tprior
 from .data import SolveData
 from .params import AccelSlices, MagSlices
 
@@ -134,6 +134,7 @@ def fit_accel(
         parts = [accel.residuals(p, d, lay), accel.stand_prior_rows(p[:, sl.stand], d)]
         if lay.n_terms:
             parts.append(_ridge_rows(p, sl.triad.nonlinearity, cand.ridge))
+        parts.append(tprior.rows(p, sl.triad.temperature, lay, d.temp_prior_a))
         return np.concatenate(parts, 1)
 
     def jac(p: np.ndarray) -> np.ndarray:
@@ -175,7 +176,8 @@ def fit_mag(
         parts = [mag.residuals(p, g1, d, lay, band, cos_dip0)]
         if lay.n_terms:
             parts.append(_ridge_rows(p, sl.triad.nonlinearity, cand.ridge))
-        return np.concatenate(parts, 1) if len(parts) > 1 else parts[0]
+        parts.append(tprior.rows(p, sl.triad.temperature, lay, d.temp_prior_m))
+        return np.concatenate(parts, 1)
 
     def jac(p: np.ndarray) -> np.ndarray:
         return fitjac.mag_fit(p, g, d, lay, cand.ridge, band, cos_dip0)
@@ -215,17 +217,38 @@ def with_temperature(cand: Candidate, temperature: str) -> Candidate:
     return Candidate(cand.layout.with_temperature(temperature), cand.ridge)
 
 
+#: where the probe model states the spread of the coefficients (tprior.py), a kept term is
+#: fitted held within it, and kept at this looser p-value of the same F-test (of the fit
+#: without the prior): the prior bounds what a term kept by chance can do, and a borderline
+#: term of a warming board pays in the angles of a warmer frame. Measured with
+#: tests/bench/bench_solver.py --family drifting (median over the probes of the per-probe
+#: max error, zenith / azimuth / toolface): seeds 101–120 and 901–920 without a prior
+#: 0.0160° / 0.0805° / 0.0460°, held and kept at p < 1e-3 0.0160° / 0.0800° / 0.0450°, at
+#: p < 0.05 0.0150° / 0.0800° / 0.0400°, kept wherever the board spans enough 0.0145° /
+#: 0.0775° / 0.0410°; fresh seeds 501–520, without a prior 0.0175° / 0.0700° / 0.0485°, at
+#: p < 0.05 0.0155° / 0.0625° / 0.0420°. On a 6 °C warm-up of probes without any coefficient
+#: (large-offset family, seeds 101–130) p < 0.05 left the medians as they were (0.0134° /
+#: 0.0713° / 0.0389°) where "wherever" cost 5–8 % (seeds 101–110); one of the 30 (seed 125,
+#: an accelerometer term at p = 0.01, its scale coefficient held at 46 ppm/°C) read 0.009°
+#: zenith and 0.024° toolface worse
+TEMPERATURE_P_PRIOR = 0.05
+
+
 def temperature_trials(
     d: SolveData,
     base: Candidate,
     base_fit: tuple[np.ndarray, np.ndarray],
-    fit: Callable[[Candidate], tuple[np.ndarray, np.ndarray]],
+    fit: Callable[[Candidate, bool], tuple[np.ndarray, np.ndarray]],
+    prior: bool = False,
 ) -> tuple[int, list[TemperatureTrial], list[np.ndarray]]:
     """The chosen model without and with each temperature term: (index of the kept one,
-    the trials, their fit vectors). base_fit and fit(candidate) give (fit vector, residuals).
+    the trials, their fit vectors). base_fit and fit(candidate, with_prior) give (fit
+    vector, residuals); prior: whether the probe model holds this triad's coefficients.
 
-    A term is kept where the F-test says its coefficients lower the residuals beyond chance
-    (p < TEMPERATURE_P); of two such, the more significant. The base (index 0) otherwise.
+    A term is kept where the F-test (of the fit without the prior) says its coefficients
+    lower the residuals beyond chance: p < TEMPERATURE_P, or TEMPERATURE_P_PRIOR where a
+    prior holds them; of two such, the more significant. The base (index 0) otherwise. A
+    kept term's vector is then the fit with the prior.
     """
     x0, r0 = base_fit
     rss0 = float(r0 @ r0)
@@ -235,7 +258,7 @@ def temperature_trials(
         return 0, trials, xs
     for form in TEMPERATURE_TRIALS:
         cand = with_temperature(base, form)
-        x, r = fit(cand)
+        x, r = fit(cand, False)
         rss = float(r @ r)
         q = len(x) - len(x0)
         dof = len(r) - len(x)
@@ -246,4 +269,8 @@ def temperature_trials(
         xs.append(x)
     p = [t.p_value if t.p_value is not None else 1.0 for t in trials]
     best = min(range(1, len(trials)), key=lambda k: p[k])
-    return (best if p[best] < TEMPERATURE_P else 0), trials, xs
+    if p[best] >= (TEMPERATURE_P_PRIOR if prior else TEMPERATURE_P):
+        return 0, trials, xs
+    if prior:
+        xs[best] = fit(with_temperature(base, TEMPERATURE_TRIALS[best - 1]), True)[0]
+    return best, trials, xs

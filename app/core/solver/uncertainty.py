@@ -38,6 +38,13 @@ in full (JCGM 100 §3.2.4: a recognised systematic effect is corrected, and the 
 of the correction is what remains; method.md "Uncertainty": the covariance from the
 Jacobian at the optimum).
 
+The temperature coefficients, where the probe model states their spread (tprior.py), are
+held within it by prior rows the same way, and E carries those rows as the fit did. Their
+Type A variance is that of the coefficient itself drawn from the stated spread (weight ×
+σ_p, squared): the sandwich is then the coefficients' posterior covariance — what the
+positions tell of them and what the class's spread leaves where they tell little — and a
+frame's T − T₀ carries it to the angles.
+
 All of it is then propagated per attitude through the analytic angle gradients: the
 uncertainty of zenith, azimuth and toolface depends on where the probe points (azimuth and
 toolface grow as 1/sin of the zenith towards vertical).
@@ -62,6 +69,8 @@ from .params import N_STAND
 from .select import Candidate
 
 ACCEL_GROUPS = ("norm", "perp", "sphere")
+#: the rows that carry no data: the ridge, the stand's and the temperature coefficients' priors
+NO_DATA = ("ridge", "stand_prior", "temperature_prior_a", "temperature_prior_m")
 MAG_GROUPS = ("azimuth", "total", "dip")
 ANGLES = ("zenith", "azimuth", "toolface")
 BY_ZENITH_DEG = (10.0, 30.0, 60.0, 90.0, 120.0, 150.0, 170.0)
@@ -327,6 +336,7 @@ def estimator(
         ridge = np.flatnonzero(grp == "ridge")
         accel_rows[ridge[: 3 * ca.layout.n_terms]] = True
         accel_rows[grp == "stand_prior"] = True  # the accelerometer fit holds the stand's terms
+        accel_rows[grp == "temperature_prior_a"] = True  # and its temperature coefficients
         accel_par = np.zeros(jac.shape[1], bool)
         accel_par[:na] = True
         accel_par[n_core : n_core + N_STAND] = True
@@ -423,7 +433,7 @@ def build(
     r = _residuals(x_aug, n_core, d, ca, cm, band, cos_dip0)
     jac, groups, row_pos = _augmented_jacobian(x_aug, n_core, d, ca, cm, band, cos_dip0)
     grp = np.array(groups)
-    data = ~np.isin(grp, ("ridge", "stand_prior"))
+    data = ~np.isin(grp, NO_DATA)
     # residual variance of each kind of condition, corrected for the degrees of freedom its
     # triad's coefficients take out (accelerometer conditions: accelerometer coefficients)
     s2 = np.zeros(len(grp))
@@ -446,6 +456,12 @@ def build(
     n_ridge_a = 3 * la.n_terms
     s2[ridge[:n_ridge_a]] = np.mean(s2[ra])
     s2[ridge[n_ridge_a:]] = np.mean(s2[rm])
+    # the temperature prior rows (tprior.py) scatter as the coefficient would, drawn from the
+    # probe model's spread (weight × σ_p): the sandwich is then the posterior covariance of the
+    # coefficients, what the positions tell of them and what the class's spread leaves
+    for name, pr in (("temperature_prior_a", d.temp_prior_a), ("temperature_prior_m", d.temp_prior_m)):
+        if pr is not None:
+            s2[grp == name] = pr.row_sigma**2
     e_full = estimator(x_aug, n_core, d, ca, cm, band, cos_dip0, coupled)
     e = e_full[:n_core]  # (P, rows): Δx = −E·Δr
     # Type A: the sandwich E Σ Eᵀ over every row (data and ridge), marginal over the
