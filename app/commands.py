@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 import logging
 import math
 import os
@@ -76,10 +77,17 @@ def solve_to_dir(
     return solved.document(), code
 
 
+def progress_line(fraction: float, stage: str) -> str:
+    """One line of INCLICAL_PROGRESS: for automation, so fixed and English in every language
+    (README, "One language"): `progress fraction=0.450 stage="magnetometer model selection"`,
+    the stage quoted as a JSON string (the solver's own words, as in its log)."""
+    return f"progress fraction={max(0.0, min(1.0, fraction)):.3f} stage={json.dumps(stage, ensure_ascii=False)}"
+
+
 def cmd_solve(args) -> int:
     def progress(f: float, msg: str) -> None:
         if os.environ.get("INCLICAL_PROGRESS"):
-            print(f"{f * 100:5.1f}% {msg}", file=sys.stderr)
+            print(progress_line(f, msg), file=sys.stderr)
 
     doc, code = solve_to_dir(
         args.session,

@@ -9,13 +9,29 @@ from __future__ import annotations
 
 import logging
 
-from PySide6.QtCore import QObject, Signal
+from PySide6.QtCore import QCoreApplication, QObject, Signal
 from PySide6.QtWidgets import QPlainTextEdit
 
 from ..logs import ROOT
 
 DOCK_LEVEL = logging.WARNING  # the dock is for the operator: info stays in the file
 DOCK_FORMAT = "%(asctime)s %(levelname)s: %(message)s"
+
+
+def level_word(levelno: int) -> str:
+    """A record's level as the dock names it, in the UI's language (the log file keeps WARNING/ERROR)."""
+    if levelno >= logging.CRITICAL:
+        return QCoreApplication.translate("LogDock", "CRITICAL")
+    if levelno >= logging.ERROR:
+        return QCoreApplication.translate("LogDock", "ERROR")
+    if levelno >= logging.WARNING:
+        return QCoreApplication.translate("LogDock", "WARNING")
+    return QCoreApplication.translate("LogDock", "INFO")
+
+
+def traceback_note() -> str:
+    """Said after a record that carries a traceback: the dock shows its first line only."""
+    return QCoreApplication.translate("LogDock", "(traceback in the log file)")
 
 
 class _Bridge(QObject):
@@ -31,9 +47,13 @@ class DockLogHandler(logging.Handler):
         self.setFormatter(logging.Formatter(DOCK_FORMAT, datefmt="%H:%M:%S"))
 
     def format(self, record: logging.LogRecord) -> str:
-        text = self.formatter.format(record) if self.formatter else record.getMessage()
-        first = text.splitlines()[0] if text else ""
-        return first + (" (traceback in the log file)" if record.exc_info else "")
+        """The record's first line; the level word and the note on the traceback in the UI's
+        language, the message itself as it was logged (English, as in the log file)."""
+        when = self.formatter.formatTime(record, "%H:%M:%S") if self.formatter else ""
+        message = record.getMessage()
+        first = message.splitlines()[0] if message else ""
+        line = f"{when} {level_word(record.levelno)}: {first}"
+        return line + (" " + traceback_note() if record.exc_info else "")
 
     def emit(self, record: logging.LogRecord) -> None:
         try:

@@ -694,6 +694,29 @@ Choose another folder (Browse…), or ask the PC&apos;s administrator for write 
     </message>
 </context>
 <context>
+    <name>LogDock</name>
+    <message>
+        <source>CRITICAL</source>
+        <translation>CRITICAL</translation>
+    </message>
+    <message>
+        <source>ERROR</source>
+        <translation>ERROR</translation>
+    </message>
+    <message>
+        <source>WARNING</source>
+        <translation>WARNING</translation>
+    </message>
+    <message>
+        <source>INFO</source>
+        <translation>INFO</translation>
+    </message>
+    <message>
+        <source>(traceback in the log file)</source>
+        <translation>(traceback in the log file)</translation>
+    </message>
+</context>
+<context>
     <name>MainWindow</name>
     <message>
         <source>inclical — inclinometer calibration</source>

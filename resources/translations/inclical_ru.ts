@@ -694,6 +694,29 @@ Choose another folder (Browse…), or ask the PC&apos;s administrator for write 
     </message>
 </context>
 <context>
+    <name>LogDock</name>
+    <message>
+        <source>CRITICAL</source>
+        <translation>КРИТИЧЕСКАЯ ОШИБКА</translation>
+    </message>
+    <message>
+        <source>ERROR</source>
+        <translation>ОШИБКА</translation>
+    </message>
+    <message>
+        <source>WARNING</source>
+        <translation>ПРЕДУПРЕЖДЕНИЕ</translation>
+    </message>
+    <message>
+        <source>INFO</source>
+        <translation>СВЕДЕНИЯ</translation>
+    </message>
+    <message>
+        <source>(traceback in the log file)</source>
+        <translation>(трассировка — в файле журнала)</translation>
+    </message>
+</context>
+<context>
     <name>MainWindow</name>
     <message>
         <source>inclical — inclinometer calibration</source>

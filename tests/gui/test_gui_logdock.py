@@ -71,3 +71,35 @@ def test_the_dock_says_where_the_traceback_is(qtbot):
         assert "traceback in the log file" in text and "Traceback" not in text
     finally:
         logging.getLogger("app").removeHandler(handler)
+
+
+def test_the_dock_speaks_russian_around_the_logged_message(qtbot):
+    """The level and the note on the traceback are ours, so they follow the UI's language;
+    the message itself stays as it was logged (the log file's English)."""
+    from PySide6.QtCore import QCoreApplication, QLocale
+    from PySide6.QtWidgets import QPlainTextEdit
+
+    from app.gui.i18n import install_translators
+
+    app = QCoreApplication.instance()
+    translators = install_translators(app, "ru")
+    box = QPlainTextEdit()
+    qtbot.addWidget(box)
+    handler = feed_widget(box)
+    try:
+        try:
+            raise ValueError("bad thing 81")
+        except ValueError:
+            logging.getLogger("app.gui").exception("drawing failed 81")
+        logging.getLogger("app.gui").warning("port gone 82")
+        qtbot.waitUntil(lambda: "port gone 82" in box.toPlainText(), timeout=5000)
+        lines = box.toPlainText().splitlines()
+        failed = next(x for x in lines if "drawing failed 81" in x)
+        assert " ОШИБКА: drawing failed 81 (трассировка — в файле журнала)" in failed, failed
+        assert " ПРЕДУПРЕЖДЕНИЕ: port gone 82" in next(x for x in lines if "port gone 82" in x)
+        assert "traceback" not in failed and "ERROR" not in failed
+    finally:
+        logging.getLogger("app").removeHandler(handler)
+        for t in translators:
+            app.removeTranslator(t)
+        QLocale.setDefault(QLocale(QLocale.Language.English))
