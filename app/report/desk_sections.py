@@ -68,6 +68,22 @@ def as_found(issue: Issue, s: dict[str, str]) -> str:
     )
 
 
+def quantity(name: str, s: dict[str, str]) -> str:
+    """A drift quantity in the certificate's words: `accelerometer.bias.x` → "accelerometers,
+    bias x", `verification.zenith_deg` → "largest verification error, zenith angle, °"; a name
+    of a newer program, whose parts have no words here, as it is."""
+    parts = name.split(".")
+    words = [s.get(f"dq_{p}") for p in parts]
+    if words[0] is None:
+        return name
+    out = words[0]
+    rest = [w if w is not None else p for p, w in zip(parts[1:], words[1:], strict=True)]
+    if rest:
+        # an axis or a coefficient index (x, g0) follows its quantity without a comma
+        out += ", " + " ".join(rest)
+    return out
+
+
 def drift(issue: Issue, model: str, s: dict[str, str]) -> str:
     """The changes since the previous calibration that are beyond the probe model's limits."""
     if not issue.drift_since and not issue.drift_flags:
@@ -81,7 +97,7 @@ def drift(issue: Issue, model: str, s: dict[str, str]) -> str:
         return _h(s["sec_drift"]) + intro + f'<p style="font-size: 8.5px;">{s["drift_none"]}</p>'
     head = f"<tr>{_th(s['drift_quantity'], 'align=left')}{_th(s['drift_change'])}{_th(s['drift_limit'])}{_th('')}</tr>"
     body = "".join(
-        f"<tr>{_td(esc(f['quantity']), 'left')}{_td(fnum(f['change'], '+.3g'))}"
+        f"<tr>{_td(esc(quantity(f['quantity'], s)), 'left')}{_td(fnum(f['change'], '+.3g'))}"
         f"{_td(fnum(f['limit'], '.3g'))}"
         f'<td align="center" style="color: {RED}; font-weight: bold;">{s["drift_flagged"]}</td></tr>'
         for f in flags

@@ -780,7 +780,7 @@ Choose another folder (Browse…), or ask the PC&apos;s administrator for write 
     </message>
     <message>
         <source>Probe link &amp;log</source>
-        <translation>&amp;Журнал связи с датчиком</translation>
+        <translation>&amp;Журнал связи с прибором</translation>
     </message>
     <message>
         <source>&amp;Language</source>
@@ -806,7 +806,7 @@ Choose another folder (Browse…), or ask the PC&apos;s administrator for write 
         <source>inclical {0}
 Calibration workstation for inclinometer probes (hybrid method).</source>
         <translation>inclical {0}
-Рабочее место градуировки инклинометрических датчиков (гибридный метод).</translation>
+Рабочее место калибровки инклинометров (гибридный метод).</translation>
     </message>
     <message>
         <source>Settings: {0}

@@ -80,7 +80,7 @@ def test_third_calibration_shows_as_found_and_drift_flags_on_the_certificate(
         assert main(["review", str(f), "--approve", "--by", "Petrov", "--registry", registry_url]) == 0
     text = " ".join(pages(folders[2] / "certificate.pdf"))
     assert "Verification as found and as left" in text and "IC-000002" in text  # named: the earlier certificate
-    assert "Drift since the previous calibration" in text and "accelerometer.bias.x" in text
+    assert "Drift since the previous calibration" in text and "accelerometers, bias x" in text
     assert "beyond the limit" in text
     second = " ".join(pages(folders[1] / "certificate.pdf"))
     assert "Verification as found and as left" in second

@@ -132,3 +132,48 @@ def test_the_scan_finds_the_english_of_the_english_certificate(rejected, tmp_pat
     """The same scan on the English certificate: it does see English when there is some."""
     found = english_words(_certificate(rejected, "en", tmp_path), rejected)
     assert len(found) > 200 and {"does", "plane", "redo", "verification"} <= set(found)
+
+
+@pytest.mark.gui
+def test_the_sections_of_an_approved_recalibration_are_russian_too(warned, tmp_path):
+    """As found and drift (printed once the registry knows an earlier calibration): the
+    verification is «проверка», the probe «прибор», and each drifted quantity is named in
+    words, not as its JSON key."""
+    from app.report.certificate import write_certificate
+    from app.report.issue import Issue
+
+    ref = {"zenith_deg": 30.0, "azimuth_deg": 120.0}
+    issue = Issue(
+        number="IC-000002",
+        approved_by="Петров",
+        approved_utc="2026-12-14T10:00:00Z",
+        as_found=[
+            {"id": "V-1", "reference": ref, "as_found": {"zenith_deg": 0.081, "azimuth_deg": -0.42}, "as_left": ref},
+            {
+                "id": "V-2",
+                "reference": {"zenith_deg": 0.0, "azimuth_deg": None},
+                "as_found": {"zenith_deg": 0.02, "azimuth_deg": None},
+                "as_left": {"zenith_deg": 0.01, "azimuth_deg": None},
+            },
+        ],
+        as_found_from="IC-000001, 2025-12-12",
+        drift_flags=[
+            {"quantity": q, "change": 0.0123, "limit": 0.002}
+            for q in (
+                "accelerometer.bias.x",
+                "magnetometer.scale.z",
+                "accelerometer.nonorthogonality.g2",
+                "verification.azimuth_deg",
+                "as_found.zenith_deg",
+            )
+        ],
+        drift_since="IC-000001, 2025-12-12",
+    )
+    out = tmp_path / "ru.pdf"
+    write_certificate(Calibration.from_json(warned), out, "ru", issue)
+    text = " ".join(pdf_text(out).split())
+    assert english_words(text, warned) == []
+    assert "Проверка до и после калибровки" in text and "пределы модели прибора" in text
+    assert "акселерометры, смещение x" in text and "магнитометры, масштаб z" in text
+    assert "наибольшая погрешность проверки до калибровки, зенитный угол" in text
+    assert not re.search("поверк|зонд", text, re.IGNORECASE)
