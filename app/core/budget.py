@@ -126,14 +126,14 @@ class Budget:
         try:
             c = np.asarray(r.raw("covariance"), float)
         except (TypeError, ValueError):
-            raise r.fail("covariance", "expected a square matrix of numbers") from None
+            raise r.coded("covariance", "expected_square_matrix", n=len(names)) from None
         if c.shape != (len(names), len(names)) or not np.all(np.isfinite(c)):
-            raise r.fail("covariance", f"expected a finite {len(names)}×{len(names)} matrix (one row per parameter)")
+            raise r.coded("covariance", "expected_square_matrix", n=len(names))
 
         def num(rr: Reader, key: str) -> float:
             v = rr.number(key)
             if not math.isfinite(v) or v < 0:
-                raise rr.fail(key, f"expected a finite number ≥ 0, got {v!r}")
+                raise rr.coded(key, "expected_finite_min", lo=0, unit="", or_null="", got=repr(v))
             return v
 
         bias = r.sub("bias_variance")

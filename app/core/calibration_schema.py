@@ -79,10 +79,13 @@ def validate_triad(t: Any, file: str, key: str) -> Layout:
     if "terms" in nl:
         terms = V.array(nl["terms"], file, f"{nl_path}.terms", "a list of term names", max_len=n + 1)
         if terms != layout.term_names:
-            raise V.fail(
+            raise V.expected(
                 file,
                 f"{nl_path}.terms",
-                f"expected {layout.term_names} for {layout.describe()}, got {V.show(terms, 80)}",
+                "expected_terms",
+                terms=", ".join(layout.term_names),
+                layout=layout.describe(),
+                got=V.show(terms, 80),
             )
     return Layout(form, degree, temperature)
 

@@ -217,6 +217,27 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "expected one of {choices}, got {got}",
         "ru": "ожидалось одно из: {choices}; записано {got}",
     },
+    "expected_square_matrix": {
+        "en": "expected a finite {n}×{n} matrix of numbers (one row and one column per parameter)",
+        "ru": "ожидалась конечная матрица чисел {n}×{n} (по строке и столбцу на каждый параметр)",
+    },
+    "expected_terms": {
+        "en": "expected the terms {terms} for {layout}, got {got}",
+        "ru": "ожидались члены {terms}; записано {got}",
+    },
+    "empty_text": {"en": "empty: a value is needed here", "ru": "пусто: здесь нужно значение"},
+    "expected_utc_time": {
+        "en": "expected an ISO 8601 UTC time (2026-12-12T08:00:00Z), got {got}",
+        "ru": "ожидалось время UTC по ISO 8601 (2026-12-12T08:00:00Z); записано {got}",
+    },
+    "empty_by_zenith": {
+        "en": "empty: U is stated per set zenith angle",
+        "ru": "пусто: U указывается для каждого заданного зенитного угла",
+    },
+    "empty_components": {
+        "en": "empty: the budget lists its components",
+        "ru": "пусто: в бюджете перечисляются его составляющие",
+    },
     "expected_format": {"en": 'expected "{format}", got {got}', "ru": 'ожидалось "{format}"; записано {got}'},
     "expected_positive_integer": {
         "en": "expected a positive integer, got {got}",

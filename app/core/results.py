@@ -135,7 +135,7 @@ def _params_json(params: Params) -> JSON:
 def _read_params(r: Reader) -> Params:
     params = r.raw("params")
     if not isinstance(params, dict):
-        raise r.fail("params", "expected an object")
+        raise r.coded("params", "expected_object")
     return _params(params)
 
 

@@ -138,14 +138,14 @@ def _opt_num(r: Reader, key: str) -> float | None:
 def _required_text(r: Reader, key: str) -> str:
     v = r.text(key)
     if not v.strip():
-        raise r.fail(key, "empty")
+        raise r.coded(key, "empty_text")
     return v
 
 
 def _utc(r: Reader, key: str) -> str:
     v = r.text(key)
     if not ISO_UTC.match(v):
-        raise r.fail(key, f"expected an ISO 8601 UTC time, got {v!r}")
+        raise r.coded(key, "expected_utc_time", got=repr(v))
     return v
 
 
@@ -208,10 +208,10 @@ def _budget(cal: Calibration, file: str) -> BudgetFacts | None:
         for z in r.items("by_zenith")
     )
     if not rows:
-        raise r.fail("by_zenith", "empty: U is stated per set zenith angle")
+        raise r.coded("by_zenith", "empty_by_zenith")
     comps = tuple(_component(c) for c in r.items("components"))
     if not comps:
-        raise r.fail("components", "empty: the budget lists its components")
+        raise r.coded("components", "empty_components")
     p = r.sub("stand_profile")
     trace = Traceability(
         p.text("name"),

@@ -164,6 +164,12 @@ PARAMS = {
     "expected_finite_max": {"hi": 90.0, "unit": "°", "or_null": " or null", "got": "91"},
     "expected_one_of": {"choices": "none, own-sign", "got": '"cubic"'},
     "expected_format": {"format": "inclical-session", "got": "'other'"},
+    "expected_square_matrix": {"n": 27},
+    "expected_terms": {"terms": "x, x^2, x^3", "layout": "own-sign, degree 3", "got": "['x', 'x^2']"},
+    "empty_text": {},
+    "expected_utc_time": {"got": "'12.12.2026 08:00'"},
+    "empty_by_zenith": {},
+    "empty_components": {},
     "expected_positive_integer": {"got": "0"},
     "version_too_new": {"version": 9, "reads": 1},
     "expected_row": {"n": 7, "columns": "ax, ay, az, fx, fy, fz, temp_c"},
@@ -409,6 +415,7 @@ ENGLISH_PARAMS = {
     "csv_unreadable": {"detail"},
     "not_json_here": {"detail"},
     "file_not_json": {"detail"},
+    "expected_terms": {"layout"},  # the layout's own description (names of forms), English
     "sim_bad_command": {"reason"},  # Python's own words on a number that is not one
 }
 
