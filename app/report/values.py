@@ -10,11 +10,16 @@ from __future__ import annotations
 
 import html
 import math
+import re
 
 
 def fnum(v: float | int, spec: str = ".3f", unit: str = "") -> str:
-    """A number formatted by `spec` (ASCII minus, so values copy cleanly)."""
-    return f"{v:{spec}}{unit}"
+    """A number formatted by `spec` (ASCII minus, so values copy cleanly); a value that
+    rounds to zero is 0 (or +0 with a sign spec), never "-0.000"."""
+    text = f"{v:{spec}}"
+    if "-" in text and not re.search("[1-9]", re.split("[eE]", text)[0]):
+        text = f"{0.0:{spec}}"
+    return f"{text}{unit}"
 
 
 def onum(v: float | None, s: dict[str, str], spec: str = ".3f", unit: str = "") -> str:

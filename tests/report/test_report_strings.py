@@ -62,3 +62,11 @@ def test_writing_a_certificate_loads_no_widgets(tmp_path: Path) -> None:
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]"
     assert (tmp_path / "c.pdf").read_bytes()[:4] == b"%PDF"
+
+
+def test_a_value_that_rounds_to_zero_prints_without_a_minus() -> None:
+    """An as-left error of -0.0001° is 0.000° on the certificate, not "-0.000°"."""
+    from app.report.values import fnum
+
+    assert fnum(-0.0001, "+.3f", "°") == "+0.000°" and fnum(-0.0004, ".3f") == "0.000"
+    assert fnum(-0.0012, "+.3f") == "-0.001" and fnum(-1e-9, ".2e") == "-1.00e-09"  # not zero: kept
