@@ -354,7 +354,7 @@ def cmd_registry(args) -> int:
         return 0
     print(say("show_probe", serial=doc["serial"], models=", ".join(doc["models"]), n=len(doc["calibrations"])))
     for c in doc["calibrations"]:
-        flags = ", ".join(f["quantity"] for f in c["drift_flags"]) or say("none")
+        flags = "; ".join(messages.quantity_name(f["quantity"], lang) for f in c["drift_flags"]) or say("none")
         row = say(
             "show_row",
             zenith=_deg(c["verification"]["zenith_deg"], lang),

@@ -985,6 +985,20 @@ FORMS = {
     }
 }
 
+#: the parts of a drift quantity ("accelerometer.bias.x", app/registry/drift.py) in words
+QUANTITY_WORDS = {
+    "accelerometer": {"en": "accelerometers", "ru": "акселерометры"},
+    "magnetometer": {"en": "magnetometers", "ru": "магнитометры"},
+    "verification": {"en": "largest verification error", "ru": "наибольшая погрешность проверки"},
+    "as_found": {"en": "largest verification error as found", "ru": "наибольшая погрешность проверки до калибровки"},
+    "bias": {"en": "bias", "ru": "смещение"},
+    "scale": {"en": "scale", "ru": "масштаб"},
+    "nonorthogonality": {"en": "non-orthogonality", "ru": "неортогональность"},
+    "zenith_deg": {"en": "zenith angle, °", "ru": "зенитный угол, °"},
+    "azimuth_deg": {"en": "azimuth, °", "ru": "азимут, °"},
+    "azimuth_offset_deg": {"en": "azimuth zero offset of the stand Δα, °", "ru": "сдвиг нуля азимута установки Δα, °"},
+}
+
 AND = {"en": " and ", "ru": " и "}
 MORE = {"en": " and {n} more", "ru": " и ещё {n}"}
 #: a list parameter shows this many items, then "and N more"
@@ -1014,6 +1028,19 @@ def listing(items: Sequence[Any], lang: str = "en", n: int = LIST_ITEMS) -> str:
         return AND[lang_of(lang)].join(str(x) for x in items)
     shown = ", ".join(str(x) for x in items[:n])
     return shown + (MORE[lang_of(lang)].format(n=len(items) - n) if len(items) > n else "")
+
+
+def quantity_name(name: str, lang: str = "en") -> str:
+    """A drift quantity in words: `accelerometer.bias.x` → "accelerometers, bias x",
+    `verification.zenith_deg` → "largest verification error, zenith angle, °"; the axis or
+    coefficient index (x, g0) follows its quantity as it is. A name of a newer program whose
+    first part has no words here is shown as it is."""
+    parts = name.split(".")
+    first = QUANTITY_WORDS.get(parts[0])
+    if first is None:
+        return name
+    rest = [QUANTITY_WORDS.get(p, {}).get(lang_of(lang), p) for p in parts[1:]]
+    return first[lang_of(lang)] + (", " + " ".join(rest) if rest else "")
 
 
 def phrase(what: str, lang: str = "en") -> str:

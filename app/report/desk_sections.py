@@ -3,6 +3,8 @@ as left, and drift flags. HTML like sections.py; data from an Issue (issue.py)."
 
 from __future__ import annotations
 
+from app.core import messages
+
 from .issue import Issue
 from .sections import TABLE, _h, _td, _th
 from .values import esc, fnum, onum, otext, utc_text
@@ -69,19 +71,9 @@ def as_found(issue: Issue, s: dict[str, str]) -> str:
 
 
 def quantity(name: str, s: dict[str, str]) -> str:
-    """A drift quantity in the certificate's words: `accelerometer.bias.x` → "accelerometers,
-    bias x", `verification.zenith_deg` → "largest verification error, zenith angle, °"; a name
-    of a newer program, whose parts have no words here, as it is."""
-    parts = name.split(".")
-    words = [s.get(f"dq_{p}") for p in parts]
-    if words[0] is None:
-        return name
-    out = words[0]
-    rest = [w if w is not None else p for p, w in zip(parts[1:], words[1:], strict=True)]
-    if rest:
-        # an axis or a coefficient index (x, g0) follows its quantity without a comma
-        out += ", " + " ".join(rest)
-    return out
+    """A drift quantity in the certificate's language (core/messages.py, the one table the
+    command line's `registry show` words it from too)."""
+    return messages.quantity_name(name, s["lang"])
 
 
 def drift(issue: Issue, model: str, s: dict[str, str]) -> str:

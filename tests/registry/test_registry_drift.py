@@ -102,6 +102,11 @@ def test_third_calibration_shows_as_found_and_drift_flags_on_the_certificate(
     found = max(abs(r["as_found"]["zenith_deg"]) for r in c[2]["as_found"])
     left = max(abs(r["as_left"]["zenith_deg"]) for r in c[2]["as_found"])
     assert found > 3 * left
+    # the text table names the drifted quantities in words, in the chosen language
+    assert main(["registry", "show", "0007", "--registry", registry_url, "--lang", "ru"]) == 0
+    shown = capsys.readouterr().out
+    assert "дрейф: акселерометры, смещение x; акселерометры, смещение y" in shown
+    assert "accelerometer" not in shown and "magnetometer" not in shown
 
 
 @pytest.mark.parametrize(
