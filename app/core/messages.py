@@ -782,6 +782,10 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "{file}: line {line}: not valid JSON ({detail})",
         "ru": "{file}: строка {line}: ошибка JSON",
     },
+    "replay_capture_refused": {
+        "en": "capture of {id} cannot be replayed: {refusal}",
+        "ru": "положение {id} при воспроизведении не записывается: {refusal}",
+    },
     "pending_unreadable": {
         "en": "cannot read the pending registration: {reason}",
         "ru": "файл отложенной регистрации не читается: {reason}",

@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from ..core import messages
 from ..core.errors import SessionError
 from ..core.fileio import OutputError
 from ..core.plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY, PlannedPosition, full_plan, reference_azimuth
@@ -88,7 +89,8 @@ def parse_utc(text: str) -> _dt.datetime | None:
 class CaptureSession:
     """The positions of one session and the operator's place among them."""
 
-    def __init__(self) -> None:
+    def __init__(self, lang: str = "en") -> None:
+        self.lang = lang  # the language of what the core words (core/messages.py) in the refusals
         self.details = SessionDetails()
         self.session: Session | None = None
         self.path: Path | None = None
@@ -274,7 +276,7 @@ class CaptureSession:
             log.error("capture of %s not saved: %s", p.id, e)
             raise CaptureNotSaved(
                 translate("Workflow", "{0} was NOT captured: the session file could not be written ({1}).").format(
-                    p.id, str(e)
+                    p.id, messages.error_text(e, self.lang)
                 )
             ) from e
         self.revision += 1

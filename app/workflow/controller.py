@@ -104,7 +104,7 @@ class WorkflowController(QObject):
         self.link = LinkMonitor(self.feed, drain_ms, self)
         self.link.logMessage.connect(self.logMessage)
         self.link.stateChanged.connect(self._on_link_state)
-        self.positions = CaptureSession()
+        self.positions = CaptureSession(self.lang)
         self.jobs = JobRunner(self)
         self.jobs.progress.connect(self._on_job_progress)
         self.jobs.succeeded.connect(self._on_job_done)
@@ -443,7 +443,7 @@ class WorkflowController(QObject):
                 )
             )
         self.close_session()
-        self.positions = CaptureSession()
+        self.positions = CaptureSession(self.lang)
         self.solved = None
         self._solved_revision = -1
         self.export_dir = None

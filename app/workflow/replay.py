@@ -127,7 +127,9 @@ def _replay_capture(c: WorkflowController, rec: Recording, ev: RecordedEvent) ->
     try:
         c.capture(override_reason=ev.data.get("override_reason"), reference=ref, replayed=True)
     except CaptureRefused as e:
-        raise SessionError(str(rec.path), f"line {line}", f"capture of {pid} cannot be replayed: {e}") from None
+        raise SessionError.coded(
+            str(rec.path), f"line {line}", "replay_capture_refused", id=pid, refusal=str(e)
+        ) from None
 
 
 def cmd_replay(args: argparse.Namespace) -> int:

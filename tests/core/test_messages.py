@@ -303,6 +303,7 @@ PARAMS = {
     "registry_driver_error": {},
     "registry_folder": {"folder": "/srv/registry", "reason": "Permission denied"},
     "pending_unreadable": {"reason": "Permission denied"},
+    "replay_capture_refused": {"id": "V-3", "refusal": "The quadrant zenith must be between 0° and 180°."},
     "registry_no_revision": {"where": "sqlite:///r.sqlite"},
     "registry_integrity": {
         "where": "sqlite:///r.sqlite",

@@ -130,14 +130,15 @@ def test_two_controllers_in_one_process_cannot_both_hold_a_session(bench):
         other.shutdown()
 
 
-def test_a_capture_that_cannot_be_written_is_shown_and_not_counted(qapp, small_disk):
+@pytest.mark.parametrize(("lang", "full"), [("en", "disk is full"), ("ru", "диск заполнен")])
+def test_a_capture_that_cannot_be_written_is_shown_and_not_counted(qapp, small_disk, lang: str, full: str):
     from wf_bench import Bench
 
     from app.probe.simprobe import SteppedProbeSource
 
     clock = [0.0]
     src = SteppedProbeSource(seed=3, rate_hz=20.0, clock=lambda: clock[0])
-    c = WorkflowController()
+    c = WorkflowController(lang=lang)  # why the file was not written: in the UI's language
     try:
         c.attach_source(src, timer=False)
         c.connection_done()
@@ -151,7 +152,7 @@ def test_a_capture_that_cannot_be_written_is_shown_and_not_counted(qapp, small_d
         on_disk = c.session_path.read_bytes()
         small_disk.fill(leave=0)
         b.set_and_settle()
-        with pytest.raises(CaptureRefused, match=r"A0-1 was NOT captured: .*s\.session\.json.*disk is full"):
+        with pytest.raises(CaptureRefused, match=rf"A0-1 was NOT captured: .*s\.session\.json.*{full}"):
             c.capture()
         assert failures and "A0-1" in failures[0]
         assert [p.id for p in c.session.positions] == ["A0-0"] and c.status("A0-1") == "missing"
