@@ -6,6 +6,7 @@ visible; they never look at frames, files or threads themselves.
 
 from __future__ import annotations
 
+import datetime as _dt
 import errno
 import logging
 import math
@@ -209,7 +210,8 @@ class ConnectPage(Page):
         except (OSError, RuntimeError) as e:  # a platform whose port enumeration fails
             log.exception("cannot list the serial ports")
             self._ports = []
-            self.port_info.setText(self.tr("Cannot list the serial ports: {0}").format(str(e)))
+            why = messages.os_error(e, self.ctl.lang) if isinstance(e, OSError) else str(e)
+            self.port_info.setText(self.tr("Cannot list the serial ports: {0}").format(why))
             return
         self.port.blockSignals(True)
         self.port.clear()
@@ -446,9 +448,16 @@ class DetailsPage(Page):
         )
 
     def lookup(self) -> None:
+        date = self.date.text().strip()
         try:
-            f = self.ctl.lookup_field(self.lat.value(), self.lon.value(), self.date.text().strip())
-        except ValueError as e:
+            _dt.date.fromisoformat(date)
+        except ValueError:
+            self.lookup_note.setText(self.tr("Cannot look up the field: {0} is not a date YYYY-MM-DD.").format(date))
+            return
+        try:
+            f = self.ctl.lookup_field(self.lat.value(), self.lon.value(), date)
+        except ValueError as e:  # coordinates off the globe (the spin boxes keep them on it)
+            log.warning("field lookup for %s: %s", date, e)
             self.lookup_note.setText(self.tr("Cannot look up the field: {0}").format(str(e)))
             return
         if f is None:

@@ -543,6 +543,10 @@ then log out and in again (or restart the PC) and press Connect.</translation>
         <translation>Magnetic declination: the angle from true north to magnetic north, in degrees, east positive</translation>
     </message>
     <message>
+        <source>Cannot look up the field: {0} is not a date YYYY-MM-DD.</source>
+        <translation>Cannot look up the field: {0} is not a date YYYY-MM-DD.</translation>
+    </message>
+    <message>
         <source>Cannot look up the field: {0}</source>
         <translation>Cannot look up the field: {0}</translation>
     </message>

@@ -543,6 +543,10 @@ then log out and in again (or restart the PC) and press Connect.</source>
         <translation>Магнитное склонение: угол от истинного севера до магнитного, в градусах, восточное положительно</translation>
     </message>
     <message>
+        <source>Cannot look up the field: {0} is not a date YYYY-MM-DD.</source>
+        <translation>Поле по модели не найти: {0} — не дата ГГГГ-ММ-ДД.</translation>
+    </message>
+    <message>
         <source>Cannot look up the field: {0}</source>
         <translation>Не удаётся получить поле: {0}</translation>
     </message>

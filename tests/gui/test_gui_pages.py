@@ -42,6 +42,17 @@ def test_details_page_checks_entries_and_prefills_the_field(gui):
     assert "operator" in d.message.text() and gui.ctl.session is None
 
 
+def test_a_mistyped_date_is_named_in_our_words_not_pythons(gui):
+    w = gui.win
+    w.connect_page.sim.setChecked(True)
+    w.connect_page.connect_btn.click()
+    w.connect_page.next_btn.click()
+    d = w.details_page
+    d.date.setText("2026-13-01")
+    d.lookup()
+    assert d.lookup_note.text() == "Cannot look up the field: 2026-13-01 is not a date YYYY-MM-DD."
+
+
 def test_capture_is_enabled_only_when_still(gui):
     gui.start_session()
     cp = gui.win.capture_page
