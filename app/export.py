@@ -160,23 +160,20 @@ def check_replaceable(outdir: Path, session_sha256: str, replace: bool = False) 
     and a calibration.json that is not ours is kept whatever is asked.
     """
     cal, cert = outdir / CALIBRATION_FILE, outdir / CERTIFICATE_FILE
-    hint = "choose another output folder"
     ses = outdir / "session.json"  # the registry keeps the solved session there (app.registry.folder)
     if os.path.lexists(ses) and not replace and _sha256_of(ses) != session_sha256:
-        raise OutputError(ses, f"holds another session; it is kept — {hint}, or give --replace")
+        raise OutputError.coded(ses, "output_other_session")
     if os.path.lexists(cal):
         try:
             old = json.loads(cal.read_bytes()) if cal.stat().st_size <= MAX_CALIBRATION_BYTES else None
         except (OSError, ValueError):
             old = None
         if not (isinstance(old, dict) and old.get("format") == CAL_FORMAT):
-            raise OutputError(cal, f"exists and is not a calibration written by inclical; it is kept — {hint}")
+            raise OutputError.coded(cal, "output_not_ours")
         if old.get("session_sha256") != session_sha256 and not replace:
-            raise OutputError(
-                cal, f"holds the calibration of another session (another run); it is kept — {hint}, or give --replace"
-            )
+            raise OutputError.coded(cal, "output_other_calibration")
     elif os.path.lexists(cert) and not replace:
-        raise OutputError(cert, f"a certificate without its calibration.json; it is kept — {hint}, or give --replace")
+        raise OutputError.coded(cert, "output_lone_certificate")
 
 
 def _sha256_of(path: Path) -> str:

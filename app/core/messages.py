@@ -786,6 +786,27 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "capture of {id} cannot be replayed: {refusal}",
         "ru": "положение {id} при воспроизведении не записывается: {refusal}",
     },
+    # what an output folder of `solve` already holds and is kept (app/export.py)
+    "output_other_session": {
+        "en": "holds another session; it is kept — choose another output folder, or give --replace",
+        "ru": "содержит другой сеанс; он сохранён — выберите другую папку результатов или укажите --replace",
+    },
+    "output_not_ours": {
+        "en": "exists and is not a calibration written by inclical; it is kept — choose another output folder",
+        "ru": "уже существует и не является калибровкой, записанной inclical; файл сохранён — выберите другую "
+        "папку результатов",
+    },
+    "output_other_calibration": {
+        "en": "holds the calibration of another session (another run); it is kept — choose another output "
+        "folder, or give --replace",
+        "ru": "содержит калибровку другого сеанса (другого запуска); она сохранена — выберите другую папку "
+        "результатов или укажите --replace",
+    },
+    "output_lone_certificate": {
+        "en": "a certificate without its calibration.json; it is kept — choose another output folder, or give --replace",
+        "ru": "сертификат без своего calibration.json; он сохранён — выберите другую папку результатов или "
+        "укажите --replace",
+    },
     "pending_unreadable": {
         "en": "cannot read the pending registration: {reason}",
         "ru": "файл отложенной регистрации не читается: {reason}",

@@ -154,6 +154,8 @@ def test_solve_keeps_a_users_session_json_in_the_output_folder(sessions, tmp_pat
     (out / "session.json").write_bytes(s2.read_bytes())  # the user keeps another session there
     r = run("solve", s1, "-o", out)
     assert r.returncode == 2 and "session.json: holds another session; it is kept" in r.stderr
+    r = run("solve", s1, "-o", out, "--lang", "ru")
+    assert r.returncode == 2 and "session.json: содержит другой сеанс; он сохранён" in r.stderr, r.stderr
     assert (out / "session.json").read_bytes() == s2.read_bytes()
     assert sorted(os.listdir(out)) == ["session.json"]
 

@@ -303,6 +303,10 @@ PARAMS = {
     "registry_driver_error": {},
     "registry_folder": {"folder": "/srv/registry", "reason": "Permission denied"},
     "pending_unreadable": {"reason": "Permission denied"},
+    "output_other_session": {},
+    "output_not_ours": {},
+    "output_other_calibration": {},
+    "output_lone_certificate": {},
     "replay_capture_refused": {"id": "V-3", "refusal": "The quadrant zenith must be between 0° and 180°."},
     "registry_no_revision": {"where": "sqlite:///r.sqlite"},
     "registry_integrity": {
