@@ -241,7 +241,7 @@ class StagedFile:
             self.check(self.tmp)
         except OutputError as e:
             self.discard()
-            raise OutputError(self.path, e.problem) from None
+            raise OutputError(self.path, e.problem, e.code, e.params) from None
         except BaseException:
             self.discard()
             raise
@@ -340,7 +340,7 @@ def dumps_strict(doc: Any, file: str | os.PathLike[str] = "<json>", **kw: Any) -
         return json.dumps(doc, ensure_ascii=False, allow_nan=False, **kw)
     except ValueError:
         where = nonfinite_path(doc) or "$"
-        raise OutputError(file, f"{where}: not a finite number; refusing to write a file that is not JSON") from None
+        raise OutputError.coded(file, "not_finite_json", where=where) from None
 
 
 def write_json(path: str | os.PathLike[str], doc: Any, **kw: Any) -> None:
@@ -357,15 +357,16 @@ def check_pdf(path: Path) -> None:
             f.seek(max(0, size - 1024))
             tail = f.read()
     except OSError as e:
-        raise OutputError(path, f"cannot read back the PDF: {describe_os_error(e)}") from None
+        raise OutputError.coded(path, "pdf_unreadable", reason=describe_os_error(e)) from None
     if size == 0 or not head.startswith(b"%PDF-") or b"startxref" not in tail or b"%%EOF" not in tail[-32:]:
-        raise OutputError(path, f"the PDF was not written completely ({size} bytes){_why_short(path)}")
+        raise OutputError.coded(path, _why_short(path), size=size)
 
 
 def _why_short(path: Path) -> str:
-    """Qt does not report a failed write; a folder with no room left is the usual reason."""
+    """Qt does not report a failed write; a folder with no room left is the usual reason
+    (the code of the message: pdf_short_full, pdf_short_maybe_full or pdf_short)."""
     try:
         st = os.statvfs(path.parent)
     except (OSError, AttributeError):
-        return "; is the disk full?"
-    return ": the disk is full" if st.f_bavail * st.f_frsize < 256 * 1024 else ""
+        return "pdf_short_maybe_full"
+    return "pdf_short_full" if st.f_bavail * st.f_frsize < 256 * 1024 else "pdf_short"

@@ -522,6 +522,27 @@ TEMPLATES: dict[str, dict[str, str]] = {
     "output_no_folder": {"en": "the folder {folder} does not exist", "ru": "папки {folder} нет"},
     "cannot_create_folder": {"en": "cannot create the folder: {reason}", "ru": "папка не создаётся: {reason}"},
     "cannot_write": {"en": "cannot write: {reason}", "ru": "не записывается: {reason}"},
+    "not_finite_json": {
+        "en": "{where}: not a finite number; refusing to write a file that is not JSON",
+        "ru": "{where}: не конечное число; файл, который не был бы JSON, не записывается",
+    },
+    "pdf_unreadable": {"en": "cannot read back the PDF: {reason}", "ru": "записанный PDF не читается: {reason}"},
+    "pdf_short": {
+        "en": "the PDF was not written completely ({size} bytes)",
+        "ru": "PDF записан не полностью ({size} байт)",
+    },
+    "pdf_short_full": {
+        "en": "the PDF was not written completely ({size} bytes): the disk is full",
+        "ru": "PDF записан не полностью ({size} байт): диск заполнен",
+    },
+    "pdf_short_maybe_full": {
+        "en": "the PDF was not written completely ({size} bytes); is the disk full?",
+        "ru": "PDF записан не полностью ({size} байт); не заполнен ли диск?",
+    },
+    "certificate_cannot_paint": {
+        "en": "{file}: cannot open the certificate for writing",
+        "ru": "{file}: сертификат не открывается для записи",
+    },
     "cannot_replace": {"en": "cannot replace the file: {reason}", "ru": "файл не заменяется: {reason}"},
     "output_kept": {
         "en": "already exists and is kept (not written by this run); {hint}",
@@ -591,6 +612,7 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "already exists and is kept; a recording never replaces a file — choose another name",
         "ru": "уже существует и сохранён; запись никогда не заменяет файл — выберите другое имя",
     },
+    "record_cannot_write": {"en": "cannot write the recording: {reason}", "ru": "запись в файл не удаётся: {reason}"},
     "record_stops": {
         "en": "{problem}; the recording stops here ({n} sentences kept)",
         "ru": "{problem}; запись остановлена ({n} сообщений сохранено)",

@@ -140,11 +140,9 @@ class RecordingWriter:
         try:
             self._f: IO[str] | None = open(self.path, "x", encoding="utf-8", newline="\n")
         except FileExistsError:
-            raise OutputError(
-                self.path, "already exists and is kept; a recording never replaces a file — choose another name"
-            ) from None
+            raise OutputError.coded(self.path, "record_exists") from None
         except OSError as e:
-            raise OutputError(self.path, f"cannot write the recording: {describe_os_error(e)}") from None
+            raise OutputError.coded(self.path, "record_cannot_write", reason=describe_os_error(e)) from None
         self._write(dumps_strict(header, self.path) + "\n")
         self.flush()
 
@@ -164,14 +162,14 @@ class RecordingWriter:
             if self.autoflush:
                 self._f.flush()
         except OSError as e:
-            raise OutputError(self.path, f"cannot write the recording: {describe_os_error(e)}") from None
+            raise OutputError.coded(self.path, "record_cannot_write", reason=describe_os_error(e)) from None
 
     def flush(self) -> None:
         if self._f is not None:
             try:
                 self._f.flush()
             except OSError as e:
-                raise OutputError(self.path, f"cannot write the recording: {describe_os_error(e)}") from None
+                raise OutputError.coded(self.path, "record_cannot_write", reason=describe_os_error(e)) from None
 
     def write_sentence(self, t: float, sentence: bytes | str) -> None:
         """A sentence as received, without its line end (non-UTF-8 bytes become U+FFFD)."""
@@ -198,7 +196,7 @@ class RecordingWriter:
             f.flush()
             os.fsync(f.fileno())
         except OSError as e:
-            raise OutputError(self.path, f"cannot write the recording: {describe_os_error(e)}") from None
+            raise OutputError.coded(self.path, "record_cannot_write", reason=describe_os_error(e)) from None
         finally:
             try:
                 f.close()

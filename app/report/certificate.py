@@ -137,9 +137,9 @@ def render_certificate(
         check_pdf(out)  # Qt reports no failed write: a cut-short PDF stops here, before pypdf reads it
         attach(out, files)
     except OutputError as e:
-        raise OutputError(name, e.problem) from None
+        raise OutputError(name, e.problem, e.code, e.params) from None
     except OSError as e:
-        raise OutputError(name, f"cannot write: {describe_os_error(e)}") from None
+        raise OutputError.coded(name, "cannot_write", reason=describe_os_error(e)) from None
 
 
 def default_attachments(f: Facts, out: Path) -> dict[str, bytes]:
@@ -266,7 +266,7 @@ def _paint(doc: QTextDocument, writer: QPdfWriter, footer: str, mark: str, s: di
     total = doc.pageCount()
     painter = QPainter()
     if not painter.begin(writer):
-        raise InclicalError(f"{where}: cannot open the certificate for writing")
+        raise InclicalError.said("certificate_cannot_paint", file=where)
     try:
         k = writer.width() / body.width()  # device pixels per point
         painter.scale(k, k)

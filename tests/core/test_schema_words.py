@@ -65,3 +65,22 @@ def test_certificate_facts_in_russian(doc) -> None:
         with pytest.raises(SessionError) as info:
             read_facts(Calibration.from_json(bad, "c.json"), lab, "c.json")
         assert info.value.path == path and russian in _russian(info.value), info.value.text("ru")
+
+
+def test_files_that_cannot_be_written_are_named_in_russian(tmp_path) -> None:
+    """A NaN in a file about to be written, a PDF cut short, a recording that cannot be written."""
+    from app.core.fileio import OutputError, check_pdf, dumps_strict
+    from app.probe.recording import RecordingWriter
+
+    with pytest.raises(OutputError) as info:
+        dumps_strict({"bias": [1.0, float("nan")]}, "c.json")
+    assert info.value.text("ru") == "c.json: $.bias[1]: не конечное число; файл, который не был бы JSON, не записывается"
+    short = tmp_path / "c.pdf"
+    short.write_bytes(b"%PDF-1.4\n")
+    with pytest.raises(OutputError) as info:
+        check_pdf(short)
+    assert info.value.text("ru").startswith(f"{short}: PDF записан не полностью (9 байт)")
+    (tmp_path / "r.inclrec").write_text("kept")
+    with pytest.raises(OutputError) as info:
+        RecordingWriter(tmp_path / "r.inclrec")
+    assert "запись никогда не заменяет файл" in info.value.text("ru")
