@@ -233,10 +233,11 @@ class RegistryBrowser(QWidget):
                 if why is not None and self._gap_reason(why) not in gaps.setdefault(k, []):
                     gaps[k].append(self._gap_reason(why))
         self.gap_labels = []
-        for k, reasons in sorted(gaps.items()):
-            if not reasons:
-                continue
-            label = pg.TextItem("× " + "; ".join(reasons), color="#606060", anchor=(0.5, 1.0))
+        for i, (k, reasons) in enumerate(sorted((k, r) for k, r in gaps.items() if r)):
+            # above the gap's place on the zero line, each a line higher than the one before so
+            # neighbours do not overlap; the first and the last lean inwards so they are not cut
+            lean = 0.0 if k == 1 and len(x) > 1 else 1.0 if k == len(x) and len(x) > 1 else 0.5
+            label = pg.TextItem("× " + "; ".join(reasons), color="#606060", anchor=(lean, 1.0 + 1.2 * i))
             label.setPos(k, 0.0)
             self.plot.addItem(label)
             self.gap_labels.append(label)
