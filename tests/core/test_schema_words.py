@@ -74,7 +74,9 @@ def test_files_that_cannot_be_written_are_named_in_russian(tmp_path) -> None:
 
     with pytest.raises(OutputError) as info:
         dumps_strict({"bias": [1.0, float("nan")]}, "c.json")
-    assert info.value.text("ru") == "c.json: $.bias[1]: не конечное число; файл, который не был бы JSON, не записывается"
+    assert (
+        info.value.text("ru") == "c.json: $.bias[1]: не конечное число; файл, который не был бы JSON, не записывается"
+    )
     short = tmp_path / "c.pdf"
     short.write_bytes(b"%PDF-1.4\n")
     with pytest.raises(OutputError) as info:
