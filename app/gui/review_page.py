@@ -165,7 +165,10 @@ class ReviewPage(QWidget):
         flags = rec.drift_flags or []
         if flags:
             limit = self.tr("limit")
-            items = "; ".join(f"{f['quantity']} {f['change']:+.3g} ({limit} {f['limit']:.3g})" for f in flags)
+            items = "; ".join(
+                f"{messages.quantity_name(f['quantity'], self.lang)} {f['change']:+.3g} ({limit} {f['limit']:.3g})"
+                for f in flags
+            )
             self.flags.setText(self.tr("Beyond the probe model's limits: {0}").format(items))
             self.flags.show()
         from ..desk import issue_for

@@ -129,6 +129,11 @@ def test_browser_lists_filters_and_plots_the_drift_of_a_probe_calibrated_three_t
     # double-click opens it on the review page (which refuses it)
     b.table.cellDoubleClicked.emit(0, 0)
     assert desk.tabs.currentWidget() is desk.review and desk.review.path.text() == str(folders[0])
+    # the third drifted beyond the limits: the review page names what moved in words
+    desk.review.open_folder(str(folders[2]))
+    flags = desk.review.flags.text()
+    assert flags.startswith("Beyond the probe model's limits: accelerometers, bias x +"), flags
+    assert "accelerometer.bias" not in flags
 
 
 def test_the_desk_says_so_when_the_registry_is_out_of_reach(qtbot, tmp_path: Path) -> None:
