@@ -8,6 +8,7 @@ so each gets a footer with the certificate number and "page n of N".
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 from pathlib import Path
@@ -155,6 +156,13 @@ def default_attachments(f: Facts, out: Path) -> dict[str, bytes]:
     name = f.session.file
     if (out.parent / name).is_file():
         files[name] = (out.parent / name).read_bytes()
+    else:
+        # a registered folder keeps the solved session as session.json (app/registry/folder.py):
+        # the same bytes, embedded under the session's own name once its SHA-256 says so
+        copy = out.parent / "session.json"
+        data = copy.read_bytes() if copy.is_file() else b""
+        if data and hashlib.sha256(data).hexdigest() == f.session_sha256:
+            files[name] = data
     return files
 
 

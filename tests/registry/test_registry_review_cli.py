@@ -171,3 +171,16 @@ def test_the_review_lines_are_in_the_chosen_language(registry_url: str, solved_f
     assert out.err.startswith("inclical review: IC-000001 (уже утверждён: Petrov, ") and "ничего не изменено" in out.err
     assert _review(b, registry_url, "--reissue", "--by", "Petrov", "--reason", "опечатка", "--lang", "ru") == 0
     assert capsys.readouterr().err.strip() == "inclical review: IC-000002 (заменяет IC-000001: опечатка)"
+
+
+def test_the_approved_certificate_embeds_the_session_too(registry_url: str, folder: Path) -> None:
+    """The registry keeps the solved session as session.json; the certificate rendered at
+    approval embeds it under the session's own name, byte for byte, like the draft did."""
+    from pypdf import PdfReader
+
+    assert main(["registry", "sync", str(folder), "--registry", registry_url]) == 0
+    assert main(["review", str(folder), "--approve", "--by", "Petrov", "--registry", registry_url]) == 0
+    doc = json.loads((folder / "calibration.json").read_text())
+    files = {name: data[0] for name, data in PdfReader(str(folder / "certificate.pdf")).attachments.items()}
+    assert files.get(doc["session"]["file"]) == (folder / "session.json").read_bytes(), sorted(files)
+    assert files["calibration.json"] == (folder / "calibration.json").read_bytes()
