@@ -86,7 +86,7 @@ def test_coefficients_of_both_triads_are_printed(pdfs: dict[str, Path], cal: Cal
 
 def test_offset_dip_fit_and_uncertainty_are_printed(pdfs: dict[str, Path], cal: Calibration) -> None:
     text = pdf_text(pdfs["en"])
-    assert f"Azimuth zero offset of the stand Δα {cal.azimuth_offset_deg:+.3f}°" in text
+    assert f"Azimuth zero offset of the stand Δα {cal.azimuth_offset_deg:+z.3f}°" in text
     assert f"{cal.dip_deg:.3f}°" in text
     fa = cal.fit.accelerometer
     assert f"{fa.rms:.2e}" in text and all(f"{p:.2e}" in text for p in fa.by_plane)
@@ -103,7 +103,7 @@ def test_verification_table_and_max_errors(pdfs: dict[str, Path], cal: Calibrati
     text = pdf_text(pdfs["en"])
     for v in cal.verification:
         assert f" {v.id} " in text, v.id
-        assert f"{v.azimuth_deg:.2f}°" in text and f"{v.zenith_error_deg:+.3f}°" in text
+        assert f"{v.azimuth_deg:.2f}°" in text and f"{v.zenith_error_deg:+z.3f}°" in text
     ez = max(abs(v.zenith_error_deg) for v in cal.verification if v.zenith_error_deg is not None)
     ea = max(abs(v.azimuth_error_deg) for v in cal.verification if v.azimuth_error_deg is not None)
     assert f"Maximum absolute error: zenith angle {ez:.3f}°, azimuth {ea:.3f}°" in text

@@ -164,13 +164,13 @@ def test_verification_table_has_reference_measured_error_and_u_k2_for_each_angle
         cells = [
             f"{v['reference']['zenith_deg']:.2f}°",
             f"{v['computed']['zenith_deg']:.2f}°",
-            f"{v['error']['zenith_deg']:+.3f}°",
+            f"{v['error']['zenith_deg']:+z.3f}°",  # z: an error that rounds to zero prints +0.000, never -0.000
             f"{v['error_uncertainty']['zenith_deg']:.3f}°",
             f"{v['computed']['toolface_deg']:.2f}°",
             f"{v['uncertainty']['toolface_deg']:.3f}°",
         ]
         if v["error"]["azimuth_deg"] is not None:
-            cells += [f"{v['error']['azimuth_deg']:+.3f}°", f"{v['error_uncertainty']['azimuth_deg']:.3f}°"]
+            cells += [f"{v['error']['azimuth_deg']:+z.3f}°", f"{v['error_uncertainty']['azimuth_deg']:.3f}°"]
         for c in cells:
             assert c in row, (v["id"], c, row)
     ez = max(abs(v["error"]["zenith_deg"]) for v in cal["verification"])
@@ -187,7 +187,7 @@ def test_conditions_temperature_field_dip_source_and_delta_alpha(made, text, lan
     assert f"{cal['temperature']['min_c']:.1f} … {cal['temperature']['max_c']:.1f} °C" in t
     assert f"{cal['session']['site']['total_field_nt']:.0f} " + ("nT" if lang == "en" else "нТл") in t
     assert f"{cal['session']['site']['dip_deg']:.2f}°" in t and "WMM2025, 2026-12-12" in t
-    assert f"{cal['azimuth_offset_deg']:+.3f}°" in t
+    assert f"{cal['azimuth_offset_deg']:+z.3f}°" in t
 
 
 @pytest.mark.parametrize("lang", ["en", "ru"])
