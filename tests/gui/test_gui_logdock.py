@@ -82,6 +82,7 @@ def test_the_dock_speaks_russian_around_the_logged_message(qtbot):
     from app.gui.i18n import install_translators
 
     app = QCoreApplication.instance()
+    locale_before = QLocale()  # the locale the test run had: put back, not a fixed one
     translators = install_translators(app, "ru")
     box = QPlainTextEdit()
     qtbot.addWidget(box)
@@ -102,4 +103,4 @@ def test_the_dock_speaks_russian_around_the_logged_message(qtbot):
         logging.getLogger("app").removeHandler(handler)
         for t in translators:
             app.removeTranslator(t)
-        QLocale.setDefault(QLocale(QLocale.Language.English))
+        QLocale.setDefault(locale_before)

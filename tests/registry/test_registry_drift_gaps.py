@@ -14,9 +14,6 @@ from app.registry import Registry, browse, drift
 from app.registry.folder import CalibrationFolder
 
 pytest.importorskip("pytestqt")
-from PySide6.QtWidgets import QApplication  # noqa: E402
-
-_APP = QApplication.instance() or QApplication(["inclical-tests"])
 
 VERIFICATION = ("verification.zenith_deg", "verification.azimuth_deg")
 
@@ -41,7 +38,7 @@ def test_history_has_no_verification_ratio_where_nothing_was_verified(three_with
     assert rows[2]["ratio"]["accelerometer.bias"] > 1.0
 
 
-def test_the_drift_plot_leaves_a_gap_and_says_why(qtbot, three_with_a_gap, tmp_path: Path) -> None:
+def test_the_drift_plot_leaves_a_gap_and_says_why(qapp, qtbot, three_with_a_gap, tmp_path: Path) -> None:
     from app.gui.registry_browser import RegistryBrowser
 
     url = f"sqlite:///{tmp_path / 'registry.sqlite'}"
