@@ -326,6 +326,13 @@ class FieldTruth:
         return f
 
 
+#: the rough stand's toolface marks: σ of the 90° mark's error, and of the 180° mark's
+#: error beyond it (the error of the 90° between them). Their common error, the mean of the
+#: two, turns the calibrated toolface zero and no session shows it (tests/core/test_toolface_zero.py)
+ROUGH_MARK_DEG = 0.05
+ROUGH_MARKS_90_DEG = 0.03
+
+
 @dataclass
 class StandTruth:
     """The calibration stand and the operator at it."""
@@ -353,15 +360,19 @@ class StandTruth:
     @classmethod
     def rough(cls, rng: np.random.Generator) -> StandTruth:
         """A worn stand: levelling σ 0.03°, toolface marks σ 0.05° (their 90° σ 0.03°)."""
-        m90 = rng.normal(0, 0.05)
+        m90 = rng.normal(0, ROUGH_MARK_DEG)
         return cls(
             delta_alpha_deg=rng.uniform(-3, 3),
             level_horizontal_deg=rng.normal(0, 0.03),
             level_sweep_deg=rng.normal(0, 0.03),
             mark90_deg=m90,
-            mark180_deg=m90 + rng.normal(0, 0.03),
+            mark180_deg=m90 + rng.normal(0, ROUGH_MARKS_90_DEG),
             operator_deg=3.0,
         )
+
+    def exact(self) -> StandTruth:
+        """The same stand with exact levelling and marks (the limb, Δα and operator as they are)."""
+        return dataclasses.replace(self, level_horizontal_deg=0.0, level_sweep_deg=0.0, mark90_deg=0.0, mark180_deg=0.0)
 
     def operator_error(self, rng: np.random.Generator) -> float:
         return float(np.clip(rng.normal(0, self.operator_deg), -2.5 * self.operator_deg, 2.5 * self.operator_deg))

@@ -53,7 +53,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from app.core import angles as ang  # noqa: E402
 from app.core.model import Layout, TriadModel, apply_batch  # noqa: E402
-from app.core.simulate import FAMILIES, Bench, random_attitudes, simulate_session  # noqa: E402
+from app.core.simulate import (  # noqa: E402
+    FAMILIES,
+    ROUGH_MARK_DEG,
+    Bench,
+    random_attitudes,
+    simulate_session,
+)
 from app.core.solver import SolveOptions, accel, lsq, solve  # noqa: E402
 from app.core.solver.data import prepare  # noqa: E402
 from app.core.solver.params import TriadSlices  # noqa: E402
@@ -69,6 +75,13 @@ MARKS_ORACLE = "oracle in the marks' frame"
 ORACLE = "oracle (exact attitudes)"
 NO_TEMP_ORACLE = "oracle, no temperature terms"
 NO_TEMP_C = "ours, frames without temp_c"
+#: families whose stand is not the standard one: ours is also run on the same probe, field
+#: and operator on an exact stand (levelling and marks without error), to show what the
+#: stand costs
+STAND_FAMILIES = {"rough-stand": ROUGH_MARK_DEG}
+EXACT_STAND = "ours on an exact stand"
+#: draws of the marks' common error per probe for the coverage over its law
+MARKS_DRAWS = 200
 PAPER = "paper (10 real BI-33): max zenith 0.053–0.151°, max azimuth 0.57–0.96°"
 
 
@@ -99,6 +112,26 @@ def marks_zero_deg(bench: Bench) -> float:
     """The error both toolface marks share: it turns the toolface zero that planes 1-2 define,
     and no position of a session shows it (the proof: tests/core/test_toolface_zero.py)."""
     return 0.5 * (bench.stand.mark90_deg + bench.stand.mark180_deg)
+
+
+def marks_law_coverage(runs: list[tuple[np.ndarray, np.ndarray, float]], sigma_deg: float, seed: int) -> float:
+    """Toolface coverage over the law of the marks' common error, from each probe's own run.
+
+    runs: per probe, (signed toolface error, its U, the 90° mark's error) at the held-out
+    frames. The toolface error of the same probe on marks whose common error is larger by Δ
+    is its error less Δ, with the same U (the same session: tests/core/test_toolface_zero.py).
+    So the 90° mark's error is redrawn (σ sigma_deg; the 180° mark keeps its offset from it)
+    MARKS_DRAWS times per probe: one probe's common error decides nearly all of its
+    attitudes at once, and 20 probes are 20 draws of it.
+    """
+    rng = np.random.default_rng(seed)
+    hits, n = 0, 0
+    for err, u, mark90 in runs:
+        ok = np.isfinite(u) & np.isfinite(err)
+        delta = rng.normal(0.0, sigma_deg, MARKS_DRAWS) - mark90
+        hits += int(np.sum(np.abs(err[ok][None, :] - delta[:, None]) <= u[ok][None, :]))
+        n += MARKS_DRAWS * int(ok.sum())
+    return hits / n if n else float("nan")
 
 
 def oracle(
@@ -141,6 +174,7 @@ def run_family(
         ["uncalibrated (nominal)"]
         + (["paper gradient descent"] if gradient else [])
         + ["ours, linear", "ours, with nonlinearity", NO_TEMP_C, ORACLE, NO_TEMP_ORACLE, MARKS_ORACLE]
+        + ([EXACT_STAND] if family in STAND_FAMILIES else [])
     )
     res: dict[str, list[dict]] = {m: [] for m in methods}
     # CPU seconds of this single-threaded process: "on one core", and not inflated by
@@ -154,6 +188,7 @@ def run_family(
     if family == "standard":
         unc[f"standard ({uc.worse_profile().name})"] = []
     marks: list[float] = []
+    toolface_and_u: list[tuple[np.ndarray, np.ndarray, float]] = []
     with_terms: list[bool] = []
     for k in range(n_probes):
         seed = first_seed + k
@@ -191,6 +226,16 @@ def run_family(
         oa, om = oracle(session, truth, bench, marks_zero_deg(bench), temperature=terms)
         res[MARKS_ORACLE].append(errors(oa.apply(raw[:, :3], temp), om.apply(raw[:, 3:], temp), gt, bt))
         marks.append(abs(marks_zero_deg(bench)))
+        if family in STAND_FAMILIES:
+            exact = Bench.random(seed, family)  # the same draws, in the same order
+            exact.stand = exact.stand.exact()
+            e_session, _ = simulate_session(seed, bench=exact)
+            e_cal = solve(e_session, SolveOptions(stand_profile=profile))
+            res[EXACT_STAND].append(errors(*e_cal.vectors(raw, temp), gt, bt))  # the same held-out frames
+            t_cal = cal.angles(raw, temp)[2]
+            t_true = ang.angles(gt, bt)[2]
+            u_tf = cal.angle_uncertainty(raw, temp)[:, 2]
+            toolface_and_u.append((ang.wrap180(t_cal - t_true), u_tf, bench.stand.mark90_deg))
         e = res["ours, with nonlinearity"][-1]
         flags = "" if cal.accepted else "  NOT ACCEPTED: " + "; ".join(f.message for f in cal.gate_failures)
         if with_terms[-1]:
@@ -257,6 +302,8 @@ def run_family(
     med_t, med_m = (statistics.median(r["toolface"][0] for r in rows) for rows in (ours, orm))
     ratio_m = med_t / med_m if med_m > 0 else float("inf")
     summary["toolface_marks"] = (med_t, med_m, ratio_m)
+    if family in STAND_FAMILIES:
+        summary["marks_law_coverage"] = marks_law_coverage(toolface_and_u, STAND_FAMILIES[family], first_seed)
     print(
         f"  toolface against '{MARKS_ORACLE}' (the oracle with the marks' common error, median "
         f"{statistics.median(marks):.4f}°, that no session shows): {med_t:.4f}° / {med_m:.4f}° → {ratio_m:.2f}×"
@@ -313,6 +360,13 @@ def run(families: list[str], n_probes: int, n_held: int, gradient: bool, first_s
         print(f"  {fam:<12}" + " " * 52 + f"{f'{m:.4f} / {o:.4f} ({r:.2f}×)':>26}")
     print()
     ok &= uc.print_table({k: uc.summary(v) for k, v in coverage.items()}, n_probes, n_held)
+    for fam, sm in summaries.items():
+        if "marks_law_coverage" in sm:
+            print(
+                f"  {fam}: toolface coverage {sm['marks_law_coverage']:.1%} over the law of the marks' common "
+                f"error (σ {STAND_FAMILIES[fam]}° of the 90° mark, {MARKS_DRAWS} draws per probe; not a target, "
+                "the table's figure is one draw per probe)"
+            )
     return 0 if ok else 1
 
 

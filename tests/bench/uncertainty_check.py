@@ -43,7 +43,10 @@ WORSE = 5.0
 WORSE_COMPONENTS = ("level_horizontal_deg", "level_sweep_deg", "toolface_mark_deg", "limb_reading_deg")
 
 
-#: the simulator's rough-stand family: levelling σ 0.03°, toolface marks σ 0.05° (10× standard)
+#: the simulator's rough-stand family: levelling σ 0.03°, toolface marks σ 0.05° (10× standard).
+#: The profile's one value for the marks is also the 180° mark's own error, which the
+#: simulator draws σ 0.03°: the budget's toolface zero is 0.0559° against the 0.0522° drawn
+#: (tests/core/test_toolface_zero.py), so it is not too narrow
 ROUGH = {"level_horizontal_deg": 10.0, "level_sweep_deg": 10.0, "toolface_mark_deg": 10.0}
 
 

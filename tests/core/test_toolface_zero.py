@@ -31,6 +31,8 @@ from app.core.solver import SolveOptions, solve
 from app.core.stand import default_profile
 
 DOWN = np.array([0.0, 0.0, 1.0])
+#: the rough stand's profile, as tests/bench/uncertainty_check.py states it (10× the default)
+ROUGH = {"level_horizontal_deg": 10.0, "level_sweep_deg": 10.0, "toolface_mark_deg": 10.0}
 
 
 def _rz(deg: float) -> np.ndarray:
@@ -137,7 +139,7 @@ def test_one_calibration_reads_the_probe_on_the_marks_off_by_their_common_error(
     assert p_session.dumps() == q_session.dumps()  # so the solver cannot tell them apart
     profile = default_profile()
     if family == "rough-stand":
-        profile = profile.scaled({"level_horizontal_deg": 10.0, "level_sweep_deg": 10.0, "toolface_mark_deg": 10.0})
+        profile = profile.scaled(ROUGH)
     cal = solve(p_session, SolveOptions(stand_profile=profile))
 
     # held-out attitudes of the same physical sensor block: P at C, P′ at C·Rz(−δ)
@@ -170,3 +172,27 @@ def _signed_errors(cal, raw: np.ndarray, gt: np.ndarray, bt: np.ndarray) -> tupl
     i, a, t = ang.angles(*cal.vectors(raw))
     i0, a0, t0 = ang.angles(gt, bt)
     return i - i0, ang.wrap180(a - a0), ang.wrap180(t - t0)
+
+
+def test_budget_states_the_rough_stands_toolface_zero_no_narrower_than_the_simulator_draws_it():
+    """The marks' share of the toolface U is the spread of the toolface zero: the error both
+    marks share in full, the 180° mark's own error in half (the fit takes the other half as
+    the marks' 90° error). On the rough stand's profile (0.05° for both) that is 0.0559°;
+    the simulator draws the 90° mark σ 0.05° and the 180° mark 0.03° beyond it, a zero of
+    σ 0.0522° — so the budget is not too narrow, and not padded (within 10 %)."""
+    rng = np.random.default_rng(2026)
+    zeros = []
+    for _ in range(20000):
+        s = StandTruth.rough(rng)
+        zeros.append(0.5 * (s.mark90_deg + s.mark180_deg))
+    drawn = float(np.std(zeros))
+
+    bench = Bench.random(113, "rough-stand")
+    session, _ = simulate_session(113, bench=bench)
+    profile = default_profile().scaled(ROUGH)
+    cal = solve(session, SolveOptions(stand_profile=profile))
+    assert cal.uncertainty is not None
+    share = next(c for c in cal.uncertainty.components if c["key"] == "toolface_mark_deg")["contribution_deg"]
+    u = profile.u("toolface_mark_deg")
+    assert share["toolface"] == pytest.approx(np.hypot(u, u / 2.0), rel=0.01)
+    assert drawn <= share["toolface"] <= 1.1 * drawn
