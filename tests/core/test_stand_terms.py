@@ -64,3 +64,37 @@ def test_a_tilted_sweep_axis_is_fitted_and_leaves_no_azimuth_error() -> None:
         _, a, _ = cal.angles(raw)
         worst[tilt] = float(np.nanmax(np.abs(ang.wrap180(a - a0))))
     assert worst[0.05] < 1.5 * worst[0.0] + 0.02, worst
+
+
+def test_a_swept_position_set_past_the_vertical_is_taken_at_the_opposite_azimuth() -> None:
+    """Rough-stand probe 913: the operator set A1-0 7.2° past the vertical (ψ = −7.2°) and
+    A2-4 6.6° past it, both inside the azimuth band, so their tools point away from the
+    limb's azimuth. Taken at the limb's reading the calibration was rejected (azimuth RMS
+    20°); gravity across the tool says which side of the vertical each one is on."""
+    from app.core.simulate import random_attitudes
+    from app.core.solver.data import beyond_vertical
+
+    bench = Bench.random(913, "rough-stand")
+    session, truth = simulate_session(913, bench=bench)
+    d = prepare(session)
+    g = np.array([truth.attitudes[i][0].T @ [0.0, 0.0, 1.0] for i in d.ids])
+    b = np.array([truth.attitudes[i][0].T @ truth.field.b_ned(truth.attitudes[i][1]) for i in d.ids])
+    # the truth: the tool's azimuth half a turn from the limb's (Δα and the tilt are small)
+    off = np.abs(ang.wrap180(ang.azimuth(g, b) - d.ref_az - bench.stand.delta_alpha_deg)) > 90.0
+    swept = (d.stage == "A") & (d.plane > 0)
+    past = [i for i, f in zip(d.ids, off & swept, strict=True) if f]
+    assert {"A1-0", "A2-4"} <= set(past)
+    assert [i for i, f in zip(d.ids, beyond_vertical(d, g), strict=True) if f] == past
+
+    cal = solve(session, SolveOptions(stand_profile=default_profile().scaled(ROUGH)))
+    assert cal.accepted, [f.message for f in cal.gate_failures]
+    rows = {p.id: p for p in cal.fit.positions}
+    for pid in ("A1-0", "A2-4"):
+        assert rows[pid].azimuth_residual_deg is not None
+        assert abs(rows[pid].azimuth_residual_deg) < 0.5, pid
+    att = random_attitudes(np.random.default_rng(9), 100)
+    raw = np.array([bench.measure(c, 5000.0 + 15.0 * k) for k, c in enumerate(att)])
+    tv = [bench.true_vectors(c, 5000.0 + 15.0 * k) for k, c in enumerate(att)]
+    az = ang.azimuth(*cal.vectors(raw))
+    az0 = ang.azimuth(np.array([v[0] for v in tv]), np.array([v[1] for v in tv]))
+    assert np.max(np.abs(ang.wrap180(az - az0))) < 0.15

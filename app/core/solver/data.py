@@ -237,6 +237,29 @@ def _sweep_sign(p: Position) -> float:
     return 1.0
 
 
+def beyond_vertical(d: SolveData, g: np.ndarray) -> np.ndarray:
+    """(…, N) True at a plane-1 or plane-2 position that lies past the vertical from the side
+    its plan puts it on, for gravity g (…, N, 3): the operator set ψ a little below 0° or
+    past 180°. Its tool then points away from the limb's azimuth (+180°, and over the top
+    for the sweep's tilt: conventions.md). On the rough stand's operator (σ 3°, up to 7.5°)
+    such a point reaches the azimuth band (I > 6.5°, method.md note 5) with its azimuth 180°
+    off. The mark fixes the toolface, so the side is told by gravity across the tool against
+    the plan's toolface: sin I on the plan's side, −sin I past the vertical."""
+    t = np.radians(d.nominal[:, 2])
+    across = -g[..., 0] * np.sin(t) - g[..., 1] * np.cos(t)
+    out: np.ndarray = (d.stage == "A") & (d.plane > 0) & (across < 0.0)
+    return out
+
+
+def azimuth_reference(d: SolveData, g: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """(limb azimuths (…, N), sweep signs (…, N) or None) of the positions as gravity g
+    (…, N, 3) finds them: a position past the vertical (beyond_vertical) turned by 180°."""
+    far = beyond_vertical(d, g)
+    ref: np.ndarray = d.ref_az + 180.0 * far
+    sign = None if d.sweep_sign is None else np.where(far, -d.sweep_sign, d.sweep_sign)
+    return ref, sign
+
+
 def nominal_vectors(d: SolveData, dip_deg: float) -> tuple[np.ndarray, np.ndarray]:
     """Gravity and field the plan says each position should show (Δα taken as 0)."""
     return ang.vectors_from_angles(d.nominal[:, 0], d.ref_az, d.nominal[:, 2], dip_deg)

@@ -23,7 +23,7 @@ import numpy as np
 
 from ..model import Layout
 from . import accel, mag, tprior
-from .data import SolveData
+from .data import SolveData, azimuth_reference
 from .jacobian import DEG, azimuth_grad, dip_grad, model_jacobian
 from .params import N_STAND, AccelSlices, JointSlices
 
@@ -164,7 +164,9 @@ def joint_fit(
         hs = np.maximum(hh, 1e-9)
         cot = gb[:, 2] / hs
         tilt = 0.5 * (stand[1] + stand[2])
-        sign = d.sweep_sign[bi]
+        side = azimuth_reference(d, g)[1]  # d.sweep_sign, turned where past the vertical
+        assert side is not None  # d.sweep_sign is not None
+        sign = side[bi]
         dcot = np.zeros((nb, 3))
         dcot[:, 0] = np.where(big, -gb[:, 2] * gb[:, 0] / hs**3, 0.0)
         dcot[:, 1] = np.where(big, -gb[:, 2] * gb[:, 1] / hs**3, 0.0)

@@ -20,7 +20,7 @@ from .. import angles as ang
 from ..model import Layout, apply_batch
 from ..results import FieldDrift
 from .accel import linear_from_map, map_fit
-from .data import SolveData, nominal_vectors
+from .data import SolveData, azimuth_reference, nominal_vectors
 from .params import MagSlices
 
 
@@ -67,10 +67,11 @@ def residuals_from_vectors(
         dp = dp + drift[:, 1:2] * h
         tot = 1.0 + drift[:, 2:3] * h
     az = ang.azimuth(g[:, band], b[:, band])
-    ref = d.ref_az[None, band] + np.broadcast_to(da, b.shape[:2])[:, band]
+    limb, sign = azimuth_reference(d, g)
+    ref = limb[:, band] + np.broadcast_to(da, b.shape[:2])[:, band]
     tilt = d.sweep_tilt if sweep_tilt is None else sweep_tilt
-    if d.sweep_sign is not None and np.any(np.asarray(tilt) != 0.0):
-        ref = ref + sweep_shift_deg(g[:, band], d.sweep_sign[band], tilt)
+    if sign is not None and np.any(np.asarray(tilt) != 0.0):
+        ref = ref + sweep_shift_deg(g[:, band], sign[:, band], tilt)
     r_az = np.radians(ang.wrap180(az - ref)) * cos_dip0
     bn = np.linalg.norm(b, axis=-1)
     r_tot = bn - tot
@@ -146,6 +147,6 @@ def initial(d: SolveData, g: np.ndarray, dip0: float) -> np.ndarray:
     _, b_nom = nominal_vectors(d, dip0)
     # use the measured inclination/toolface, the limb azimuth: closer than the nominal plan
     inc, tf = ang.inclination(g), ang.toolface(g)
-    _, b_att = ang.vectors_from_angles(inc, d.ref_az, tf, dip0)
+    _, b_att = ang.vectors_from_angles(inc, azimuth_reference(d, g)[0], tf, dip0)
     bias, s = map_fit(d.rm, b_att)
     return slices(Layout(), d).pack(linear_from_map(bias, s), 0.0, dip0)

@@ -27,7 +27,7 @@ from ..results import (
     VerificationPoint,
 )
 from . import mag, uncertainty
-from .data import PLANE_AXES, SolveData
+from .data import PLANE_AXES, SolveData, azimuth_reference
 from .params import JointSlices
 
 log = logging.getLogger(__name__)
@@ -104,8 +104,10 @@ def finish(
     plane_res: dict[int, list[float]] = {0: [], 1: [], 2: []}
     az_res, tot_res, dip_res = [], [], []
     suspects = {p for f in failures for p in f.positions}
-    # the limb's azimuth as the fit took it: turned by the sweep axis's tilt (mag.sweep_shift_deg)
-    sweep = mag.sweep_shift_deg(g, d.sweep_sign, d.sweep_tilt)[0] if d.sweep_sign is not None else np.zeros(len(d.ids))
+    # the limb's azimuth as the fit took it: +180° past the vertical (data.beyond_vertical),
+    # turned by the sweep axis's tilt (mag.sweep_shift_deg)
+    limb, sign = azimuth_reference(d, g)
+    sweep = mag.sweep_shift_deg(g, sign, d.sweep_tilt)[0] if sign is not None else np.zeros(len(d.ids))
     for i, pid in enumerate(d.ids):
         gi, bi = g[i], b[i]
         if d.stage[i] == "A":
@@ -121,7 +123,7 @@ def finish(
         else:
             res_a = float(np.linalg.norm(gi) - 1.0)
         in_band = lo < inc[i] < hi
-        r_az = float(ang.wrap180(az[i] - d.ref_az[i] - sol.dalpha_at(d.time_h, i) - sweep[i])) if in_band else None
+        r_az = float(ang.wrap180(az[i] - limb[i] - sol.dalpha_at(d.time_h, i) - sweep[i])) if in_band else None
         h_i = float(d.time_h[i]) if d.time_h is not None and sol.drift is not None else 0.0
         dr = sol.drift if sol.drift is not None else np.zeros(3)
         r_tot = float(np.linalg.norm(bi) - 1.0 - float(dr[2]) * h_i)

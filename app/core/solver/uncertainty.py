@@ -63,7 +63,7 @@ from ..budget import AngleJacobians, Budget
 from ..model import N_LINEAR, Layout, TriadModel, apply_batch
 from ..stand import StandProfile
 from . import accel, joint
-from .data import PLANE_AXES, SolveData
+from .data import PLANE_AXES, SolveData, azimuth_reference
 from .jacobian import DEG, azimuth_grad, inclination_grad, joint_jacobian, model_jacobian, toolface_grad
 from .params import N_STAND
 from .select import Candidate
@@ -194,9 +194,10 @@ def nuisance(
                 mark2[r, 0] = roll
     inc = ang.inclination(g)
     limb = np.zeros((rows, len(bi)))
+    _, side = azimuth_reference(d, g)  # −1 where the tool points away from the limb's azimuth
     for k, i in enumerate(bi):
         r = az0 + k
-        over_top = d.stage[i] == "A" and int(d.ids[i].split("-")[1]) > 4
+        over_top = side is not None and side[i] < 0
         if d.stage[i] == "M" or (d.stage[i] == "A" and int(d.plane[i]) > 0):
             # a tilt ε about the limb direction moves the true azimuth by −ε·cos I·cos(A−a)/sin I
             sweep[r, 0] = (
@@ -238,11 +239,12 @@ def fitted_columns(
         if plane > 0:
             cols[perp0 + k, 3] = g[i, PLANE_AXES[plane][0][0]]
     bi = np.flatnonzero(band)
-    if d.sweep_sign is not None and len(bi):
+    _, side = azimuth_reference(d, g)
+    if side is not None and len(bi):
         # the sweep axis's tilt (t1 + t2)/2 turns the limb azimuths it sweeps (mag.sweep_shift_deg)
         az0 = groups.index("azimuth")
         cot = g[bi, 2] / np.maximum(np.hypot(g[bi, 0], g[bi, 1]), 1e-9)
-        cols[az0 : az0 + len(bi), 1] = cols[az0 : az0 + len(bi), 2] = 0.5 * cos_dip0 * d.sweep_sign[bi] * cot
+        cols[az0 : az0 + len(bi), 1] = cols[az0 : az0 + len(bi), 2] = 0.5 * cos_dip0 * side[bi] * cot
     if fits_drift and d.time_h is not None:
         h = d.time_h
         bi = np.flatnonzero(band)
