@@ -17,6 +17,11 @@ the same oracle fitted to the vectors as the frame the marks define sees them (t
 their common error, marks_zero_deg), and scored against the truth like every other row.
 Where the marks are off (rough-stand: σ 0.05°), the toolface ratio against that oracle is
 the fair one; the target ratio is still stated against the oracle of exact attitudes.
+There (STAND_FAMILIES) the table also has "ours on an exact stand": ours on the same probe,
+field and operator with the levelling and the marks exact, at the same held-out frames —
+what the stand costs ours — and the toolface coverage of the stated U is given again over
+the law of the marks' common error (marks_law_coverage): one probe's common error decides
+nearly all of its attitudes, so 20 probes are 20 draws of it.
 
 The held-out frames carry their board temperature, as `apply` gets it in temp_c; ours is
 also shown on the same frames without it (taken at the reference temperature). Where ours
