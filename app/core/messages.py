@@ -987,6 +987,7 @@ UNITS = {
 #: what the system says of a file or a port (strerror) and our hints, in Russian
 REASONS = {
     "No such file or directory": "нет такого файла или папки",
+    "not UTF-8 text": "текст не в кодировке UTF-8",
     "Permission denied": "нет прав доступа",
     "permission denied": "нет прав доступа",
     "Operation not permitted": "операция не разрешена",
