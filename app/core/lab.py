@@ -8,13 +8,12 @@ sets recalibration_interval_months (§7.8.4.3: only where the customer or the la
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from .errors import SessionError, check_format
-from .userconfig import config_dir, read_json_file, resource_text
+from .userconfig import config_dir, read_json_file, resource_json
 
 FORMAT = "inclical.lab-settings"
 VERSION = 1
@@ -71,11 +70,8 @@ def _merge(base: dict[str, Any], doc: Any, file: str) -> dict[str, Any]:
 
 def load_lab_settings(path: str | Path | None = None) -> LabSettings:
     """The default settings, overridden by the lab's copy (or by `path` when given)."""
-    text, where = resource_text(FILE_NAME)
-    try:
-        base = _merge({}, json.loads(text), where)
-    except json.JSONDecodeError as e:
-        raise SessionError.coded(where, f"line {e.lineno}", "not_json_here", detail=e.msg) from None
+    doc, where = resource_json(FILE_NAME)
+    base = _merge({}, doc, where)
     lab = Path(path) if path is not None else config_dir() / FILE_NAME
     sources = [where]
     if path is not None or lab.is_file():

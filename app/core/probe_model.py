@@ -29,7 +29,6 @@ the section is present; each is a positive number.
 
 from __future__ import annotations
 
-import json
 import logging
 import math
 import re
@@ -40,6 +39,7 @@ from typing import Any
 
 from ..resources import resource
 from .errors import SessionError, check_format
+from .userconfig import read_json_file
 
 log = logging.getLogger(__name__)
 
@@ -149,13 +149,9 @@ def read_profile(file: Traversable, label: str | None = None) -> ProbeModelProfi
     """Read and check one profile file; label is how messages name it."""
     where = label or str(file)
     try:
-        doc = json.loads(file.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ProfileError(where, "", "no such probe-model profile") from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise ProfileError(where, "", f"cannot read: {e}") from None
-    except json.JSONDecodeError as e:
-        raise ProfileError(where, f"line {e.lineno}", f"not JSON ({e.msg})") from None
+        doc = read_json_file(file)
+    except SessionError as e:
+        raise ProfileError(where, e.path, e.problem, e.code, e.params) from None
     if not isinstance(doc, dict):
         raise ProfileError(where, "$", "expected a JSON object")
     try:

@@ -7,14 +7,13 @@ A malformed profile is a SessionError naming the file and the field.
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from .errors import SessionError, check_format
-from .userconfig import config_dir, read_json_file, resource_text
+from .userconfig import config_dir, read_json_file, resource_json
 
 FORMAT = "inclical.stand-profile"
 VERSION = 1
@@ -147,11 +146,7 @@ def _merge(base: dict[str, Any], doc: Any, file: str, complete: bool) -> dict[st
 
 
 def default_profile() -> StandProfile:
-    text, where = resource_text(FILE_NAME)
-    try:
-        doc = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise SessionError.coded(where, f"line {e.lineno}", "not_json_here", detail=e.msg) from None
+    doc, where = resource_json(FILE_NAME)
     m = _merge({"name": "", "stand_certificate": "", "quadrant_certificate": ""}, doc, where, complete=True)
     return StandProfile(m["name"], m["components"], m["stand_certificate"], m["quadrant_certificate"], (where,))
 

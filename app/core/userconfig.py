@@ -11,12 +11,13 @@ in the source tree.
 
 from __future__ import annotations
 
-import json
 import os
+from importlib.resources.abc import Traversable
 from pathlib import Path
 from typing import Any
 
 from ..resources import resource
+from . import jsonfile
 from .errors import SessionError
 
 
@@ -47,19 +48,20 @@ def data_dir() -> Path:
     return Path(user_data_dir("inclical", appauthor=False))
 
 
-def resource_text(name: str) -> tuple[str, str]:
-    """(text, where) of a shipped resource file (resources/, installed as inclical_resources)."""
+def resource_json(name: str) -> tuple[Any, str]:
+    """(document, where) of a shipped JSON resource (resources/, installed as inclical_resources)."""
     f = resource(name)
-    return f.read_text(encoding="utf-8"), str(f)
+    return read_json_file(f), str(f)
 
 
-def read_json_file(path: Path) -> Any:
-    """A JSON document from a lab file; SessionError names the file on anything wrong."""
+def read_json_file(path: Traversable, unreadable: str = "cannot_read") -> Any:
+    """A JSON document from a lab file; SessionError names the file on anything wrong
+    (`unreadable`: the code, with its `reason`, of a file that cannot be read)."""
     try:
-        return json.loads(path.read_text(encoding="utf-8"))
-    except UnicodeDecodeError:
-        raise SessionError.coded(str(path), "", "not_utf8_text") from None
-    except json.JSONDecodeError as e:
-        raise SessionError.coded(str(path), f"line {e.lineno}", "not_json_here", detail=e.msg) from None
-    except OSError as e:
-        raise SessionError.coded(str(path), "", "cannot_read", reason=str(e.strerror or e)) from None
+        return jsonfile.read_json(path)
+    except jsonfile.Unreadable as e:
+        if e.not_utf8:
+            raise SessionError.coded(str(path), "", "not_utf8_text") from None
+        raise SessionError.coded(str(path), "", unreadable, reason=e.reason) from None
+    except jsonfile.NotJson as e:
+        raise SessionError.coded(str(path), f"line {e.line}", "not_json_here", detail=e.detail) from None

@@ -8,7 +8,6 @@ a fraction of full scale, scale relative, non-orthogonality in radians, errors i
 
 from __future__ import annotations
 
-import json
 import logging
 import math
 from collections.abc import Sequence
@@ -21,6 +20,7 @@ from app.core.results import VerificationPoint, max_abs
 from app.resources import resource
 
 from .errors import RegistryError
+from .readjson import read_object
 
 log = logging.getLogger(__name__)
 
@@ -40,16 +40,7 @@ LIMIT_NAMES = GROUPS + ("as_found.zenith_deg", "as_found.azimuth_deg")
 @lru_cache(maxsize=1)
 def _limits_doc() -> dict:
     src = resource(LIMITS_FILE)
-    try:
-        doc = json.loads(src.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise RegistryError.said("drift_limits_unreadable", file=str(src), reason="No such file or directory") from None
-    except OSError as e:
-        raise RegistryError.said("drift_limits_unreadable", file=str(src), reason=str(e.strerror or e)) from None
-    except UnicodeDecodeError:
-        raise RegistryError.said("drift_limits_unreadable", file=str(src), reason="not UTF-8 text") from None
-    except json.JSONDecodeError as e:
-        raise RegistryError.said("file_not_json", file=str(src), line=e.lineno, detail=e.msg) from None
+    doc = read_object(src, "drift_limits_unreadable", "drift_limits_table")
     _check_limits(doc, str(src))
     return doc
 

@@ -19,6 +19,7 @@ from app.core.calibration import Calibration
 from app.core.errors import SessionError
 from app.core.fileio import atomic_write_bytes, atomic_write_text
 from app.core.session import parse_session
+from app.core.userconfig import read_json_file
 from app.core.validate import parse_json_bytes
 
 from .errors import TamperedError
@@ -95,14 +96,7 @@ class CalibrationFolder:
         p = self.file(PENDING)
         if not p.exists():
             return None
-        try:
-            doc = json.loads(p.read_text(encoding="utf-8"))
-        except OSError as e:
-            raise SessionError.coded(str(p), "", "pending_unreadable", reason=str(e.strerror or e)) from None
-        except UnicodeDecodeError:
-            raise SessionError.coded(str(p), "", "not_utf8_text") from None
-        except json.JSONDecodeError as e:
-            raise SessionError.coded(str(p), f"line {e.lineno}", "not_json_here", detail=e.msg) from None
+        doc = read_json_file(p, "pending_unreadable")
         if not isinstance(doc, dict):
             raise SessionError.coded(str(p), "$", "expected_object")
         if doc.get("format") != PENDING_FORMAT:

@@ -7,7 +7,6 @@ psycopg 3 driver, the one this program ships with.
 
 from __future__ import annotations
 
-import json
 import logging
 import os
 from pathlib import Path
@@ -18,6 +17,7 @@ from sqlalchemy.exc import ArgumentError
 from app.core import userconfig
 
 from .errors import RegistryError
+from .readjson import read_object
 
 log = logging.getLogger(__name__)
 
@@ -50,16 +50,7 @@ def _from_settings() -> str | None:
     path = settings_file()
     if not path.exists():
         return None
-    try:
-        doc = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as e:
-        raise RegistryError.said("settings_unreadable", file=str(path), reason=str(e.strerror or e)) from None
-    except UnicodeDecodeError:
-        raise RegistryError.said("settings_unreadable", file=str(path), reason="not UTF-8 text") from None
-    except json.JSONDecodeError as e:
-        raise RegistryError.said("file_not_json", file=str(path), line=e.lineno, detail=e.msg) from None
-    if not isinstance(doc, dict):
-        raise RegistryError.said("settings_not_object", file=str(path), where="$")
+    doc = read_object(path, "settings_unreadable", "settings_not_object")
     value = doc.get(SETTINGS_KEY)
     if value is None:
         return None
