@@ -12,11 +12,12 @@ import dataclasses
 
 import numpy as np
 import pytest
+from fit_capture import captured_fit
 
 from app.core import probe_model
 from app.core.model import apply_batch
 from app.core.simulate import Bench, simulate_session
-from app.core.solver import accel, joint, lsq, mag, select, tprior
+from app.core.solver import accel, joint, mag, select, tprior
 from app.core.solver.data import SolveData, prepare
 from app.core.stand import load_profile
 
@@ -43,20 +44,6 @@ def sessions() -> dict[str, SolveData]:
         "standard": _data("standard", 31, drift=False),
         "drifting": _data("drifting", 32, drift=True),  # times, and a warming board
     }
-
-
-def _captured(monkeypatch: pytest.MonkeyPatch, call) -> tuple:
-    """(fun, x0, analytic) that the fit handed to lsq.fit (the fit itself is not run)."""
-    seen = {}
-
-    def fake(fun, x0, step, cancel=None, max_nfev=200, robust_scale=None, analytic=None):
-        seen.update(fun=fun, x0=np.asarray(x0, float), analytic=analytic)
-        return x0, fun(np.asarray(x0, float)[None])[0], np.zeros((1, len(x0)))
-
-    monkeypatch.setattr(lsq, "fit", fake)
-    call()
-    monkeypatch.undo()
-    return seen["fun"], seen["x0"], seen["analytic"]
 
 
 def _smooth(analytic, *layouts) -> bool:
@@ -105,7 +92,7 @@ def test_accelerometer_fit_jacobian_matches_central_differences(sessions, monkey
     if name == "drifting":
         cand = select.with_temperature(cand, "bias+scale")
     x_init = accel.initial_solution(d)
-    fun, x0, analytic = _captured(monkeypatch, lambda: select.fit_accel(d, cand, x_init))
+    fun, x0, analytic = captured_fit(monkeypatch, lambda: select.fit_accel(d, cand, x_init))
     if not _smooth(analytic, cand.layout):
         return
     step = accel.steps(cand.layout, x0)
@@ -130,7 +117,7 @@ def test_magnetometer_fit_jacobian_matches_central_differences(sessions, monkeyp
     g = _gravity(d)
     band = mag.band_mask(g)
     cd = float(np.cos(np.radians(72.0)))
-    fun, x0, analytic = _captured(monkeypatch, lambda: select.fit_mag(d, g, cand, mag.initial(d, g, 72.0), band, cd))
+    fun, x0, analytic = captured_fit(monkeypatch, lambda: select.fit_mag(d, g, cand, mag.initial(d, g, 72.0), band, cd))
     if not _smooth(analytic, cand.layout):
         return
     assert mag.of_vector(cand.layout, x0).fits_drift == (name == "drifting")
@@ -162,7 +149,7 @@ def test_coupled_fit_jacobian_matches_central_differences(sessions, monkeypatch,
     band = mag.band_mask(g)
     cd = float(np.cos(np.radians(72.0)))
     xm, _, _ = select.fit_mag(d, g, cm, mag.initial(d, g, 72.0), band, cd)
-    fun, x0, analytic = _captured(monkeypatch, lambda: joint.fit(d, ca, cm, xa, xm, band, cd))
+    fun, x0, analytic = captured_fit(monkeypatch, lambda: joint.fit(d, ca, cm, xa, xm, band, cd))
     if not _smooth(analytic, ca.layout, cm.layout):
         return
     step = np.concatenate([accel.steps(ca.layout, xa), mag.steps(cm.layout, x0[len(xa) :])])

@@ -8,6 +8,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+from fit_capture import captured_fit
 from scipy.optimize import least_squares
 
 from app.core.model import apply_batch
@@ -27,17 +28,8 @@ def data() -> SolveData:
 
 def _problem(monkeypatch: pytest.MonkeyPatch, call) -> tuple:
     """(residual function of x, Jacobian of x, start) that a fit hands to lsq.fit."""
-    seen = {}
-
-    def fake(fun, x0, step, cancel=None, max_nfev=200, robust_scale=None, analytic=None):
-        seen.update(fun=fun, x0=np.asarray(x0, float), analytic=analytic)
-        return x0, fun(np.asarray(x0, float)[None])[0], np.zeros((1, len(x0)))
-
-    monkeypatch.setattr(lsq, "fit", fake)
-    call()
-    monkeypatch.undo()
-    fun = seen["fun"]
-    return (lambda x: fun(x[None])[0]), seen["analytic"], seen["x0"]
+    fun, x0, analytic = captured_fit(monkeypatch, call)
+    return (lambda x: fun(x[None])[0]), analytic, x0
 
 
 def _same_optimum(f, jac, x0: np.ndarray, max_nfev: int = 200) -> None:
