@@ -134,8 +134,9 @@ def test_a_session_where_the_probe_never_moved_cannot_be_calibrated():
     still = session.positions[0].samples
     for p in list(session.positions):
         _misplace(session, p.id, samples=still.copy())
-    with pytest.raises(SolveError):
-        solve(session)
+    with pytest.raises(SolveError) as info:
+        solve(session)  # no RuntimeWarning on the way (pyproject: an error from app code)
+    assert info.value.code == "no_start" and "do the positions span the sensor axes?" in str(info.value)
 
 
 def test_cancel_stops_the_solver():

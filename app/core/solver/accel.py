@@ -194,6 +194,9 @@ def initial(d: SolveData) -> np.ndarray:
             return linear_from_map(b, s)
         hi, lo = d.ra[pos, ax].mean(), d.ra[neg, ax].mean()
         bias[ax], scale[ax] = (hi + lo) / 2, (hi - lo) / 2
+    # an axis that read the same up and down (the probe never turned) has no scale to start
+    # from: NaN, which lsq.fit refuses as "no start" instead of dividing by the zero
+    scale[scale == 0.0] = np.nan
     return np.concatenate([bias, scale, np.zeros(6)])
 
 
