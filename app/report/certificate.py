@@ -223,10 +223,10 @@ def document_of(f: Facts, s: dict[str, str], issue: Issue = DRAFT, attached: lis
     due = recalibration_due(date_part(f.session.started_utc), f.lab.recalibration_interval_months)
     html = "".join(
         [
-            sections.header(f, s, issue.number),
+            sections.header(f, s, issue),
             sections.status(f, s, desk_sections.approval(issue, s) if cal.accepted else ""),
             iso.laboratory(f, s),
-            iso.item(f, s),
+            iso.item(f, s, issue),
             iso.method(f, s),
             iso.verification(f, s),
             desk_sections.as_found(issue, s),
@@ -236,7 +236,7 @@ def document_of(f: Facts, s: dict[str, str], issue: Issue = DRAFT, attached: lis
             iso.traceability(f, s),
             sections.warnings(f, s),
             iso.statements(s, due),
-            iso.signatures(f, s),
+            iso.signatures(f, s, issue),
             iso.annex_title(s),
             sections.coefficients(f, s),
             sections.fit_quality(f, s),

@@ -11,6 +11,7 @@ from __future__ import annotations
 from app.core.results import FitPosition, ProbeModelTolerance, TriadMethod, max_abs
 
 from .facts import Facts
+from .issue import DRAFT, Issue
 from .sections import TABLE, _h, _page_break, _td, _th
 from .values import date_part, esc, fnum, onum, otext, utc_text
 
@@ -33,6 +34,14 @@ def _pairs(pairs: list[tuple[str, str]], cols: int = 2) -> str:
     return TABLE + "".join(rows) + "</table>"
 
 
+def issued_text(issue: Issue, s: dict[str, str]) -> str:
+    """The date of issue: the approval's (the registry's time), or, for a draft, that it is
+    not issued yet — never the date of the solve, which issues nothing."""
+    if issue.draft or issue.approved_utc is None:
+        return s["not_issued"]
+    return date_part(issue.approved_utc)
+
+
 def _p(text: str, size: float = 8.5, extra: str = "") -> str:
     return f'<p style="font-size: {size}px; margin-top: 2px; margin-bottom: 2px; {extra}">{text}</p>'
 
@@ -50,8 +59,9 @@ def laboratory(f: Facts, s: dict[str, str]) -> str:
     return _h(s["sec_lab"]) + _pairs(pairs)
 
 
-def item(f: Facts, s: dict[str, str]) -> str:
-    """§7.8.2.1 e–h, §7.8.4.1: customer, the item (model, serial, board/firmware), the dates."""
+def item(f: Facts, s: dict[str, str], issue: Issue = DRAFT) -> str:
+    """§7.8.2.1 e–h, §7.8.4.1: customer, the item (model, serial, board/firmware), the dates;
+    the date of issue is the approval's (a draft is not issued)."""
     probe, ses = f.probe, f.session
     hw = [
         f"{s['board']} {esc(probe.board)}" if probe.board else "",
@@ -64,7 +74,7 @@ def item(f: Facts, s: dict[str, str]) -> str:
         (s["serial"], f"<b>{esc(probe.serial)}</b>"),
         (s["board_firmware"], hw_text),
         (s["cal_date"], date_part(ses.started_utc)),
-        (s["issue_date"], date_part(f.created_utc)),
+        (s["issue_date"], issued_text(issue, s)),
         (s["session_started"], utc_text(ses.started_utc)),
         (s["positions"], fnum(ses.positions, "d")),
     ]
@@ -284,23 +294,57 @@ def statements(s: dict[str, str], due: str | None) -> str:
     return out
 
 
-def signatures(f: Facts, s: dict[str, str]) -> str:
-    """§7.8.2.1 p: who calibrated, who authorises the certificate."""
+def signatures(f: Facts, s: dict[str, str], issue: Issue = DRAFT) -> str:
+    """§7.8.2.1 p: who calibrated, and who approved the certificate — the approver the
+    registry recorded (the name page 1 states too), never the lab settings' signatory in
+    their place. A draft says it is not approved yet and names, where the lab settings give
+    one, who is to approve it; it has nothing to sign."""
     line = "_" * 24
     lab = f.lab
-    who = otext(lab.authorised_by, s["not_set"])
-    title = esc(lab.authorised_title) if lab.authorised_title.strip() else ""
-    return (
-        f'<table width="100%" cellspacing="0" cellpadding="3" style="margin-top: 8px;">'
+    small = '<br/><span style="font-size: 7px;">{}</span>'
+    calibrated = (
         f'<tr><td width="24%">{s["calibrated_by"]}</td><td width="30%">{esc(f.session.operator)}'
-        f'<br/><span style="font-size: 7px;">{s["name"]}</span></td>'
-        f'<td width="26%">{line}<br/><span style="font-size: 7px;">{s["signature"]}</span></td>'
-        f'<td>{"_" * 12}<br/><span style="font-size: 7px;">{s["date"]}</span></td></tr>'
-        f'<tr><td style="padding-top: 12px;">{s["authorised_by"]}</td><td>{who}{"<br/>" + title if title else ""}'
-        f'<br/><span style="font-size: 7px;">{s["name"]}</span></td>'
-        f'<td>{line}<br/><span style="font-size: 7px;">{s["signature"]}</span></td>'
-        f'<td>{"_" * 12}<br/><span style="font-size: 7px;">{s["date"]}</span></td></tr></table>'
+        f"{small.format(s['name'])}</td>"
+        f'<td width="26%">{line}{small.format(s["signature"])}</td>'
+        f"<td>{date_part(f.session.started_utc)}{small.format(s['date'])}</td></tr>"
     )
+    if issue.draft:
+        due = (
+            "<br/>" + s["to_be_approved_by"].format(who=_signatory(lab.authorised_by, lab.authorised_title))
+            if lab.authorised_by.strip()
+            else ""
+        )
+        approved = (
+            f'<tr><td style="padding-top: 12px;">{s["approved_by"]}</td>'
+            f'<td colspan="3" style="padding-top: 12px;"><b>{s["not_approved_yet"]}</b>{due}</td></tr>'
+        )
+    else:
+        assert issue.approved_by is not None and issue.approved_utc is not None
+        # the lab's title belongs to its signatory: printed only when the approver is that person
+        title = lab.authorised_title if same_person(issue.approved_by, lab.authorised_by) else ""
+        approved = (
+            f'<tr><td style="padding-top: 12px;">{s["approved_by"]}</td>'
+            f'<td style="padding-top: 12px;">{_signatory(issue.approved_by, title)}{small.format(s["name"])}</td>'
+            f'<td style="padding-top: 12px;">{line}{small.format(s["signature"])}</td>'
+            f'<td style="padding-top: 12px;">{date_part(issue.approved_utc)}{small.format(s["date"])}</td></tr>'
+        )
+    return (
+        f'<table width="100%" cellspacing="0" cellpadding="3" style="margin-top: 8px;">{calibrated}{approved}</table>'
+    )
+
+
+def _signatory(name: str, title: str) -> str:
+    """A name, and the title under it where there is one (both escaped)."""
+    return esc(name.strip()) + (f"<br/>{esc(title.strip())}" if title.strip() else "")
+
+
+def same_person(a: str, b: str) -> bool:
+    """Whether two typed names are the same (case and spacing aside)."""
+
+    def norm(x: str) -> str:
+        return " ".join(x.split()).casefold()
+
+    return bool(norm(a)) and norm(a) == norm(b)
 
 
 def annex_title(s: dict[str, str]) -> str:

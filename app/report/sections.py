@@ -12,6 +12,7 @@ from app.core import messages
 from app.core.model import TriadModel
 
 from .facts import Facts
+from .issue import DRAFT, Issue
 from .values import date_part, esc, fnum, onum, utc_text
 
 BORDER = "#8a8a8a"
@@ -63,9 +64,16 @@ def software(f: Facts) -> str:
     return f"{f.cal.software['name']} {f.cal.software['version']}"
 
 
-def header(f: Facts, s: dict[str, str], number: str | None = None) -> str:
-    """Title and the certificate number; a draft (number None) shows DRAFT in its place."""
+def header(f: Facts, s: dict[str, str], issue: Issue = DRAFT) -> str:
+    """Title and the certificate number; a draft shows DRAFT in its place and is not issued
+    (the date of issue is the approval's, not the solve's)."""
+    number = issue.number
     shown = f'<span style="color: #b71c1c;">{s["draft_number"]}</span>' if number is None else esc(number)
+    issued = (
+        s["not_issued_head"]
+        if issue.draft or issue.approved_utc is None
+        else f"{s['issued']}: {utc_text(issue.approved_utc)}"
+    )
     return (
         '<table width="100%" cellspacing="0" cellpadding="0" style="border-width: 0;"><tr>'
         f'<td valign="bottom"><p style="font-size: 17px; font-weight: bold; color: #1d3557;">{s["title"]}</p>'
@@ -73,7 +81,7 @@ def header(f: Facts, s: dict[str, str], number: str | None = None) -> str:
         f'<td align="right" valign="bottom"><p style="font-size: 8px; color: #404040;">{s["cert_no"]}</p>'
         f'<p style="font-size: 13px; font-weight: bold;">{shown}</p>'
         f'<p style="font-size: 7.5px; color: #404040;">{s["calibration_id"]} {esc(certificate_id(f))} · '
-        f"{s['issued']}: {utc_text(f.created_utc)} · {esc(software(f))}</p>"
+        f"{issued} · {esc(software(f))}</p>"
         "</td></tr></table><hr/>"
     )
 

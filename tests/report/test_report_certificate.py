@@ -114,7 +114,7 @@ def test_warnings_sha_and_signature(pdfs: dict[str, Path], cal: Calibration) -> 
     assert WARNING in text
     assert NOTICE.text("ru") in pdf_text(pdfs["ru"])  # worded from its code in each language
     assert cal.session_sha256 in text
-    assert "Calibrated by" in text and "Authorised by" in text
+    assert "Calibrated by" in text and "Approved by" in text and "not approved yet: this is a draft" in text
     n = page_count(pdfs["en"])
     assert f"Page {n} of {n}" in text
 

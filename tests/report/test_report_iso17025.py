@@ -141,9 +141,12 @@ def test_customer_and_the_item_with_board_and_firmware(text, lang):
 
 
 def test_dates_calibrated_and_issued(text):
+    """A draft (what export writes) is not issued yet: its date of issue is the approval's
+    (tests/report/test_report_approver.py reads an approved one)."""
     t = _flat(text["en"])
-    assert re.search(r"Calibration date 2026-12-12", t) and re.search(r"Date of issue 2026-12-1\d", t)
-    assert "Дата калибровки 2026-12-12" in _flat(text["ru"]) and "Дата выдачи 2026-12-1" in _flat(text["ru"])
+    assert re.search(r"Calibration date 2026-12-12", t) and "Date of issue not issued (a draft)" in t
+    r = _flat(text["ru"])
+    assert "Дата калибровки 2026-12-12" in r and "Дата выдачи не выдан (проект)" in r
 
 
 def test_method_models_software_and_deviations(text):
@@ -209,9 +212,11 @@ def test_results_relate_only_to_the_item_and_who_calibrated_and_authorises(text)
     assert "The results relate only to the item calibrated." in t
     assert "Результаты относятся только к прошедшему калибровку объекту." in r
     en, ru = text["en"], text["ru"]
-    assert _near(en, "Calibrated by", "J. Smith") and _near(en, "Authorised by", "A. Petrova")
-    assert _near(en, "Authorised by", "Head of the laboratory")
-    assert _near(ru, "Калибровку выполнил", "Иванов И. И.") and _near(ru, "Утвердил", "Петрова А. А.")
+    # a draft: not approved yet, to be approved by the lab's signatory (the approved
+    # certificate names its approver: tests/report/test_report_approver.py)
+    assert _near(en, "Calibrated by", "J. Smith") and _near(en, "not approved yet", "to be approved by A. Petrova")
+    assert _near(en, "to be approved by", "Head of the laboratory")
+    assert _near(ru, "Калибровку выполнил", "Иванов И. И.") and _near(ru, "ещё не утверждён", "Петрова А. А.")
 
 
 @pytest.mark.parametrize("lang", ["en", "ru"])
