@@ -52,8 +52,8 @@ en.AddToPath=Add the inclical command to PATH (for the command line)
 ru.AddToPath=Добавить команду inclical в PATH (для командной строки)
 en.Workstation=inclical workstation
 ru.Workstation=Рабочее место inclical
-en.Simulator=inclical with the simulated probe
-ru.Simulator=inclical с имитатором датчика
+en.Simulator=inclical with the probe simulator
+ru.Simulator=inclical с имитатором прибора
 
 [Tasks]
 Name: "desktopicon"; Description: "{cm:CreateDesktopIcon}"; GroupDescription: "{cm:AdditionalIcons}"

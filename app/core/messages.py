@@ -645,7 +645,7 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "ru": "--tcp должно быть номером порта (0…65535), а не {got}",
     },
     "sim_cannot_serve": {
-        "en": "cannot serve the simulated probe: {reason}",
+        "en": "cannot serve the probe simulator: {reason}",
         "ru": "имитатор прибора не запускается: {reason}",
     },
     "sim_serving": {

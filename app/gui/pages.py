@@ -142,7 +142,7 @@ class ConnectPage(Page):
         self.outer.addWidget(intro)
         box = QGroupBox(self.tr("Probe link"))
         form = QFormLayout(box)
-        self.sim = QRadioButton(self.tr("Simulated probe (in this program)"))
+        self.sim = QRadioButton(self.tr("Probe simulator (in this program)"))
         self.serial = QRadioButton(self.tr("Serial port"))
         self.serial.setChecked(True)
         # the ports present now, and any pyserial URL or device path typed by hand

@@ -329,8 +329,8 @@ then log out and in again (or restart the PC) and press Connect.</translation>
         <translation>Probe link</translation>
     </message>
     <message>
-        <source>Simulated probe (in this program)</source>
-        <translation>Simulated probe (in this program)</translation>
+        <source>Probe simulator (in this program)</source>
+        <translation>Probe simulator (in this program)</translation>
     </message>
     <message>
         <source>Serial port</source>

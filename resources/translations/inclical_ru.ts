@@ -152,7 +152,7 @@
     </message>
     <message>
         <source>Move the stand (simulator)</source>
-        <translation>Повернуть стенд (симулятор)</translation>
+        <translation>Повернуть стенд (имитатор)</translation>
     </message>
     <message>
         <source>Capture</source>
@@ -322,15 +322,15 @@ then log out and in again (or restart the PC) and press Connect.</source>
     </message>
     <message>
         <source>Connect the probe&apos;s cable to the workstation, choose its port and press Connect. Without a probe, use the built-in simulator.</source>
-        <translation>Подключите кабель прибора к рабочей станции, выберите порт и нажмите «Подключить». Без прибора используйте встроенный симулятор.</translation>
+        <translation>Подключите кабель прибора к рабочей станции, выберите порт и нажмите «Подключить». Без прибора используйте встроенный имитатор.</translation>
     </message>
     <message>
         <source>Probe link</source>
         <translation>Связь с прибором</translation>
     </message>
     <message>
-        <source>Simulated probe (in this program)</source>
-        <translation>Симулятор прибора (в этой программе)</translation>
+        <source>Probe simulator (in this program)</source>
+        <translation>Имитатор прибора (в этой программе)</translation>
     </message>
     <message>
         <source>Serial port</source>
@@ -382,7 +382,7 @@ then log out and in again (or restart the PC) and press Connect.</source>
     </message>
     <message>
         <source>Enter the serial port (or choose the simulator).</source>
-        <translation>Укажите последовательный порт (или выберите симулятор).</translation>
+        <translation>Укажите последовательный порт (или выберите имитатор).</translation>
     </message>
     <message>
         <source>Cannot open the probe link: {0}</source>
@@ -896,7 +896,7 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
     </message>
     <message>
         <source>Simulator operator</source>
-        <translation>Оператор симулятора</translation>
+        <translation>Оператор имитатора</translation>
     </message>
     <message>
         <source>Probe: {0}</source>
@@ -1598,7 +1598,7 @@ error, °</source>
     </message>
     <message>
         <source>Connect a probe or the simulator first.</source>
-        <translation>Сначала подключите прибор или симулятор.</translation>
+        <translation>Сначала подключите прибор или имитатор.</translation>
     </message>
     <message>
         <source>Probe link: {0} → {1}</source>
@@ -1650,7 +1650,7 @@ error, °</source>
     </message>
     <message>
         <source>Simulator: stand moved to {0}.</source>
-        <translation>Симулятор: стенд установлен в {0}.</translation>
+        <translation>Имитатор: стенд установлен в {0}.</translation>
     </message>
     <message>
         <source>No position to capture.</source>
