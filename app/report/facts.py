@@ -16,11 +16,12 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from app.core import messages
+from app.core import messages, temperature_u
 from app.core.calibration import Calibration
 from app.core.errors import SessionError
 from app.core.lab import LabSettings
 from app.core.results import ProbeModelTolerance, Reader
+from app.core.temperature_u import TemperatureStatement
 
 ISO_UTC = re.compile(r"^\d{4}-\d{2}-\d{2}")
 
@@ -125,6 +126,8 @@ class Facts:
     session_sha256: str
     budget: BudgetFacts | None  # None: no budget (the paper's baseline), stated as such
     tolerance: ProbeModelTolerance
+    #: the board temperatures U holds for, and U away from T₀ (None: no budget)
+    temperature_u: TemperatureStatement | None = None
 
 
 def _opt_text(r: Reader, key: str) -> str | None:
@@ -269,6 +272,7 @@ def read_facts(cal: Calibration, lab: LabSettings, file: str = "<calibration>") 
             top.text("session_sha256"),
             _budget(cal, file),
             _tolerance(cal, probe),
+            temperature_u.statement(cal),
         )
     except CertificateDataError:
         raise

@@ -8,9 +8,12 @@ verification tolerance of the probe model (facts.py). Every label comes from str
 
 from __future__ import annotations
 
-from app.core.results import FitPosition, ProbeModelTolerance, TriadMethod, max_abs
+from collections.abc import Sequence
 
-from .facts import Facts
+from app.core.results import FitPosition, ProbeModelTolerance, TriadMethod, max_abs
+from app.core.temperature_u import AtTemperature, ZenithRow
+
+from .facts import Facts, ZenithU
 from .issue import DRAFT, Issue
 from .sections import TABLE, _h, _page_break, _td, _th
 from .values import date_part, esc, fnum, onum, otext, utc_text
@@ -19,6 +22,8 @@ KEY_COLOR = "#404040"
 #: twelve columns of whole words ("359.99°", "Погрешность") fit the page with 1 pt padding
 VERIFICATION_TABLE = '<table class="coef"' + TABLE[6:].replace('cellpadding="2"', 'cellpadding="1"', 1)
 PASS_COLOR = "#1b5e20"
+#: the three angles and their labels in the U tables (the toolface by its short name)
+ANGLE_LABELS = (("zenith", "zenith"), ("azimuth", "azimuth"), ("toolface", "toolface_short"))
 FAIL_COLOR = "#b71c1c"
 
 
@@ -210,22 +215,46 @@ def decision_rule(tol: ProbeModelTolerance, verdicts: list[str | None], s: dict[
     )
 
 
+def _zenith_rows(rows: Sequence[ZenithU | ZenithRow], s: dict[str, str]) -> str:
+    """Three rows, U of zenith, azimuth and toolface, over the zenith angles of `rows`."""
+    return "".join(
+        f"<tr>{_td(f'U, {s[label]}', 'left')}"
+        + "".join(_td(onum(getattr(r, q), s, ".3f", "°")) for r in rows)
+        + "</tr>"
+        for q, label in ANGLE_LABELS
+    )
+
+
+def _band(text: str, n: int) -> str:
+    """A table row across all `n` columns that says what the rows under it hold for."""
+    return f'<tr><td colspan="{n}" style="font-size: 7.5px; color: {KEY_COLOR};">{text}</td></tr>'
+
+
+def _deg_c(x: float, spec: str = ".1f") -> str:
+    return fnum(x, spec, "&nbsp;°C")
+
+
 def uncertainty_statement(f: Facts, s: dict[str, str]) -> str:
-    """§7.8.4.1 a, 7.8.3.1 c: U with its coverage factor, and how it depends on the attitude."""
+    """§7.8.4.1 a, 7.8.3.1 c: U with its coverage factor, how it depends on the attitude, and
+    the board temperatures it holds for (with temperature terms: how it grows away from T₀)."""
     u = f.budget
     if u is None:
         return _h(s["sec_unc"]) + _p(s["unc_none"])
+    ts = f.temperature_u
     head = (
         f"<tr>{_th(s['zenith_set'], 'align=left')}"
         + "".join(_th(fnum(r.zenith_deg, ".0f", "°")) for r in u.by_zenith)
         + "</tr>"
     )
-    rows = "".join(
-        f"<tr>{_td(f'U, {s[q]}', 'left')}"
-        + "".join(_td(onum(getattr(r, q), s, ".3f", "°")) for r in u.by_zenith)
-        + "</tr>"
-        for q in ("zenith", "azimuth", "toolface")
-    )
+    n = len(u.by_zenith) + 1
+    if ts is not None and ts.reference_c is not None and ts.range_rows is not None:
+        assert ts.min_c is not None and ts.max_c is not None
+        # what holds over the calibrated range (at T₀ alone, as the solver's summary has it, U
+        # is smaller: the T₀ column of the temperature table below)
+        rng = s["unc_band_range"].format(lo=_deg_c(ts.min_c), hi=_deg_c(ts.max_c))
+        body = _band(rng, n) + _zenith_rows(ts.range_rows, s)
+    else:
+        body = _zenith_rows(u.by_zenith, s)
     extra = (
         f"{s['unc_delta_alpha']} (u): {fnum(u.u_azimuth_offset_deg, '.3f', '°')}; "
         f"{s['unc_dip']} (u): {fnum(u.u_dip_deg, '.3f', '°')}"
@@ -235,10 +264,49 @@ def uncertainty_statement(f: Facts, s: dict[str, str]) -> str:
         + _p(s["unc_statement"].format(k=fnum(u.k, "g")))
         + TABLE
         + head
-        + rows
+        + body
         + "</table>"
         + _p(s["unc_by_zenith_note"], 7.5, f"color: {KEY_COLOR};")
+        + temperature_statement(f, s)
         + _p(extra, 8)
+    )
+
+
+def temperature_statement(f: Facts, s: dict[str, str]) -> str:
+    """The board temperatures U holds for; with temperature terms, U at temperatures away
+    from T₀ (app/core/temperature_u.py: the same budget, evaluated there)."""
+    ts = f.temperature_u
+    if ts is None or ts.min_c is None or ts.max_c is None:
+        return _p(s["unc_temp_none"])
+    lo, hi = _deg_c(ts.min_c), _deg_c(ts.max_c)
+    if ts.reference_c is None or not ts.table:
+        return _p(s["unc_temp_range"].format(lo=lo, hi=hi))
+    t0 = ts.reference_c
+    cols = ts.table
+
+    def head_cell(a: AtTemperature) -> str:
+        if a.temperature_c is None:
+            return _th(s["unc_t_unknown"])
+        text = _deg_c(a.temperature_c)
+        if abs(a.temperature_c - t0) < 1e-6:
+            text += "<br/>T₀"
+        elif a.in_range:  # an end of the calibrated range
+            text += "<br/>" + (s["min"] if a.temperature_c < t0 else s["max"])
+        return _th(text)
+
+    head = f"<tr>{_th(s['board_temperature'], 'align=left')}{''.join(head_cell(a) for a in cols)}</tr>"
+    tops = [a.largest() for a in cols]
+    rows = "".join(
+        f"<tr>{_td(f'U, {s[label]}', 'left')}" + "".join(_td(onum(x[k], s, ".3f", "°")) for x in tops) + "</tr>"
+        for k, (_q, label) in enumerate(ANGLE_LABELS)
+    )
+    return (
+        _p(s["unc_temp_terms"].format(t0=_deg_c(t0, ".2f")))
+        + TABLE
+        + head
+        + rows
+        + "</table>"
+        + _p(s["unc_temp_note"].format(lo=lo, hi=hi), 7.5, f"color: {KEY_COLOR};")
     )
 
 
@@ -356,26 +424,39 @@ def budget(f: Facts, s: dict[str, str]) -> str:
     u = f.budget
     if u is None:
         return _h(s["sec_budget"]) + _p(s["unc_none"])
-    head = (
-        f"<tr>{_th(s['b_component'], 'align=left')}{_th(s['b_type'])}{_th(s['b_value'])}"
-        f"{_th(s['b_law'])}{_th(s['b_u'])}{_th(s['b_entered'], 'align=left')}"
-        f"{_th(s['b_share_z'])}{_th(s['b_share_a'])}{_th(s['b_share_t'])}</tr>"
-    )
+    # the widths keep "how it enters", the longest text, wide enough to read in a few lines
+    widths = (15, 4, 9, 9, 9, 36, 6, 6, 6)
+    heads = [
+        (s["b_component"], "align=left"),
+        (s["b_type"], ""),
+        (s["b_value"], ""),
+        (s["b_law"], ""),
+        (s["b_u"], ""),
+        (s["b_entered"], "align=left"),
+        (s["b_share_z"], ""),
+        (s["b_share_a"], ""),
+        (s["b_share_t"], ""),
+    ]
+    head = "<tr>" + "".join(_th(h, f'{a} width="{w}%"') for (h, a), w in zip(heads, widths, strict=True)) + "</tr>"
     rows = []
     for c in u.components:
         per_c = c.key.endswith("per_c")
-        value_spec = ".1e" if per_c else ".4f"
+        # degrees to 4 places; a rate per °C and a fraction of the unit field in powers of ten
+        value_spec = ".4f" if c.unit == "°" else ".1e"
         unit_text = s["per_c"] if per_c else ("°" if c.unit == "°" else "")
         rows.append(
             f"<tr>{_td(s.get('c_' + c.key, esc(c.key)), 'left')}{_td(esc(c.type), 'center')}"
             f"{_td(onum(c.value, s, value_spec, unit_text))}"
             f"{_td(s.get('law_' + c.distribution, esc(c.distribution)), 'center')}"
-            f"{_td(onum(c.standard_uncertainty, s, value_spec if c.key != 'reading_noise' else '.1e', unit_text))}"
+            f"{_td(onum(c.standard_uncertainty, s, value_spec, unit_text))}"
             f"{_td(s.get('how_' + c.entered, esc(c.entered)), 'left')}"
             + "".join(_td(onum(v, s, ".4f", "°")) for v in c.share)
             + "</tr>"
         )
-    note = _p(s["budget_note"].format(k=fnum(u.k, "g")), 7.5, f"color: {KEY_COLOR};")
+    text = s["budget_note"].format(k=fnum(u.k, "g"))
+    if f.cal.temperature_terms:
+        text += " " + s["budget_note_temp"]
+    note = _p(text, 7.5, f"color: {KEY_COLOR};")
     return _h(s["sec_budget"]) + '<table class="coef"' + TABLE[6:] + head + "".join(rows) + "</table>" + note
 
 
