@@ -90,10 +90,7 @@ def at_temperature(cal: Calibration, temp_c: float | None, in_range: bool = True
         col = col[np.isfinite(col)]
         return float(col.max()) if len(col) else None
 
-    rows = tuple(
-        ZenithRow(z, *(top(u[np.isclose(inc, z), k]) for k in range(3)))
-        for z in BY_ZENITH_DEG
-    )
+    rows = tuple(ZenithRow(z, *(top(u[np.isclose(inc, z), k]) for k in range(3))) for z in BY_ZENITH_DEG)
     return AtTemperature(None if temp_c is None else float(temp_c), rows, in_range)
 
 
