@@ -277,10 +277,10 @@ def temperature_statement(f: Facts, s: dict[str, str]) -> str:
     from T₀ (app/core/temperature_u.py: the same budget, evaluated there)."""
     ts = f.temperature_u
     if ts is None or ts.min_c is None or ts.max_c is None:
-        return _p(s["unc_temp_none"])
+        return _p(s["unc_temp_none"], 8)
     lo, hi = _deg_c(ts.min_c), _deg_c(ts.max_c)
     if ts.reference_c is None or not ts.table:
-        return _p(s["unc_temp_range"].format(lo=lo, hi=hi))
+        return _p(s["unc_temp_range"].format(lo=lo, hi=hi), 8)
     t0 = ts.reference_c
     cols = ts.table
 

@@ -36,7 +36,7 @@ def _signature_row(layout: str, lang: str) -> str:
     return rows[-1]
 
 
-def _and_below(layout: str, row: str, n: int = 3) -> str:
+def _and_below(layout: str, row: str, n: int = 6) -> str:
     lines = layout.splitlines()
     i = lines.index(row)
     return "\n".join(lines[i : i + n])

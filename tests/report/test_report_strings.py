@@ -23,7 +23,7 @@ def test_both_languages_have_the_same_keys_and_no_empty_label() -> None:
 def test_russian_labels_are_russian() -> None:
     # symbols, units and tokens shared by both languages may stay as they are
     shared = {k for k in EN if EN[k] == RU[k]}
-    assert shared <= {"unit_g", "deg", "u_k2", "per_c", "r_field"}  # symbols: g, °, U (k = 2), /°C, |B|
+    assert shared <= {"unit_g", "deg", "u_k2", "per_c", "r_field", "b_u"}  # symbols: g, °, U (k = 2), °C⁻¹, |B|, u
     words = [k for k in RU if k not in shared and re.search("[A-Za-z]{3}", EN[k])]
     assert all(CYRILLIC.search(RU[k]) for k in words), [k for k in words if not CYRILLIC.search(RU[k])]
     assert RU["title"] == "Сертификат калибровки"
