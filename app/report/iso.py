@@ -390,9 +390,11 @@ def signatures(f: Facts, s: dict[str, str], issue: Issue = DRAFT) -> str:
         assert issue.approved_by is not None and issue.approved_utc is not None
         # the lab's title belongs to its signatory: printed only when the approver is that person
         title = lab.authorised_title if same_person(issue.approved_by, lab.authorised_by) else ""
+        # the title under the label, as a signature block reads: "Approved by / Head of …", name
+        position = f'<br/><span style="font-size: 8px;">{esc(title.strip())}</span>' if title.strip() else ""
         approved = (
-            f'<tr><td style="padding-top: 12px;">{s["approved_by"]}</td>'
-            f'<td style="padding-top: 12px;">{_signatory(issue.approved_by, title)}{small.format(s["name"])}</td>'
+            f'<tr><td style="padding-top: 12px;">{s["approved_by"]}{position}</td>'
+            f'<td style="padding-top: 12px;">{esc(issue.approved_by.strip())}{small.format(s["name"])}</td>'
             f'<td style="padding-top: 12px;">{line}{small.format(s["signature"])}</td>'
             f'<td style="padding-top: 12px;">{date_part(issue.approved_utc)}{small.format(s["date"])}</td></tr>'
         )
@@ -402,8 +404,8 @@ def signatures(f: Facts, s: dict[str, str], issue: Issue = DRAFT) -> str:
 
 
 def _signatory(name: str, title: str) -> str:
-    """A name, and the title under it where there is one (both escaped)."""
-    return esc(name.strip()) + (f"<br/>{esc(title.strip())}" if title.strip() else "")
+    """A name, and its title after a comma where there is one (both escaped)."""
+    return esc(name.strip()) + (f", {esc(title.strip())}" if title.strip() else "")
 
 
 def same_person(a: str, b: str) -> bool:
