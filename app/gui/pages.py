@@ -47,6 +47,7 @@ from ..workflow.link import link_state_text
 from . import absent
 from .folders import folder_problem, tell_unwritable
 from .keys import bind_keys
+from .labels import WrappedLabel
 from .plots import LivePlots
 from .probe_view import ProbeView
 from .progress_grid import ProgressGrid
@@ -75,8 +76,7 @@ class Page(QWidget):
         f.setBold(True)
         self.title.setFont(f)
         self.outer.addWidget(self.title)
-        self.message = QLabel()
-        self.message.setWordWrap(True)
+        self.message = WrappedLabel()
         self.message.setStyleSheet("color:#b00000;")
         self.message.hide()
 
@@ -551,8 +551,7 @@ class CapturePage(Page):
         super().__init__(ctl, parent)
         top = QHBoxLayout()
         left = QVBoxLayout()
-        self.setup = QLabel()
-        self.setup.setWordWrap(True)
+        self.setup = WrappedLabel()
         dials = QGroupBox(self.tr("Set the stand"))
         df = QFormLayout(dials)
         self.dial_zenith = QLabel()
@@ -599,8 +598,7 @@ class CapturePage(Page):
         self.live_azimuth = QLabel()
         self.live_toolface = QLabel()
         self.live_temp = QLabel()
-        self.live_note = QLabel()
-        self.live_note.setWordWrap(True)
+        self.live_note = WrappedLabel()
         live_rows = (
             (
                 self.tr("Zenith:"),
@@ -622,13 +620,17 @@ class CapturePage(Page):
             ),
             (self.tr("Temperature:"), self.live_temp, self.tr("The probe's internal temperature, in °C")),
         )
-        for r, (name, w, tip) in enumerate(live_rows):
+        # two readings a row (zenith, azimuth / toolface, temperature): the values are short, and
+        # on a 720-line screen the rows saved keep the page whole at the verification positions
+        for k, (name, w, tip) in enumerate(live_rows):
             label = QLabel(name)
             label.setToolTip(tip)
             w.setToolTip(tip)
-            rf.addWidget(label, r, 0)
-            rf.addWidget(w, r, 1)
-        rf.addWidget(self.live_note, 4, 0, 1, 2)
+            rf.addWidget(label, k // 2, 2 * (k % 2))
+            rf.addWidget(w, k // 2, 2 * (k % 2) + 1)
+        rf.setColumnStretch(1, 1)
+        rf.setColumnStretch(3, 1)
+        rf.addWidget(self.live_note, 2, 0, 1, 4)
         left.addWidget(readout)
         top.addLayout(left, 2)
         right = QVBoxLayout()
@@ -643,12 +645,10 @@ class CapturePage(Page):
         f = self.stability.font()
         f.setBold(True)
         self.stability.setFont(f)
-        self.warning = QLabel()
-        self.warning.setWordWrap(True)
+        self.warning = WrappedLabel()
         self.warning.setStyleSheet("color:#a05000;")
         self.outer.addWidget(self.stability)
         self.outer.addWidget(self.warning)
-        qrow = QHBoxLayout()
         self.quadrant_label = QLabel(self.tr("Zenith on the quadrant:"))
         self.quadrant = _spin(-1, 180, 2, -1, "°")
         self.quadrant.setSpecialValueText(self.tr("enter"))
@@ -657,10 +657,6 @@ class CapturePage(Page):
                 "The zenith angle read on the quadrant (the reference level) at this verification position, in degrees"
             )
         )
-        qrow.addWidget(self.quadrant_label)
-        qrow.addWidget(self.quadrant)
-        qrow.addStretch(1)
-        self.outer.addLayout(qrow)
         buttons = QHBoxLayout()
         self.back_btn = QPushButton(self.tr("Back"))
         self.move_btn = QPushButton(self.tr("Move the stand (simulator)"))
@@ -680,6 +676,10 @@ class CapturePage(Page):
         for b in (self.back_btn, self.redo_btn, self.skip_btn, self.finish_btn):
             nav.addWidget(b)
         nav.addStretch(1)
+        # the quadrant's reading (verification positions only) at the end of the navigation row,
+        # not on a row of its own: a 720-line screen has no row to spare there
+        nav.addWidget(self.quadrant_label)
+        nav.addWidget(self.quadrant)
         self.outer.addLayout(nav)
         self.outer.addWidget(self.message)
         bottom = QHBoxLayout()
@@ -805,6 +805,14 @@ class CapturePage(Page):
                 )
             )
             self._stability_colour("#b00000")
+        elif ctl.detector.still and ctl.positions.blockers():
+            # still, but the session waits for something (the quadrant's reading): say what
+            self.stability.setText(self.tr("Still. {0}").format(ctl.positions.blockers()[0]))
+            self._stability_colour("#a05000")
+        elif ctl.detector.still and ctl.check is not None and not ctl.check.ok:
+            # still, but not where it was asked: never "ready" beside a disabled Capture button
+            self.stability.setText(self.tr("Still, but not at the asked position — see below"))
+            self._stability_colour("#a05000")
         elif ctl.detector.still:
             self.stability.setText(self.tr("Still — ready to capture"))
             self._stability_colour("#107010")

@@ -20,7 +20,7 @@ PLOT_MIN_HEIGHT_PX = 110
 G_COLOUR, B_COLOUR = "#444444", "#9467bd"
 
 
-def _titled(title: str, names: Iterable[tuple[str, str]]) -> str:
+def titled(title: str, names: Iterable[tuple[str, str]]) -> str:
     """A plot title and, below it, its curves' names, each in its curve's colour (rich text)."""
     keys = " ".join(f"<b><span style='color:{colour}'>{html.escape(name)}</span></b>" for name, colour in names)
     return f"{html.escape(title)}<br>{keys}"
@@ -37,14 +37,14 @@ class LivePlots(QWidget):
         self.channels = pg.PlotWidget(background="w")
         names = ("ax", "ay", "az", "fx", "fy", "fz")
         self.channels.setTitle(
-            _titled(self.tr("Raw channels (counts)"), zip(names, CHANNEL_COLOURS, strict=True)), color="k", size="9pt"
+            titled(self.tr("Raw channels (counts)"), zip(names, CHANNEL_COLOURS, strict=True)), color="k", size="9pt"
         )
         self.curves = [
             self.channels.plot(pen=pg.mkPen(c, width=1), name=n) for c, n in zip(CHANNEL_COLOURS, names, strict=True)
         ]
         self.magnitudes = pg.PlotWidget(background="w")
         self.magnitudes.setTitle(
-            _titled(self.tr("|g| and |b| (counts)"), (("|g|", G_COLOUR), ("|b|", B_COLOUR))), color="k", size="9pt"
+            titled(self.tr("|g| and |b| (counts)"), (("|g|", G_COLOUR), ("|b|", B_COLOUR))), color="k", size="9pt"
         )
         self.g_curve = self.magnitudes.plot(pen=pg.mkPen(G_COLOUR, width=1), name="|g|")
         self.b_curve = self.magnitudes.plot(pen=pg.mkPen(B_COLOUR, width=1), name="|b|")

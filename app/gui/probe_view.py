@@ -30,19 +30,25 @@ class ProbeView(QWidget):
             self.asked, self.live = asked, live
             self.update()
 
+    def titles(self) -> tuple[str, str, str]:
+        return self.tr("Zenith (side view)"), self.tr("Azimuth (top view)"), self.tr("Toolface (looking downhole)")
+
+    def title_font(self) -> QFont:
+        """The views' titles and the dials' labels: a point smaller than the page's text."""
+        f = QFont(self.font())
+        f.setPointSize(max(7, f.pointSize() - 1))
+        return f
+
     def paintEvent(self, _event: object) -> None:  # noqa: N802 - Qt override
         p = QPainter(self)
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
         p.fillRect(self.rect(), QColor(250, 250, 250))
         w = self.width() / 3.0
-        titles = (self.tr("Zenith (side view)"), self.tr("Azimuth (top view)"), self.tr("Toolface (looking downhole)"))
-        for k in range(3):
+        p.setFont(self.title_font())  # once: the three titles alike (it shrank with each view)
+        for k, title in enumerate(self.titles()):
             box = QRectF(k * w + 6, 22, w - 12, self.height() - 28)
             p.setPen(QPen(QColor(60, 60, 60)))
-            f = QFont(p.font())
-            f.setPointSize(max(7, f.pointSize() - 1))
-            p.setFont(f)
-            p.drawText(QRectF(k * w, 2, w, 18), Qt.AlignmentFlag.AlignCenter, titles[k])
+            p.drawText(QRectF(k * w, 2, w, 18), Qt.AlignmentFlag.AlignCenter, title)
             side = min(box.width(), box.height())
             sq = QRectF(box.center().x() - side / 2, box.center().y() - side / 2, side, side)
             (self._zenith, self._azimuth, self._toolface)[k](p, sq)
@@ -79,8 +85,8 @@ class ProbeView(QWidget):
             p.setBrush(Qt.BrushStyle.NoBrush)
 
     def _dial(self, p: QPainter, r: QRectF, label: str) -> tuple[QPointF, float]:
-        c = r.center()
-        rad = r.width() * 0.42
+        c = QPointF(r.center().x(), r.center().y() + 7)  # room above the ring for its label
+        rad = r.width() * 0.40
         p.setPen(QPen(QColor(180, 180, 180), 1.5))
         p.drawEllipse(c, rad, rad)
         for deg in range(0, 360, 45):
@@ -90,8 +96,14 @@ class ProbeView(QWidget):
                 QPointF(c.x() + rad * math.sin(a), c.y() - rad * math.cos(a)),
             )
         p.setPen(QPen(QColor(90, 90, 90)))
-        p.drawText(QRectF(c.x() - 30, c.y() - rad - 2, 60, 14), Qt.AlignmentFlag.AlignCenter, label)
+        p.drawText(self.dial_label_rect(c, rad), Qt.AlignmentFlag.AlignCenter, label)
         return c, rad
+
+    @staticmethod
+    def dial_label_rect(c: QPointF, rad: float) -> QRectF:
+        """Where a dial's "N" / "high side" goes: above its ring, clear of the ring and of a
+        needle at 0° (drawn across the ring's top it was struck through and hidden by the needle)."""
+        return QRectF(c.x() - 60, c.y() - rad - 16, 120, 14)
 
     def _azimuth(self, p: QPainter, r: QRectF) -> None:
         c, rad = self._dial(p, r, self.tr("N"))

@@ -30,11 +30,18 @@ from ..workflow.capture import CaptureRefused
 from ..workflow.controller import Step, WorkflowController
 from . import absent
 from .pages import Page
+from .plots import titled
 from .tables import fit_columns
 
 log = logging.getLogger(__name__)
 
 HALF_COLOURS = {"positive": "#1f77b4", "negative": "#d62728"}
+# verification bars (their names are in the plot's title, in these colours)
+VERIFY_COLOURS = {"zenith": "#1f77b4", "azimuth": "#ff7f0e"}
+# residual bars: suspect positions (named by the solver) stand out, as in the progress grid
+RESIDUAL_COLOURS = {False: "#3d85c6", True: "#e69138"}
+# residuals are plotted in units of 10⁻³ of the unit field (the certificate's Fig. 3)
+RESIDUAL_SCALE = 1e3
 
 
 def _plot(title: str, xlabel: str, ylabel: str) -> pg.PlotWidget:
@@ -99,21 +106,47 @@ class ResultsPage(Page):
             grid = QGridLayout(tab)
             self.nl_plots[triad] = {}
             for k, axis in enumerate("xyz"):
-                w = _plot(self.tr("{0} axis").format(axis), self.tr("projection"), self.tr("deviation, % of range"))
-                w.addLegend(offset=(5, 5), labelTextColor="k")
+                # the half-spaces' names in the title, in their curves' colours (as the live plots):
+                # a legend inside the plot covered the curves' ends and ran past a narrow plot's edge
+                w = _plot("", self.tr("normalised projection"), self.tr("correction, %"))
+                w.setTitle(
+                    titled(
+                        self.tr("{0} axis").format(axis),
+                        ((self.half_names()[h], HALF_COLOURS[h]) for h in ("positive", "negative")),
+                    ),
+                    color="k",
+                    size="9pt",
+                )
                 grid.addWidget(w, 0, k)
                 self.nl_plots[triad][axis] = w
             self.tabs.addTab(tab, name)
         # residuals
-        self.res_plot = _plot(
-            self.tr("Residual per position"), self.tr("position (plan order)"), self.tr("residual, normalised units")
+        # ×10⁻³ of the unit field, as on the certificate: the raw values gave ticks like "8e-05"
+        self.res_plot = _plot("", self.tr("position (plan order)"), self.tr("residual, ×10⁻³ of the unit field"))
+        self.res_plot.setTitle(
+            titled(
+                self.tr("Residual per position"),
+                ((self.tr("fitted"), RESIDUAL_COLOURS[False]), (self.tr("suspect"), RESIDUAL_COLOURS[True])),
+            ),
+            color="k",
+            size="9pt",
         )
         self.tabs.addTab(self.res_plot, self.tr("Residuals"))
         # verification
         ver = QWidget()
         vl = QHBoxLayout(ver)
-        self.ver_plot = _plot(self.tr("Verification errors"), self.tr("verification position"), self.tr("error, °"))
-        self.ver_plot.addLegend(offset=(5, 5), labelTextColor="k")
+        self.ver_plot = _plot("", self.tr("verification position"), self.tr("error, °"))
+        self.ver_plot.setTitle(
+            titled(
+                self.tr("Verification errors"),
+                (
+                    (self.tr("zenith", "plot legend"), VERIFY_COLOURS["zenith"]),
+                    (self.tr("azimuth", "plot legend"), VERIFY_COLOURS["azimuth"]),
+                ),
+            ),
+            color="k",
+            size="9pt",
+        )
         self.ver_table = QTableWidget(0, 3)
         self.ver_table.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)
         # two lines each: a header as wide as its numbers, in Russian too
@@ -138,6 +171,10 @@ class ResultsPage(Page):
         ctl.sessionChanged.connect(self.show_stale)
         self.tabs.currentChanged.connect(self._render_tab)
         self._dirty: set[int] = set()
+
+    def half_names(self) -> dict[str, str]:
+        """The half-spaces as the certificate's figures name them."""
+        return {"positive": self.tr("half-space +"), "negative": self.tr("half-space −")}
 
     def redo_suspects(self) -> None:
         ids = [p.id for p in self.ctl.plan if p.id in self.ctl.suspects]
@@ -248,7 +285,7 @@ class ResultsPage(Page):
         except Exception:  # noqa: BLE001 - a drawing bug must not take the results page down
             log.exception("nonlinearity curves of the %s cannot be drawn", triad)
             curves = {}
-        names = {"positive": self.tr("positive half-space"), "negative": self.tr("negative half-space")}
+        names = self.half_names()
         for axis, w in self.nl_plots[triad].items():
             w.clear()
             for half, (xs, ys) in (curves.get(triad, {}).get(axis, {}) or {}).items():
@@ -264,8 +301,8 @@ class ResultsPage(Page):
         pos = cal.fit.positions
         if not pos:
             return
-        vals = np.array([np.nan if p.residual is None else abs(p.residual) for p in pos])
-        colours = [pg.mkBrush("#f6b26b" if p.suspect else "#6fa8dc") for p in pos]
+        vals = np.array([np.nan if p.residual is None else RESIDUAL_SCALE * abs(p.residual) for p in pos])
+        colours = [pg.mkBrush(RESIDUAL_COLOURS[bool(p.suspect)]) for p in pos]
         self.res_plot.addItem(
             pg.BarGraphItem(x=np.arange(len(vals)), height=np.nan_to_num(vals), width=0.8, brushes=colours)
         )
@@ -282,14 +319,9 @@ class ResultsPage(Page):
         ez = np.array([np.nan if v.zenith_error_deg is None else v.zenith_error_deg for v in ver])
         ea = np.array([np.nan if v.azimuth_error_deg is None else v.azimuth_error_deg for v in ver])
         x = np.arange(len(ver))
-        for dx, errors, colour, name in (
-            (-0.2, ez, "#1f77b4", self.tr("zenith", "plot legend")),
-            (0.2, ea, "#ff7f0e", self.tr("azimuth", "plot legend")),
-        ):
+        for dx, errors, colour in ((-0.2, ez, VERIFY_COLOURS["zenith"]), (0.2, ea, VERIFY_COLOURS["azimuth"])):
             defined = np.isfinite(errors)  # no bar where the error is undefined (a zero bar would claim 0°)
             self.ver_plot.addItem(pg.BarGraphItem(x=x[defined] + dx, height=errors[defined], width=0.4, brush=colour))
-            # the legend gets a plain swatch: a bar item's own sample is drawn over its label
-            self.ver_plot.plot([], [], pen=pg.mkPen(colour, width=8), name=name)
         self.ver_plot.getAxis("bottom").setTicks([[(k, v.id) for k, v in enumerate(ver)]])
         for r, v in enumerate(ver):
             self.ver_table.setItem(r, 0, QTableWidgetItem(v.id))

@@ -239,6 +239,14 @@
         <translation>Probe link {0} — capture waits; everything captured is saved.</translation>
     </message>
     <message>
+        <source>Still. {0}</source>
+        <translation>Still. {0}</translation>
+    </message>
+    <message>
+        <source>Still, but not at the asked position — see below</source>
+        <translation>Still, but not at the asked position — see below</translation>
+    </message>
+    <message>
         <source>Still — ready to capture</source>
         <translation>Still — ready to capture</translation>
     </message>
@@ -1218,24 +1226,12 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
         <translation>{0} axis</translation>
     </message>
     <message>
-        <source>projection</source>
-        <translation>projection</translation>
-    </message>
-    <message>
-        <source>deviation, % of range</source>
-        <translation>deviation, % of range</translation>
-    </message>
-    <message>
         <source>Residual per position</source>
         <translation>Residual per position</translation>
     </message>
     <message>
         <source>position (plan order)</source>
         <translation>position (plan order)</translation>
-    </message>
-    <message>
-        <source>residual, normalised units</source>
-        <translation>residual, normalised units</translation>
     </message>
     <message>
         <source>Residuals</source>
@@ -1273,6 +1269,26 @@ error, °</source>
         <translation type="unfinished">zenith</translation>
     </message>
     <message>
+        <source>normalised projection</source>
+        <translation>normalised projection</translation>
+    </message>
+    <message>
+        <source>correction, %</source>
+        <translation>correction, %</translation>
+    </message>
+    <message>
+        <source>residual, ×10⁻³ of the unit field</source>
+        <translation>residual, ×10⁻³ of the unit field</translation>
+    </message>
+    <message>
+        <source>fitted</source>
+        <translation>fitted</translation>
+    </message>
+    <message>
+        <source>suspect</source>
+        <translation>suspect</translation>
+    </message>
+    <message>
         <source>azimuth</source>
         <comment>plot legend</comment>
         <translation type="unfinished">azimuth</translation>
@@ -1288,6 +1304,14 @@ error, °</source>
     <message>
         <source>Next: export</source>
         <translation>Next: export</translation>
+    </message>
+    <message>
+        <source>half-space +</source>
+        <translation>half-space +</translation>
+    </message>
+    <message>
+        <source>half-space −</source>
+        <translation>half-space −</translation>
     </message>
     <message>
         <source>Calibration accepted</source>
@@ -1324,14 +1348,6 @@ error, °</source>
     <message>
         <source>Warning: {0}</source>
         <translation>Warning: {0}</translation>
-    </message>
-    <message>
-        <source>positive half-space</source>
-        <translation>positive half-space</translation>
-    </message>
-    <message>
-        <source>negative half-space</source>
-        <translation>negative half-space</translation>
     </message>
 </context>
 <context>

@@ -239,6 +239,14 @@
         <translation>Связь с прибором: {0} — запись ждёт; всё записанное сохранено.</translation>
     </message>
     <message>
+        <source>Still. {0}</source>
+        <translation>Неподвижен. {0}</translation>
+    </message>
+    <message>
+        <source>Still, but not at the asked position — see below</source>
+        <translation>Неподвижен, но не в заданном положении — см. ниже</translation>
+    </message>
+    <message>
         <source>Still — ready to capture</source>
         <translation>Неподвижен — можно записывать</translation>
     </message>
@@ -1218,24 +1226,12 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
         <translation>ось {0}</translation>
     </message>
     <message>
-        <source>projection</source>
-        <translation>проекция</translation>
-    </message>
-    <message>
-        <source>deviation, % of range</source>
-        <translation>отклонение, % диапазона</translation>
-    </message>
-    <message>
         <source>Residual per position</source>
         <translation>Невязка по положениям</translation>
     </message>
     <message>
         <source>position (plan order)</source>
         <translation>положение (по плану)</translation>
-    </message>
-    <message>
-        <source>residual, normalised units</source>
-        <translation>невязка, нормированные единицы</translation>
     </message>
     <message>
         <source>Residuals</source>
@@ -1275,6 +1271,26 @@ error, °</source>
         <translation>зенит</translation>
     </message>
     <message>
+        <source>normalised projection</source>
+        <translation>нормированная проекция</translation>
+    </message>
+    <message>
+        <source>correction, %</source>
+        <translation>поправка, %</translation>
+    </message>
+    <message>
+        <source>residual, ×10⁻³ of the unit field</source>
+        <translation>невязка, ×10⁻³ единичного поля</translation>
+    </message>
+    <message>
+        <source>fitted</source>
+        <translation>в подгонке</translation>
+    </message>
+    <message>
+        <source>suspect</source>
+        <translation>подозрительное</translation>
+    </message>
+    <message>
         <source>azimuth</source>
         <comment>plot legend</comment>
         <translation>азимут</translation>
@@ -1290,6 +1306,14 @@ error, °</source>
     <message>
         <source>Next: export</source>
         <translation>Далее: экспорт</translation>
+    </message>
+    <message>
+        <source>half-space +</source>
+        <translation>полупространство +</translation>
+    </message>
+    <message>
+        <source>half-space −</source>
+        <translation>полупространство −</translation>
     </message>
     <message>
         <source>Calibration accepted</source>
@@ -1326,14 +1350,6 @@ error, °</source>
     <message>
         <source>Warning: {0}</source>
         <translation>Предупреждение: {0}</translation>
-    </message>
-    <message>
-        <source>positive half-space</source>
-        <translation>положительное полупространство</translation>
-    </message>
-    <message>
-        <source>negative half-space</source>
-        <translation>отрицательное полупространство</translation>
     </message>
 </context>
 <context>
