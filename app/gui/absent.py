@@ -85,3 +85,8 @@ def certificate_none() -> str:
 def no_mark() -> str:
     """A position set without a toolface mark."""
     return QCoreApplication.translate("Absent", "no mark")
+
+
+def no_link() -> str:
+    """The live readout while the probe link is down: the last values are not the probe's now."""
+    return QCoreApplication.translate("Absent", "no link")

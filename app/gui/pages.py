@@ -782,11 +782,17 @@ class CapturePage(Page):
         # no zenith: no frames yet; azimuth and toolface of a vertical attitude are undefined
         missing = absent.no_frames() if not math.isfinite(lv.zenith_deg) else absent.undefined_vertical()
         vertical = lv.vertical and math.isfinite(lv.zenith_deg)
-        self.live_zenith.setText(_fmt_angle(lv.zenith_deg, missing))
-        self.live_azimuth.setText(missing if vertical else _fmt_angle(lv.azimuth_deg, missing))
-        self.live_toolface.setText(missing if vertical else _fmt_angle(lv.toolface_deg, missing))
-        no_temp = absent.not_reported() if lv.frames else absent.no_frames()
-        self.live_temp.setText(no_temp if lv.temp_c is None else f"{lv.temp_c:.2f} °C")
+        # with the link down the last frames' angles are not the probe's now: say so, not them
+        stale = not ctl.link_ok and math.isfinite(lv.zenith_deg)
+        if stale:
+            for w in (self.live_zenith, self.live_azimuth, self.live_toolface, self.live_temp):
+                w.setText(absent.no_link())
+        else:
+            self.live_zenith.setText(_fmt_angle(lv.zenith_deg, missing))
+            self.live_azimuth.setText(missing if vertical else _fmt_angle(lv.azimuth_deg, missing))
+            self.live_toolface.setText(missing if vertical else _fmt_angle(lv.toolface_deg, missing))
+            no_temp = absent.not_reported() if lv.frames else absent.no_frames()
+            self.live_temp.setText(no_temp if lv.temp_c is None else f"{lv.temp_c:.2f} °C")
         self.live_note.setText(
             self.tr("Readout from the preliminary calibration (stage 1).")
             if lv.basis == "preliminary"
@@ -796,7 +802,7 @@ class CapturePage(Page):
         )
         p = ctl.current
         asked = (p.zenith_deg, p.azimuth_deg, p.toolface_deg) if p else None
-        live = (lv.zenith_deg, lv.azimuth_deg, lv.toolface_deg) if math.isfinite(lv.zenith_deg) else None
+        live = (lv.zenith_deg, lv.azimuth_deg, lv.toolface_deg) if math.isfinite(lv.zenith_deg) and not stale else None
         self.view.set_attitudes(asked, live)
         if not ctl.link_ok:
             self.stability.setText(

@@ -63,6 +63,10 @@
         <source>no mark</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>no link</source>
+        <translation>no link</translation>
+    </message>
 </context>
 <context>
     <name>CapturePage</name>

@@ -63,6 +63,10 @@
         <source>no mark</source>
         <translation>без метки</translation>
     </message>
+    <message>
+        <source>no link</source>
+        <translation>нет связи</translation>
+    </message>
 </context>
 <context>
     <name>CapturePage</name>
@@ -1263,7 +1267,7 @@ error, °</source>
     </message>
     <message>
         <source>Verification: max |zenith error| {0}, max |azimuth error| {1} ({2} positions)</source>
-        <translation>Проверка: макс. |погрешность зенита| {0}, макс. |погрешность азимута| {1} ({2} положений)</translation>
+        <translation>Проверка: макс. |погрешность зенита| {0}, макс. |погрешность азимута| {1} (положений: {2})</translation>
     </message>
     <message>
         <source>zenith</source>
@@ -1638,7 +1642,7 @@ error, °</source>
     </message>
     <message>
         <source>{0} frame(s) dropped: the program fell behind the probe.</source>
-        <translation>{0} кадр(ов) потеряно: программа не успевала за прибором.</translation>
+        <translation>Потеряно кадров: {0} — программа не успевала за прибором.</translation>
     </message>
     <message>
         <source>is a folder; choose a file name</source>
@@ -1694,7 +1698,7 @@ error, °</source>
     </message>
     <message>
         <source>Captured {0} ({1} frames).</source>
-        <translation>Записано {0} ({1} кадров).</translation>
+        <translation>Записано {0} (кадров: {1}).</translation>
     </message>
     <message>
         <source>The results are stale now: solve again before the export.</source>

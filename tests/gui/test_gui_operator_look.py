@@ -211,5 +211,27 @@ def test_result_plots_name_their_curves_above_them_and_read_plainly(qtbot, lang)
         ticks = [v for level in left.tickValues(0.0, float(heights.max()), 400) for v in level[1]]
         assert not [t for t in left.tickStrings(ticks, 1.0, 0.01) if "e" in t.lower()]
         assert "10⁻³" in left.labelText
+        # the count after its noun in Russian: "(положений: 4)", never "(4 положений)"
+        n = len(cal.verification)
+        assert {"en": f"({n} positions)", "ru": f"(положений: {n})"}[lang] in rp.figures.text()
     finally:
         ctl.shutdown()
+
+
+@pytest.mark.gui
+def test_cable_pulled_the_readout_stops_showing_the_last_angles(bench, lang):
+    """With the link down the readout kept the last frames' angles as if live, and the dials
+    their blue needle; it says there is no link now, and shows the angles again once back."""
+    bench.start()
+    cp = bench.win.capture_page
+    bench.run(1.0)
+    assert cp.live_zenith.text().endswith("°") and cp.view.live is not None
+    bench.src.pull_cable()
+    bench.run(0.3)
+    word = {"en": "no link", "ru": "нет связи"}[lang]
+    for w in (cp.live_zenith, cp.live_azimuth, cp.live_toolface, cp.live_temp):
+        assert w.text() == word
+    assert cp.view.live is None
+    bench.src.plug_cable()
+    bench.run(1.0)
+    assert cp.live_zenith.text().endswith("°") and cp.view.live is not None
