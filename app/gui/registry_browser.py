@@ -3,6 +3,7 @@ the drift table and the drift plot. Thin over app.registry.browse (no Qt there).
 
 from __future__ import annotations
 
+import html
 import logging
 import math
 
@@ -27,6 +28,8 @@ from ..core.errors import InclicalError
 from ..registry import Registry, browse
 from ..registry.drift import GROUPS
 from . import absent
+from .dates import utc_text
+from .labels import WrappedLabel
 
 log = logging.getLogger(__name__)
 
@@ -89,11 +92,19 @@ class RegistryBrowser(QWidget):
         self.plot.setLabel("left", self.tr("change since the previous calibration / limit"))
         self.plot.setLabel("bottom", self.tr("calibration"))
         self.plot.showGrid(x=True, y=True, alpha=0.3)
-        self.plot.addLegend(offset=(5, 5), labelTextColor="k")
         self.plot.setMinimumHeight(200)
+        # the curves' names below the plot in their colours, wrapped to its width: a legend
+        # inside it (eight names) covered the first calibrations' points
+        self.plot_legend = WrappedLabel()
+        self.plot_legend.setTextFormat(Qt.TextFormat.RichText)
+        plot_box = QWidget()
+        plot_lay = QVBoxLayout(plot_box)
+        plot_lay.setContentsMargins(0, 0, 0, 0)
+        plot_lay.addWidget(self.plot, 1)
+        plot_lay.addWidget(self.plot_legend)
         self.table_drift = QTableWidget()
         self.table_drift.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)
-        lower.addWidget(self.plot)
+        lower.addWidget(plot_box)
         lower.addWidget(self.table_drift)
         lower.setStretchFactor(0, 3)
         lower.setStretchFactor(1, 2)
@@ -173,7 +184,7 @@ class RegistryBrowser(QWidget):
                 words.get(r["status"], r["status"]),
                 r["certificate"]
                 or (absent.certificate_pending() if r["status"] == "pending" else absent.certificate_none()),
-                r["created_utc"],
+                utc_text(r["created_utc"], zone=False),
                 r["operator"],
                 r["workstation"],
                 files[state].format(file),
@@ -207,6 +218,7 @@ class RegistryBrowser(QWidget):
             self._error(messages.error_text(e, self.lang))
             return
         self.plot.clear()
+        self.plot_legend.clear()
         self.table_drift.clear()
         if h is None:
             return
@@ -217,7 +229,14 @@ class RegistryBrowser(QWidget):
         )
         x = list(range(1, len(h.records) + 1))
         gaps: dict[int, list[str]] = {}  # calibration number -> why a group has no point there
-        for colour, g in zip(GROUP_COLOURS, [g for g in GROUPS if g in h.limits], strict=False):
+        shown = list(zip(GROUP_COLOURS, [g for g in GROUPS if g in h.limits], strict=False))
+        self.plot_legend.setText(
+            " &nbsp; ".join(
+                f"<span style='color:{colour}'>■&nbsp;{html.escape(self.group_names.get(g, g)).replace(' ', '&nbsp;')}</span>"
+                for colour, g in shown
+            )
+        )
+        for colour, g in shown:
             ys = [math.nan if v is None else v for v in h.ratios(g)]
             self.plot.plot(
                 x,
@@ -247,7 +266,9 @@ class RegistryBrowser(QWidget):
                 angle=0,
                 pen=pg.mkPen("#b00000", width=1, style=Qt.PenStyle.DashLine),
                 label=self.tr("limit"),
-                labelOpts={"color": "#b00000", "position": 0.97},
+                # its right end at the plot's right edge, above the line (centred there, half of
+                # the word ran past the edge)
+                labelOpts={"color": "#b00000", "position": 0.99, "anchors": [(1, 1), (1, 1)]},
             )
         )
         ax = self.plot.getAxis("bottom")

@@ -12,7 +12,7 @@ import logging
 from pathlib import Path
 
 import numpy as np
-from PySide6.QtCore import Signal
+from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import (
     QFileDialog,
     QFormLayout,
@@ -38,10 +38,13 @@ from ..registry import Registry
 from ..registry.folder import CALIBRATION, SESSION, CalibrationFolder
 from ..registry.records import CalibrationRecord
 from . import absent
+from .dates import utc_text
 
 log = logging.getLogger(__name__)
 
 RED = "color:#b00000;"
+# the drift flags' box shows this many lines and scrolls for the rest
+FLAG_LINES = 5
 GREEN = "color:#1b5e20;"
 
 
@@ -69,9 +72,13 @@ class ReviewPage(QWidget):
         self.state.setFont(f)
         self.state.setWordWrap(True)
         outer.addWidget(self.state)
-        self.flags = QLabel()
-        self.flags.setWordWrap(True)
-        self.flags.setStyleSheet(RED)
+        # the drift flags, one a line, in a box of a few lines that scrolls: as one wrapped
+        # paragraph 25 flags took a third of a 720-line screen from the certificate
+        self.flags = QPlainTextEdit()
+        self.flags.setReadOnly(True)
+        self.flags.setStyleSheet("QPlainTextEdit { color:#b00000; }")
+        self.flags.setLineWrapMode(QPlainTextEdit.LineWrapMode.WidgetWidth)
+        self.flags.setMaximumHeight(self.flags.fontMetrics().lineSpacing() * FLAG_LINES + 12)
         self.flags.hide()
         outer.addWidget(self.flags)
 
@@ -106,6 +113,8 @@ class ReviewPage(QWidget):
             form.addRow(b)
         self.result = QLabel()
         self.result.setWordWrap(True)
+        # just under the buttons it is about, not centred in the box's free height
+        self.result.setAlignment(Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignTop)
         form.addRow(self.result)
         box.setMaximumWidth(330)
         split.addWidget(box)
@@ -157,7 +166,7 @@ class ReviewPage(QWidget):
         assert rec is not None and self.folder is not None
         cert = rec.certificate
         words = {"pending": self.tr("Pending review"), "approved": self.tr("Approved"), "rejected": self.tr("Rejected")}
-        text = f"{words.get(rec.status, rec.status)} — {rec.model} #{rec.serial}, {rec.created_utc}"
+        text = f"{words.get(rec.status, rec.status)} — {rec.model} #{rec.serial}, {utc_text(rec.created_utc)}"
         if cert is not None:
             text += " — " + self.tr("certificate {0}, approved by {1}").format(cert.label, cert.approved_by)
         self.state.setText(text)
@@ -165,11 +174,12 @@ class ReviewPage(QWidget):
         flags = rec.drift_flags or []
         if flags:
             limit = self.tr("limit")
-            items = "; ".join(
+            items = [
                 f"{messages.quantity_name(f['quantity'], self.lang)} {f['change']:+.3g} ({limit} {f['limit']:.3g})"
                 for f in flags
-            )
-            self.flags.setText(self.tr("Beyond the probe model's limits: {0}").format(items))
+            ]
+            head = self.tr("Beyond the probe model's limits since the previous calibration ({0}):").format(len(items))
+            self.flags.setPlainText("\n".join([head, *("  • " + i for i in items)]))
             self.flags.show()
         from ..desk import issue_for
 
@@ -275,6 +285,11 @@ class ReviewPage(QWidget):
         if self.record is None or self.folder is None or self.registry is None:
             return
         by, text = self.by.text().strip(), self.comment.toPlainText().strip()
+        if not by:  # asked in the page's words (the desk's own check named the option --by)
+            self.result.setText(self.tr("Enter your name as the supervisor first."))
+            self.result.setStyleSheet(RED)
+            self.by.setFocus()
+            return
         try:
             if what == "approve":
                 out = desk.approve(self.registry, self.folder.path, by, text or None, self.lang)

@@ -1433,8 +1433,8 @@ error, °</source>
         <translation>limit</translation>
     </message>
     <message>
-        <source>Beyond the probe model&apos;s limits: {0}</source>
-        <translation>Beyond the probe model&apos;s limits: {0}</translation>
+        <source>Beyond the probe model&apos;s limits since the previous calibration ({0}):</source>
+        <translation>Beyond the probe model&apos;s limits since the previous calibration ({0}):</translation>
     </message>
     <message>
         <source>position</source>
@@ -1487,6 +1487,10 @@ error, °</source>
     <message>
         <source>no</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter your name as the supervisor first.</source>
+        <translation>Enter your name as the supervisor first.</translation>
     </message>
     <message>
         <source>Approved: certificate {0}</source>

@@ -417,7 +417,7 @@ then log out and in again (or restart the PC) and press Connect.</source>
     </message>
     <message>
         <source>Review</source>
-        <translation>Проверка</translation>
+        <translation>Рассмотрение</translation>
     </message>
     <message>
         <source>Registry</source>
@@ -603,7 +603,7 @@ then log out and in again (or restart the PC) and press Connect.</source>
     </message>
     <message>
         <source>Writes calibration.json, the session and, when the calibration is accepted, the draft certificate (certificate.pdf) into a new folder of its own (serial, date, counter) under the folder below, and registers it for the supervisor&apos;s review.</source>
-        <translation>Записывает calibration.json, сеанс и, если калибровка принята, проект сертификата (certificate.pdf) в новую отдельную папку (заводской номер, дата, счётчик) внутри указанной ниже и регистрирует её для проверки руководителем.</translation>
+        <translation>Записывает calibration.json, сеанс и, если калибровка принята, проект сертификата (certificate.pdf) в новую отдельную папку (заводской номер, дата, счётчик) внутри указанной ниже и регистрирует её на утверждение руководителем.</translation>
     </message>
     <message>
         <source>Calibrations folder:</source>
@@ -639,7 +639,7 @@ then log out and in again (or restart the PC) and press Connect.</source>
     </message>
     <message>
         <source>Registered as pending review.</source>
-        <translation>Зарегистрировано, ожидает проверки.</translation>
+        <translation>Зарегистрировано, ожидает утверждения.</translation>
     </message>
     <message>
         <source>Export failed: {0}</source>
@@ -1416,7 +1416,7 @@ error, °</source>
     </message>
     <message>
         <source>Pending review</source>
-        <translation>Ожидает проверки</translation>
+        <translation>Ожидает утверждения</translation>
     </message>
     <message>
         <source>Approved</source>
@@ -1435,8 +1435,8 @@ error, °</source>
         <translation>предел</translation>
     </message>
     <message>
-        <source>Beyond the probe model&apos;s limits: {0}</source>
-        <translation>Сверх пределов модели прибора: {0}</translation>
+        <source>Beyond the probe model&apos;s limits since the previous calibration ({0}):</source>
+        <translation>Сверх пределов модели прибора с предыдущей калибровки ({0}):</translation>
     </message>
     <message>
         <source>position</source>
@@ -1489,6 +1489,10 @@ error, °</source>
     <message>
         <source>no</source>
         <translation>нет</translation>
+    </message>
+    <message>
+        <source>Enter your name as the supervisor first.</source>
+        <translation>Сначала введите своё имя (руководитель).</translation>
     </message>
     <message>
         <source>Approved: certificate {0}</source>

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -40,6 +41,7 @@ def test_review_page_shows_the_certificate_and_positions_and_approves(
     page = desk.review
     assert page.open_folder(folder)
     assert page.state.text().startswith("Pending review")
+    assert re.search(r", \d{4}-\d\d-\d\d \d\d:\d\d UTC$", page.state.text()), page.state.text()  # as printed
     text = page.certificate.toPlainText()
     assert "Calibration certificate" in text and "DRAFT" in text
     assert page.positions.rowCount() == len(json.loads((folder / "session.json").read_text())["positions"])
@@ -74,6 +76,10 @@ def test_review_page_needs_a_comment_to_reject_and_a_reason_to_reissue(
     (folder,) = _synced(solved_folders[:1], tmp_path, registry_url)
     page = desk.review
     assert page.open_folder(folder)
+    page.comment.setPlainText("toolface mark slipped")
+    page.reject_button.click()  # no name yet: asked for in the page's words, not the option's
+    assert page.result.text() == "Enter your name as the supervisor first."
+    page.comment.setPlainText("")
     page.by.setText("Petrov")
     page.reject_button.click()
     assert "Say why" in page.result.text()
@@ -131,9 +137,13 @@ def test_browser_lists_filters_and_plots_the_drift_of_a_probe_calibrated_three_t
     assert desk.tabs.currentWidget() is desk.review and desk.review.path.text() == str(folders[0])
     # the third drifted beyond the limits: the review page names what moved in words
     desk.review.open_folder(str(folders[2]))
-    flags = desk.review.flags.text()
-    assert flags.startswith("Beyond the probe model's limits: accelerometers, bias x +"), flags
-    assert "accelerometer.bias" not in flags
+    flags = desk.review.flags.toPlainText().splitlines()
+    assert flags[0] == f"Beyond the probe model's limits since the previous calibration ({len(flags) - 1}):", flags
+    assert flags[1].startswith("  • accelerometers, bias x +"), flags
+    assert not [f for f in flags if "accelerometer.bias" in f]
+    # one flag a line in a box of a few lines: the certificate keeps the page's height
+    box = desk.review.flags
+    assert box.maximumHeight() <= 6 * box.fontMetrics().lineSpacing() + 12
 
 
 def test_the_desk_says_so_when_the_registry_is_out_of_reach(qtbot, tmp_path: Path) -> None:
@@ -152,6 +162,7 @@ def test_the_browser_names_quantities_and_statuses_in_russian(
     qapp, qtbot, solved_folders, tmp_path: Path, registry_url: str
 ) -> None:
     from PySide6.QtCore import QLocale
+    from PySide6.QtGui import QTextDocument
 
     from app.gui.desk_window import DeskWindow
     from app.gui.i18n import install_translators
@@ -165,6 +176,14 @@ def test_the_browser_names_quantities_and_statuses_in_russian(
         b = win.browser
         b.search()
         assert b.table.item(0, 2).text() == "ожидает"
+        # the review tab is not «проверка», the word of the verification positions
+        assert win.tabs.tabText(0) == "Рассмотрение"
+        assert re.fullmatch(r"\d{4}-\d\d-\d\d \d\d:\d\d", b.table.item(0, 4).text())  # as the certificate prints it
+        # the drift plot's curves are named below it, in Russian, not in a legend over the points
+        doc = QTextDocument()
+        doc.setHtml(b.plot_legend.text())
+        assert b.plot.getPlotItem().legend is None
+        assert "смещение акселерометров" in doc.toPlainText().replace("\xa0", " ")
         names = [b.table_drift.item(i, 0).text() for i in range(b.table_drift.rowCount())]
         assert "акселерометры, смещение x" in names and "погрешность проверки, зенит, °" in names
         assert b.table_drift.horizontalHeaderItem(1).text() == "1: ожидает"
