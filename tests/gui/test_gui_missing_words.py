@@ -173,7 +173,8 @@ def test_results_page_says_why_a_verification_error_is_missing(qtbot, lang):
         bars = [i for i in rp.ver_plot.getPlotItem().items if isinstance(i, pg.BarGraphItem)]
         defined = sum(e is not None for p in cal.verification for e in (p.zenith_error_deg, p.azimuth_error_deg))
         assert sum(len(b.opts["x"]) for b in bars) == defined == 2 * len(cal.verification) - 2
-        assert f"({len(cal.verification)} " in rp.figures.text()  # the summary's verification line
+        n = len(cal.verification)  # the summary's verification line; in Russian the count after its noun
+        assert {"en": f"({n} positions)", "ru": f"(положений: {n})"}[lang] in rp.figures.text()
         _shot(win, f"results-verification-{lang}")
     finally:
         ctl.shutdown()
