@@ -106,6 +106,7 @@ def _parser(lang: str = "en") -> argparse.ArgumentParser:
     s.add_argument("--seed", type=seed, default=1, help=h("seed"))
     s.add_argument("--verification", action="store_true", help=h("simulate.verification"))
     s.add_argument("--family", choices=FAMILIES, default=DEFAULT_FAMILY, help=h("simulate.family"))
+    s.add_argument("--replace", action="store_true", help=h("simulate.replace"))
 
     v = command("solve", "solve", registry)
     v.add_argument("session", metavar="SESSION", help=h("solve.session"))

@@ -68,6 +68,10 @@ HELP: dict[str, tuple[str, str]] = {
     "output.session": ("session file to write", "файл сеанса для записи"),
     "seed": ("seed of the simulation (default 1)", "начальное число имитации (по умолчанию 1)"),
     "simulate.verification": ("add verification positions", "добавить проверочные положения"),
+    "simulate.replace": (
+        "replace the file OUTPUT if it exists (it is kept otherwise)",
+        "заменить файл OUTPUT, если он уже есть (иначе он сохраняется)",
+    ),
     "simulate.family": (
         "family of the simulator's probe and stand (see app/core/simulate.py; default standard)",
         "семейство прибора и стенда имитатора (см. app/core/simulate.py; по умолчанию standard)",

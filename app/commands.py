@@ -22,6 +22,7 @@ from .core import messages
 from .core.calibration import Calibration
 from .core.calibration_schema import validate_calibration
 from .core.errors import CalibrationRejected, InclicalError, SessionError
+from .core.fileio import refuse_existing
 from .core.session import RAW_LIMIT, load_json, write_session
 from .core.simulate import simulate_session
 from .core.validate import MAX_CALIBRATION_BYTES, read_bounded
@@ -38,6 +39,8 @@ APPLY_COLUMNS = ["ax", "ay", "az", "fx", "fy", "fz", "temp_c"]
 
 def cmd_simulate(args) -> int:
     family = getattr(args, "family", "standard")
+    if not getattr(args, "replace", False) and not os.path.isdir(args.output):  # a folder: the writer says so
+        refuse_existing([Path(args.output)], "hint_simulate_replace")  # nothing is replaced unasked
     session, _ = simulate_session(args.seed, verification=args.verification, family=family)
     write_session(session, args.output)
     print(
@@ -89,6 +92,9 @@ def cmd_solve(args) -> int:
         if os.environ.get("INCLICAL_PROGRESS"):
             print(progress_line(f, msg), file=sys.stderr)
 
+    from .desk import keep_issued_certificate
+
+    keep_issued_certificate(args.output, getattr(args, "registry", None))
     doc, code = solve_to_dir(
         args.session,
         args.output,

@@ -17,6 +17,7 @@ from pathlib import Path
 from .core import messages
 from .core.calibration import Calibration
 from .core.errors import InclicalError
+from .core.fileio import OutputError
 from .registry import Registry, RegistryError, RegistryTooNew, RegistryUnavailable, drift
 from .registry.folder import CALIBRATION, CERTIFICATE, SESSION, CalibrationFolder
 from .registry.records import CalibrationRecord, CertificateRecord, sha256_bytes
@@ -62,6 +63,40 @@ def render(folder: CalibrationFolder, cal: Calibration, lang: str, issue, target
 
 def _sha_file(path: str | os.PathLike) -> str:
     return sha256_bytes(Path(path).read_bytes())
+
+
+# -- before and after solve ----------------------------------------------------------------
+
+
+def keep_issued_certificate(outdir: str | os.PathLike, url: str | None) -> None:
+    """Refuse (OutputError) to solve into a folder whose certificate the registry has numbered.
+
+    Solving its session again would make the same calibration.json and a DRAFT certificate
+    over the approved one: the numbered certificate is kept, whatever --replace says. The
+    folder's calibration is found by its SHA-256, or by the folder where it was edited. A
+    registry out of reach cannot tell, so the solve goes on (and says the registration is
+    pending)."""
+    folder = CalibrationFolder(outdir)
+    cal, cert = folder.file(CALIBRATION), folder.file(CERTIFICATE)
+    if not (cal.is_file() and cert.is_file()):
+        return
+    try:
+        sha = _sha_file(cal)
+    except OSError:
+        log.info("%s: not readable; the solve says so when it gets there", cal)
+        return
+    try:
+        with Registry(url) as registry:
+            rec = registry.calibration(sha)
+            if rec is None or not rec.certificates:
+                where = str(folder.path.resolve())
+                rec = next((c for c in registry.calibrations() if c.folder == where and c.certificates), rec)
+    except (RegistryUnavailable, RegistryTooNew) as e:
+        log.warning("%s: the registry cannot say whether its certificate is issued: %s", outdir, e)
+        return
+    if rec is not None and rec.certificates:
+        label = (rec.certificate or rec.certificates[-1]).label
+        raise OutputError.coded(cert, "output_certificate_issued", label=label, folder=str(outdir))
 
 
 # -- after solve ---------------------------------------------------------------------------

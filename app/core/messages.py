@@ -548,6 +548,10 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "already exists and is kept (not written by this run); {hint}",
         "ru": "уже существует и сохранён (записан не этим запуском); {hint}",
     },
+    "hint_simulate_replace": {
+        "en": "simulate never replaces a file unasked: choose another name, or give --replace",
+        "ru": "имитация не заменяет файл без спроса: выберите другое имя или укажите --replace",
+    },
     "hint_replay_new_folder": {
         "en": "replay writes a new session and calibration: give it a new or empty folder",
         "ru": "replay пишет новый сеанс и калибровку: укажите новую или пустую папку",
@@ -823,6 +827,12 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "folder, or give --replace",
         "ru": "содержит калибровку другого сеанса (другого запуска); она сохранена — выберите другую папку "
         "результатов или укажите --replace",
+    },
+    "output_certificate_issued": {
+        "en": "is certificate {label}, approved in the registry; it is kept — solve into another output folder "
+        "(a new number for this calibration: inclical review {folder} --reissue)",
+        "ru": "это сертификат {label}, утверждённый в реестре; он сохранён — укажите другую папку результатов "
+        "(новый номер для этой калибровки: inclical review {folder} --reissue)",
     },
     "output_lone_certificate": {
         "en": "a certificate without its calibration.json; it is kept — choose another output folder, or give --replace",

@@ -210,7 +210,7 @@ def test_simulate_on_a_full_disk_keeps_the_previous_session(small_disk):
     s = small_disk.path / "s.session.json"
     s.write_text('{"kept": 1}')
     small_disk.fill(leave=8_000)
-    r = run("simulate", "-o", s)
+    r = run("simulate", "-o", s, "--replace")  # asked to replace it: the full disk still keeps it
     assert r.returncode == 2 and str(s) in r.stderr and "disk is full" in r.stderr
     assert "Traceback" not in r.stderr
     assert s.read_text() == '{"kept": 1}' and not _temps(small_disk.path)
@@ -292,7 +292,7 @@ def test_sigterm_while_a_session_is_written_keeps_the_previous_session(tmp_path,
     r = run("simulate", "-o", s, "--seed", 3)
     assert r.returncode == 0
     before = s.read_bytes()
-    p = _paused(["simulate", "-o", s, "--seed", 4], f"{s.name}:{at}")
+    p = _paused(["simulate", "-o", s, "--seed", 4, "--replace"], f"{s.name}:{at}")
     p.send_signal(signal.SIGTERM)
     p.communicate(timeout=60)
     assert p.returncode == 143

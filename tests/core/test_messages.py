@@ -221,6 +221,7 @@ PARAMS = {
     "cannot_replace": {"reason": "permission denied"},
     "output_kept": {"hint": "hint_replay_new_folder"},
     "hint_replay_new_folder": {},
+    "hint_simulate_replace": {},
     "not_a_calibration_folder": {},
     "folders_full": {"serial": "0001", "day": "20261214"},
     "output_not_writable": {},
@@ -314,6 +315,7 @@ PARAMS = {
     "output_not_ours": {},
     "output_other_calibration": {},
     "output_lone_certificate": {},
+    "output_certificate_issued": {"label": "IC-000001", "folder": "out"},
     "replay_capture_refused": {"id": "V-3", "refusal": "The quadrant zenith must be between 0° and 180°."},
     "registry_no_revision": {"where": "sqlite:///r.sqlite"},
     "registry_integrity": {
