@@ -828,6 +828,31 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "ru": "содержит калибровку другого сеанса (другого запуска); она сохранена — выберите другую папку "
         "результатов или укажите --replace",
     },
+    # -- a probe-model profile (resources/probe_models, app/core/probe_model.py)
+    "profile_positive": {
+        "en": "expected a positive number of {unit}, got {got}",
+        "ru": "ожидалось положительное число {unit}, записано {got}",
+    },
+    "profile_triads_object": {
+        "en": "expected an object with {triads}",
+        "ru": "ожидался объект с разделами {triads}",
+    },
+    "profile_not_a_triad": {
+        "en": "not a triad of the probe (the triads are {triads})",
+        "ru": "это не триада прибора (триады: {triads})",
+    },
+    "profile_unknown_figure": {
+        "en": "unknown figure (expected {figures})",
+        "ru": "неизвестная величина (ожидались {figures})",
+    },
+    "profile_model_name": {
+        "en": "expected the model name, got {got}",
+        "ru": "ожидалось название модели прибора, записано {got}",
+    },
+    "profile_other_model": {
+        "en": "names {named}, not the probe model {model}",
+        "ru": "называет модель {named}, а не модель прибора {model}",
+    },
     "output_certificate_issued": {
         "en": "is certificate {label}, approved in the registry; it is kept — solve into another output folder "
         "(a new number for this calibration: inclical review {folder} --reissue)",
@@ -947,6 +972,7 @@ WORDS.update(
 #: what a value of a file should be (validate.py's `what`), in Russian; a phrase not here shows in English
 PHRASES: dict[str, str] = {
     "a JSON object": "объект JSON",
+    "an object": "объект",
     "a list": "список",
     "a string": "строка",
     "text": "текст",
@@ -984,6 +1010,9 @@ PHRASE_PATTERNS: list[tuple[str, str]] = [
 ]
 #: units a range is given in, in Russian
 UNITS = {
+    "degrees": "градусов",
+    "millionths of the unit field per °C": "миллионных долей единичного поля на °C",
+    "ppm of the scale per °C": "миллионных долей масштаба на °C",
     "° (the limb reading)": "° (отсчёт лимба)",
     "° (the quadrant reading)": "° (отсчёт квадранта)",
     " nT": " нТл",

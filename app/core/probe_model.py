@@ -100,10 +100,10 @@ def _positive(doc: dict[str, Any], path: str, file: str, unit: str = "degrees") 
     node: object = doc
     for key in path.split("."):
         if not isinstance(node, dict) or key not in node:
-            raise ProfileError(file, path, "missing")
+            raise ProfileError.coded(file, path, "missing")
         node = node[key]
     if isinstance(node, bool) or not isinstance(node, (int, float)) or not math.isfinite(node) or node <= 0:
-        raise ProfileError(file, path, f"expected a positive number of {unit}, got {node!r}")
+        raise ProfileError.coded(file, path, "profile_positive", unit=unit, got=repr(node))
     return float(node)
 
 
@@ -120,25 +120,26 @@ def _temperature(doc: dict[str, Any], file: str) -> dict[str, TemperatureSpread]
         return None
     sec = doc["temperature"]
     if not isinstance(sec, dict):
-        raise ProfileError(file, "temperature", f"expected an object with {' and '.join(TEMPERATURE_TRIADS)}")
+        raise ProfileError.coded(file, "temperature", "profile_triads_object", triads=", ".join(TEMPERATURE_TRIADS))
     unknown = sorted(set(sec) - set(TEMPERATURE_TRIADS))
     if unknown:
-        raise ProfileError(
-            file, f"temperature.{unknown[0]}", f"not a triad of the probe (expected {' or '.join(TEMPERATURE_TRIADS)})"
+        raise ProfileError.coded(
+            file, f"temperature.{unknown[0]}", "profile_not_a_triad", triads=", ".join(TEMPERATURE_TRIADS)
         )
     out = {}
     for triad in TEMPERATURE_TRIADS:
         node = sec.get(triad)
         if not isinstance(node, dict):
-            raise ProfileError(
-                file, f"temperature.{triad}", "missing" if node is None else f"expected an object, got {node!r}"
-            )
+            if node is None:
+                raise ProfileError.coded(file, f"temperature.{triad}", "missing")
+            raise ProfileError.coded(file, f"temperature.{triad}", "expected_what", what="an object", got=repr(node))
         extra = sorted(set(node) - set(TEMPERATURE_FIGURES))
         if extra:
-            raise ProfileError(
+            raise ProfileError.coded(
                 file,
                 f"temperature.{triad}.{extra[0]}",
-                f"unknown figure (expected {' and '.join(TEMPERATURE_FIGURES)})",
+                "profile_unknown_figure",
+                figures=", ".join(TEMPERATURE_FIGURES),
             )
         fig = {k: _positive(doc, f"temperature.{triad}.{k}", file, _TEMPERATURE_UNITS[k]) for k in TEMPERATURE_FIGURES}
         out[triad] = TemperatureSpread(**fig)
@@ -153,14 +154,14 @@ def read_profile(file: Traversable, label: str | None = None) -> ProbeModelProfi
     except SessionError as e:
         raise ProfileError(where, e.path, e.problem, e.code, e.params) from None
     if not isinstance(doc, dict):
-        raise ProfileError(where, "$", "expected a JSON object")
+        raise ProfileError.coded(where, "$", "expected_object")
     try:
         check_format(doc, FORMAT, VERSION, where)
     except SessionError as e:
-        raise ProfileError(e.file, e.path, e.problem) from None
+        raise ProfileError(e.file, e.path, e.problem, e.code, e.params) from None
     model = doc.get("model")
     if not isinstance(model, str) or not model:
-        raise ProfileError(where, "model", f"expected the model name, got {model!r}")
+        raise ProfileError.coded(where, "model", "profile_model_name", got=repr(model))
     return ProbeModelProfile(
         model=model,
         verification_zenith_deg=_positive(doc, "verification.zenith_deg", where),
@@ -180,6 +181,6 @@ def load_profile(model: str | None) -> ProbeModelProfile:
     f = _file_for(_root(), model)
     prof = read_profile(f, f"resources/{_DIR}/{f.name}")
     if prof.model not in (model, "*"):
-        raise ProfileError(prof.source, "model", f"names {prof.model!r}, not the probe model {model!r}")
+        raise ProfileError.coded(prof.source, "model", "profile_other_model", named=repr(prof.model), model=repr(model))
     log.debug("probe model %r: profile %s", model, prof.source)
     return prof

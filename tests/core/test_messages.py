@@ -316,6 +316,12 @@ PARAMS = {
     "output_other_calibration": {},
     "output_lone_certificate": {},
     "output_certificate_issued": {"label": "IC-000001", "folder": "out"},
+    "profile_positive": {"unit": "degrees", "got": "-0.1"},
+    "profile_triads_object": {"triads": "accelerometer, magnetometer"},
+    "profile_not_a_triad": {"triads": "accelerometer, magnetometer"},
+    "profile_unknown_figure": {"figures": "bias_ppm_per_c, scale_ppm_per_c"},
+    "profile_model_name": {"got": "''"},
+    "profile_other_model": {"named": "'BI-33'", "model": "'SIM-33'"},
     "replay_capture_refused": {"id": "V-3", "refusal": "The quadrant zenith must be between 0° and 180°."},
     "registry_no_revision": {"where": "sqlite:///r.sqlite"},
     "registry_integrity": {
