@@ -190,9 +190,11 @@ def read_frames_and_temperatures(path: str | os.PathLike) -> tuple[np.ndarray, n
         raise SessionError.coded(p, "line 1", "csv_header", header=",".join(APPLY_COLUMNS), got=",".join(header))
     out = []
     temps: list[float] = []
-    for n, row in enumerate(rows[1:], start=2):
-        if not row or all(not c.strip() for c in row):
-            continue
+    blank = [not row or all(not c.strip() for c in row) for row in rows]
+    last = max((n for n, b in enumerate(blank) if not b), default=0)  # blank lines after it end the file
+    for n, row in enumerate(rows[1 : last + 1], start=2):
+        if blank[n - 1]:  # skipped, every later output row would stand beside the wrong frame
+            raise SessionError.coded(p, f"line {n}", "csv_blank_row")
         if len(row) != len(header):
             raise SessionError.coded(p, f"line {n}", "csv_fields", want=len(header), n=len(row))
         vals = []

@@ -346,6 +346,10 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "expected the header {header}, got {got}",
         "ru": "ожидался заголовок {header}; записано {got}",
     },
+    "csv_blank_row": {
+        "en": "an empty row between frames; the output has one row per input row: remove the row or fill it",
+        "ru": "пустая строка между кадрами; в выводе по строке на каждую входную: удалите её или заполните",
+    },
     "csv_fields": {"en": "expected {want} fields, got {n}", "ru": "ожидалось полей: {want}; записано {n}"},
     "csv_raw": {
         "en": "expected a finite raw count within ±{limit}, got {got}",
@@ -637,6 +641,21 @@ TEMPLATES: dict[str, dict[str, str]] = {
     "record_overflow": {
         "en": "; {n} frames dropped from the link's full queue",
         "ru": "; кадров выброшено из переполненной очереди связи: {n}",
+    },
+    "record_link_lost": {
+        "en": "the link is lost at t={t:.1f} s ({detail}); the recording goes on when it comes back — Ctrl-C ends it",
+        "ru": "связь потеряна на t={t:.1f} с ({detail}); запись продолжится, когда связь вернётся, — Ctrl-C "
+        "завершает её",
+    },
+    "record_link_stalled": {
+        "en": "no frame for {seconds:g} s at t={t:.1f} s; the recording goes on when frames come again — Ctrl-C ends it",
+        "ru": "нет кадров {seconds:g} с на t={t:.1f} с; запись продолжится, когда кадры пойдут снова, — Ctrl-C "
+        "завершает её",
+    },
+    "record_link_back": {"en": "the link is back at t={t:.1f} s", "ru": "связь восстановлена на t={t:.1f} с"},
+    "record_link_not_back": {
+        "en": "; the link was lost at t={t:.1f} s and did not come back: nothing was recorded after it",
+        "ru": "; связь потеряна на t={t:.1f} с и не вернулась: после этого ничего не записано",
     },
     "record_interrupted": {"en": " (interrupted)", "ru": " (прервано)"},
     "port_cannot_open": {"en": "cannot open port {port}: {reason}", "ru": "порт {port} не открывается: {reason}"},
@@ -1057,6 +1076,15 @@ WORDS.update(
         "missing": {"ru": "файла нет"},
         "absent": {"ru": "папки нет"},
         " or null": {"ru": " или null"},
+    }
+)
+#: why the protocol dropped a sentence (app/probe/protocol.py REJECT_REASONS), in Russian
+WORDS.update(
+    {
+        "checksum": {"ru": "контрольная сумма"},
+        "format": {"ru": "формат"},
+        "range": {"ru": "вне диапазона"},
+        "overlong": {"ru": "слишком длинные"},
     }
 )
 #: the parameters whose value is one of WORDS

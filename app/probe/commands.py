@@ -15,7 +15,7 @@ from types import FrameType
 
 from ..core.errors import InclicalError
 from ..core.fileio import OutputError
-from ..core.messages import text
+from ..core.messages import text, word
 from .frames import LinkState
 from .link import SerialLink
 from .recording import RecordingWriter
@@ -153,6 +153,25 @@ def cmd_record(args: argparse.Namespace) -> int:
     restore_sigterm = _sigterm_as_interrupt()
 
     last_note = [0.0]
+    lang = getattr(args, "lang", "en")
+    down_since: list[float | None] = [None]  # recording time the link went down, None while streaming
+
+    def say_link(t: float, event: dict) -> None:
+        """Tell the operator at once that the stream stopped or came back (it is in the file too)."""
+        state = event.get("state")
+        if state == LinkState.STREAMING.value:
+            if down_since[0] is not None:
+                log.info("%s: link back at t=%.1f s", args.output, t)
+                print("inclical record: " + text("record_link_back", {"t": t}, lang), file=sys.stderr, flush=True)
+            down_since[0] = None
+            return
+        if down_since[0] is not None:
+            return  # still down (disconnected, then stalled, …): said once
+        down_since[0] = t
+        log.warning("%s: link %s at t=%.1f s: %s", args.output, state, t, event.get("detail", ""))
+        code = "record_link_stalled" if state == LinkState.STALLED.value else "record_link_lost"
+        params = {"t": t, "detail": event.get("detail", ""), "seconds": link.stall_timeout}
+        print("inclical record: " + text(code, params, lang), file=sys.stderr, flush=True)
 
     def drain(until: float) -> None:
         """Write queued lines (those before the deadline) until the queue is empty or `until`."""
@@ -165,6 +184,7 @@ def cmd_record(args: argparse.Namespace) -> int:
             if t < deadline:
                 if isinstance(item, dict):
                     writer.write_event(writer.clock(t), item)
+                    say_link(writer.clock(t), item)
                 else:
                     writer.write_sentence(writer.clock(t), item)
             n += 1
@@ -211,8 +231,8 @@ def cmd_record(args: argparse.Namespace) -> int:
     if failure is not None:
         raise OutputError.coded(failure.file, "record_stops", problem=failure, n=writer.sentences)
     st = link.stats()
-    lang = getattr(args, "lang", "en")
-    rej = ", ".join(f"{k} {v}" for k, v in st["rejected"].items() if v) or text("record_none_rejected", {}, lang)
+    rej = ", ".join(f"{word(k, lang)} {v}" for k, v in st["rejected"].items() if v)
+    rej = rej or text("record_none_rejected", {}, lang)
     extra = ""
     if feed.unrecorded:
         extra += text(
@@ -227,6 +247,8 @@ def cmd_record(args: argparse.Namespace) -> int:
         )
     if st["overflow"]:
         extra += text("record_overflow", {"n": st["overflow"]}, lang)
+    if down_since[0] is not None:
+        extra += text("record_link_not_back", {"t": down_since[0]}, lang)
     if interrupted:
         extra += text("record_interrupted", {}, lang)
     summary = {

@@ -316,6 +316,11 @@ PARAMS = {
     "output_other_calibration": {},
     "output_lone_certificate": {},
     "output_certificate_issued": {"label": "IC-000001", "folder": "out"},
+    "csv_blank_row": {},
+    "record_link_lost": {"t": 2.13, "detail": "/dev/pts/0: device reports readiness to read but returned no data"},
+    "record_link_stalled": {"t": 2.13, "seconds": 1.0},
+    "record_link_back": {"t": 3.5},
+    "record_link_not_back": {"t": 2.13},
     "profile_positive": {"unit": "degrees", "got": "-0.1"},
     "profile_triads_object": {"triads": "accelerometer, magnetometer"},
     "profile_not_a_triad": {"triads": "accelerometer, magnetometer"},
@@ -362,6 +367,7 @@ PARAMS = {
 #: Latin text a Russian message may hold besides its parameters: units, symbols, names
 LATIN_OK = {
     "g",
+    "Ctrl",  # the key (Ctrl-C) is labelled so on Russian keyboards too
     "UTF",
     "JSON",
     "NaN",

@@ -1,0 +1,105 @@
+"""Statements of formats.md not guarded elsewhere, each checked as a reader of the files would.
+
+- apply: "one row per input row" (a blank row between frames used to be dropped, so every
+  later angle stood beside the wrong frame), "numbers, fractional where frames were
+  averaged; temp_c may be empty";
+- session: "samples: every raw frame of the captured window, in `columns` order" — any order.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from app.cli import main
+from app.core.session import parse_session, write_session
+from app.core.simulate import simulate_session
+from app.core.solver import solve
+
+
+def _run(*args: object) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main([str(a) for a in args])
+    return code, out.getvalue(), err.getvalue()
+
+
+@pytest.fixture(scope="module")
+def session():
+    return simulate_session(21, verification=True)[0]
+
+
+@pytest.fixture(scope="module")
+def calibration(session, tmp_path_factory, qapp) -> Path:
+    d = tmp_path_factory.mktemp("conformance")
+    s = d / "s.session.json"
+    write_session(session, s)
+    code, _, err = _run("solve", s, "-o", d / "out")
+    assert code == 0, err
+    return d / "out" / "calibration.json"
+
+
+def _frames(session, n: int) -> list[str]:
+    """Mean raw frames of the first n verification positions, fractional, as CSV rows."""
+    rows = []
+    for p in session.by_stage("verification")[:n]:
+        m = p.samples[:, :7].mean(axis=0)
+        rows.append(",".join(f"{x:.3f}" for x in m))
+    return rows
+
+
+HEADER = "ax,ay,az,fx,fy,fz,temp_c"
+
+
+def test_apply_gives_one_row_per_input_row_fractional_counts_and_empty_temperatures(session, calibration, tmp_path):
+    rows = _frames(session, 4)
+    rows[1] = rows[1].rsplit(",", 1)[0] + ","  # temp_c empty
+    f = tmp_path / "frames.csv"
+    f.write_text("\n".join([HEADER, *rows]) + "\n\n\n")  # blank lines after the last frame end the file
+    code, out, err = _run("apply", calibration, f)
+    assert code == 0, err
+    lines = out.splitlines()
+    assert lines[0] == "zenith_deg,azimuth_deg,toolface_deg" and len(lines) == 1 + len(rows)
+    ref = [p.reference["zenith_deg"] for p in session.by_stage("verification")[:4]]
+    assert [float(x.split(",")[0]) for x in lines[1:]] == pytest.approx(ref, abs=0.1)
+
+
+@pytest.mark.parametrize("blank", ["", ",,,,,,", " , , ,,,,"])
+def test_apply_refuses_a_blank_row_between_frames_naming_its_line(session, calibration, tmp_path, blank):
+    rows = _frames(session, 3)
+    f = tmp_path / "frames.csv"
+    f.write_text("\n".join([HEADER, rows[0], blank, rows[1], rows[2]]) + "\n")
+    code, out, err = _run("apply", calibration, f)
+    assert code == 2 and out == ""
+    assert err.strip().splitlines() == [
+        (
+            f"inclical apply: {f}: line 3: an empty row between frames; the output has one row per input row: "
+            "remove the row or fill it"
+        )
+    ]
+    code, _, err = _run("--lang", "ru", "apply", calibration, f)
+    assert code == 2 and "строка 3: пустая строка между кадрами" in err
+
+
+def test_session_columns_in_any_order_give_the_same_calibration(session):
+    doc = json.loads(session.dumps())
+    order = ["t_s", "fz", "temp_c", "ax", "fy", "ay", "fx", "az"]
+    idx = [doc["columns"].index(c) for c in order]
+    for p in doc["positions"]:
+        p["samples"] = [[row[k] for k in idx] for row in p["samples"]]
+    doc["columns"] = order
+    shuffled = parse_session(doc, "shuffled.session.json")
+    assert shuffled.columns == order
+    a, b = solve(session), solve(shuffled)
+    assert a.accepted and b.accepted
+    np.testing.assert_allclose(b.accel.params, a.accel.params, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(b.mag.params, a.mag.params, rtol=1e-9, atol=1e-12)
+    assert b.azimuth_offset_deg == pytest.approx(a.azimuth_offset_deg, abs=1e-9)
+    # and written back in the file's own order, every sample where it was
+    again = json.loads(shuffled.dumps())
+    assert again["columns"] == order and again["positions"][5]["samples"] == doc["positions"][5]["samples"]
