@@ -42,6 +42,10 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "ru": "температура платы за сеанс изменилась на {range_c:.1f} °C (предел {limit_c:.1f} °C), а в модели "
         "магнитометров температурных членов нет: их коэффициенты могут содержать дрейф",
     },
+    "positions_missing": {
+        "en": "the session holds {have} of {total} calibration positions (missing {missing}): solved without them",
+        "ru": "в сеансе {have} из {total} калибровочных положений (нет {missing}): решено без них",
+    },
     "single_sample_noise": {
         "en": "every position has a single sample: the sensor noise cannot be estimated "
         "(noise is null in calibration.json)",
@@ -372,12 +376,20 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "диапазон там непригоден",
     },
     "plane_incomplete": {
-        "en": "stage-1 plane {plane} has {have} of 8 positions (missing {missing}); at least 6 are needed",
-        "ru": "в плоскости {plane} этапа 1 {have} положений из 8 (нет {missing}); нужно не меньше 6",
+        "en": "stage-1 plane {plane} has {have} of 8 positions (missing {missing}); at least 6 are needed; the "
+        "session holds {have_all} of {total} calibration positions (missing {missing_all}): an unfinished session "
+        "is resumed in the workstation (Open and resume…)",
+        "ru": "в плоскости {plane} этапа 1 {have} положений из 8 (нет {missing}); нужно не меньше 6; в сеансе "
+        "{have_all} из {total} калибровочных положений (нет {missing_all}): незаконченный сеанс продолжают "
+        "в рабочей станции (Открыть и продолжить…)",
     },
     "stage2_incomplete": {
-        "en": "stage 2 has {have} of 24 magnetometer positions; at least 12 are needed",
-        "ru": "на этапе 2 {have} положений магнитометров из 24; нужно не меньше 12",
+        "en": "stage 2 has {have} of 24 magnetometer positions; at least 12 are needed; the session holds "
+        "{have_all} of {total} calibration positions (missing {missing_all}): an unfinished session is resumed in "
+        "the workstation (Open and resume…)",
+        "ru": "на этапе 2 {have} положений магнитометров из 24; нужно не меньше 12; в сеансе {have_all} из {total} "
+        "калибровочных положений (нет {missing_all}): незаконченный сеанс продолжают в рабочей станции "
+        "(Открыть и продолжить…)",
     },
     "site_dip_sign": {
         "en": "entered {dip:+.1f}°, but the geomagnetic model ({model}) gives {model_dip:+.1f}° at latitude "

@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 
 from .. import angles as ang
 from ..errors import SessionError
-from ..plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY
+from ..plan import STAGE_ACCEL, STAGE_MAG, STAGE_VERIFY, calibration_plan
 from ..session import ADC_LIMIT, SENSOR_COLUMNS, Position, Session
 
 if TYPE_CHECKING:
@@ -152,17 +152,25 @@ def prepare(session: Session, file: str = "<session>", min_stage2: int = 12) -> 
         rows.append((i, p, s))
     cal = [(i, p, s) for i, p, s in rows if p.stage in (STAGE_ACCEL, STAGE_MAG)]
     ver = [(i, p, s) for i, p, s in rows if p.stage == STAGE_VERIFY]
+    # what an unfinished session (a crash, a killed process) lacks of the plan, for the messages
+    planned = [q.id for q in calibration_plan()]
+    held = {p.id for _, p, _ in cal}
+    unfinished = {
+        "have_all": sum(1 for q in planned if q in held),
+        "total": len(planned),
+        "missing_all": [q for q in planned if q not in held],
+    }
     for plane in range(3):
         # a stage-1 position always has its step (the session schema and the plan set it)
         have = sorted(p.step for _, p, _ in cal if p.stage == STAGE_ACCEL and p.plane == plane and p.step is not None)
         if len(have) < 6:
             missing = [f"A{plane}-{j}" for j in range(8) if j not in have]
             raise SessionError.coded(
-                file, "positions", "plane_incomplete", plane=plane, have=len(have), missing=list(missing)
+                file, "positions", "plane_incomplete", plane=plane, have=len(have), missing=list(missing), **unfinished
             )
     n_mag = sum(1 for _, p, _ in cal if p.stage == STAGE_MAG)
     if n_mag < min_stage2:
-        raise SessionError.coded(file, "positions", "stage2_incomplete", have=n_mag)
+        raise SessionError.coded(file, "positions", "stage2_incomplete", have=n_mag, **unfinished)
 
     def temp_of(p: Position) -> float:
         if ti is None:

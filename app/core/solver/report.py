@@ -12,6 +12,7 @@ from .. import angles as ang
 from ..budget import Budget
 from ..calibration import Calibration
 from ..model import TriadModel
+from ..plan import calibration_plan
 from ..probe_model import ProbeModelProfile, load_profile
 from ..results import (
     AccelFit,
@@ -257,6 +258,13 @@ def finish(
                     source=prof.source,
                 )
             )
+    # a session short of the plan (a crash, a killed capture) is solved from what it holds: said
+    planned = [q.id for q in calibration_plan()]
+    missing = [q for q in planned if q not in set(d.ids)]
+    if missing:
+        notices.append(
+            Notice.of("positions_missing", have=len(planned) - len(missing), total=len(planned), missing=missing)
+        )
     noise = noise_summary(d.noise)
     if not np.isfinite(noise.accelerometer_counts).any():
         notices.append(Notice.of("single_sample_noise"))
