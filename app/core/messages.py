@@ -168,6 +168,14 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "not valid JSON at line {line} column {column}: {detail}",
         "ru": "не JSON: ошибка в строке {line}, столбце {column}",
     },
+    "json_line_bad": {
+        "en": "not valid JSON at column {column}: {detail}",
+        "ru": "не JSON: ошибка в столбце {column}",
+    },
+    "json_line_truncated": {
+        "en": "not valid JSON at column {column}: {detail} (the line is cut short)",
+        "ru": "не JSON: ошибка в столбце {column} (строка обрезана)",
+    },
     "json_truncated": {
         "en": "not valid JSON at line {line} column {column}: {detail} (truncated file?)",
         "ru": "не JSON: ошибка в строке {line}, столбце {column} (файл обрезан?)",

@@ -11,17 +11,27 @@ from __future__ import annotations
 from typing import Any
 
 from . import validate as V
+from .errors import SessionError
 from .session import ANGLE_RANGE, ZENITH_RANGE, validate_site
 
 #: the longest header or event line accepted (a header with a long probe description)
 MAX_JSON_LINE_CHARS = 64 * 1024
 
 
-def parse_json_line(text: str, file: str, where: str) -> Any:
-    """Strict, bounded JSON of one header or event line."""
+def parse_json_line(text: str, file: str, where: str, column: int = 1) -> Any:
+    """Strict, bounded JSON of one header or event line; `column` is where `text` starts on
+    its line, so a JSON error names the column of the file's line (not "line 1" of the JSON)."""
     if len(text) > MAX_JSON_LINE_CHARS:
         raise V.expected(file, where, "json_line_too_long", n=len(text), max=MAX_JSON_LINE_CHARS)
-    return V.parse_json_text(text, file, where)
+    try:
+        return V.parse_json_text(text, file, where)
+    except SessionError as e:
+        if e.code not in ("not_json", "json_truncated"):
+            raise
+        at, detail = int(e.params["column"]) - 1, str(e.params["detail"])  # one line: the column is the offset
+        cut = at >= len(text.rstrip()) or detail.startswith("Unterminated string")
+        code = "json_line_truncated" if cut else "json_line_bad"
+        raise SessionError.coded(file, where, code, column=at + column, detail=detail) from None
 
 
 def validate_header_fields(h: dict[str, Any], file: str) -> None:

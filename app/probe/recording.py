@@ -264,7 +264,7 @@ def _parse_line(line: str, file: str, i: int, last_t: float) -> tuple[float, str
     if t < last_t:
         raise _bad(file, where, "rec_time_backwards", time=ts, last=last_t)
     if rest.startswith("#"):
-        return t, validate_event(parse_json_line(rest[1:], file, where), file, where)
+        return t, validate_event(parse_json_line(rest[1:], file, where, len(ts) + 3), file, where)
     if not rest:
         raise _bad(file, where, "rec_empty_sentence")
     return t, rest

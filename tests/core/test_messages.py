@@ -324,6 +324,8 @@ PARAMS = {
     "output_lone_certificate": {},
     "output_certificate_issued": {"label": "IC-000001", "folder": "out"},
     "csv_blank_row": {},
+    "json_line_bad": {"column": 9, "detail": "Expecting value"},
+    "json_line_truncated": {"column": 40, "detail": "Unterminated string starting at"},
     "positions_missing": {"have": 40, "total": 48, "missing": ["M-5", "M-9", "M-18", "M-19"]},
     "record_link_lost": {"t": 2.13, "detail": "/dev/pts/0: device reports readiness to read but returned no data"},
     "record_link_stalled": {"t": 2.13, "seconds": 1.0},
@@ -449,6 +451,8 @@ ENGLISH_PARAMS = {
     "json_truncated": {"detail"},
     "csv_unreadable": {"detail"},
     "not_json_here": {"detail"},
+    "json_line_bad": {"detail"},
+    "json_line_truncated": {"detail"},
     "file_not_json": {"detail"},
     "expected_terms": {"layout"},  # the layout's own description (names of forms), English
     "sim_bad_command": {"reason"},  # Python's own words on a number that is not one
