@@ -512,6 +512,10 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "ru": "запись кончается на t={t:.1f} с (строка {line}): записано {have} из {total} калибровочных положений; "
         "следующее недостающее: {next}",
     },
+    "replay_link_lost": {
+        "en": "; the probe's link was lost at t={t:.1f} s (line {line}) and did not come back",
+        "ru": "; связь с прибором потеряна на t={t:.1f} с (строка {line}) и не вернулась",
+    },
     "replay_done": {
         "en": "replayed {file}: {n} positions captured, session {session}, calibration {calibration} ({verdict})",
         "ru": "воспроизведено {file}: записано положений: {n}, сеанс {session}, калибровка {calibration} ({verdict})",

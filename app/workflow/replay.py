@@ -81,6 +81,7 @@ def replay_to_session(
     c.bench.synchronous = True  # headless: the bench calibration is solved in line, before the next frames
     batch: list[Frame] = []
     last_t = 0.0
+    link_down: RecordedEvent | None = None  # a pulled cable `inclical record` noted, not yet back
     for item in replay_items(rec):
         if c.step != Step.CAPTURE:
             break
@@ -93,7 +94,10 @@ def replay_to_session(
             continue
         c.feed(batch)
         batch = []
-        if item.kind == "note":
+        if item.kind == "link":
+            down = item.data.get("state") in ("disconnected", "stalled")
+            link_down = (link_down or item) if down else None
+        elif item.kind == "note":
             c.logMessage.emit(str(item.data.get("text", "")))
         elif item.kind == "capture":
             _replay_capture(c, rec, item)
@@ -106,6 +110,8 @@ def replay_to_session(
             {"t": last_t, "line": rec.lines_read, "have": total - len(missing), "total": total, "next": missing[0]},
             c.lang,
         )
+        if link_down is not None:
+            where += messages.text("replay_link_lost", {"t": link_down.t, "line": link_down.line}, c.lang)
         return c, where
     return c, None
 

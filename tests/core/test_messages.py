@@ -324,6 +324,7 @@ PARAMS = {
     "output_lone_certificate": {},
     "output_certificate_issued": {"label": "IC-000001", "folder": "out"},
     "csv_blank_row": {},
+    "replay_link_lost": {"t": 1.62, "line": 35},
     "json_line_bad": {"column": 9, "detail": "Expecting value"},
     "json_line_truncated": {"column": 40, "detail": "Unterminated string starting at"},
     "positions_missing": {"have": 40, "total": 48, "missing": ["M-5", "M-9", "M-18", "M-19"]},
