@@ -138,14 +138,35 @@ def check_depth(doc: Any, file: str, max_depth: int = MAX_DEPTH) -> None:
                 stack.append((x, d + 1, p))
 
 
-def _reject_constant(file: str, where: str, c: str) -> None:
-    raise SessionError.coded(file, where, "json_constant", constant=c)
+class _Constant(str):
+    """A NaN/Infinity met while parsing: kept in place so its JSON path can be named."""
+
+
+def _constant_path(doc: Any, where: str) -> tuple[str, str] | None:
+    """(JSON path, constant) of the first _Constant in `doc`, depth first in document order."""
+    stack: list[tuple[Any, str]] = [(doc, "")]
+    while stack:
+        v, path = stack.pop()
+        if isinstance(v, _Constant):
+            return (f"{where}: {path}" if where and path else where or path or "$"), str(v)
+        if isinstance(v, dict):
+            stack.extend(reversed([(x, f"{path}.{k}" if path else str(k)) for k, x in v.items()]))
+        elif isinstance(v, list):
+            stack.extend(reversed([(x, f"{path}[{i}]") for i, x in enumerate(v)]))
+    return None
 
 
 def parse_json_text(text: str, file: str, where: str = "", max_depth: int = MAX_DEPTH) -> Any:
-    """Strict JSON (no NaN/Infinity), bounded depth; SessionError on anything else."""
+    """Strict JSON (no NaN/Infinity: refused naming its JSON path), bounded depth; SessionError
+    on anything else."""
+    seen: list[str] = []
+
+    def constant(c: str) -> _Constant:
+        seen.append(c)
+        return _Constant(c)
+
     try:
-        doc = json.loads(text, parse_constant=lambda c: _reject_constant(file, where, c))
+        doc = json.loads(text, parse_constant=constant)
     except json.JSONDecodeError as e:
         raise SessionError.coded(
             file,
@@ -158,6 +179,9 @@ def parse_json_text(text: str, file: str, where: str = "", max_depth: int = MAX_
     except RecursionError:
         raise SessionError.coded(file, where, "too_deep", levels=max_depth) from None
     check_depth(doc, file, max_depth)
+    if seen:
+        path, c = _constant_path(doc, where) or (where, seen[0])
+        raise SessionError.coded(file, path, "json_constant", constant=c)
     return doc
 
 

@@ -103,3 +103,38 @@ def test_session_columns_in_any_order_give_the_same_calibration(session):
     # and written back in the file's own order, every sample where it was
     again = json.loads(shuffled.dumps())
     assert again["columns"] == order and again["positions"][5]["samples"] == doc["positions"][5]["samples"]
+
+
+# "Readers reject ... a malformed field with a message naming the file, the field (a JSON
+# path such as positions[17].samples[3])": a NaN or Infinity too (it named no field)
+@pytest.mark.parametrize(
+    ("text", "path", "constant"),
+    [
+        ('{"a": [1, 2, {"b": NaN}]}', "a[2].b", "NaN"),
+        ('{"positions": [{"samples": [[1, -Infinity]]}]}', "positions[0].samples[0][1]", "-Infinity"),
+        ("[Infinity]", "[0]", "Infinity"),
+    ],
+)
+def test_a_nan_in_any_json_file_is_named_by_its_path(text, path, constant):
+    from app.core.errors import SessionError
+    from app.core.validate import parse_json_text
+
+    with pytest.raises(SessionError) as e:
+        parse_json_text(text, "f.json")
+    assert (e.value.file, e.value.path, e.value.code) == ("f.json", path, "json_constant")
+    assert e.value.text("en") == f"f.json: {path}: {constant} is not allowed in JSON (expected a finite number)"
+    assert e.value.text("ru") == f"f.json: {path}: {constant} в JSON недопустимо (нужно конечное число)"
+
+
+def test_apply_names_the_field_of_a_nan_in_the_calibration(calibration, session, tmp_path):
+    doc = json.loads(calibration.read_text())
+    doc["accelerometer"]["scale"][1] = float("nan")
+    bad = tmp_path / "nan.json"
+    bad.write_text(json.dumps(doc))
+    f = tmp_path / "frames.csv"
+    f.write_text("\n".join([HEADER, *_frames(session, 1)]) + "\n")
+    code, out, err = _run("apply", bad, f)
+    assert code == 2 and out == ""
+    assert (
+        err == f"inclical apply: {bad}: accelerometer.scale[1]: NaN is not allowed in JSON (expected a finite number)\n"
+    )
