@@ -233,7 +233,9 @@ MAX_COLUMNS = 32
 #: raw counts beyond a 32-bit ADC are not a reading (saturation of our 16-bit ADC is
 #: named per channel by the solver's checks)
 RAW_LIMIT = 2**31
-TEMP_RANGE_C = (-100.0, 200.0)
+#: board temperatures (°C) a frame may carry: what the wire protocol accepts is what a session
+#: holds, so every capture the workstation writes reads back (app/probe/protocol.py uses it)
+TEMP_RANGE_C = (-100.0, 250.0)
 #: Earth's field at the surface lies within ~22 000…67 000 nT; outside this a unit is wrong
 TOTAL_FIELD_RANGE_NT = (20_000.0, 70_000.0)
 ZENITH_RANGE = (0.0, 180.0)

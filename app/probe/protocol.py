@@ -23,6 +23,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import ClassVar
 
+from ..core.session import TEMP_RANGE_C
 from .frames import Frame
 
 #: Rejection reasons every protocol reports (a protocol may add its own keys).
@@ -182,7 +183,7 @@ class IncAsciiV1(Protocol):
     )
 
     def __init__(
-        self, count_range: tuple[int, int] = (-32768, 32767), temp_range: tuple[float, float] = (-100.0, 250.0)
+        self, count_range: tuple[int, int] = (-32768, 32767), temp_range: tuple[float, float] = TEMP_RANGE_C
     ) -> None:
         super().__init__()
         self.count_range = count_range

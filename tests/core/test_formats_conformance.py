@@ -138,3 +138,23 @@ def test_apply_names_the_field_of_a_nan_in_the_calibration(calibration, session,
     assert (
         err == f"inclical apply: {bad}: accelerometer.scale[1]: NaN is not allowed in JSON (expected a finite number)\n"
     )
+
+
+@pytest.mark.parametrize("temp", ["-99.99", "219.97", "250.00"])
+def test_every_frame_the_protocol_accepts_reads_back_from_the_session_it_is_captured_into(tmp_path, temp):
+    """A board at 220 °C streamed, was captured and written, and the session could not be read
+    (temp_c beyond 200): the wire's range and the session's are one."""
+    from app.core.session import Position, Session, read_session
+    from app.probe.protocol import IncAsciiV1, inc_checksum
+
+    body = f"INC,17,-32768,32767,13020,-7712,-10874,12601,{temp}".encode()
+    [frame] = IncAsciiV1().feed(b"$" + body + b"*%02X\r\n" % inc_checksum(body), 0.0)
+    row = [*frame.raw, frame.temp_c, 0.0]
+    session = Session(probe={"model": "SIM-33", "serial": "0001"}, started_utc="2026-12-15T08:00:00Z")
+    nominal = {"zenith_deg": 90.0, "azimuth_deg": 45.0, "toolface_deg": 0.0}
+    reference = {"azimuth_deg": 45.0, "zenith_deg": None}
+    session.put(Position("A0-0", "accelerometer", nominal, reference, np.array([row]), plane=0, step=0))
+    path = tmp_path / "hot.session.json"
+    write_session(session, path)
+    [back] = read_session(path).positions
+    assert back.samples.tolist() == [row]
