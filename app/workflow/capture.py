@@ -43,8 +43,9 @@ class CaptureNotSaved(CaptureRefused):
     """The session file could not be written: the capture is not counted (message translated)."""
 
 
-def refuse_existing_session(path: Path) -> None:
-    """A new session never replaces a file: ours with captures, ours unreadable, or not ours."""
+def refuse_existing_session(path: Path, lang: str = "en") -> None:
+    """A new session never replaces a file: ours with captures, ours unreadable, or not ours
+    (why it cannot be read is worded in `lang`, as the sentence around it)."""
     if not path.exists():
         return
     if path.is_dir():
@@ -59,7 +60,7 @@ def refuse_existing_session(path: Path) -> None:
                 "Workflow",
                 "exists and is not a session this program can resume ({0}); it is kept as it is — "
                 "choose another file name",
-            ).format(e.problem),
+            ).format(_problem(e, lang)),
         ) from None
     if old.positions:
         raise SessionError(
@@ -69,6 +70,13 @@ def refuse_existing_session(path: Path) -> None:
                 "Workflow", "already holds {0} captured positions; open it to resume or choose another file"
             ).format(len(old.positions)),
         )
+
+
+def _problem(e: SessionError, lang: str) -> str:
+    """What is wrong with a file, without its name, in `lang` ("positions[3].id: …")."""
+    where = messages.location(e.path, lang)
+    what = messages.text(e.code, e.params, lang) if e.code else e.problem
+    return f"{where}: {what}" if where else what
 
 
 def utc_now() -> _dt.datetime:
@@ -109,7 +117,7 @@ class CaptureSession:
         if problems:
             raise SessionError(str(path), "", " ".join(problems))
         path = Path(path)
-        refuse_existing_session(path)
+        refuse_existing_session(path, self.lang)
         session = Session(
             probe={"model": details.probe_model.strip(), "serial": details.probe_serial.strip()},
             operator=details.operator.strip(),
