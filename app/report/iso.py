@@ -379,7 +379,7 @@ def signatures(f: Facts, s: dict[str, str], issue: Issue = DRAFT) -> str:
     if issue.draft:
         due = (
             "<br/>" + s["to_be_approved_by"].format(who=_signatory(lab.authorised_by, lab.authorised_title))
-            if lab.authorised_by.strip()
+            if lab.authorised_by.strip() and f.cal.accepted  # a rejected calibration is approved by no one
             else ""
         )
         approved = (

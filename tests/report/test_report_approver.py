@@ -123,3 +123,22 @@ def test_a_draft_says_it_is_not_approved_and_names_its_signatory(certs, lang):
     assert SIGNATORY[lang][0] in below and SIGNATORY[lang][1] in below  # "to be approved by …"
     assert "_" * 10 not in below  # nothing to sign on a draft
     assert NOT_ISSUED[lang] in certs[lang]["draft_flat"]
+
+
+def test_a_rejected_calibration_names_no_one_to_approve_it(tmp_path, monkeypatch):
+    """A calibration that failed its quality gates is never approved: its certificate says it
+    is not approved and does not name the lab's signatory as the one to approve it."""
+    from calibration_fixture import rejected
+
+    from app.report.certificate import write_certificate
+
+    name, title = SIGNATORY["en"]
+    (tmp_path / "lab_settings.json").write_text(
+        json.dumps({"authorised_by": name, "authorised_title": title}), encoding="utf-8"
+    )
+    monkeypatch.setenv("INCLICAL_CONFIG_DIR", str(tmp_path))
+    pdf = tmp_path / "rejected.pdf"
+    write_certificate(rejected(), pdf, "en")
+    text = pdf_layout_text(pdf)
+    row = _signature_row(text, "en")
+    assert NOT_YET["en"] in row and name not in _and_below(text, row)
