@@ -1087,6 +1087,10 @@ REASONS = {
     "File name too long": "слишком длинное имя",
     "No such device": "нет такого устройства",
     "Connection refused": "в соединении отказано",
+    "Address already in use": "адрес уже занят",
+    "not a serial port": "это не последовательный порт",
+    "No route to host": "узел недоступен",
+    "Connection timed out": "время соединения истекло",
 }
 #: the states of a calibration in the registry and of its files, in Russian (human output only)
 WORDS.update(

@@ -12,6 +12,7 @@ from __future__ import annotations
 import errno
 import logging
 import os
+import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -66,10 +67,16 @@ def open_port(url: str, baudrate: int = 115200, timeout: float = 0.05) -> serial
         )
     except (serial.SerialException, OSError, ValueError) as e:
         code = e.args[0] if e.args else None
-        if isinstance(code, int) and code in errno.errorcode:  # pyserial wraps the OS error
+        if not isinstance(code, int):  # pyserial words the OS error: "… (25, '…')", "[Errno 111] …"
+            m = re.search(r"\[Errno (\d+)\]|\((\d+), '", str(e))
+            code = int(m.group(1) or m.group(2)) if m else None
+        if code == errno.ENOTTY:  # a file or device that takes no serial settings
+            reason = "not a serial port"
+        elif isinstance(code, int) and code in errno.errorcode:
             reason = os.strerror(code)
         else:
             reason = str(e).strip() or type(e).__name__
+        log.info("cannot open port %r: %s", url, e)
         raise PortError.said("port_cannot_open", port=repr(url), reason=reason) from None
 
 

@@ -1,0 +1,52 @@
+"""A port that cannot be opened is one line saying why in the chosen language, not pyserial's
+wording ("Could not configure port: (25, 'Inappropriate ioctl for device')" in a Russian line)."""
+
+from __future__ import annotations
+
+import socket
+
+import pytest
+
+from app.cli import main
+
+
+def _closed_tcp_port() -> int:
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+@pytest.mark.parametrize(
+    ("port", "en", "ru"),
+    [
+        ("{file}", "not a serial port", "это не последовательный порт"),
+        ("socket://127.0.0.1:{closed}", "Connection refused", "в соединении отказано"),
+        ("{tmp}/ttyNOPE", "No such file or directory", "нет такого файла или папки"),
+    ],
+)
+def test_record_says_why_a_port_cannot_be_opened(tmp_path, capsys, port, en, ru):
+    plain = tmp_path / "notes.txt"
+    plain.write_text("not a port\n")
+    url = port.format(file=plain, closed=_closed_tcp_port(), tmp=tmp_path)
+    out = tmp_path / "r.inclrec"
+    lines = {
+        "en": f"inclical record: cannot open port {url!r}: {en}",
+        "ru": f"inclical record: порт {url!r} не открывается: {ru}",
+    }
+    for lang, line in lines.items():
+        assert main(["--lang", lang, "record", "--port", url, "-o", str(out)]) == 2
+        assert capsys.readouterr().err.strip().splitlines() == [line]
+    assert not out.exists()
+
+
+def test_probe_sim_on_a_port_in_use_says_so_in_russian(capsys):
+    held = socket.socket()
+    held.bind(("127.0.0.1", 0))
+    held.listen()
+    try:
+        assert main(["--lang", "ru", "probe-sim", "--tcp", str(held.getsockname()[1])]) == 2
+    finally:
+        held.close()
+    assert capsys.readouterr().err == "inclical probe-sim: имитатор прибора не запускается: адрес уже занят\n"
