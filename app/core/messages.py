@@ -871,6 +871,13 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "ru": "содержит калибровку другого сеанса (другого запуска); она сохранена — выберите другую папку "
         "результатов или укажите --replace",
     },
+    # -- the quality gates' limits (resources/tolerances.json, app/core/solver/gates.py)
+    "tolerance_unknown": {"en": "unknown tolerance (known: {known})", "ru": "неизвестный допуск (известны: {known})"},
+    "tolerance_negative": {
+        "en": "expected a non-negative number, got {got}",
+        "ru": "ожидалось неотрицательное число, записано {got}",
+    },
+    "tolerance_whole": {"en": "expected a whole number, got {got}", "ru": "ожидалось целое число, записано {got}"},
     # -- a probe-model profile (resources/probe_models, app/core/probe_model.py)
     "profile_positive": {
         "en": "expected a positive number of {unit}, got {got}",
@@ -1016,6 +1023,7 @@ WORDS.update(
 PHRASES: dict[str, str] = {
     "a JSON object": "объект JSON",
     "an object": "объект",
+    "a JSON object of named limits": "объект JSON с именованными допусками",
     "a list": "список",
     "a string": "строка",
     "text": "текст",

@@ -75,3 +75,21 @@ def test_calibration_json_records_the_tolerances_it_was_judged_by():
     from app.core.calibration import Calibration
 
     assert Calibration.from_json(doc).tolerances == doc["tolerances"]
+
+
+@pytest.mark.parametrize(
+    ("edit", "ru"),
+    [
+        (lambda d: d.update(mag_rms_limt=0.002), "mag_rms_limt: неизвестный допуск (известны: "),
+        (lambda d: d.update(outlier_sigma="10"), "outlier_sigma: ожидалось неотрицательное число, записано '10'"),
+        (lambda d: d.update(max_outliers=2.5), "max_outliers: ожидалось целое число, записано 2.5"),
+        (lambda d: d.pop("mag_rms_limit"), "mag_rms_limit: отсутствует"),
+    ],
+)
+def test_a_malformed_file_is_worded_in_russian_too(edit, ru):
+    """The reasons were English inside the Russian line of `solve --lang ru`."""
+    d = json.loads(SHIPPED)
+    edit(d)
+    with pytest.raises(SessionError) as e:
+        parse_tolerances(json.dumps(d), "/x/tolerances.json")
+    assert e.value.text("ru").startswith(f"/x/tolerances.json: {ru}"), e.value.text("ru")

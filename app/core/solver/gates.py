@@ -15,6 +15,7 @@ import numpy as np
 from ...resources import TOLERANCES, resource
 from ..errors import SessionError
 from ..results import GateFailure
+from ..validate import show
 
 # Every field tolerances.json must have: the limits live in the file only, and a file that
 # misses one, misspells one or gives a non-number is an error naming the file and the field.
@@ -49,24 +50,25 @@ def tolerances() -> dict[str, float]:
 
 
 def parse_tolerances(text: str, file: str) -> dict[str, float]:
+    """The tolerances of `file`; a SessionError worded from a code (any language) names the field."""
     try:
         doc = json.loads(text)
     except json.JSONDecodeError as e:
-        raise SessionError(file, "", f"not valid JSON at line {e.lineno} column {e.colno}: {e.msg}") from None
+        raise SessionError.coded(file, "", "not_json", line=e.lineno, column=e.colno, detail=e.msg) from None
     if not isinstance(doc, dict):
-        raise SessionError(file, "$", "expected a JSON object of named limits")
+        raise SessionError.coded(file, "$", "expected_what", what="a JSON object of named limits", got=show(doc))
     unknown = sorted(set(doc) - set(TOLERANCE_FIELDS))
     if unknown:
-        raise SessionError(file, unknown[0], f"unknown tolerance (known: {', '.join(TOLERANCE_FIELDS)})")
+        raise SessionError.coded(file, unknown[0], "tolerance_unknown", known=", ".join(TOLERANCE_FIELDS))
     out: dict[str, float] = {}
     for name, kind in TOLERANCE_FIELDS.items():
         if name not in doc:
-            raise SessionError(file, name, "missing")
+            raise SessionError.coded(file, name, "missing")
         v = doc[name]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
-            raise SessionError(file, name, f"expected a non-negative number, got {v!r}")
+            raise SessionError.coded(file, name, "tolerance_negative", got=repr(v))
         if kind is int and v != int(v):
-            raise SessionError(file, name, f"expected a whole number, got {v!r}")
+            raise SessionError.coded(file, name, "tolerance_whole", got=repr(v))
         out[name] = int(v) if kind is int else float(v)
     return out
 
