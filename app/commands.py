@@ -292,6 +292,13 @@ def cmd_field(args) -> int:
     f = site_field(args.lat, args.lon, day, altitude_km=args.altitude_km)
     if f is None:
         raise SessionError.coded("field", "", "field_no_model")
+    if not f.covers(day) and f.span is not None:  # extrapolated: said, the values still printed
+        said = {"date": day.isoformat(), "model": f.release, "lo": f.span[0], "hi": f.span[1]}
+        log.warning(messages.text("field_outside_span", said, "en"))
+        lang = getattr(args, "lang", "en")
+        print(
+            messages.text("warning", {"text": messages.text("field_outside_span", said, lang)}, lang), file=sys.stderr
+        )
     print(
         f"total_field_nt={f.total_field_nt:.1f}\ndip_deg={f.dip_deg:.3f}\ndeclination_deg={f.declination_deg:.3f}\n"
         f"model={f.model}\ndate={day.isoformat()}"

@@ -871,6 +871,12 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "ru": "содержит калибровку другого сеанса (другого запуска); она сохранена — выберите другую папку "
         "результатов или укажите --replace",
     },
+    "field_outside_span": {
+        "en": "{date} is outside the years {model} is made for ({lo:.0f}–{hi:.0f}): the values are extrapolated "
+        "and may be far off; use the lab's own values",
+        "ru": "{date} вне лет, для которых составлена модель {model} ({lo:.0f}–{hi:.0f}): значения "
+        "экстраполированы и могут быть далеки от истинных; используйте значения лаборатории",
+    },
     # -- the quality gates' limits (resources/tolerances.json, app/core/solver/gates.py)
     "tolerance_unknown": {"en": "unknown tolerance (known: {known})", "ru": "неизвестный допуск (известны: {known})"},
     "tolerance_negative": {

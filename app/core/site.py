@@ -32,6 +32,13 @@ class SiteField:
     dip_deg: float
     declination_deg: float
     model: str
+    #: the years the model's coefficients are made for (WMM: five); beyond them it extrapolates
+    span: tuple[float, float] | None = None
+    release: str = ""  # the model's own name, e.g. WMM-2025
+
+    def covers(self, date: _dt.date) -> bool:
+        """True where `date` lies within the model's span (or the span is not known)."""
+        return self.span is None or self.span[0] <= decimal_year(date) <= self.span[1]
 
 
 def decimal_year(d: _dt.date) -> float:
@@ -52,7 +59,8 @@ def site_field(latitude_deg: float, longitude_deg: float, date: _dt.date, altitu
             f"latitude must be within ±90° and longitude between -180° and 360°, got {latitude_deg}, {longitude_deg}"
         )
     try:
-        r = GeoMag().calculate(
+        model = GeoMag()
+        r = model.calculate(
             glat=latitude_deg,
             glon=longitude_deg,
             alt=altitude_km,
@@ -62,7 +70,15 @@ def site_field(latitude_deg: float, longitude_deg: float, date: _dt.date, altitu
     except Exception:  # noqa: BLE001 - the package's own zone warnings and errors: no value, not a crash
         log.exception("geomagnetic model failed at %s, %s", latitude_deg, longitude_deg)
         return None
-    return SiteField(total_field_nt=float(r.f), dip_deg=float(r.i), declination_deg=float(r.d), model="WMM")
+    lo, hi = (float(y) for y in model.life_span)
+    return SiteField(
+        total_field_nt=float(r.f),
+        dip_deg=float(r.i),
+        declination_deg=float(r.d),
+        model="WMM",
+        span=(lo, hi),
+        release=str(model.model),
+    )
 
 
 def session_date(started_utc: str) -> _dt.date:

@@ -38,3 +38,19 @@ def test_field_refuses_an_impossible_site_or_date(argv: list[str], capsys: pytes
     assert main(["field", *argv]) == 2
     err = capsys.readouterr().err
     assert err.startswith("inclical field: ") and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("date", ["1890-01-01", "2040-06-01"])
+def test_a_date_outside_the_models_years_is_said_in_each_language(
+    date: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The model's values for 1890 were printed as if they were known (it extrapolates silently)."""
+    for lang, said in (
+        ("en", f"warning: {date} is outside the years WMM-2025 is made for (2025–2030): the values are extrapolated"),
+        ("ru", f"предупреждение: {date} вне лет, для которых составлена модель WMM-2025 (2025–2030)"),
+    ):
+        assert main(["--lang", lang, "field", "--lat", "56.86", "--lon", "35.90", "--date", date]) == 0
+        out, err = capsys.readouterr()
+        assert f"date={date}" in out and err.startswith(said), err
+    assert main(["field", "--lat", "56.86", "--lon", "35.90", "--date", "2027-01-01"]) == 0
+    assert capsys.readouterr().err == ""

@@ -333,6 +333,7 @@ PARAMS = {
     "record_link_back": {"t": 3.5},
     "record_link_not_back": {"t": 2.13},
     "profile_positive": {"unit": "degrees", "got": "-0.1"},
+    "field_outside_span": {"date": "2040-01-01", "model": "WMM-2025", "lo": 2025.0, "hi": 2030.0},
     "tolerance_unknown": {"known": "outlier_sigma, max_outliers"},
     "tolerance_negative": {"got": "'10'"},
     "tolerance_whole": {"got": "2.5"},
