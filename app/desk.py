@@ -88,15 +88,27 @@ def keep_issued_certificate(outdir: str | os.PathLike, url: str | None) -> None:
     try:
         with Registry(url) as registry:
             rec = registry.calibration(sha)
-            if rec is None or not rec.certificates:
-                where = str(folder.path.resolve())
-                rec = next((c for c in registry.calibrations() if c.folder == where and c.certificates), rec)
+            if rec is None:  # edited since: traced by its folder among the probe's calibrations
+                where, serial = str(folder.path.resolve()), _serial_in(cal)
+                known = registry.calibrations(serial=serial) if serial else []
+                rec = next((c for c in known if c.folder == where and c.certificates), None)
     except (RegistryUnavailable, RegistryTooNew) as e:
         log.warning("%s: the registry cannot say whether its certificate is issued: %s", outdir, e)
         return
     if rec is not None and rec.certificates:
         label = (rec.certificate or rec.certificates[-1]).label
         raise OutputError.coded(cert, "output_certificate_issued", label=label, folder=str(outdir))
+
+
+def _serial_in(calibration_json: Path) -> str:
+    """The probe serial a calibration.json names, "" where it cannot be read (best effort)."""
+    try:
+        doc = json.loads(calibration_json.read_bytes())
+    except (OSError, ValueError):
+        return ""
+    probe = doc.get("probe") if isinstance(doc, dict) else None
+    serial = probe.get("serial") if isinstance(probe, dict) else None
+    return serial if isinstance(serial, str) else ""
 
 
 # -- after solve ---------------------------------------------------------------------------
