@@ -81,6 +81,8 @@ def describe_os_error(e: OSError) -> str:
         errno.EROFS: "the file system is read-only",
         errno.EACCES: "permission denied",
         errno.EPERM: "permission denied",
+        errno.EEXIST: "a file of that name is already there",
+        errno.ENOTDIR: "a part of the path is a file, not a folder",
     }
     return hints.get(e.errno or -1) or (e.strerror or str(e))
 

@@ -1102,6 +1102,8 @@ REASONS = {
     "No such device": "нет такого устройства",
     "Connection refused": "в соединении отказано",
     "Address already in use": "адрес уже занят",
+    "a file of that name is already there": "файл с таким именем уже есть",
+    "a part of the path is a file, not a folder": "часть пути — файл, а не папка",
     "not a serial port": "это не последовательный порт",
     "No route to host": "узел недоступен",
     "Connection timed out": "время соединения истекло",

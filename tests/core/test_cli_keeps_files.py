@@ -39,3 +39,28 @@ def test_simulate_replaces_the_file_when_asked(tmp_path: Path) -> None:
     code, out, err = _run("simulate", "-o", s, "--replace", "--seed", 3)
     assert code == 0, err
     assert json.loads(s.read_text())["format"] == "inclical.session"
+
+
+def test_an_output_folder_that_is_a_file_is_named_so_and_the_file_is_kept(tmp_path: Path) -> None:
+    """It said "cannot create the output folder: File exists" (Python's words, English in Russian)."""
+    s = tmp_path / "s.session.json"
+    assert _run("simulate", "-o", s)[0] == 0
+    f = tmp_path / "out"
+    f.write_text("the operator's notes\n")
+    for args, line in (
+        (
+            ["solve", s, "-o", f],
+            f"inclical solve: {f}: cannot create the output folder: a file of that name is already there",
+        ),
+        (
+            ["solve", s, "-o", f / "sub"],
+            f"inclical solve: {f / 'sub'}: cannot create the output folder: a part of the path is a file, not a folder",
+        ),
+        (
+            ["--lang", "ru", "solve", s, "-o", f],
+            f"inclical solve: {f}: папка результатов не создаётся: файл с таким именем уже есть",
+        ),
+    ):
+        code, out, err = _run(*args)
+        assert code == 2 and err.strip().splitlines() == [line]
+    assert f.read_text() == "the operator's notes\n"
