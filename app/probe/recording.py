@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import datetime as _dt
 import json
+import logging
 import math
 import os
 import time
@@ -24,6 +25,8 @@ from ..core.recording_schema import parse_json_line, validate_event, validate_he
 from .frames import Frame, LinkState
 from .protocol import PROTOCOLS, IncAsciiV1, Protocol, make_protocol
 from .source import QueuedSource
+
+log = logging.getLogger(__name__)
 
 FORMAT = "inclical.recording"
 VERSION = 1
@@ -65,6 +68,7 @@ class Recording:
         self.header = header
         self._lines = lines
         self.lines_read = 1
+        self._torn_said = False
 
     def records(self) -> Iterator[Record]:
         file = self.path
@@ -78,16 +82,26 @@ class Recording:
                 line = raw.decode("utf-8").rstrip("\r\n")
             except UnicodeDecodeError:
                 if torn:
+                    self._say_torn(i, "not UTF-8 text")
                     return
                 raise SessionError.coded(file, f"line {i}", "not_utf8_text") from None
             try:
                 t, data = _parse_line(line, file, i, last_t)
-            except SessionError:
+            except SessionError as e:
                 if torn:
+                    self._say_torn(i, str(e))
                     return
                 raise
             last_t = t
             yield Record(t, data, i)
+
+    def _say_torn(self, line: int, why: str) -> None:
+        """Log once (every pass reads the file again) that the last line is left out."""
+        if not self._torn_said:
+            self._torn_said = True
+            log.warning(
+                "%s: line %d is cut short (the recorder stopped mid-line); it is left out: %s", self.path, line, why
+            )
 
     def sentences(self) -> Iterator[tuple[float, str]]:
         return ((r.t, r.data) for r in self.records() if isinstance(r.data, str))

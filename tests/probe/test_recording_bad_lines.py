@@ -50,3 +50,13 @@ def test_a_bad_json_line_names_the_line_and_its_column(text, en, ru):
     assert e.text("ru").startswith(ru), e.text("ru")
     assert "line 1 column" not in e.text("en")
     assert e.text("en").endswith("(the line is cut short)") == e.text("ru").endswith("(строка обрезана)")
+
+
+def test_a_torn_last_line_is_left_out_and_logged(caplog):
+    """A recorder killed mid-line leaves a cut last line: read without it, and said in the log."""
+    rec = parse_recording(f'{HEADER}\n{GOOD}\n0.2000\t#{{"event": "no', "r.inclrec")
+    with caplog.at_level("WARNING", logger="app.probe.recording"):
+        assert [r.line for r in rec.records()] == [2]
+        assert [r.line for r in rec.records()] == [2]  # read again (replay reads twice): said once
+    said = [m for m in caplog.messages if "r.inclrec: line 3 is cut short" in m]
+    assert len(said) == 1, caplog.messages
