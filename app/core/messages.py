@@ -264,8 +264,8 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "ru": "ожидался список из {n} чисел ({columns})",
     },
     "expected_sample": {
-        "en": "expected a finite number{or_null} within {lo:g}…{hi:g} for {column}, got {got}",
-        "ru": "ожидалось конечное число{or_null} от {lo:g} до {hi:g} для {column}; записано {got}",
+        "en": "expected a finite number{or_null} within {lo:.10g}…{hi:.10g} for {column}, got {got}",
+        "ru": "ожидалось конечное число{or_null} от {lo:.10g} до {hi:.10g} для {column}; записано {got}",
     },
     "scale_too_small": {
         "en": "a scale factor of {scale:g} cannot be applied (expected |scale| ≥ {least:g})",

@@ -158,3 +158,17 @@ def test_every_frame_the_protocol_accepts_reads_back_from_the_session_it_is_capt
     write_session(session, path)
     [back] = read_session(path).positions
     assert back.samples.tolist() == [row]
+
+
+def test_a_bad_sample_names_its_json_path_and_the_whole_range(session, tmp_path):
+    """The range was printed as -2.14748e+09…2.14748e+09: a reader could not tell the limit."""
+    from app.core.errors import SessionError
+
+    doc = json.loads(session.dumps())
+    doc["positions"][17]["samples"][3][2] = "x"
+    with pytest.raises(SessionError) as e:
+        parse_session(doc, "s.session.json")
+    assert e.value.text("en") == (
+        's.session.json: positions[17].samples[3][2]: expected a finite number within -2147483648…2147483648 for az, got "x"'
+    )
+    assert "от -2147483648 до 2147483648 для az" in e.value.text("ru")
