@@ -50,3 +50,25 @@ def test_probe_sim_on_a_port_in_use_says_so_in_russian(capsys):
     finally:
         held.close()
     assert capsys.readouterr().err == "inclical probe-sim: имитатор прибора не запускается: адрес уже занят\n"
+
+
+def test_record_opens_the_port_at_115200_baud_8n1_unless_told(tmp_path, monkeypatch, capsys):
+    """formats.md: "115200 baud 8N1"; --baud changes the rate only."""
+    import serial
+
+    opened: list[dict] = []
+
+    def refuse(url, **kw):
+        opened.append({"url": url, **kw})
+        raise serial.SerialException(2, "No such file or directory")
+
+    monkeypatch.setattr(serial, "serial_for_url", refuse)
+    out = tmp_path / "r.inclrec"
+    assert main(["record", "--port", "/dev/ttyUSB7", "-o", str(out)]) == 2
+    assert main(["record", "--port", "/dev/ttyUSB7", "-o", str(out), "--baud", "9600"]) == 2
+    capsys.readouterr()
+    eight_n_one = {"bytesize": serial.EIGHTBITS, "parity": serial.PARITY_NONE, "stopbits": serial.STOPBITS_ONE}
+    assert [{k: o[k] for k in ("url", "baudrate", *eight_n_one)} for o in opened] == [
+        {"url": "/dev/ttyUSB7", "baudrate": 115200, **eight_n_one},
+        {"url": "/dev/ttyUSB7", "baudrate": 9600, **eight_n_one},
+    ]
