@@ -162,8 +162,9 @@ def read_calibration(path: str | os.PathLike, allow_rejected: bool = True) -> Ca
     """
     doc = load_json(path, MAX_CALIBRATION_BYTES)
     validate_calibration(doc, str(path), require_coefficients=False)
-    if not doc["accepted"] and not allow_rejected:
-        raise CalibrationRejected(str(path), list(doc.get("gate_failures") or []))
+    fitted = all(doc.get(k) is not None for k in ("accelerometer", "magnetometer"))
+    if not doc["accepted"] and (not allow_rejected or not fitted):
+        raise CalibrationRejected(str(path), list(doc.get("gate_failures") or []), fitted)
     return Calibration.from_json(doc, str(path))
 
 

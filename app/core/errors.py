@@ -149,10 +149,11 @@ class CalibrationRejected(InclicalError):
 
     exit_code = 3
 
-    def __init__(self, file: str, failures: list[dict[str, Any]]) -> None:
+    def __init__(self, file: str, failures: list[dict[str, Any]], fitted: bool = True) -> None:
         self.file = str(file)
         self.failures = [dict(f) for f in failures]
-        self.code = "apply_rejected"
+        # a gate that stopped the solve before the fit leaves no coefficients: nothing to apply
+        self.code = "apply_rejected" if fitted else "apply_rejected_unfitted"
         self.params = {}
         super().__init__(self.text("en"))
 
@@ -168,4 +169,4 @@ class CalibrationRejected(InclicalError):
         lines = [" ".join(messages.failure_dict_line(f, lang).split()) for f in self.failures]
         first = lines[0] if lines else messages.text("no_reason", {}, lang)
         more = messages.text("more_reasons", {"n": len(lines) - 1}, lang) if len(lines) > 1 else ""
-        return f"{self.file}: " + messages.text("apply_rejected", {"first": first, "more": more}, lang)
+        return f"{self.file}: " + messages.text(self.code, {"first": first, "more": more}, lang)

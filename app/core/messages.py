@@ -602,6 +602,12 @@ TEMPLATES: dict[str, dict[str, str]] = {
         "en": "this calibration was rejected by its quality gates: {first}{more}; --allow-rejected applies it anyway",
         "ru": "калибровка отклонена по критериям качества: {first}{more}; --allow-rejected применяет её всё же",
     },
+    "apply_rejected_unfitted": {
+        "en": "this calibration was stopped by its quality gates before any coefficients were fitted: "
+        "{first}{more}; there is nothing to apply",
+        "ru": "расчёт калибровки остановлен критериями качества до того, как найдены коэффициенты: "
+        "{first}{more}; применять нечего",
+    },
     "more_reasons": {"en": " (+{n} more)", "ru": " (и ещё {n})"},
     "no_reason": {"en": "no reason recorded", "ru": "причина не записана"},
     "apply_no_budget": {

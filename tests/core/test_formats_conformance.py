@@ -172,3 +172,29 @@ def test_a_bad_sample_names_its_json_path_and_the_whole_range(session, tmp_path)
         's.session.json: positions[17].samples[3][2]: expected a finite number within -2147483648…2147483648 for az, got "x"'
     )
     assert "от -2147483648 до 2147483648 для az" in e.value.text("ru")
+
+
+def test_apply_of_a_calibration_stopped_before_its_fit_says_there_is_nothing_to_apply(session, tmp_path, qapp):
+    """--allow-rejected was offered, and then failed on the missing coefficients ("accelerometer:
+    expected an object ..., got null"): a gate that stopped the solve leaves nothing to apply."""
+    doc = json.loads(session.dumps())
+    fy = doc["columns"].index("fy")
+    for p in doc["positions"]:
+        for row in p["samples"]:
+            row[fy] = 1234  # a dead channel: the solve stops before the fit
+    s = tmp_path / "dead.session.json"
+    s.write_text(json.dumps(doc))
+    assert _run("solve", s, "-o", tmp_path / "out")[0] == 3
+    cal = tmp_path / "out" / "calibration.json"
+    f = tmp_path / "frames.csv"
+    f.write_text("\n".join([HEADER, *_frames(session, 1)]) + "\n")
+    for extra in ([], ["--allow-rejected"]):
+        code, out, err = _run("apply", cal, f, *extra)
+        assert code == 3 and out == ""
+        [line] = err.strip().splitlines()
+        assert line.startswith(
+            f"inclical apply: {cal}: this calibration was stopped by its quality gates before any "
+        ), line
+        assert "magnetometer channel fy is dead" in line and line.endswith("; there is nothing to apply"), line
+    code, _, err = _run("--lang", "ru", "apply", cal, f, "--allow-rejected")
+    assert code == 3 and err.strip().endswith("; применять нечего")

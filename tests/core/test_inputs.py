@@ -346,8 +346,8 @@ def test_apply_refuses_a_rejected_calibration_unless_asked(base, tmp_path, capsy
     # what solve writes after a failed gate (no coefficients) is refused the same way
     bare = {k: rej[k] for k in ("format", "version", "accepted", "gate_failures", "probe")}
     assert _apply(tmp_path, bare, capsys)[0] == 3
-    code, _, err = _apply(tmp_path, bare, capsys, "--allow-rejected")
-    assert code == 2 and "accelerometer" in err
+    code, _, err = _apply(tmp_path, bare, capsys, "--allow-rejected")  # rejected, and nothing to apply
+    assert code == 3 and "before any coefficients were fitted" in err and "nothing to apply" in err
 
 
 # ------------------------------------------------------------------ the command line

@@ -234,6 +234,7 @@ PARAMS = {
     "output_not_writable": {},
     "output_cannot_create": {"reason": "No space left on device"},
     "apply_rejected": {"first": "…", "more": ""},
+    "apply_rejected_unfitted": {"first": "…", "more": ""},
     "more_reasons": {"n": 2},
     "no_reason": {},
     "apply_no_budget": {},
