@@ -71,6 +71,34 @@ class OutputError(InclicalError):
         return f"{self.file}: {self.problem_text(lang)}"
 
 
+def english_strerror(code: int) -> str:
+    """The C library's words for an errno, in English whatever the process's locale (Qt sets
+    the C locale from the system's, after which os.strerror speaks Russian in an English line);
+    core/messages.py REASONS words them in Russian."""
+    import errno
+
+    words = {
+        errno.ENOENT: "No such file or directory",
+        errno.EACCES: "Permission denied",
+        errno.EPERM: "Operation not permitted",
+        errno.EBUSY: "Device or resource busy",
+        errno.EIO: "Input/output error",
+        errno.ENODEV: "No such device",
+        errno.ENXIO: "No such device or address",
+        errno.EISDIR: "Is a directory",
+        errno.ENOTDIR: "Not a directory",
+        errno.EEXIST: "File exists",
+        errno.ENOSPC: "No space left on device",
+        errno.EROFS: "Read-only file system",
+        errno.ENAMETOOLONG: "File name too long",
+        errno.ECONNREFUSED: "Connection refused",
+        errno.EADDRINUSE: "Address already in use",
+        errno.ETIMEDOUT: "Connection timed out",
+        errno.EHOSTUNREACH: "No route to host",
+    }
+    return words.get(code) or os.strerror(code)
+
+
 def describe_os_error(e: OSError) -> str:
     """A short reason for an OSError, with a hint for the ones a user can fix."""
     import errno
@@ -84,7 +112,9 @@ def describe_os_error(e: OSError) -> str:
         errno.EEXIST: "a file of that name is already there",
         errno.ENOTDIR: "a part of the path is a file, not a folder",
     }
-    return hints.get(e.errno or -1) or (e.strerror or str(e))
+    if e.errno in hints:
+        return hints[e.errno]
+    return english_strerror(e.errno) if e.errno else (e.strerror or str(e))
 
 
 def pause_point(path: Path, stage: str) -> None:

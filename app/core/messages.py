@@ -1310,4 +1310,6 @@ def failure_dict_line(f: Mapping[str, Any], lang: str = "en") -> str:
 
 def os_error(e: OSError, lang: str = "en") -> str:
     """The reason of an OSError in `lang` (the system's own words where none is known)."""
-    return reason(str(e.strerror or e), lang)
+    from .fileio import english_strerror  # fileio words its errors through this table
+
+    return reason(english_strerror(e.errno) if e.errno else str(e.strerror or e), lang)

@@ -18,6 +18,7 @@ import os
 from typing import Any
 
 from .errors import SessionError
+from .fileio import english_strerror
 
 #: deepest nesting of arrays/objects any of our documents needs is 4 (session →
 #: positions → samples → row); unknown fields kept on rewrite get some room more.
@@ -199,7 +200,9 @@ def read_bounded(path: str | os.PathLike[str], max_bytes: int) -> bytes:
     except IsADirectoryError:
         raise SessionError.coded(p, "", "is_folder") from None
     except OSError as e:
-        raise SessionError.coded(p, "", "cannot_read", reason=str(e.strerror or e)) from None
+        raise SessionError.coded(
+            p, "", "cannot_read", reason=english_strerror(e.errno) if e.errno else str(e)
+        ) from None
     if len(raw) > max_bytes:  # a pipe or special file that reported no size
         raise SessionError.coded(p, "", "too_large_stream", limit_mb=max_bytes / 2**20)
     return raw

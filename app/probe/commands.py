@@ -14,7 +14,7 @@ from collections.abc import Callable
 from types import FrameType
 
 from ..core.errors import InclicalError
-from ..core.fileio import OutputError
+from ..core.fileio import OutputError, english_strerror
 from ..core.messages import text, word
 from .frames import LinkState
 from .link import SerialLink
@@ -316,7 +316,7 @@ def cmd_probe_sim(args: argparse.Namespace) -> int:
     try:
         port.start()
     except OSError as e:
-        raise UsageError.said("sim_cannot_serve", reason=str(e.strerror or e)) from None
+        raise UsageError.said("sim_cannot_serve", reason=english_strerror(e.errno) if e.errno else str(e)) from None
     restore_sigterm = _sigterm_as_interrupt()
     try:
         print(port.url, flush=True)

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import errno
 import logging
-import os
 import re
 import time
 from collections.abc import Callable
@@ -21,6 +20,7 @@ import serial
 import serial.tools.list_ports
 
 from ..core.errors import InclicalError
+from ..core.fileio import english_strerror
 from .frames import LinkState
 from .protocol import IncAsciiV1, Protocol
 from .source import QueuedSource
@@ -73,7 +73,7 @@ def open_port(url: str, baudrate: int = 115200, timeout: float = 0.05) -> serial
         if code == errno.ENOTTY:  # a file or device that takes no serial settings
             reason = "not a serial port"
         elif isinstance(code, int) and code in errno.errorcode:
-            reason = os.strerror(code)
+            reason = english_strerror(code)
         else:
             reason = str(e).strip() or type(e).__name__
         log.info("cannot open port %r: %s", url, e)

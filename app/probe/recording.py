@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from typing import IO, Any, NamedTuple
 
 from ..core.errors import SessionError, check_format
-from ..core.fileio import OutputError, describe_os_error, dumps_strict, fsync_folder
+from ..core.fileio import OutputError, describe_os_error, dumps_strict, english_strerror, fsync_folder
 from ..core.recording_schema import parse_json_line, validate_event, validate_header_fields
 from .frames import Frame, LinkState
 from .protocol import PROTOCOLS, IncAsciiV1, Protocol, make_protocol
@@ -295,7 +295,9 @@ def read_recording(path: str | os.PathLike) -> Recording:
         try:
             f = open(file, "rb")
         except OSError as e:
-            raise SessionError.coded(file, "", "cannot_read", reason=str(e.strerror or e)) from None
+            raise SessionError.coded(
+                file, "", "cannot_read", reason=english_strerror(e.errno) if e.errno else str(e)
+            ) from None
         with f:
             n = 0
             while raw := f.readline(MAX_LINE_BYTES + 1):  # never more than one bounded line in memory

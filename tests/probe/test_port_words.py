@@ -72,3 +72,26 @@ def test_record_opens_the_port_at_115200_baud_8n1_unless_told(tmp_path, monkeypa
         {"url": "/dev/ttyUSB7", "baudrate": 115200, **eight_n_one},
         {"url": "/dev/ttyUSB7", "baudrate": 9600, **eight_n_one},
     ]
+
+
+def test_the_reason_is_english_in_an_english_line_whatever_the_c_locale(tmp_path, capsys, monkeypatch):
+    """Qt sets the C locale from the system's; os.strerror then spoke Russian in the English line
+    ("cannot open port …: Нет такого файла или каталога", seen when the GUI tests ran first)."""
+    import locale
+    import os
+
+    before = locale.setlocale(locale.LC_MESSAGES)
+    try:
+        monkeypatch.setenv("LANGUAGE", "ru")  # glibc's messages in Russian once LC_MESSAGES is not "C"
+        locale.setlocale(locale.LC_MESSAGES, "C.UTF-8")
+        if os.strerror(2) == "No such file or directory":
+            pytest.skip("the C library has no Russian messages here")
+        url = str(tmp_path / "ttyNOPE")
+        for lang, line in (
+            ("en", f"inclical record: cannot open port {url!r}: No such file or directory"),
+            ("ru", f"inclical record: порт {url!r} не открывается: нет такого файла или папки"),
+        ):
+            assert main(["--lang", lang, "record", "--port", url, "-o", str(tmp_path / "r.inclrec")]) == 2
+            assert capsys.readouterr().err.strip().splitlines() == [line]
+    finally:
+        locale.setlocale(locale.LC_MESSAGES, before)
