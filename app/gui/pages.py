@@ -1008,9 +1008,9 @@ class ExportPage(Page):
         self.title.setText(self.tr("Export"))
         intro = QLabel(
             self.tr(
-                "Writes calibration.json, the session and, when the calibration is accepted, the "
-                "draft certificate (certificate.pdf) into a new folder of its own (serial, date, "
-                "counter) under the folder below, and registers it for the supervisor's review."
+                "Writes calibration.json into a new folder of its own (serial, date, counter) under "
+                "the folder below; when the calibration is accepted, also the session and the draft "
+                "certificate (certificate.pdf), and registers it for the supervisor's approval."
             )
         )
         intro.setWordWrap(True)

@@ -7,6 +7,7 @@ import html
 import logging
 import math
 
+import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QBrush, QColor
@@ -32,6 +33,14 @@ from .dates import utc_text
 from .labels import WrappedLabel
 
 log = logging.getLogger(__name__)
+
+
+def plain(v: float, digits: int, sign: bool = False) -> str:
+    """`digits` significant digits with a decimal point and never an exponent (the UI's one rule
+    for numbers: "-0.00001435", not "-1.435e-05", in a column of decimals)."""
+    text = np.format_float_positional(float(v), precision=digits, unique=False, fractional=False, trim="-")
+    return ("+" + text if sign and not text.startswith("-") else text).replace("+-", "-")
+
 
 GROUP_COLOURS = ("#d62728", "#ff7f0e", "#8c564b", "#1f77b4", "#2ca02c", "#17becf", "#9467bd", "#7f7f7f")
 FLAG_BG = QColor("#fdecea")
@@ -93,6 +102,12 @@ class RegistryBrowser(QWidget):
         self.plot.setLabel("bottom", self.tr("calibration"))
         self.plot.showGrid(x=True, y=True, alpha=0.3)
         self.plot.setMinimumHeight(200)
+        # until a probe is chosen the plot is empty: say how to fill it (its bare axes read 0.1 … 0.9)
+        self.plot.setTitle(
+            self.tr("Choose a calibration in the list to plot its probe's drift"), color="#555", size="10pt"
+        )
+        self.plot.hideAxis("bottom")
+        self.plot.hideAxis("left")
         # the curves' names below the plot in their colours, wrapped to its width: a legend
         # inside it (eight names) covered the first calibrations' points
         self.plot_legend = WrappedLabel()
@@ -222,6 +237,8 @@ class RegistryBrowser(QWidget):
         self.table_drift.clear()
         if h is None:
             return
+        self.plot.showAxis("bottom")
+        self.plot.showAxis("left")
         self.plot.setTitle(
             self.tr("Drift of probe {0} #{1} over {2} calibrations").format(h.model, h.serial, len(h.records)),
             color="k",
@@ -339,10 +356,10 @@ class RegistryBrowser(QWidget):
                     text = self._no_verification(h.verification[k], quantity) if v is None else f"{v:.3f}°"
                 else:
                     v = row["coefficients"].get(name)
-                    text = absent.not_in_calibration() if v is None else f"{v:.5g}"
+                    text = absent.not_in_calibration() if v is None else plain(v, 5)
                 ch = row["changes"].get(name)
                 if ch is not None:
-                    text += f"  (Δ {ch:+.2g})"
+                    text += f"  (Δ {plain(ch, 2, sign=True)})"
                 item = QTableWidgetItem(text)
                 if any(f["quantity"] == name for f in row["flags"]):
                     item.setBackground(QBrush(FLAG_BG))

@@ -598,12 +598,12 @@ then log out and in again (or restart the PC) and press Connect.</translation>
         <translation>Export</translation>
     </message>
     <message>
-        <source>Browse…</source>
-        <translation>Browse…</translation>
+        <source>Writes calibration.json into a new folder of its own (serial, date, counter) under the folder below; when the calibration is accepted, also the session and the draft certificate (certificate.pdf), and registers it for the supervisor&apos;s approval.</source>
+        <translation>Writes calibration.json into a new folder of its own (serial, date, counter) under the folder below; when the calibration is accepted, also the session and the draft certificate (certificate.pdf), and registers it for the supervisor&apos;s approval.</translation>
     </message>
     <message>
-        <source>Writes calibration.json, the session and, when the calibration is accepted, the draft certificate (certificate.pdf) into a new folder of its own (serial, date, counter) under the folder below, and registers it for the supervisor&apos;s review.</source>
-        <translation>Writes calibration.json, the session and, when the calibration is accepted, the draft certificate (certificate.pdf) into a new folder of its own (serial, date, counter) under the folder below, and registers it for the supervisor&apos;s review.</translation>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
     </message>
     <message>
         <source>Calibrations folder:</source>
@@ -1049,6 +1049,10 @@ The captures so far are in {1}; connect the probe to capture the rest.</translat
     <message>
         <source>calibration</source>
         <translation>calibration</translation>
+    </message>
+    <message>
+        <source>Choose a calibration in the list to plot its probe&apos;s drift</source>
+        <translation>Choose a calibration in the list to plot its probe&apos;s drift</translation>
     </message>
     <message>
         <source>accelerometer bias</source>

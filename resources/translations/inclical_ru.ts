@@ -598,12 +598,12 @@ then log out and in again (or restart the PC) and press Connect.</source>
         <translation>Экспорт</translation>
     </message>
     <message>
-        <source>Browse…</source>
-        <translation>Обзор…</translation>
+        <source>Writes calibration.json into a new folder of its own (serial, date, counter) under the folder below; when the calibration is accepted, also the session and the draft certificate (certificate.pdf), and registers it for the supervisor&apos;s approval.</source>
+        <translation>Записывает calibration.json в новую отдельную папку (заводской номер, дата, счётчик) внутри указанной ниже; если калибровка принята — также сеанс и проект сертификата (certificate.pdf) и регистрирует её на утверждение руководителем.</translation>
     </message>
     <message>
-        <source>Writes calibration.json, the session and, when the calibration is accepted, the draft certificate (certificate.pdf) into a new folder of its own (serial, date, counter) under the folder below, and registers it for the supervisor&apos;s review.</source>
-        <translation>Записывает calibration.json, сеанс и, если калибровка принята, проект сертификата (certificate.pdf) в новую отдельную папку (заводской номер, дата, счётчик) внутри указанной ниже и регистрирует её на утверждение руководителем.</translation>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
     </message>
     <message>
         <source>Calibrations folder:</source>
@@ -1049,6 +1049,10 @@ The captures so far are in {1}; connect the probe to capture the rest.</source>
     <message>
         <source>calibration</source>
         <translation>калибровка</translation>
+    </message>
+    <message>
+        <source>Choose a calibration in the list to plot its probe&apos;s drift</source>
+        <translation>Выберите калибровку в списке, чтобы увидеть дрейф её прибора</translation>
     </message>
     <message>
         <source>accelerometer bias</source>

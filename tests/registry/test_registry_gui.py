@@ -193,3 +193,21 @@ def test_the_browser_names_quantities_and_statuses_in_russian(
         for t in translators:
             qapp.removeTranslator(t)
         QLocale.setDefault(locale_before)
+
+
+def test_the_drift_table_writes_numbers_without_an_exponent() -> None:
+    """A coefficient of 1.4e-05 among decimals read '-1.435e-05' and a change '+1e-05'."""
+    from app.gui.registry_browser import plain
+
+    assert plain(-1.435e-05, 5) == "-0.00001435"
+    assert plain(15781.234, 5) == "15781"
+    assert plain(0.005128, 5) == "0.005128"
+    assert plain(1e-05, 2, sign=True) == "+0.00001"
+    assert plain(-0.00064, 2, sign=True) == "-0.00064"
+
+
+def test_the_empty_drift_plot_says_how_to_fill_it(desk) -> None:
+    """Before a probe is chosen the plot had bare axes reading 0.1 … 0.9 'calibration'."""
+    plot = desk.browser.plot.getPlotItem()
+    assert "Choose a calibration" in plot.titleLabel.text
+    assert not plot.getAxis("bottom").isVisible() and not plot.getAxis("left").isVisible()
