@@ -235,7 +235,7 @@ class ReviewPage(QWidget):
             "fx",
             "fy",
             "fz",
-            self.tr("residual"),
+            self.tr("residual, ×10⁻³"),
             self.tr("suspect"),
         ]
         t.setColumnCount(len(head))
@@ -264,7 +264,8 @@ class ReviewPage(QWidget):
                 _num(ref.get("zenith_deg"), ".3f", absent.not_read()),
                 str(len(s)),
                 *[_num(m, ".1f", no_channel) for m in mean],
-                _num(f.residual if f else None, ".2e", absent.not_fitted()),
+                # in 10⁻³ of the unit field, as the certificate's residuals (it read "8.70e-05")
+                _num(1e3 * f.residual if f and f.residual is not None else None, ".3f", absent.not_fitted()),
                 self.tr("yes") if f is not None and f.suspect else self.tr("no"),
             ]
             for j, c in enumerate(cells):

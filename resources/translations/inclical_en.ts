@@ -1465,8 +1465,8 @@ error, °</source>
         <translation>frames</translation>
     </message>
     <message>
-        <source>residual</source>
-        <translation>residual</translation>
+        <source>residual, ×10⁻³</source>
+        <translation>residual, ×10⁻³</translation>
     </message>
     <message>
         <source>suspect</source>

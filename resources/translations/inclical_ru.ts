@@ -1467,8 +1467,8 @@ error, °</source>
         <translation>кадры</translation>
     </message>
     <message>
-        <source>residual</source>
-        <translation>невязка</translation>
+        <source>residual, ×10⁻³</source>
+        <translation>невязка, ×10⁻³</translation>
     </message>
     <message>
         <source>suspect</source>

@@ -11,6 +11,7 @@ must fit its section at 1280×720 (set INCLICAL_SCREENSHOTS to a folder to keep 
 from __future__ import annotations
 
 import os
+import re
 import shutil
 from pathlib import Path
 
@@ -305,6 +306,9 @@ def test_review_page_says_what_was_not_read_or_not_fitted(desk, qtbot, lang):
     assert t.item(rows["A1-2"], quadrant).text() == WORDS[lang]["not_read"]  # read at verification only
     assert t.item(rows["V-1"], quadrant).text() == WORDS[lang]["not_read"]  # not entered
     assert t.item(rows["V-0"], residual).text() == WORDS[lang]["not_fitted"]
+    # residuals in 10⁻³ of the unit field as on the certificate, no "8.70e-05" in the table
+    assert "10⁻³" in head[residual]
+    assert not [c for c in cell_texts(t) if re.search(r"\de[-+]\d", c[2])]
     assert_no_placeholder(t)
     assert_headers_fit(t)
     _shot(win, f"review-positions-{lang}")
