@@ -131,16 +131,8 @@ class SerialLink(QueuedSource):
 
     def stats(self) -> dict:
         """Counters: frames, rejected{reason}, lost, rate_hz, bytes, plus state, overflow, …"""
-        s = self.protocol.counters.snapshot(time.monotonic())
-        s.update(
-            state=self.state.value,
-            overflow=self.overflow,
-            disconnects=self.disconnects,
-            reconnects=self.reconnects,
-            last_error=self.last_error,
-            queued=self.pending(),
-        )
-        return s
+        counters = self.protocol.counters.snapshot(time.monotonic())
+        return self._link_stats(counters, disconnects=self.disconnects, reconnects=self.reconnects)
 
     # -- reader thread -------------------------------------------------------------------
 

@@ -378,15 +378,8 @@ class SimulatedProbeSource(QueuedSource):
         self.probe.inject(fault, **params)
 
     def stats(self) -> dict:
-        s = self.protocol.counters.snapshot(time.monotonic())
-        s.update(
-            state=self.state.value,
-            overflow=self.overflow,
-            disconnects=self.disconnects,
-            last_error=self.last_error,
-            queued=self.pending(),
-        )
-        return s
+        """The counters SerialLink gives, but the count of ports reopened (the simulator has no port)."""
+        return self._link_stats(self.protocol.counters.snapshot(time.monotonic()), disconnects=self.disconnects)
 
     def _run(self) -> None:
         self._last_frame = time.monotonic()

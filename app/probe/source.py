@@ -106,6 +106,18 @@ class QueuedSource:
     def pending(self) -> int:
         return len(self._queue)
 
+    def _link_stats(self, counters: dict[str, Any], **more: Any) -> dict[str, Any]:
+        """stats() of a live link (the port, the simulator): the protocol's `counters` with the
+        link's state, overflow, last error and the frames still queued, then the link's own `more`."""
+        return {
+            **counters,
+            "state": self.state.value,
+            "overflow": self.overflow,
+            "last_error": self.last_error,
+            "queued": self.pending(),
+            **more,
+        }
+
     # -- producer side -------------------------------------------------------------------
 
     def _put(self, items: list[Any]) -> None:
