@@ -37,6 +37,11 @@ ours within ORACLE_RATIO of the oracle (median of per-probe max errors).
     python tests/bench/bench_solver.py --quick    # 4 probes × 100 per family, a smoke run
     python tests/bench/bench_solver.py --family large-offset --no-gradient
     python tests/bench/bench_solver.py --first-seed 901 --no-gradient   # fresh probes
+    python tests/bench/bench_solver.py --family rough-stand --gradient-family rough-stand
+
+The paper's gradient descent (app/core/solver/gradient.py) takes the session's data as ours
+does (a swept position set past the vertical at the limb's azimuth + 180°); it runs on the
+standard family unless --gradient-family names others (it takes ~13 CPU s per probe).
 """
 
 from __future__ import annotations
@@ -339,13 +344,20 @@ def run_family(
     return ok, summary, unc
 
 
-def run(families: list[str], n_probes: int, n_held: int, gradient: bool, first_seed: int = 101) -> int:
+def run(
+    families: list[str],
+    n_probes: int,
+    n_held: int,
+    gradient: bool,
+    first_seed: int = 101,
+    gradient_families: tuple[str, ...] = ("standard",),
+) -> int:
     ok = True
     summaries = {}
     coverage: dict[str, list] = {}
     for fam in families:
-        # the paper's (slow) gradient descent is the baseline on the standard family only
-        good, summaries[fam], cov = run_family(fam, n_probes, n_held, gradient and fam == "standard", first_seed)
+        # the paper's (slow) gradient descent is the baseline on the standard family unless asked
+        good, summaries[fam], cov = run_family(fam, n_probes, n_held, gradient and fam in gradient_families, first_seed)
         coverage.update(cov)
         ok &= good
     print("Summary per family: median of per-probe max error, ours / oracle (degrees)")
@@ -390,10 +402,17 @@ def main() -> int:
     ap.add_argument(
         "--family", action="append", choices=FAMILIES, help="run only this simulator family (repeatable; default: all)"
     )
+    ap.add_argument(
+        "--gradient-family",
+        action="append",
+        choices=FAMILIES,
+        help="run the paper's gradient descent beside ours on this family too (repeatable; default: standard only)",
+    )
     a = ap.parse_args()
     if a.quick:
         a.probes, a.heldout = 4, 100
-    return run(a.family or list(FAMILIES), a.probes, a.heldout, not a.no_gradient, a.first_seed)
+    gd_families = tuple(a.gradient_family or ("standard",))
+    return run(a.family or list(FAMILIES), a.probes, a.heldout, not a.no_gradient, a.first_seed, gd_families)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,10 @@ accelerometer iteration limits are chosen, as the paper did, by the azimuth misf
 Gradients are central differences evaluated in one batch. Δα takes the sign of
 conventions.md (true magnetic azimuth = limb + Δα), so the residual of eq. 6 is written
 α′ − α − Δα here; the printed α − α′ − Δα would return −Δα.
+
+The baseline sees the same data as ours, taken the same way: a plane-1/2 position the
+operator set past the vertical is taken at the limb's azimuth + 180° (data.azimuth_reference,
+told by gravity across the tool), so a side-by-side comparison differs in the method only.
 """
 
 from __future__ import annotations
@@ -25,7 +29,7 @@ from ..errors import SolveCancelled
 from ..model import Layout, TriadModel, apply_batch
 from ..results import GradientTrial, Method, Selection, TriadMethod
 from . import accel, gates, mag
-from .data import PLANE_AXES, SolveData
+from .data import PLANE_AXES, SolveData, azimuth_reference
 from .params import MagSlices, TriadSlices
 from .report import Solution, finish
 
@@ -116,11 +120,13 @@ def _mag_slices(layout: Layout) -> MagSlices:
 
 
 def _falpha(p: np.ndarray, g: np.ndarray, d: SolveData, layout: Layout, band: np.ndarray) -> np.ndarray:
-    """Fα = Σ (α − α′ − Δα)² in degrees² over the positions inside the azimuth band (eq. 6)."""
+    """Fα = Σ (α − α′ − Δα)² in degrees² over the positions inside the azimuth band (eq. 6);
+    α is the limb's reading, + 180° at a position gravity g finds past the vertical."""
     sl = _mag_slices(layout)
     b = apply_batch(p[:, sl.triad.all], d.rm[band], layout)
     az = ang.azimuth(np.broadcast_to(g[band], b.shape), b)
-    fa: NDArray[np.float64] = np.sum(ang.wrap180(d.ref_az[band][None] - az + p[:, sl.dalpha, None]) ** 2, 1)
+    ref = azimuth_reference(d, g)[0][band]
+    fa: NDArray[np.float64] = np.sum(ang.wrap180(ref[None] - az + p[:, sl.dalpha, None]) ** 2, 1)
     return fa
 
 
