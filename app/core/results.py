@@ -428,10 +428,14 @@ class TriadMethod:
     q: float | None = None  # gradient baseline: weight of eq. 3–4
     nonlinearity_iterations: int | None = None  # gradient baseline: chosen iteration limit
     temperature: str = "none"  # the temperature terms (model.TEMPERATURE_FORMS)
+    #: the ridge on the own-sign |v| term where it is not `ridge` (solver/select.py)
+    slope_jump_ridge: float | None = None
 
     def to_json(self) -> JSON:
         d: JSON = {"form": self.form, "degree": self.degree, "ridge": self.ridge, "terms": list(self.terms)}
         d["temperature"] = self.temperature
+        if self.slope_jump_ridge is not None:
+            d["slope_jump_ridge"] = self.slope_jump_ridge
         if self.q is not None:
             d["q"] = self.q
         if self.nonlinearity_iterations is not None:
@@ -443,7 +447,8 @@ class TriadMethod:
         q = r.number("q") if "q" in r.d else None
         it = r.integer("nonlinearity_iterations") if "nonlinearity_iterations" in r.d else None
         temp = r.text("temperature") if "temperature" in r.d else "none"  # files from before the terms
-        return cls(r.text("form"), r.integer("degree"), r.number("ridge"), r.texts("terms"), q, it, temp)
+        jump = r.number("slope_jump_ridge") if "slope_jump_ridge" in r.d else None  # files from before it
+        return cls(r.text("form"), r.integer("degree"), r.number("ridge"), r.texts("terms"), q, it, temp, jump)
 
 
 @dataclass(frozen=True)

@@ -50,7 +50,7 @@ def _prior_block(d: SolveData) -> np.ndarray:
     return accel.stand_prior_rows(np.eye(N_STAND), d).T
 
 
-def accel_fit(x: np.ndarray, d: SolveData, layout: Layout, ridge: float) -> np.ndarray:
+def accel_fit(x: np.ndarray, d: SolveData, layout: Layout, ridge: float | np.ndarray) -> np.ndarray:
     """∂r/∂x (M, P) of select.fit_accel's residuals: plane conditions, stand prior, ridge,
     temperature prior."""
     sl = AccelSlices.of(layout)
@@ -105,7 +105,13 @@ def _mag_rows(
 
 
 def mag_fit(
-    x: np.ndarray, g: np.ndarray, d: SolveData, layout: Layout, ridge: float, band: np.ndarray, cos_dip0: float
+    x: np.ndarray,
+    g: np.ndarray,
+    d: SolveData,
+    layout: Layout,
+    ridge: float | np.ndarray,
+    band: np.ndarray,
+    cos_dip0: float,
 ) -> np.ndarray:
     """∂r/∂x (M, P) of select.fit_mag's residuals at the given gravity g (N, 3)."""
     sl = mag.of_vector(layout, x)
@@ -130,9 +136,9 @@ def joint_fit(
     x: np.ndarray,
     d: SolveData,
     la: Layout,
-    ridge_a: float,
+    ridge_a: float | np.ndarray,
     lm: Layout,
-    ridge_m: float,
+    ridge_m: float | np.ndarray,
     band: np.ndarray,
     cos_dip0: float,
     fixed_drift: np.ndarray | None = None,

@@ -168,9 +168,9 @@ def joint_jacobian(
     p: np.ndarray,
     d: SolveData,
     la: Layout,
-    ridge_a: float,
+    ridge_a: float | np.ndarray,
     lm: Layout,
-    ridge_m: float,
+    ridge_m: float | np.ndarray,
     band: np.ndarray,
     cos_dip0: float,
 ) -> tuple[np.ndarray, list[str], np.ndarray]:

@@ -54,9 +54,9 @@ def residuals(
     if fixed_stand is None:
         parts.append(accel.stand_prior_rows(stand, d))
     if ca.layout.n_terms:
-        parts.append(ca.ridge * p[:, js.accel.triad.nonlinearity])
+        parts.append(ca.ridges * p[:, js.accel.triad.nonlinearity])
     if cm.layout.n_terms:
-        parts.append(cm.ridge * p[:, js.mag.triad.nonlinearity])
+        parts.append(cm.ridges * p[:, js.mag.triad.nonlinearity])
     parts.append(tprior.rows(p, js.accel.triad.temperature, ca.layout, d.temp_prior_a))
     parts.append(tprior.rows(p, js.mag.triad.temperature, cm.layout, d.temp_prior_m))
     return np.concatenate(parts, 1)
@@ -111,7 +111,7 @@ def fit(
         cancel,
         max_nfev,
         analytic=fitjac.analytic(
-            lambda p: fitjac.joint_fit(p, d, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cos_dip0, fixed),
+            lambda p: fitjac.joint_fit(p, d, ca.layout, ca.ridges, cm.layout, cm.ridges, band, cos_dip0, fixed),
             ca.layout,
             cm.layout,
         ),

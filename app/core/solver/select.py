@@ -24,9 +24,21 @@ from .params import AccelSlices, MagSlices
 class Candidate:
     layout: Layout
     ridge: float = 0.0
+    #: the ridge on the own-sign |v| term (the slope's jump at zero, ACCEL_SLOPE_JUMP_RIDGE);
+    #: None: the same as on the other terms
+    slope_jump_ridge: float | None = None
 
     def describe(self) -> str:
         return self.layout.describe() + (f", ridge {self.ridge:g}" if self.layout.n_terms else "")
+
+    @property
+    def ridges(self) -> np.ndarray:
+        """(3 × terms,) the ridge row's weight of each nonlinearity coefficient, in the vector's order."""
+        t = self.layout.n_terms
+        r = np.full(3 * t, float(self.ridge))
+        if t and self.slope_jump_ridge is not None and self.layout.form == "own-sign":
+            r[0::t] = self.slope_jump_ridge  # "|v|" is each axis's first term (model.Layout.term_names)
+        return r
 
     def method(self) -> TriadMethod:
         """How calibration.json's `method` records this choice."""
@@ -36,6 +48,7 @@ class Candidate:
             self.ridge,
             tuple(self.layout.term_names),
             temperature=self.layout.temperature,
+            slope_jump_ridge=self.slope_jump_ridge if self.layout.n_terms else None,
         )
 
 
@@ -54,11 +67,34 @@ class Candidate:
 #: nonlinear 1.50× → 1.42×; at degree 4 ridges of 0.05 and 0.1, and the old candidates at
 #: a third or a tenth of their ridges, were all worse than 0.03 on seeds 101–120.
 ACCEL_RIDGE = 0.03
+#: the ridge on the accelerometer's own-sign |v| term, the jump of an axis's slope at zero.
+#: At the projections the plan samples (0, ±0.71, ±1 in stage 1) the v² and v³ terms of the
+#: same half reproduce |v| exactly, and the slope at zero, which alone tells them apart, is
+#: what the plane and norm conditions never see (the norm is second order in an axis near
+#: zero). So its size is the ridge's choice, and a uniform ridge picks it: |v| is the
+#: cheapest term to bend a half at ±0.71. The bend it leaves is an error of the axis near
+#: zero, where the tool is near the vertical (zenith there) or that axis horizontal: on the
+#: rough stand ours read x and y 3–6e-4 steep about the vertical, the oracle 1–3e-4. An
+#: analog sensing element's transfer curve is smooth through zero input — its sensitivity
+#: does not jump as the input changes sign (what differs between the halves is the
+#: curvature, the terms from v² up) — so the term is held ten times tighter than the
+#: curvature: with ACCEL_RIDGE read as a prior of σ ≈ 1e-3 on a coefficient (the size of
+#: a 0.2–0.5 % nonlinearity, given ≈ 3e-5 g of noise per position), a slope jump of ≈ 1e-4.
+#: Measured with tests/bench/bench_solver.py, seeds 101–120 (median of the per-probe max,
+#: zenith / azimuth / toolface, before → after): standard 0.0116 / 0.0562 / 0.0332° →
+#: 0.0093 / 0.0545 / 0.0321°, large-offset 0.0125 / 0.0590 / 0.0342° → 0.0123 / 0.0560 /
+#: 0.0308°, nonlinear 0.0179 / 0.0866 / 0.0492° → 0.0144 / 0.0724 / 0.0329°, rough-stand
+#: 0.0138 / 0.0638 / 0.0546° → 0.0104 / 0.0527 / 0.0468°, drifting 0.0164 / 0.0831 /
+#: 0.0461° → 0.0124 / 0.0673 / 0.0297°; rough-stand 901–920 0.0129 / 0.0696 / 0.0584° →
+#: 0.0106 / 0.0558 / 0.0559°. 30 and 100 times tighter gave the same to 3 % (rough-stand
+#: 101–112 and 901–920), three times 0.0127 / 0.0483 / 0.0544° against 0.0107 / 0.0550 /
+#: 0.0548° (101–112)
+ACCEL_SLOPE_JUMP_RIDGE = 10 * ACCEL_RIDGE
 ACCEL_CANDIDATES = (
     Candidate(Layout()),
-    Candidate(Layout("own-sign", 3), ACCEL_RIDGE),
-    Candidate(Layout("own-sign", 4), ACCEL_RIDGE),
-    Candidate(Layout("own-sign", 5), ACCEL_RIDGE),
+    Candidate(Layout("own-sign", 3), ACCEL_RIDGE, ACCEL_SLOPE_JUMP_RIDGE),
+    Candidate(Layout("own-sign", 4), ACCEL_RIDGE, ACCEL_SLOPE_JUMP_RIDGE),
+    Candidate(Layout("own-sign", 5), ACCEL_RIDGE, ACCEL_SLOPE_JUMP_RIDGE),
     Candidate(Layout("printed", 3), 0.01),
     Candidate(Layout("blend", 3), 0.01),
 )
@@ -101,8 +137,8 @@ def folds(n: int, k: int = N_FOLDS, seed: int = 0) -> list[np.ndarray]:
     return [np.isin(np.arange(n), perm[i::k]) for i in range(k)]
 
 
-def _ridge_rows(p: np.ndarray, terms: slice, ridge: float) -> np.ndarray:
-    """The ridge on the nonlinearity coefficients, as extra residual rows."""
+def _ridge_rows(p: np.ndarray, terms: slice, ridge: np.ndarray) -> np.ndarray:
+    """The ridge on the nonlinearity coefficients (Candidate.ridges), as extra residual rows."""
     return ridge * p[:, terms]
 
 
@@ -133,12 +169,12 @@ def fit_accel(
     def fun(p: np.ndarray) -> np.ndarray:
         parts = [accel.residuals(p, d, lay), accel.stand_prior_rows(p[:, sl.stand], d)]
         if lay.n_terms:
-            parts.append(_ridge_rows(p, sl.triad.nonlinearity, cand.ridge))
+            parts.append(_ridge_rows(p, sl.triad.nonlinearity, cand.ridges))
         parts.append(tprior.rows(p, sl.triad.temperature, lay, d.temp_prior_a))
         return np.concatenate(parts, 1)
 
     def jac(p: np.ndarray) -> np.ndarray:
-        return fitjac.accel_fit(p, d, lay, cand.ridge)
+        return fitjac.accel_fit(p, d, lay, cand.ridges)
 
     return lsq.fit(fun, x, accel.steps(lay, x), cancel, max_nfev, robust_scale, fitjac.analytic(jac, lay))
 
@@ -175,12 +211,12 @@ def fit_mag(
     def fun(p: np.ndarray) -> np.ndarray:
         parts = [mag.residuals(p, g1, d, lay, band, cos_dip0)]
         if lay.n_terms:
-            parts.append(_ridge_rows(p, sl.triad.nonlinearity, cand.ridge))
+            parts.append(_ridge_rows(p, sl.triad.nonlinearity, cand.ridges))
         parts.append(tprior.rows(p, sl.triad.temperature, lay, d.temp_prior_m))
         return np.concatenate(parts, 1)
 
     def jac(p: np.ndarray) -> np.ndarray:
-        return fitjac.mag_fit(p, g, d, lay, cand.ridge, band, cos_dip0)
+        return fitjac.mag_fit(p, g, d, lay, cand.ridges, band, cos_dip0)
 
     return lsq.fit(fun, x, mag.steps(lay, x), cancel, max_nfev, robust_scale, fitjac.analytic(jac, lay))
 
@@ -214,7 +250,7 @@ def cv_mag(
 
 
 def with_temperature(cand: Candidate, temperature: str) -> Candidate:
-    return Candidate(cand.layout.with_temperature(temperature), cand.ridge)
+    return Candidate(cand.layout.with_temperature(temperature), cand.ridge, cand.slope_jump_ridge)
 
 
 #: where the probe model states the spread of the coefficients (tprior.py), a kept term is

@@ -260,7 +260,7 @@ def _augmented_jacobian(
     x_aug: np.ndarray, n_core: int, d: SolveData, ca: Candidate, cm: Candidate, band: np.ndarray, cos_dip0: float
 ) -> tuple[np.ndarray, list[str], np.ndarray]:
     """(∂r/∂x_aug, groups, row positions) over x_aug = [core vector, stand's terms, drift rates]."""
-    jc, groups, pos = joint_jacobian(x_aug[:n_core], d, ca.layout, ca.ridge, cm.layout, cm.ridge, band, cos_dip0)
+    jc, groups, pos = joint_jacobian(x_aug[:n_core], d, ca.layout, ca.ridges, cm.layout, cm.ridges, band, cos_dip0)
     cols = fitted_columns(d, groups, x_aug[:n_core], ca.layout, band, cos_dip0, len(x_aug) > n_core + N_STAND)
     jac = np.concatenate([jc, cols], 1)
     prior = stand_prior_jacobian(d, jac.shape[1], n_core)
