@@ -139,7 +139,8 @@ def folds(n: int, k: int = N_FOLDS, seed: int = 0) -> list[np.ndarray]:
 
 def _ridge_rows(p: np.ndarray, terms: slice, ridge: np.ndarray) -> np.ndarray:
     """The ridge on the nonlinearity coefficients (Candidate.ridges), as extra residual rows."""
-    return ridge * p[:, terms]
+    rows: np.ndarray = ridge * p[:, terms]
+    return rows
 
 
 def fit_accel(
