@@ -87,9 +87,13 @@ def test_eq6_azimuth_misfit_with_offset():
     inc, az, tf = np.array([60.0, 90.0]), np.array([45.0, 135.0]), np.array([10.0, 200.0])
     g, b = ang.vectors_from_angles(inc, az + 1.5, tf, 70.0)  # the stand is 1.5° off north
 
-    class D:
+    class D:  # two stage-2 positions, as data.SolveData has them for eq. 6
         rm = b
         ref_az = az
+        stage = np.array(["M", "M"])
+        plane = np.array([-1, -1])
+        nominal = np.column_stack([inc, az, tf])
+        sweep_sign = None
 
     p = np.r_[np.zeros(3), np.ones(3), np.zeros(6), 0.0]
     band = np.ones(2, bool)
