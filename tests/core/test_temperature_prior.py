@@ -19,9 +19,11 @@ from app.core.solver.params import N_STAND
 from app.core.solver.select import Candidate
 
 #: a drifting-family probe (board +6 °C over the session) whose accelerometer terms the
-#: F-test alone keeps (p < 1e-3) and one where it does not (p = 0.002), though they pay
+#: F-test alone keeps (p < 1e-3) and one where it does not (p = 0.023), though they pay
+#: (105 was that one, p = 0.002, until the accelerometer's slope-jump term was held,
+#: select.ACCEL_SLOPE_JUMP_RIDGE: its fit without the terms got better, p = 6e-4)
 SEED = 104
-BORDERLINE = 105
+BORDERLINE = 115
 SHIPPED = probe_model.load_profile("SIM-33")
 WITHOUT = dataclasses.replace(SHIPPED, temperature=None)
 
@@ -79,9 +81,10 @@ def test_a_borderline_term_held_by_the_prior_improves_the_angles_of_a_warmer_boa
     raw, temp, gt, bt = _held_out(bench, BORDERLINE)
     assert temp.min() > with_prior.reference_temperature_c + 2.0  # warmer than the session's mean
     e_with, e_without = _max_errors(with_prior, raw, temp, gt, bt), _max_errors(without, raw, temp, gt, bt)
-    # measured: toolface 0.064° without the prior, 0.031° with it; zenith 0.025° and 0.019°
-    assert e_with[2] < 0.6 * e_without[2], (e_with, e_without)
-    assert e_with[0] < e_without[0] and e_with[1] <= e_without[1] + 0.005, (e_with, e_without)
+    # measured: zenith 0.0136° without the prior, 0.0094° with it; azimuth 0.065° and 0.055°;
+    # toolface 0.030° and 0.022°
+    assert e_with[2] < 0.8 * e_without[2], (e_with, e_without)
+    assert e_with[0] < 0.8 * e_without[0] and e_with[1] < e_without[1], (e_with, e_without)
     # held within the class's spread
     spread = SHIPPED.temperature["accelerometer"]
     assert np.all(np.abs(with_prior.accel.scale_per_c) < 1.5 * spread.scale_ppm_per_c * 1e-6)

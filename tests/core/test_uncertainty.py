@@ -227,9 +227,14 @@ def test_budget_lists_each_component_with_value_and_how_it_entered(solved):
 
 
 def test_worse_stand_profile_gives_a_larger_stated_uncertainty(solved):
-    session, cal = solved
+    """One estimator under two profiles: the coupled refinement is kept where held-out
+    positions prefer it, and the profile's prior moves that choice (on this probe the
+    default profile keeps the two-step solution, the worse one the coupled), so both
+    solves take the coupled step here."""
+    session, _ = solved
+    cal = solve(session, SolveOptions(coupled=True))
     worse = default_profile().scaled({"level_sweep_deg": 5, "level_horizontal_deg": 5, "limb_reading_deg": 5})
-    cal_w = solve(session, SolveOptions(stand_profile=worse))
+    cal_w = solve(session, SolveOptions(stand_profile=worse, coupled=True))
     for k in ("zenith_deg", "azimuth_deg", "toolface_deg"):
         assert cal_w.uncertainty.summary[k]["U_rms"] > 1.2 * cal.uncertainty.summary[k]["U_rms"]
 
@@ -350,21 +355,23 @@ def test_a_stand_term_the_fit_estimates_is_not_added_again_as_type_b(monkeypatch
     component itself adds < 0.001° — a Type B of 0.3° added again on top of the fit would add
     about that much. The error both toolface marks share, which no fit can see, adds in full.
     The model-choice share is left out of the comparison: it follows which candidates tie,
-    and a looser prior changes their scores."""
+    and a looser prior changes their scores; for the same reason every solve takes the
+    coupled refinement (kept by held-out scores, which the prior moves too: on this probe
+    the 100× tilt's solve kept it, the default one did not)."""
     from app.core.solver import hybrid
 
     monkeypatch.setattr(hybrid, "_model_choice", lambda *a, **k: (0.0, 0.0))
     session, _ = simulate_session(33)
     raw = session.means()[:, :6]
     base = default_profile()
-    u0 = solve(session, SolveOptions(stand_profile=base)).angle_uncertainty(raw)
+    u0 = solve(session, SolveOptions(stand_profile=base, coupled=True)).angle_uncertainty(raw)
     for key in ("level_horizontal_deg", "level_sweep_deg"):
-        cal = solve(session, SolveOptions(stand_profile=base.scaled({key: 100.0})))
+        cal = solve(session, SolveOptions(stand_profile=base.scaled({key: 100.0}), coupled=True))
         ratio = np.nanmedian(cal.angle_uncertainty(raw) / u0, axis=0)
         assert np.all(ratio > 0.8) and np.all(ratio < 1.3), (key, ratio)
         comp = next(c for c in cal.uncertainty.components if c["key"] == key)
         assert max(comp["contribution_deg"].values()) < 1e-3, (key, comp)
-    worse_marks = solve(session, SolveOptions(stand_profile=base.scaled({"toolface_mark_deg": 100.0})))
+    worse_marks = solve(session, SolveOptions(stand_profile=base.scaled({"toolface_mark_deg": 100.0}), coupled=True))
     u_tf = worse_marks.angle_uncertainty(raw)[:, 2]
     assert np.nanmedian(u_tf / u0[:, 2]) > 20.0
 
