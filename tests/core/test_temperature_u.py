@@ -19,7 +19,10 @@ from app.core.temperature_u import OFFSETS_C, at_temperature, statement
 
 @functools.lru_cache(maxsize=2)
 def _solved(family: str) -> Calibration:
-    session, _ = simulate_session(3, verification=True, family=family)
+    # drifting probe 4 keeps temperature terms in both triads, so every angle's U grows with
+    # the board's temperature (probe 3's accelerometer keeps none since the slope-jump prior,
+    # solver/select.py ACCEL_SLOPE_JUMP_RIDGE: its zenith U is the same at every temperature)
+    session, _ = simulate_session(4, verification=True, family=family)
     return solve(session)
 
 
