@@ -46,7 +46,8 @@ def _doc(family: str, folder: str) -> dict:
     from app.core.session import write_session
     from app.export import solve_file
 
-    session, _ = simulate_session(3, verification=True, family=family)
+    # drifting probe 4 keeps temperature terms in both triads (tests/core/test_temperature_u.py)
+    session, _ = simulate_session(4, verification=True, family=family)
     path = Path(folder) / f"{family}.session.json"
     write_session(session, path)
     return solve_file(path).document()
