@@ -39,6 +39,8 @@ Cancel = Callable[[], bool]
 SolveFn = Callable[[Session, Progress | None, Cancel | None], Calibration]
 
 CALIBRATION_FILE = "calibration.json"
+#: The keys formats.md says calibration.json always holds that a stopped solve cannot fill.
+UNFITTED_NULL_KEYS = ("method", "accelerometer", "magnetometer", "azimuth_offset_deg", "fit", "uncertainty")
 CERTIFICATE_FILE = "certificate.pdf"
 
 
@@ -71,6 +73,10 @@ class Solved:
                 "accepted": False,
                 "gate_failures": e.failures(),  # SensorFault: one per finding
                 "probe": self.probe,
+                # formats.md: calibration.json always holds these; a solve stopped before
+                # the fit has none of them, said by null (an empty list for verification)
+                **{key: None for key in UNFITTED_NULL_KEYS},
+                "verification": [],
                 "software": {"name": SOFTWARE_NAME, "version": __version__},
                 "tolerances": tolerances(),
             }

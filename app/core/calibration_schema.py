@@ -143,13 +143,13 @@ def validate_calibration(d: Any, file: str, require_coefficients: bool = True) -
         if key in probe:
             V.string(probe[key], file, f"probe.{key}")
     for key in ("method", "fit", "uncertainty", "temperature", "noise", "session", "software", "curves"):
-        if key in d:
+        if d.get(key) is not None:  # null: a solve stopped before the fit (formats.md's keys)
             V.obj(d[key], file, key)
     if "verification" in d:
         V.array(d["verification"], file, "verification")
     if "session_sha256" in d:
         V.string(d["session_sha256"], file, "session_sha256", 64, "a SHA-256 in hex")
-    has_triads = "accelerometer" in d or "magnetometer" in d
+    has_triads = d.get("accelerometer") is not None or d.get("magnetometer") is not None
     if require_coefficients or accepted or has_triads:
         for key in ("accelerometer", "magnetometer"):
             validate_triad(d.get(key), file, key)

@@ -238,13 +238,20 @@ class VerificationPoint:
     def to_json(self) -> JSON:
         return {
             "id": self.id,
-            "reference": {"zenith_deg": self.reference_zenith_deg, "azimuth_deg": self.reference_azimuth_deg},
+            # formats.md lists toolface beside zenith and azimuth; the stand measures no
+            # toolface at a verification position (conventions.md: quadrant and limb only),
+            # so its reference and error are null, not a nominal passed off as a reading
+            "reference": {
+                "zenith_deg": self.reference_zenith_deg,
+                "azimuth_deg": self.reference_azimuth_deg,
+                "toolface_deg": None,
+            },
             "computed": {
                 "zenith_deg": self.zenith_deg,
                 "azimuth_deg": self.azimuth_deg,
                 "toolface_deg": self.toolface_deg,
             },
-            "error": {"zenith_deg": self.zenith_error_deg, "azimuth_deg": self.azimuth_error_deg},
+            "error": {"zenith_deg": self.zenith_error_deg, "azimuth_deg": self.azimuth_error_deg, "toolface_deg": None},
             "uncertainty": {
                 "zenith_deg": self.u_zenith_deg,
                 "azimuth_deg": self.u_azimuth_deg,

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from calibration_keys import ALWAYS_HELD
 
 from app.cli import main
 
@@ -87,21 +88,7 @@ def test_simulate_is_reproducible(tmp_path):
 def test_solve_writes_what_formats_md_lists(solved):
     s, out, r = solved
     cal = json.loads((out / "calibration.json").read_text())
-    for key in (
-        "format",
-        "version",
-        "probe",
-        "method",
-        "accelerometer",
-        "magnetometer",
-        "azimuth_offset_deg",
-        "fit",
-        "uncertainty",
-        "verification",
-        "session_sha256",
-        "software",
-    ):
-        assert key in cal, key
+    assert [key for key in ALWAYS_HELD if key not in cal] == []
     assert cal["format"] == "inclical.calibration" and cal["accepted"] is True
     import hashlib
 

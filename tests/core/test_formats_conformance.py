@@ -15,8 +15,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from calibration_keys import ALWAYS_HELD
 
 from app.cli import main
+from app.core.errors import SessionError
 from app.core.session import parse_session, write_session
 from app.core.simulate import simulate_session
 from app.core.solver import solve
@@ -198,3 +200,40 @@ def test_apply_of_a_calibration_stopped_before_its_fit_says_there_is_nothing_to_
         assert "magnetometer channel fy is dead" in line and line.endswith("; there is nothing to apply"), line
     code, _, err = _run("--lang", "ru", "apply", cal, f, "--allow-rejected")
     assert code == 3 and err.strip().endswith("; применять нечего")
+
+
+def test_a_solve_stopped_before_its_fit_still_writes_every_key_formats_md_lists(session, tmp_path, qapp):
+    """A dead channel stops the solve before the fit: its calibration.json lacked method,
+    accelerometer, magnetometer, azimuth_offset_deg, fit, uncertainty and verification, which
+    formats.md says it always holds. They are there, null (verification empty), and the file
+    still validates as a rejected calibration."""
+    from app.core.calibration_schema import validate_calibration
+
+    doc = json.loads(session.dumps())
+    fy = doc["columns"].index("fy")
+    for p in doc["positions"]:
+        for row in p["samples"]:
+            row[fy] = 1234
+    s = tmp_path / "dead.session.json"
+    s.write_text(json.dumps(doc))
+    assert _run("solve", s, "-o", tmp_path / "out")[0] == 3
+    cal = json.loads((tmp_path / "out" / "calibration.json").read_text())
+    assert [k for k in ALWAYS_HELD if k not in cal] == []
+    assert cal["accepted"] is False and cal["verification"] == []
+    assert all(cal[k] is None for k in ("method", "accelerometer", "magnetometer", "fit", "uncertainty"))
+    validate_calibration(cal, "calibration.json", require_coefficients=False)
+    with pytest.raises(SessionError, match="accelerometer"):  # null is no set of coefficients
+        validate_calibration(cal, "calibration.json", require_coefficients=True)
+
+
+def test_verification_entries_hold_zenith_azimuth_and_toolface(calibration):
+    """formats.md: per position, reference and computed zenith/azimuth/toolface and their
+    errors. The stand reads no toolface at a verification position, so its reference and error
+    are null; the computed toolface is a number."""
+    ver = json.loads(calibration.read_text())["verification"]
+    assert ver
+    for v in ver:
+        for part in ("reference", "computed", "error"):
+            assert {"zenith_deg", "azimuth_deg", "toolface_deg"} <= set(v[part]), (v["id"], part)
+        assert v["reference"]["toolface_deg"] is None and v["error"]["toolface_deg"] is None
+        assert isinstance(v["computed"]["toolface_deg"], float)
