@@ -18,9 +18,10 @@ from pathlib import Path
 import numpy as np
 import pyqtgraph as pg
 import pytest
-from PySide6.QtCore import QLocale, QRect
+from PySide6.QtCore import QLocale
 from PySide6.QtGui import QFontMetrics
 from PySide6.QtWidgets import QHeaderView, QStyle, QTableWidget
+from results_window import results_window
 
 from app.core import angles as ang
 from app.core.session import write_session
@@ -133,31 +134,13 @@ def _shot(widget, name: str) -> None:
         widget.grab().save(os.path.join(where, f"{name}.png"))
 
 
-def _results_window(qtbot, lang: str, cal, session):
-    from app.export import Solved
-    from app.gui.main_window import MainWindow
-    from app.workflow.controller import WorkflowController
-
-    ctl = WorkflowController(lang=lang)
-    win = MainWindow(ctl)
-    qtbot.addWidget(win)
-    win.fit_to(QRect(0, 0, 1280, 720))
-    win.show()
-    ctl.solved = Solved(cal, None, "s.json", "0" * 64, dict(session.probe))
-    ctl.positions.suspects = ctl._suspects_of(cal)
-    ctl._solved_revision = ctl.positions.revision  # solved from the session as it is: not stale
-    win.stack.setCurrentWidget(win.results_page)
-    win.results_page.show_calibration()
-    return ctl, win
-
-
 @pytest.mark.gui
 def test_results_page_says_why_a_verification_error_is_missing(qtbot, lang):
     session = awkward_session()
     cal = solve(session)
     v = {p.id: p for p in cal.verification}
     assert v["V-1"].zenith_error_deg is None and v["V-2"].azimuth_error_deg is None  # the cases are there
-    ctl, win = _results_window(qtbot, lang, cal, session)
+    ctl, win = results_window(qtbot, lang, cal, session)
     try:
         rp = win.results_page
         rp.tabs.setCurrentIndex(rp.tabs.count() - 1)  # verification
@@ -186,7 +169,7 @@ def test_a_gate_naming_no_position_is_about_the_whole_calibration(qtbot, lang):
     session = disturbed_session()
     cal = solve(session)
     assert any(not g.positions for g in cal.gate_failures) and not cal.accepted
-    ctl, win = _results_window(qtbot, lang, cal, session)
+    ctl, win = results_window(qtbot, lang, cal, session)
     try:
         t = win.results_page.reasons
         qtbot.wait(50)

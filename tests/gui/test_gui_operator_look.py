@@ -14,6 +14,7 @@ import pytest
 from PySide6.QtCore import QLocale, QRect
 from PySide6.QtGui import QFontMetrics
 from PySide6.QtWidgets import QAbstractButton, QLabel, QWidget
+from results_window import results_window
 
 from app.core.session import read_session
 from app.gui.i18n import install_translators
@@ -164,19 +165,8 @@ def _solved():
 
 
 def _results(qtbot, lang: str):
-    from app.export import Solved
-
     session, cal = _solved()
-    ctl = WorkflowController(lang=lang)
-    win = MainWindow(ctl)
-    qtbot.addWidget(win)
-    win.fit_to(QRect(0, 0, 1280, 720))
-    win.show()
-    ctl.solved = Solved(cal, None, "s.json", "0" * 64, dict(session.probe))
-    ctl.positions.suspects = ctl._suspects_of(cal)
-    ctl._solved_revision = ctl.positions.revision
-    win.stack.setCurrentWidget(win.results_page)
-    win.results_page.show_calibration()
+    ctl, win = results_window(qtbot, lang, cal, session)
     return ctl, win, cal
 
 
